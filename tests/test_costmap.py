@@ -1,0 +1,62 @@
+"""Costmap inflation against Nav2's inflation-layer formula, computed by hand."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from zenav.costmap import INSCRIBED, LETHAL, NO_INFORMATION, InflationParams, inflate
+from zenav.grid import OCCUPIED, UNKNOWN, OccupancyGrid
+
+
+def single_obstacle(size: int = 21, resolution: float = 0.05) -> OccupancyGrid:
+    data = np.zeros((size, size), dtype=np.int8)
+    data[size // 2, size // 2] = OCCUPIED
+    return OccupancyGrid(data, resolution)
+
+
+def test_inflation_matches_nav2_formula() -> None:
+    params = InflationParams(robot_radius=0.1, inflation_radius=0.3, cost_scaling_factor=3.0)
+    costmap = inflate(single_obstacle(), params)
+    c = 10
+    assert costmap.cost[c, c] == LETHAL
+    # 2 cells = 0.10 m: inside the inscribed radius.
+    assert costmap.cost[c, c + 2] == INSCRIBED
+    # 3 cells = 0.15 m: 252 * exp(-3 * (0.15 - 0.1)) = 216.9 -> 216 (truncated, as Nav2 casts).
+    assert costmap.cost[c, c + 3] == int(252 * math.exp(-3.0 * 0.05)) == 216
+    # (4, 3) cells = 0.25 m: 252 * exp(-3 * 0.15) = 160.7 -> 160.
+    assert costmap.cost[c + 4, c + 3] == 160
+    # 7 cells = 0.35 m: beyond the inflation radius.
+    assert costmap.cost[c, c + 7] == 0
+    assert costmap.clearance[c + 4, c + 3] == pytest.approx(0.25)
+    assert not costmap.traversable[c, c + 2] and costmap.traversable[c, c + 3]
+
+
+def test_unknown_cells_follow_allow_unknown() -> None:
+    data = np.zeros((5, 5), dtype=np.int8)
+    data[0, 0] = UNKNOWN
+    grid = OccupancyGrid(data, 1.0)
+    allowed = inflate(grid, InflationParams(robot_radius=0.0, inflation_radius=0.0))
+    assert allowed.traversable[0, 0] and np.isinf(allowed.clearance).all()
+    blocked = inflate(
+        grid, InflationParams(robot_radius=0.0, inflation_radius=0.0, allow_unknown=False)
+    )
+    assert blocked.cost[0, 0] == NO_INFORMATION and not blocked.traversable[0, 0]
+    assert blocked.clearance[0, 1] == pytest.approx(1.0)
+
+
+def test_world_queries() -> None:
+    costmap = inflate(single_obstacle(), InflationParams(robot_radius=0.1, inflation_radius=0.3))
+    centre = costmap.grid.cell_to_world((10, 10))
+    points = np.array([centre, (centre[0] + 0.15, centre[1]), (-1.0, -1.0)])
+    assert costmap.free_at(points).tolist() == [False, True, False]
+    assert costmap.clearance_at(points).tolist() == pytest.approx([0.0, 0.15, 0.0])
+
+
+def test_bad_parameters_are_rejected() -> None:
+    with pytest.raises(ValueError, match="robot_radius"):
+        InflationParams(robot_radius=-1.0)
+    with pytest.raises(ValueError, match="lethal_threshold"):
+        InflationParams(lethal_threshold=0)

@@ -1,0 +1,104 @@
+"""Costmap: the occupancy grid inflated by the robot footprint, with Nav2 inflation-layer semantics.
+
+Cells within the inscribed radius of an obstacle are ``INSCRIBED`` (the robot centre may not enter),
+and cost decays exponentially out to ``inflation_radius`` exactly as Nav2's ``InflationLayer``:
+``cost = (INSCRIBED - 1) * exp(-cost_scaling_factor * (d - robot_radius))``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import numpy.typing as npt
+from scipy import ndimage
+
+from zenav.grid import OccupancyGrid
+
+FREE_SPACE = 0
+MAX_NON_OBSTACLE = 252
+INSCRIBED = 253
+LETHAL = 254
+NO_INFORMATION = 255
+
+
+@dataclass(frozen=True)
+class InflationParams:
+    """Inflation parameters, named and defaulted as Nav2's inflation layer.
+
+    ``robot_radius`` is the inscribed radius (m); ``allow_unknown`` decides whether unknown cells
+    are traversable (Nav2 planners' ``allow_unknown``); occupancy at or above ``lethal_threshold``
+    percent is an obstacle.
+    """
+
+    robot_radius: float = 0.22
+    inflation_radius: float = 0.55
+    cost_scaling_factor: float = 10.0
+    allow_unknown: bool = True
+    lethal_threshold: int = 65
+
+    def __post_init__(self) -> None:
+        if self.robot_radius < 0.0:
+            raise ValueError(f"robot_radius must be >= 0, got {self.robot_radius}")
+        if self.inflation_radius < 0.0:
+            raise ValueError(f"inflation_radius must be >= 0, got {self.inflation_radius}")
+        if self.cost_scaling_factor < 0.0:
+            raise ValueError(f"cost_scaling_factor must be >= 0, got {self.cost_scaling_factor}")
+        if not 1 <= self.lethal_threshold <= 100:
+            raise ValueError(f"lethal_threshold must be in [1, 100], got {self.lethal_threshold}")
+
+
+@dataclass(frozen=True, eq=False)
+class Costmap:
+    """An inflated occupancy grid: ``cost`` (uint8, Nav2 values) and ``clearance`` (m) per cell."""
+
+    grid: OccupancyGrid
+    params: InflationParams
+    cost: npt.NDArray[np.uint8]
+    clearance: npt.NDArray[np.float64]
+
+    @property
+    def traversable(self) -> npt.NDArray[np.bool_]:
+        """Cells the robot centre may occupy: not lethal, not inscribed, unknown only if allowed."""
+        return self.cost < INSCRIBED
+
+    def _cell_index(self, points: npt.ArrayLike) -> tuple[npt.NDArray[np.int64], npt.NDArray[np.bool_]]:
+        rc = self.grid.world_to_cells(points)
+        inside = (
+            (rc[:, 0] >= 0) & (rc[:, 0] < self.grid.height) & (rc[:, 1] >= 0) & (rc[:, 1] < self.grid.width)
+        )
+        flat = np.where(inside, rc[:, 0] * self.grid.width + rc[:, 1], 0)
+        return flat, inside
+
+    def free_at(self, points: npt.ArrayLike) -> npt.NDArray[np.bool_]:
+        """Whether each map-frame point lies in a traversable cell inside the map."""
+        flat, inside = self._cell_index(points)
+        return inside & self.traversable.ravel()[flat]
+
+    def clearance_at(self, points: npt.ArrayLike) -> npt.NDArray[np.float64]:
+        """Distance (m) from each point's cell to the nearest obstacle cell; 0 outside the map."""
+        flat, inside = self._cell_index(points)
+        return np.where(inside, self.clearance.ravel()[flat], 0.0)
+
+
+def inflate(grid: OccupancyGrid, params: InflationParams | None = None) -> Costmap:
+    """Inflate ``grid`` into a :class:`Costmap` (exact Euclidean distances between cell centres)."""
+    params = params or InflationParams()
+    lethal = grid.occupied(params.lethal_threshold)
+    unknown = grid.unknown()
+    obstacle = lethal if params.allow_unknown else lethal | unknown
+    if obstacle.any():
+        cells = ndimage.distance_transform_edt(~obstacle)
+        clearance = np.asarray(cells, dtype=np.float64) * grid.resolution
+    else:
+        clearance = np.full(grid.data.shape, np.inf)
+
+    decay = (INSCRIBED - 1) * np.exp(
+        -params.cost_scaling_factor * np.maximum(clearance - params.robot_radius, 0.0)
+    )
+    cost = np.where(clearance <= params.inflation_radius, decay, 0.0).astype(np.uint8)
+    cost[clearance <= params.robot_radius] = INSCRIBED
+    if not params.allow_unknown:
+        cost[unknown] = NO_INFORMATION
+    cost[lethal] = LETHAL
+    return Costmap(grid=grid, params=params, cost=cost, clearance=clearance)

@@ -1,0 +1,96 @@
+"""The occupancy grid: zenav's one in-memory map type, with nav_msgs/OccupancyGrid conventions.
+
+Cell values follow ROS: 0 is free, 100 is occupied, values in between are occupancy
+probabilities in percent (``scale`` mode) and -1 is unknown. Row 0 is the *bottom* row of the
+map image (map_server flips the image), so row index grows with +y in the map frame.
+The paper's own 0 = occupied / 1 = free convention is not used anywhere in zenav.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import numpy.typing as npt
+
+FREE = 0
+OCCUPIED = 100
+UNKNOWN = -1
+
+Cell = tuple[int, int]
+"""A grid index ``(row, col)``; row grows with +y, col with +x."""
+
+
+@dataclass(frozen=True, eq=False)
+class OccupancyGrid:
+    """A 2D occupancy grid in the map frame.
+
+    ``data`` is an ``int8`` array of shape ``(height, width)``. ``origin`` is the map-frame pose
+    ``(x, y, yaw)`` of the lower-left corner of cell ``(0, 0)``. The yaw is kept as the map file gives it, but like Nav2's
+    costmap zenav plans in the unrotated grid frame: cell lookups ignore it.
+    """
+
+    data: npt.NDArray[np.int8]
+    resolution: float
+    origin: tuple[float, float, float] = (0.0, 0.0, 0.0)
+
+    def __post_init__(self) -> None:
+        if self.data.ndim != 2 or self.data.dtype != np.int8:
+            raise ValueError(f"data must be a 2D int8 array, got {self.data.dtype} {self.data.shape}")
+        if not self.resolution > 0.0:
+            raise ValueError(f"resolution must be > 0, got {self.resolution}")
+
+    @property
+    def height(self) -> int:
+        return int(self.data.shape[0])
+
+    @property
+    def width(self) -> int:
+        return int(self.data.shape[1])
+
+    def occupied(self, threshold: int = 65) -> npt.NDArray[np.bool_]:
+        """Cells whose occupancy is at least ``threshold`` percent (unknown is not occupied)."""
+        return self.data >= threshold
+
+    def unknown(self) -> npt.NDArray[np.bool_]:
+        return self.data < 0
+
+    def contains(self, cell: Cell) -> bool:
+        row, col = cell
+        return 0 <= row < self.height and 0 <= col < self.width
+
+    def world_to_cell(self, x: float, y: float) -> Cell:
+        """The cell that contains map-frame point ``(x, y)`` (it may lie outside the grid)."""
+        col = int(np.floor((x - self.origin[0]) / self.resolution))
+        row = int(np.floor((y - self.origin[1]) / self.resolution))
+        return row, col
+
+    def cell_to_world(self, cell: Cell) -> tuple[float, float]:
+        """The map-frame centre of ``cell``."""
+        row, col = cell
+        return (
+            self.origin[0] + (col + 0.5) * self.resolution,
+            self.origin[1] + (row + 0.5) * self.resolution,
+        )
+
+    def cells_to_world(self, cells: npt.ArrayLike) -> npt.NDArray[np.float64]:
+        """Vectorised :meth:`cell_to_world` for an ``(n, 2)`` array of ``(row, col)``."""
+        rc = np.asarray(cells, dtype=np.float64).reshape(-1, 2)
+        xy = np.empty_like(rc)
+        xy[:, 0] = self.origin[0] + (rc[:, 1] + 0.5) * self.resolution
+        xy[:, 1] = self.origin[1] + (rc[:, 0] + 0.5) * self.resolution
+        return xy
+
+    def world_to_cells(self, points: npt.ArrayLike) -> npt.NDArray[np.int64]:
+        """Vectorised :meth:`world_to_cell` for an ``(n, 2)`` array of ``(x, y)``."""
+        xy = np.asarray(points, dtype=np.float64).reshape(-1, 2)
+        rc = np.empty(xy.shape, dtype=np.int64)
+        rc[:, 0] = np.floor((xy[:, 1] - self.origin[1]) / self.resolution)
+        rc[:, 1] = np.floor((xy[:, 0] - self.origin[0]) / self.resolution)
+        return rc
+
+    @property
+    def extent(self) -> tuple[float, float, float, float]:
+        """``(xmin, xmax, ymin, ymax)`` of the grid in the map frame, for plotting."""
+        x0, y0 = self.origin[0], self.origin[1]
+        return (x0, x0 + self.width * self.resolution, y0, y0 + self.height * self.resolution)

@@ -1,0 +1,76 @@
+"""The local-planning interface: one observation in, one command out, for every local planner."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Protocol
+
+import numpy as np
+import numpy.typing as npt
+
+
+@dataclass(frozen=True)
+class Pose2D:
+    """A planar pose in the map frame: metres and radians."""
+
+    x: float
+    y: float
+    yaw: float
+
+
+@dataclass(frozen=True)
+class Twist2D:
+    """A differential-drive velocity command (cmd_vel): forward speed (m/s) and yaw rate (rad/s)."""
+
+    v: float = 0.0
+    omega: float = 0.0
+
+
+@dataclass(frozen=True)
+class TrackedObstacle:
+    """A moving obstacle as perceived: map-frame centre (m), velocity (m/s) and radius (m)."""
+
+    position: tuple[float, float]
+    velocity: tuple[float, float]
+    radius: float
+
+
+@dataclass(frozen=True, eq=False)
+class Observation:
+    """What a local planner sees at one control cycle.
+
+    ``stamp`` is the message (or simulated) time in seconds, never the wall clock.
+    ``scan_points`` holds the map-frame hit points of the current lidar scan (valid returns only).
+    ``goal`` is the current target: a sub-goal, or the final goal when ``final_goal`` is true.
+    """
+
+    stamp: float
+    pose: Pose2D
+    twist: Twist2D
+    scan_points: npt.NDArray[np.float64]
+    goal: tuple[float, float]
+    final_goal: bool = True
+    obstacles: tuple[TrackedObstacle, ...] = field(default_factory=tuple)
+
+
+@dataclass(frozen=True)
+class LocalCommand:
+    """A local planner's output.
+
+    ``cmd_vel`` drives a differential-drive robot; ``direction`` is the unit map-frame direction the
+    planner wants to move in (zero when it has none), which the paper's fixed-step point robot uses.
+    """
+
+    cmd_vel: Twist2D
+    direction: tuple[float, float] = (0.0, 0.0)
+
+
+class LocalPlanner(Protocol):
+    """Every local planner (APF, IAPF, dynamic IAPF, DWA) implements this."""
+
+    def reset(self) -> None:
+        """Forget all state from a previous run."""
+
+    def compute(self, obs: Observation) -> LocalCommand:
+        """The command for this control cycle."""
+        ...
