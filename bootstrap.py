@@ -22,8 +22,19 @@ BIN = VENV / ("Scripts" if sys.platform == "win32" else "bin")
 STAMP = VENV / ".zenav-installed"
 
 DEMO = [
-    ["zenav", "plan", "maps/office.yaml", "--start", "2.0", "3.0", "--goal", "36.0", "26.0",
-     "--plot", "out/plan.png"],
+    [
+        "zenav",
+        "plan",
+        "maps/office.yaml",
+        "--start",
+        "2.0",
+        "3.0",
+        "--goal",
+        "36.0",
+        "26.0",
+        "--plot",
+        "out/plan.png",
+    ],
 ]
 TEST = [
     ["ruff", "check", "."],
@@ -38,7 +49,7 @@ JOBS = {"demo": DEMO, "test": TEST, "bench": BENCH}
 
 def _install() -> None:
     """Create the venv and install zenav with its dev extras, unless pyproject.toml is unchanged."""
-    if sys.version_info < (3, 11):
+    if sys.version_info < (3, 11):  # noqa: UP036 - this script runs on any python3
         sys.exit(f"zenav needs Python >= 3.11, this is {sys.version.split()[0]}")
     digest = hashlib.sha256((REPO / "pyproject.toml").read_bytes()).hexdigest()
     if STAMP.is_file() and STAMP.read_text() == digest:

@@ -62,10 +62,15 @@ class Costmap:
         """Cells the robot centre may occupy: not lethal, not inscribed, unknown only if allowed."""
         return self.cost < INSCRIBED
 
-    def _cell_index(self, points: npt.ArrayLike) -> tuple[npt.NDArray[np.int64], npt.NDArray[np.bool_]]:
+    def _cell_index(
+        self, points: npt.ArrayLike
+    ) -> tuple[npt.NDArray[np.int64], npt.NDArray[np.bool_]]:
         rc = self.grid.world_to_cells(points)
         inside = (
-            (rc[:, 0] >= 0) & (rc[:, 0] < self.grid.height) & (rc[:, 1] >= 0) & (rc[:, 1] < self.grid.width)
+            (rc[:, 0] >= 0)
+            & (rc[:, 0] < self.grid.height)
+            & (rc[:, 1] >= 0)
+            & (rc[:, 1] < self.grid.width)
         )
         flat = np.where(inside, rc[:, 0] * self.grid.width + rc[:, 1], 0)
         return flat, inside

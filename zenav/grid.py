@@ -26,8 +26,8 @@ class OccupancyGrid:
     """A 2D occupancy grid in the map frame.
 
     ``data`` is an ``int8`` array of shape ``(height, width)``. ``origin`` is the map-frame pose
-    ``(x, y, yaw)`` of the lower-left corner of cell ``(0, 0)``. The yaw is kept as the map file gives it, but like Nav2's
-    costmap zenav plans in the unrotated grid frame: cell lookups ignore it.
+    ``(x, y, yaw)`` of the lower-left corner of cell ``(0, 0)``. The yaw is kept as the map file
+    gives it, but like Nav2's costmap zenav plans in the unrotated grid frame: lookups ignore it.
     """
 
     data: npt.NDArray[np.int8]
@@ -36,7 +36,9 @@ class OccupancyGrid:
 
     def __post_init__(self) -> None:
         if self.data.ndim != 2 or self.data.dtype != np.int8:
-            raise ValueError(f"data must be a 2D int8 array, got {self.data.dtype} {self.data.shape}")
+            raise ValueError(
+                f"data must be a 2D int8 array, got {self.data.dtype} {self.data.shape}"
+            )
         if not self.resolution > 0.0:
             raise ValueError(f"resolution must be > 0, got {self.resolution}")
 

@@ -2,8 +2,8 @@
 
 Format: https://movingai.com/benchmarks/formats.html. A ``.map`` loads with resolution 1.0 and
 origin (-0.5, -0.5, 0), so that the centre of cell ``(x, y)`` is the map point ``(x, y)`` and
-scenario coordinates need no conversion; there is *no* map_server flip: file row ``y``, column ``x`` is ``data[y, x]``,
-so the scenario point ``(x, y)`` is the grid cell ``(row, col) = (y, x)``.
+scenario coordinates need no conversion. There is *no* map_server flip: file row ``y``, column
+``x`` is ``data[y, x]``, so the scenario point ``(x, y)`` is the grid cell ``(row, col) = (y, x)``.
 """
 
 from __future__ import annotations

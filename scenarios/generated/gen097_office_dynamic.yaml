@@ -1,0 +1,14 @@
+name: gen097_office_dynamic
+map: ../../maps/office.yaml
+start: [29.875, 2.325, 0.9456]
+goal: [37.125, 18.375]
+robot: {radius: 0.22}
+obstacles:
+- radius: 0.21
+  speed: 0.373
+  motion: pingpong
+  waypoints:
+  - [33.463, 8.228]
+  - [29.891, 8.729]
+timeout: 140.0
+seed: 97

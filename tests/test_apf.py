@@ -1,0 +1,367 @@
+"""APF, IAPF and dynamic IAPF planners: obstacle model, field, the unreachable-goal fix, control."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+
+from zenav.costmap import Costmap, InflationParams, inflate
+from zenav.grid import OCCUPIED, OccupancyGrid
+from zenav.local import fields
+from zenav.local.apf import (
+    ApfParams,
+    ApfPlanner,
+    DynamicIapfPlanner,
+    IapfPlanner,
+    PotentialFieldPlanner,
+    cluster_representatives,
+    untracked_points,
+    velocity_window,
+)
+from zenav.local.types import (
+    LocalPlanner,
+    Observation,
+    Pose2D,
+    TrackedObstacle,
+    Twist2D,
+)
+
+PAPER = {"safety_margin": 0.0, "d_star": math.inf}  # the paper's field, unsaturated
+POINT_ROBOT = ApfParams(robot_radius=0.0, **PAPER)
+BIN = math.radians(1.0)
+
+
+def observe(
+    x: float = 0.0,
+    y: float = 0.0,
+    yaw: float = 0.0,
+    *,
+    goal: tuple[float, float] = (10.0, 0.0),
+    scan: np.ndarray | None = None,
+    twist: Twist2D | None = None,
+    obstacles: tuple[TrackedObstacle, ...] = (),
+    final_goal: bool = True,
+) -> Observation:
+    return Observation(
+        stamp=0.0,
+        pose=Pose2D(x, y, yaw),
+        twist=twist or Twist2D(),
+        scan_points=np.empty((0, 2)) if scan is None else scan,
+        goal=goal,
+        final_goal=final_goal,
+        obstacles=obstacles,
+    )
+
+
+def wall(x: float, y0: float, y1: float, n: int = 41) -> np.ndarray:
+    ys = np.linspace(y0, y1, n)
+    return np.column_stack((np.full(n, x), ys))
+
+
+def test_params_carry_the_paper_defaults() -> None:
+    prm = ApfParams()
+    assert (prm.k_att, prm.k_rep, prm.k_v, prm.r, prm.p, prm.step) == (3.0, 5.0, 3.0, 3.0, 2.0, 0.1)
+    with pytest.raises(ValueError, match="k_rep"):
+        ApfParams(k_rep=0.0)
+    with pytest.raises(ValueError, match="p must be >= 1"):
+        ApfParams(p=0.5)
+    with pytest.raises(ValueError, match="robot_radius"):
+        ApfParams(robot_radius=-0.1)
+
+
+def test_planners_are_local_planners() -> None:
+    planners: list[LocalPlanner] = [ApfPlanner(), IapfPlanner(), DynamicIapfPlanner()]
+    for planner in planners:
+        planner.reset()
+        assert isinstance(planner, PotentialFieldPlanner)
+        assert isinstance(planner.compute(observe()), object)
+
+
+# --- obstacle model ----------------------------------------------------------------------------
+
+
+def test_a_wall_is_one_obstacle_at_its_nearest_point() -> None:
+    points = wall(2.0, -1.0, 1.0)  # 41 points, nearest to the origin is (2, 0)
+    reps = cluster_representatives(points, (0, 0), 0.3, BIN, math.radians(30))
+    np.testing.assert_allclose(reps, [[2.0, 0.0]])
+    # The planner's repulsion equals one point obstacle at (2, 0), not 41 of them.
+    planner = ApfPlanner(POINT_ROBOT)
+    force = planner.forces(observe(scan=points)).repulsion
+    np.testing.assert_allclose(force, fields.khatib_repulsive_force((0, 0), [[2, 0]], 5.0, 3.0))
+
+
+def test_separate_clusters_are_separate_obstacles() -> None:
+    points = np.vstack((wall(2.0, -1.0, -0.2), wall(2.0, 0.6, 1.4)))  # a 0.8 m gap
+    reps = cluster_representatives(points, (0, 0), 0.3, BIN, math.radians(30))
+    np.testing.assert_allclose(sorted(map(tuple, reps)), [(2.0, -0.2), (2.0, 0.6)])
+
+
+def test_a_cluster_across_the_rear_bearing_is_one_obstacle() -> None:
+    points = wall(-2.0, -1.0, 1.0)  # behind the robot: bearings wrap through +-pi
+    reps = cluster_representatives(points, (0, 0), 0.3, BIN, math.radians(30))
+    np.testing.assert_allclose(reps, [[-2.0, 0.0]])
+
+
+def test_each_wall_of_a_closed_room_repels() -> None:
+    # Square room [-2, 2]^2 seen from (0.5, 0.3): one closed cluster, four walls facing the robot.
+    centre = np.array([0.5, 0.3])
+    angles = np.linspace(-np.pi, np.pi, 720, endpoint=False) + np.radians(0.25)  # off the axes
+    d = np.column_stack((np.cos(angles), np.sin(angles)))
+    t = np.minimum(
+        np.where(d[:, 0] > 0, 2 - centre[0], -2 - centre[0]) / d[:, 0],
+        np.where(d[:, 1] > 0, 2 - centre[1], -2 - centre[1]) / d[:, 1],
+    )
+    points = centre + t[:, None] * d
+    reps = cluster_representatives(points, centre, 0.3, BIN, math.radians(30))
+    expected = [(-2.0, 0.3), (0.5, -2.0), (0.5, 2.0), (2.0, 0.3)]  # the walls' feet
+    np.testing.assert_allclose(sorted(map(tuple, reps)), expected, atol=0.02)
+
+
+def test_scan_points_of_a_tracked_obstacle_are_not_counted_twice() -> None:
+    person = TrackedObstacle(position=(2.0, 0.0), velocity=(0.0, 0.0), radius=0.25)
+    angles = np.linspace(0.0, 2.0 * np.pi, 24, endpoint=False)
+    outline = np.column_stack((2.0 + 0.25 * np.cos(angles), 0.25 * np.sin(angles)))
+    far_wall = wall(-2.0, -1.0, 1.0)
+    scan = np.vstack((outline, far_wall))
+    kept = untracked_points(scan, (person,), margin=0.1)
+    np.testing.assert_allclose(kept, far_wall)
+
+    planner = IapfPlanner(POINT_ROBOT)
+    obs = observe(scan=scan, obstacles=(person,), goal=(1.0, 3.0))
+    expected = fields.improved_repulsive_force(
+        (0, 0), [[-2.0, 0.0], [2.0, 0.0]], (1.0, 3.0), 5.0, 3.0, 2.0, [0.0, 0.25], 0.01
+    )
+    np.testing.assert_allclose(planner.forces(obs).repulsion, expected)
+
+
+def test_robot_radius_and_safety_margin_are_subtracted_from_obstacle_distances() -> None:
+    planner = ApfPlanner(ApfParams(robot_radius=0.45, safety_margin=0.05))
+    force = planner.forces(observe(scan=np.array([[1.0, 0.0]]))).repulsion
+    # rho = 1 - 0.45 - 0.05 = 0.5: |F| = 5 * (2 - 1/3) / 0.25 = 100/3, pointing away (-x).
+    np.testing.assert_allclose(force, [-100.0 / 3.0, 0.0])
+
+
+def wall_map() -> tuple[OccupancyGrid, Costmap]:
+    data = np.zeros((40, 40), dtype=np.int8)
+    data[10:30, 25] = OCCUPIED  # a wall at x = 2.5 .. 2.6 (0.1 m cells), y = 1 .. 3
+    grid = OccupancyGrid(data=data, resolution=0.1, origin=(0.0, 0.0, 0.0))
+    return grid, inflate(grid, InflationParams(robot_radius=0.0, inflation_radius=0.0))
+
+
+def test_costmap_obstacles_repel_and_merge_with_the_scan() -> None:
+    grid, costmap = wall_map()
+    wide = dataclasses.replace(POINT_ROBOT, map_influence=3.0)  # mapped obstacles felt as far as r
+    robot = observe(1.0, 2.05, goal=(1.0, 3.5))
+    with_map = ApfPlanner(wide, costmap).forces(robot).repulsion
+    # The nearest obstacle cell centre is (2.55, 2.05): rho = 1.55, one obstacle.
+    expected = fields.khatib_repulsive_force((1.0, 2.05), [[2.55, 2.05]], 5.0, 3.0)
+    np.testing.assert_allclose(with_map, expected, atol=1e-9)
+    assert with_map[0] < 0.0
+
+    # The same wall also seen by the lidar still counts once.
+    cells = grid.cells_to_world(np.argwhere(grid.data == OCCUPIED))
+    seen = observe(1.0, 2.05, goal=(1.0, 3.5), scan=cells)
+    both = ApfPlanner(wide, costmap).forces(seen).repulsion
+    np.testing.assert_allclose(both, expected, atol=1e-9)
+    np.testing.assert_allclose(ApfPlanner(POINT_ROBOT).forces(seen).repulsion, expected, atol=1e-9)
+
+
+def test_with_a_map_mapped_walls_are_a_safety_band_and_unmapped_obstacles_reach_further() -> None:
+    grid, costmap = wall_map()
+    prm = dataclasses.replace(POINT_ROBOT, map_influence=0.2, obstacle_band=0.3, time_headway=1.0)
+    cells = grid.cells_to_world(np.argwhere(grid.data == OCCUPIED))
+    box = np.array([[1.0, 1.0]])  # not on the map
+    planner = IapfPlanner(prm, costmap)
+    # The mapped wall 1.55 m away is beyond the 0.2 m band; the box 1.05 m away is beyond the
+    # 0.3 m band of a robot at rest: no repulsion at all.
+    still = observe(1.0, 2.05, goal=(1.0, 3.5), scan=np.vstack((cells, box)))
+    np.testing.assert_allclose(planner.forces(still).repulsion, [0.0, 0.0])
+    # Closing in on the box at 1 m/s widens its influence to 0.3 + 1.0 = 1.3 m: it repels.
+    closing = observe(1.0, 2.05, -math.pi / 2, goal=(1.0, 0.0), scan=box, twist=Twist2D(v=1.0))
+    expected = fields.improved_repulsive_force(
+        (1.0, 2.05), box, (1.0, 0.0), 5.0, 1.3, 2.0, 0.0, prm.rho_min
+    )
+    np.testing.assert_allclose(planner.forces(closing).repulsion, expected)
+    assert planner.forces(closing).repulsion[1] > 0.0
+    # 0.1 m from the wall the band acts (rho = 0.05 + 0.05 cells' offset), pushing off the wall.
+    near = observe(2.4, 2.05, goal=(2.4, 3.5), scan=cells)
+    assert planner.forces(near).repulsion[0] < 0.0
+
+
+# --- the paper's "unreachable target" fix (Eq. 13-16) ------------------------------------------
+
+
+def run_point_robot(
+    planner: PotentialFieldPlanner, goal: tuple[float, float], obstacle: np.ndarray
+) -> tuple[bool, int, np.ndarray]:
+    """The paper's geometric mode: each cycle moves ``step`` along the unit force."""
+    position = np.array([0.0, 0.0])
+    trail = [position]
+    for cycle in range(300):
+        obs = observe(position[0], position[1], goal=goal, scan=obstacle)
+        direction = planner.compute(obs).direction
+        if direction == (0.0, 0.0):  # within goal_tolerance (or no force at all)
+            return True, cycle, np.array(trail)
+        position = position + planner.params.step * np.asarray(direction)
+        trail.append(position)
+    return False, 300, np.array(trail)
+
+
+def test_goal_beside_an_obstacle_is_unreachable_for_apf_but_not_for_iapf() -> None:
+    # Goal (5, 0.3) is 0.5 m in front of a 1 m wall at x = 5.5. At the goal Khatib's repulsion is
+    # 5 * (1/0.5 - 1/3) / 0.5^2 = 33.3 against zero attraction, so traditional APF stalls where
+    # 3 d = 5 (1/(0.5 + d) - 1/3) / (0.5 + d)^2, i.e. d ~ 0.6 m short, and dithers there.
+    goal = (5.0, 0.3)
+    obstacle = wall(5.5, -0.5, 0.5, n=11)
+
+    reached, cycles, trail = run_point_robot(ApfPlanner(POINT_ROBOT), goal, obstacle)
+    assert not reached
+    last = trail[-50:]
+    distance = np.linalg.norm(last - np.asarray(goal), axis=1)
+    assert distance.min() > 0.5  # stops short...
+    assert np.ptp(last[:, 0]) <= 0.11  # ...oscillating within one step
+
+    # With rho_g^p in the repulsion both F_rep1 and F_rep2 vanish at the goal: IAPF arrives.
+    reached, cycles, trail = run_point_robot(IapfPlanner(POINT_ROBOT), goal, obstacle)
+    assert reached
+    assert np.linalg.norm(trail[-1] - np.asarray(goal)) <= POINT_ROBOT.goal_tolerance
+    assert cycles < 60  # a 5 m straight approach at 0.1 m per cycle
+
+
+# --- the dynamic field (Eq. 17-25) ---------------------------------------------------------------
+
+
+def test_dynamic_field_adds_the_velocity_terms() -> None:
+    goal = (6.0, 0.0)
+    coming = TrackedObstacle(position=(2.0, 0.0), velocity=(-0.5, 0.0), radius=0.3)
+    leaving = TrackedObstacle(position=(2.0, 0.0), velocity=(1.0, 0.0), radius=0.3)
+    iapf, dynamic = IapfPlanner(POINT_ROBOT), DynamicIapfPlanner(POINT_ROBOT)
+    twist = Twist2D(v=0.2)  # heading +x: robot velocity (0.2, 0)
+
+    approach = observe(goal=goal, twist=twist, obstacles=(coming,))
+    static, moving = iapf.forces(approach), dynamic.forces(approach)
+    # 6 m from the goal v_goal is max_speed toward it, (0.5, 0): the attraction gains
+    # k_v (v_goal - v) = 3 * (0.5 - 0.2, 0) = (0.9, 0) (Eq. 18).
+    np.testing.assert_allclose(moving.attraction - static.attraction, [0.9, 0.0])
+    # v - v_obs = (0.7, 0) points at the obstacle: repulsion gains -k_rep e = (-5, 0) (Eq. 25).
+    np.testing.assert_allclose(moving.repulsion - static.repulsion, [-5.0, 0.0])
+
+    # v - v_obs = (-0.8, 0): the robot falls behind, so no velocity repulsion.
+    recede = observe(goal=goal, twist=twist, obstacles=(leaving,))
+    np.testing.assert_allclose(dynamic.forces(recede).repulsion, iapf.forces(recede).repulsion)
+
+
+def test_goal_velocity_passes_subgoals_and_brakes_to_rest_at_the_final_goal() -> None:
+    dynamic = DynamicIapfPlanner(POINT_ROBOT)  # max_speed 0.5, max_accel 1
+    assert dynamic.goal_velocity(observe(goal=(0.0, 3.0))) == pytest.approx((0.0, 0.5))
+    # sqrt(2 * 1 * 0.02) = 0.2 m/s, 2 cm before the final goal...
+    assert dynamic.goal_velocity(observe(goal=(0.02, 0.0))) == pytest.approx((0.2, 0.0))
+    # ...but a sub-goal is passed through at full speed.
+    sub = observe(goal=(0.02, 0.0), final_goal=False)
+    assert dynamic.goal_velocity(sub) == pytest.approx((0.5, 0.0))
+
+
+def test_dynamic_planner_at_its_goal_velocity_without_tracked_obstacles_is_iapf() -> None:
+    scan = wall(2.0, -1.0, 1.0)
+    obs = observe(goal=(4.0, 0.0), scan=scan, twist=Twist2D(v=0.5))
+    np.testing.assert_allclose(
+        DynamicIapfPlanner().forces(obs).total, IapfPlanner().forces(obs).total
+    )
+
+
+# --- control mode --------------------------------------------------------------------------------
+
+
+def test_straight_ahead_drives_at_full_speed() -> None:
+    command = IapfPlanner().compute(observe(goal=(10.0, 0.0), twist=Twist2D(v=0.5)))
+    assert command.direction == pytest.approx((1.0, 0.0))
+    assert command.cmd_vel == Twist2D(v=0.5, omega=0.0)
+
+
+def test_goal_to_the_side_turns_in_place_within_the_acceleration_limit() -> None:
+    prm = ApfParams()
+    command = IapfPlanner(prm).compute(observe(goal=(0.0, 5.0)))
+    assert command.direction == pytest.approx((0.0, 1.0))
+    # err = pi/2: v = 0.5 * max(0, cos(pi/2)) = 0; omega = 1.5 * pi/2 = 2.36, but from rest the
+    # yaw rate can only reach max_yaw_accel * control_period = 3 * 0.1 = 0.3 rad/s.
+    assert command.cmd_vel.v == pytest.approx(0.0, abs=1e-12)
+    assert command.cmd_vel.omega == pytest.approx(0.3)
+    # Already turning at 1.4 rad/s: the window is [1.1, 1.5], clipped at max_yaw_rate 1.5.
+    turning = IapfPlanner(prm).compute(observe(goal=(0.0, 5.0), twist=Twist2D(omega=1.4)))
+    assert turning.cmd_vel.omega == pytest.approx(1.5)
+    behind = IapfPlanner(prm).compute(observe(goal=(-5.0, -0.1)))
+    assert behind.cmd_vel.v == 0.0 and behind.cmd_vel.omega < 0.0
+
+
+def test_slows_down_near_the_final_goal_only() -> None:
+    # Goal 0.5 m ahead, moving at 0.3 m/s: |F| = 3 * 0.5 = 1.5 against 3 * 1.0 at the slow-down
+    # radius, so v = 0.5 * 1.5 / 3 = 0.25 (within the window [0.2, 0.4]).
+    final = IapfPlanner().compute(observe(goal=(0.5, 0.0), twist=Twist2D(v=0.3)))
+    assert final.cmd_vel.v == pytest.approx(0.25)
+    # A sub-goal is passed at speed: 0.5, limited by the window to 0.4.
+    sub = IapfPlanner().compute(observe(goal=(0.5, 0.0), twist=Twist2D(v=0.3), final_goal=False))
+    assert sub.cmd_vel.v == pytest.approx(0.4)
+
+
+def test_zero_command_at_the_goal() -> None:
+    command = DynamicIapfPlanner().compute(observe(goal=(0.05, 0.05), twist=Twist2D(v=0.2)))
+    assert command.cmd_vel == Twist2D(0.0, 0.0)
+    assert command.direction == (0.0, 0.0)
+
+
+def test_commands_never_exceed_the_limits() -> None:
+    prm = ApfParams()
+    rng = np.random.default_rng(7)
+    planners = [ApfPlanner(prm), IapfPlanner(prm), DynamicIapfPlanner(prm)]
+    for _ in range(100):
+        scan = rng.uniform(-3.0, 3.0, size=(rng.integers(0, 60), 2))
+        twist = Twist2D(v=float(rng.uniform(-0.2, 0.8)), omega=float(rng.uniform(-2.0, 2.0)))
+        x, y = rng.uniform(-0.5, 0.5, size=2)
+        gx, gy = rng.uniform(-4.0, 4.0, size=2)
+        obs = observe(
+            float(x),
+            float(y),
+            float(rng.uniform(-np.pi, np.pi)),
+            goal=(float(gx), float(gy)),
+            scan=scan,
+            twist=twist,
+        )
+        v_lo, v_hi = velocity_window(twist.v, 0.0, prm.max_speed, prm.max_accel, 0.1)
+        w_lo, w_hi = velocity_window(twist.omega, -1.5, 1.5, prm.max_yaw_accel, 0.1)
+        for planner in planners:
+            command = planner.compute(obs)
+            assert 0.0 <= command.cmd_vel.v <= prm.max_speed
+            assert abs(command.cmd_vel.omega) <= prm.max_yaw_rate
+            assert v_lo <= command.cmd_vel.v <= v_hi or command.cmd_vel == Twist2D(0.0, 0.0)
+            assert w_lo <= command.cmd_vel.omega <= w_hi or command.cmd_vel == Twist2D(0.0, 0.0)
+            norm = math.hypot(*command.direction)
+            assert norm == pytest.approx(1.0) or norm == 0.0
+
+
+def test_velocity_window() -> None:
+    assert velocity_window(0.3, 0.0, 0.5, 1.0, 0.1) == pytest.approx((0.2, 0.4))
+    assert velocity_window(0.45, 0.0, 0.5, 1.0, 0.1) == pytest.approx((0.35, 0.5))
+    assert velocity_window(1.0, 0.0, 0.5, 1.0, 0.1) == (0.5, 0.5)  # beyond the limit
+    assert velocity_window(-1.0, 0.0, 0.5, 1.0, 0.1) == (0.0, 0.0)
+
+
+def test_control_mode_reaches_a_goal_beside_an_obstacle() -> None:
+    # A differential-drive robot (unicycle, 0.1 s steps) follows the IAPF to a goal 0.6 m in front
+    # of a wall, never touching it.
+    prm = ApfParams()
+    planner = IapfPlanner(prm)
+    goal, obstacle = (4.0, 1.0), wall(4.6, 0.0, 2.0)
+    x, y, yaw, twist = 0.0, 0.0, 0.0, Twist2D()
+    for _ in range(400):
+        command = planner.compute(observe(x, y, yaw, goal=goal, scan=obstacle, twist=twist))
+        twist = command.cmd_vel
+        if twist == Twist2D(0.0, 0.0):
+            break
+        yaw += twist.omega * prm.control_period
+        x += twist.v * math.cos(yaw) * prm.control_period
+        y += twist.v * math.sin(yaw) * prm.control_period
+        assert np.min(np.hypot(obstacle[:, 0] - x, obstacle[:, 1] - y)) > prm.robot_radius
+    assert math.hypot(goal[0] - x, goal[1] - y) <= prm.goal_tolerance

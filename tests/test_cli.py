@@ -1,0 +1,134 @@
+"""The ``zenav`` command line, run as a real subprocess on real map files."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[1]
+
+ZENAV = str(Path(sys.executable).parent / "zenav")
+OFFICE = str(REPO / "maps" / "office.yaml")
+
+
+def zenav(*args: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([ZENAV, *args], capture_output=True, text=True, timeout=300, cwd=REPO)
+
+
+def test_plan_json_has_every_documented_key(tmp_path: Path) -> None:
+    plot = tmp_path / "plan.png"
+    done = zenav(
+        "plan",
+        OFFICE,
+        "--start",
+        "3.0",
+        "1.2",
+        "--goal",
+        "38.5",
+        "28.5",
+        "--json",
+        "--plot",
+        str(plot),
+    )
+    assert done.returncode == 0, done.stderr
+    result = json.loads(done.stdout)
+    keys = {
+        "status",
+        "cost",
+        "length_m",
+        "expansions",
+        "plan_time_ms",
+        "cells",
+        "key_nodes",
+        "turning_points",
+        "max_curvature",
+        "min_clearance_m",
+        "path",
+        "segments",
+    }
+    assert keys <= result.keys()
+    assert result["status"] == "ok" and result["turning_points"] == 0
+    assert result["path"][0] == [3.0, 1.2] and result["path"][-1] == [38.5, 28.5]
+    assert result["length_m"] <= result["cost"]
+    assert result["min_clearance_m"] >= 0.22
+    assert plot.stat().st_size > 10_000 and plot.read_bytes()[:4] == b"\x89PNG"
+
+
+def test_plan_bad_requests_exit_2_with_the_option_named() -> None:
+    outside = zenav("plan", OFFICE, "--start", "-3", "1", "--goal", "38.5", "28.5")
+    assert outside.returncode == 2
+    assert "--start" in outside.stderr and "outside the map" in outside.stderr
+    in_wall = zenav("plan", OFFICE, "--start", "3.0", "1.2", "--goal", "0", "0")
+    assert in_wall.returncode == 2 and "--goal" in in_wall.stderr
+    assert "Traceback" not in outside.stderr + in_wall.stderr
+
+
+def test_plan_goal_tolerance_moves_the_goal_and_says_so() -> None:
+    done = zenav(
+        "plan",
+        OFFICE,
+        "--start",
+        "3.0",
+        "1.2",
+        "--goal",
+        "0.2",
+        "0.2",
+        "--goal-tolerance",
+        "0.5",
+        "--json",
+    )
+    assert done.returncode == 0, done.stderr
+    assert json.loads(done.stdout)["goal_adjusted"] is True
+
+
+def test_plan_no_path_exits_3(tmp_path: Path) -> None:
+    walled = tmp_path / "walled.map"
+    walled.write_text("type octile\nheight 3\nwidth 5\nmap\n..@..\n..@..\n..@..\n")
+    done = zenav("plan", str(walled), "--start", "0", "1", "--goal", "4", "1")
+    assert done.returncode == 3 and "no" in done.stderr.lower()
+
+
+@pytest.mark.parametrize(
+    ("name", "field"),
+    [("invalid_image.yaml", "image"), ("empty_room.yaml", "image")],
+)
+def test_plan_bad_map_file_names_file_and_field(shared_data: Path, name: str, field: str) -> None:
+    done = zenav(
+        "plan",
+        str(shared_data / "maps" / "nav2-tests" / name),
+        "--start",
+        "0",
+        "0",
+        "--goal",
+        "1",
+        "1",
+    )
+    assert done.returncode == 2
+    line = done.stderr.strip()
+    assert "\n" not in line and name in line and f"{field}:" in line
+
+
+def test_bench_movingai_matches_every_optimal_length(shared_data: Path) -> None:
+    base = shared_data / "movingai"
+    done = zenav(
+        "bench",
+        "movingai",
+        str(base / "maps" / "arena.map"),
+        str(base / "scen" / "arena.map.scen"),
+        "--json",
+    )
+    assert done.returncode == 0, done.stderr
+    report = json.loads(done.stdout)
+    assert report["scenarios"] == 160 and report["mismatches"] == 0
+
+
+def test_experiment_table1_prints_the_table_and_verdicts() -> None:
+    done = zenav("experiment", "table1", "--repeats", "3")
+    assert done.returncode == 0, done.stderr
+    assert "| improved A* (octile, key nodes, arcs) |" in done.stdout
+    assert "Eq. 3 as printed is the improvement: does not hold" in done.stdout
+    assert "Turning points eliminated: holds" in done.stdout

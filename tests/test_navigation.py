@@ -1,0 +1,693 @@
+"""The hybrid navigator's decisions: sub-goal rules, stall escapes, replanning and honest outcomes.
+
+The robot is driven by a tiny kinematic point integration (pose += step * direction, refused when
+it would enter an obstacle cell: a bumper) and sees a synthetic scan (the centres of the world's
+obstacle cells in range), so only the navigator's logic is under test.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+import numpy.typing as npt
+import pytest
+
+from zenav.costmap import Costmap, InflationParams, inflate
+from zenav.grid import OCCUPIED, OccupancyGrid
+from zenav.local.apf import ApfParams, ApfPlanner, DynamicIapfPlanner, IapfPlanner
+from zenav.local.dwa import DwaParams, DwaPlanner
+from zenav.local.types import (
+    LocalCommand,
+    LocalPlanner,
+    Observation,
+    Pose2D,
+    TrackedObstacle,
+    Twist2D,
+)
+from zenav.navigation import (
+    Event,
+    Navigator,
+    NavigatorParams,
+    NavigatorStep,
+    Outcome,
+    ProgressMonitor,
+    ProgressParams,
+    SubGoalKind,
+    SubGoalParams,
+    SubGoalQueue,
+)
+from zenav.planning.global_planner import GlobalPlannerParams
+
+RES = 0.25
+DT = 0.1
+STEP = 0.1
+SCAN_RANGE = 3.0
+
+
+# ----------------------------------------------------------------------------- stand-ins
+
+
+class StraightPlanner:
+    """The naive local planner: head straight for ``obs.goal`` at one step per cycle."""
+
+    def reset(self) -> None:
+        pass
+
+    def compute(self, obs: Observation) -> LocalCommand:
+        dx, dy = obs.goal[0] - obs.pose.x, obs.goal[1] - obs.pose.y
+        norm = math.hypot(dx, dy)
+        if norm < 1e-9:
+            return LocalCommand(Twist2D(), (0.0, 0.0))
+        return LocalCommand(Twist2D(STEP / DT, 0.0), (dx / norm, dy / norm))
+
+
+class StillPlanner:
+    """A planner stuck in a local minimum: it never moves."""
+
+    def reset(self) -> None:
+        pass
+
+    def compute(self, obs: Observation) -> LocalCommand:
+        return LocalCommand(Twist2D(), (0.0, 0.0))
+
+
+@dataclass
+class ParkPlanner:
+    """Drives to a fixed point and parks there, whatever the sub-goal."""
+
+    point: tuple[float, float]
+
+    def reset(self) -> None:
+        pass
+
+    def compute(self, obs: Observation) -> LocalCommand:
+        dx, dy = self.point[0] - obs.pose.x, self.point[1] - obs.pose.y
+        norm = math.hypot(dx, dy)
+        if norm < STEP:
+            return LocalCommand(Twist2D(), (0.0, 0.0))
+        return LocalCommand(Twist2D(STEP / DT, 0.0), (dx / norm, dy / norm))
+
+
+# ----------------------------------------------------------------------------- worlds
+
+
+def empty_room(size: int = 40) -> npt.NDArray[np.int8]:
+    data = np.zeros((size, size), dtype=np.int8)
+    data[0, :] = data[-1, :] = data[:, 0] = data[:, -1] = OCCUPIED
+    return data
+
+
+def costmap_of(data: npt.NDArray[np.int8]) -> Costmap:
+    return inflate(
+        OccupancyGrid(data, RES), InflationParams(robot_radius=0.3, inflation_radius=0.3)
+    )
+
+
+def pillar_room() -> npt.NDArray[np.int8]:
+    """A 10 m room with a pillar (x 4.5-5.5, y 3.5-6.5): equal routes above and below it."""
+    data = empty_room()
+    data[14:26, 18:22] = OCCUPIED
+    return data
+
+
+def u_trap_room() -> npt.NDArray[np.int8]:
+    """A U open towards the start: its bottom at x = 5.5, arms at y = 3.5 and 6.5."""
+    data = empty_room()
+    data[14:27, 22] = OCCUPIED
+    data[14, 12:23] = OCCUPIED
+    data[26, 12:23] = OCCUPIED
+    return data
+
+
+def fake_scan(world: npt.NDArray[np.bool_], pose: Pose2D) -> npt.NDArray[np.float64]:
+    """Centres of the world's obstacle cells within SCAN_RANGE (no occlusion)."""
+    rows, cols = np.nonzero(world)
+    points = np.column_stack(((cols + 0.5) * RES, (rows + 0.5) * RES))
+    near = np.hypot(points[:, 0] - pose.x, points[:, 1] - pose.y) <= SCAN_RANGE
+    return points[near]
+
+
+def quiet_params(**overrides: object) -> NavigatorParams:
+    """Test defaults: a point-sized collision check (the scan returns cell centres)."""
+    values: dict[str, object] = {"collision_radius": 0.05}
+    values.update(overrides)
+    return NavigatorParams(**values)  # type: ignore[arg-type]
+
+
+@dataclass
+class Run:
+    outcome: Outcome | None
+    steps: list[NavigatorStep] = field(default_factory=list)
+    stamps: list[float] = field(default_factory=list)
+    poses: list[Pose2D] = field(default_factory=list)
+
+    def events(self) -> list[str]:
+        return [event for step in self.steps for event in step.events]
+
+    def stamps_of(self, event: Event) -> list[float]:
+        return [t for t, s in zip(self.stamps, self.steps, strict=True) if event in s.events]
+
+
+def drive(
+    nav: Navigator,
+    world: npt.NDArray[np.bool_],
+    start: tuple[float, float],
+    goal: tuple[float, float],
+    limit_s: float = 120.0,
+    world_at: Callable[[float], npt.NDArray[np.bool_]] | None = None,
+    on_step: Callable[[float, Navigator], Pose2D | None] | None = None,
+    unicycle: bool = False,
+) -> Run:
+    """Run the navigator with the bumper robot until it decides (or the caller's timeout).
+
+    The point robot moves ``STEP`` along the commanded direction; the ``unicycle`` follows cmd_vel.
+    """
+    pose = Pose2D(start[0], start[1], 0.0)
+    twist = Twist2D()
+    started = nav.start(0.0, pose, goal)
+    run = Run(started)
+    k = 0
+    while run.outcome is None:
+        stamp = k * DT
+        current = world if world_at is None else world_at(stamp)
+        if on_step is not None:
+            pose = on_step(stamp, nav) or pose
+        if nav.check_timeout(stamp, limit_s) is not None:
+            run.outcome = nav.outcome
+            break
+        out = nav.step(stamp, pose, twist, fake_scan(current, pose))
+        run.steps.append(out)
+        run.stamps.append(stamp)
+        run.poses.append(pose)
+        run.outcome = out.outcome
+        if unicycle:
+            twist = out.command.cmd_vel
+            yaw = pose.yaw + twist.omega * DT
+            nxt = Pose2D(
+                pose.x + twist.v * DT * math.cos(yaw), pose.y + twist.v * DT * math.sin(yaw), yaw
+            )
+        else:
+            dx, dy = out.command.direction
+            nxt = Pose2D(pose.x + STEP * dx, pose.y + STEP * dy, pose.yaw)
+        row, col = int(nxt.y // RES), int(nxt.x // RES)
+        if not world[row, col] and not current[row, col]:
+            pose = nxt
+        k += 1
+    return run
+
+
+# ----------------------------------------------------------------------------- sub-goal queue
+
+ROUTE = [(0.0, 0.0), (2.0, 0.0), (2.0, 2.0), (4.0, 2.0)]
+
+
+def test_queue_targets_key_nodes_in_turn_and_ends_at_the_final_goal() -> None:
+    queue = SubGoalQueue(ROUTE)
+    assert queue.current.point == (2.0, 0.0) and len(queue) == 3
+    assert queue.update((1.0, 0.0)) == ()
+    assert queue.update((1.8, 0.1)) == (Event.SUBGOAL_REACHED,)
+    assert queue.current.point == (2.0, 2.0)
+    assert queue.update((2.0, 1.8)) == (Event.SUBGOAL_REACHED,)
+    assert queue.is_final and queue.current.kind is SubGoalKind.FINAL
+    # The final goal is neither reached, passed nor skipped by the queue.
+    assert queue.update((4.0, 2.0)) == ()
+    assert queue.update((5.0, 2.0)) == ()
+    assert not queue.skip()
+    assert queue.current.point == (4.0, 2.0)
+
+
+def test_queue_advances_a_passed_key_node_only_near_it() -> None:
+    queue = SubGoalQueue(ROUTE)
+    # Beyond x = 2 on the incoming segment but 2.2 m away: not passed (pass_radius 1 m).
+    assert queue.update((2.5, -2.1)) == ()
+    # Overshot by 0.6 m, within the pass radius: passed, although never within the reach radius.
+    assert queue.update((2.6, 0.2)) == (Event.SUBGOAL_PASSED,)
+    assert queue.current.point == (2.0, 2.0)
+    # Short of the node on its incoming segment: not passed.
+    assert queue.update((2.6, 1.0)) == ()
+
+
+def test_queue_skips_key_nodes_inside_an_obstacle_influence_but_never_the_final_goal() -> None:
+    queue = SubGoalQueue(ROUTE, SubGoalParams(obstacle_influence=1.0))
+    walker = TrackedObstacle(position=(2.0, 1.0), velocity=(0.5, 0.0), radius=0.3)
+    # Both (2, 0) and (2, 2) lie within r of the walker's edge: both are dropped (paper Fig. 8).
+    assert queue.update((0.0, 0.0), [walker]) == (Event.SUBGOAL_SKIPPED, Event.SUBGOAL_SKIPPED)
+    assert queue.is_final
+    on_goal = TrackedObstacle(position=(4.0, 2.0), velocity=(0.0, 0.0), radius=0.3)
+    assert queue.update((0.0, 0.0), [on_goal]) == ()
+    assert queue.current.point == (4.0, 2.0)
+
+
+def test_queue_skips_a_key_node_crowded_by_new_scan_points() -> None:
+    queue = SubGoalQueue(ROUTE, SubGoalParams(scan_clearance=0.5))
+    far = np.array([[2.0, 0.8], [0.0, 3.0]])
+    assert queue.update((0.0, 0.0), obstacle_points=far) == ()
+    near = np.array([[2.3, 0.2]])
+    assert queue.update((0.0, 0.0), obstacle_points=near) == (Event.SUBGOAL_SKIPPED,)
+    assert queue.current.point == (2.0, 2.0)
+
+
+def test_virtual_subgoal_comes_first_and_is_reached_only_by_radius() -> None:
+    queue = SubGoalQueue(ROUTE)
+    queue.push_virtual((1.0, 1.0), anchor=(0.0, 0.0))
+    assert queue.current.kind is SubGoalKind.VIRTUAL and len(queue) == 4
+    assert queue.update((1.5, 1.5)) == ()  # beyond it, but a virtual sub-goal is never "passed"
+    assert queue.update((1.1, 0.9)) == (Event.VIRTUAL_REACHED,)
+    assert queue.current.point == (2.0, 0.0)
+
+
+def test_route_of_one_point_is_the_final_goal() -> None:
+    queue = SubGoalQueue([(1.0, 1.0)])
+    assert queue.is_final and queue.final == (1.0, 1.0)
+
+
+# ----------------------------------------------------------------------------- progress monitor
+
+
+def test_no_progress_fires_after_the_window_and_progress_defers_it() -> None:
+    monitor = ProgressMonitor(ProgressParams(window_s=2.0, min_progress=0.3))
+    stamps = np.arange(0.0, 5.0, 0.1)
+    fired = [t for t in stamps if monitor.update(float(t), 5.0, 9.0).no_progress]
+    assert fired and fired[0] == pytest.approx(2.0)
+
+    monitor.reset()
+    verdicts = []
+    for t in stamps:  # 0.2 m per second: one 0.3 m improvement every 1.5 s
+        distance = 5.0 - 0.2 * float(t)
+        verdicts.append(monitor.update(float(t), distance, distance + 4.0).no_progress)
+    assert not any(verdicts)
+
+
+def test_progress_towards_the_final_goal_alone_counts() -> None:
+    monitor = ProgressMonitor(ProgressParams(window_s=2.0, min_progress=0.3))
+    for t in np.arange(0.0, 5.0, 0.1):
+        status = monitor.update(float(t), 5.0, 9.0 - 0.5 * float(t))
+        assert not status.stalled
+
+
+def test_reset_gives_a_full_window() -> None:
+    monitor = ProgressMonitor(ProgressParams(window_s=2.0))
+    for t in np.arange(0.0, 1.95, 0.1):
+        assert not monitor.update(float(t), 5.0, 9.0).no_progress
+    monitor.reset(1.9)
+    assert not monitor.update(3.8, 5.0, 9.0).no_progress
+    assert monitor.update(3.9, 5.0, 9.0).no_progress
+
+
+def test_yaw_rate_oscillation_in_place_is_a_stall_but_a_zigzag_that_advances_is_not() -> None:
+    params = ProgressParams(window_s=10.0, oscillation_window_s=2.0, max_sign_changes=6)
+    monitor = ProgressMonitor(params)
+    first = None
+    for k in range(40):
+        status = monitor.update(k * 0.1, 5.0, 9.0, yaw_rate=0.8 * (-1) ** k)
+        if status.oscillating and first is None:
+            first = k * 0.1
+    assert first == pytest.approx(2.0)
+    assert not ProgressMonitor(params).update(0.0, 5.0, 9.0).stalled
+
+    monitor = ProgressMonitor(params)
+    for k in range(60):
+        t = k * 0.1
+        status = monitor.update(t, 5.0 - 0.5 * t, 9.0 - 0.5 * t, yaw_rate=0.8 * (-1) ** k)
+        assert not status.stalled
+
+
+def test_heading_oscillation_of_the_commanded_direction() -> None:
+    params = ProgressParams(window_s=10.0, oscillation_window_s=2.0, max_sign_changes=6)
+    monitor = ProgressMonitor(params)
+    left, right = (math.cos(0.4), math.sin(0.4)), (math.cos(-0.4), math.sin(-0.4))
+    verdicts = [
+        monitor.update(k * 0.1, 5.0, 9.0, direction=left if k % 2 else right).oscillating
+        for k in range(40)
+    ]
+    assert verdicts[-1] and not any(verdicts[:15])
+    # A steady turn (heading changes of one sign) is no oscillation.
+    monitor = ProgressMonitor(params)
+    for k in range(40):
+        heading = 0.1 * k
+        status = monitor.update(k * 0.1, 5.0, 9.0, direction=(math.cos(heading), math.sin(heading)))
+        assert not status.oscillating
+
+
+# ----------------------------------------------------------------------------- navigator
+
+
+def test_hybrid_reaches_the_goal_around_a_pillar() -> None:
+    data = pillar_room()
+    nav = Navigator(costmap_of(data), StraightPlanner(), quiet_params())
+    run = drive(nav, data > 0, (2.0, 5.0), (8.0, 5.0))
+    assert run.outcome is Outcome.REACHED
+    final = run.poses[-1]
+    assert math.dist((final.x, final.y), (8.0, 5.0)) <= nav.params.goal_tolerance
+    assert nav.plan is not None and len(nav.plan.key_nodes) >= 3
+    assert Event.SUBGOAL_REACHED in run.events() or Event.SUBGOAL_PASSED in run.events()
+    assert nav.escalations == nav.replans == nav.skips == nav.virtual_subgoals == 0
+    # After the outcome the navigator only says stop.
+    after = nav.step(999.0, final)
+    assert after.outcome is Outcome.REACHED and after.command.direction == (0.0, 0.0)
+
+
+def test_standalone_baseline_has_the_final_goal_as_its_only_subgoal() -> None:
+    data = empty_room()
+    nav = Navigator(costmap_of(data), StraightPlanner(), quiet_params(use_global_plan=False))
+    run = drive(nav, data > 0, (2.0, 2.0), (8.0, 7.0))
+    assert run.outcome is Outcome.REACHED and nav.plan is None
+    assert {step.subgoal for step in run.steps} == {(8.0, 7.0)}
+
+
+def test_no_path_for_an_unreachable_goal() -> None:
+    data = empty_room()
+    data[25:35, 25] = data[25:35, 35] = data[25, 25:36] = data[35, 25:36] = OCCUPIED
+    costmap = costmap_of(data)
+    start, goal = Pose2D(2.0, 2.0, 0.0), (7.5, 7.5)  # goal sealed inside a box
+    nav = Navigator(costmap, StraightPlanner(), quiet_params())
+    assert nav.start(0.0, start, goal) is Outcome.NO_PATH
+    step = nav.step(0.1, start)
+    assert step.outcome is Outcome.NO_PATH and step.command.direction == (0.0, 0.0)
+    standalone = Navigator(costmap, StraightPlanner(), quiet_params(use_global_plan=False))
+    assert standalone.start(0.0, start, (6.25, 7.5)) is Outcome.NO_PATH  # goal on the wall
+    assert standalone.start(0.0, start, (7.5, 7.5)) is None  # no map knowledge: it will try
+
+
+def test_reached_only_at_the_final_goal_not_at_an_intermediate_subgoal() -> None:
+    data = pillar_room()
+    probe = Navigator(costmap_of(data), StillPlanner(), quiet_params())
+    assert probe.start(0.0, Pose2D(2.0, 5.0, 0.0), (8.0, 5.0)) is None
+    assert probe.plan is not None
+    key_node = (float(probe.plan.key_nodes[1, 0]), float(probe.plan.key_nodes[1, 1]))
+
+    params = quiet_params(goal_tolerance=0.25, subgoals=SubGoalParams(reach_radius=0.5))
+    nav = Navigator(costmap_of(data), ParkPlanner(key_node), params)
+    run = drive(nav, data > 0, (2.0, 5.0), (8.0, 5.0))
+    assert Event.SUBGOAL_REACHED in run.events()
+    assert Outcome.REACHED not in [s.outcome for s in run.steps]
+    assert run.outcome is Outcome.STUCK
+    last = run.poses[-1]
+    assert math.dist((last.x, last.y), key_node) < STEP
+    assert math.dist((last.x, last.y), (8.0, 5.0)) > params.goal_tolerance
+
+
+# From here the key node after the first is already in sight (for a point robot), so skipping the
+# first one is an escape that applies; with the look-ahead off, only the ladder may skip it.
+SKIP_START = (2.0, 3.5)
+
+
+def skip_params(**overrides: object) -> NavigatorParams:
+    return quiet_params(collision_radius=0.0, lookahead_nodes=0, sight_margin=0.0, **overrides)
+
+
+def test_escalation_order_is_skip_virtual_replan_stuck() -> None:
+    data = pillar_room()
+    window = 2.0
+    params = skip_params(progress=ProgressParams(window_s=window))
+    nav = Navigator(costmap_of(data), StillPlanner(), params)
+    run = drive(nav, data > 0, SKIP_START, (8.0, 5.0))
+    ladder = [e for e in run.events() if e.startswith("escalate_")]
+    assert ladder == [
+        Event.ESCALATE_SKIP,
+        Event.ESCALATE_VIRTUAL,
+        Event.ESCALATE_REPLAN,
+        Event.ESCALATE_STUCK,
+    ]
+    assert run.outcome is Outcome.STUCK
+    stall_stamps = run.stamps_of(Event.NO_PROGRESS)
+    assert stall_stamps == pytest.approx([window, 2 * window, 3 * window, 4 * window])
+    assert (nav.skips, nav.virtual_subgoals, nav.replans, nav.escalations) == (1, 1, 1, 4)
+    assert Event.REPLAN in run.events()
+
+
+def test_standalone_ladder_passes_over_rungs_that_do_not_apply() -> None:
+    data = empty_room()
+    params = quiet_params(use_global_plan=False, progress=ProgressParams(window_s=2.0))
+    nav = Navigator(costmap_of(data), StillPlanner(), params)
+    run = drive(nav, data > 0, (2.0, 5.0), (8.0, 5.0))
+    ladder = [e for e in run.events() if e.startswith("escalate_")]
+    assert ladder == [Event.ESCALATE_VIRTUAL, Event.ESCALATE_STUCK]
+    assert run.outcome is Outcome.STUCK and nav.skips == nav.replans == 0
+
+
+def test_virtual_subgoal_is_free_and_beside_the_blocker() -> None:
+    data = u_trap_room()
+    params = quiet_params(use_global_plan=False, progress=ProgressParams(window_s=2.0))
+    costmap = costmap_of(data)
+    nav = Navigator(costmap, StraightPlanner(), params)
+    run = drive(nav, data > 0, (2.0, 5.0), (8.5, 5.0))
+    virtual = [s.subgoal for s in run.steps if Event.ESCALATE_VIRTUAL in s.events]
+    assert len(virtual) == 1
+    assert costmap.free_at(np.array(virtual))[0]
+    assert abs(virtual[0][1] - 5.0) >= params.virtual_offset - 0.2  # sideways of the approach
+
+
+def test_u_trap_with_a_naive_planner_ends_stuck_never_reached() -> None:
+    data = u_trap_room()
+    params = quiet_params(use_global_plan=False, progress=ProgressParams(window_s=3.0))
+    nav = Navigator(costmap_of(data), StraightPlanner(), params)
+    goal = (8.5, 5.0)
+    run = drive(nav, data > 0, (2.0, 5.0), goal, limit_s=300.0)
+    assert run.outcome in (Outcome.STUCK, Outcome.REACHED)
+    last = run.poses[-1]
+    if run.outcome is Outcome.REACHED:
+        assert math.dist((last.x, last.y), goal) <= params.goal_tolerance
+    else:
+        assert math.dist((last.x, last.y), goal) > params.goal_tolerance
+        assert last.x < 5.5  # still inside the U
+    assert run.outcome is Outcome.STUCK  # what this planner actually does here
+
+
+def test_hybrid_avoids_the_u_trap() -> None:
+    data = u_trap_room()
+    nav = Navigator(costmap_of(data), StraightPlanner(), quiet_params())
+    run = drive(nav, data > 0, (2.0, 5.0), (8.5, 5.0))
+    assert run.outcome is Outcome.REACHED and nav.escalations == 0
+
+
+def test_collision_is_reported_not_reached() -> None:
+    data = pillar_room()
+    costmap = costmap_of(data)
+    nav = Navigator(costmap, StraightPlanner(), quiet_params(goal_tolerance=2.0))
+    assert nav.start(0.0, Pose2D(2.0, 5.0, 0.0), (5.0, 7.0)) is None
+    inside_pillar = Pose2D(4.6, 5.6, 0.0)  # within tolerance of the goal, but inside the pillar
+    assert nav.step(0.1, inside_pillar).outcome is Outcome.COLLISION
+
+    nav = Navigator(costmap, StraightPlanner(), NavigatorParams(collision_radius=0.2))
+    assert nav.start(0.0, Pose2D(2.0, 5.0, 0.0), (8.0, 5.0)) is None
+    assert nav.step(0.1, Pose2D(2.0, 5.0, 0.0), scan_points=[[3.0, 5.0]]).outcome is None
+    touching = nav.step(0.2, Pose2D(2.0, 5.0, 0.0), scan_points=[[2.15, 5.0]])
+    assert touching.outcome is Outcome.COLLISION and Event.COLLISION in touching.events
+
+
+def test_timeout_helper_uses_stamp_time() -> None:
+    data = empty_room()
+    nav = Navigator(costmap_of(data), StillPlanner(), quiet_params())
+    pose = Pose2D(2.0, 2.0, 0.0)
+    assert nav.start(10.0, pose, (8.0, 8.0)) is None
+    assert nav.check_timeout(14.9, limit_s=5.0) is None
+    assert nav.check_timeout(15.0, limit_s=5.0) is Outcome.TIMEOUT
+    assert nav.step(15.1, pose).outcome is Outcome.TIMEOUT
+
+
+def test_a_route_ending_short_of_the_goal_is_no_path() -> None:
+    data = pillar_room()
+    costmap = costmap_of(data)
+    lenient = GlobalPlannerParams(goal_tolerance=1.5)  # A* may end next to the pillar
+    start, goal = Pose2D(2.0, 5.0, 0.0), (5.0, 5.0)  # the pillar's centre
+    nav = Navigator(costmap, StillPlanner(), quiet_params(), lenient)
+    assert nav.start(0.0, start, goal) is Outcome.NO_PATH
+    nav = Navigator(costmap, StillPlanner(), quiet_params(goal_tolerance=1.5), lenient)
+    assert nav.start(0.0, start, goal) is None
+
+
+@dataclass
+class JitterPlanner:
+    """Turns left, right, left, ... on the spot: a heading oscillation without progress."""
+
+    calls: int = 0
+
+    def reset(self) -> None:
+        self.calls = 0
+
+    def compute(self, obs: Observation) -> LocalCommand:
+        self.calls += 1
+        return LocalCommand(Twist2D(0.0, (-1.0) ** self.calls), (0.0, 0.0))
+
+
+def test_oscillation_escalates_before_the_no_progress_window() -> None:
+    data = pillar_room()
+    progress = ProgressParams(window_s=6.0, oscillation_window_s=2.0)
+    nav = Navigator(costmap_of(data), JitterPlanner(), skip_params(progress=progress))
+    run = drive(nav, data > 0, SKIP_START, (8.0, 5.0))
+    first = run.stamps_of(Event.OSCILLATION)[0]
+    assert first == pytest.approx(2.0)
+    assert Event.ESCALATE_SKIP in run.steps[run.stamps.index(first)].events
+    assert run.outcome is Outcome.STUCK and not run.stamps_of(Event.NO_PROGRESS)
+
+
+@dataclass
+class ScriptedPlanner:
+    """Still, then straight to ``obs.goal`` during ``[go, stop)`` s, then still again."""
+
+    go: float
+    stop: float
+
+    def reset(self) -> None:
+        pass
+
+    def compute(self, obs: Observation) -> LocalCommand:
+        if self.go <= obs.stamp < self.stop:
+            return StraightPlanner().compute(obs)
+        return LocalCommand(Twist2D(), (0.0, 0.0))
+
+
+def test_progress_after_an_escape_restarts_the_ladder() -> None:
+    data = empty_room()
+    params = quiet_params(use_global_plan=False, progress=ProgressParams(window_s=2.0))
+    nav = Navigator(costmap_of(data), ScriptedPlanner(go=2.5, stop=8.0), params)
+    run = drive(nav, data > 0, (2.0, 5.0), (8.5, 5.0))
+    ladder = [e for e in run.events() if e.startswith("escalate_")]
+    # Without the restart the second stall would already give up.
+    assert ladder == [Event.ESCALATE_VIRTUAL, Event.ESCALATE_VIRTUAL, Event.ESCALATE_STUCK]
+    assert run.outcome is Outcome.STUCK and nav.virtual_subgoals == 2
+
+
+def _blocker_on_route(nav: Navigator, arc: float) -> npt.NDArray[np.bool_]:
+    """A 2 x 2-cell box on the current route, ``arc`` metres along it."""
+    assert nav.plan is not None
+    path = nav.plan.path
+    along = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(path, axis=0).T))])
+    x, y = path[int(np.searchsorted(along, arc))]
+    box = np.zeros((40, 40), dtype=bool)
+    row, col = int(y // RES), int(x // RES)
+    box[row - 1 : row + 1, col - 1 : col + 1] = True
+    return box
+
+
+def _side(nav: Navigator) -> float:
+    """+1 when the route passes above the pillar, -1 below."""
+    assert nav.plan is not None
+    return float(np.sign(np.mean(nav.plan.key_nodes[1:-1, 1]) - 5.0))
+
+
+def test_blocked_route_is_replanned_and_the_run_completes() -> None:
+    data = pillar_room()
+    nav = Navigator(costmap_of(data), StraightPlanner(), quiet_params())
+    assert nav.start(0.0, Pose2D(2.0, 5.0, 0.0), (8.0, 5.0)) is None
+    blocker = _blocker_on_route(nav, 2.5)
+    run = drive(nav, (data > 0) | blocker, (2.0, 5.0), (8.0, 5.0))
+    assert run.outcome is Outcome.REACHED
+    assert Event.PATH_BLOCKED in run.events() and nav.replans >= 1
+    assert nav.plan is not None
+    rows, cols = OccupancyGrid(data, RES).world_to_cells(nav.plan.path).T
+    assert not blocker[rows, cols].any()  # the adopted route goes around the blocker
+
+
+def test_replan_hysteresis_no_flip_flop_between_equal_routes() -> None:
+    data = pillar_room()
+    costmap = costmap_of(data)
+    params = quiet_params(
+        replan_period_s=0.5,
+        replan_min_interval_s=2.0,
+        progress=ProgressParams(window_s=100.0),
+    )
+    nav = Navigator(costmap, StillPlanner(), params)
+    assert nav.start(0.0, Pose2D(2.0, 5.0, 0.0), (8.0, 5.0)) is None
+    first_side = _side(nav)
+    blocker = (data > 0) | _blocker_on_route(nav, 1.5)
+
+    def world_at(stamp: float) -> npt.NDArray[np.bool_]:
+        return blocker if stamp < 3.0 else data > 0  # the blocker walks away at t = 3 s
+
+    sides: list[float] = []
+    run = drive(
+        nav,
+        data > 0,
+        (2.0, 5.0),
+        (8.0, 5.0),
+        limit_s=12.0,
+        world_at=world_at,
+        on_step=lambda _t, n: sides.append(_side(n)),
+    )
+    assert run.outcome is Outcome.TIMEOUT
+    replans = run.stamps_of(Event.REPLAN)
+    assert replans == [pytest.approx(2.0)]  # the first replan waits for the minimum interval
+    assert nav.replans == 1 and _side(nav) == -first_side
+    # Later periodic replans find the equal route but keep the current one.
+    rejected = run.stamps_of(Event.REPLAN_REJECTED)
+    assert len(rejected) >= 3
+    assert np.all(np.diff([2.0, *rejected]) >= params.replan_min_interval_s - 1e-9)
+    assert sides.count(first_side) == 21  # 0.0 .. 2.0 s, then never again
+
+
+def test_replan_adopts_a_route_shorter_by_the_margin() -> None:
+    data = pillar_room()
+    params = quiet_params(replan_period_s=1.0, progress=ProgressParams(window_s=100.0))
+    nav = Navigator(costmap_of(data), StillPlanner(), params)
+    assert nav.start(0.0, Pose2D(2.0, 5.0, 0.0), (8.0, 5.0)) is None
+    first_side = _side(nav)
+    moved = Pose2D(5.0, 5.0 - first_side * 2.5, 0.0)  # pushed to the pillar's other side
+
+    def teleport(stamp: float, _nav: Navigator) -> Pose2D | None:
+        return moved if stamp >= 0.5 else None
+
+    run = drive(nav, data > 0, (2.0, 5.0), (8.0, 5.0), limit_s=3.0, on_step=teleport)
+    assert run.stamps_of(Event.REPLAN) == [pytest.approx(2.0)]
+    assert nav.plan is not None and nav.plan.start == (moved.x, moved.y)
+
+
+def test_navigator_params_are_validated() -> None:
+    with pytest.raises(ValueError, match="goal_tolerance"):
+        NavigatorParams(goal_tolerance=0.0)
+    with pytest.raises(ValueError, match="replan_period_s"):
+        NavigatorParams(replan_period_s=0.0)
+    with pytest.raises(ValueError, match="pass_radius"):
+        SubGoalParams(reach_radius=1.0, pass_radius=0.5)
+    with pytest.raises(ValueError, match="window_s"):
+        ProgressParams(window_s=0.0)
+
+
+def test_global_params_reach_the_planner() -> None:
+    data = pillar_room()
+    rough = Navigator(
+        costmap_of(data), StillPlanner(), quiet_params(), GlobalPlannerParams(prune=False)
+    )
+    assert rough.start(0.0, Pose2D(2.0, 5.0, 0.0), (8.0, 5.0)) is None
+    pruned = Navigator(costmap_of(data), StillPlanner(), quiet_params())
+    assert pruned.start(0.0, Pose2D(2.0, 5.0, 0.0), (8.0, 5.0)) is None
+    assert rough.plan is not None and pruned.plan is not None
+    assert len(rough.plan.key_nodes) > len(pruned.plan.key_nodes)
+
+
+# ----------------------------------------------------------------------------- real planners
+
+
+def real_planner(name: str, costmap: Costmap) -> LocalPlanner:
+    apf = ApfParams(r=1.0, robot_radius=0.1)
+    planners: dict[str, LocalPlanner] = {
+        "apf": ApfPlanner(apf, costmap),
+        "iapf": IapfPlanner(apf, costmap),
+        "dynamic-iapf": DynamicIapfPlanner(apf, costmap),
+        "dwa": DwaPlanner(DwaParams(robot_radius=0.1)),
+    }
+    return planners[name]
+
+
+@pytest.mark.parametrize("name", ["apf", "iapf", "dynamic-iapf", "dwa"])
+def test_hybrid_with_each_real_local_planner_reaches_the_goal(name: str) -> None:
+    data = pillar_room()
+    costmap = costmap_of(data)
+    nav = Navigator(costmap, real_planner(name, costmap), quiet_params())
+    run = drive(nav, data > 0, (2.0, 5.0), (8.0, 5.0), unicycle=name == "dwa")
+    assert run.outcome is Outcome.REACHED and nav.escalations == 0
+    last = run.poses[-1]
+    assert math.dist((last.x, last.y), (8.0, 5.0)) <= nav.params.goal_tolerance
+
+
+def test_standalone_iapf_escapes_the_pillar_minimum_with_a_virtual_subgoal() -> None:
+    data = pillar_room()  # symmetric: straight at the pillar is a local minimum of the field
+    costmap = costmap_of(data)
+    nav = Navigator(costmap, real_planner("iapf", costmap), quiet_params(use_global_plan=False))
+    run = drive(nav, data > 0, (2.0, 5.0), (8.0, 5.0))
+    assert Event.ESCALATE_VIRTUAL in run.events() and nav.virtual_subgoals == 1
+    assert run.outcome is Outcome.REACHED

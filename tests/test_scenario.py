@@ -1,0 +1,202 @@
+"""Scenario YAML: loading, defaults, relative paths, validation messages, building a world."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from zenav.grid import OCCUPIED, OccupancyGrid
+from zenav.local.types import Pose2D
+from zenav.mapio import save_map
+from zenav.sim.obstacles import Motion
+from zenav.sim.scenario import Scenario, ScenarioError, SimMode, load_scenario
+
+EXAMPLE = """
+map: ../maps/office.yaml
+start: [2.0, 3.0, 0.0]
+goal: [35.0, 22.0]
+goal_tolerance: 0.25
+robot: {radius: 0.22, max_speed: 0.8, max_yaw_rate: 2.0, max_accel: 1.0, max_yaw_accel: 3.0}
+lidar: {beams: 360, fov: 6.2832, range_max: 8.0, noise_std: 0.01, rate_hz: 10}
+obstacles:
+  - {radius: 0.3, speed: 0.5, waypoints: [[12, 17], [16, 17]], motion: pingpong, start_time: 0.0}
+timeout: 120
+seed: 1
+"""
+
+
+def office() -> OccupancyGrid:
+    """A 40 x 25 m walled floor at 0.05 m."""
+    data = np.zeros((500, 800), dtype=np.int8)
+    data[[0, -1], :] = OCCUPIED
+    data[:, [0, -1]] = OCCUPIED
+    return OccupancyGrid(data, 0.05)
+
+
+@pytest.fixture
+def tree(tmp_path: Path) -> Path:
+    """``maps/office.yaml`` (a real map_server map) and ``scenarios/`` beside it."""
+    (tmp_path / "maps").mkdir()
+    (tmp_path / "scenarios").mkdir()
+    save_map(office(), tmp_path / "maps" / "office.yaml")
+    return tmp_path
+
+
+def write(tree: Path, text: str, name: str = "dyn.yaml") -> Path:
+    path = tree / "scenarios" / name
+    path.write_text(text)
+    return path
+
+
+def edited(**changes: object) -> str:
+    doc = yaml.safe_load(EXAMPLE) | changes
+    return yaml.safe_dump({k: v for k, v in doc.items() if v is not None})
+
+
+def test_example_loads_with_its_values(tree: Path) -> None:
+    sc = load_scenario(write(tree, EXAMPLE))
+    assert sc.name == "dyn"
+    assert sc.map_path == (tree / "maps" / "office.yaml").resolve()
+    assert sc.start == Pose2D(2.0, 3.0, 0.0) and sc.goal == (35.0, 22.0)
+    assert sc.robot.max_speed == 0.8 and sc.lidar.noise_std == 0.01 and sc.lidar.beams == 360
+    (ob,) = sc.obstacles
+    assert ob.motion is Motion.PINGPONG and ob.waypoints == ((12.0, 17.0), (16.0, 17.0))
+    assert (sc.timeout, sc.seed, sc.dt, sc.mode, sc.step) == (120, 1, 0.05, SimMode.KINEMATIC, 0.1)
+    assert sc.planner == {}
+
+
+def test_optional_keys_and_defaults(tree: Path) -> None:
+    minimal = "map: ../maps/office.yaml\nstart: [2, 3]\ngoal: [5, 5]\n"
+    sc = load_scenario(write(tree, minimal))
+    assert sc.start.yaw == 0.0 and sc.goal_tolerance == 0.25 and sc.obstacles == ()
+    assert sc.robot.radius == 0.22 and sc.lidar.range_max == 8.0 and sc.seed == 0
+    full = edited(
+        name="paper-fig10",
+        dt=0.1,
+        mode="geometric",
+        step=0.05,
+        odometry={"noise_std_xy": 0.01, "drift_per_m": 0.002},
+        planner={"k_att": 3.0, "nested": {"radius": 3}},
+    )
+    sc = load_scenario(write(tree, full))
+    assert (sc.name, sc.dt, sc.mode, sc.step) == ("paper-fig10", 0.1, SimMode.GEOMETRIC, 0.05)
+    assert sc.odometry.noise_std_xy == 0.01 and sc.odometry.drift_per_m == 0.002
+    assert sc.planner == {"k_att": 3.0, "nested": {"radius": 3}}
+
+
+def test_error_names_file_field_and_fix(tree: Path) -> None:
+    path = write(tree, edited(robot={"max_speed": -1}))
+    with pytest.raises(ScenarioError) as err:
+        load_scenario(path)
+    assert str(err.value) == f"{path}: robot.max_speed: must be > 0, got -1; fix the value"
+    assert (err.value.source, err.value.field) == (str(path), "robot.max_speed")
+    assert isinstance(err.value, ValueError)
+
+
+@pytest.mark.parametrize(
+    ("changes", "field", "words"),
+    [
+        ({"map": "../maps/nowhere.yaml"}, "map", "file not found"),
+        ({"map": None}, "map", "missing"),
+        ({"start": [1.0]}, "start", "[x, y] or [x, y, yaw]"),
+        ({"goal": ["a", 2]}, "goal[0]", "finite number"),
+        ({"goal_tolerance": 0}, "goal_tolerance", "> 0"),
+        ({"timeout": True}, "timeout", "finite number"),
+        ({"seed": 1.5}, "seed", "integer"),
+        ({"mode": "teleport"}, "mode", "kinematic, geometric"),
+        ({"speed": 1}, "speed", "unknown key"),
+        ({"robot": {"wheels": 2}}, "robot.wheels", "unknown key"),
+        ({"lidar": {"beams": 360.5}}, "lidar.beams", "integer"),
+        ({"lidar": {"range_min": 9.0}}, "lidar.range_max", "> range_min"),
+        ({"lidar": {"fov": 7.0}}, "lidar.fov", "(0, 2*pi]"),
+        ({"odometry": {"noise_std_yaw": -0.1}}, "odometry.noise_std_yaw", ">= 0"),
+        ({"obstacles": {"radius": 1}}, "obstacles", "list"),
+        ({"obstacles": [{"waypoints": [[1, 1]]}]}, "obstacles[0].radius", "missing"),
+        (
+            {"obstacles": [{"radius": 0.3, "waypoints": [[1, 1], [1, 1]]}]},
+            "obstacles[0].waypoints[1]",
+            "must differ",
+        ),
+        (
+            {"obstacles": [{"radius": 0.3, "waypoints": [[1, 1, 1]]}]},
+            "obstacles[0].waypoints[0]",
+            "[x, y]",
+        ),
+        (
+            {"obstacles": [{"radius": 0.3, "waypoints": [[1, 1]], "motion": "zigzag"}]},
+            "obstacles[0].motion",
+            "loop, pingpong, once",
+        ),
+        (
+            {"obstacles": [{"radius": 0.3, "waypoints": [[1, 1]], "appear": "yes"}]},
+            "obstacles[0].appear",
+            "true or false",
+        ),
+        (
+            {"obstacles": [{"radius": -0.3, "waypoints": [[1, 1]]}]},
+            "obstacles[0].radius",
+            "> 0",
+        ),
+        ({"planner": [1, 2]}, "planner", "mapping"),
+    ],
+)
+def test_validation_errors(tree: Path, changes: dict[str, object], field: str, words: str) -> None:
+    path = write(tree, edited(**changes))
+    with pytest.raises(ScenarioError) as err:
+        load_scenario(path)
+    assert err.value.field == field
+    assert words in str(err.value)
+    assert str(err.value).startswith(f"{path}: {field}: ")
+
+
+def test_unreadable_and_malformed_files(tree: Path) -> None:
+    with pytest.raises(ScenarioError, match="cannot read"):
+        load_scenario(tree / "scenarios" / "absent.yaml")
+    with pytest.raises(ScenarioError, match="not valid YAML"):
+        load_scenario(write(tree, "start: [1, 2\n"))
+    with pytest.raises(ScenarioError, match="document: must be a mapping"):
+        load_scenario(write(tree, "- 1\n- 2\n"))
+
+
+def test_load_map_reads_the_map_server_file(tree: Path) -> None:
+    sc = load_scenario(write(tree, EXAMPLE))
+    grid = sc.load_map()
+    assert (grid.height, grid.width, grid.resolution) == (500, 800, 0.05)
+    np.testing.assert_array_equal(grid.data, office().data)
+
+
+def test_world_from_scenario_is_deterministic(tree: Path) -> None:
+    sc = load_scenario(write(tree, EXAMPLE))
+    traces = []
+    for _ in range(2):
+        world = sc.world(office())
+        scans = [world.scan()[0].ranges]
+        for _ in range(40):
+            world.step((1.0, 1.0), sc.dt)
+            scan, new = world.scan()
+            if new:
+                scans.append(scan.ranges)
+        traces.append(np.array(scans))
+    np.testing.assert_array_equal(traces[0], traces[1])
+    assert world.pose.x == pytest.approx(2.0 + 40 * 0.1 / math.sqrt(2.0))
+
+
+@pytest.mark.parametrize(
+    ("start", "goal", "field", "words"),
+    [
+        ([0.1, 3.0], [35.0, 22.0], "start", "overlaps an occupied cell"),
+        ([-1.0, 3.0], [35.0, 22.0], "start", "outside the map"),
+        ([2.0, 3.0], [35.0, 26.0], "goal", "outside the map"),
+    ],
+)
+def test_world_rejects_bad_start_and_goal(
+    tree: Path, start: list[float], goal: list[float], field: str, words: str
+) -> None:
+    sc: Scenario = load_scenario(write(tree, edited(start=start, goal=goal)))
+    with pytest.raises(ScenarioError) as err:
+        sc.world(office())
+    assert err.value.field == field and words in str(err.value)

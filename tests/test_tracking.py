@@ -1,0 +1,344 @@
+"""Moving-obstacle perception on synthetic 10 Hz, 720-beam scans of a box room.
+
+Scans are ray-cast analytically here (rays against axis-aligned wall boxes and circles, seeded
+0.01 m range noise) so the tests depend on nothing but the perception modules. The scene follows
+the paper's dynamic test: one obstacle travelling (12, 17) -> (16, 17) and one ping-ponging
+along x = 8 between ordinates 3 and 17, both at 0.5 m/s.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+import numpy.typing as npt
+import pytest
+
+from zenav.grid import FREE, OCCUPIED, UNKNOWN, OccupancyGrid
+from zenav.local.types import Pose2D, TrackedObstacle
+from zenav.perception.clustering import (
+    ClusterParams,
+    StaticMapFilter,
+    arc_centroid_offset,
+    cluster_points,
+    single_linkage_labels,
+)
+from zenav.perception.scan import LaserScan
+from zenav.perception.tracking import (
+    ObstacleTracker,
+    StampError,
+    Track,
+    TrackerParams,
+    truth_errors,
+)
+
+FloatArray = npt.NDArray[np.float64]
+Motion = Callable[[float], tuple[FloatArray, FloatArray]]
+
+RES = 0.05
+SIZE = 20.0
+BEAMS = 720
+RANGE_MAX = 12.0
+NOISE = 0.01
+DT = 0.1
+SPEED = 0.5
+
+# Axis-aligned static boxes (xmin, ymin, xmax, ymax): four one-cell walls and a 1 m pillar.
+BOXES = (
+    (0.0, 0.0, SIZE, RES),
+    (0.0, SIZE - RES, SIZE, SIZE),
+    (0.0, 0.0, RES, SIZE),
+    (SIZE - RES, 0.0, SIZE, SIZE),
+    (4.0, 4.0, 5.0, 5.0),
+)
+
+
+def room_grid() -> OccupancyGrid:
+    """The occupancy grid of BOXES: a cell is occupied when its centre lies in a box."""
+    n = round(SIZE / RES)
+    centres = (np.arange(n) + 0.5) * RES
+    x, y = np.meshgrid(centres, centres)  # rows follow y, columns follow x
+    data = np.full((n, n), FREE, dtype=np.int8)
+    for x0, y0, x1, y1 in BOXES:
+        data[(x >= x0) & (x <= x1) & (y >= y0) & (y <= y1)] = OCCUPIED
+    return OccupancyGrid(data, RES)
+
+
+@dataclass(frozen=True)
+class Mover:
+    """A circular obstacle; ``motion(t)`` gives its centre and velocity, ``until`` its exit time."""
+
+    radius: float
+    motion: Motion
+    until: float = np.inf
+
+
+def linear(start: tuple[float, float], end: tuple[float, float], speed: float) -> Motion:
+    """Constant speed from ``start`` to ``end``, then at rest."""
+    p0, p1 = np.asarray(start, dtype=np.float64), np.asarray(end, dtype=np.float64)
+    length = float(np.hypot(*(p1 - p0)))
+    direction = (p1 - p0) / length
+
+    def motion(t: float) -> tuple[FloatArray, FloatArray]:
+        s = min(speed * t, length)
+        return p0 + s * direction, direction * speed * (s < length)
+
+    return motion
+
+
+def ping_pong(x: float, y_lo: float, y_hi: float, y0: float, speed: float) -> Motion:
+    """Back and forth along ``x`` between ordinates ``y_lo`` and ``y_hi``, starting up at ``y0``."""
+    span = y_hi - y_lo
+
+    def motion(t: float) -> tuple[FloatArray, FloatArray]:
+        phase = (y0 - y_lo + speed * t) % (2.0 * span)
+        up = phase < span
+        y = y_lo + (phase if up else 2.0 * span - phase)
+        return np.array([x, y]), np.array([0.0, speed if up else -speed])
+
+    return motion
+
+
+def ray_boxes(origin: FloatArray, dirs: FloatArray) -> FloatArray:
+    """Nearest positive hit range of each ray on BOXES (slab method), inf on a miss."""
+    best = np.full(dirs.shape[0], np.inf)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        inv = 1.0 / dirs
+        for x0, y0, x1, y1 in BOXES:
+            t0 = (np.array([x0, y0]) - origin) * inv
+            t1 = (np.array([x1, y1]) - origin) * inv
+            near = np.minimum(t0, t1).max(axis=1)
+            far = np.maximum(t0, t1).min(axis=1)
+            hit = (far >= near) & (near > 0.0)
+            best = np.where(hit, np.minimum(best, near), best)
+    return best
+
+
+def ray_circle(origin: FloatArray, dirs: FloatArray, centre: FloatArray, r: float) -> FloatArray:
+    """Nearest positive hit range of each ray on a circle, inf on a miss."""
+    w = centre - origin
+    b = dirs @ w
+    disc = b * b - (w @ w - r * r)
+    t = b - np.sqrt(np.maximum(disc, 0.0))
+    return np.where((disc >= 0.0) & (t > 0.0), t, np.inf)
+
+
+def make_scan(
+    t: float, pose: Pose2D, movers: tuple[Mover, ...], rng: np.random.Generator
+) -> LaserScan:
+    """A 360 deg, 720-beam scan from ``pose`` at time ``t`` with N(0, NOISE) range noise."""
+    increment = 2.0 * np.pi / BEAMS
+    theta = pose.yaw - np.pi + increment * np.arange(BEAMS)
+    dirs = np.column_stack((np.cos(theta), np.sin(theta)))
+    origin = np.array([pose.x, pose.y])
+    ranges = ray_boxes(origin, dirs)
+    for m in movers:
+        if t < m.until:
+            ranges = np.minimum(ranges, ray_circle(origin, dirs, m.motion(t)[0], m.radius))
+    ranges = ranges + rng.normal(0.0, NOISE, BEAMS)
+    ranges[~np.isfinite(ranges)] = np.inf
+    return LaserScan(t, -np.pi, increment, 0.05, RANGE_MAX, ranges.astype(np.float32))
+
+
+@dataclass
+class Run:
+    """Per-step results of a tracker run: confirmed tracks and per-mover errors (NaN if unseen)."""
+
+    tracks: list[tuple[Track, ...]]
+    pos_err: FloatArray
+    vel_err: FloatArray
+    tracker: ObstacleTracker
+
+
+def run(
+    movers: tuple[Mover, ...],
+    pose_at: Callable[[float], Pose2D],
+    duration: float,
+    seed: int = 0,
+) -> Run:
+    """Track ``movers`` for ``duration`` seconds of 10 Hz scans taken from ``pose_at(t)``."""
+    rng = np.random.default_rng(seed)
+    tracker = ObstacleTracker(room_grid())
+    steps = round(duration / DT)
+    tracks: list[tuple[Track, ...]] = []
+    pos_err = np.full((steps, len(movers)), np.nan)
+    vel_err = np.full((steps, len(movers)), np.nan)
+    for k in range(steps):
+        t = k * DT
+        pose = pose_at(t)
+        confirmed = tracker.update_tracks(t, make_scan(t, pose, movers, rng).points(pose), pose)
+        tracks.append(confirmed)
+        live = [i for i, m in enumerate(movers) if t < m.until]
+        truth = [movers[i].motion(t) for i in live]
+        if live:
+            p, v = truth_errors(
+                [c.obstacle for c in confirmed], [s[0] for s in truth], [s[1] for s in truth]
+            )
+            pos_err[k, live], vel_err[k, live] = p, v
+    return Run(tracks, pos_err, vel_err, tracker)
+
+
+def fixed_pose(t: float) -> Pose2D:
+    return Pose2D(10.0, 10.0, 0.3)
+
+
+def driving_pose(t: float) -> Pose2D:
+    """The robot drives at 0.4 m/s from (6, 9) toward +x, its heading slowly turning."""
+    return Pose2D(6.0 + 0.4 * t, 9.0, 0.05 * t)
+
+
+PAPER_MOVERS = (
+    Mover(0.3, linear((12.0, 17.0), (16.0, 17.0), SPEED)),
+    Mover(0.4, ping_pong(8.0, 3.0, 17.0, 14.0, SPEED)),  # turns at y = 17 after 6 s
+)
+
+
+@pytest.fixture(scope="module", params=[fixed_pose, driving_pose], ids=["fixed", "driving"])
+def paper_run(request: pytest.FixtureRequest) -> Run:
+    return run(PAPER_MOVERS, request.param, duration=8.0)
+
+
+def test_velocity_converges(paper_run: Run) -> None:
+    settled = paper_run.vel_err[10:]  # after the first second
+    median = np.nanmedian(settled, axis=0)
+    print(f"median |v_est - v_true| per obstacle: {np.round(median, 3)} m/s")
+    assert np.all(median < 0.1)
+    assert np.all(np.isfinite(settled)), "a moving obstacle lost its track"
+
+
+def test_position_error_bounded(paper_run: Run) -> None:
+    settled = paper_run.pos_err[10:]
+    print(f"median / max position error: {np.nanmedian(settled):.3f} / {np.nanmax(settled):.3f} m")
+    assert np.nanmedian(settled) < 0.05
+    assert np.nanmax(settled) < 0.2
+
+
+def test_radius_estimated(paper_run: Run) -> None:
+    radii = sorted(t.radius for t in paper_run.tracks[-1])
+    assert radii == pytest.approx([0.3, 0.4], abs=0.03)
+
+
+def test_no_phantom_tracks_and_ids_stay_distinct(paper_run: Run) -> None:
+    ids_per_step = [tuple(t.id for t in step) for step in paper_run.tracks[10:]]
+    assert all(len(ids) == 2 for ids in ids_per_step)
+    assert len(set(ids_per_step)) == 1, "a track was replaced while its obstacle stayed in view"
+
+
+def test_static_scene_gives_no_confirmed_tracks() -> None:
+    result = run((), driving_pose, duration=5.0)
+    assert all(step == () for step in result.tracks)
+
+
+def test_disappearing_obstacle_is_deleted() -> None:
+    movers = (
+        Mover(0.3, linear((12.0, 17.0), (16.0, 17.0), SPEED), until=3.0),
+        Mover(0.4, ping_pong(8.0, 3.0, 17.0, 5.0, SPEED)),
+    )
+    result = run(movers, fixed_pose, duration=5.0)
+    before = {t.id for t in result.tracks[29]}
+    assert len(before) == 2
+    max_misses = result.tracker.params.max_misses
+    coasting = result.tracks[30 + max_misses - 1]
+    assert {t.id for t in coasting} == before, "a confirmed track coasts through short misses"
+    after = {t.id for t in result.tracks[30 + max_misses]}
+    assert len(after) == 1 and after < before
+    assert {t.id for t in result.tracker.tracks} == after
+
+
+def test_tracker_is_deterministic() -> None:
+    first = run(PAPER_MOVERS, fixed_pose, duration=1.5, seed=3).tracks
+    second = run(PAPER_MOVERS, fixed_pose, duration=1.5, seed=3).tracks
+    assert first == second
+
+
+def test_stamps_must_increase() -> None:
+    tracker = ObstacleTracker(room_grid())
+    pose = fixed_pose(0.0)
+    tracker.update(1.0, np.zeros((0, 2)), pose)
+    for stamp in (1.0, 0.5, float("nan")):
+        with pytest.raises(StampError):
+            tracker.update(stamp, np.zeros((0, 2)), pose)
+
+
+@pytest.mark.parametrize(
+    "bad", [{"gate_distance": 0.0}, {"confirm_hits": 0}, {"radius_smoothing": 1.5}]
+)
+def test_bad_params_are_rejected(bad: dict[str, float]) -> None:
+    with pytest.raises(ValueError):
+        TrackerParams(**bad)  # type: ignore[arg-type]
+
+
+def test_reset_restarts_ids() -> None:
+    rng = np.random.default_rng(0)
+    tracker = ObstacleTracker(room_grid(), TrackerParams(confirm_hits=1))
+    pose = fixed_pose(0.0)
+    points = make_scan(0.0, pose, PAPER_MOVERS, rng).points(pose)
+    ids = [t.id for t in tracker.update_tracks(0.0, points, pose)]
+    tracker.reset()
+    assert [t.id for t in tracker.update_tracks(0.0, points, pose)] == ids == [0, 1]
+
+
+def test_update_returns_tracked_obstacles() -> None:
+    result = run(PAPER_MOVERS[:1], fixed_pose, duration=1.0)
+    obstacles = result.tracker.update(1.0, np.zeros((0, 2)), fixed_pose(1.0))
+    assert len(obstacles) == 1 and isinstance(obstacles[0], TrackedObstacle)
+
+
+def test_circle_fit_removes_centroid_bias() -> None:
+    """The centroid of a circle's scan points sits ~R pi/4 short; the fitted centre does not.
+
+    The tolerance grows with range (beam spacing); at 1 m it is below the 0.027 m error of a
+    plain R pi/4 correction, so only the exact offset (arc_centroid_offset) passes.
+    """
+    for distance in (1.0, 3.0, 8.0):
+        pose = Pose2D(10.0 - distance, 10.0, 0.0)
+        mover = Mover(0.3, lambda t: (np.array([10.0, 10.0]), np.zeros(2)))
+        scan = make_scan(0.0, pose, (mover,), np.random.default_rng(0))
+        points = scan.points(pose)
+        points = points[np.hypot(points[:, 0] - 10.0, points[:, 1] - 10.0) < 0.5]
+        clusters = cluster_points(points, (pose.x, pose.y), ClusterParams())
+        assert len(clusters) == 1
+        bias = 10.0 - clusters.centroids[0, 0]
+        assert bias == pytest.approx(0.3 * np.pi / 4, abs=0.06)
+        assert np.hypot(*(clusters.centres[0] - 10.0)) < 0.01 + 0.004 * distance
+        assert clusters.radii[0] == pytest.approx(0.3, abs=0.03)
+
+
+def test_arc_centroid_offset_far_limit() -> None:
+    s = 1e-4
+    assert arc_centroid_offset(s) / s == pytest.approx(np.pi / 4, rel=1e-3)
+
+
+def test_single_linkage_is_order_free_and_joins_wraparound() -> None:
+    rng = np.random.default_rng(1)
+    arc = np.linspace(-np.pi, np.pi, 60, endpoint=False)
+    ring = np.column_stack((np.cos(arc), np.sin(arc)))  # beam 0 and beam 59 are neighbours
+    blob = rng.normal((5.0, 0.0), 0.05, (20, 2))
+    points = np.concatenate((ring[30:], blob, ring[:30]))
+    labels = single_linkage_labels(points, 0.3)
+    assert labels.tolist() == [0] * 30 + [1] * 20 + [0] * 30
+    order = rng.permutation(points.shape[0])
+    shuffled = single_linkage_labels(points[order], 0.3)
+    same = labels[order][:, None] == labels[order][None, :]
+    assert np.array_equal(same, shuffled[:, None] == shuffled[None, :])
+
+
+def test_small_and_wall_sized_clusters_are_dropped() -> None:
+    pair = np.array([[2.0, 0.0], [2.0, 0.05]])
+    wall = np.column_stack((np.full(100, 4.0), np.linspace(-3.0, 3.0, 100)))
+    clusters = cluster_points(np.concatenate((pair, wall)), (0.0, 0.0), ClusterParams())
+    assert len(clusters) == 0
+    assert np.all(clusters.labels == -1)
+
+
+def test_static_filter_tolerance_unknown_and_outside() -> None:
+    data = np.full((20, 20), FREE, dtype=np.int8)
+    data[:, 0] = OCCUPIED
+    data[:, 10:] = UNKNOWN
+    grid = OccupancyGrid(data, 0.1)
+    static = StaticMapFilter(grid, tolerance_cells=2.0)
+    points = np.array([[0.25, 1.0], [0.35, 1.0], [1.5, 1.0], [5.0, 1.0]])
+    assert static.dynamic_mask(points).tolist() == [False, True, True, True]
+    empty = StaticMapFilter(OccupancyGrid(np.zeros((4, 4), dtype=np.int8), 0.1))
+    assert empty.dynamic_mask(np.array([[0.1, 0.1]])).tolist() == [True]

@@ -1,0 +1,85 @@
+"""``zenav bench``: planner benchmarks on third-party data."""
+
+import dataclasses
+import json
+import os
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from zenav.cli.common import EXIT_NO_PATH, fail
+from zenav.sim.runner import PlannerName
+from zenav.sim.scenario import ScenarioError
+
+app = typer.Typer(help="Benchmarks on third-party data.", no_args_is_help=True)
+
+
+@app.command()
+def movingai(
+    map_path: Annotated[Path, typer.Argument(metavar="MAP.map", help="Moving AI octile map")],
+    scen_path: Annotated[Path, typer.Argument(metavar="SCEN.scen", help="its scenario file")],
+    limit: Annotated[int | None, typer.Option(min=1, help="run only the first N scenarios")] = None,
+    as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
+) -> None:
+    """Plan every scenario and compare each cost with the scenario's optimal length."""
+    from zenav.planning.movingai_bench import run_movingai
+
+    try:
+        report = run_movingai(map_path, scen_path, limit=limit)
+    except ValueError as error:  # MapError, or a scenario file for another map
+        fail(str(error))
+    if as_json:
+        summary = {
+            "map": report.map_name,
+            "algorithm": report.algorithm,
+            "scenarios": report.checked,
+            "total": report.total,
+            "mismatches": len(report.mismatches),
+            "mismatched": [dataclasses.asdict(m) for m in report.mismatches],
+            "max_error": report.max_error,
+            "median_ms": report.median_ms,
+            "expansions_per_s": report.expansions_per_s,
+        }
+        typer.echo(json.dumps(summary))
+    else:
+        typer.echo(
+            f"{report.map_name}: {report.checked}/{report.total} scenarios, "
+            f"{len(report.mismatches)} mismatches (max error {report.max_error:.2e}), "
+            f"median {report.median_ms:.3f} ms, {report.expansions_per_s:,.0f} expansions/s"
+        )
+        for m in report.mismatches:
+            typer.echo(f"  #{m.index} {m.start} -> {m.goal}: expected {m.expected}, got {m.got}")
+    if report.mismatches:
+        raise typer.Exit(EXIT_NO_PATH)
+
+
+@app.command()
+def nav(
+    scenarios: Annotated[list[Path], typer.Argument(metavar="SCENARIO...", help="YAML files")],
+    planner: Annotated[
+        list[PlannerName] | None, typer.Option(help="planner to run (repeat for several)")
+    ] = None,
+    jobs: Annotated[int, typer.Option(min=1, help="worker processes")] = os.cpu_count() or 1,
+    as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
+) -> None:
+    """Run a batch of scenarios and tabulate outcome rates, median time, length and clearance."""
+    from rich.progress import Progress
+
+    from zenav.experiments.navbench import render, run_batch, tabulate
+
+    for path in scenarios:
+        if not path.is_file():
+            fail(f"{path}: file: not found; give existing scenario YAML files")
+    planners = planner or [PlannerName.HYBRID]
+    with Progress(transient=True, disable=as_json) as bar:
+        task = bar.add_task("simulating", total=len(scenarios) * len(planners))
+        try:
+            rows = run_batch(scenarios, planners, jobs=jobs, progress=lambda _: bar.advance(task))
+        except ScenarioError as error:
+            fail(str(error))
+    table = tabulate(rows)
+    if as_json:
+        typer.echo(json.dumps({"table": table, "runs": [r.__dict__ for r in rows]}))
+    else:
+        typer.echo(render(table))

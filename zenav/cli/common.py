@@ -1,0 +1,26 @@
+"""What every ``zenav`` command shares: loading maps and failing with one clear line."""
+
+from pathlib import Path
+from typing import NoReturn
+
+import typer
+
+from zenav.grid import OccupancyGrid
+from zenav.mapio import MapError, load_map
+
+EXIT_BAD_INPUT = 2
+EXIT_NO_PATH = 3
+
+
+def fail(message: str, code: int = EXIT_BAD_INPUT) -> NoReturn:
+    """Print ``zenav: message`` on stderr and exit with ``code``."""
+    typer.echo(f"zenav: {message}", err=True)
+    raise typer.Exit(code)
+
+
+def open_map(path: Path) -> OccupancyGrid:
+    """Load a map_server YAML or Moving AI ``.map``, turning a bad file into one line and exit 2."""
+    try:
+        return load_map(path)
+    except MapError as error:
+        fail(str(error))

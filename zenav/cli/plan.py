@@ -1,0 +1,118 @@
+"""``zenav plan``: one global plan on a map, as text, JSON or a Fig. 3 style plot."""
+
+import json
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from zenav.cli.common import EXIT_NO_PATH, fail, open_map
+from zenav.costmap import InflationParams, inflate
+from zenav.planning.astar import Heuristic, PlanStatus
+from zenav.planning.global_planner import GlobalPlannerParams, plan_path
+
+BAD_REQUEST = {
+    PlanStatus.START_OUTSIDE_MAP: (
+        "--start",
+        "is outside the map {extent}",
+        "pick a point inside it",
+    ),
+    PlanStatus.GOAL_OUTSIDE_MAP: (
+        "--goal",
+        "is outside the map {extent}",
+        "pick a point inside it",
+    ),
+    PlanStatus.START_OCCUPIED: (
+        "--start",
+        "is in an obstacle or within --robot-radius of one",
+        "move it into free space or lower --robot-radius",
+    ),
+    PlanStatus.GOAL_OCCUPIED: (
+        "--goal",
+        "is in an obstacle or within --robot-radius of one",
+        "move it, lower --robot-radius or allow --goal-tolerance",
+    ),
+}
+"""What to tell the user for each bad request: the option, the problem and the fix."""
+
+
+def plan(
+    map_path: Annotated[
+        Path, typer.Argument(metavar="MAP", help="map_server YAML or Moving AI .map")
+    ],
+    start: Annotated[tuple[float, float], typer.Option(help="start X Y (m; cells for .map)")],
+    goal: Annotated[tuple[float, float], typer.Option(help="goal X Y (m; cells for .map)")],
+    heuristic: Annotated[Heuristic, typer.Option(help="A* heuristic")] = Heuristic.OCTILE,
+    cost_weight: Annotated[
+        float, typer.Option(min=0.0, help="weight of the inflation cost per step (0: binary grid)")
+    ] = 0.0,
+    prune: Annotated[bool, typer.Option(help="keep only key nodes")] = True,
+    smooth: Annotated[bool, typer.Option(help="tangent-arc smoothing of every turn")] = True,
+    robot_radius: Annotated[
+        float | None, typer.Option(min=0.0, help="inscribed radius, m [0.22; 0 for .map]")
+    ] = None,
+    inflation_radius: Annotated[
+        float | None, typer.Option(min=0.0, help="inflation radius, m [0.55; 0 for .map]")
+    ] = None,
+    cost_scaling_factor: Annotated[float, typer.Option(min=0.0, help="inflation decay")] = 10.0,
+    unknown_lethal: Annotated[bool, typer.Option(help="treat unknown cells as obstacles")] = False,
+    goal_tolerance: Annotated[
+        float | None, typer.Option(min=0.0, help="use the nearest free cell within this distance")
+    ] = None,
+    min_turn_radius: Annotated[float, typer.Option(min=0.0, help="smallest arc radius, m")] = 0.0,
+    as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
+    plot: Annotated[Path | None, typer.Option(help="write a PNG plot here")] = None,
+) -> None:
+    """Plan a global path: A*, key nodes, then angle-bisector tangent-arc smoothing."""
+    grid = open_map(map_path)
+    # Moving AI maps are benchmarks for a point agent: no footprint unless one is asked for.
+    point_agent = map_path.suffix == ".map"
+    inflation = InflationParams(
+        robot_radius=robot_radius if robot_radius is not None else (0.0 if point_agent else 0.22),
+        inflation_radius=(
+            inflation_radius if inflation_radius is not None else (0.0 if point_agent else 0.55)
+        ),
+        cost_scaling_factor=cost_scaling_factor,
+        allow_unknown=not unknown_lethal,
+    )
+    params = GlobalPlannerParams(
+        heuristic=heuristic,
+        cost_weight=cost_weight,
+        prune=prune,
+        smooth=smooth,
+        goal_tolerance=goal_tolerance,
+        min_turn_radius=min_turn_radius,
+    )
+    costmap = inflate(grid, inflation)
+    result = plan_path(costmap, start, goal, params)
+
+    if plot is not None and result.ok:
+        from zenav.plotting import plot_global_plan
+
+        plot_global_plan(costmap, result, plot, title=map_path.name)
+    summary = result.summary()
+    if as_json:
+        typer.echo(json.dumps(summary))
+    elif result.ok:
+        typer.echo(
+            f"{result.status.value}: length {summary['length_m']:.3f} m, "
+            f"cost {summary['cost']:.3f}, "
+            f"{summary['expansions']} expansions in {summary['plan_time_ms']:.2f} ms, "
+            f"{len(result.key_nodes)} key nodes, {summary['turning_points']} turning points, "
+            f"min clearance {summary['min_clearance_m']:.3f} m"
+            + (
+                f"; goal moved to {result.goal[0]:.2f}, {result.goal[1]:.2f}"
+                if result.grid_plan.goal_adjusted
+                else ""
+            )
+            + (f"; plot: {plot}" if plot is not None else "")
+        )
+    if not result.ok:
+        request = BAD_REQUEST.get(result.status)
+        if request is None:
+            fail(f"{map_path}: {result.grid_plan.message}", EXIT_NO_PATH)
+        option, problem, fix = request
+        x, y = start if option == "--start" else goal
+        xmin, xmax, ymin, ymax = grid.extent
+        extent = f"(x in [{xmin:g}, {xmax:g}], y in [{ymin:g}, {ymax:g}])"
+        fail(f"{map_path}: {option}: ({x:g}, {y:g}) {problem.format(extent=extent)}; {fix}")

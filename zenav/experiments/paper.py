@@ -1,0 +1,247 @@
+"""Tables I-IV of the paper, rebuilt on zenav's shipped maps and scenarios.
+
+Every figure comes from one run of the same code paths as ``zenav plan`` and ``zenav sim``;
+where the paper's claim does not hold, the line says so with the measured figure. The paper's
+times are MATLAB wall-clock seconds; zenav's run times are simulated seconds (Tables II-IV) or
+median planning milliseconds (Table I), so only directions and ratios are compared.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+from zenav.costmap import InflationParams, inflate
+from zenav.experiments import table1
+from zenav.mapio import load_map
+from zenav.navigation.outcome import Outcome
+from zenav.planning.global_planner import plan_path
+from zenav.sim.runner import PlannerName, RunResult, RunSettings, run
+from zenav.sim.scenario import SimMode, load_scenario
+
+REPO = Path(__file__).resolve().parents[2]
+SCENARIOS = REPO / "scenarios" / "paper"
+GRID30 = REPO / "maps" / "grid30.yaml"
+GRID30_ROUTE = ((1.5, 1.5), (28.5, 28.5))
+
+
+@dataclass(frozen=True)
+class Claim:
+    """One claim of the paper and whether zenav's measurement supports it."""
+
+    text: str
+    holds: bool
+    measured: str
+    claimed: str
+
+    def render(self) -> str:
+        verdict = "holds" if self.holds else "does not hold"
+        return f"- {self.text}: **{verdict}** — measured {self.measured}; paper: {self.claimed}."
+
+
+def _run(name: str, planner: PlannerName, mode: SimMode | None = None) -> RunResult:
+    return run(load_scenario(SCENARIOS / name), RunSettings(planner=planner, mode=mode))
+
+
+def _length(result: RunResult) -> str:
+    return f"{result.path_length_m:.2f}" if result.outcome is Outcome.REACHED else "∞"
+
+
+def _row(label: str, result: RunResult, *extra: str) -> str:
+    time = f"{result.time_s:.2f}" if result.outcome is Outcome.REACHED else "∞"
+    cells = " | ".join(extra)
+    return f"| {label} | {result.outcome.value} | {_length(result)} | {time} | {cells} |"
+
+
+def _pct(new: float, old: float) -> float:
+    return 100.0 * (1.0 - new / old) if old else math.nan
+
+
+def table_i(repeats: int = 25) -> str:
+    """Table I on the 30 x 30 m grid (see :mod:`zenav.experiments.table1`)."""
+    costmap = inflate(load_map(GRID30), InflationParams(robot_radius=0.0, inflation_radius=0.0))
+    rows = table1.measure(costmap, *GRID30_ROUTE, repeats=repeats)
+    return "### Table I: A* against improved A*\n\n" + table1.render(rows)
+
+
+def table_ii() -> str:
+    """Table II: APF against IAPF in the paper's fixed-step mode (cycles), static and complex."""
+    lines = [
+        "### Table II: APF against improved APF (fixed-step point robot, step 0.1 m)\n",
+        "| experiment / algorithm | outcome | path length / m | time / s | cycles |",
+        "|---|---|---:|---:|---:|",
+    ]
+    runs = {}
+    for experiment, name in (
+        ("path planning", "table2_static.yaml"),
+        ("complex obstacles", "complex_obstacle.yaml"),
+    ):
+        for planner in (PlannerName.APF, PlannerName.IAPF):
+            result = _run(name, planner, SimMode.GEOMETRIC)
+            runs[experiment, planner] = result
+            cycles = str(result.cycles) if result.outcome is Outcome.REACHED else "∞"
+            lines.append(_row(f"{experiment}: {planner.value}", result, cycles))
+    apf, iapf = runs["path planning", PlannerName.APF], runs["path planning", PlannerName.IAPF]
+    c_apf = runs["complex obstacles", PlannerName.APF]
+    c_iapf = runs["complex obstacles", PlannerName.IAPF]
+    both = apf.outcome is Outcome.REACHED and iapf.outcome is Outcome.REACHED
+    claims = [
+        Claim(
+            "IAPF's path is shorter than APF's (static)",
+            both and iapf.path_length_m < apf.path_length_m,
+            f"{_length(apf)} -> {_length(iapf)} m",
+            "49.97 -> 48.00 m (-3.9 %)",
+        ),
+        Claim(
+            "IAPF needs fewer cycles than APF (static)",
+            both and iapf.cycles < apf.cycles,
+            f"{apf.cycles} -> {iapf.cycles} cycles" if both else "one of them did not arrive",
+            "447 -> 440 cycles",
+        ),
+        Claim(
+            "traditional APF fails with the goal among obstacles, IAPF reaches it",
+            c_apf.outcome is not Outcome.REACHED and c_iapf.outcome is Outcome.REACHED,
+            f"APF {c_apf.outcome.value}, IAPF {c_iapf.outcome.value} ({_length(c_iapf)} m)",
+            "APF ∞, IAPF 51.52 m",
+        ),
+    ]
+    return "\n".join([*lines, "", *(c.render() for c in claims)])
+
+
+def table_iii() -> str:
+    """Table III: A*, IAPF, DWA and the hybrid in the static environment."""
+    lines = [
+        "### Table III: static environment\n",
+        "| algorithm | outcome | path length / m | time / s | handles moving obstacles |",
+        "|---|---|---:|---:|---|",
+    ]
+    runs = {
+        p: _run("table3_static.yaml", p)
+        for p in (PlannerName.IAPF, PlannerName.DWA, PlannerName.HYBRID)
+    }
+    astar = run(
+        load_scenario(SCENARIOS / "table3_static.yaml"), RunSettings(planner=PlannerName.HYBRID)
+    )
+    astar_length = float(
+        sum(math.dist(a, b) for a, b in zip(astar.global_path, astar.global_path[1:], strict=False))
+    )
+    lines.append(
+        f"| A* (global path only) | planned | {astar_length:.2f} | "
+        f"{astar.plan_time_ms / 1e3:.4f} (planning) | no |"
+    )
+    for planner, result in runs.items():
+        lines.append(_row(planner.value, result, "yes"))
+    hybrid, iapf, dwa = runs[PlannerName.HYBRID], runs[PlannerName.IAPF], runs[PlannerName.DWA]
+    reached = [r for r in runs.values() if r.outcome is Outcome.REACHED]
+    claims = [
+        Claim(
+            "the hybrid's path is shorter than IAPF's and DWA's",
+            hybrid.outcome is Outcome.REACHED
+            and all(hybrid.path_length_m <= r.path_length_m for r in reached),
+            f"hybrid {_length(hybrid)}, IAPF {_length(iapf)}, DWA {_length(dwa)} m",
+            "hybrid 46.54, IAPF 48.00, DWA 48.86 m",
+        ),
+        Claim(
+            "the hybrid is faster than IAPF and DWA",
+            hybrid.outcome is Outcome.REACHED and all(hybrid.time_s <= r.time_s for r in reached),
+            f"hybrid {hybrid.time_s:.2f}, IAPF {iapf.time_s:.2f}, DWA {dwa.time_s:.2f} s simulated",
+            "hybrid 8.14, IAPF 10.43, DWA 28.21 s",
+        ),
+        Claim(
+            "the global A* path is the shortest",
+            all(astar_length <= r.path_length_m for r in reached),
+            f"A* {astar_length:.2f} m against the driven paths",
+            "A* 45.36 m",
+        ),
+    ]
+    return "\n".join([*lines, "", *(c.render() for c in claims)])
+
+
+def dynamic() -> str:
+    """Fig. 10: the dynamic tests; reached without collision is the paper's claim."""
+    lines = [
+        "### Fig. 10: moving obstacles\n",
+        "| scenario / algorithm | outcome | path length / m | time / s | min clearance / m "
+        "| tracker velocity error / m/s |",
+        "|---|---|---:|---:|---:|---:|",
+    ]
+    results = []
+    for name in ("fig10a_dynamic.yaml", "fig10b_dynamic.yaml"):
+        for planner in (PlannerName.HYBRID, PlannerName.ASTAR_DWA, PlannerName.APF):
+            result = _run(name, planner)
+            results.append((planner, result))
+            error = result.velocity_error_median
+            lines.append(
+                _row(
+                    f"{Path(name).stem}: {planner.value}",
+                    result,
+                    f"{result.min_clearance_m:.3f}",
+                    f"{error:.3f}" if error is not None else "-",
+                )
+            )
+    hybrids = [r for p, r in results if p is PlannerName.HYBRID]
+    claim = Claim(
+        "the hybrid avoids the moving obstacles and reaches the goal",
+        all(r.outcome is Outcome.REACHED and r.collisions == 0 for r in hybrids),
+        ", ".join(f"{r.scenario} {r.outcome.value}" for r in hybrids),
+        "reached without collision",
+    )
+    return "\n".join([*lines, "", claim.render()])
+
+
+def table_iv() -> str:
+    """Table IV: the 4.5 m room, A* + DWA (the traditional hybrid) against the hybrid.
+
+    The paper's "nodes" are the global path's nodes: all A* cells for the traditional hybrid,
+    the key nodes for the improved one.
+    """
+    scenario = load_scenario(SCENARIOS / "table4_room.yaml")
+    old = run(scenario, RunSettings(planner=PlannerName.ASTAR_DWA))
+    new = run(scenario, RunSettings(planner=PlannerName.HYBRID))
+    radius = scenario.robot.radius
+    costmap = inflate(scenario.load_map(), InflationParams(robot_radius=radius))
+    plan = plan_path(costmap, (scenario.start.x, scenario.start.y), scenario.goal)
+    cells, keys = len(plan.grid_plan.cells), len(plan.key_nodes)
+    lines = [
+        "### Table IV: the 4.5 m room\n",
+        "| algorithm | outcome | path length / m | time / s | global path nodes |",
+        "|---|---|---:|---:|---:|",
+        _row("A* + DWA", old, f"{cells} (A* cells)"),
+        _row("hybrid", new, f"{keys} (key nodes)"),
+    ]
+    both = old.outcome is Outcome.REACHED and new.outcome is Outcome.REACHED
+    claims = [
+        Claim(
+            "the hybrid's path is shorter than A* + DWA's",
+            both and new.path_length_m < old.path_length_m,
+            f"{_length(old)} -> {_length(new)} m "
+            f"({_pct(new.path_length_m, old.path_length_m):.1f} %)"
+            if both
+            else "not both reached",
+            "3.66 -> 3.24 m (-10.3 %)",
+        ),
+        Claim(
+            "the hybrid is faster than A* + DWA",
+            both and new.time_s < old.time_s,
+            f"{old.time_s:.2f} -> {new.time_s:.2f} s ({_pct(new.time_s, old.time_s):.1f} %)",
+            "54.42 -> 48.36 s (-12.5 %)",
+        ),
+        Claim(
+            "key-node pruning removes redundant nodes",
+            keys < cells,
+            f"{cells} -> {keys} nodes ({cells - keys} removed)",
+            "126 -> 92 (34 removed)",
+        ),
+    ]
+    return "\n".join([*lines, "", *(c.render() for c in claims)])
+
+
+TABLES: dict[str, Callable[[], str]] = {
+    "I": table_i,
+    "II": table_ii,
+    "III": table_iii,
+    "fig10": dynamic,
+    "IV": table_iv,
+}

@@ -1,0 +1,597 @@
+"""Artificial-potential-field local planners: traditional APF, improved APF (IAPF) and dynamic IAPF.
+
+One implementation, :class:`PotentialFieldPlanner`, whose flags select the terms (paper Section II):
+
+- :class:`ApfPlanner`: Khatib's attraction and repulsion ``1/2 k_rep (1/rho - 1/r)^2``;
+- :class:`IapfPlanner`: the goal-distance repulsion of Eq. 13-16;
+- :class:`DynamicIapfPlanner`: Eq. 13-16 plus the dynamic field of Eq. 17-25.
+
+Obstacle model. The robot is a disc of ``robot_radius``; ``rho`` is the distance from the robot
+centre to an obstacle minus the robot radius and ``safety_margin`` (minus the obstacle's radius for
+a tracked obstacle), clamped to ``rho_min``. Summing the repulsion of every lidar point (Eq. 11-12)
+would make a wall as strong as its number of returns, so each *obstacle* contributes once:
+
+1. Scan points within ``radius + obstacle_margin`` of a tracked obstacle belong to it and are
+   dropped; the tracked obstacle repels from its centre (and, in the dynamic field, by velocity).
+2. The remaining scan points, plus (when a :class:`~zenav.costmap.Costmap` is given) the centres
+   of the map's obstacle cells within reach, are binned by bearing around the robot, keeping the
+   nearest point per ``bearing_bin`` (what an ideal lidar sees, so a wall seen both by the scan and
+   in the map counts once). With a costmap, the points the map explains (within ``map_match`` of
+   an obstacle cell) and the others (unexpected obstacles) are handled apart from here on.
+3. In bearing order, consecutive points farther apart than ``cluster_gap`` start a new cluster
+   (an obstacle).
+4. Each cluster's point nearest to the robot is its representative. A cluster wider than
+   ``local_min_window`` of bearing (a room, a closed corridor) keeps one point per local range
+   minimum instead, so that both walls of a corridor repel.
+
+Deviations from the paper, all for a real robot on metre-scale indoor maps (the paper's gains were
+tuned on a 30 x 30 grid of 1 m cells and are kept as the defaults):
+
+- ``d_star``: Choset's goal-distance saturation (see :mod:`zenav.local.fields`). The attraction
+  (Eq. 9, 17) is conic beyond ``d_star`` and the Ge-Cui factor of Eq. 13-16 uses
+  ``min(rho_g, d_star)``, so a sub-goal 10 m away does not multiply the repulsion by 100.
+- ``safety_margin`` is added to the robot radius in ``rho`` (Eq. 10-16), so the field keeps the
+  robot that much off obstacles and the clamp ``rho_min`` acts before contact.
+- With a costmap (the hybrid) each obstacle has its own influence radius in place of ``r``
+  (Eq. 10-16, 19): with the paper's gains anything within about 1 m of the robot out-pushes the
+  attraction (Khatib's repulsion grows as 1/rho^2), so with ``r = 3`` a 1 m door turns the robot
+  back, an aisle between desks makes it zig-zag and a person walking 1 m beside it blocks a 3 m
+  corridor. Obstacles the static map explains repel within ``map_influence`` only: the global
+  route already keeps clear of them, so they are a safety band. Any other obstacle (unmapped scan
+  points, tracked obstacles) repels within ``min(r, obstacle_band + time_headway * c)``, ``c``
+  the speed at which the robot closes in on it (relative velocity toward it, >= 0): what the
+  robot is about to run into is felt early, what it passes or leaves behind only up close.
+  A tracked obstacle also repels (Eq. 14-16, within ``obstacle_band``) from the nearest point
+  of the lane it will sweep within ``prediction_horizon`` at constant velocity: a robot ahead of
+  it in its lane is pushed sideways out of the lane (toward the goal's side) instead of fleeing
+  along it, and one about to cross the lane waits for it to pass. Its velocity repulsion
+  (Eq. 25) keeps the current position and the closing-speed radius.
+  Without a costmap (the standalone baselines) every obstacle has the paper's ``r``.
+- The control mode caps the speed by the free distance ahead (below).
+
+Output. ``direction`` is the unit total force (the paper's geometric mode moves ``step`` along it
+per cycle). ``cmd_vel`` steers a differential-drive robot toward it: ``omega = k_heading * err``
+and ``v = max_speed * max(0, cos err)``, scaled by ``rho_g / slowdown_radius`` near the final goal,
+capped at ``sqrt(corner_speed^2 + 2 max_accel rho_g)`` toward a sub-goal (a key node is a turn)
+and at ``sqrt(2 max_accel d)``, where ``d`` is how far the robot disc (radius plus
+``safety_margin``) can drive straight ahead before it touches a scan point or a tracked obstacle
+(Fox et al.'s admissible velocity: it can always stop in time). Both are clamped to the speed
+limits and to the acceleration limits over one ``control_period``. Within ``goal_tolerance`` of the
+goal the command is zero. The planners are stateless and deterministic.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numba
+import numpy as np
+import numpy.typing as npt
+
+from zenav.costmap import Costmap
+from zenav.local import fields
+from zenav.local.fields import FloatArray
+from zenav.local.types import LocalCommand, Observation, TrackedObstacle, Twist2D
+
+
+@dataclass(frozen=True)
+class ApfParams:
+    """Potential-field parameters: the paper's names and dynamic-test defaults, plus control gains.
+
+    Force units are arbitrary (only directions and ratios matter); lengths in m, angles in rad.
+    """
+
+    # The field (paper Section II).
+    k_att: float = 3.0  # attraction gain
+    k_rep: float = 5.0  # repulsive gain
+    k_v: float = 3.0  # velocity gain of the dynamic attraction (Eq. 17)
+    r: float = 3.0  # influence ("detection") radius, m
+    p: float = 2.0  # goal-distance exponent (Eq. 13, 17); >= 1 keeps forces finite at the goal
+    step: float = 0.1  # geometric mode: distance moved along ``direction`` per cycle, m
+    d_star: float = 2.0  # goal-distance saturation (Choset): conic attraction beyond it, m
+    # The obstacle model.
+    robot_radius: float = 0.22  # subtracted from every obstacle distance, m
+    safety_margin: float = 0.05  # also subtracted: the clearance the field keeps, m
+    rho_min: float = 0.01  # clamp on the surface distance rho, m
+    cluster_gap: float = 0.3  # consecutive points farther apart start a new obstacle, m
+    bearing_bin: float = math.radians(1.0)  # nearest point kept per bearing bin, rad
+    local_min_window: float = math.radians(30.0)  # bearing window of a local range minimum, rad
+    obstacle_margin: float = 0.1  # scan points this close to a tracked obstacle belong to it, m
+    map_match: float = 0.1  # with a costmap: scan points this close to an obstacle cell are mapped
+    map_influence: float = 0.05  # with a costmap: influence radius of mapped obstacles, m
+    obstacle_band: float = 0.3  # with a costmap: influence radius of other obstacles at rest, m
+    time_headway: float = 1.0  # with a costmap: influence grows by closing speed times this, s
+    prediction_horizon: float = 2.0  # with a costmap: tracked obstacles' lanes this long, s
+    # The control mode (differential drive).
+    goal_tolerance: float = 0.1  # zero command within this distance of the goal, m
+    k_heading: float = 1.5  # yaw-rate gain on the heading error, 1/s
+    max_speed: float = 0.5  # m/s
+    max_yaw_rate: float = 1.5  # rad/s
+    max_accel: float = 1.0  # m/s^2
+    max_yaw_accel: float = 3.0  # rad/s^2
+    control_period: float = 0.1  # the acceleration limits apply over this period, s
+    slowdown_radius: float = 1.0  # full speed beyond this distance from the final goal, m
+    corner_speed: float = 0.3  # speed the robot brakes to as it reaches a sub-goal (a turn), m/s
+
+    def __post_init__(self) -> None:
+        positive = (
+            "k_att", "k_rep", "r", "step", "d_star", "rho_min", "cluster_gap", "bearing_bin",
+            "local_min_window", "goal_tolerance", "k_heading", "max_speed", "max_yaw_rate",
+            "max_accel", "max_yaw_accel", "control_period", "slowdown_radius", "corner_speed",
+        )  # fmt: skip
+        for name in positive:
+            if not getattr(self, name) > 0.0:
+                raise ValueError(f"ApfParams.{name} must be > 0, got {getattr(self, name)}")
+        for name in (
+            "k_v", "robot_radius", "safety_margin", "obstacle_margin", "map_match", "map_influence",
+            "obstacle_band", "time_headway", "prediction_horizon",
+        ):  # fmt: skip
+            if getattr(self, name) < 0.0:
+                raise ValueError(f"ApfParams.{name} must be >= 0, got {getattr(self, name)}")
+        if self.p < 1.0:
+            raise ValueError(f"ApfParams.p must be >= 1 (finite forces at the goal), got {self.p}")
+
+    @property
+    def body_radius(self) -> float:
+        """The radius subtracted from obstacle distances: robot radius plus safety margin."""
+        return self.robot_radius + self.safety_margin
+
+
+@dataclass(frozen=True, eq=False)
+class FieldForces:
+    """The field at the robot: attraction and repulsion (each including its velocity term), (2,)."""
+
+    attraction: FloatArray
+    repulsion: FloatArray
+
+    @property
+    def total(self) -> FloatArray:
+        """``F_total = F_att + sum F_rep`` (Eq. 12)."""
+        return self.attraction + self.repulsion
+
+
+def _tracked_arrays(
+    obstacles: tuple[TrackedObstacle, ...],
+) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """Centres (k, 2), velocities (k, 2) and radii (k,) of tracked obstacles."""
+    k = len(obstacles)
+    centres, velocities, radii = np.empty((k, 2)), np.empty((k, 2)), np.empty(k)
+    for i, o in enumerate(obstacles):
+        centres[i], velocities[i], radii[i] = o.position, o.velocity, o.radius
+    return centres, velocities, radii
+
+
+@numba.njit(cache=True)
+def _untracked_near(
+    points: FloatArray, x: float, y: float, reach: float, centres: FloatArray, covers: FloatArray
+) -> FloatArray:
+    """Points within ``reach`` of ``(x, y)`` and outside every disc ``(centres, covers)``."""
+    keep = np.zeros(points.shape[0], dtype=np.bool_)
+    for i in range(points.shape[0]):
+        px, py = points[i, 0], points[i, 1]
+        if (px - x) ** 2 + (py - y) ** 2 > reach * reach:
+            continue
+        keep[i] = True
+        for k in range(centres.shape[0]):
+            if (px - centres[k, 0]) ** 2 + (py - centres[k, 1]) ** 2 <= covers[k] * covers[k]:
+                keep[i] = False
+                break
+    return points[keep]
+
+
+def untracked_points(
+    points: npt.ArrayLike,
+    obstacles: tuple[TrackedObstacle, ...],
+    margin: float,
+    centre: tuple[float, float] = (0.0, 0.0),
+    reach: float = math.inf,
+) -> FloatArray:
+    """Scan points within ``reach`` of ``centre``, not within ``radius + margin`` of any tracked
+    obstacle's centre."""
+    xy = np.ascontiguousarray(points, dtype=np.float64).reshape(-1, 2)
+    centres, _, radii = _tracked_arrays(obstacles)
+    return _untracked_near(xy, centre[0], centre[1], reach, centres, radii + margin)
+
+
+def map_obstacle_points(
+    costmap: Costmap, obstacle_mask: npt.NDArray[np.bool_], centre: FloatArray, radius: float
+) -> FloatArray:
+    """Centres (n, 2) of the map's obstacle cells within ``radius`` of ``centre``."""
+    grid = costmap.grid
+    lo = grid.world_to_cells(centre - radius)[0]
+    hi = grid.world_to_cells(centre + radius)[0] + 1
+    r0, c0 = max(int(lo[0]), 0), max(int(lo[1]), 0)
+    r1, c1 = min(int(hi[0]), grid.height), min(int(hi[1]), grid.width)
+    if r0 >= r1 or c0 >= c1:
+        return np.empty((0, 2))
+    rows, cols = np.nonzero(obstacle_mask[r0:r1, c0:c1])
+    xy = grid.cells_to_world(np.column_stack((rows + r0, cols + c0)))
+    return xy[np.hypot(xy[:, 0] - centre[0], xy[:, 1] - centre[1]) <= radius]
+
+
+@numba.njit(cache=True)
+def _mapped(
+    points: FloatArray, clearance: FloatArray, x0: float, y0: float, res: float, match: float
+) -> npt.NDArray[np.bool_]:
+    """Points whose cell lies within ``match`` of an obstacle cell (``clearance`` field, m)."""
+    out = np.zeros(points.shape[0], dtype=np.bool_)
+    for i in range(points.shape[0]):
+        row = int(math.floor((points[i, 1] - y0) / res))
+        col = int(math.floor((points[i, 0] - x0) / res))
+        if 0 <= row < clearance.shape[0] and 0 <= col < clearance.shape[1]:
+            out[i] = clearance[row, col] <= match
+    return out
+
+
+@numba.njit(cache=True)
+def closing_influence(
+    x: float,
+    y: float,
+    vx: float,
+    vy: float,
+    points: FloatArray,
+    velocities: FloatArray,
+    band: float,
+    headway: float,
+    cap: float,
+) -> FloatArray:
+    """Per-obstacle influence radius ``min(cap, band + headway * c)`` (n,), ``c`` the closing
+    speed: the relative velocity ``v - v_obs`` along robot -> obstacle, or 0 when receding."""
+    out = np.empty(points.shape[0])
+    for i in range(points.shape[0]):
+        dx, dy = points[i, 0] - x, points[i, 1] - y
+        d = math.sqrt(dx * dx + dy * dy)
+        closing = 0.0
+        if d > 0.0:
+            closing = ((vx - velocities[i, 0]) * dx + (vy - velocities[i, 1]) * dy) / d
+        out[i] = min(cap, band + headway * max(closing, 0.0))
+    return out
+
+
+@numba.njit(cache=True)
+def sweep_points(
+    x: float,
+    y: float,
+    gx: float,
+    gy: float,
+    centres: FloatArray,
+    velocities: FloatArray,
+    horizon: float,
+) -> FloatArray:
+    """For each obstacle, the point of its predicted sweep ``p + v_obs t``, ``0 <= t <=
+    horizon``, nearest to the robot (k, 2), as the source of a repulsion out of its lane.
+
+    A robot (nearly) on the lane's centre line gets a source just across the line from it, on
+    the side away from the goal, so that the push out of the lane is sideways, toward the goal's
+    side, rather than along the lane.
+    """
+    out = np.empty_like(centres)
+    for i in range(centres.shape[0]):
+        px, py = centres[i, 0], centres[i, 1]
+        ux, uy = velocities[i, 0] * horizon, velocities[i, 1] * horizon
+        length2 = ux * ux + uy * uy
+        t = 0.0 if length2 == 0.0 else min(max(((x - px) * ux + (y - py) * uy) / length2, 0.0), 1.0)
+        qx, qy = px + t * ux, py + t * uy
+        if 0.0 < t < 1.0 and math.hypot(x - qx, y - qy) < 1e-3:
+            nx, ny = -uy, ux  # a normal of the lane, toward the goal's side
+            if nx * (gx - x) + ny * (gy - y) < 0.0:
+                nx, ny = -nx, -ny
+            norm = math.sqrt(length2)
+            qx, qy = x - 1e-3 * nx / norm, y - 1e-3 * ny / norm
+        out[i, 0], out[i, 1] = qx, qy
+    return out
+
+
+@numba.njit(cache=True)
+def _representatives(
+    points: FloatArray, cx: float, cy: float, gap: float, bearing_bin: float, window: float
+) -> FloatArray:
+    """Steps 2-4 of the obstacle model (see :func:`cluster_representatives`)."""
+    n_bins = math.ceil(2.0 * math.pi / bearing_bin)
+    best = np.full(n_bins, np.inf)
+    index = np.full(n_bins, -1)
+    for i in range(points.shape[0]):
+        dx, dy = points[i, 0] - cx, points[i, 1] - cy
+        d = math.sqrt(dx * dx + dy * dy)
+        b = int(math.floor((math.atan2(dy, dx) + math.pi) / bearing_bin)) % n_bins
+        if d < best[b]:
+            best[b], index[b] = d, i
+    bins = np.flatnonzero(index >= 0)
+    m = bins.size
+    if m == 0:
+        return np.empty((0, 2))
+    kept = points[index[bins]]
+    label = np.zeros(m, dtype=np.int64)
+    for j in range(1, m):
+        step = math.hypot(kept[j, 0] - kept[j - 1, 0], kept[j, 1] - kept[j - 1, 1])
+        label[j] = label[j - 1] + (1 if step > gap else 0)
+    if math.hypot(kept[0, 0] - kept[m - 1, 0], kept[0, 1] - kept[m - 1, 1]) <= gap:
+        last = label[m - 1]
+        for j in range(m):
+            if label[j] == last:
+                label[j] = 0  # the last and first points are one obstacle
+    label_of = np.full(n_bins, -1)
+    label_of[bins] = label
+    half = min(max(1, round(0.5 * window / bearing_bin)), (n_bins - 1) // 2)
+    winner = np.ones(m, dtype=np.bool_)
+    for j in range(m):
+        b, mine = bins[j], best[bins[j]]
+        for offset in range(-half, half + 1):
+            rival = (b + offset) % n_bins
+            if offset == 0 or label_of[rival] != label[j]:
+                continue
+            if best[rival] < mine or (best[rival] == mine and rival < b):
+                winner[j] = False
+                break
+    return kept[winner]
+
+
+def cluster_representatives(
+    points: npt.ArrayLike,
+    centre: npt.ArrayLike,
+    gap: float,
+    bearing_bin: float,
+    window: float,
+) -> FloatArray:
+    """One point per obstacle (steps 2-4 above): the nearest point of each cluster.
+
+    A point represents its cluster's obstacle when no point of the same cluster within
+    ``window / 2`` of bearing is nearer (ties go to the lower bin). A cluster narrower than half
+    the window thus keeps exactly its nearest point; a wider one (a room, a corridor) keeps one
+    per local range minimum, i.e. one per wall facing the robot. Bearing order is kept.
+    """
+    xy = np.ascontiguousarray(points, dtype=np.float64).reshape(-1, 2)
+    cx, cy = np.asarray(centre, dtype=np.float64)
+    return _representatives(xy, float(cx), float(cy), gap, bearing_bin, window)
+
+
+@numba.njit(cache=True)
+def free_distance_ahead(
+    points: FloatArray,
+    x: float,
+    y: float,
+    yaw: float,
+    radius: float,
+    centres: FloatArray,
+    radii: FloatArray,
+) -> float:
+    """How far a disc of ``radius`` at ``(x, y)`` can move along ``yaw`` before touching a point
+    or a disc ``(centres, radii)``: 0 when one is already inside it ahead, ``inf`` when none."""
+    c, s = math.cos(yaw), math.sin(yaw)
+    best = np.inf
+    for i in range(points.shape[0] + centres.shape[0]):
+        if i < points.shape[0]:
+            px, py, reach = points[i, 0], points[i, 1], radius
+        else:
+            k = i - points.shape[0]
+            px, py, reach = centres[k, 0], centres[k, 1], radius + radii[k]
+        ahead = (px - x) * c + (py - y) * s
+        side = -(px - x) * s + (py - y) * c
+        if ahead <= 0.0 or abs(side) >= reach:
+            continue
+        best = min(best, max(ahead - math.sqrt(reach * reach - side * side), 0.0))
+    return best
+
+
+def velocity_window(
+    current: float, low: float, high: float, accel: float, dt: float
+) -> tuple[float, float]:
+    """The reachable range ``[current -+ accel dt]`` within ``[low, high]`` (Fox et al.'s window).
+
+    A current value outside the limits yields the single nearest limit, so a command drawn from the
+    window never exceeds them.
+    """
+    lo, hi = max(low, current - accel * dt), min(high, current + accel * dt)
+    if lo > hi:
+        lo = hi = min(max(current, low), high)
+    return lo, hi
+
+
+def _velocity(obs: Observation) -> tuple[float, float]:
+    """The robot's map-frame velocity (forward speed along the heading)."""
+    return obs.twist.v * math.cos(obs.pose.yaw), obs.twist.v * math.sin(obs.pose.yaw)
+
+
+def _wrap(angle: float) -> float:
+    return (angle + math.pi) % (2.0 * math.pi) - math.pi
+
+
+class PotentialFieldPlanner:
+    """The APF family as one :class:`~zenav.local.types.LocalPlanner`; flags select the terms.
+
+    ``improved_repulsion`` uses Eq. 13-16 instead of Khatib's repulsion; ``dynamic_field`` adds
+    Eq. 17-25 (attraction ``1/2 k_att rho_g^p + 1/2 k_v |v - v_goal|^p``, see
+    :meth:`goal_velocity`, and ``-k_rep e`` from each tracked obstacle being approached). Without the
+    dynamic field the attraction is Khatib's quadratic one. ``costmap`` adds the static map's
+    obstacle cells (lethal, or unknown when the costmap does not allow unknown) to the scan.
+    """
+
+    def __init__(
+        self,
+        params: ApfParams | None = None,
+        costmap: Costmap | None = None,
+        *,
+        improved_repulsion: bool,
+        dynamic_field: bool,
+    ) -> None:
+        self.params = params or ApfParams()
+        self.costmap = costmap
+        self.improved_repulsion = improved_repulsion
+        self.dynamic_field = dynamic_field
+        self._obstacle_mask = None if costmap is None else costmap.clearance <= 0.0
+        self._attraction_exponent = self.params.p if dynamic_field else 2.0
+
+    def reset(self) -> None:
+        """Nothing to forget: the planner is stateless."""
+
+    def _untracked(self, obs: Observation) -> FloatArray:
+        """Scan points within the influence radius that no tracked obstacle explains."""
+        prm = self.params
+        return untracked_points(
+            obs.scan_points, obs.obstacles, prm.obstacle_margin, (obs.pose.x, obs.pose.y),
+            prm.r + prm.body_radius,
+        )  # fmt: skip
+
+    def static_obstacles(
+        self, obs: Observation, untracked: FloatArray | None = None
+    ) -> tuple[FloatArray, FloatArray]:
+        """The representative static obstacle points (k, 2) and their influence radii (k,)."""
+        prm = self.params
+        points = self._untracked(obs) if untracked is None else untracked
+        x, y = obs.pose.x, obs.pose.y
+        if self.costmap is None or self._obstacle_mask is None:
+            reps = self._representatives(points, x, y)
+            return reps, np.full(reps.shape[0], prm.r)
+        grid = self.costmap.grid
+        ox, oy, _ = grid.origin
+        mapped = _mapped(points, self.costmap.clearance, ox, oy, grid.resolution, prm.map_match)
+        reach = prm.map_influence + prm.body_radius
+        cells = map_obstacle_points(self.costmap, self._obstacle_mask, np.array([x, y]), reach)
+        walls = self._representatives(np.concatenate((points[mapped], cells)), x, y, reach)
+        others = self._representatives(points[~mapped], x, y)
+        vx, vy = _velocity(obs)
+        influence = closing_influence(
+            x, y, vx, vy, others, np.zeros_like(others), prm.obstacle_band, prm.time_headway, prm.r
+        )
+        radii = np.concatenate((np.full(walls.shape[0], prm.map_influence), influence))
+        return np.concatenate((walls, others)), radii
+
+    def _representatives(
+        self, points: FloatArray, x: float, y: float, reach: float = math.inf
+    ) -> FloatArray:
+        prm = self.params
+        if reach < math.inf:
+            near = (points[:, 0] - x) ** 2 + (points[:, 1] - y) ** 2 <= reach * reach
+            points = points[near]
+        return _representatives(
+            points, x, y, prm.cluster_gap, prm.bearing_bin, prm.local_min_window
+        )
+
+    def forces(self, obs: Observation, untracked: FloatArray | None = None) -> FieldForces:
+        """Attraction and summed repulsion at the robot (Eq. 12)."""
+        prm = self.params
+        x, y = obs.pose.x, obs.pose.y
+        gx, gy = float(obs.goal[0]), float(obs.goal[1])
+        static, influence = self.static_obstacles(obs, untracked)
+        tracked, tracked_velocity, tracked_radius = _tracked_arrays(obs.obstacles)
+        tracked_radius += prm.body_radius
+        vx, vy = _velocity(obs)
+        tracked_influence = (
+            np.full(tracked.shape[0], prm.r)
+            if self.costmap is None
+            else closing_influence(
+                x, y, vx, vy, tracked, tracked_velocity, prm.obstacle_band, prm.time_headway, prm.r
+            )
+        )
+        sources, source_radius, source_influence = tracked, tracked_radius, tracked_influence
+        if self.costmap is not None:  # a moving obstacle also repels from its predicted lane
+            ahead = sweep_points(
+                x, y, gx, gy, tracked, tracked_velocity, prm.prediction_horizon
+            )
+            sources = np.concatenate((tracked, ahead))
+            source_radius = np.concatenate((tracked_radius, tracked_radius))
+            band = np.full(tracked.shape[0], min(prm.r, prm.obstacle_band))
+            source_influence = np.concatenate((tracked_influence, band))
+        points = np.concatenate((static, sources))
+        radius = np.concatenate((np.full(static.shape[0], prm.body_radius), source_radius))
+        influence = np.concatenate((influence, source_influence))
+
+        attraction = fields.attractive_force(
+            (x, y), (gx, gy), prm.k_att, self._attraction_exponent, prm.d_star
+        )
+        rep1, rep2 = fields.repulsion_components(
+            x, y, points, radius, influence, gx, gy, prm.k_rep, prm.p, prm.d_star, prm.rho_min,
+            self.improved_repulsion,
+        )  # fmt: skip
+        repulsion = rep1.sum(axis=0) + rep2.sum(axis=0)
+        if self.dynamic_field:
+            attraction = attraction + fields.velocity_attractive_force(
+                (vx, vy), self.goal_velocity(obs), prm.k_v, prm.p
+            )
+            if len(obs.obstacles):
+                repulsion = repulsion + fields.velocity_repulsive_force(
+                    (x, y), (vx, vy), tracked, tracked_velocity, prm.k_rep, tracked_influence,
+                    tracked_radius, prm.rho_min,
+                )  # fmt: skip
+        return FieldForces(attraction=attraction, repulsion=repulsion)
+
+    def goal_velocity(self, obs: Observation) -> tuple[float, float]:
+        """Eq. 17's ``v_goal``: the velocity the robot should have, toward the (sub-)goal.
+
+        The paper's static goal has ``v_goal = 0``, which brakes the robot everywhere (``k_v v``
+        out-pulls the attraction below ``k_v v / k_att`` of the goal) and at every key node. Here
+        a sub-goal is passed through at ``max_speed``, and the final goal is approached with the
+        braking profile ``min(max_speed, sqrt(2 max_accel rho_g))``, which is 0 at the goal.
+        """
+        prm = self.params
+        dx, dy = obs.goal[0] - obs.pose.x, obs.goal[1] - obs.pose.y
+        rho_g = math.hypot(dx, dy)
+        if rho_g == 0.0:
+            return 0.0, 0.0
+        speed = prm.max_speed
+        if obs.final_goal:
+            speed = min(speed, math.sqrt(2.0 * prm.max_accel * rho_g))
+        return speed * dx / rho_g, speed * dy / rho_g
+
+    def compute(self, obs: Observation) -> LocalCommand:
+        """Unit force direction and the differential-drive command that follows it."""
+        prm = self.params
+        rho_g = math.hypot(obs.goal[0] - obs.pose.x, obs.goal[1] - obs.pose.y)
+        if rho_g <= prm.goal_tolerance:
+            return LocalCommand(cmd_vel=Twist2D(0.0, 0.0), direction=(0.0, 0.0))
+        untracked = self._untracked(obs)
+        force = self.forces(obs, untracked).total
+        magnitude = math.hypot(float(force[0]), float(force[1]))
+        if not magnitude > 0.0:
+            return LocalCommand(cmd_vel=self._limit(0.0, 0.0, obs.twist), direction=(0.0, 0.0))
+        direction = (float(force[0] / magnitude), float(force[1] / magnitude))
+        return LocalCommand(cmd_vel=self._follow(direction, rho_g, untracked, obs), direction=direction)
+
+    def _follow(
+        self, direction: tuple[float, float], rho_g: float, untracked: FloatArray, obs: Observation
+    ) -> Twist2D:
+        """Turn toward ``direction``; drive forward as far as aligned and as the way ahead is free."""
+        prm = self.params
+        err = _wrap(math.atan2(direction[1], direction[0]) - obs.pose.yaw)
+        speed = prm.max_speed * max(0.0, math.cos(err))
+        if obs.final_goal:
+            speed *= min(1.0, rho_g / prm.slowdown_radius)
+        else:  # a sub-goal is a turning point: arrive slowly enough to turn there
+            speed = min(speed, math.sqrt(prm.corner_speed**2 + 2.0 * prm.max_accel * rho_g))
+        centres, _, radii = _tracked_arrays(obs.obstacles)
+        free = free_distance_ahead(
+            untracked, obs.pose.x, obs.pose.y, obs.pose.yaw, prm.body_radius, centres, radii
+        )
+        speed = min(speed, math.sqrt(2.0 * prm.max_accel * free))
+        return self._limit(speed, prm.k_heading * err, obs.twist)
+
+    def _limit(self, v: float, omega: float, twist: Twist2D) -> Twist2D:
+        prm = self.params
+        dt = prm.control_period
+        v_lo, v_hi = velocity_window(twist.v, 0.0, prm.max_speed, prm.max_accel, dt)
+        w_lo, w_hi = velocity_window(
+            twist.omega, -prm.max_yaw_rate, prm.max_yaw_rate, prm.max_yaw_accel, dt
+        )
+        return Twist2D(v=min(max(v, v_lo), v_hi), omega=min(max(omega, w_lo), w_hi))
+
+
+class ApfPlanner(PotentialFieldPlanner):
+    """Traditional APF: Khatib's attraction and repulsion (Section II.A)."""
+
+    def __init__(self, params: ApfParams | None = None, costmap: Costmap | None = None) -> None:
+        super().__init__(params, costmap, improved_repulsion=False, dynamic_field=False)
+
+
+class IapfPlanner(PotentialFieldPlanner):
+    """Improved APF: the goal-distance repulsion of Eq. 13-16 (Section II.B.1)."""
+
+    def __init__(self, params: ApfParams | None = None, costmap: Costmap | None = None) -> None:
+        super().__init__(params, costmap, improved_repulsion=True, dynamic_field=False)
+
+
+class DynamicIapfPlanner(PotentialFieldPlanner):
+    """Improved APF plus the dynamic field of Eq. 17-25 (Section II.B.2)."""
+
+    def __init__(self, params: ApfParams | None = None, costmap: Costmap | None = None) -> None:
+        super().__init__(params, costmap, improved_repulsion=True, dynamic_field=True)

@@ -1,0 +1,21 @@
+"""Navigation: the hybrid navigator's decisions (sub-goals, stall escapes, replanning, outcome)."""
+
+from zenav.navigation.navigator import Navigator, NavigatorParams, NavigatorStep
+from zenav.navigation.outcome import Event, Outcome
+from zenav.navigation.progress import ProgressMonitor, ProgressParams, ProgressStatus
+from zenav.navigation.subgoals import SubGoal, SubGoalKind, SubGoalParams, SubGoalQueue
+
+__all__ = [
+    "Event",
+    "Navigator",
+    "NavigatorParams",
+    "NavigatorStep",
+    "Outcome",
+    "ProgressMonitor",
+    "ProgressParams",
+    "ProgressStatus",
+    "SubGoal",
+    "SubGoalKind",
+    "SubGoalParams",
+    "SubGoalQueue",
+]

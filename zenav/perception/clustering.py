@@ -1,0 +1,289 @@
+"""Moving-obstacle detection in a lidar scan: drop what the static map explains, cluster the rest.
+
+The dynamic potential field of Section II needs obstacle positions and velocities, which a real
+robot must estimate from successive scans. This module is the per-scan half: it selects the scan
+points that no occupied cell of the static map explains, groups them by Euclidean single linkage
+and fits each group a circle as seen from the sensor (centre, radius). The tracker
+(:mod:`zenav.perception.tracking`) associates those circles over time. The per-point loops are
+small numba kernels: a 720-beam scan costs tens of microseconds.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import numba
+import numpy as np
+import numpy.typing as npt
+from scipy.ndimage import distance_transform_edt
+
+from zenav.grid import OccupancyGrid
+
+FloatArray = npt.NDArray[np.float64]
+IntArray = npt.NDArray[np.int64]
+
+MAX_HALF_ANGLE = float(np.deg2rad(80.0))
+"""Cap on a cluster's angular half-width: beyond it the sensor is (nearly) inside the circle."""
+
+
+class StaticMapFilter:
+    """Tells scan points explained by the static map from unexplained (possibly moving) ones.
+
+    A point is *static* when its cell lies within ``tolerance_cells`` of an occupied cell of the
+    map. The Euclidean distance field to the occupied cells is computed once, in the constructor,
+    so each scan costs one lookup per point. Unknown cells count as not occupied (a person standing
+    in unexplored space is not explained by the map), and points outside the map are unexplained.
+    """
+
+    def __init__(
+        self, grid: OccupancyGrid, tolerance_cells: float = 2.0, occupied_threshold: int = 65
+    ) -> None:
+        if tolerance_cells < 0.0:
+            raise ValueError(f"tolerance_cells must be >= 0, got {tolerance_cells}")
+        occupied = grid.occupied(occupied_threshold)
+        self.grid = grid
+        self.tolerance_cells = tolerance_cells
+        self.distance_cells: FloatArray = (
+            distance_transform_edt(~occupied).astype(np.float64)
+            if occupied.any()
+            else np.full(occupied.shape, np.inf)
+        )
+        """Distance (in cells, centre to centre) from each cell to the nearest occupied cell."""
+
+    def dynamic_mask(self, points: npt.ArrayLike) -> npt.NDArray[np.bool_]:
+        """``True`` for the points ``(n, 2)`` that the static map does not explain."""
+        xy = np.ascontiguousarray(points, dtype=np.float64).reshape(-1, 2)
+        x0, y0, _ = self.grid.origin
+        return _unexplained(
+            xy, self.distance_cells, x0, y0, self.grid.resolution, self.tolerance_cells
+        )
+
+
+@numba.njit(cache=True)
+def _unexplained(
+    points: FloatArray, distance: FloatArray, x0: float, y0: float, res: float, tol: float
+) -> npt.NDArray[np.bool_]:
+    """Points outside the grid or in a cell farther than ``tol`` cells from an occupied one."""
+    out = np.ones(points.shape[0], dtype=np.bool_)
+    for i in range(points.shape[0]):
+        row = int(np.floor((points[i, 1] - y0) / res))
+        col = int(np.floor((points[i, 0] - x0) / res))
+        if 0 <= row < distance.shape[0] and 0 <= col < distance.shape[1]:
+            out[i] = distance[row, col] > tol
+    return out
+
+
+@dataclass(frozen=True)
+class ClusterParams:
+    """Clustering of the unexplained scan points.
+
+    ``link_distance`` (m): two points closer than this belong to the same cluster (single linkage).
+    ``min_points``: smaller clusters are dropped as noise.
+    ``max_radius`` (m): clusters fitted a larger circle are dropped (unmapped walls, furniture).
+    """
+
+    link_distance: float = 0.3
+    min_points: int = 3
+    max_radius: float = 1.0
+
+
+@dataclass(frozen=True, eq=False)
+class ScanClusters:
+    """The clusters found in one scan, as parallel arrays ordered by their first point's index.
+
+    ``centroids`` is the plain mean of each cluster's points, biased toward the sensor;
+    ``centres`` and ``radii`` describe the circle fitted from the sensor's point of view, which
+    removes that bias (:func:`arc_centroid_offset`). ``labels`` gives each input point's cluster
+    index, ``-1`` for points that are static or in a dropped cluster.
+    """
+
+    centroids: FloatArray
+    centres: FloatArray
+    radii: FloatArray
+    counts: IntArray
+    labels: IntArray
+
+    def __len__(self) -> int:
+        return int(self.counts.size)
+
+
+@numba.njit(cache=True)
+def arc_centroid_offset(sin_half_angle: float) -> float:
+    """Distance from a circle's centre to the centroid of its scan points, over the centre's range.
+
+    A circle of radius R whose centre lies at range d subtends the half-angle b, sin(b) = R / d.
+    Beams spread evenly in bearing over [-b, b] hit the near side at range
+    d cos(t) - sqrt(R^2 - d^2 sin(t)^2); averaging the hit points gives the centroid at range
+    d - d g(s) with g(s) = (1 - s sqrt(1 - s^2) / b) / 2 + pi s^2 / (4 b), s = sin(b).
+    For a distant circle g(s) d tends to R pi / 4: the centroid is biased toward the sensor.
+    """
+    s = min(max(sin_half_angle, 1e-9), 1.0)
+    b = np.arcsin(s)
+    return 0.5 * (1.0 - s * np.sqrt(1.0 - s * s) / b) + np.pi * s * s / (4.0 * b)
+
+
+def single_linkage_labels(points: npt.ArrayLike, link_distance: float) -> IntArray:
+    """Euclidean single-linkage cluster labels, numbered in order of each cluster's first point.
+
+    Consecutive points closer than ``link_distance`` are chained into segments first (beam order
+    makes that the whole job for most scans); segments are then merged whenever any two of their
+    points are closer than ``link_distance``. The result is exact for any point order, including
+    an object split at the scan's wrap-around or by a dropped beam.
+    """
+    xy = np.ascontiguousarray(points, dtype=np.float64).reshape(-1, 2)
+    return _link_labels(xy, link_distance * link_distance)
+
+
+@numba.njit(cache=True)
+def _link_labels(points: FloatArray, link2: float) -> IntArray:
+    """Labels of :func:`single_linkage_labels`, for the squared link distance ``link2``."""
+    n = points.shape[0]
+    segment = np.zeros(n, dtype=np.int64)
+    for i in range(1, n):
+        dx, dy = points[i, 0] - points[i - 1, 0], points[i, 1] - points[i - 1, 1]
+        segment[i] = segment[i - 1] + (dx * dx + dy * dy > link2)
+    m = segment[-1] + 1 if n else 0
+    bounds = np.zeros(m + 1, dtype=np.int64)
+    bounds[m] = n
+    for i in range(1, n):
+        if segment[i] != segment[i - 1]:
+            bounds[segment[i]] = i
+    lo = np.full((m, 2), np.inf)
+    hi = np.full((m, 2), -np.inf)
+    for i in range(n):
+        for c in range(2):
+            lo[segment[i], c] = min(lo[segment[i], c], points[i, c])
+            hi[segment[i], c] = max(hi[segment[i], c], points[i, c])
+    parent = np.arange(m)
+    for a in range(m):
+        for b in range(a + 1, m):
+            ra, rb = _root(parent, a), _root(parent, b)
+            if ra != rb and _segments_touch(points, bounds, lo, hi, a, b, link2):
+                parent[max(ra, rb)] = min(ra, rb)
+    label_of_root = np.full(m, -1, dtype=np.int64)
+    labels = np.empty(n, dtype=np.int64)
+    count = 0
+    for i in range(n):
+        r = _root(parent, segment[i])
+        if label_of_root[r] < 0:
+            label_of_root[r] = count
+            count += 1
+        labels[i] = label_of_root[r]
+    return labels
+
+
+@numba.njit(cache=True)
+def _segments_touch(
+    points: FloatArray,
+    bounds: IntArray,
+    lo: FloatArray,
+    hi: FloatArray,
+    a: int,
+    b: int,
+    link2: float,
+) -> bool:
+    """Whether some point of segment ``a`` lies within the link distance of one of segment ``b``.
+
+    Segments whose bounding boxes ``lo``/``hi``, grown by the link distance, do not overlap are
+    rejected without looking at their points.
+    """
+    reach = np.sqrt(link2)
+    for c in range(2):
+        if lo[a, c] - reach > hi[b, c] or lo[b, c] - reach > hi[a, c]:
+            return False
+    for i in range(bounds[a], bounds[a + 1]):
+        for j in range(bounds[b], bounds[b + 1]):
+            dx, dy = points[i, 0] - points[j, 0], points[i, 1] - points[j, 1]
+            if dx * dx + dy * dy <= link2:
+                return True
+    return False
+
+
+@numba.njit(cache=True)
+def _root(parent: IntArray, k: int) -> int:
+    """Union-find root of ``k`` (with path halving)."""
+    while parent[k] != k:
+        parent[k] = parent[parent[k]]
+        k = parent[k]
+    return k
+
+
+@numba.njit(cache=True)
+def _fit_circles(
+    points: FloatArray, labels: IntArray, sx: float, sy: float
+) -> tuple[IntArray, FloatArray, FloatArray, FloatArray]:
+    """Point count, centroid, circle centre and radius of each cluster seen from ``(sx, sy)``.
+
+    The circle's angular half-width b is the bearing span of the cluster, widened by one beam step
+    (the outermost beams fall on average half a step inside the tangents; the step is estimated as
+    the span over ``count - 1``). With s = sin(b) and the centroid at range d_c, the centre lies
+    on the centroid's bearing at range d = d_c / (1 - g(s)) (:func:`arc_centroid_offset`) and the
+    radius is d s. This undoes the centroid's bias toward the sensor exactly for a fully visible
+    circle; a partly occluded or non-circular obstacle gets a smaller, more centroid-like circle.
+    """
+    k = labels.max() + 1 if labels.size else 0
+    counts = np.zeros(k, dtype=np.int64)
+    centroids = np.zeros((k, 2))
+    for i in range(labels.size):
+        counts[labels[i]] += 1
+        centroids[labels[i], 0] += points[i, 0]
+        centroids[labels[i], 1] += points[i, 1]
+    axis = np.empty(k)
+    for c in range(k):
+        centroids[c, 0] /= counts[c]
+        centroids[c, 1] /= counts[c]
+        axis[c] = np.arctan2(centroids[c, 1] - sy, centroids[c, 0] - sx)
+    lo, hi = np.full(k, np.inf), np.full(k, -np.inf)
+    for i in range(labels.size):
+        c = labels[i]
+        rel = np.arctan2(points[i, 1] - sy, points[i, 0] - sx) - axis[c]
+        rel = (rel + np.pi) % (2.0 * np.pi) - np.pi
+        lo[c], hi[c] = min(lo[c], rel), max(hi[c], rel)
+    centres = np.empty((k, 2))
+    radii = np.empty(k)
+    for c in range(k):
+        span = hi[c] - lo[c]
+        s = np.sin(min(0.5 * (span + span / max(counts[c] - 1, 1)), MAX_HALF_ANGLE))
+        scale = 1.0 / (1.0 - arc_centroid_offset(s))
+        centres[c, 0] = sx + (centroids[c, 0] - sx) * scale
+        centres[c, 1] = sy + (centroids[c, 1] - sy) * scale
+        radii[c] = np.hypot(centres[c, 0] - sx, centres[c, 1] - sy) * s
+    return counts, centroids, centres, radii
+
+
+def cluster_points(
+    points: npt.ArrayLike, sensor: tuple[float, float], params: ClusterParams
+) -> ScanClusters:
+    """Cluster map-frame scan points ``(n, 2)`` (beam order is fastest) seen from ``sensor``."""
+    xy = np.ascontiguousarray(points, dtype=np.float64).reshape(-1, 2)
+    labels = single_linkage_labels(xy, params.link_distance)
+    counts, centroids, centres, radii = _fit_circles(xy, labels, sensor[0], sensor[1])
+    keep = (counts >= params.min_points) & (radii <= params.max_radius)
+    new_index = np.where(keep, np.cumsum(keep) - 1, -1)
+    return ScanClusters(
+        centroids=centroids[keep],
+        centres=centres[keep],
+        radii=radii[keep],
+        counts=counts[keep],
+        labels=new_index[labels],
+    )
+
+
+def detect_obstacles(
+    points: npt.ArrayLike,
+    sensor: tuple[float, float],
+    params: ClusterParams,
+    static_filter: StaticMapFilter | None = None,
+) -> ScanClusters:
+    """Clusters of the scan points ``(n, 2)`` the static map does not explain (all if no map).
+
+    ``labels`` refers to the input points: static points are labelled ``-1``.
+    """
+    xy = np.ascontiguousarray(points, dtype=np.float64).reshape(-1, 2)
+    if static_filter is None:
+        return cluster_points(xy, sensor, params)
+    dynamic = static_filter.dynamic_mask(xy)
+    clusters = cluster_points(xy[dynamic], sensor, params)
+    labels = np.full(xy.shape[0], -1, dtype=np.int64)
+    labels[dynamic] = clusters.labels
+    return replace(clusters, labels=labels)

@@ -1,0 +1,147 @@
+"""The global planner pipeline of the paper's Section I: A*, key nodes, tangent-arc smoothing.
+
+This is the one code path behind ``zenav plan``, the experiments and the planner service: it
+composes the pure modules and adds nothing but bookkeeping.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+
+from zenav.costmap import Costmap
+from zenav.planning.astar import GridPlan, Heuristic, PlanStatus, plan_cells
+from zenav.planning.geometry import segment_free
+from zenav.planning.keynodes import key_nodes
+from zenav.planning.smoothing import SmoothPath, polyline_path, smooth_path
+
+
+@dataclass(frozen=True)
+class GlobalPlannerParams:
+    """Global planner parameters.
+
+    ``cost_weight`` 0 is the paper's binary-grid A*; above 0 the inflation cost is added to each
+    step so paths keep clear of walls. ``prune`` keeps only key nodes; ``smooth`` fillets every
+    remaining turn (Eq. 4-8). ``sample_spacing`` (m, default: the map resolution) is the spacing
+    of the resampled polyline handed to controllers.
+    """
+
+    heuristic: Heuristic = Heuristic.OCTILE
+    cost_weight: float = 0.0
+    prune: bool = True
+    smooth: bool = True
+    goal_tolerance: float | None = None
+    min_turn_radius: float = 0.0
+    sample_spacing: float | None = None
+
+    def __post_init__(self) -> None:
+        if self.cost_weight < 0.0:
+            raise ValueError(f"cost_weight must be >= 0, got {self.cost_weight}")
+        if self.goal_tolerance is not None and self.goal_tolerance < 0.0:
+            raise ValueError(f"goal_tolerance must be >= 0, got {self.goal_tolerance}")
+        if self.min_turn_radius < 0.0:
+            raise ValueError(f"min_turn_radius must be >= 0, got {self.min_turn_radius}")
+        if self.sample_spacing is not None and not self.sample_spacing > 0.0:
+            raise ValueError(f"sample_spacing must be > 0, got {self.sample_spacing}")
+
+
+@dataclass(frozen=True, eq=False)
+class GlobalPlan:
+    """A planned route: the grid search result, its key nodes and the (smoothed) path."""
+
+    grid_plan: GridPlan
+    start: tuple[float, float]
+    goal: tuple[float, float]
+    key_nodes: npt.NDArray[np.float64]
+    route: SmoothPath | None
+    path: npt.NDArray[np.float64]
+    min_clearance_m: float
+
+    @property
+    def status(self) -> PlanStatus:
+        return self.grid_plan.status
+
+    @property
+    def ok(self) -> bool:
+        return self.grid_plan.ok
+
+    def summary(self) -> dict[str, Any]:
+        """A JSON-ready summary (``inf`` curvature, a sharp corner, is reported as ``None``)."""
+        gp, route = self.grid_plan, self.route
+        curvature = (
+            None if route is None or not np.isfinite(route.max_curvature) else route.max_curvature
+        )
+        return {
+            "status": gp.status.value,
+            "message": gp.message,
+            "cost": gp.cost if gp.ok else None,
+            "length_m": route.length_m if route is not None else None,
+            "grid_length_m": gp.length_m if gp.ok else None,
+            "expansions": gp.expansions,
+            "plan_time_ms": gp.plan_time_ms,
+            "goal_adjusted": gp.goal_adjusted,
+            "cells": len(gp.cells),
+            "key_nodes": self.key_nodes.tolist(),
+            "turning_points": route.turning_points if route is not None else None,
+            "max_curvature": curvature,
+            "min_clearance_m": self.min_clearance_m if gp.ok else None,
+            "path": self.path.tolist(),
+            "segments": [segment.to_dict() for segment in route.segments] if route else [],
+        }
+
+
+def plan_path(
+    costmap: Costmap,
+    start: tuple[float, float],
+    goal: tuple[float, float],
+    params: GlobalPlannerParams | None = None,
+) -> GlobalPlan:
+    """Plan from ``start`` to ``goal`` (map-frame metres); failures come back typed, not raised."""
+    params = params or GlobalPlannerParams()
+    grid = costmap.grid
+    grid_plan = plan_cells(
+        costmap,
+        grid.world_to_cell(*start),
+        grid.world_to_cell(*goal),
+        heuristic=params.heuristic,
+        cost_weight=params.cost_weight,
+        goal_tolerance=params.goal_tolerance,
+    )
+    empty = np.empty((0, 2))
+    if not grid_plan.ok:
+        return GlobalPlan(grid_plan, start, goal, empty, None, empty, 0.0)
+
+    cells = key_nodes(grid_plan.cells, costmap.traversable) if params.prune else grid_plan.cells
+    end = goal if not grid_plan.goal_adjusted else grid.cell_to_world(grid_plan.goal)
+    points = _attach_endpoints(costmap, grid.cells_to_world(cells), start, end)
+    if params.smooth:
+        route = smooth_path(points, costmap, min_turn_radius=params.min_turn_radius)
+    else:
+        route = polyline_path(points)
+    path = route.sample(params.sample_spacing or grid.resolution)
+    clearance = float(np.min(costmap.clearance_at(path)))
+    return GlobalPlan(grid_plan, start, end, points, route, path, clearance)
+
+
+def _attach_endpoints(
+    costmap: Costmap,
+    centres: npt.NDArray[np.float64],
+    start: tuple[float, float],
+    goal: tuple[float, float],
+) -> npt.NDArray[np.float64]:
+    """Run the key-node polyline from the exact start to the exact goal, not cell centres.
+
+    Line of sight was proven between cell centres; where the off-centre endpoint loses it to the
+    next key node, the endpoint's own cell centre stays in as a via point (inside one free cell).
+    """
+    points = [np.asarray(start, dtype=np.float64)]
+    if len(centres) > 1 and not segment_free(costmap, start, centres[1]):
+        points.append(centres[0])
+    points.extend(centres[1:-1])
+    if len(centres) > 1 and not segment_free(costmap, centres[-2], goal):
+        points.append(centres[-1])
+    points.append(np.asarray(goal, dtype=np.float64))
+    return np.array(points)

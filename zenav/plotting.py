@@ -1,0 +1,105 @@
+"""Plots in the manner of the paper's figures (matplotlib, headless)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.axes import Axes
+
+from zenav.costmap import INSCRIBED, Costmap
+from zenav.grid import OccupancyGrid
+from zenav.planning.global_planner import GlobalPlan
+from zenav.sim.runner import RunResult
+
+
+def draw_map(ax: Axes, grid: OccupancyGrid, costmap: Costmap | None = None) -> None:
+    """Occupied cells black, unknown grey, free white; the inflated band in light blue."""
+    image = np.ones((*grid.data.shape, 3))
+    if costmap is not None:
+        image[costmap.cost >= INSCRIBED] = (0.80, 0.88, 0.97)
+    image[grid.unknown()] = (0.75, 0.75, 0.75)
+    image[grid.occupied()] = (0.0, 0.0, 0.0)
+    ax.imshow(image, origin="lower", extent=grid.extent, interpolation="nearest")
+    ax.set_xlabel("x / m")
+    ax.set_ylabel("y / m")
+    ax.set_aspect("equal")
+
+
+def plot_global_plan(costmap: Costmap, plan: GlobalPlan, path: Path, *, title: str = "") -> None:
+    """Fig. 3: the map, the raw A* path, the key nodes and the smoothed path with its length."""
+    grid = costmap.grid
+    fig, ax = plt.subplots(figsize=(8, 8 * grid.height / max(grid.width, 1) + 0.6))
+    draw_map(ax, grid, costmap)
+    raw = grid.cells_to_world(plan.grid_plan.cells)
+    ax.plot(
+        raw[:, 0],
+        raw[:, 1],
+        "--",
+        color="tab:blue",
+        lw=1.0,
+        label=f"A* cells ({plan.grid_plan.length_m:.2f} m)",
+    )
+    ax.plot(
+        plan.key_nodes[:, 0],
+        plan.key_nodes[:, 1],
+        "o",
+        color="tab:orange",
+        ms=5,
+        label=f"key nodes ({len(plan.key_nodes)})",
+    )
+    if plan.route is not None:
+        ax.plot(
+            plan.path[:, 0],
+            plan.path[:, 1],
+            "-",
+            color="tab:red",
+            lw=2.0,
+            label=f"smoothed path ({plan.route.length_m:.2f} m)",
+        )
+    ax.plot(*plan.start, "s", color="tab:green", ms=8, label="start")
+    ax.plot(*plan.goal, "*", color="tab:purple", ms=12, label="goal")
+    ax.set_title(title)
+    ax.legend(loc="best", fontsize=8)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=120, bbox_inches="tight")
+    plt.close(fig)
+
+
+def plot_run(grid: OccupancyGrid, result: RunResult, path: Path, *, title: str = "") -> None:
+    """Figs. 6, 7, 9 and 10: the map, the global path, the driven trajectory, obstacle tracks."""
+    fig, ax = plt.subplots(figsize=(8, 8 * grid.height / max(grid.width, 1) + 0.6))
+    draw_map(ax, grid)
+    if len(result.global_path):
+        ax.plot(*result.global_path.T, "--", color="tab:blue", lw=1.0, label="global path")
+    trajectory = result.trajectory
+    ax.plot(
+        trajectory[:, 1],
+        trajectory[:, 2],
+        "-",
+        color="tab:red",
+        lw=2.0,
+        label=f"{result.planner.value}: {result.outcome.value}, {result.path_length_m:.2f} m",
+    )
+    for k in range(result.obstacle_tracks.shape[1]):
+        track = result.obstacle_tracks[:, k]
+        ax.plot(
+            track[:, 0],
+            track[:, 1],
+            ":",
+            color="tab:green",
+            lw=1.5,
+            label="moving obstacles" if k == 0 else None,
+        )
+    if len(trajectory):
+        ax.plot(trajectory[0, 1], trajectory[0, 2], "s", color="tab:green", ms=8, label="start")
+        ax.plot(trajectory[-1, 1], trajectory[-1, 2], "o", color="tab:red", ms=6)
+    ax.set_title(title or result.scenario)
+    ax.legend(loc="best", fontsize=8)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=120, bbox_inches="tight")
+    plt.close(fig)

@@ -1,0 +1,275 @@
+"""One simulated navigation run: world, perception, navigator and local planner in one loop.
+
+This composes the same pure modules the live services wrap (tracker, navigator, local planner),
+on simulated time only, so a scenario and seed give the same run bit for bit. The only wall-clock
+reads are the control-step timings, which are reported and never decide anything.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+from dataclasses import dataclass
+from enum import StrEnum
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+from scipy import ndimage
+
+from zenav.costmap import Costmap, InflationParams, inflate
+from zenav.grid import OccupancyGrid
+from zenav.local.apf import ApfParams, ApfPlanner, DynamicIapfPlanner
+from zenav.local.dwa import DwaParams, DwaPlanner
+from zenav.local.types import LocalPlanner
+from zenav.navigation.navigator import Navigator, NavigatorParams
+from zenav.navigation.outcome import Outcome
+from zenav.perception.tracking import ObstacleTracker, truth_errors
+from zenav.planning.astar import Heuristic
+from zenav.planning.global_planner import GlobalPlannerParams
+from zenav.sim.scenario import Scenario, ScenarioError, SimMode
+
+
+class PlannerName(StrEnum):
+    """The planners ``zenav sim`` can run: the paper's hybrid and its baselines."""
+
+    HYBRID = "hybrid"  # A* key nodes as sub-goals of the improved APF with the dynamic field
+    ASTAR_DWA = "astar-dwa"  # the "traditional hybrid" of Table IV
+    APF = "apf"  # Khatib's APF straight to the goal
+    IAPF = "iapf"  # improved APF (Eq. 13-25) straight to the goal
+    DWA = "dwa"  # the dynamic window approach straight to the goal
+
+
+GLOBAL_KEYS = {"heuristic", "cost_weight", "footprint_padding"}
+"""Scenario ``planner:`` keys for the global planner; the rest go to the local planner."""
+
+
+@dataclass(frozen=True)
+class RunSettings:
+    """What a run needs beyond the scenario: planner choice and global-planning margins.
+
+    ``footprint_padding`` (m) is added to the robot radius for global planning only, like Nav2's
+    footprint padding: key-node segments keep that much more clearance than the robot needs.
+    """
+
+    planner: PlannerName = PlannerName.HYBRID
+    mode: SimMode | None = None  # None: the scenario's
+    seed: int | None = None  # None: the scenario's
+    footprint_padding: float = 0.1
+    cost_weight: float = 0.0
+    heuristic: Heuristic = Heuristic.OCTILE
+    record_trajectory: bool = True
+
+
+@dataclass(frozen=True, eq=False)
+class RunResult:
+    """Everything measured in one run (times in simulated seconds unless named ``_ms``)."""
+
+    scenario: str
+    planner: PlannerName
+    mode: SimMode
+    outcome: Outcome
+    time_s: float
+    path_length_m: float
+    cycles: int
+    min_clearance_m: float
+    collisions: int
+    plan_time_ms: float
+    control_step_ms: npt.NDArray[np.float64]
+    replans: int
+    skips: int
+    escalations: int
+    velocity_error_median: float | None
+    trajectory: npt.NDArray[np.float64]  # (n, 4): t, x, y, yaw
+    global_path: npt.NDArray[np.float64]
+    obstacle_tracks: npt.NDArray[np.float64]  # (n, k, 2): true obstacle centres per cycle
+
+    def summary(self, *, trajectory: bool = True) -> dict[str, Any]:
+        """A JSON-ready summary; ``trajectory`` rows are ``[t, x, y, yaw]``."""
+        steps = self.control_step_ms
+        out: dict[str, Any] = {
+            "scenario": self.scenario,
+            "planner": self.planner.value,
+            "mode": self.mode.value,
+            "outcome": self.outcome.value,
+            "time_s": self.time_s,
+            "path_length_m": self.path_length_m,
+            "cycles": self.cycles,
+            "min_clearance_m": self.min_clearance_m,
+            "collisions": self.collisions,
+            "plan_time_ms": self.plan_time_ms,
+            "control_step_ms_p50": float(np.percentile(steps, 50)) if steps.size else None,
+            "control_step_ms_p99": float(np.percentile(steps, 99)) if steps.size else None,
+            "replans": self.replans,
+            "skips": self.skips,
+            "escalations": self.escalations,
+            "velocity_error_median": self.velocity_error_median,
+        }
+        if trajectory:
+            out["trajectory"] = self.trajectory.tolist()
+        return out
+
+
+def _fields(cls: type) -> set[str]:
+    return {f.name for f in dataclasses.fields(cls)}
+
+
+def local_planner(
+    name: PlannerName, scenario: Scenario, overrides: dict[str, Any], costmap: Costmap
+) -> LocalPlanner:
+    """The local planner for ``name``, with the robot's limits and the scenario's overrides."""
+    robot = scenario.robot
+    limits = {
+        "max_speed": robot.max_speed,
+        "max_yaw_rate": robot.max_yaw_rate,
+        "max_accel": robot.max_accel,
+        "max_yaw_accel": robot.max_yaw_accel,
+        "robot_radius": robot.radius,
+    }
+    is_dwa = name in (PlannerName.DWA, PlannerName.ASTAR_DWA)
+    params_cls: type[ApfParams] | type[DwaParams] = DwaParams if is_dwa else ApfParams
+    period = (
+        {"dt": scenario.dt} if is_dwa else {"control_period": scenario.dt, "step": scenario.step}
+    )
+    unknown = set(overrides) - _fields(params_cls)
+    if unknown:
+        raise ScenarioError(
+            str(scenario.source),
+            f"planner.{sorted(unknown)[0]}",
+            f"not a parameter of the {name.value} planner",
+            f"use one of {sorted(_fields(params_cls) | GLOBAL_KEYS)}",
+        )
+    try:
+        params = params_cls(**{**limits, **period, **overrides})
+    except (TypeError, ValueError) as error:
+        raise ScenarioError(str(scenario.source), "planner", str(error)) from None
+    if isinstance(params, DwaParams):
+        return DwaPlanner(params)
+    if name is PlannerName.APF:
+        return ApfPlanner(params)
+    if name is PlannerName.IAPF:
+        return DynamicIapfPlanner(params)
+    return DynamicIapfPlanner(params, costmap)  # the hybrid knows the map its route was planned on
+
+
+def _true_clearance_field(grid: OccupancyGrid) -> npt.NDArray[np.float64]:
+    """Distance (m) from each cell centre to the nearest occupied cell's edge, on the true map."""
+    occupied = grid.occupied()
+    if not occupied.any():
+        return np.full(occupied.shape, np.inf)
+    centres = ndimage.distance_transform_edt(~occupied) * grid.resolution
+    return np.maximum(np.asarray(centres, dtype=np.float64) - 0.5 * grid.resolution, 0.0)
+
+
+def run(scenario: Scenario, settings: RunSettings | None = None) -> RunResult:
+    """Run ``scenario`` to its outcome with the chosen planner."""
+    settings = settings or RunSettings()
+    if settings.seed is not None:
+        scenario = dataclasses.replace(scenario, seed=settings.seed)
+    mode = settings.mode or scenario.mode
+    overrides = dict(scenario.planner)
+    padding = float(overrides.pop("footprint_padding", settings.footprint_padding))
+    global_params = GlobalPlannerParams(
+        heuristic=Heuristic(overrides.pop("heuristic", settings.heuristic)),
+        cost_weight=float(overrides.pop("cost_weight", settings.cost_weight)),
+    )
+
+    grid = scenario.load_map()
+    world = scenario.world(grid)
+    radius = scenario.robot.radius
+    costmap = inflate(
+        grid,
+        InflationParams(robot_radius=radius + padding, inflation_radius=radius + padding + 0.5),
+    )
+    planner = local_planner(settings.planner, scenario, overrides, costmap)
+    hybrid = settings.planner in (PlannerName.HYBRID, PlannerName.ASTAR_DWA)
+    navigator = Navigator(
+        costmap,
+        planner,
+        NavigatorParams(
+            use_global_plan=hybrid, goal_tolerance=scenario.goal_tolerance, collision_radius=radius
+        ),
+        global_params,
+    )
+    tracker = ObstacleTracker(grid)
+    clearance_field = _true_clearance_field(grid)
+
+    outcome = navigator.start(world.time, world.pose, scenario.goal)
+    plan_time_ms = navigator.plan.grid_plan.plan_time_ms if navigator.plan is not None else 0.0
+    step_ms: list[float] = []
+    trajectory: list[tuple[float, float, float, float]] = []
+    tracks: list[npt.NDArray[np.float64]] = []
+    velocity_errors: list[npt.NDArray[np.float64]] = []
+    min_clearance = np.inf
+    obstacles_tracked = ()
+    points = np.empty((0, 2))
+    while outcome is None:
+        pose = world.odom_pose
+        scan, fresh = world.scan()
+        if fresh:  # projected once, from the pose the scan was taken at
+            points = scan.points(pose)
+        tick = time.perf_counter()
+        if fresh:
+            obstacles_tracked = tracker.update(scan.stamp, points, pose)
+        decision = navigator.step(world.time, pose, world.twist, points, obstacles_tracked)
+        step_ms.append(1e3 * (time.perf_counter() - tick))
+
+        truth = world.obstacle_snapshot()
+        if settings.record_trajectory:
+            trajectory.append((world.time, world.pose.x, world.pose.y, world.pose.yaw))
+            tracks.append(truth.centres.copy())
+        if fresh and len(truth.radii):
+            velocity_errors.append(
+                truth_errors(obstacles_tracked, truth.centres, truth.velocities)[1]
+            )
+        min_clearance = min(
+            min_clearance, _clearance(world.pose, radius, grid, clearance_field, truth)
+        )
+        outcome = decision.outcome or navigator.check_timeout(world.time, scenario.timeout)
+        if outcome is not None:
+            break
+        command = decision.command
+        hits = world.step(
+            command.direction if mode is SimMode.GEOMETRIC else command.cmd_vel, scenario.dt
+        )
+        if hits:
+            outcome = Outcome.COLLISION
+
+    errors = np.concatenate(velocity_errors) if velocity_errors else np.empty(0)
+    finite = errors[np.isfinite(errors)]
+    width = max((len(t) for t in tracks), default=0)
+    obstacle_tracks = np.full((len(tracks), width, 2), np.nan)
+    for i, centres in enumerate(tracks):
+        obstacle_tracks[i, : len(centres)] = centres
+    return RunResult(
+        scenario=scenario.name,
+        planner=settings.planner,
+        mode=mode,
+        outcome=outcome,
+        time_s=world.time,
+        path_length_m=world.distance_travelled,
+        cycles=world.steps,
+        min_clearance_m=float(min_clearance),
+        collisions=len(world.collisions),
+        plan_time_ms=plan_time_ms,
+        control_step_ms=np.asarray(step_ms),
+        replans=navigator.replans,
+        skips=navigator.skips,
+        escalations=navigator.escalations,
+        velocity_error_median=float(np.median(finite)) if finite.size else None,
+        trajectory=np.asarray(trajectory, dtype=np.float64).reshape(-1, 4),
+        global_path=navigator.plan.path if navigator.plan is not None else np.empty((0, 2)),
+        obstacle_tracks=obstacle_tracks,
+    )
+
+
+def _clearance(
+    pose: Any, radius: float, grid: OccupancyGrid, field_m: npt.NDArray[np.float64], truth: Any
+) -> float:
+    """The robot disc's true clearance to walls and moving obstacles (negative: overlap)."""
+    row, col = grid.world_to_cell(pose.x, pose.y)
+    wall = field_m[row, col] - radius if grid.contains((row, col)) else -radius
+    if len(truth.radii) == 0:
+        return float(wall)
+    gaps = np.hypot(*(truth.centres - (pose.x, pose.y)).T) - truth.radii - radius
+    return float(min(wall, gaps.min()))

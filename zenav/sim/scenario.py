@@ -1,0 +1,279 @@
+"""Scenario files: one YAML document describing a simulated navigation run, loaded and validated.
+
+Required keys: ``map`` (a map file, relative to the scenario file), ``start`` ([x, y] or
+[x, y, yaw]) and ``goal`` ([x, y]). Optional keys and defaults: ``name`` (file stem),
+``goal_tolerance`` 0.25 m, ``robot`` / ``lidar`` / ``odometry`` (fields of :class:`RobotParams`,
+:class:`LidarParams`, :class:`OdometryParams`), ``obstacles`` [], ``timeout`` 120 s, ``seed`` 0,
+``dt`` 0.05 s, ``mode`` kinematic | geometric, ``step`` 0.1 m, ``planner`` {} (kept raw).
+Every error is a :class:`ScenarioError` naming the file, the field and the fix.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, fields
+from enum import StrEnum
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from zenav.grid import OccupancyGrid
+from zenav.local.types import Pose2D
+from zenav.sim.lidar import LidarParams
+from zenav.sim.obstacles import Motion, MovingObstacle
+from zenav.sim.robot import OdometryParams, RobotParams
+from zenav.sim.world import World, disc_hits_cells
+
+FIX_VALUE = "fix the value"
+
+
+class ScenarioError(ValueError):
+    """A scenario file is unreadable or invalid; ``source`` and ``field`` say where."""
+
+    def __init__(self, source: str, field: str, problem: str, fix: str = FIX_VALUE) -> None:
+        self.source = source
+        self.field = field
+        super().__init__(f"{source}: {field}: {problem}; {fix}")
+
+
+class SimMode(StrEnum):
+    KINEMATIC = "kinematic"
+    """Differential drive: the planner's cmd_vel is applied with speed and acceleration limits."""
+    GEOMETRIC = "geometric"
+    """The paper's point robot: each cycle moves a fixed ``step`` along the planner's direction."""
+
+
+@dataclass(frozen=True, eq=False)
+class Scenario:
+    """A validated scenario. ``source`` is the YAML file; ``map_path`` is already resolved."""
+
+    source: Path
+    name: str
+    map_path: Path
+    start: Pose2D
+    goal: tuple[float, float]
+    goal_tolerance: float = 0.25
+    robot: RobotParams = field(default_factory=RobotParams)
+    lidar: LidarParams = field(default_factory=LidarParams)
+    obstacles: tuple[MovingObstacle, ...] = ()
+    timeout: float = 120.0
+    seed: int = 0
+    dt: float = 0.05
+    mode: SimMode = SimMode.KINEMATIC
+    step: float = 0.1
+    odometry: OdometryParams = field(default_factory=OdometryParams)
+    planner: dict[str, Any] = field(default_factory=dict)
+
+    def load_map(self) -> OccupancyGrid:
+        """The scenario's map, read with :func:`zenav.mapio.load_map`."""
+        from zenav.mapio import load_map
+
+        grid: OccupancyGrid = load_map(self.map_path)
+        return grid
+
+    def world(self, grid: OccupancyGrid | None = None) -> World:
+        """A fresh :class:`World` at the start pose (``grid`` defaults to :meth:`load_map`).
+
+        Raises :class:`ScenarioError` when the start or goal is outside the map or the robot
+        disc at the start overlaps an occupied cell.
+        """
+        grid = self.load_map() if grid is None else grid
+        self._check_on_map(grid)
+        return World(
+            grid,
+            self.robot,
+            self.lidar,
+            self.obstacles,
+            self.start,
+            self.seed,
+            odometry=self.odometry,
+            step=self.step,
+        )
+
+    def _check_on_map(self, grid: OccupancyGrid) -> None:
+        src = str(self.source)
+        xmin, xmax, ymin, ymax = grid.extent
+        bounds = f"the map spans x [{xmin:g}, {xmax:g}), y [{ymin:g}, {ymax:g})"
+        for key, (x, y) in (("start", (self.start.x, self.start.y)), ("goal", self.goal)):
+            if not (xmin <= x < xmax and ymin <= y < ymax):
+                raise ScenarioError(src, key, f"({x:g}, {y:g}) is outside the map: {bounds}")
+        if disc_hits_cells(grid.occupied(), grid, self.start.x, self.start.y, self.robot.radius):
+            raise ScenarioError(
+                src,
+                "start",
+                f"the robot disc (radius {self.robot.radius:g} m) at ({self.start.x:g}, "
+                f"{self.start.y:g}) overlaps an occupied cell of {self.map_path.name}",
+                "move the start into free space",
+            )
+
+
+TOP_KEYS = (
+    "name", "map", "start", "goal", "goal_tolerance", "robot", "lidar", "obstacles", "timeout",
+    "seed", "dt", "mode", "step", "odometry", "planner",
+)  # fmt: skip
+POINT_SHAPES = {2: "[x, y]", 3: "[x, y, yaw]"}
+OBSTACLE_KEYS = ("radius", "speed", "waypoints", "motion", "start_time", "appear")
+
+
+class _Reader:
+    """Typed field readers that raise :class:`ScenarioError` for one source file."""
+
+    def __init__(self, source: str) -> None:
+        self.source = source
+
+    def error(self, key: str, problem: str, fix: str = FIX_VALUE) -> ScenarioError:
+        return ScenarioError(self.source, key, problem, fix)
+
+    def mapping(self, value: object, key: str) -> dict[str, Any]:
+        if not isinstance(value, dict) or not all(isinstance(k, str) for k in value):
+            raise self.error(key, f"must be a mapping of names to values, got {value!r}")
+        return value
+
+    def known_keys(self, data: dict[str, Any], key: str, known: tuple[str, ...]) -> None:
+        for name in data:
+            if name not in known:
+                where = f"{key}.{name}" if key else name
+                raise self.error(
+                    where, "unknown key", f"remove it or use one of: {', '.join(known)}"
+                )
+
+    def number(self, value: object, key: str) -> float | int:
+        if (
+            isinstance(value, bool)
+            or not isinstance(value, int | float)
+            or not math.isfinite(value)
+        ):
+            raise self.error(key, f"must be a finite number, got {value!r}")
+        return value
+
+    def integer(self, value: object, key: str) -> int:
+        number = self.number(value, key)
+        if number != int(number):
+            raise self.error(key, f"must be an integer, got {value!r}")
+        return int(number)
+
+    def positive(self, value: object, key: str) -> float | int:
+        number = self.number(value, key)
+        if number <= 0:
+            raise self.error(key, f"must be > 0, got {value!r}")
+        return number
+
+    def point(self, value: object, key: str, sizes: tuple[int, ...] = (2,)) -> tuple[float, ...]:
+        shape = " or ".join(POINT_SHAPES[n] for n in sizes)
+        if not isinstance(value, list | tuple) or len(value) not in sizes:
+            raise self.error(key, f"must be a list {shape}, got {value!r}")
+        return tuple(float(self.number(v, f"{key}[{i}]")) for i, v in enumerate(value))
+
+    def params(self, cls: type[Any], value: object, key: str) -> Any:
+        """A parameter dataclass built from a mapping; its own range checks become errors here."""
+        data = self.mapping(value, key)
+        names = tuple(f.name for f in fields(cls))
+        self.known_keys(data, key, names)
+        kwargs: dict[str, Any] = {}
+        for name, v in data.items():
+            read = self.integer if name == "beams" else self.number
+            kwargs[name] = read(v, f"{key}.{name}")
+        return self.build(cls, kwargs, key)
+
+    def build(self, cls: type[Any], kwargs: dict[str, Any], key: str) -> Any:
+        """``cls(**kwargs)``, its ``"name: problem"`` ValueError reported as field ``key.name``."""
+        try:
+            return cls(**kwargs)
+        except ValueError as exc:
+            name, _, problem = str(exc).partition(": ")
+            raise self.error(f"{key}.{name}", problem) from None
+
+    def obstacle(self, value: object, key: str) -> MovingObstacle:
+        data = self.mapping(value, key)
+        self.known_keys(data, key, OBSTACLE_KEYS)
+        if "radius" not in data or "waypoints" not in data:
+            missing = "radius" if "radius" not in data else "waypoints"
+            raise self.error(f"{key}.{missing}", "missing", f"add {missing}")
+        raw_points = data["waypoints"]
+        if not isinstance(raw_points, list) or not raw_points:
+            raise self.error(
+                f"{key}.waypoints", f"must be a non-empty list of [x, y], got {raw_points!r}"
+            )
+        points = tuple(self.point(p, f"{key}.waypoints[{i}]") for i, p in enumerate(raw_points))
+        motion = data.get("motion", str(Motion.LOOP))
+        if motion not in tuple(Motion):
+            raise self.error(f"{key}.motion", f"must be one of {', '.join(Motion)}, got {motion!r}")
+        appear = data.get("appear", False)
+        if not isinstance(appear, bool):
+            raise self.error(f"{key}.appear", f"must be true or false, got {appear!r}")
+        kwargs = {
+            "radius": self.number(data["radius"], f"{key}.radius"),
+            "waypoints": tuple((p[0], p[1]) for p in points),
+            "speed": self.number(data.get("speed", 0.0), f"{key}.speed"),
+            "motion": Motion(motion),
+            "start_time": self.number(data.get("start_time", 0.0), f"{key}.start_time"),
+            "appear": appear,
+        }
+        obstacle: MovingObstacle = self.build(MovingObstacle, kwargs, key)
+        return obstacle
+
+
+def parse_scenario(data: object, source: str | Path, base_dir: str | Path) -> Scenario:
+    """Validate a parsed YAML document; relative paths resolve against ``base_dir``."""
+    src = str(source)
+    r = _Reader(src)
+    doc = r.mapping(data, "document")
+    r.known_keys(doc, "", TOP_KEYS)
+    for key in ("map", "start", "goal"):
+        if key not in doc:
+            raise r.error(key, "missing", f"add a '{key}:' entry")
+    map_value = doc["map"]
+    if not isinstance(map_value, str) or not map_value:
+        raise r.error("map", f"must be a path to a map file, got {map_value!r}")
+    map_path = (Path(base_dir) / map_value).resolve()
+    if not map_path.is_file():
+        raise r.error("map", f"file not found: {map_path}", "fix the path (relative to this file)")
+    start = r.point(doc["start"], "start", sizes=(2, 3))
+    goal = r.point(doc["goal"], "goal")
+    name = doc.get("name", Path(src).stem)
+    if not isinstance(name, str):
+        raise r.error("name", f"must be a string, got {name!r}")
+    raw_obstacles = doc.get("obstacles") or []
+    if not isinstance(raw_obstacles, list):
+        raise r.error("obstacles", f"must be a list of mappings, got {raw_obstacles!r}")
+    mode = doc.get("mode", str(SimMode.KINEMATIC))
+    if mode not in tuple(SimMode):
+        raise r.error("mode", f"must be one of {', '.join(SimMode)}, got {mode!r}")
+    seed = r.integer(doc.get("seed", 0), "seed")
+    if seed < 0:
+        raise r.error("seed", f"must be >= 0, got {seed}")
+    return Scenario(
+        source=Path(src),
+        name=name,
+        map_path=map_path,
+        start=Pose2D(start[0], start[1], start[2] if len(start) == 3 else 0.0),
+        goal=(goal[0], goal[1]),
+        goal_tolerance=r.positive(doc.get("goal_tolerance", 0.25), "goal_tolerance"),
+        robot=r.params(RobotParams, doc.get("robot") or {}, "robot"),
+        lidar=r.params(LidarParams, doc.get("lidar") or {}, "lidar"),
+        obstacles=tuple(r.obstacle(o, f"obstacles[{i}]") for i, o in enumerate(raw_obstacles)),
+        timeout=r.positive(doc.get("timeout", 120.0), "timeout"),
+        seed=seed,
+        dt=r.positive(doc.get("dt", 0.05), "dt"),
+        mode=SimMode(mode),
+        step=r.positive(doc.get("step", 0.1), "step"),
+        odometry=r.params(OdometryParams, doc.get("odometry") or {}, "odometry"),
+        planner=dict(r.mapping(doc.get("planner") or {}, "planner")),
+    )
+
+
+def load_scenario(path: str | Path) -> Scenario:
+    """Read and validate the scenario YAML at ``path``."""
+    src = str(path)
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except OSError as exc:
+        raise ScenarioError(
+            src, "file", f"cannot read it ({exc.strerror})", "fix the path"
+        ) from None
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        raise ScenarioError(src, "yaml", f"not valid YAML ({exc})", "fix the syntax") from None
+    return parse_scenario(data, src, Path(path).parent)
