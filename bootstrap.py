@@ -10,6 +10,7 @@ Needs only Python >= 3.11 with pip and venv. Usage::
 
 from __future__ import annotations
 
+import glob
 import hashlib
 import subprocess
 import sys
@@ -42,7 +43,22 @@ TEST = [
     ["pytest", "-q"],
 ]
 BENCH = [
-    ["python", "-m", "bench.astar_bench"],
+    ["python", "-m", "bench.astar_bench", "grid"],
+    ["python", "-m", "bench.astar_bench", "latency"],
+    ["python", "-m", "bench.astar_bench", "movingai"],
+    ["zenav", "experiment", "table1"],
+    [
+        "zenav",
+        "bench",
+        "nav",
+        "scenarios/generated/*.yaml",
+        "--planner",
+        "hybrid",
+        "--planner",
+        "astar-dwa",
+        "--planner",
+        "apf",
+    ],
 ]
 JOBS = {"demo": DEMO, "test": TEST, "bench": BENCH}
 
@@ -62,6 +78,11 @@ def _install() -> None:
     STAMP.write_text(digest)
 
 
+def _expand(arg: str) -> list[str]:
+    """A glob pattern becomes the sorted files it matches (the jobs run without a shell)."""
+    return sorted(glob.glob(arg, root_dir=REPO)) if any(c in arg for c in "*?[") else [arg]
+
+
 def main(argv: list[str]) -> int:
     if len(argv) != 1 or argv[0] not in JOBS:
         print(__doc__, file=sys.stderr)
@@ -71,7 +92,8 @@ def main(argv: list[str]) -> int:
     for command in JOBS[argv[0]]:
         executable = str(BIN / command[0])
         print("$", " ".join(command), flush=True)
-        code = subprocess.run([executable, *command[1:]], cwd=REPO).returncode
+        args = [a for arg in command[1:] for a in _expand(arg)]
+        code = subprocess.run([executable, *args], cwd=REPO).returncode
         if code != 0:
             return code
     return 0

@@ -210,7 +210,11 @@ def print_map(result: MapResult) -> None:
         )
     memory = ", ".join(f"{k} {v:.1f}" for k, v in result.bytes_per_cell.items())
     print(f"\nCost mismatches between zenav A*, JPS and the reference: {result.cost_mismatches}.")
-    print(f"Peak memory, bytes per cell (longest query, tracemalloc + input grids): {memory}.")
+    print(f"Peak memory, bytes per cell (longest query): {memory}: the tracemalloc peak of one")
+    print(
+        "plan_cells call (numpy and numba allocations: padded grid, search arrays, path) plus the"
+    )
+    print("costmap's own arrays (occupancy, cost, clearance: 10 bytes per cell).")
     print("'x vs reference' compares medians over the queries the reference ran; 'x vs pyastar2d'")
     print("is pyastar2d's median time over this planner's (> 1: faster than pyastar2d).")
 

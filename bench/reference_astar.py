@@ -2,7 +2,8 @@
 
 8-connected, a diagonal costs sqrt(2) x resolution, no corner cutting (a diagonal needs both side
 cells free), octile heuristic, closed set, ``heapq`` open list with lazy deletion and the same
-tie-breaking as :mod:`zenav.planning.astar` (lower f, then larger g, then earlier insertion).
+tie-breaking as :mod:`zenav.planning.astar` (lower f, then larger g, then earlier insertion; the
+kernel also rounds its keys to 1e-9 cells, so the two may expand slightly different sets).
 It exists to check the fast kernel and to measure how much faster that kernel is.
 """
 

@@ -329,11 +329,11 @@ def test_commands_never_exceed_the_limits() -> None:
             scan=scan,
             twist=twist,
         )
-        v_lo, v_hi = velocity_window(twist.v, 0.0, prm.max_speed, prm.max_accel, 0.1)
+        v_lo, v_hi = velocity_window(twist.v, -prm.reverse_speed, prm.max_speed, prm.max_accel, 0.1)
         w_lo, w_hi = velocity_window(twist.omega, -1.5, 1.5, prm.max_yaw_accel, 0.1)
         for planner in planners:
             command = planner.compute(obs)
-            assert 0.0 <= command.cmd_vel.v <= prm.max_speed
+            assert -prm.reverse_speed <= command.cmd_vel.v <= prm.max_speed
             assert abs(command.cmd_vel.omega) <= prm.max_yaw_rate
             assert v_lo <= command.cmd_vel.v <= v_hi or command.cmd_vel == Twist2D(0.0, 0.0)
             assert w_lo <= command.cmd_vel.omega <= w_hi or command.cmd_vel == Twist2D(0.0, 0.0)
@@ -365,3 +365,73 @@ def test_control_mode_reaches_a_goal_beside_an_obstacle() -> None:
         y += twist.v * math.sin(yaw) * prm.control_period
         assert np.min(np.hypot(obstacle[:, 0] - x, obstacle[:, 1] - y)) > prm.robot_radius
     assert math.hypot(goal[0] - x, goal[1] - y) <= prm.goal_tolerance
+
+
+# --- production behaviour: saturation, braking, lanes, evasion ---------------------------------
+
+
+def test_a_far_subgoal_does_not_blow_up_the_repulsion() -> None:
+    # A box 1.5 m ahead, 0.8 m to the side, and a sub-goal 12 m straight ahead: with the paper's
+    # field the repulsion (x rho_g^2 = 144) turns the robot back; with d* = 2 it drives past.
+    scan = np.array([[1.5, 0.8]])
+    goal = (12.0, 0.0)
+    paper = IapfPlanner(dataclasses.replace(ApfParams(), d_star=math.inf))
+    saturated = IapfPlanner(ApfParams())
+    assert paper.compute(observe(goal=goal, scan=scan, final_goal=False)).direction[0] < 0.0
+    assert saturated.compute(observe(goal=goal, scan=scan, final_goal=False)).direction[0] > 0.5
+
+
+def test_speed_is_capped_by_the_free_distance_ahead() -> None:
+    planner = IapfPlanner(ApfParams())  # body radius 0.22 + 0.05
+    goal = (3.0, 0.0)  # straight on, behind the wall: the direction stays +x
+    far = observe(goal=goal, scan=wall(2.0, -1.0, 1.0), twist=Twist2D(v=0.5), final_goal=False)
+    assert planner.compute(far).cmd_vel.v == pytest.approx(0.5)
+    # 0.29 m ahead the disc has 0.02 m to go: the cap sqrt(2 a d) = 0.2 brakes as hard as the
+    # acceleration limit allows this cycle.
+    near = observe(goal=goal, scan=wall(0.29, -1.0, 1.0), twist=Twist2D(v=0.5), final_goal=False)
+    assert planner.compute(near).cmd_vel.v == pytest.approx(0.4)  # 0.5 - max_accel * 0.1
+
+
+def test_subgoals_are_reached_at_corner_speed() -> None:
+    prm = ApfParams(max_speed=0.8)
+    planner = IapfPlanner(prm)
+    # 0.25 m before a key node at full speed: v <= sqrt(0.3^2 + 2 * 1 * 0.25) = 0.768.
+    obs = observe(goal=(0.25, 0.0), twist=Twist2D(v=0.8), final_goal=False)
+    assert planner.compute(obs).cmd_vel.v == pytest.approx(math.sqrt(0.59))
+
+
+def test_lane_points_push_a_robot_out_of_an_oncoming_obstacles_way() -> None:
+    from zenav.local.apf import sweep_points
+
+    # An obstacle 2 m ahead comes at the robot along the robot's own line (robot on its lane).
+    centres, velocities = np.array([[2.0, 0.0]]), np.array([[-0.5, 0.0]])
+    lane = sweep_points(0.0, 0.0, 5.0, 1.0, centres, velocities, 4.0)
+    # The lane reaches 2 m toward the robot: the source is just across the line from it, on the
+    # side away from the goal (which is up, +y), so the push out of the lane is sideways, up.
+    assert lane[0, 0] == pytest.approx(0.0) and lane[0, 1] < 0.0
+    # Beside the lane (0.8 m up), the source is the lane's nearest point, straight below.
+    lane = sweep_points(1.0, 0.8, 5.0, 1.0, centres, velocities, 4.0)
+    np.testing.assert_allclose(lane, [[1.0, 0.0]])
+
+
+def test_the_evasion_check_leaves_a_safe_command_alone_and_replaces_an_unsafe_one() -> None:
+    _, costmap = wall_map()
+    planner = DynamicIapfPlanner(ApfParams(max_speed=0.5), costmap)
+    far = TrackedObstacle(position=(3.5, 2.05), velocity=(0.0, 0.0), radius=0.25)
+    obs = observe(1.0, 2.05, goal=(3.0, 3.5), obstacles=(far,))
+    command = Twist2D(0.3, 0.0)
+    assert planner.evade(command, planner.scene(obs), obs) == command
+    # A person 1 m ahead walking at the robot at 0.6 m/s: holding 0.3 m/s straight on closes the
+    # gap within the horizon, so the check picks another primitive (stop, back off or turn away).
+    person = TrackedObstacle(position=(2.0, 2.05), velocity=(-0.6, 0.0), radius=0.25)
+    obs = observe(1.0, 2.05, twist=Twist2D(v=0.3), goal=(3.0, 2.05), obstacles=(person,))
+    assert planner.evade(command, planner.scene(obs), obs).v < 0.3
+
+
+def test_backs_off_from_an_obstacle_coming_head_on() -> None:
+    _, costmap = wall_map()
+    planner = DynamicIapfPlanner(ApfParams(), costmap)
+    person = TrackedObstacle(position=(1.6, 2.05), velocity=(-0.5, 0.0), radius=0.25)
+    obs = observe(1.0, 2.05, goal=(3.0, 2.05), obstacles=(person,), final_goal=False)
+    command = planner.compute(obs).cmd_vel
+    assert command.v < 0.0  # reversing at once (turning around would take a second)

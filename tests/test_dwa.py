@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from zenav.local.apf import velocity_window
-from zenav.local.dwa import DwaParams, DwaPlanner, arc_clearance, thin_points, unicycle_states
+from zenav.local.dwa import DwaParams, DwaPlanner, contact_distance, thin_points, unicycle_states
 from zenav.local.types import LocalPlanner, Observation, Pose2D, TrackedObstacle, Twist2D
 
 
@@ -67,24 +67,43 @@ def test_unicycle_states_by_hand() -> None:
     assert (x[0, 0], y[0, 0]) == pytest.approx((1.0, 3.0))
 
 
-def test_arc_clearance_matches_dense_simulation() -> None:
+def test_contact_distance_matches_dense_simulation() -> None:
     rng = np.random.default_rng(3)
-    v = rng.uniform(-0.5, 0.5, 40)
-    omega = rng.uniform(-3.0, 3.0, 40)
+    v = rng.uniform(-0.5, 0.5, 60)
+    omega = rng.uniform(-3.0, 3.0, 60)
     omega[:5], v[5:8] = 0.0, 0.0  # straight lines and turns in place
-    omega[8] = 5.0  # more than a full turn in 1.5 s
-    points = rng.uniform(-2.0, 2.0, size=(100, 2))
-    exact = arc_clearance(v, omega, 1.5, points)
-    times = np.linspace(0.0, 1.5, 1001)
-    x, y, _ = unicycle_states((0, 0, 0), v, omega, times)
-    sampled = np.min(
+    v[8], omega[8] = 0.1, 5.0  # more than a full turn within the length
+    points = rng.uniform(-2.0, 2.0, size=(40, 2))
+    points = points[np.hypot(points[:, 0], points[:, 1]) > 0.3]  # none inside the disc at start
+    radius, length = 0.25, 1.2
+    exact = contact_distance(v, omega, length, points, radius)
+    # Dense walk along each curvature at unit speed: arc length = time.
+    arc = np.linspace(0.0, length, 3001)
+    unit = np.where(v < 0.0, -1.0, 1.0)
+    curvature = np.where(v != 0.0, omega / np.where(v != 0.0, np.abs(v), 1.0), 0.0)
+    x, y, _ = unicycle_states((0, 0, 0), unit, curvature, arc)
+    gap = np.min(
         np.hypot(
             x[:, :, None] - points[None, None, :, 0], y[:, :, None] - points[None, None, :, 1]
         ),
-        axis=(1, 2),
+        axis=2,
     )
-    np.testing.assert_allclose(exact, sampled, atol=2e-3)
-    assert np.all(exact <= sampled + 1e-9)
+    for k in range(v.size):
+        touching = np.flatnonzero(gap[k] < radius)
+        if v[k] == 0.0 and omega[k] != 0.0:
+            assert exact[k] == np.inf  # a turn in place touches nothing
+        elif touching.size == 0:
+            assert exact[k] == np.inf
+        else:
+            assert exact[k] == pytest.approx(arc[touching[0]], abs=2e-3)
+
+
+def test_contact_distance_ignores_what_the_robot_moves_away_from() -> None:
+    inside = np.array([[0.1, 0.0]])  # within the 0.25 m disc, straight ahead
+    assert contact_distance(np.array([0.5]), np.array([0.0]), 1.0, inside, 0.25)[0] == 0.0
+    assert contact_distance(np.array([-0.5]), np.array([0.0]), 1.0, inside, 0.25)[0] == np.inf
+    turning = contact_distance(np.array([-0.5]), np.array([0.5]), 1.0, inside, 0.25)
+    assert turning[0] == np.inf
 
 
 def test_thin_points_keeps_the_nearest_per_cell() -> None:
@@ -128,18 +147,21 @@ def min_distance(path: np.ndarray, points: np.ndarray) -> float:
     return float(np.min(np.linalg.norm(path[:, None, :] - points[None, :, :], axis=2)))
 
 
-def test_wall_ahead_picks_a_non_colliding_command() -> None:
+def test_wall_ahead_picks_a_command_that_can_still_stop_before_it() -> None:
     prm = DwaParams()
     scan = wall(0.65, -1.0, 1.0)
     obs = observe(goal=(3.0, 0.3), scan=scan, twist=Twist2D(0.4, 0.3))
     command = DwaPlanner(prm).compute(obs)
     assert command.direction != (0.0, 0.0)
-    path = dense_path((0.0, 0.0, 0.0), command.cmd_vel, prm.sim_time)
-    assert min_distance(path, scan) >= prm.robot_radius
-    # Keeping the current turn, or going straight, at the slowest reachable speed (0.3 m/s)
-    # would come within the robot radius: straight reaches 0.3 * 1.5 = 0.45 > 0.65 - 0.22.
-    for unsafe in (Twist2D(0.3, 0.0), Twist2D(0.3, 0.3)):
-        assert min_distance(dense_path((0.0, 0.0, 0.0), unsafe, prm.sim_time), scan) < 0.22
+    # Fox et al.'s admissibility: braking at max_accel along the chosen arc stops the robot
+    # (with its safety margin) before the wall.
+    v = command.cmd_vel.v
+    braking_time = v / prm.max_accel
+    path = dense_path((0.0, 0.0, 0.0), command.cmd_vel, braking_time)
+    assert min_distance(path, scan) >= prm.body_radius - 1e-3
+    # Heading into the wall is admissible (its contact, 0.38 m ahead, is beyond the 0.08 m
+    # braking distance) but scores less clearance than turning toward the goal's side.
+    assert command.cmd_vel.omega > 0.0
 
 
 def test_never_collides_with_a_wall_in_closed_loop() -> None:
@@ -155,7 +177,7 @@ def test_never_collides_with_a_wall_in_closed_loop() -> None:
 
 def test_avoids_the_predicted_position_of_a_moving_obstacle() -> None:
     # A person crossing from (1, -1) at 0.8 m/s in +y meets the straight-on robot near (0.6, 0).
-    prm = DwaParams()
+    prm = DwaParams(sim_time=1.5)  # the crossing happens 1.25 s ahead
     times = np.linspace(0.0, prm.sim_time, 301)
     person_path = np.column_stack((np.full(times.size, 1.0), -1.0 + 0.8 * times))
 

@@ -201,3 +201,43 @@ def test_velocity_repulsion_is_minus_velocity_gradient() -> None:
         np.testing.assert_allclose(force, -grad, rtol=1e-5, atol=1e-8)
         checked += 1
     assert checked >= 20
+
+
+# --- Choset's goal-distance saturation d* ------------------------------------------------------
+
+
+def test_attraction_is_conic_beyond_d_star() -> None:
+    # Goal 10 m away along +x, d* = 2: |F| = k_att * d* = 6 (Khatib's would be 30).
+    np.testing.assert_allclose(fields.attractive_force((0, 0), (10, 0), K_ATT, 2.0, 2.0), [6, 0])
+    np.testing.assert_allclose(fields.attractive_force((0, 0), (1, 0), K_ATT, 2.0, 2.0), [3, 0])
+    # The potential continues linearly with the slope it has at d*: U(10) = 6 + 6 * 8.
+    assert fields.attractive_potential((0, 0), (10, 0), K_ATT, 2.0, 2.0) == pytest.approx(54.0)
+    near = fields.attractive_potential((0, 0), (2.0 - 1e-9, 0), K_ATT, 2.0, 2.0)
+    assert near == pytest.approx(fields.attractive_potential((0, 0), (2.0, 0), K_ATT, 2.0, 2.0))
+
+
+def test_saturated_repulsion_is_the_field_of_a_goal_d_star_ahead() -> None:
+    # Goal 10 m away, d* = 2: both components equal those for a goal 2 m ahead on the same line.
+    far = fields.improved_repulsive_components((0, 0), [[0, -1]], (10, 0), K_REP, R, P, d_star=2)
+    carrot = fields.improved_repulsive_components((0, 0), [[0, -1]], (2, 0), K_REP, R, P)
+    np.testing.assert_allclose(far[0], carrot[0])
+    np.testing.assert_allclose(far[1], carrot[1])
+    # Unsaturated, the factor rho_g^2 = 100 multiplies F_rep1 by 25 over the 2 m case.
+    paper = fields.improved_repulsive_components((0, 0), [[0, -1]], (10, 0), K_REP, R, P)
+    np.testing.assert_allclose(paper[0], 25.0 * carrot[0])
+
+
+@pytest.mark.parametrize("p", [1.0, 2.0])
+def test_saturated_forces_are_minus_gradients_within_d_star(p: float) -> None:
+    d_star = 10.0  # every sampled position is within d* of GOAL
+    for x in sample_positions(10):
+
+        def potential(y: np.ndarray) -> float:
+            return fields.improved_repulsive_potential(
+                y, OBSTACLES, GOAL, K_REP, R, p, 0.1, d_star=d_star
+            ) + fields.attractive_potential(y, GOAL, K_ATT, p, d_star)
+
+        force = fields.improved_repulsive_force(
+            x, OBSTACLES, GOAL, K_REP, R, p, 0.1, d_star=d_star
+        ) + fields.attractive_force(x, GOAL, K_ATT, p, d_star)
+        np.testing.assert_allclose(force, -numerical_gradient(potential, x), rtol=1e-5, atol=1e-5)

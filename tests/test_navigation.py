@@ -39,6 +39,7 @@ from zenav.navigation import (
     SubGoalParams,
     SubGoalQueue,
 )
+from zenav.navigation.navigator import polyline_gap
 from zenav.planning.global_planner import GlobalPlannerParams
 
 RES = 0.25
@@ -396,7 +397,7 @@ SKIP_START = (2.0, 3.5)
 
 
 def skip_params(**overrides: object) -> NavigatorParams:
-    return quiet_params(collision_radius=0.0, lookahead_nodes=0, sight_margin=0.0, **overrides)
+    return quiet_params(collision_radius=0.0, lookahead_nodes=0, **overrides)
 
 
 def test_escalation_order_is_skip_virtual_replan_stuck() -> None:
@@ -475,7 +476,10 @@ def test_collision_is_reported_not_reached() -> None:
     nav = Navigator(costmap, StraightPlanner(), NavigatorParams(collision_radius=0.2))
     assert nav.start(0.0, Pose2D(2.0, 5.0, 0.0), (8.0, 5.0)) is None
     assert nav.step(0.1, Pose2D(2.0, 5.0, 0.0), scan_points=[[3.0, 5.0]]).outcome is None
-    touching = nav.step(0.2, Pose2D(2.0, 5.0, 0.0), scan_points=[[2.15, 5.0]])
+    stray = nav.step(0.2, Pose2D(2.0, 5.0, 0.0), scan_points=[[2.15, 5.0], [3.0, 5.0]])
+    assert stray.outcome is None  # one return inside the footprint is range noise
+    wall = [[2.15, 4.98], [2.15, 5.0], [2.15, 5.02]]
+    touching = nav.step(0.3, Pose2D(2.0, 5.0, 0.0), scan_points=wall)
     assert touching.outcome is Outcome.COLLISION and Event.COLLISION in touching.events
 
 
@@ -691,3 +695,120 @@ def test_standalone_iapf_escapes_the_pillar_minimum_with_a_virtual_subgoal() -> 
     run = drive(nav, data > 0, (2.0, 5.0), (8.0, 5.0))
     assert Event.ESCALATE_VIRTUAL in run.events() and nav.virtual_subgoals == 1
     assert run.outcome is Outcome.REACHED
+
+
+# ----------------------------------------------------------------------------- production rules
+
+
+def test_a_key_node_coming_into_sight_is_targeted_early() -> None:
+    data = pillar_room()
+    nav = Navigator(costmap_of(data), StillPlanner(), quiet_params())
+    assert nav.start(0.0, Pose2D(2.0, 5.0, 0.0), (8.0, 5.0)) is None
+    assert nav.plan is not None
+    first, second = (tuple(node) for node in nav.plan.key_nodes[1:3])
+    assert nav.step(0.1, Pose2D(2.0, 5.0, 0.0)).subgoal == first
+    # Pushed above the route, short of the first key node: the second one is in sight.
+    aside = Pose2D(first[0] - 0.5, first[1] + 0.2, 0.0)
+    step = nav.step(0.2, aside)
+    assert Event.SUBGOAL_LOOKAHEAD in step.events and step.subgoal == second
+    # Without the look-ahead the first key node stays the target.
+    plain = Navigator(costmap_of(data), StillPlanner(), quiet_params(lookahead_nodes=0))
+    assert plain.start(0.0, Pose2D(2.0, 5.0, 0.0), (8.0, 5.0)) is None
+    assert plain.step(0.1, aside).subgoal == first
+
+
+def test_the_skip_rung_is_passed_over_when_the_next_node_is_hidden() -> None:
+    data = pillar_room()  # from (2, 5) the pillar hides the second key node
+    params = quiet_params(progress=ProgressParams(window_s=2.0))
+    nav = Navigator(costmap_of(data), StillPlanner(), params)
+    run = drive(nav, data > 0, (2.0, 5.0), (8.0, 5.0))
+    ladder = [e for e in run.events() if e.startswith("escalate_")]
+    assert ladder == [Event.ESCALATE_VIRTUAL, Event.ESCALATE_REPLAN, Event.ESCALATE_STUCK]
+    assert nav.skips == 0
+
+
+def test_a_stall_beside_a_moving_obstacle_waits_instead_of_giving_up() -> None:
+    data = empty_room()
+    params = quiet_params(progress=ProgressParams(window_s=1.0))
+    nav = Navigator(costmap_of(data), StillPlanner(), params)
+    pose = Pose2D(2.0, 5.0, 0.0)
+    assert nav.start(0.0, pose, (8.0, 5.0)) is None
+    person = TrackedObstacle(position=(3.0, 5.5), velocity=(0.0, 0.5), radius=0.25)
+    events: list[str] = []
+    for k in range(1, 200):
+        step = nav.step(k * DT, pose, obstacles=(person,))
+        events += step.events
+        assert step.outcome is None  # never STUCK while the way may clear
+    assert Event.WAITING in events and Event.ESCALATE_STUCK not in events
+    # Once the person has gone, the same stall gives up honestly.
+    for k in range(200, 400):
+        if nav.step(k * DT, pose).outcome is not None:
+            break
+    assert nav.outcome is Outcome.STUCK
+
+
+def test_a_subgoal_hidden_for_a_while_triggers_a_replan() -> None:
+    data = pillar_room()
+    params = quiet_params(
+        progress=ProgressParams(window_s=100.0), sight_lost_s=0.5, lookahead_nodes=0
+    )
+    nav = Navigator(costmap_of(data), StillPlanner(), params)
+    assert nav.start(0.0, Pose2D(2.0, 5.0, 0.0), (8.0, 5.0)) is None
+    behind = Pose2D(5.0, 5.0 - _side(nav) * 2.5, 0.0)  # pushed to the pillar's other side
+
+    def teleport(stamp: float, _nav: Navigator) -> Pose2D | None:
+        return behind if stamp >= 2.5 else None
+
+    run = drive(nav, data > 0, (2.0, 5.0), (8.0, 5.0), limit_s=5.0, on_step=teleport)
+    hidden = run.stamps_of(Event.SUBGOAL_HIDDEN)
+    assert hidden and hidden[0] == pytest.approx(3.0)  # 0.5 s after the teleport
+    assert Event.REPLAN in run.steps[run.stamps.index(hidden[0])].events
+    assert nav.replans == 1 and nav.plan is not None
+    assert nav.plan.start == (behind.x, behind.y)  # the new route leads on from where it is
+
+
+def test_a_robot_inside_the_inflated_band_still_gets_a_route() -> None:
+    data = pillar_room()
+    costmap = costmap_of(data)
+    start = Pose2D(4.3, 5.0, 0.0)  # 0.2 m from the pillar: inside the 0.3 m band
+    assert not costmap.free_at(np.array([[start.x, start.y]]))[0]
+    nav = Navigator(costmap, StillPlanner(), quiet_params())
+    assert nav.start(0.0, start, (8.0, 5.0)) is None
+    assert nav.plan is not None
+    np.testing.assert_allclose(nav.plan.key_nodes[0], [start.x, start.y])
+    assert costmap.free_at(nav.plan.key_nodes[1:2])[0]  # the step out of the band
+
+
+@dataclass
+class RecordingPlanner:
+    """Straight to the goal, remembering every observation's goal."""
+
+    goals: list[tuple[float, float]] = field(default_factory=list)
+
+    def reset(self) -> None:
+        self.goals.clear()
+
+    def compute(self, obs: Observation) -> LocalCommand:
+        self.goals.append(obs.goal)
+        return StraightPlanner().compute(obs)
+
+
+def test_with_a_carrot_the_local_goal_is_the_route_point_ahead() -> None:
+    data = pillar_room()
+    planner = RecordingPlanner()
+    nav = Navigator(costmap_of(data), planner, quiet_params(carrot_distance=0.5))
+    run = drive(nav, data > 0, (2.0, 5.0), (8.0, 5.0))
+    assert run.outcome is Outcome.REACHED
+    assert nav.plan is not None
+    path = nav.plan.path
+    arc = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(path, axis=0).T))])
+    for goal, pose in zip(planner.goals[:-10], run.poses, strict=False):
+        on_route = polyline_gap(np.array([goal]), path)
+        assert on_route < 1e-9  # on the route...
+        nearest = np.argmin(np.hypot(path[:, 0] - pose.x, path[:, 1] - pose.y))
+        assert math.dist(goal, path[nearest]) <= 0.5 + 1e-9  # ...0.5 m along it from the robot
+        ahead = (
+            np.interp(0.5 + arc[nearest], arc, path[:, 0]),
+            np.interp(0.5 + arc[nearest], arc, path[:, 1]),
+        )
+        assert goal == pytest.approx(ahead)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import matplotlib
 
@@ -10,11 +11,14 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.axes import Axes
+from matplotlib.figure import Figure
 
 from zenav.costmap import INSCRIBED, Costmap
 from zenav.grid import OccupancyGrid
-from zenav.planning.global_planner import GlobalPlan
-from zenav.sim.runner import RunResult
+
+if TYPE_CHECKING:
+    from zenav.planning.global_planner import GlobalPlan
+    from zenav.sim.runner import RunResult
 
 
 def draw_map(ax: Axes, grid: OccupancyGrid, costmap: Costmap | None = None) -> None:
@@ -30,11 +34,24 @@ def draw_map(ax: Axes, grid: OccupancyGrid, costmap: Costmap | None = None) -> N
     ax.set_aspect("equal")
 
 
+def _map_figure(grid: OccupancyGrid, costmap: Costmap | None = None) -> tuple[Figure, Axes]:
+    fig, ax = plt.subplots(figsize=(8, 8 * grid.height / max(grid.width, 1) + 0.6))
+    draw_map(ax, grid, costmap)
+    return fig, ax
+
+
+def _save(fig: Figure, ax: Axes, path: Path, title: str) -> None:
+    ax.set_title(title)
+    ax.legend(loc="best", fontsize=8)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=120, bbox_inches="tight")
+    plt.close(fig)
+
+
 def plot_global_plan(costmap: Costmap, plan: GlobalPlan, path: Path, *, title: str = "") -> None:
     """Fig. 3: the map, the raw A* path, the key nodes and the smoothed path with its length."""
     grid = costmap.grid
-    fig, ax = plt.subplots(figsize=(8, 8 * grid.height / max(grid.width, 1) + 0.6))
-    draw_map(ax, grid, costmap)
+    fig, ax = _map_figure(grid, costmap)
     raw = grid.cells_to_world(plan.grid_plan.cells)
     ax.plot(
         raw[:, 0],
@@ -63,17 +80,12 @@ def plot_global_plan(costmap: Costmap, plan: GlobalPlan, path: Path, *, title: s
         )
     ax.plot(*plan.start, "s", color="tab:green", ms=8, label="start")
     ax.plot(*plan.goal, "*", color="tab:purple", ms=12, label="goal")
-    ax.set_title(title)
-    ax.legend(loc="best", fontsize=8)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=120, bbox_inches="tight")
-    plt.close(fig)
+    _save(fig, ax, path, title)
 
 
 def plot_run(grid: OccupancyGrid, result: RunResult, path: Path, *, title: str = "") -> None:
     """Figs. 6, 7, 9 and 10: the map, the global path, the driven trajectory, obstacle tracks."""
-    fig, ax = plt.subplots(figsize=(8, 8 * grid.height / max(grid.width, 1) + 0.6))
-    draw_map(ax, grid)
+    fig, ax = _map_figure(grid)
     if len(result.global_path):
         ax.plot(*result.global_path.T, "--", color="tab:blue", lw=1.0, label="global path")
     trajectory = result.trajectory
@@ -98,8 +110,4 @@ def plot_run(grid: OccupancyGrid, result: RunResult, path: Path, *, title: str =
     if len(trajectory):
         ax.plot(trajectory[0, 1], trajectory[0, 2], "s", color="tab:green", ms=8, label="start")
         ax.plot(trajectory[-1, 1], trajectory[-1, 2], "o", color="tab:red", ms=6)
-    ax.set_title(title or result.scenario)
-    ax.legend(loc="best", fontsize=8)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=120, bbox_inches="tight")
-    plt.close(fig)
+    _save(fig, ax, path, title or result.scenario)

@@ -46,6 +46,13 @@ def plan(
     cost_weight: Annotated[
         float, typer.Option(min=0.0, help="weight of the inflation cost per step (0: binary grid)")
     ] = 0.0,
+    algorithm: Annotated[
+        str,
+        typer.Option(
+            help="grid search: astar, jps (jump points: same optimal cost, binary grid only), "
+            "or auto (jps where it applies)"
+        ),
+    ] = "auto",
     prune: Annotated[bool, typer.Option(help="keep only key nodes")] = True,
     smooth: Annotated[bool, typer.Option(help="tangent-arc smoothing of every turn")] = True,
     robot_radius: Annotated[
@@ -75,9 +82,14 @@ def plan(
         cost_scaling_factor=cost_scaling_factor,
         allow_unknown=not unknown_lethal,
     )
+    if algorithm not in ("auto", "astar", "jps"):
+        fail(f"--algorithm: unknown search {algorithm!r}; use auto, astar or jps")
+    if algorithm == "jps" and cost_weight != 0.0:
+        fail(f"--algorithm: jps needs a binary grid but --cost-weight is {cost_weight:g}")
     params = GlobalPlannerParams(
         heuristic=heuristic,
         cost_weight=cost_weight,
+        algorithm=algorithm,  # type: ignore[arg-type]  # checked above
         prune=prune,
         smooth=smooth,
         goal_tolerance=goal_tolerance,

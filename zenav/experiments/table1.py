@@ -1,5 +1,7 @@
 """Table I of the paper: traditional A* against the improved A* (heuristic, key nodes, arcs).
 
+Every variant runs plain A* (not jump-point search), so expansions compare the heuristics.
+
 Each variant runs the same global planner pipeline as ``zenav plan``; planning time is the median
 of repeated runs in one process, so the variants are compared on the same machine state.
 """
@@ -21,9 +23,11 @@ PAPER: dict[str, dict[str, float]] = {
 """Table I as printed (the traditional path has turning points, the improved one none)."""
 
 VARIANTS: dict[str, GlobalPlannerParams] = {
-    "traditional": GlobalPlannerParams(heuristic=Heuristic.EUCLIDEAN, prune=False, smooth=False),
-    "improved": GlobalPlannerParams(heuristic=Heuristic.OCTILE, prune=True, smooth=True),
-    "paper-eq3": GlobalPlannerParams(heuristic=Heuristic.PAPER_EQ3, prune=True, smooth=True),
+    "traditional": GlobalPlannerParams(
+        heuristic=Heuristic.EUCLIDEAN, algorithm="astar", prune=False, smooth=False
+    ),
+    "improved": GlobalPlannerParams(heuristic=Heuristic.OCTILE, algorithm="astar"),
+    "paper-eq3": GlobalPlannerParams(heuristic=Heuristic.PAPER_EQ3, algorithm="astar"),
 }
 LABELS = {
     "traditional": "A* (Euclidean, raw cells)",

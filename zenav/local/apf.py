@@ -16,22 +16,24 @@ would make a wall as strong as its number of returns, so each *obstacle* contrib
 2. The remaining scan points, plus (when a :class:`~zenav.costmap.Costmap` is given) the centres
    of the map's obstacle cells within reach, are binned by bearing around the robot, keeping the
    nearest point per ``bearing_bin`` (what an ideal lidar sees, so a wall seen both by the scan and
-   in the map counts once). With a costmap, the points the map explains (within ``map_match`` of
-   an obstacle cell) and the others (unexpected obstacles) are handled apart from here on.
+   in the map counts once). With a costmap, the points the map explains (in a cell within
+   ``map_match`` plus a cell diagonal of an obstacle cell: a return lands on the wall's face, in
+   the neighbouring cell) and the others (unexpected obstacles) are handled apart from here on.
 3. In bearing order, consecutive points farther apart than ``cluster_gap`` start a new cluster
    (an obstacle).
 4. Each cluster's point nearest to the robot is its representative. A cluster wider than
    ``local_min_window`` of bearing (a room, a closed corridor) keeps one point per local range
    minimum instead, so that both walls of a corridor repel.
 
-Deviations from the paper, all for a real robot on metre-scale indoor maps (the paper's gains were
-tuned on a 30 x 30 grid of 1 m cells and are kept as the defaults):
+Deviations from the paper, all for a differential-drive robot on metre-scale indoor maps (the
+paper's gains were tuned on a 30 x 30 grid of 1 m cells and stay the defaults):
 
 - ``d_star``: Choset's goal-distance saturation (see :mod:`zenav.local.fields`). The attraction
   (Eq. 9, 17) is conic beyond ``d_star`` and the Ge-Cui factor of Eq. 13-16 uses
   ``min(rho_g, d_star)``, so a sub-goal 10 m away does not multiply the repulsion by 100.
 - ``safety_margin`` is added to the robot radius in ``rho`` (Eq. 10-16), so the field keeps the
   robot that much off obstacles and the clamp ``rho_min`` acts before contact.
+- Eq. 17's goal velocity is a reference velocity, see :meth:`PotentialFieldPlanner.goal_velocity`.
 - With a costmap (the hybrid) each obstacle has its own influence radius in place of ``r``
   (Eq. 10-16, 19): with the paper's gains anything within about 1 m of the robot out-pushes the
   attraction (Khatib's repulsion grows as 1/rho^2), so with ``r = 3`` a 1 m door turns the robot
@@ -42,12 +44,13 @@ tuned on a 30 x 30 grid of 1 m cells and are kept as the defaults):
   the speed at which the robot closes in on it (relative velocity toward it, >= 0): what the
   robot is about to run into is felt early, what it passes or leaves behind only up close.
   A tracked obstacle also repels (Eq. 14-16, within ``obstacle_band``) from the nearest point
-  of the lane it will sweep within ``prediction_horizon`` at constant velocity: a robot ahead of
-  it in its lane is pushed sideways out of the lane (toward the goal's side) instead of fleeing
-  along it, and one about to cross the lane waits for it to pass. Its velocity repulsion
-  (Eq. 25) keeps the current position and the closing-speed radius.
+  of the lane it sweeps within ``prediction_horizon`` at constant velocity: a robot ahead of it
+  in its lane is pushed sideways out of the lane (toward the goal's side) instead of fleeing
+  along it, and one about to cross the lane waits for it to pass. Its velocity repulsion (Eq. 25)
+  keeps the current position and the closing-speed radius.
   Without a costmap (the standalone baselines) every obstacle has the paper's ``r``.
-- The control mode caps the speed by the free distance ahead (below).
+- The control mode (below) caps the speed by the free distance ahead, backs off from moving
+  obstacles, and checks every command against their predicted motion.
 
 Output. ``direction`` is the unit total force (the paper's geometric mode moves ``step`` along it
 per cycle). ``cmd_vel`` steers a differential-drive robot toward it: ``omega = k_heading * err``
@@ -55,9 +58,13 @@ and ``v = max_speed * max(0, cos err)``, scaled by ``rho_g / slowdown_radius`` n
 capped at ``sqrt(corner_speed^2 + 2 max_accel rho_g)`` toward a sub-goal (a key node is a turn)
 and at ``sqrt(2 max_accel d)``, where ``d`` is how far the robot disc (radius plus
 ``safety_margin``) can drive straight ahead before it touches a scan point or a tracked obstacle
-(Fox et al.'s admissible velocity: it can always stop in time). Both are clamped to the speed
-limits and to the acceleration limits over one ``control_period``. Within ``goal_tolerance`` of the
-goal the command is zero. The planners are stateless and deterministic.
+(Fox et al.'s admissible velocity: it can always stop in time). When tracked obstacles out-push
+the attraction and the force points behind the robot, it backs off at up to ``reverse_speed``
+instead of turning around (too slow to clear a moving obstacle's way). With tracked obstacles
+near, the command then passes the evasion check of :meth:`PotentialFieldPlanner.evade`. Commands
+are clamped to the speed limits and to the acceleration limits over one ``control_period``.
+Within ``goal_tolerance`` of the goal the command is zero. The planners are stateless and
+deterministic.
 """
 
 from __future__ import annotations
@@ -98,11 +105,11 @@ class ApfParams:
     bearing_bin: float = math.radians(1.0)  # nearest point kept per bearing bin, rad
     local_min_window: float = math.radians(30.0)  # bearing window of a local range minimum, rad
     obstacle_margin: float = 0.1  # scan points this close to a tracked obstacle belong to it, m
-    map_match: float = 0.1  # with a costmap: scan points this close to an obstacle cell are mapped
+    map_match: float = 0.05  # with a costmap: range noise allowed to a mapped return, m
     map_influence: float = 0.05  # with a costmap: influence radius of mapped obstacles, m
     obstacle_band: float = 0.3  # with a costmap: influence radius of other obstacles at rest, m
     time_headway: float = 1.0  # with a costmap: influence grows by closing speed times this, s
-    prediction_horizon: float = 2.0  # with a costmap: tracked obstacles' lanes this long, s
+    prediction_horizon: float = 4.0  # with a costmap: tracked obstacles' lanes reach this far, s
     # The control mode (differential drive).
     goal_tolerance: float = 0.1  # zero command within this distance of the goal, m
     k_heading: float = 1.5  # yaw-rate gain on the heading error, 1/s
@@ -113,20 +120,25 @@ class ApfParams:
     control_period: float = 0.1  # the acceleration limits apply over this period, s
     slowdown_radius: float = 1.0  # full speed beyond this distance from the final goal, m
     corner_speed: float = 0.3  # speed the robot brakes to as it reaches a sub-goal (a turn), m/s
+    reverse_speed: float = 0.5  # top backward speed when the repulsion pushes it back, m/s
+    evasion_gap: float = 0.25  # with tracked obstacles: smallest predicted gap kept, m
+    evasion_horizon: float = 1.5  # how far ahead that gap is predicted, s
 
     def __post_init__(self) -> None:
         positive = (
             "k_att", "k_rep", "r", "step", "d_star", "rho_min", "cluster_gap", "bearing_bin",
             "local_min_window", "goal_tolerance", "k_heading", "max_speed", "max_yaw_rate",
             "max_accel", "max_yaw_accel", "control_period", "slowdown_radius", "corner_speed",
+            "evasion_gap", "evasion_horizon",
         )  # fmt: skip
         for name in positive:
             if not getattr(self, name) > 0.0:
                 raise ValueError(f"ApfParams.{name} must be > 0, got {getattr(self, name)}")
-        for name in (
-            "k_v", "robot_radius", "safety_margin", "obstacle_margin", "map_match", "map_influence",
-            "obstacle_band", "time_headway", "prediction_horizon",
-        ):  # fmt: skip
+        non_negative = (
+            "k_v", "reverse_speed", "robot_radius", "safety_margin", "obstacle_margin",
+            "map_match", "map_influence", "obstacle_band", "time_headway", "prediction_horizon",
+        )  # fmt: skip
+        for name in non_negative:
             if getattr(self, name) < 0.0:
                 raise ValueError(f"ApfParams.{name} must be >= 0, got {getattr(self, name)}")
         if self.p < 1.0:
@@ -140,10 +152,12 @@ class ApfParams:
 
 @dataclass(frozen=True, eq=False)
 class FieldForces:
-    """The field at the robot: attraction and repulsion (each including its velocity term), (2,)."""
+    """The field at the robot: attraction and repulsion (each including its velocity term), (2,);
+    ``moving`` is the part of the repulsion that tracked obstacles exert."""
 
     attraction: FloatArray
     repulsion: FloatArray
+    moving: FloatArray
 
     @property
     def total(self) -> FloatArray:
@@ -180,6 +194,36 @@ def _untracked_near(
     return points[keep]
 
 
+@numba.njit(cache=True)
+def _split_scan(
+    points: FloatArray,
+    x: float,
+    y: float,
+    reach: float,
+    centres: FloatArray,
+    covers: FloatArray,
+    clearance: FloatArray,
+    grid: tuple[float, float, float, float],
+) -> tuple[FloatArray, int]:
+    """The points within ``reach`` of ``(x, y)`` and outside every disc ``(centres, covers)``,
+    those the map explains first: ``(points, n_mapped)``. ``grid = (x0, y0, resolution,
+    match)``: a point is the map's when its cell is within ``match`` of an obstacle cell."""
+    x0, y0, res, match = grid
+    keep = _untracked_near(points, x, y, reach, centres, covers)
+    mapped = _mapped(keep, clearance, x0, y0, res, match)
+    out = np.empty_like(keep)
+    n = int(mapped.sum())
+    head, tail = 0, n
+    for i in range(keep.shape[0]):
+        if mapped[i]:
+            out[head] = keep[i]
+            head += 1
+        else:
+            out[tail] = keep[i]
+            tail += 1
+    return out, n
+
+
 def untracked_points(
     points: npt.ArrayLike,
     obstacles: tuple[TrackedObstacle, ...],
@@ -194,34 +238,59 @@ def untracked_points(
     return _untracked_near(xy, centre[0], centre[1], reach, centres, radii + margin)
 
 
+@numba.njit(cache=True)
+def _mapped(
+    points: FloatArray, clearance: FloatArray, x0: float, y0: float, res: float, match: float
+) -> npt.NDArray[np.bool_]:
+    out = np.zeros(points.shape[0], dtype=np.bool_)
+    for i in range(points.shape[0]):
+        row = math.floor((points[i, 1] - y0) / res)
+        col = math.floor((points[i, 0] - x0) / res)
+        if 0 <= row < clearance.shape[0] and 0 <= col < clearance.shape[1]:
+            out[i] = clearance[row, col] <= match
+    return out
+
+
+def mapped_mask(points: FloatArray, costmap: Costmap, match: float) -> npt.NDArray[np.bool_]:
+    """Which points (n, 2) lie in a cell within ``match`` (m) of an obstacle cell of the map."""
+    grid = costmap.grid
+    x0, y0, _ = grid.origin
+    xy = np.ascontiguousarray(points, dtype=np.float64).reshape(-1, 2)
+    return _mapped(xy, costmap.clearance, x0, y0, grid.resolution, match)
+
+
+@numba.njit(cache=True)
+def _map_cells(
+    mask: npt.NDArray[np.bool_], x0: float, y0: float, res: float, x: float, y: float, reach: float
+) -> FloatArray:
+    """Centres (n, 2) of the ``mask`` cells within ``reach`` of ``(x, y)``."""
+    r0 = max(math.floor((y - reach - y0) / res), 0)
+    r1 = min(math.floor((y + reach - y0) / res) + 1, mask.shape[0])
+    c0 = max(math.floor((x - reach - x0) / res), 0)
+    c1 = min(math.floor((x + reach - x0) / res) + 1, mask.shape[1])
+    out = np.empty((max(r1 - r0, 0) * max(c1 - c0, 0), 2))
+    n = 0
+    for r in range(r0, r1):
+        cy = y0 + (r + 0.5) * res
+        for c in range(c0, c1):
+            if not mask[r, c]:
+                continue
+            cx = x0 + (c + 0.5) * res
+            if (cx - x) ** 2 + (cy - y) ** 2 <= reach * reach:
+                out[n, 0], out[n, 1] = cx, cy
+                n += 1
+    return out[:n]
+
+
 def map_obstacle_points(
     costmap: Costmap, obstacle_mask: npt.NDArray[np.bool_], centre: FloatArray, radius: float
 ) -> FloatArray:
     """Centres (n, 2) of the map's obstacle cells within ``radius`` of ``centre``."""
     grid = costmap.grid
-    lo = grid.world_to_cells(centre - radius)[0]
-    hi = grid.world_to_cells(centre + radius)[0] + 1
-    r0, c0 = max(int(lo[0]), 0), max(int(lo[1]), 0)
-    r1, c1 = min(int(hi[0]), grid.height), min(int(hi[1]), grid.width)
-    if r0 >= r1 or c0 >= c1:
-        return np.empty((0, 2))
-    rows, cols = np.nonzero(obstacle_mask[r0:r1, c0:c1])
-    xy = grid.cells_to_world(np.column_stack((rows + r0, cols + c0)))
-    return xy[np.hypot(xy[:, 0] - centre[0], xy[:, 1] - centre[1]) <= radius]
-
-
-@numba.njit(cache=True)
-def _mapped(
-    points: FloatArray, clearance: FloatArray, x0: float, y0: float, res: float, match: float
-) -> npt.NDArray[np.bool_]:
-    """Points whose cell lies within ``match`` of an obstacle cell (``clearance`` field, m)."""
-    out = np.zeros(points.shape[0], dtype=np.bool_)
-    for i in range(points.shape[0]):
-        row = int(math.floor((points[i, 1] - y0) / res))
-        col = int(math.floor((points[i, 0] - x0) / res))
-        if 0 <= row < clearance.shape[0] and 0 <= col < clearance.shape[1]:
-            out[i] = clearance[row, col] <= match
-    return out
+    x0, y0, _ = grid.origin
+    return _map_cells(
+        obstacle_mask, x0, y0, grid.resolution, float(centre[0]), float(centre[1]), radius
+    )
 
 
 @numba.njit(cache=True)
@@ -259,42 +328,53 @@ def sweep_points(
     velocities: FloatArray,
     horizon: float,
 ) -> FloatArray:
-    """For each obstacle, the point of its predicted sweep ``p + v_obs t``, ``0 <= t <=
-    horizon``, nearest to the robot (k, 2), as the source of a repulsion out of its lane.
+    """For each obstacle, the point of its lane nearest to the robot (k, 2): the segment from
+    where it is to where it will be after ``horizon`` at constant velocity, as the source of a
+    repulsion out of the lane.
 
     A robot (nearly) on the lane's centre line gets a source just across the line from it, on
     the side away from the goal, so that the push out of the lane is sideways, toward the goal's
     side, rather than along the lane.
     """
-    out = np.empty_like(centres)
+    out = centres.copy()
     for i in range(centres.shape[0]):
         px, py = centres[i, 0], centres[i, 1]
-        ux, uy = velocities[i, 0] * horizon, velocities[i, 1] * horizon
-        length2 = ux * ux + uy * uy
-        t = 0.0 if length2 == 0.0 else min(max(((x - px) * ux + (y - py) * uy) / length2, 0.0), 1.0)
-        qx, qy = px + t * ux, py + t * uy
-        if 0.0 < t < 1.0 and math.hypot(x - qx, y - qy) < 1e-3:
+        speed = math.hypot(velocities[i, 0], velocities[i, 1])
+        if speed == 0.0:
+            continue
+        ux, uy = velocities[i, 0] / speed, velocities[i, 1] / speed
+        s = min(max((x - px) * ux + (y - py) * uy, 0.0), speed * horizon)
+        qx, qy = px + s * ux, py + s * uy
+        if math.hypot(x - qx, y - qy) < 1e-3:
             nx, ny = -uy, ux  # a normal of the lane, toward the goal's side
             if nx * (gx - x) + ny * (gy - y) < 0.0:
                 nx, ny = -nx, -ny
-            norm = math.sqrt(length2)
-            qx, qy = x - 1e-3 * nx / norm, y - 1e-3 * ny / norm
+            qx, qy = x - 1e-3 * nx, y - 1e-3 * ny
         out[i, 0], out[i, 1] = qx, qy
     return out
 
 
 @numba.njit(cache=True)
 def _representatives(
-    points: FloatArray, cx: float, cy: float, gap: float, bearing_bin: float, window: float
+    points: FloatArray,
+    cx: float,
+    cy: float,
+    gap: float,
+    bearing_bin: float,
+    window: float,
+    reach: float,
 ) -> FloatArray:
-    """Steps 2-4 of the obstacle model (see :func:`cluster_representatives`)."""
+    """Steps 2-4 of the obstacle model (see :func:`cluster_representatives`), for the points
+    within ``reach`` of ``(cx, cy)``."""
     n_bins = math.ceil(2.0 * math.pi / bearing_bin)
     best = np.full(n_bins, np.inf)
     index = np.full(n_bins, -1)
     for i in range(points.shape[0]):
         dx, dy = points[i, 0] - cx, points[i, 1] - cy
         d = math.sqrt(dx * dx + dy * dy)
-        b = int(math.floor((math.atan2(dy, dx) + math.pi) / bearing_bin)) % n_bins
+        if d > reach:
+            continue
+        b = math.floor((math.atan2(dy, dx) + math.pi) / bearing_bin) % n_bins
         if d < best[b]:
             best[b], index[b] = d, i
     bins = np.flatnonzero(index >= 0)
@@ -343,7 +423,7 @@ def cluster_representatives(
     """
     xy = np.ascontiguousarray(points, dtype=np.float64).reshape(-1, 2)
     cx, cy = np.asarray(centre, dtype=np.float64)
-    return _representatives(xy, float(cx), float(cy), gap, bearing_bin, window)
+    return _representatives(xy, float(cx), float(cy), gap, bearing_bin, window, math.inf)
 
 
 @numba.njit(cache=True)
@@ -374,6 +454,79 @@ def free_distance_ahead(
     return best
 
 
+@numba.njit(cache=True)
+def _static_gap(
+    x: float,
+    y: float,
+    points: FloatArray,
+    clearance: FloatArray,
+    grid: tuple[float, float, float],
+    robot_radius: float,
+) -> float:
+    """The robot disc's gap to the points and (conservatively) to the map's obstacle cells."""
+    gap = np.inf
+    for j in range(points.shape[0]):
+        gap = min(gap, math.hypot(x - points[j, 0], y - points[j, 1]) - robot_radius)
+    x0, y0, res = grid
+    row, col = math.floor((y - y0) / res), math.floor((x - x0) / res)
+    if 0 <= row < clearance.shape[0] and 0 <= col < clearance.shape[1]:
+        gap = min(gap, clearance[row, col] - math.sqrt(2.0) * res - robot_radius)
+    return gap
+
+
+@numba.njit(cache=True)
+def primitive_gaps(
+    pose: tuple[float, float, float, float, float],
+    targets: FloatArray,
+    limits: FloatArray,
+    centres: FloatArray,
+    velocities: FloatArray,
+    radii: FloatArray,
+    points: FloatArray,
+    clearance: FloatArray,
+    grid: tuple[float, float, float],
+) -> tuple[FloatArray, FloatArray, float]:
+    """Smallest predicted gaps (S,) to tracked obstacles and to static obstacles for each target
+    command ``targets[k] = (v, omega)``, approached from the current twist at the limits, and the
+    static gap now.
+
+    ``pose = (x, y, yaw, v, omega)``; ``limits = (max_accel, max_yaw_accel, horizon, step,
+    robot_radius)``. Obstacles keep their velocity, or turn back at once (whichever comes
+    closer): an obstacle pacing a corridor may reverse at any time. Static obstacles are the
+    ``points`` plus the map's obstacle cells through its ``clearance`` field (m, to cell centres,
+    less a cell diagonal; ``grid = (x0, y0, resolution)``; a 1 x 1 ``inf`` field: none). Gaps
+    are surface to surface (negative: overlap).
+    """
+    accel, yaw_accel, horizon, step, robot_radius = (
+        limits[0],
+        limits[1],
+        limits[2],
+        limits[3],
+        limits[4],
+    )
+    n = targets.shape[0]
+    moving, still = np.full(n, np.inf), np.full(n, np.inf)
+    for k in range(n):
+        px, py, th, v, w = pose
+        t = 0.0
+        while t < horizon:
+            v += min(max(targets[k, 0] - v, -accel * step), accel * step)
+            w += min(max(targets[k, 1] - w, -yaw_accel * step), yaw_accel * step)
+            th += w * step
+            px += v * step * math.cos(th)
+            py += v * step * math.sin(th)
+            t += step
+            for i in range(centres.shape[0]):
+                for sign in (1.0, -1.0):
+                    ox = centres[i, 0] + sign * velocities[i, 0] * t
+                    oy = centres[i, 1] + sign * velocities[i, 1] * t
+                    gap = math.hypot(px - ox, py - oy) - radii[i] - robot_radius
+                    moving[k] = min(moving[k], gap)
+            still[k] = min(still[k], _static_gap(px, py, points, clearance, grid, robot_radius))
+    now = _static_gap(pose[0], pose[1], points, clearance, grid, robot_radius)
+    return moving, still, now
+
+
 def velocity_window(
     current: float, low: float, high: float, accel: float, dt: float
 ) -> tuple[float, float]:
@@ -393,8 +546,44 @@ def _velocity(obs: Observation) -> tuple[float, float]:
     return obs.twist.v * math.cos(obs.pose.yaw), obs.twist.v * math.sin(obs.pose.yaw)
 
 
+_NO_FIELD = np.full((1, 1), np.inf)
+"""A clearance field without obstacles, for :func:`primitive_gaps` without a map."""
+
+
 def _wrap(angle: float) -> float:
     return (angle + math.pi) % (2.0 * math.pi) - math.pi
+
+
+@dataclass(frozen=True, eq=False)
+class Scene:
+    """The obstacle model of one observation, built once per control cycle.
+
+    ``points``: scan points within the field's reach that no tracked obstacle explains, the
+    ``n_mapped`` ones the static map explains first (none without a costmap); ``centres``,
+    ``velocities``, ``radii``: the tracked obstacles; ``velocity``: the robot's.
+    """
+
+    points: FloatArray
+    n_mapped: int
+    centres: FloatArray
+    velocities: FloatArray
+    radii: FloatArray
+    velocity: tuple[float, float]
+
+    @property
+    def mapped(self) -> FloatArray:
+        """The points the static map explains."""
+        return self.points[: self.n_mapped]
+
+    @property
+    def unmapped(self) -> FloatArray:
+        """The points it does not: unexpected obstacles."""
+        return self.points[self.n_mapped :]
+
+
+_EVASION_SPEEDS = (1.0, 0.5, 0.0, -1.0)  # of max_speed (reverse: of reverse_speed)
+_EVASION_RATES = (-1.0, -0.5, 0.0, 0.5, 1.0)  # of max_yaw_rate
+_EVASION_STEP = 0.1  # s, the evasion check's time step
 
 
 class PotentialFieldPlanner:
@@ -402,9 +591,9 @@ class PotentialFieldPlanner:
 
     ``improved_repulsion`` uses Eq. 13-16 instead of Khatib's repulsion; ``dynamic_field`` adds
     Eq. 17-25 (attraction ``1/2 k_att rho_g^p + 1/2 k_v |v - v_goal|^p``, see
-    :meth:`goal_velocity`, and ``-k_rep e`` from each tracked obstacle being approached). Without the
-    dynamic field the attraction is Khatib's quadratic one. ``costmap`` adds the static map's
-    obstacle cells (lethal, or unknown when the costmap does not allow unknown) to the scan.
+    :meth:`goal_velocity`, and ``-k_rep e`` from each tracked obstacle being approached). Without
+    the dynamic field the attraction is Khatib's quadratic one. ``costmap`` is the static map (the
+    hybrid's): its obstacle cells join the scan, and obstacles get their own influence radii.
     """
 
     def __init__(
@@ -421,100 +610,122 @@ class PotentialFieldPlanner:
         self.dynamic_field = dynamic_field
         self._obstacle_mask = None if costmap is None else costmap.clearance <= 0.0
         self._attraction_exponent = self.params.p if dynamic_field else 2.0
+        prm = self.params
+        self._fan = np.array(  # row 0 is a placeholder for the field's own command
+            [(0.0, 0.0)]
+            + [
+                (s * (prm.max_speed if s >= 0.0 else prm.reverse_speed), w * prm.max_yaw_rate)
+                for s in _EVASION_SPEEDS
+                for w in _EVASION_RATES
+            ]
+        )
 
     def reset(self) -> None:
         """Nothing to forget: the planner is stateless."""
 
-    def _untracked(self, obs: Observation) -> FloatArray:
-        """Scan points within the influence radius that no tracked obstacle explains."""
+    def scene(self, obs: Observation) -> Scene:
+        """The obstacle model of ``obs`` (see :class:`Scene`)."""
         prm = self.params
-        return untracked_points(
-            obs.scan_points, obs.obstacles, prm.obstacle_margin, (obs.pose.x, obs.pose.y),
-            prm.r + prm.body_radius,
-        )  # fmt: skip
+        centres, velocities, radii = _tracked_arrays(obs.obstacles)
+        xy = np.ascontiguousarray(obs.scan_points, dtype=np.float64).reshape(-1, 2)
+        reach = max(prm.r, prm.max_speed * prm.evasion_horizon) + prm.body_radius
+        clearance, grid = _NO_FIELD, (0.0, 0.0, 1.0, -1.0)
+        if self.costmap is not None:
+            x0, y0, _ = self.costmap.grid.origin
+            clearance = self.costmap.clearance
+            res = self.costmap.grid.resolution
+            grid = (x0, y0, res, prm.map_match + math.sqrt(2.0) * res)
+        points, n_mapped = _split_scan(
+            xy, obs.pose.x, obs.pose.y, reach, centres, radii + prm.obstacle_margin, clearance, grid
+        )
+        return Scene(points, n_mapped, centres, velocities, radii, _velocity(obs))
 
     def static_obstacles(
-        self, obs: Observation, untracked: FloatArray | None = None
+        self, obs: Observation, scene: Scene | None = None
     ) -> tuple[FloatArray, FloatArray]:
         """The representative static obstacle points (k, 2) and their influence radii (k,)."""
         prm = self.params
-        points = self._untracked(obs) if untracked is None else untracked
+        scene = scene or self.scene(obs)
         x, y = obs.pose.x, obs.pose.y
+        reach = prm.r + prm.body_radius
         if self.costmap is None or self._obstacle_mask is None:
-            reps = self._representatives(points, x, y)
+            reps = self._representatives(scene.points, x, y, reach)
             return reps, np.full(reps.shape[0], prm.r)
-        grid = self.costmap.grid
-        ox, oy, _ = grid.origin
-        mapped = _mapped(points, self.costmap.clearance, ox, oy, grid.resolution, prm.map_match)
-        reach = prm.map_influence + prm.body_radius
-        cells = map_obstacle_points(self.costmap, self._obstacle_mask, np.array([x, y]), reach)
-        walls = self._representatives(np.concatenate((points[mapped], cells)), x, y, reach)
-        others = self._representatives(points[~mapped], x, y)
-        vx, vy = _velocity(obs)
+        band = prm.map_influence + prm.body_radius
+        cells = map_obstacle_points(self.costmap, self._obstacle_mask, np.array([x, y]), band)
+        walls = self._representatives(np.concatenate((scene.mapped, cells)), x, y, band)
+        others = self._representatives(scene.unmapped, x, y, reach)
+        vx, vy = scene.velocity
         influence = closing_influence(
             x, y, vx, vy, others, np.zeros_like(others), prm.obstacle_band, prm.time_headway, prm.r
         )
         radii = np.concatenate((np.full(walls.shape[0], prm.map_influence), influence))
         return np.concatenate((walls, others)), radii
 
-    def _representatives(
-        self, points: FloatArray, x: float, y: float, reach: float = math.inf
-    ) -> FloatArray:
+    def _representatives(self, points: FloatArray, x: float, y: float, reach: float) -> FloatArray:
         prm = self.params
-        if reach < math.inf:
-            near = (points[:, 0] - x) ** 2 + (points[:, 1] - y) ** 2 <= reach * reach
-            points = points[near]
         return _representatives(
-            points, x, y, prm.cluster_gap, prm.bearing_bin, prm.local_min_window
+            points, x, y, prm.cluster_gap, prm.bearing_bin, prm.local_min_window, reach
         )
 
-    def forces(self, obs: Observation, untracked: FloatArray | None = None) -> FieldForces:
+    def _moving_sources(
+        self, obs: Observation, scene: Scene
+    ) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+        """Repulsion sources of the tracked obstacles: points, radii (plus the robot's), field
+        influence radii, and the influence radii of their velocity term (Eq. 25)."""
+        prm = self.params
+        radius = scene.radii + prm.body_radius
+        if self.costmap is None:
+            influence = np.full(scene.radii.shape[0], prm.r)
+            return scene.centres, radius, influence, influence
+        x, y = obs.pose.x, obs.pose.y
+        vx, vy = scene.velocity
+        closing = closing_influence(
+            x, y, vx, vy, scene.centres, scene.velocities, prm.obstacle_band, prm.time_headway,
+            prm.r,
+        )  # fmt: skip
+        lanes = sweep_points(
+            x, y, float(obs.goal[0]), float(obs.goal[1]), scene.centres, scene.velocities,
+            prm.prediction_horizon,
+        )  # fmt: skip
+        band = np.full(scene.radii.shape[0], min(prm.r, prm.obstacle_band))
+        points = np.concatenate((scene.centres, lanes))
+        return points, np.concatenate((radius, radius)), np.concatenate((closing, band)), closing
+
+    def forces(self, obs: Observation, scene: Scene | None = None) -> FieldForces:
         """Attraction and summed repulsion at the robot (Eq. 12)."""
         prm = self.params
+        scene = scene or self.scene(obs)
         x, y = obs.pose.x, obs.pose.y
         gx, gy = float(obs.goal[0]), float(obs.goal[1])
-        static, influence = self.static_obstacles(obs, untracked)
-        tracked, tracked_velocity, tracked_radius = _tracked_arrays(obs.obstacles)
-        tracked_radius += prm.body_radius
-        vx, vy = _velocity(obs)
-        tracked_influence = (
-            np.full(tracked.shape[0], prm.r)
-            if self.costmap is None
-            else closing_influence(
-                x, y, vx, vy, tracked, tracked_velocity, prm.obstacle_band, prm.time_headway, prm.r
+        common = (gx, gy, prm.k_rep, prm.p, prm.d_star, prm.rho_min, self.improved_repulsion)
+        static, influence = self.static_obstacles(obs, scene)
+        radius = np.full(static.shape[0], prm.body_radius)
+        sx, sy = fields.repulsion_total(x, y, static, radius, influence, *common)
+        mx = my = 0.0
+        tracked = scene.centres.shape[0] > 0
+        if tracked:
+            sources, source_radius, source_influence, velocity_influence = self._moving_sources(
+                obs, scene
             )
-        )
-        sources, source_radius, source_influence = tracked, tracked_radius, tracked_influence
-        if self.costmap is not None:  # a moving obstacle also repels from its predicted lane
-            ahead = sweep_points(
-                x, y, gx, gy, tracked, tracked_velocity, prm.prediction_horizon
-            )
-            sources = np.concatenate((tracked, ahead))
-            source_radius = np.concatenate((tracked_radius, tracked_radius))
-            band = np.full(tracked.shape[0], min(prm.r, prm.obstacle_band))
-            source_influence = np.concatenate((tracked_influence, band))
-        points = np.concatenate((static, sources))
-        radius = np.concatenate((np.full(static.shape[0], prm.body_radius), source_radius))
-        influence = np.concatenate((influence, source_influence))
-
-        attraction = fields.attractive_force(
-            (x, y), (gx, gy), prm.k_att, self._attraction_exponent, prm.d_star
-        )
-        rep1, rep2 = fields.repulsion_components(
-            x, y, points, radius, influence, gx, gy, prm.k_rep, prm.p, prm.d_star, prm.rho_min,
-            self.improved_repulsion,
-        )  # fmt: skip
-        repulsion = rep1.sum(axis=0) + rep2.sum(axis=0)
-        if self.dynamic_field:
-            attraction = attraction + fields.velocity_attractive_force(
-                (vx, vy), self.goal_velocity(obs), prm.k_v, prm.p
-            )
-            if len(obs.obstacles):
-                repulsion = repulsion + fields.velocity_repulsive_force(
-                    (x, y), (vx, vy), tracked, tracked_velocity, prm.k_rep, tracked_influence,
-                    tracked_radius, prm.rho_min,
+            mx, my = fields.repulsion_total(x, y, sources, source_radius, source_influence, *common)
+        ax, ay = fields.attraction(x, y, gx, gy, prm.k_att, self._attraction_exponent, prm.d_star)
+        if self.dynamic_field:  # Eq. 18's velocity term: the same form, in velocity space
+            vx, vy = scene.velocity
+            wx, wy = self.goal_velocity(obs)
+            bx, by = fields.attraction(vx, vy, wx, wy, prm.k_v, prm.p, math.inf)
+            ax, ay = ax + bx, ay + by
+            if tracked:
+                ex, ey, _ = fields.velocity_repulsion(
+                    x, y, vx, vy, scene.centres, scene.velocities, scene.radii + prm.body_radius,
+                    prm.k_rep, velocity_influence, prm.rho_min,
                 )  # fmt: skip
-        return FieldForces(attraction=attraction, repulsion=repulsion)
+                mx, my = mx + ex, my + ey
+        return FieldForces(
+            attraction=np.array([ax, ay]),
+            repulsion=np.array([sx + mx, sy + my]),
+            moving=np.array([mx, my]),
+        )
 
     def goal_velocity(self, obs: Observation) -> tuple[float, float]:
         """Eq. 17's ``v_goal``: the velocity the robot should have, toward the (sub-)goal.
@@ -540,36 +751,110 @@ class PotentialFieldPlanner:
         rho_g = math.hypot(obs.goal[0] - obs.pose.x, obs.goal[1] - obs.pose.y)
         if rho_g <= prm.goal_tolerance:
             return LocalCommand(cmd_vel=Twist2D(0.0, 0.0), direction=(0.0, 0.0))
-        untracked = self._untracked(obs)
-        force = self.forces(obs, untracked).total
-        magnitude = math.hypot(float(force[0]), float(force[1]))
+        scene = self.scene(obs)
+        field = self.forces(obs, scene)
+        fx, fy = float(field.total[0]), float(field.total[1])
+        magnitude = math.hypot(fx, fy)
         if not magnitude > 0.0:
             return LocalCommand(cmd_vel=self._limit(0.0, 0.0, obs.twist), direction=(0.0, 0.0))
-        direction = (float(force[0] / magnitude), float(force[1] / magnitude))
-        return LocalCommand(cmd_vel=self._follow(direction, rho_g, untracked, obs), direction=direction)
+        direction = (fx / magnitude, fy / magnitude)
+        evading = math.hypot(*field.moving) > math.hypot(*field.attraction)
+        command = self._follow(direction, rho_g, scene, obs, evading)
+        if scene.centres.shape[0]:
+            command = self.evade(command, scene, obs)
+        return LocalCommand(cmd_vel=command, direction=direction)
 
     def _follow(
-        self, direction: tuple[float, float], rho_g: float, untracked: FloatArray, obs: Observation
+        self,
+        direction: tuple[float, float],
+        rho_g: float,
+        scene: Scene,
+        obs: Observation,
+        evading: bool,
     ) -> Twist2D:
-        """Turn toward ``direction``; drive forward as far as aligned and as the way ahead is free."""
+        """Turn toward ``direction``; drive forward as far as aligned and as the way ahead is free.
+
+        When tracked obstacles out-push the attraction (``evading``) and the force points behind
+        the robot, back off instead (at most ``reverse_speed``), steering the rear toward
+        ``direction``: turning around first is too slow to get out of a moving obstacle's way.
+        """
         prm = self.params
         err = _wrap(math.atan2(direction[1], direction[0]) - obs.pose.yaw)
-        speed = prm.max_speed * max(0.0, math.cos(err))
+        backward = evading and prm.reverse_speed > 0.0 and math.cos(err) < 0.0
+        if backward:
+            err = _wrap(err - math.pi)
+        speed = (prm.reverse_speed if backward else prm.max_speed) * max(0.0, math.cos(err))
         if obs.final_goal:
             speed *= min(1.0, rho_g / prm.slowdown_radius)
         else:  # a sub-goal is a turning point: arrive slowly enough to turn there
             speed = min(speed, math.sqrt(prm.corner_speed**2 + 2.0 * prm.max_accel * rho_g))
-        centres, _, radii = _tracked_arrays(obs.obstacles)
+        heading = obs.pose.yaw + (math.pi if backward else 0.0)
         free = free_distance_ahead(
-            untracked, obs.pose.x, obs.pose.y, obs.pose.yaw, prm.body_radius, centres, radii
-        )
+            scene.points, obs.pose.x, obs.pose.y, heading, prm.body_radius, scene.centres,
+            scene.radii,
+        )  # fmt: skip
         speed = min(speed, math.sqrt(2.0 * prm.max_accel * free))
-        return self._limit(speed, prm.k_heading * err, obs.twist)
+        return self._limit(-speed if backward else speed, prm.k_heading * err, obs.twist)
+
+    def evade(self, command: Twist2D, scene: Scene, obs: Observation) -> Twist2D:
+        """The safety check on the field's command against tracked obstacles.
+
+        If holding ``command`` would bring a tracked obstacle (keeping its velocity, or turning
+        back) within ``evasion_gap`` over ``evasion_horizon``, the target command among a fan
+        of primitives (forward, stop, reverse; turning both ways) that touches no static obstacle
+        (or, already touching the conservative static band, goes no deeper) and keeps the largest
+        gaps, to tracked obstacles up to ``evasion_gap`` plus to static ones
+        up to ``safety_margin``, is taken instead (its first step within the acceleration
+        limits); ties go to the primitive nearest the field's command.
+        """
+        prm = self.params
+        x, y = obs.pose.x, obs.pose.y
+        speeds = np.hypot(scene.velocities[:, 0], scene.velocities[:, 1])
+        reach = (abs(obs.twist.v) + speeds) * prm.evasion_horizon + prm.evasion_gap
+        gaps = np.hypot(scene.centres[:, 0] - x, scene.centres[:, 1] - y) - scene.radii
+        if not np.any(gaps - prm.robot_radius <= reach):
+            return command
+        targets = self._fan.copy()
+        targets[0] = command.v, command.omega
+        limits = np.array(
+            [prm.max_accel, prm.max_yaw_accel, prm.evasion_horizon, _EVASION_STEP,
+             prm.robot_radius]
+        )  # fmt: skip
+        statics, clearance, grid = self._evasion_statics(scene)
+        pose = (x, y, obs.pose.yaw, obs.twist.v, obs.twist.omega)
+        moving, still, now = primitive_gaps(
+            pose, targets, limits, scene.centres, scene.velocities, scene.radii, statics,
+            clearance, grid,
+        )  # fmt: skip
+        floor = min(0.0, now)  # inside the (conservative) static band already: do not go deeper
+        if moving[0] >= prm.evasion_gap or still[0] < floor:
+            return command
+        deviation = np.hypot(
+            (targets[:, 0] - command.v) / prm.max_speed,
+            (targets[:, 1] - command.omega) / prm.max_yaw_rate,
+        )
+        safety = np.minimum(moving, prm.evasion_gap) + np.minimum(still, prm.safety_margin)
+        score = np.where(still >= floor, safety - 1e-3 * deviation, -np.inf)
+        best = int(np.argmax(score))
+        if not score[best] > score[0]:
+            return command
+        return self._limit(float(targets[best, 0]), float(targets[best, 1]), obs.twist)
+
+    def _evasion_statics(
+        self, scene: Scene
+    ) -> tuple[FloatArray, FloatArray, tuple[float, float, float]]:
+        """Static obstacles for :func:`primitive_gaps`: with a costmap, the unmapped scan points
+        and the map's clearance field; without, all scan points."""
+        if self.costmap is None:
+            return scene.points, _NO_FIELD, (0.0, 0.0, 1.0)
+        grid = self.costmap.grid
+        origin = (grid.origin[0], grid.origin[1], grid.resolution)
+        return scene.unmapped, self.costmap.clearance, origin
 
     def _limit(self, v: float, omega: float, twist: Twist2D) -> Twist2D:
         prm = self.params
         dt = prm.control_period
-        v_lo, v_hi = velocity_window(twist.v, 0.0, prm.max_speed, prm.max_accel, dt)
+        v_lo, v_hi = velocity_window(twist.v, -prm.reverse_speed, prm.max_speed, prm.max_accel, dt)
         w_lo, w_hi = velocity_window(
             twist.omega, -prm.max_yaw_rate, prm.max_yaw_rate, prm.max_yaw_accel, dt
         )

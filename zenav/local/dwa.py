@@ -1,24 +1,33 @@
 """The Dynamic Window Approach (Fox, Burgard & Thrun, 1997) for a differential-drive robot.
 
 Each control cycle samples a grid of ``(v, omega)`` inside the dynamic window (the velocities
-reachable from the current twist within one control period ``dt``), predicts each as a constant
-command over ``sim_time`` with the unicycle model, rejects those whose predicted path comes closer
-than ``robot_radius`` to an obstacle, and picks the best of
-``alpha * heading + beta * clearance + gamma * velocity``. Each term is normalised to [0, 1] by its
-fixed range: heading ``1 - |err| / pi`` (err = bearing of the goal from the trajectory end minus
-the end heading), clearance ``min(gap, clearance_cap) / clearance_cap`` (gap = closest approach
-minus robot radius), velocity ``(v - min_speed) / (max_speed - min_speed)``.
+reachable from the current twist within one control period ``dt``) and predicts each as a
+constant command over ``sim_time`` with the unicycle model. ``dist`` is Fox et al.'s distance to
+the nearest obstacle on the curvature: the arc length the robot disc can travel along it before it
+touches one (inf when none within ``max_speed * sim_time``). A command is admissible when the
+robot disc padded by ``contact_margin`` (against range noise) can still brake to rest within its
+``dist`` (``v^2 / (2 max_accel) <= dist``, Fox
+et al.'s admissible velocities) and keeps clear of every tracked obstacle over the horizon. The
+best admissible command maximises ``alpha * heading + beta * clearance + gamma * velocity``, each
+term normalised to [0, 1] by its fixed range: heading ``1 - |err| / pi`` (err = bearing of the
+goal from the trajectory end minus the end heading), clearance ``min(dist, clearance_cap) /
+clearance_cap`` with ``dist`` of the disc padded by ``safety_margin``, velocity ``(v - min_speed)
+/ (max_speed - min_speed)``.
+
+Deviations from Fox et al.: the clearance is scored with a ``safety_margin`` around the robot (a
+soft band, as Nav2's inflation: admissibility keeps a thinner ``contact_margin``), ``dist`` is
+measured along the curvature whatever the speed, and an obstacle the disc already overlaps but
+moves away from does not count.
 
 Obstacles: the scan points not covered by a tracked obstacle (see
 :func:`zenav.local.apf.untracked_points`), thinned to one per ``point_resolution`` cell (the
 nearest to the robot, as a 0.05 m costmap would hold them), and the tracked obstacles at their
 predicted positions (constant velocity). A constant command traces a circular arc, so the
-distance from every scan point to every arc is computed in closed form, all samples at once;
-tracked obstacles are checked at ``sim_step`` intervals. Toward the final goal the speed is
-capped at ``sqrt(2 max_accel d)`` (Fox et al.'s admissible velocity, applied to the goal distance
-d) so the robot can stop there.
-When no sample is collision-free the command brakes as hard as the window allows, turning toward
-the most clearance, and ``direction`` is zero. The planner is stateless and deterministic.
+contact distance to every scan point is computed in closed form; tracked obstacles are checked at
+``sim_step`` intervals. Toward the final goal the speed is capped at ``sqrt(2 max_accel d)``
+(Fox et al.'s admissible velocity, applied to the goal distance d) so the robot can stop there.
+When no sample is admissible the command brakes as hard as the window allows, turning toward the
+most clearance, and ``direction`` is zero. The planner is stateless and deterministic.
 """
 
 from __future__ import annotations
@@ -26,6 +35,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 import numpy.typing as npt
 
@@ -35,6 +45,9 @@ from zenav.local.types import LocalCommand, Observation, TrackedObstacle, Twist2
 
 _MIN_YAW_RATE = 1e-6
 """Yaw rates below this (rad/s) are predicted as this one: a huge-radius arc, i.e. a line."""
+
+_LINE_RADIUS = 1e3
+"""Arcs of a larger turning radius (m) are treated as straight lines in contact tests."""
 
 
 @dataclass(frozen=True)
@@ -47,16 +60,19 @@ class DwaParams:
     max_accel: float = 1.0  # m/s^2
     max_yaw_accel: float = 3.0  # rad/s^2
     dt: float = 0.1  # control period: the window is what is reachable within it, s
-    sim_time: float = 1.5  # prediction horizon, s
+    sim_time: float = 1.0  # prediction horizon, s
     sim_step: float = 0.1  # time step of the tracked-obstacle check, s
     v_samples: int = 11  # samples across the window's speed range
     omega_samples: int = 21  # samples across the window's yaw-rate range
     alpha: float = 2.0  # heading weight
     beta: float = 0.2  # clearance weight
     gamma: float = 0.2  # velocity weight
+    delta: float = 1.0  # goal-distance weight (Nav2 DWB's GoalDist; not in Fox et al.)
     clearance_cap: float = 1.0  # clearance beyond this scores the same, m
     point_resolution: float = 0.05  # scan thinned to one point per cell this size (costmap-like), m
     robot_radius: float = 0.22  # m
+    safety_margin: float = 0.1  # band around the robot disc the clearance term scores (soft), m
+    contact_margin: float = 0.03  # padding of the disc admissibility keeps off obstacles (hard), m
     obstacle_margin: float = 0.1  # scan points this close to a tracked obstacle belong to it, m
     goal_tolerance: float = 0.1  # zero command within this distance of the goal, m
 
@@ -68,7 +84,12 @@ class DwaParams:
         for name in positive:
             if not getattr(self, name) > 0.0:
                 raise ValueError(f"DwaParams.{name} must be > 0, got {getattr(self, name)}")
-        for name in ("alpha", "beta", "gamma", "robot_radius", "obstacle_margin", "goal_tolerance"):
+        non_negative = (
+            "alpha", "beta", "gamma", "delta", "robot_radius", "safety_margin", "contact_margin",
+            "obstacle_margin",
+            "goal_tolerance",
+        )  # fmt: skip
+        for name in non_negative:
             if getattr(self, name) < 0.0:
                 raise ValueError(f"DwaParams.{name} must be >= 0, got {getattr(self, name)}")
         if self.min_speed >= self.max_speed:
@@ -76,33 +97,78 @@ class DwaParams:
         if self.v_samples < 1 or self.omega_samples < 1:
             raise ValueError("DwaParams.v_samples and omega_samples must be >= 1")
 
+    @property
+    def body_radius(self) -> float:
+        """The radius collision checks use: robot radius plus safety margin."""
+        return self.robot_radius + self.safety_margin
 
-def arc_clearance(
-    v: FloatArray, omega: FloatArray, duration: float, points: FloatArray
+
+@numba.njit(cache=True)
+def _line_contact(qx: float, qy: float, sign: float, radius: float) -> float:
+    """Distance a disc moving from the origin along ``sign * x`` travels before touching q."""
+    if abs(qy) >= radius:
+        return np.inf
+    half = math.sqrt(radius * radius - qy * qy)
+    ahead = sign * qx
+    if ahead - half >= 0.0:
+        return ahead - half
+    return 0.0 if ahead > 0.0 else np.inf  # inside: only a contact if moving toward q
+
+
+@numba.njit(cache=True)
+def _arc_contact(qx: float, qy: float, turn: float, sweep: float, radius: float) -> float:
+    """Arc length a disc on the circle of signed radius ``turn`` about ``(0, turn)``, starting at
+    the origin and turning through ``sweep`` (signed, rad), travels before touching q."""
+    cx, cy = 0.0, turn
+    big = abs(turn)
+    d = math.hypot(qx - cx, qy - cy)
+    if d == 0.0:
+        return np.inf if big > radius else 0.0
+    cos_half = (big * big + d * d - radius * radius) / (2.0 * big * d)
+    if cos_half >= 1.0:
+        return np.inf
+    if cos_half <= -1.0:
+        return 0.0  # the whole circle is within reach of q
+    half = math.acos(cos_half)
+    start = -0.5 * math.pi if turn > 0.0 else 0.5 * math.pi  # the robot's angle about the centre
+    direction = 1.0 if sweep > 0.0 else -1.0
+    offset = (direction * (math.atan2(qy - cy, qx - cx) - start)) % (2.0 * math.pi)
+    if offset <= half or offset >= 2.0 * math.pi - half:  # inside at the start
+        return 0.0 if offset <= half else np.inf  # a contact only if turning toward q
+    angle = offset - half
+    return angle * big if angle <= abs(sweep) else np.inf
+
+
+@numba.njit(cache=True)
+def contact_distance(
+    v: FloatArray, omega: FloatArray, length: float, points: FloatArray, radius: float
 ) -> FloatArray:
-    """Distance (S,) from the path of each constant ``(v, omega)`` to the nearest robot-frame point.
+    """Fox et al.'s ``dist`` (S,): the arc length the robot disc of ``radius`` travels along the
+    curvature ``omega / v`` of each sample, from the origin (heading +x, backward for ``v < 0``),
+    before it touches a robot-frame point; inf when it touches none within ``length``.
 
-    The robot starts at the origin heading +x; the path is the arc about ``(0, v / omega)`` swept
-    through ``omega * duration`` (a line in the limit, a point when v = 0). A point whose angle
-    about the centre lies in the swept sector is ``| |q - c| - |R| |`` from the arc; any other
-    point is nearest to an end of the arc, and no end is nearer to a point than its arc is.
+    ``dist`` belongs to the curvature, not to the speed: a creeping sample toward a wall scores
+    as little as a fast one. A turn in place (``v = 0``, ``omega != 0``) touches nothing, and a
+    standstill counts as the straight line ahead. A point already inside the disc counts (at
+    distance 0) only if the motion approaches it.
     """
-    w = np.where(np.abs(omega) < _MIN_YAW_RATE, _MIN_YAW_RATE, omega)
-    radius = (v / w)[:, None]
-    sweep = (w * duration)[:, None]
-    qx, qy = points[None, :, 0], points[None, :, 1]
-    dy = qy - radius
-    to_arc = np.abs(np.sqrt(qx * qx + dy * dy) - np.abs(radius))
-    # In the sector iff on the turning side of the start radius (c1) and of the end radius (c2).
-    side = np.sign(w[:, None] * radius)
-    c1 = side * qx >= 0.0
-    c2 = side * (qx * np.cos(sweep) + dy * np.sin(sweep)) <= 0.0
-    sector = np.where(np.abs(sweep) <= np.pi, c1 & c2, c1 | c2) | (np.abs(sweep) >= 2.0 * np.pi)
-    on_arc = np.min(np.where(sector, to_arc, np.inf), axis=1)
-    end_x, end_y = radius * np.sin(sweep), radius * (1.0 - np.cos(sweep))
-    to_end = np.sqrt(np.min((qx - end_x) ** 2 + (qy - end_y) ** 2, axis=1))
-    to_start = float(np.sqrt(np.min(qx * qx + qy * qy)))
-    return np.minimum(np.minimum(on_arc, to_end), to_start)
+    out = np.full(v.shape[0], np.inf)
+    for k in range(v.shape[0]):
+        if v[k] == 0.0 and omega[k] != 0.0:
+            continue
+        straight = abs(omega[k]) < _MIN_YAW_RATE or abs(v[k] / omega[k]) > _LINE_RADIUS
+        sign = -1.0 if v[k] < 0.0 else 1.0
+        best = np.inf
+        for i in range(points.shape[0]):
+            if straight:
+                d = _line_contact(points[i, 0], points[i, 1], sign, radius)
+            else:
+                turn = v[k] / omega[k]
+                sweep = math.copysign(length / abs(turn), omega[k])
+                d = _arc_contact(points[i, 0], points[i, 1], turn, sweep, radius)
+            best = min(best, d)
+        out[k] = best if best <= length else np.inf
+    return out
 
 
 def thin_points(points: FloatArray, centre: FloatArray, resolution: float) -> FloatArray:
@@ -157,25 +223,36 @@ class DwaPlanner:
         )
         return v.ravel(), w.ravel()
 
-    def clearances(self, obs: Observation, v: FloatArray, omega: FloatArray) -> FloatArray:
-        """Closest approach (S,) of each predicted path to an obstacle surface, m (inf if none)."""
+    def clearances(
+        self, obs: Observation, v: FloatArray, omega: FloatArray
+    ) -> tuple[FloatArray, FloatArray]:
+        """Fox et al.'s ``dist`` (S,) twice: along each curvature, until the disc padded by
+        ``safety_margin``, and by ``contact_margin``, touches a scan point (inf if none within the
+        horizon); 0 when the path runs into a tracked obstacle's prediction (with that padding)."""
         prm = self.params
-        nearest = np.full(v.shape, np.inf)
+        margin, contact = np.full(v.shape, np.inf), np.full(v.shape, np.inf)
+        length = prm.max_speed * prm.sim_time
+        points = untracked_points(
+            obs.scan_points, obs.obstacles, prm.obstacle_margin, (obs.pose.x, obs.pose.y),
+            length + prm.body_radius,
+        )  # fmt: skip
         position = np.array([obs.pose.x, obs.pose.y])
-        points = untracked_points(obs.scan_points, obs.obstacles, prm.obstacle_margin)
-        reach = float(np.max(np.abs(v))) * prm.sim_time + prm.robot_radius + prm.clearance_cap
-        points = points[np.linalg.norm(points - position, axis=1) <= reach]
         points = thin_points(points, position, prm.point_resolution)
         if points.shape[0]:
             c, s = math.cos(obs.pose.yaw), math.sin(obs.pose.yaw)
-            offset = points - position
-            local = offset @ np.array([[c, -s], [s, c]])  # rotate into the robot frame
-            nearest = arc_clearance(v, omega, prm.sim_time, local)
+            local = (points - position) @ np.array([[c, -s], [s, c]])  # into the robot frame
+            margin = contact_distance(v, omega, length, local, prm.body_radius)
+            contact = contact_distance(
+                v, omega, length, local, prm.robot_radius + prm.contact_margin
+            )
         if obs.obstacles:
-            nearest = np.minimum(nearest, self._tracked_clearance(obs, v, omega))
-        return nearest
+            gap = self._tracked_clearance(obs, v, omega)
+            margin[gap < prm.body_radius] = 0.0
+            contact[gap < prm.robot_radius + prm.contact_margin] = 0.0
+        return margin, contact
 
     def _tracked_clearance(self, obs: Observation, v: FloatArray, omega: FloatArray) -> FloatArray:
+        """Closest approach (S,) of each predicted path to a tracked obstacle's surface."""
         prm = self.params
         steps = max(1, math.ceil(prm.sim_time / prm.sim_step))
         times = np.linspace(0.0, prm.sim_time, steps + 1)
@@ -187,21 +264,34 @@ class DwaPlanner:
         return np.asarray(np.min(gap, axis=(1, 2)))
 
     def scores(
-        self, obs: Observation, v: FloatArray, omega: FloatArray, clearance: FloatArray
+        self,
+        obs: Observation,
+        v: FloatArray,
+        omega: FloatArray,
+        margin: FloatArray,
+        contact: FloatArray,
     ) -> FloatArray:
-        """``alpha * heading + beta * clearance + gamma * velocity`` (S,), -inf when colliding."""
+        """``alpha * heading + beta * clearance + gamma * velocity`` (S,), -inf if inadmissible.
+
+        The clearance term scores ``dist`` with the safety margin; admissibility is Fox et al.'s
+        braking test on the disc padded by the (smaller) contact margin, so the safety margin is
+        soft (Nav2's inflation band): a robot that a tight door put inside it is not frozen there.
+        """
         prm = self.params
         pose = (obs.pose.x, obs.pose.y, obs.pose.yaw)
         x, y, yaw = unicycle_states(pose, v, omega, np.array([prm.sim_time]))
         bearing = np.arctan2(obs.goal[1] - y[:, 0], obs.goal[0] - x[:, 0])
         err = np.abs((bearing - yaw[:, 0] + np.pi) % (2.0 * np.pi) - np.pi)
-        gap = clearance - prm.robot_radius
+        reach = np.hypot(obs.goal[0] - x[:, 0], obs.goal[1] - y[:, 0])
+        span = prm.max_speed * prm.sim_time
         score = (
             prm.alpha * (1.0 - err / np.pi)
-            + prm.beta * np.minimum(gap, prm.clearance_cap) / prm.clearance_cap
+            + prm.delta * (1.0 - np.minimum(reach, span) / span)
+            + prm.beta * np.minimum(margin, prm.clearance_cap) / prm.clearance_cap
             + prm.gamma * (v - prm.min_speed) / (prm.max_speed - prm.min_speed)
         )
-        return np.where(gap >= 0.0, score, -np.inf)
+        admissible = (v * v <= 2.0 * prm.max_accel * contact) & ((v == 0.0) | (contact > 0.0))
+        return np.where(admissible, score, -np.inf)
 
     def compute(self, obs: Observation) -> LocalCommand:
         """The best admissible ``(v, omega)`` and the heading at the end of its trajectory."""
@@ -209,15 +299,15 @@ class DwaPlanner:
         if math.hypot(obs.goal[0] - obs.pose.x, obs.goal[1] - obs.pose.y) <= prm.goal_tolerance:
             return LocalCommand(cmd_vel=Twist2D(0.0, 0.0), direction=(0.0, 0.0))
         v, omega = self.samples(obs)
-        clearance = self.clearances(obs, v, omega)
-        score = self.scores(obs, v, omega, clearance)
+        margin, contact = self.clearances(obs, v, omega)
+        score = self.scores(obs, v, omega, margin, contact)
         if np.isfinite(score).any():
             best = int(np.argmax(score))
             end_yaw = obs.pose.yaw + float(omega[best]) * prm.sim_time
             direction = (math.cos(end_yaw), math.sin(end_yaw))
         else:  # no admissible sample: brake, turning toward the most clearance
             slowest = np.flatnonzero(v == v.min())
-            best = int(slowest[np.argmax(clearance[slowest])])
+            best = int(slowest[np.argmax(margin[slowest])])
             direction = (0.0, 0.0)
         command = Twist2D(float(v[best]), float(omega[best]))
         return LocalCommand(cmd_vel=command, direction=direction)

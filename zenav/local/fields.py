@@ -102,6 +102,19 @@ def attractive_potential(
     return 0.5 * k_att * d_star**p + 0.5 * p * k_att * d_star ** (p - 1.0) * (rho_g - d_star)
 
 
+@numba.njit(cache=True)
+def attraction(
+    x: float, y: float, gx: float, gy: float, k_att: float, p: float, d_star: float
+) -> tuple[float, float]:
+    """The kernel of :func:`attractive_force`, on scalars."""
+    tx, ty = gx - x, gy - y
+    rho_g = math.sqrt(tx * tx + ty * ty)
+    if rho_g == 0.0:
+        return 0.0, 0.0
+    magnitude = 0.5 * p * k_att * min(rho_g, d_star) ** (p - 1.0) / rho_g
+    return magnitude * tx, magnitude * ty
+
+
 def attractive_force(
     position: ArrayLike, goal: ArrayLike, k_att: float, p: float = 2.0, d_star: float = math.inf
 ) -> FloatArray:
@@ -109,10 +122,9 @@ def attractive_force(
 
     For p = 2 and ``d_star = inf`` this is Khatib's ``k_att (goal - x)``.
     """
-    to_goal, rho_g = _goal_distance(position, goal)
-    if rho_g == 0.0:
-        return np.zeros(2)
-    return 0.5 * p * k_att * min(rho_g, d_star) ** (p - 1.0) * to_goal / rho_g
+    x, y = np.asarray(position, dtype=np.float64)
+    gx, gy = np.asarray(goal, dtype=np.float64)
+    return np.array(attraction(float(x), float(y), float(gx), float(gy), k_att, p, d_star))
 
 
 def khatib_repulsive_potential(
@@ -168,6 +180,32 @@ def repulsion_components(
         m2 = 0.5 * k_rep * excess * excess * slope
         rep2[i, 0], rep2[i, 1] = m2 * ux, m2 * uy
     return rep1, rep2
+
+
+@numba.njit(cache=True)
+def repulsion_total(
+    x: float,
+    y: float,
+    points: FloatArray,
+    radius: FloatArray,
+    influence: FloatArray,
+    gx: float,
+    gy: float,
+    k_rep: float,
+    p: float,
+    d_star: float,
+    rho_min: float,
+    improved: bool,
+) -> tuple[float, float]:
+    """The sum over obstacles of :func:`repulsion_components` (Eq. 12), on scalars."""
+    rep1, rep2 = repulsion_components(
+        x, y, points, radius, influence, gx, gy, k_rep, p, d_star, rho_min, improved
+    )
+    fx = fy = 0.0
+    for i in range(points.shape[0]):
+        fx += rep1[i, 0] + rep2[i, 0]
+        fy += rep1[i, 1] + rep2[i, 1]
+    return fx, fy
 
 
 def khatib_repulsive_force(
@@ -269,17 +307,16 @@ def velocity_attractive_force(
 ) -> FloatArray:
     """``p/2 k_v |v - v_goal|^(p-1)`` along ``v_goal - v`` (Eq. 18's velocity term).
 
-    It is minus the gradient, with respect to the robot velocity, of Eq. 17's velocity term.
+    It is minus the gradient, with respect to the robot velocity, of Eq. 17's velocity term:
+    the attraction toward the goal in velocity space.
     """
-    dv = np.asarray(goal_velocity, dtype=np.float64) - np.asarray(velocity, dtype=np.float64)
-    norm = math.hypot(float(dv[0]), float(dv[1]))
-    if norm == 0.0:
-        return np.zeros(2)
-    return 0.5 * p * k_v * norm ** (p - 1.0) * dv / norm
+    vx, vy = np.asarray(velocity, dtype=np.float64)
+    gx, gy = np.asarray(goal_velocity, dtype=np.float64)
+    return np.array(attraction(float(vx), float(vy), float(gx), float(gy), k_v, p, math.inf))
 
 
 @numba.njit(cache=True)
-def _velocity_repulsion(
+def velocity_repulsion(
     x: float,
     y: float,
     vx: float,
@@ -333,7 +370,7 @@ def _velocity_terms(
     vx, vy = np.asarray(velocity, dtype=np.float64)
     centres = _rows(obstacle_positions)
     n = centres.shape[0]
-    return _velocity_repulsion(
+    return velocity_repulsion(
         float(x), float(y), float(vx), float(vy), centres, _rows(obstacle_velocities),
         _radii(radius, n), k_rep, _radii(r, n), rho_min,
     )  # fmt: skip

@@ -2,28 +2,35 @@
 
 Per control cycle the navigator decides, from the observation alone (time from stamps only):
 
-1. the outcome: ``COLLISION`` (a scan return inside the footprint, or the centre in an occupied
-   cell), ``REACHED`` (within ``goal_tolerance`` of the *final* goal, and only then);
-2. replanning: when scan points that the static map does not explain lie on the remaining route
-   within ``block_lookahead`` for ``block_cycles`` cycles, A* replans from the current pose on the
+1. the outcome: ``COLLISION`` (``collision_points`` scan returns inside the footprint, or the
+   centre in an occupied cell), ``REACHED`` (within ``goal_tolerance`` of the *final* goal, and
+   only then);
+2. replanning: when scan points that the static map does not explain (and that are not on a
+   moving tracked obstacle) lie on the remaining route within ``block_lookahead`` for
+   ``block_cycles`` cycles, or when the current key node has been hidden from the robot by the
+   static map for ``sight_lost_s`` (the robot was pushed off its route; a deviation from the
+   paper, whose sub-goals are fixed once planned), A* replans from the current pose on the
    costmap with those cells added. Hysteresis: at most one automatic replan per
-   ``replan_min_interval_s``, and a new route is adopted only when the current one is blocked or the
-   new one is shorter than the remaining route by ``route_margin``;
+   ``replan_min_interval_s``, and a new route is adopted only when the current one is blocked or
+   the new one is shorter than the remaining route by ``route_margin``;
 3. the sub-goal: key nodes in turn, skipping those inside an obstacle's influence (step 4). As
    the robot moves, a later key node (of the next ``lookahead_nodes``) that comes into sight is
    targeted directly: the key-node pruning of Section I, redone from the robot's actual position
    (a deviation from the paper, whose sub-goals change only when reached). A node is in sight when
-   the segment to it keeps ``collision_radius + sight_margin`` of clearance on the costmap the
-   route was planned on and off the current blockers; the margin ramps up from zero over the
-   segment's first ``sight_margin`` metres, so a robot that has drifted into the margin can still
-   see out of it;
+   the segment to it is traversable on the costmap the route was planned on (the pruning's own
+   test) and keeps the inscribed radius off the current blockers; near the robot the required
+   clearance ramps down to ``collision_radius``, so a robot that has drifted into the inflated
+   band can still see out of it;
 4. escapes from local minima and oscillation, which the paper leaves open: on each stall reported
    by the :class:`~zenav.navigation.progress.ProgressMonitor`, the next rung of a fixed ladder,
-   skip the sub-goal -> virtual sub-goal -> replan with the blocker added -> give up (``STUCK``);
-   a rung that does not apply (no sub-goal left to skip or the next one out of sight, no free
-   virtual point, no global plan) is passed over. The ladder restarts after real progress: a key node reached or passed, or the
-   final goal ``escalation_reset`` closer than when the stall began;
-5. the command: the local planner's, for an observation whose ``goal`` is the current sub-goal.
+   skip the sub-goal -> virtual sub-goal -> replan with the blocker added -> give up (``STUCK``),
+   or, with a moving tracked obstacle within ``wait_radius``, wait and start the ladder over (the
+   run may still time out); a rung that does not apply (no sub-goal left to skip or the next one
+   out of sight, no free virtual point, no global plan) is passed over. The ladder restarts after
+   real progress: a key node reached, passed or seen ahead, or the final goal
+   ``escalation_reset`` closer than when the stall began;
+5. the command: the local planner's, for an observation whose ``goal`` is the current sub-goal
+   (or, with ``carrot_distance``, the route point that far ahead of the robot).
 
 ``use_global_plan=False`` runs the standalone baselines (APF, IAPF, DWA) through the same code:
 the final goal is the only sub-goal and there is nothing to replan.
@@ -31,6 +38,7 @@ the final goal is the only sub-goal and there is nothing to replan.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -39,8 +47,9 @@ import numba
 import numpy as np
 import numpy.typing as npt
 
-from zenav.costmap import Costmap, InflationParams, inflate
+from zenav.costmap import Costmap, inflate
 from zenav.grid import OCCUPIED, OccupancyGrid
+from zenav.local.apf import mapped_mask
 from zenav.local.types import (
     LocalCommand,
     LocalPlanner,
@@ -51,11 +60,13 @@ from zenav.local.types import (
 )
 from zenav.navigation.outcome import Event, Outcome
 from zenav.navigation.progress import ProgressMonitor, ProgressParams
-from zenav.navigation.subgoals import Point, SubGoalParams, SubGoalQueue
+from zenav.navigation.subgoals import Point, SubGoalKind, SubGoalParams, SubGoalQueue
+from zenav.planning.astar import PlanStatus
 from zenav.planning.global_planner import GlobalPlan, GlobalPlannerParams, plan_path
 
 FloatArray = npt.NDArray[np.float64]
 STOP = LocalCommand(Twist2D(0.0, 0.0), (0.0, 0.0))
+_NONE = np.empty((0, 2))
 
 
 @dataclass(frozen=True)
@@ -66,6 +77,7 @@ class NavigatorParams:
     - ``goal_tolerance``: REACHED within this distance of the final goal (Nav2's xy tolerance).
     - ``collision_radius``: footprint radius for the collision check; None: the costmap's
       ``robot_radius``.
+    - ``collision_points``: scan returns inside the footprint that make a collision.
     - ``static_match_cells``: a scan point within this many cells of an occupied map cell is the
       map's; farther ones are new obstacles (blockers).
     - ``block_lookahead``: how far ahead along the remaining route blockers are looked for.
@@ -78,7 +90,14 @@ class NavigatorParams:
     - ``virtual_candidates``: candidates tried on each side (at 1, 2, ... ``virtual_offset``).
     - ``escalation_reset``: final-goal progress since a stall that restarts the escape ladder.
     - ``lookahead_nodes``: how many key nodes ahead may come into sight (0: only reached/passed).
-    - ``sight_margin``: clearance beyond ``collision_radius`` a sight line must keep.
+    - ``moving_speed``: scan points on a tracked obstacle faster than this (m/s) never block
+      the route (it moves on; the local planner avoids it).
+    - ``carrot_distance``: None, the local planner targets the sub-goal (the paper's hybrid);
+      otherwise the route point this far ahead of the robot (path tracking, as for A* + DWA).
+    - ``start_search``: how far a replan looks for a free start when the robot is in the band.
+    - ``sight_lost_s``: a key node hidden by the static map this long triggers a replan.
+    - ``wait_radius``: with a moving tracked obstacle this close, the ladder's last rung waits
+      (starts the ladder over) instead of giving up: the way may clear.
     """
 
     use_global_plan: bool = True
@@ -86,6 +105,7 @@ class NavigatorParams:
     subgoals: SubGoalParams = field(default_factory=SubGoalParams)
     progress: ProgressParams = field(default_factory=ProgressParams)
     collision_radius: float | None = None
+    collision_points: int = 3
     static_match_cells: float = 1.5
     block_lookahead: float = 2.0
     block_clearance: float = 0.3
@@ -97,7 +117,11 @@ class NavigatorParams:
     virtual_candidates: int = 4
     escalation_reset: float = 1.0
     lookahead_nodes: int = 3
-    sight_margin: float = 0.05
+    moving_speed: float = 0.1
+    carrot_distance: float | None = None
+    start_search: float = 0.5
+    sight_lost_s: float = 1.0
+    wait_radius: float = 3.0
 
     def __post_init__(self) -> None:
         positive = ("goal_tolerance", "static_match_cells", "block_lookahead", "virtual_offset")
@@ -109,17 +133,22 @@ class NavigatorParams:
             "replan_min_interval_s",
             "route_margin",
             "escalation_reset",
-            "sight_margin",
+            "moving_speed",
+            "start_search",
+            "sight_lost_s",
+            "wait_radius",
         )
         for name in non_negative:
             if getattr(self, name) < 0.0:
                 raise ValueError(f"{name} must be >= 0, got {getattr(self, name)}")
         if self.collision_radius is not None and self.collision_radius < 0.0:
             raise ValueError(f"collision_radius must be >= 0, got {self.collision_radius}")
+        if self.carrot_distance is not None and not self.carrot_distance > 0.0:
+            raise ValueError(f"carrot_distance must be > 0, got {self.carrot_distance}")
         if self.replan_period_s is not None and not self.replan_period_s > 0.0:
             raise ValueError(f"replan_period_s must be > 0, got {self.replan_period_s}")
-        if self.block_cycles < 1 or self.virtual_candidates < 1:
-            raise ValueError("block_cycles and virtual_candidates must be >= 1")
+        if self.block_cycles < 1 or self.virtual_candidates < 1 or self.collision_points < 1:
+            raise ValueError("block_cycles, virtual_candidates and collision_points must be >= 1")
         if self.lookahead_nodes < 0:
             raise ValueError(f"lookahead_nodes must be >= 0, got {self.lookahead_nodes}")
 
@@ -140,17 +169,42 @@ def _polyline_arc(path: FloatArray) -> FloatArray:
     return np.concatenate([[0.0], np.cumsum(steps)])
 
 
-def _polyline_distances(points: FloatArray, path: FloatArray) -> FloatArray:
-    """Distance (m) from each point to the polyline ``path`` (a single vertex is a point)."""
-    if len(path) == 1:
-        return np.hypot(points[:, 0] - path[0, 0], points[:, 1] - path[0, 1])
-    a, b = path[:-1], path[1:]
-    ab = b - a
-    length2 = np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-18)
-    ap = points[:, None, :] - a[None, :, :]
-    t = np.clip(np.einsum("mij,ij->mi", ap, ab) / length2, 0.0, 1.0)
-    closest = a[None, :, :] + t[..., None] * ab[None, :, :]
-    return np.min(np.hypot(*(points[:, None, :] - closest).transpose(2, 0, 1)), axis=1)
+@numba.njit(cache=True)
+def polyline_gap(points: FloatArray, path: FloatArray) -> float:
+    """Smallest distance (m) from the points (n, 2) to the polyline ``path`` (a single vertex is
+    a point); inf without points."""
+    best = np.inf
+    for i in range(points.shape[0]):
+        px, py = points[i, 0], points[i, 1]
+        if path.shape[0] == 1:
+            best = min(best, math.hypot(px - path[0, 0], py - path[0, 1]))
+            continue
+        for j in range(path.shape[0] - 1):
+            ax, ay = path[j, 0], path[j, 1]
+            ux, uy = path[j + 1, 0] - ax, path[j + 1, 1] - ay
+            length2 = max(ux * ux + uy * uy, 1e-18)
+            t = min(max(((px - ax) * ux + (py - ay) * uy) / length2, 0.0), 1.0)
+            best = min(best, math.hypot(px - ax - t * ux, py - ay - t * uy))
+    return best
+
+
+@numba.njit(cache=True)
+def _count_within(points: FloatArray, x: float, y: float, radius: float) -> int:
+    count = 0
+    for i in range(points.shape[0]):
+        if (points[i, 0] - x) ** 2 + (points[i, 1] - y) ** 2 < radius * radius:
+            count += 1
+    return count
+
+
+@numba.njit(cache=True)
+def _nearest_vertex(path: FloatArray, start: int, stop: int, x: float, y: float) -> int:
+    best, index = np.inf, start
+    for i in range(start, stop):
+        d = (path[i, 0] - x) ** 2 + (path[i, 1] - y) ** 2
+        if d < best:
+            best, index = d, i
+    return index
 
 
 @numba.njit(cache=True)
@@ -162,26 +216,55 @@ def _sight_clear(
     a: tuple[float, float],
     b: tuple[float, float],
     radius: float,
-    margin: float,
+    full: float,
 ) -> bool:
-    """Whether a disc of ``radius`` moving along ``a -> b`` keeps ``min(margin, s)`` off every
-    obstacle cell, ``s`` the distance from ``a``; outside the map is blocked.
-
-    Conservative: half-cell samples, each at most half a cell diagonal from its cell centre, whose
-    :attr:`Costmap.clearance` is measured to obstacle cell centres (another half diagonal).
-    """
+    """Whether every half-cell sample of ``a -> b``, at ``s`` metres from ``a``, lies in a cell
+    of clearance (:attr:`Costmap.clearance`) above ``min(full, radius + s)``; outside the map is
+    blocked. With ``full`` the costmap's inscribed radius this is its traversability (the key-node
+    test), relaxed near ``a`` down to ``radius`` so a robot inside the band can see out of it."""
     dx, dy = b[0] - a[0], b[1] - a[1]
     length = math.sqrt(dx * dx + dy * dy)
-    count = max(int(math.ceil(length / (0.5 * res))), 1)
+    count = max(math.ceil(length / (0.5 * res)), 1)
     for i in range(count + 1):
         t = i / count
-        row = int(math.floor((a[1] + t * dy - y0) / res))
-        col = int(math.floor((a[0] + t * dx - x0) / res))
+        row = math.floor((a[1] + t * dy - y0) / res)
+        col = math.floor((a[0] + t * dx - x0) / res)
         if not (0 <= row < clearance.shape[0] and 0 <= col < clearance.shape[1]):
             return False
-        if clearance[row, col] < radius + math.sqrt(2.0) * res + min(margin, t * length):
+        if clearance[row, col] <= min(full, radius + t * length):
             return False
     return True
+
+
+def _nearest_free(costmap: Costmap, position: Point, radius: float) -> Point | None:
+    """The centre of the traversable cell nearest to ``position`` within ``radius``, or None."""
+    grid = costmap.grid
+    row, col = grid.world_to_cell(*position)
+    k = max(math.ceil(radius / grid.resolution), 1)
+    r0, c0 = max(row - k, 0), max(col - k, 0)
+    window = costmap.traversable[r0 : row + k + 1, c0 : col + k + 1]
+    rows, cols = np.nonzero(window)
+    if rows.size == 0:
+        return None
+    centres = grid.cells_to_world(np.column_stack((rows + r0, cols + c0)))
+    gaps = np.hypot(centres[:, 0] - position[0], centres[:, 1] - position[1])
+    best = int(np.argmin(gaps))
+    if gaps[best] > radius:
+        return None
+    return float(centres[best, 0]), float(centres[best, 1])
+
+
+def _prepend(plan: GlobalPlan, position: Point) -> GlobalPlan:
+    """``plan`` (from a point near ``position``) with ``position`` put in front of its route."""
+    if not plan.ok:
+        return plan
+    here = np.array([position])
+    return dataclasses.replace(
+        plan,
+        start=position,
+        key_nodes=np.vstack((here, plan.key_nodes)),
+        path=np.vstack((here, plan.path)),
+    )
 
 
 class Navigator:
@@ -205,14 +288,8 @@ class Navigator:
         self.global_params = global_params or GlobalPlannerParams()
         radius = self.params.collision_radius
         self.collision_radius = costmap.params.robot_radius if radius is None else radius
-        # Lethal cells only: where the robot centre may go at all (virtual sub-goal line of sight).
-        lethal_only = InflationParams(
-            robot_radius=0.0,
-            inflation_radius=0.0,
-            allow_unknown=costmap.params.allow_unknown,
-            lethal_threshold=costmap.params.lethal_threshold,
-        )
-        self._lethal = inflate(costmap.grid, lethal_only)
+        self._scan_key: object = None
+        self._scan_cache = (np.empty((0, 2)), np.empty((0, 2)))
         self._reset_run(0.0, (0.0, 0.0))
 
     # ----------------------------------------------------------------- run lifecycle
@@ -229,6 +306,7 @@ class Navigator:
         self._arc = np.empty(0)
         self._path_index = 0
         self._blocked_cycles = 0
+        self._hidden_since: float | None = None
         self._level = 0
         self._stall_goal_distance = math.inf
         self._last_command = STOP
@@ -292,61 +370,87 @@ class Navigator:
         if self._outcome is not None:
             return NavigatorStep(STOP, self._outcome, (), self.subgoal)
         position = (pose.x, pose.y)
-        points = (
-            np.empty((0, 2))
-            if scan_points is None
-            else np.asarray(scan_points, float).reshape(-1, 2)
-        )
+        points, blockers = self._scan(scan_points)
         if self._collided(position, points):
             return self._finish(Outcome.COLLISION, [Event.COLLISION])
         if math.dist(position, self.goal) <= self.params.goal_tolerance:
             return self._finish(Outcome.REACHED, [Event.REACHED])
 
-        blockers = self._unmapped(points)
         events: list[Event] = []
         if self.plan is not None:
-            events += self._follow_route(stamp, position, blockers)
+            events += self._follow_route(stamp, position, self._standing(blockers, obstacles))
         events += self._update_subgoals(stamp, position, obstacles, blockers)
         events += self._watch_progress(stamp, position, points, blockers, obstacles)
         if self._outcome is not None:
             return NavigatorStep(STOP, self._outcome, tuple(events), self.subgoal)
 
-        assert self._queue is not None
+        goal, final = self._local_goal()
         obs = Observation(
             stamp=stamp,
             pose=pose,
             twist=twist or Twist2D(),
             scan_points=points,
-            goal=self._queue.current.point,
-            final_goal=self._queue.is_final,
+            goal=goal,
+            final_goal=final,
             obstacles=tuple(obstacles),
         )
         self._last_command = self.local_planner.compute(obs)
         return NavigatorStep(self._last_command, None, tuple(events), obs.goal)
+
+    def _local_goal(self) -> tuple[Point, bool]:
+        """The local planner's target and whether it is the final goal: the sub-goal, or with
+        ``carrot_distance`` the route point that far ahead (a virtual sub-goal comes first)."""
+        assert self._queue is not None
+        current = self._queue.current
+        carrot = self.params.carrot_distance
+        if carrot is None or self.plan is None or current.kind is SubGoalKind.VIRTUAL:
+            return current.point, self._queue.is_final
+        along = self._arc[self._path_index] + carrot
+        if along >= self._arc[-1]:
+            return self.goal, True
+        x = float(np.interp(along, self._arc, self._path[:, 0]))
+        return (x, float(np.interp(along, self._arc, self._path[:, 1]))), False
 
     def _finish(self, outcome: Outcome, events: list[Event]) -> NavigatorStep:
         self._end(outcome)
         return NavigatorStep(STOP, outcome, tuple(events), self.subgoal)
 
     def _collided(self, position: Point, points: FloatArray) -> bool:
-        """A scan return inside the footprint, or the centre in an occupied cell or off the map."""
+        """``collision_points`` scan returns inside the footprint, or the centre in an occupied
+        cell or off the map. One stray return (range noise) is no contact, as in Nav2's
+        collision monitor (``min_points``)."""
         grid = self.costmap.grid
         cell = grid.world_to_cell(*position)
         if not grid.contains(cell) or grid.data[cell] >= self.costmap.params.lethal_threshold:
             return True
-        if len(points) == 0:
-            return False
-        return bool(
-            np.min(np.hypot(points[:, 0] - position[0], points[:, 1] - position[1]))
-            < self.collision_radius
-        )
+        count = _count_within(points, position[0], position[1], self.collision_radius)
+        return count >= self.params.collision_points
 
-    def _unmapped(self, points: FloatArray) -> FloatArray:
-        """Scan points the static map does not explain: new obstacles."""
-        if len(points) == 0:
-            return points
-        tolerance = self.params.static_match_cells * self.costmap.grid.resolution
-        return points[self.costmap.clearance_at(points) > tolerance]
+    def _scan(self, scan_points: npt.ArrayLike | None) -> tuple[FloatArray, FloatArray]:
+        """The scan as an (n, 2) array and its points the static map does not explain (new
+        obstacles, "blockers"). Computed once per scan: until the next one, callers pass the
+        same array again."""
+        if scan_points is None:
+            return np.empty((0, 2)), np.empty((0, 2))
+        if scan_points is not self._scan_key:
+            points = np.asarray(scan_points, dtype=np.float64).reshape(-1, 2)
+            tolerance = self.params.static_match_cells * self.costmap.grid.resolution
+            self._scan_key = scan_points
+            self._scan_cache = (points, points[~mapped_mask(points, self.costmap, tolerance)])
+        return self._scan_cache
+
+    def _standing(self, blockers: FloatArray, obstacles: Sequence[TrackedObstacle]) -> FloatArray:
+        """The blockers that are not on a moving tracked obstacle (one faster than
+        ``moving_speed``): those pass, and the local planner avoids them; the route is replanned
+        only around what stays."""
+        moving = [o for o in obstacles if math.hypot(*o.velocity) > self.params.moving_speed]
+        if not moving or len(blockers) == 0:
+            return blockers
+        keep = np.ones(len(blockers), dtype=bool)
+        for o in moving:
+            reach = o.radius + self.params.block_clearance
+            keep &= np.hypot(blockers[:, 0] - o.position[0], blockers[:, 1] - o.position[1]) > reach
+        return blockers[keep]
 
     # ----------------------------------------------------------------- sub-goals and stalls
 
@@ -371,9 +475,7 @@ class Navigator:
             self._level = 0
         return events
 
-    def _visibility(
-        self, position: Point, blockers: FloatArray
-    ) -> Callable[[Point], bool] | None:
+    def _visibility(self, position: Point, blockers: FloatArray) -> Callable[[Point], bool] | None:
         """The sight test from ``position`` on the route's costmap (None without a route)."""
         if self.plan is None:
             return None
@@ -381,17 +483,19 @@ class Navigator:
 
     def in_sight(self, a: Point, b: Point, blockers: FloatArray) -> bool:
         """Whether the straight line ``a -> b`` keeps the sight clearance on the costmap the route
-        was planned on and keeps ``collision_radius + sight_margin`` off every blocker."""
+        was planned on (see :func:`_sight_clear`) and keeps its inscribed radius off every
+        blocker."""
         costmap = self._route_costmap
         grid = costmap.grid
+        full = costmap.params.robot_radius
         clear = _sight_clear(
             costmap.clearance, grid.origin[0], grid.origin[1], grid.resolution, a, b,
-            self.collision_radius, self.params.sight_margin,
+            self.collision_radius, full,
         )  # fmt: skip
         if not clear or len(blockers) == 0:
             return bool(clear)
-        gap = _polyline_distances(blockers, np.array([a, b]))
-        return bool(np.min(gap) >= self.collision_radius + self.params.sight_margin)
+        gap = polyline_gap(blockers, np.array([a, b]))
+        return gap >= full
 
     def _watch_progress(
         self,
@@ -440,8 +544,20 @@ class Navigator:
             events = rungs[self._level - 1]()
             if events:
                 return events
+        if self._moving_nearby(position, obstacles):
+            self._level = 0  # the way may clear: start the ladder over (the timeout still counts)
+            return [Event.WAITING]
         self._end(Outcome.STUCK)
         return [Event.ESCALATE_STUCK]
+
+    def _moving_nearby(self, position: Point, obstacles: Sequence[TrackedObstacle]) -> bool:
+        """Whether a tracked obstacle faster than ``moving_speed`` is within ``wait_radius``."""
+        p = self.params
+        return any(
+            math.hypot(*o.velocity) > p.moving_speed
+            and math.dist(position, o.position) - o.radius <= p.wait_radius
+            for o in obstacles
+        )
 
     def _escape_skip(self, position: Point, blockers: FloatArray) -> list[Event]:
         """Skip the sub-goal, if the next one is in sight (with a route) or there is one at all."""
@@ -547,12 +663,9 @@ class Navigator:
         """
         count = max(int(np.ceil(np.hypot(*(b - a)) / (0.25 * self.costmap.grid.resolution))), 1)
         samples = a + np.linspace(0.0, 1.0, count + 1)[1:, None] * (b - a)
-        if not self._lethal.free_at(samples).all():
+        if not (self.costmap.clearance_at(samples) > 0.0).all():  # no obstacle cell on it
             return False
-        segment = np.vstack([a, b])
-        return len(points) == 0 or bool(
-            np.min(_polyline_distances(points, segment)) >= self.collision_radius
-        )
+        return polyline_gap(points, np.vstack([a, b])) >= self.collision_radius
 
     # ----------------------------------------------------------------- the global route
 
@@ -563,11 +676,13 @@ class Navigator:
         self._arc = _polyline_arc(self._path)
         self._path_index = 0
         self._blocked_cycles = 0
+        self._hidden_since = None
         self._queue = SubGoalQueue(plan.key_nodes, self.params.subgoals)
         self._monitor.reset(stamp)
 
     def _follow_route(self, stamp: float, position: Point, blockers: FloatArray) -> list[Event]:
-        """Track progress along the route; replan when it stays blocked (or periodically)."""
+        """Track progress along the route; replan when it stays blocked, when the sub-goal has
+        been out of sight for ``sight_lost_s`` (or periodically)."""
         p = self.params
         self._advance_along_route(position)
         blocked = self._route_ahead_blocked(blockers)
@@ -575,21 +690,35 @@ class Navigator:
         events: list[Event] = []
         if self._blocked_cycles == p.block_cycles:
             events.append(Event.PATH_BLOCKED)
+        lost = self._sight_lost(stamp, position)
+        if lost:
+            events.append(Event.SUBGOAL_HIDDEN)
         due = self._blocked_cycles >= p.block_cycles or (
             p.replan_period_s is not None and stamp - self._last_replan >= p.replan_period_s
         )
-        if due and stamp - self._last_replan >= p.replan_min_interval_s:
-            events.append(self._replan(stamp, position, blockers, blocked=False))
+        if (due or lost) and stamp - self._last_replan >= p.replan_min_interval_s:
+            events.append(self._replan(stamp, position, blockers, blocked=lost))
         return events
+
+    def _sight_lost(self, stamp: float, position: Point) -> bool:
+        """Whether the current key node or final goal has been hidden from the robot by the
+        static map (no straight way to it) for ``sight_lost_s``: the robot was pushed off its
+        route (by an obstacle, or past a node), and only a new route leads on."""
+        assert self._queue is not None
+        current = self._queue.current
+        if current.kind is SubGoalKind.VIRTUAL or self.in_sight(position, current.point, _NONE):
+            self._hidden_since = None
+            return False
+        if self._hidden_since is None:
+            self._hidden_since = stamp
+        return stamp - self._hidden_since >= self.params.sight_lost_s
 
     def _advance_along_route(self, position: Point) -> None:
         """Move the route index forward to the nearest path vertex within the next stretch."""
         start = self._path_index
         reach = self._arc[start] + self.params.block_lookahead + self.params.subgoals.pass_radius
         stop = max(int(np.searchsorted(self._arc, reach, side="right")), start + 1)
-        window = self._path[start:stop]
-        gaps = np.hypot(window[:, 0] - position[0], window[:, 1] - position[1])
-        self._path_index = start + int(np.argmin(gaps))
+        self._path_index = _nearest_vertex(self._path, start, stop, position[0], position[1])
 
     def _route_ahead_blocked(self, blockers: FloatArray) -> bool:
         if len(blockers) == 0:
@@ -599,7 +728,7 @@ class Navigator:
             np.searchsorted(self._arc, self._arc[start] + self.params.block_lookahead, side="right")
         )
         ahead = self._path[start : max(stop, start + 1)]
-        return bool(np.min(_polyline_distances(blockers, ahead)) <= self.params.block_clearance)
+        return polyline_gap(blockers, ahead) <= self.params.block_clearance
 
     def _remaining_length(self, position: Point) -> float:
         index = self._path_index
@@ -621,8 +750,17 @@ class Navigator:
         return Event.REPLAN
 
     def _plan_from(self, costmap: Costmap, position: Point) -> GlobalPlan | None:
-        """A route from ``position`` that ends within ``goal_tolerance`` of the goal, or None."""
+        """A route from ``position`` that ends within ``goal_tolerance`` of the goal, or None.
+
+        A robot that has drifted into the inflated band (A*'s ``START_OCCUPIED``) plans from
+        the nearest traversable cell within ``start_search`` instead, and the route starts with
+        the step out to it (as Nav2 planners do for a start in the inflation).
+        """
         plan = plan_path(costmap, position, self.goal, self.global_params)
+        if plan.status is PlanStatus.START_OCCUPIED:
+            free = _nearest_free(costmap, position, self.params.start_search)
+            if free is not None:
+                plan = _prepend(plan_path(costmap, free, self.goal, self.global_params), position)
         if not plan.ok or math.dist(plan.goal, self.goal) > self.params.goal_tolerance:
             return None
         return plan

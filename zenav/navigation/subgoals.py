@@ -3,9 +3,10 @@
 Key nodes of the global route become the local planner's targets in turn. A sub-goal is done when
 the robot reaches it (within ``reach_radius``) or has passed it: its projection on the incoming
 route segment lies beyond the node while the robot is within ``pass_radius`` of it. A key node that
-lies inside an obstacle's influence radius is deleted and the next one is targeted (step 4), but
-only when the next one is ``visible`` from the robot (when the caller can tell): skipping to a node
-behind a wall would only trade an obstacle for a wall (a deviation from the paper). The
+lies inside an obstacle's influence radius is deleted and the next one is targeted (step 4).
+Passing and skipping need the next node to be ``visible`` from the robot (when the caller can
+tell): a robot pushed past a node, or skipping it, must not aim at one behind a wall (a deviation
+from the paper). The
 final goal is never reached, passed or skipped here: the run stops there, and whether it has been
 reached is the navigator's decision (goal tolerance), so the queue always ends at the final goal.
 """
@@ -176,12 +177,12 @@ class SubGoalQueue:
             if goal.kind is SubGoalKind.VIRTUAL:
                 return Event.VIRTUAL_REACHED
             return Event.SUBGOAL_REACHED
+        following = self._goals[1].point
         within_pass = distance <= self.params.pass_radius
         if goal.kind is SubGoalKind.KEY_NODE and within_pass and _passed(position, goal):
-            return Event.SUBGOAL_PASSED
+            return Event.SUBGOAL_PASSED if visible is None or visible(following) else None
         if not self.in_obstacle_influence(goal.point, obstacles, obstacle_points):
             return None
-        following = self._goals[1].point
         if visible is None or visible(following):
             return Event.SUBGOAL_SKIPPED
         return None

@@ -7,13 +7,13 @@ composes the pure modules and adds nothing but bookkeeping.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
 import numpy.typing as npt
 
 from zenav.costmap import Costmap
-from zenav.planning.astar import GridPlan, Heuristic, PlanStatus, plan_cells
+from zenav.planning.astar import Algorithm, GridPlan, Heuristic, PlanStatus, plan_cells
 from zenav.planning.geometry import segment_free
 from zenav.planning.keynodes import key_nodes
 from zenav.planning.smoothing import SmoothPath, polyline_path, smooth_path
@@ -24,13 +24,17 @@ class GlobalPlannerParams:
     """Global planner parameters.
 
     ``cost_weight`` 0 is the paper's binary-grid A*; above 0 the inflation cost is added to each
-    step so paths keep clear of walls. ``prune`` keeps only key nodes; ``smooth`` fillets every
+    step so paths keep clear of walls. ``algorithm`` "jps" (jump-point search, binary grids
+    only) finds a path of the same optimal cost with far fewer expansions; "auto" uses it where
+    it applies (``cost_weight`` 0 and the octile heuristic) and A* elsewhere. ``prune`` keeps only
+    key nodes; ``smooth`` fillets every
     remaining turn (Eq. 4-8). ``sample_spacing`` (m, default: the map resolution) is the spacing
     of the resampled polyline handed to controllers.
     """
 
     heuristic: Heuristic = Heuristic.OCTILE
     cost_weight: float = 0.0
+    algorithm: Algorithm | Literal["auto"] = "auto"
     prune: bool = True
     smooth: bool = True
     goal_tolerance: float | None = None
@@ -40,6 +44,16 @@ class GlobalPlannerParams:
     def __post_init__(self) -> None:
         if self.cost_weight < 0.0:
             raise ValueError(f"cost_weight must be >= 0, got {self.cost_weight}")
+        if self.algorithm == "jps" and self.cost_weight != 0.0:
+            raise ValueError("jump-point search needs a binary grid: cost_weight must be 0")
+
+    @property
+    def search(self) -> Algorithm:
+        """The grid search that runs: "auto" resolved to "jps" or "astar"."""
+        if self.algorithm != "auto":
+            return self.algorithm
+        binary_octile = self.cost_weight == 0.0 and self.heuristic is Heuristic.OCTILE
+        return "jps" if binary_octile else "astar"
         if self.goal_tolerance is not None and self.goal_tolerance < 0.0:
             raise ValueError(f"goal_tolerance must be >= 0, got {self.goal_tolerance}")
         if self.min_turn_radius < 0.0:
@@ -109,6 +123,7 @@ def plan_path(
         heuristic=params.heuristic,
         cost_weight=params.cost_weight,
         goal_tolerance=params.goal_tolerance,
+        algorithm=params.search,
     )
     empty = np.empty((0, 2))
     if not grid_plan.ok:

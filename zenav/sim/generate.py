@@ -20,8 +20,11 @@ import numpy.typing as npt
 
 from zenav.costmap import Costmap, InflationParams, inflate
 from zenav.grid import FREE, OCCUPIED, OccupancyGrid
-from zenav.planning.global_planner import plan_path
+from zenav.planning.global_planner import GlobalPlannerParams, plan_path
 from zenav.sim.obstacles import Motion
+
+ROUTE_PLANNER = GlobalPlannerParams(algorithm="astar")
+"""Plain A* pins the routes obstacles are placed across, so the set never changes with defaults."""
 
 Point = tuple[float, float]
 Range = tuple[float, float]
@@ -401,7 +404,7 @@ def _draw(
         yaw = round(_uniform(rng, (-math.pi, math.pi)), 4)
         if math.dist(start, goal) < p.min_distance:
             continue
-        plan = plan_path(ctx.costmap(planning_radius), start, goal)
+        plan = plan_path(ctx.costmap(planning_radius), start, goal, ROUTE_PLANNER)
         if not plan.ok or plan.route is None:
             continue
         obstacles = (

@@ -3,6 +3,12 @@
 This composes the same pure modules the live services wrap (tracker, navigator, local planner),
 on simulated time only, so a scenario and seed give the same run bit for bit. The only wall-clock
 reads are the control-step timings, which are reported and never decide anything.
+
+Each scan is projected into the map frame once, from the odometry pose it was taken at, and that
+array is what the tracker, the navigator and the local planner see until the next scan (as a
+robot transforms a scan at its stamp); the navigator computes what depends on the scan alone once
+per scan. The hybrid's local planner gets the costmap its route is planned on; A* + DWA tracks the
+route through a carrot ``DWA_CARROT`` ahead.
 """
 
 from __future__ import annotations
@@ -15,13 +21,12 @@ from typing import Any
 
 import numpy as np
 import numpy.typing as npt
-from scipy import ndimage
 
 from zenav.costmap import Costmap, InflationParams, inflate
 from zenav.grid import OccupancyGrid
 from zenav.local.apf import ApfParams, ApfPlanner, DynamicIapfPlanner
 from zenav.local.dwa import DwaParams, DwaPlanner
-from zenav.local.types import LocalPlanner
+from zenav.local.types import LocalPlanner, TrackedObstacle
 from zenav.navigation.navigator import Navigator, NavigatorParams
 from zenav.navigation.outcome import Outcome
 from zenav.perception.tracking import ObstacleTracker, truth_errors
@@ -39,6 +44,10 @@ class PlannerName(StrEnum):
     IAPF = "iapf"  # improved APF (Eq. 13-25) straight to the goal
     DWA = "dwa"  # the dynamic window approach straight to the goal
 
+
+DWA_CARROT = 0.5
+"""A* + DWA tracks the route through a point this far ahead (m), as a DWA follows a global path;
+the hybrid targets the key nodes themselves (the paper's Section III)."""
 
 GLOBAL_KEYS = {"heuristic", "cost_weight", "footprint_padding"}
 """Scenario ``planner:`` keys for the global planner; the rest go to the local planner."""
@@ -115,9 +124,19 @@ def _fields(cls: type) -> set[str]:
 
 
 def local_planner(
-    name: PlannerName, scenario: Scenario, overrides: dict[str, Any], costmap: Costmap
+    name: PlannerName,
+    scenario: Scenario,
+    overrides: dict[str, Any],
+    costmap: Costmap,
+    mode: SimMode = SimMode.KINEMATIC,
 ) -> LocalPlanner:
-    """The local planner for ``name``, with the robot's limits and the scenario's overrides."""
+    """The local planner for ``name``, with the robot's limits and the scenario's overrides.
+
+    Overrides may name parameters of any local planner (a scenario serves them all); those of
+    the other planner family are ignored, names of no planner are rejected. In geometric mode
+    the planner's ``max_speed`` is the point robot's ``step / dt``, the speed its velocity terms
+    then see.
+    """
     robot = scenario.robot
     limits = {
         "max_speed": robot.max_speed,
@@ -131,16 +150,20 @@ def local_planner(
     period = (
         {"dt": scenario.dt} if is_dwa else {"control_period": scenario.dt, "step": scenario.step}
     )
-    unknown = set(overrides) - _fields(params_cls)
+    if mode is SimMode.GEOMETRIC:
+        limits["max_speed"] = scenario.step / scenario.dt
+    known = _fields(ApfParams) | _fields(DwaParams)
+    unknown = set(overrides) - known
     if unknown:
         raise ScenarioError(
             str(scenario.source),
             f"planner.{sorted(unknown)[0]}",
-            f"not a parameter of the {name.value} planner",
-            f"use one of {sorted(_fields(params_cls) | GLOBAL_KEYS)}",
+            "not a parameter of any local planner",
+            f"use one of {sorted(known | GLOBAL_KEYS)}",
         )
+    own = {key: value for key, value in overrides.items() if key in _fields(params_cls)}
     try:
-        params = params_cls(**{**limits, **period, **overrides})
+        params = params_cls(**{**limits, **period, **own})
     except (TypeError, ValueError) as error:
         raise ScenarioError(str(scenario.source), "planner", str(error)) from None
     if isinstance(params, DwaParams):
@@ -152,13 +175,10 @@ def local_planner(
     return DynamicIapfPlanner(params, costmap)  # the hybrid knows the map its route was planned on
 
 
-def _true_clearance_field(grid: OccupancyGrid) -> npt.NDArray[np.float64]:
-    """Distance (m) from each cell centre to the nearest occupied cell's edge, on the true map."""
-    occupied = grid.occupied()
-    if not occupied.any():
-        return np.full(occupied.shape, np.inf)
-    centres = ndimage.distance_transform_edt(~occupied) * grid.resolution
-    return np.maximum(np.asarray(centres, dtype=np.float64) - 0.5 * grid.resolution, 0.0)
+def _true_clearance_field(costmap: Costmap) -> npt.NDArray[np.float64]:
+    """Distance (m) from each cell centre to the nearest occupied cell's edge, on the true map
+    (the costmap's obstacle cells are the map's occupied ones: its clearance, less half a cell)."""
+    return np.maximum(costmap.clearance - 0.5 * costmap.grid.resolution, 0.0)
 
 
 def run(scenario: Scenario, settings: RunSettings | None = None) -> RunResult:
@@ -181,18 +201,21 @@ def run(scenario: Scenario, settings: RunSettings | None = None) -> RunResult:
         grid,
         InflationParams(robot_radius=radius + padding, inflation_radius=radius + padding + 0.5),
     )
-    planner = local_planner(settings.planner, scenario, overrides, costmap)
+    planner = local_planner(settings.planner, scenario, overrides, costmap, mode)
     hybrid = settings.planner in (PlannerName.HYBRID, PlannerName.ASTAR_DWA)
     navigator = Navigator(
         costmap,
         planner,
         NavigatorParams(
-            use_global_plan=hybrid, goal_tolerance=scenario.goal_tolerance, collision_radius=radius
+            use_global_plan=hybrid,
+            goal_tolerance=scenario.goal_tolerance,
+            collision_radius=radius,
+            carrot_distance=DWA_CARROT if settings.planner is PlannerName.ASTAR_DWA else None,
         ),
         global_params,
     )
     tracker = ObstacleTracker(grid)
-    clearance_field = _true_clearance_field(grid)
+    clearance_field = _true_clearance_field(costmap)
 
     outcome = navigator.start(world.time, world.pose, scenario.goal)
     plan_time_ms = navigator.plan.grid_plan.plan_time_ms if navigator.plan is not None else 0.0
@@ -201,7 +224,7 @@ def run(scenario: Scenario, settings: RunSettings | None = None) -> RunResult:
     tracks: list[npt.NDArray[np.float64]] = []
     velocity_errors: list[npt.NDArray[np.float64]] = []
     min_clearance = np.inf
-    obstacles_tracked = ()
+    obstacles_tracked: tuple[TrackedObstacle, ...] = ()
     points = np.empty((0, 2))
     while outcome is None:
         pose = world.odom_pose

@@ -1,0 +1,185 @@
+"""Closed-loop runs in the real simulator: world, lidar, tracker, navigator and local planner.
+
+Every map is built here and saved with :func:`zenav.mapio.save_map` next to its scenario YAML in
+``tmp_path``, small enough that the whole module runs in seconds.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+import pytest
+import yaml
+
+from zenav.grid import FREE, OCCUPIED, OccupancyGrid
+from zenav.mapio import save_map
+from zenav.navigation.outcome import Outcome
+from zenav.sim.runner import PlannerName, RunResult, RunSettings, run
+from zenav.sim.scenario import ScenarioError, SimMode, load_scenario
+
+RES = 0.05
+
+
+def box(data: npt.NDArray[np.int8], x0: float, y0: float, x1: float, y1: float) -> None:
+    """Mark the map-frame rectangle [x0, x1] x [y0, y1] occupied (origin at (0, 0))."""
+    data[round(y0 / RES) : round(y1 / RES), round(x0 / RES) : round(x1 / RES)] = OCCUPIED
+
+
+def walled(width: float, height: float, res: float = RES) -> npt.NDArray[np.int8]:
+    """A free ``width`` x ``height`` m room with 0.1 m (at least one cell) outer walls."""
+    rows, cols = round(height / res), round(width / res)
+    data = np.full((rows, cols), FREE, dtype=np.int8)
+    t = max(1, round(0.1 / res))
+    data[:t, :] = data[-t:, :] = data[:, :t] = data[:, -t:] = OCCUPIED
+    return data
+
+
+def write_scenario(
+    tmp_path: Path,
+    name: str,
+    data: npt.NDArray[np.int8],
+    res: float,
+    origin: tuple[float, float] = (0.0, 0.0),
+    **fields: Any,
+) -> Path:
+    """Save the map and a scenario YAML using it; ``fields`` are the scenario's keys."""
+    grid = OccupancyGrid(data, res, (origin[0], origin[1], 0.0))
+    save_map(grid, tmp_path / f"{name}_map.yaml")
+    path = tmp_path / f"{name}.yaml"
+    path.write_text(yaml.safe_dump({"map": f"{name}_map.yaml", **fields}), encoding="utf-8")
+    return path
+
+
+def simulate(path: Path, planner: str = "hybrid", mode: SimMode | None = None) -> RunResult:
+    return run(load_scenario(path), RunSettings(planner=PlannerName(planner), mode=mode))
+
+
+def final_distance(result: RunResult, goal: tuple[float, float]) -> float:
+    return math.dist(result.trajectory[-1, 1:3], goal)
+
+
+@pytest.fixture
+def office_room(tmp_path: Path) -> Path:
+    """A 6 x 4 m room split by a wall with a 1 m door, a desk in the far half."""
+    data = walled(6.0, 4.0)
+    box(data, 2.9, 0.0, 3.1, 1.5)  # the partition below the door
+    box(data, 2.9, 2.5, 3.1, 4.0)  # and above it
+    box(data, 4.0, 1.2, 4.8, 2.0)  # a desk
+    return write_scenario(
+        tmp_path, "office_room", data, RES, start=[1.0, 1.0, 0.0], goal=[5.2, 3.0],
+        timeout=60.0, seed=3, lidar={"noise_std": 0.01},
+    )  # fmt: skip
+
+
+@pytest.fixture
+def crossing(tmp_path: Path) -> Path:
+    """A 9 x 3 m corridor; a person paces across it at 0.4 m/s halfway along."""
+    data = walled(9.0, 3.0)
+    person = {
+        "radius": 0.25,
+        "speed": 0.4,
+        "motion": "pingpong",
+        "waypoints": [[4.5, 0.5], [4.5, 2.5]],
+    }
+    return write_scenario(
+        tmp_path, "crossing", data, RES, start=[1.0, 1.5, 0.0], goal=[8.0, 1.5],
+        obstacles=[person], timeout=60.0, seed=5,
+    )  # fmt: skip
+
+
+def test_same_scenario_and_seed_give_the_same_run(crossing: Path) -> None:
+    first, second = simulate(crossing), simulate(crossing)
+    assert first.outcome is second.outcome
+    np.testing.assert_array_equal(first.trajectory, second.trajectory)
+    np.testing.assert_array_equal(first.obstacle_tracks, second.obstacle_tracks)
+    assert first.cycles == second.cycles
+
+
+def test_hybrid_crosses_a_room_through_a_door(office_room: Path) -> None:
+    result = simulate(office_room)
+    assert result.outcome is Outcome.REACHED
+    assert result.collisions == 0 and result.min_clearance_m > 0.0
+    assert final_distance(result, (5.2, 3.0)) <= 0.25
+    # Through the door (x = 3, y in [1.5, 2.5]), within 20 % of the straight line (4.65 m).
+    x, y = result.trajectory[:, 1], result.trajectory[:, 2]
+    crossing = int(np.argmax(x > 3.0))
+    assert 1.5 < y[crossing] < 2.5
+    assert result.path_length_m < 1.2 * math.dist((1.0, 1.0), (5.2, 3.0))
+
+
+def test_hybrid_gets_past_a_person_crossing_its_corridor(crossing: Path) -> None:
+    result = simulate(crossing)
+    assert result.outcome is Outcome.REACHED
+    assert result.collisions == 0 and result.min_clearance_m > 0.0
+    # The tracker followed the person: its velocity error stays well below its 0.4 m/s speed.
+    assert result.velocity_error_median is not None
+    assert result.velocity_error_median < 0.1
+
+
+def test_a_u_trap_ends_reached_by_an_escape_or_stuck_never_falsely_reached(
+    tmp_path: Path,
+) -> None:
+    # A U open toward the start with the goal behind its bottom: the field's local minimum.
+    data = walled(8.0, 6.0)
+    box(data, 4.5, 1.5, 4.7, 4.5)  # the bottom of the U
+    box(data, 3.0, 1.5, 4.7, 1.7)  # its arms, toward the start
+    box(data, 3.0, 4.3, 4.7, 4.5)
+    goal = (6.5, 3.0)
+    path = write_scenario(
+        tmp_path, "u_trap", data, RES, start=[1.5, 3.0, 0.0], goal=list(goal), timeout=90.0
+    )
+    for planner in ("apf", "iapf"):
+        result = simulate(path, planner)
+        assert result.outcome in (Outcome.REACHED, Outcome.STUCK), planner
+        assert result.collisions == 0, planner
+        if result.outcome is Outcome.REACHED:
+            assert final_distance(result, goal) <= 0.25, planner
+            assert result.escalations >= 1, planner  # only an escape leaves the minimum
+        else:
+            assert final_distance(result, goal) > 0.25, planner
+
+
+# The north-east corner of zenav's 30 x 30 m grid of 1 m cells (maps/grid30), x 15..30, y 14..30,
+# as blocks (x0, x1, y0, y1) in metres: the paper's "complex obstacle" neighbourhood.
+GRID30_CORNER = (
+    (17, 22, 28, 30), (20, 22, 16, 27), (23, 28, 24, 26), (15, 18, 16, 23), (15, 17, 24, 26),
+    (24, 30, 19, 21), (26, 29, 14, 16),
+)  # fmt: skip
+
+
+def test_goal_beside_obstacles_apf_fails_iapf_reaches(tmp_path: Path) -> None:
+    # The goal is 1.2 m from one block and about 2.5 m from two more, all inside the paper's 3 m
+    # influence radius; the start sees it in a straight line (Table II, second row).
+    data = np.full((16, 15), FREE, dtype=np.int8)
+    for x0, x1, y0, y1 in GRID30_CORNER:
+        data[y0 - 14 : y1 - 14, x0 - 15 : x1 - 15] = OCCUPIED
+    goal = (24.5, 27.2)
+    path = write_scenario(
+        tmp_path, "complex", data, 1.0, (15.0, 14.0), start=[28.5, 29.0, -2.7187],
+        goal=list(goal), robot={"radius": 0.3}, timeout=60.0,
+    )  # fmt: skip
+    for mode in (SimMode.GEOMETRIC, SimMode.KINEMATIC):
+        apf, iapf = simulate(path, "apf", mode), simulate(path, "iapf", mode)
+        assert apf.outcome is not Outcome.REACHED, mode
+        assert final_distance(apf, goal) > 0.25, mode
+        assert iapf.outcome is Outcome.REACHED, mode
+        assert iapf.collisions == 0, mode
+
+
+def test_planner_keys_of_another_planner_are_ignored_unknown_ones_rejected(
+    office_room: Path, tmp_path: Path
+) -> None:
+    doc = yaml.safe_load(office_room.read_text(encoding="utf-8"))
+    doc["planner"] = {"r": 1.0, "k_att": 3.0, "beta": 0.2, "footprint_padding": 0.1}
+    shared = tmp_path / "shared.yaml"
+    shared.write_text(yaml.safe_dump(doc), encoding="utf-8")
+    assert simulate(shared, "hybrid").outcome is Outcome.REACHED
+    assert simulate(shared, "astar-dwa").cycles > 0  # the APF keys do not bother DWA
+    doc["planner"] = {"no_such_gain": 1.0}
+    shared.write_text(yaml.safe_dump(doc), encoding="utf-8")
+    with pytest.raises(ScenarioError, match=r"planner\.no_such_gain"):
+        simulate(shared)
