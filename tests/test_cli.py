@@ -132,3 +132,36 @@ def test_experiment_table1_prints_the_table_and_verdicts() -> None:
     assert "| improved A* (octile, key nodes, arcs) |" in done.stdout
     assert "Eq. 3 as printed is the improvement: does not hold" in done.stdout
     assert "Turning points eliminated: holds" in done.stdout
+
+
+def test_sim_json_reports_a_typed_outcome() -> None:
+    done = zenav("sim", "scenarios/paper/table4_room.yaml", "--planner", "hybrid", "--json")
+    result = json.loads(done.stdout)
+    keys = {
+        "outcome",
+        "time_s",
+        "path_length_m",
+        "cycles",
+        "min_clearance_m",
+        "collisions",
+        "plan_time_ms",
+        "control_step_ms_p50",
+        "control_step_ms_p99",
+        "replans",
+        "trajectory",
+    }
+    assert keys <= result.keys()
+    assert result["outcome"] == "reached" and done.returncode == 0
+    assert result["collisions"] == 0 and result["min_clearance_m"] > 0.0
+    assert result["trajectory"][0][1:3] == [2.25, 0.35]
+
+
+def test_sim_bad_scenario_names_file_and_field(tmp_path: Path) -> None:
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(
+        f"map: {OFFICE}\nstart: [3.0, 1.2]\ngoal: [38.5, 28.5]\nrobot: {{max_speed: -1}}\n"
+    )
+    done = zenav("sim", str(bad))
+    assert done.returncode == 2
+    assert "bad.yaml" in done.stderr and "robot.max_speed" in done.stderr
+    assert "Traceback" not in done.stderr
