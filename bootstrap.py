@@ -60,7 +60,7 @@ BENCH = [
         "zenav",
         "bench",
         "nav",
-        "scenarios/generated/*.yaml",
+        "scenarios/generated/gen*.yaml",
         "--planner",
         "hybrid",
         "--planner",

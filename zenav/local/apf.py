@@ -527,6 +527,31 @@ def primitive_gaps(
     return moving, still, now
 
 
+@numba.njit(cache=True)
+def best_primitive(
+    targets: FloatArray,
+    moving: FloatArray,
+    still: FloatArray,
+    floor: float,
+    scales: tuple[float, float, float, float],
+) -> int:
+    """The primitive keeping the largest gaps, to tracked obstacles up to ``gap`` plus to static
+    ones up to ``margin``, among those whose static gap stays at or above ``floor``; ties go to
+    the one nearest to ``targets[0]`` (row 0: the field's own command, returned when no other
+    is strictly better). ``scales = (gap, margin, max_speed, max_yaw_rate)``."""
+    gap, margin, max_speed, max_yaw_rate = scales
+    best, best_score = 0, -np.inf
+    for k in range(targets.shape[0]):
+        if still[k] < floor:
+            continue
+        dv = (targets[k, 0] - targets[0, 0]) / max_speed
+        dw = (targets[k, 1] - targets[0, 1]) / max_yaw_rate
+        score = min(moving[k], gap) + min(still[k], margin) - 1e-3 * math.sqrt(dv * dv + dw * dw)
+        if score > best_score:
+            best, best_score = k, score
+    return best
+
+
 def velocity_window(
     current: float, low: float, high: float, accel: float, dt: float
 ) -> tuple[float, float]:
@@ -803,9 +828,8 @@ class PotentialFieldPlanner:
         back) within ``evasion_gap`` over ``evasion_horizon``, the target command among a fan
         of primitives (forward, stop, reverse; turning both ways) that touches no static obstacle
         (or, already touching the conservative static band, goes no deeper) and keeps the largest
-        gaps, to tracked obstacles up to ``evasion_gap`` plus to static ones
-        up to ``safety_margin``, is taken instead (its first step within the acceleration
-        limits); ties go to the primitive nearest the field's command.
+        gaps (:func:`best_primitive`) is taken instead, its first step within the acceleration
+        limits.
         """
         prm = self.params
         x, y = obs.pose.x, obs.pose.y
@@ -829,14 +853,9 @@ class PotentialFieldPlanner:
         floor = min(0.0, now)  # inside the (conservative) static band already: do not go deeper
         if moving[0] >= prm.evasion_gap or still[0] < floor:
             return command
-        deviation = np.hypot(
-            (targets[:, 0] - command.v) / prm.max_speed,
-            (targets[:, 1] - command.omega) / prm.max_yaw_rate,
-        )
-        safety = np.minimum(moving, prm.evasion_gap) + np.minimum(still, prm.safety_margin)
-        score = np.where(still >= floor, safety - 1e-3 * deviation, -np.inf)
-        best = int(np.argmax(score))
-        if not score[best] > score[0]:
+        scales = (prm.evasion_gap, prm.safety_margin, prm.max_speed, prm.max_yaw_rate)
+        best = best_primitive(targets, moving, still, floor, scales)
+        if best == 0:
             return command
         return self._limit(float(targets[best, 0]), float(targets[best, 1]), obs.twist)
 
