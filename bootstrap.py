@@ -56,6 +56,7 @@ BENCH = [
     ["python", "-m", "bench.astar_bench", "latency"],
     ["python", "-m", "bench.astar_bench", "movingai"],
     ["zenav", "experiment", "table1"],
+    ["python", "-m", "bench.nav_speed"],
     [
         "zenav",
         "bench",

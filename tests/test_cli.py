@@ -165,3 +165,20 @@ def test_sim_bad_scenario_names_file_and_field(tmp_path: Path) -> None:
     assert done.returncode == 2
     assert "bad.yaml" in done.stderr and "robot.max_speed" in done.stderr
     assert "Traceback" not in done.stderr
+
+
+@pytest.mark.parametrize("args", [["--help"], ["plan", "--help"], ["sim", "--help"]])
+def test_help_loads_no_numerical_module(args: list[str]) -> None:
+    # Help is printed from the command definitions alone: numba, scipy and the simulator
+    # are imported only by the command that runs.
+    code = (
+        "import sys\n"
+        "from zenav.cli import app\n"
+        f"try:\n    app({args!r}, prog_name='zenav')\nexcept SystemExit:\n    pass\n"
+        "heavy = ('numba', 'scipy', 'zenav.sim', 'zenav.planning', 'zenav.navigation')\n"
+        "print(sorted(m for m in sys.modules if m.startswith(heavy)))\n"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=REPO)
+    assert done.returncode == 0, done.stderr
+    assert "Usage: zenav" in done.stdout
+    assert done.stdout.strip().endswith("[]"), done.stdout[-300:]

@@ -10,6 +10,7 @@ import pytest
 
 from zenav.grid import OCCUPIED, UNKNOWN, OccupancyGrid
 from zenav.local.types import Pose2D
+from zenav.perception.scan import LaserScan
 from zenav.sim.lidar import Lidar, LidarParams, cast_rays, chessboard_clearance
 
 RES = 0.1
@@ -52,6 +53,16 @@ def test_every_beam_matches_the_closed_form_box(pose: Pose2D) -> None:
     expected = box_ranges(pose.x, pose.y, pose.yaw + scan.angles, 0.1, 3.9)
     np.testing.assert_allclose(scan.ranges, expected, rtol=1e-6, atol=1e-6)
     np.testing.assert_allclose(scan.points(pose).clip(0.1, 3.9), scan.points(pose), atol=1e-5)
+
+
+def test_scan_points_drop_invalid_returns_and_rotate_with_the_pose() -> None:
+    ranges = np.array([1.0, np.inf, 0.01, 2.0, np.nan, 8.0], dtype=np.float32)
+    scan = LaserScan(0.0, -np.pi / 2, np.pi / 4, 0.05, 8.0, ranges)
+    points = scan.points(Pose2D(1.0, 2.0, np.pi / 2))
+    # beams 0 and 3 remain (too short, inf, nan and range_max are no returns), at robot-frame
+    # bearings -90 and 45 degrees, i.e. map bearings 0 and 135 degrees
+    expected = [[2.0, 2.0], [1.0 - math.sqrt(2.0), 2.0 + math.sqrt(2.0)]]
+    np.testing.assert_allclose(points, expected, atol=1e-12)
 
 
 def test_beam_layout_is_centred_on_the_heading() -> None:

@@ -176,6 +176,20 @@ def test_ground_truth_obstacles_and_lidar_agree() -> None:
     assert scan.ranges[180] == pytest.approx(1.5 - 0.3, abs=1e-6)
 
 
+def test_one_snapshot_per_instant_shared_read_only() -> None:
+    ob = MovingObstacle(0.3, ((2.5, 1.0), (2.5, 2.5)), speed=0.5, motion=Motion.PINGPONG)
+    world = make_world((ob,))
+    first = world.obstacle_snapshot()
+    assert world.obstacle_snapshot() is first
+    with pytest.raises(ValueError):
+        first.centres[0, 0] = 0.0
+    world.step(Twist2D(), 0.05)
+    moved = world.obstacle_snapshot()
+    assert moved is not first
+    assert moved.centres[0].tolist() == pytest.approx([2.5, 1.025])
+    assert first.centres[0].tolist() == [2.5, 1.0]
+
+
 def run(world: World, n: int = 120) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     poses, odom, ranges = [], [], []
     for k in range(n):

@@ -8,6 +8,7 @@ along x = 8 between ordinates 3 and 17, both at 0.5 m/s.
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -30,6 +31,7 @@ from zenav.perception.tracking import (
     StampError,
     Track,
     TrackerParams,
+    _gated_assignment,
     truth_errors,
 )
 
@@ -330,6 +332,39 @@ def test_small_and_wall_sized_clusters_are_dropped() -> None:
     clusters = cluster_points(np.concatenate((pair, wall)), (0.0, 0.0), ClusterParams())
     assert len(clusters) == 0
     assert np.all(clusters.labels == -1)
+
+
+@pytest.mark.parametrize("tolerance", [0.0, 1.0, 1.5, 2.0, 2.3])
+def test_static_filter_marks_cells_within_the_euclidean_tolerance(tolerance: float) -> None:
+    rng = np.random.default_rng(7)
+    data = np.where(rng.random((30, 40)) < 0.03, OCCUPIED, FREE).astype(np.int8)
+    grid = OccupancyGrid(data, 0.1)
+    centres = np.stack(np.meshgrid((np.arange(40) + 0.5) * 0.1, (np.arange(30) + 0.5) * 0.1), -1)
+    dynamic = StaticMapFilter(grid, tolerance).dynamic_mask(centres.reshape(-1, 2))
+    occupied = np.argwhere(data == OCCUPIED)
+    cells = np.argwhere(np.ones(data.shape, dtype=bool))  # row-major, as the centres
+    gaps = np.sqrt(((cells[:, None, :] - occupied[None, :, :]) ** 2).sum(-1)).min(axis=1)
+    assert dynamic.tolist() == (gaps > tolerance).tolist()
+
+
+def best_matching(dist: FloatArray, gate: float) -> list[tuple[int, int]]:
+    """By enumeration: the most pairs within ``gate``, then the least summed distance."""
+    n, m = dist.shape
+    candidates = []
+    for perm in itertools.permutations(range(max(n, m))):
+        pairs = [(i, j) for i, j in enumerate(perm) if i < n and j < m and dist[i, j] <= gate]
+        candidates.append((len(pairs), -sum(dist[i, j] for i, j in pairs), pairs))
+    return sorted(max(candidates, key=lambda c: (c[0], c[1]))[2])
+
+
+def test_gated_assignment_is_the_optimal_matching_within_the_gate() -> None:
+    rng = np.random.default_rng(3)
+    for _ in range(200):  # one-row cases take the closest-pair path, the others the solver
+        a = rng.random((int(rng.integers(1, 4)), 2))
+        b = rng.random((int(rng.integers(1, 4)), 2))
+        rows, cols = _gated_assignment(a, b, 0.4)
+        dist = np.hypot(*(a[:, None, :] - b[None, :, :]).transpose(2, 0, 1))
+        assert sorted(zip(rows.tolist(), cols.tolist(), strict=True)) == best_matching(dist, 0.4)
 
 
 def test_static_filter_tolerance_unknown_and_outside() -> None:

@@ -14,6 +14,7 @@ import numpy.typing as npt
 from scipy import ndimage
 
 from zenav.grid import OccupancyGrid
+from zenav.params import require_non_negative
 
 FREE_SPACE = 0
 MAX_NON_OBSTACLE = 252
@@ -38,12 +39,7 @@ class InflationParams:
     lethal_threshold: int = 65
 
     def __post_init__(self) -> None:
-        if self.robot_radius < 0.0:
-            raise ValueError(f"robot_radius must be >= 0, got {self.robot_radius}")
-        if self.inflation_radius < 0.0:
-            raise ValueError(f"inflation_radius must be >= 0, got {self.inflation_radius}")
-        if self.cost_scaling_factor < 0.0:
-            raise ValueError(f"cost_scaling_factor must be >= 0, got {self.cost_scaling_factor}")
+        require_non_negative(self, "robot_radius", "inflation_radius", "cost_scaling_factor")
         if not 1 <= self.lethal_threshold <= 100:
             raise ValueError(f"lethal_threshold must be in [1, 100], got {self.lethal_threshold}")
 

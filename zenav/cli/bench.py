@@ -8,9 +8,8 @@ from typing import Annotated
 
 import typer
 
+from zenav.choices import PlannerName
 from zenav.cli.common import EXIT_NO_PATH, fail
-from zenav.sim.runner import PlannerName
-from zenav.sim.scenario import ScenarioError
 
 app = typer.Typer(help="Benchmarks on third-party data.", no_args_is_help=True)
 
@@ -67,6 +66,7 @@ def nav(
     from rich.progress import Progress
 
     from zenav.experiments.navbench import render, run_batch, tabulate
+    from zenav.sim.scenario import ScenarioError
 
     for path in scenarios:
         if not path.is_file():

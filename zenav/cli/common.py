@@ -1,12 +1,14 @@
 """What every ``zenav`` command shares: loading maps and failing with one clear line."""
 
+from __future__ import annotations
+
 from pathlib import Path
-from typing import NoReturn
+from typing import TYPE_CHECKING, NoReturn
 
 import typer
 
-from zenav.grid import OccupancyGrid
-from zenav.mapio import MapError, load_map
+if TYPE_CHECKING:
+    from zenav.grid import OccupancyGrid
 
 EXIT_BAD_INPUT = 2
 EXIT_NO_PATH = 3
@@ -20,6 +22,8 @@ def fail(message: str, code: int = EXIT_BAD_INPUT) -> NoReturn:
 
 def open_map(path: Path) -> OccupancyGrid:
     """Load a map_server YAML or Moving AI ``.map``, turning a bad file into one line and exit 2."""
+    from zenav.mapio import MapError, load_map
+
     try:
         return load_map(path)
     except MapError as error:

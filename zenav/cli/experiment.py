@@ -6,8 +6,6 @@ from typing import Annotated
 import typer
 
 from zenav.cli.common import fail, open_map
-from zenav.costmap import InflationParams, inflate
-from zenav.experiments import table1 as table1_experiment
 
 MAPS = Path(__file__).resolve().parents[2] / "maps"
 
@@ -23,6 +21,9 @@ def table1(
     repeats: Annotated[int, typer.Option(min=1, help="runs per variant for the median time")] = 25,
 ) -> None:
     """Table I: traditional A* vs improved A* (path length, time, expansions, turning points)."""
+    from zenav.costmap import InflationParams, inflate
+    from zenav.experiments import table1 as table1_experiment
+
     grid = open_map(map_path)
     # The paper's grid is binary and its robot a point: cells are either free or obstacles.
     costmap = inflate(grid, InflationParams(robot_radius=0.0, inflation_radius=0.0))

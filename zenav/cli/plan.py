@@ -6,28 +6,26 @@ from typing import Annotated
 
 import typer
 
+from zenav.choices import Heuristic
 from zenav.cli.common import EXIT_NO_PATH, fail, open_map
-from zenav.costmap import InflationParams, inflate
-from zenav.planning.astar import Heuristic, PlanStatus
-from zenav.planning.global_planner import GlobalPlannerParams, plan_path
 
-BAD_REQUEST = {
-    PlanStatus.START_OUTSIDE_MAP: (
+BAD_REQUEST = {  # keyed by zenav.planning.astar.PlanStatus values
+    "start_outside_map": (
         "--start",
         "is outside the map {extent}",
         "pick a point inside it",
     ),
-    PlanStatus.GOAL_OUTSIDE_MAP: (
+    "goal_outside_map": (
         "--goal",
         "is outside the map {extent}",
         "pick a point inside it",
     ),
-    PlanStatus.START_OCCUPIED: (
+    "start_occupied": (
         "--start",
         "is in an obstacle or within --robot-radius of one",
         "move it into free space or lower --robot-radius",
     ),
-    PlanStatus.GOAL_OCCUPIED: (
+    "goal_occupied": (
         "--goal",
         "is in an obstacle or within --robot-radius of one",
         "move it, lower --robot-radius or allow --goal-tolerance",
@@ -71,6 +69,9 @@ def plan(
     plot: Annotated[Path | None, typer.Option(help="write a PNG plot here")] = None,
 ) -> None:
     """Plan a global path: A*, key nodes, then angle-bisector tangent-arc smoothing."""
+    from zenav.costmap import InflationParams, inflate
+    from zenav.planning.global_planner import GlobalPlannerParams, plan_path
+
     grid = open_map(map_path)
     # Moving AI maps are benchmarks for a point agent: no footprint unless one is asked for.
     point_agent = map_path.suffix == ".map"

@@ -2,14 +2,14 @@
 
 import os
 from pathlib import Path
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
-import yaml
 
 from zenav.cli.common import fail, open_map
-from zenav.mapio import save_map
-from zenav.sim.generate import GeneratedScenario, GenerationError, generate_scenarios
+
+if TYPE_CHECKING:
+    from zenav.sim.generate import GeneratedScenario
 
 INDEX = "index.yaml"
 
@@ -28,13 +28,17 @@ def _relative(target: Path, start: Path) -> str:
 
 def _dump(data: Any, path: Path, flow: bool | None = None) -> None:
     """YAML in the given key order; ``flow=None`` writes lists of numbers inline."""
+    import yaml
+
     path.write_text(yaml.safe_dump(data, sort_keys=False, default_flow_style=flow), "utf-8")
 
 
 def write_set(
-    items: list[GeneratedScenario], seed: int, out: Path, maps_out: Path, office_map: Path
+    items: "list[GeneratedScenario]", seed: int, out: Path, maps_out: Path, office_map: Path
 ) -> list[Path]:
     """Write room maps, scenario YAMLs and the index; return the written files."""
+    from zenav.mapio import save_map
+
     out.mkdir(parents=True, exist_ok=True)
     written: list[Path] = []
     map_files: dict[str, Path] = {"office": office_map}
@@ -72,6 +76,8 @@ def generate(
     office_map: Annotated[Path, typer.Option(help="the office map")] = Path("maps/office.yaml"),
 ) -> None:
     """Generate half office, half random-room scenarios, half of them with moving obstacles."""
+    from zenav.sim.generate import GenerationError, generate_scenarios
+
     office = open_map(office_map)
     try:
         items = generate_scenarios(seed, count, office)

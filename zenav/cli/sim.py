@@ -6,10 +6,8 @@ from typing import Annotated
 
 import typer
 
+from zenav.choices import PlannerName, SimMode
 from zenav.cli.common import fail
-from zenav.navigation.outcome import Outcome
-from zenav.sim.runner import PlannerName, RunSettings, run
-from zenav.sim.scenario import ScenarioError, SimMode, load_scenario
 
 EXIT_NOT_REACHED = 1
 
@@ -28,6 +26,10 @@ def sim(
 
     Exits 0 when the goal is reached, 1 for any other outcome, 2 for a bad scenario file.
     """
+    from zenav.navigation.outcome import Outcome
+    from zenav.sim.runner import RunSettings, run
+    from zenav.sim.scenario import ScenarioError, load_scenario
+
     try:
         scenario = load_scenario(scenario_path)
         result = run(scenario, RunSettings(planner=planner, mode=mode, seed=seed))

@@ -80,6 +80,7 @@ from zenav.costmap import Costmap
 from zenav.local import fields
 from zenav.local.fields import FloatArray
 from zenav.local.types import LocalCommand, Observation, TrackedObstacle, Twist2D
+from zenav.params import require_non_negative, require_positive
 
 
 @dataclass(frozen=True)
@@ -122,25 +123,23 @@ class ApfParams:
     corner_speed: float = 0.3  # speed the robot brakes to as it reaches a sub-goal (a turn), m/s
     reverse_speed: float = 0.5  # top backward speed when the repulsion pushes it back, m/s
     evasion_gap: float = 0.25  # with tracked obstacles: smallest predicted gap kept, m
-    evasion_horizon: float = 1.5  # how far ahead that gap is predicted, s
+    evasion_horizon: float = 3.0  # how far ahead that gap is predicted, s
+    evasion_turn: float = 1.0  # an evasion primitive turns this long, then drives straight, s
+    near_horizon: float = 1.5  # primitives must not meet static obstacles this soon, s
 
     def __post_init__(self) -> None:
-        positive = (
+        require_positive(
+            self,
             "k_att", "k_rep", "r", "step", "d_star", "rho_min", "cluster_gap", "bearing_bin",
             "local_min_window", "goal_tolerance", "k_heading", "max_speed", "max_yaw_rate",
             "max_accel", "max_yaw_accel", "control_period", "slowdown_radius", "corner_speed",
-            "evasion_gap", "evasion_horizon",
+            "evasion_gap", "evasion_horizon", "evasion_turn", "near_horizon",
         )  # fmt: skip
-        for name in positive:
-            if not getattr(self, name) > 0.0:
-                raise ValueError(f"ApfParams.{name} must be > 0, got {getattr(self, name)}")
-        non_negative = (
+        require_non_negative(
+            self,
             "k_v", "reverse_speed", "robot_radius", "safety_margin", "obstacle_margin",
             "map_match", "map_influence", "obstacle_band", "time_headway", "prediction_horizon",
         )  # fmt: skip
-        for name in non_negative:
-            if getattr(self, name) < 0.0:
-                raise ValueError(f"ApfParams.{name} must be >= 0, got {getattr(self, name)}")
         if self.p < 1.0:
             raise ValueError(f"ApfParams.p must be >= 1 (finite forces at the goal), got {self.p}")
 
@@ -426,6 +425,22 @@ def cluster_representatives(
     return _representatives(xy, float(cx), float(cy), gap, bearing_bin, window, math.inf)
 
 
+ARC_STEP = 0.05
+"""Sampling step (m) of :func:`free_distance_ahead` along an arc."""
+
+
+@numba.njit(cache=True)
+def _source(
+    points: FloatArray, centres: FloatArray, radii: FloatArray, radius: float, i: int
+) -> tuple[float, float, float]:
+    """Obstacle ``i`` of the points followed by the discs: its centre and the contact distance
+    for a disc of ``radius``."""
+    n = points.shape[0]
+    if i < n:
+        return points[i, 0], points[i, 1], radius
+    return centres[i - n, 0], centres[i - n, 1], radius + radii[i - n]
+
+
 @numba.njit(cache=True)
 def free_distance_ahead(
     points: FloatArray,
@@ -435,23 +450,40 @@ def free_distance_ahead(
     radius: float,
     centres: FloatArray,
     radii: FloatArray,
+    curvature: float = 0.0,
+    limit: float = np.inf,
 ) -> float:
     """How far a disc of ``radius`` at ``(x, y)`` can move along ``yaw`` before touching a point
-    or a disc ``(centres, radii)``: 0 when one is already inside it ahead, ``inf`` when none."""
+    or a disc ``(centres, radii)``: 0 when one is already inside it ahead, ``inf`` when none.
+
+    With a ``curvature`` (1/m, counter-clockwise positive) the disc follows that arc instead,
+    sampled every ``ARC_STEP`` up to ``limit``: a point it already touches blocks it only while
+    it comes nearer. The result is then at most ``limit``.
+    """
     c, s = math.cos(yaw), math.sin(yaw)
-    best = np.inf
-    for i in range(points.shape[0] + centres.shape[0]):
-        if i < points.shape[0]:
-            px, py, reach = points[i, 0], points[i, 1], radius
-        else:
-            k = i - points.shape[0]
-            px, py, reach = centres[k, 0], centres[k, 1], radius + radii[k]
-        ahead = (px - x) * c + (py - y) * s
-        side = -(px - x) * s + (py - y) * c
-        if ahead <= 0.0 or abs(side) >= reach:
-            continue
-        best = min(best, max(ahead - math.sqrt(reach * reach - side * side), 0.0))
-    return best
+    n_points = points.shape[0]
+    if curvature == 0.0:
+        best = np.inf
+        for i in range(n_points + centres.shape[0]):
+            px, py, reach = _source(points, centres, radii, radius, i)
+            ahead = (px - x) * c + (py - y) * s
+            side = -(px - x) * s + (py - y) * c
+            if ahead <= 0.0 or abs(side) >= reach:
+                continue
+            best = min(best, max(ahead - math.sqrt(reach * reach - side * side), 0.0))
+        return best
+    arc = 0.0
+    while arc < limit:
+        arc = min(arc + ARC_STEP, limit)
+        heading = yaw + curvature * arc
+        qx = x + (math.sin(heading) - s) / curvature
+        qy = y - (math.cos(heading) - c) / curvature
+        for i in range(n_points + centres.shape[0]):
+            px, py, reach = _source(points, centres, radii, radius, i)
+            d = math.hypot(px - qx, py - qy)
+            if d < reach and d < math.hypot(px - x, py - y):
+                return max(arc - ARC_STEP, 0.0)
+    return limit
 
 
 @numba.njit(cache=True)
@@ -485,68 +517,88 @@ def primitive_gaps(
     points: FloatArray,
     clearance: FloatArray,
     grid: tuple[float, float, float],
-) -> tuple[FloatArray, FloatArray, float]:
-    """Smallest predicted gaps (S,) to tracked obstacles and to static obstacles for each target
-    command ``targets[k] = (v, omega)``, approached from the current twist at the limits, and the
-    static gap now.
+) -> tuple[FloatArray, FloatArray, FloatArray, float]:
+    """Predict each target command ``targets[k] = (v, omega)``, approached from the current
+    twist at the limits: when a tracked obstacle first comes within ``keep`` (S,; ``inf``: not
+    within ``horizon``), the smallest gap to them (S,) and to static obstacles within ``near``
+    seconds (S,); and the static gap now.
 
     ``pose = (x, y, yaw, v, omega)``; ``limits = (max_accel, max_yaw_accel, horizon, step,
-    robot_radius)``. Obstacles keep their velocity, or turn back at once (whichever comes
-    closer): an obstacle pacing a corridor may reverse at any time. Static obstacles are the
-    ``points`` plus the map's obstacle cells through its ``clearance`` field (m, to cell centres,
-    less a cell diagonal; ``grid = (x0, y0, resolution)``; a 1 x 1 ``inf`` field: none). Gaps
-    are surface to surface (negative: overlap).
+    robot_radius, turn, near, keep)``. A primitive turns at ``omega`` for ``turn`` seconds, then
+    drives straight (a side-step needs both). After ``near`` seconds it halts where it would go
+    deeper into static obstacles than it starts (later cycles brake for them). Obstacles keep
+    their velocity; within ``near`` seconds they may also turn back at once (an obstacle pacing
+    a corridor may reverse at any time). Static obstacles are the ``points`` plus the map's
+    obstacle cells through its ``clearance`` field (m, to cell centres, less a cell diagonal;
+    ``grid = (x0, y0, resolution)``; a 1 x 1 ``inf`` field: none). Gaps are surface to surface
+    (negative: overlap).
     """
-    accel, yaw_accel, horizon, step, robot_radius = (
-        limits[0],
-        limits[1],
-        limits[2],
-        limits[3],
-        limits[4],
-    )
+    accel, yaw_accel, horizon, step = limits[0], limits[1], limits[2], limits[3]
+    robot_radius, turn, near, keep = limits[4], limits[5], limits[6], limits[7]
+    now = _static_gap(pose[0], pose[1], points, clearance, grid, robot_radius)
+    floor = min(now, 0.0)
     n = targets.shape[0]
-    moving, still = np.full(n, np.inf), np.full(n, np.inf)
+    contact, moving, still = np.full(n, np.inf), np.full(n, np.inf), np.full(n, np.inf)
     for k in range(n):
         px, py, th, v, w = pose
+        halted = False
         t = 0.0
         while t < horizon:
-            v += min(max(targets[k, 0] - v, -accel * step), accel * step)
-            w += min(max(targets[k, 1] - w, -yaw_accel * step), yaw_accel * step)
-            th += w * step
-            px += v * step * math.cos(th)
-            py += v * step * math.sin(th)
             t += step
+            if not halted:
+                rate = targets[k, 1] if t <= turn else 0.0
+                v += min(max(targets[k, 0] - v, -accel * step), accel * step)
+                w += min(max(rate - w, -yaw_accel * step), yaw_accel * step)
+                qx = px + v * step * math.cos(th + w * step)
+                qy = py + v * step * math.sin(th + w * step)
+                gap = _static_gap(qx, qy, points, clearance, grid, robot_radius)
+                if t <= near:
+                    still[k] = min(still[k], gap)
+                if gap < floor and t > near:
+                    halted = True
+                else:
+                    th += w * step
+                    px, py = qx, qy
             for i in range(centres.shape[0]):
                 for sign in (1.0, -1.0):
+                    if sign < 0.0 and t > near:
+                        break
                     ox = centres[i, 0] + sign * velocities[i, 0] * t
                     oy = centres[i, 1] + sign * velocities[i, 1] * t
                     gap = math.hypot(px - ox, py - oy) - radii[i] - robot_radius
                     moving[k] = min(moving[k], gap)
-            still[k] = min(still[k], _static_gap(px, py, points, clearance, grid, robot_radius))
-    now = _static_gap(pose[0], pose[1], points, clearance, grid, robot_radius)
-    return moving, still, now
+                    if gap < keep:
+                        contact[k] = min(contact[k], t)
+    return contact, moving, still, now
 
 
 @numba.njit(cache=True)
 def best_primitive(
     targets: FloatArray,
+    contact: FloatArray,
     moving: FloatArray,
     still: FloatArray,
     floor: float,
-    scales: tuple[float, float, float, float],
+    scales: tuple[float, float, float, float, float],
 ) -> int:
-    """The primitive keeping the largest gaps, to tracked obstacles up to ``gap`` plus to static
-    ones up to ``margin``, among those whose static gap stays at or above ``floor``; ties go to
-    the one nearest to ``targets[0]`` (row 0: the field's own command, returned when no other
-    is strictly better). ``scales = (gap, margin, max_speed, max_yaw_rate)``."""
-    gap, margin, max_speed, max_yaw_rate = scales
+    """The primitive that loses the gap to tracked obstacles latest (``contact``, capped at the
+    horizon), then keeps the largest gaps, to them up to ``gap`` and to static ones up to
+    ``margin``, among those whose static gap stays at or above ``floor``; ties go to the one
+    nearest to ``targets[0]`` (row 0: the field's own command, returned when no other is
+    strictly better). ``scales = (horizon, gap, margin, max_speed, max_yaw_rate)``."""
+    horizon, gap, margin, max_speed, max_yaw_rate = scales
     best, best_score = 0, -np.inf
     for k in range(targets.shape[0]):
         if still[k] < floor:
             continue
         dv = (targets[k, 0] - targets[0, 0]) / max_speed
         dw = (targets[k, 1] - targets[0, 1]) / max_yaw_rate
-        score = min(moving[k], gap) + min(still[k], margin) - 1e-3 * math.sqrt(dv * dv + dw * dw)
+        score = (
+            min(contact[k], horizon)
+            + min(moving[k], gap)
+            + min(still[k], margin)
+            - 1e-3 * math.sqrt(dv * dv + dw * dw)
+        )
         if score > best_score:
             best, best_score = k, score
     return best
@@ -814,12 +866,20 @@ class PotentialFieldPlanner:
         else:  # a sub-goal is a turning point: arrive slowly enough to turn there
             speed = min(speed, math.sqrt(prm.corner_speed**2 + 2.0 * prm.max_accel * rho_g))
         heading = obs.pose.yaw + (math.pi if backward else 0.0)
-        free = free_distance_ahead(
-            scene.points, obs.pose.x, obs.pose.y, heading, prm.body_radius, scene.centres,
-            scene.radii,
-        )  # fmt: skip
+        x, y = obs.pose.x, obs.pose.y
+        body, centres, radii = prm.body_radius, scene.centres, scene.radii
+        free = free_distance_ahead(scene.points, x, y, heading, body, centres, radii)
+        omega = min(max(prm.k_heading * err, -prm.max_yaw_rate), prm.max_yaw_rate)
+        stopping = obs.twist.v**2 / (2.0 * prm.max_accel) + ARC_STEP
+        if omega != 0.0 and free >= stopping:  # turning while it brakes: does the arc hit?
+            curvature = omega / max(abs(obs.twist.v), ARC_STEP)  # either way round
+            swept = free_distance_ahead(
+                scene.points, x, y, heading, body, centres, radii, curvature, stopping
+            )
+            if swept < stopping:
+                omega = 0.0  # brake straight, where it can stop in time
         speed = min(speed, math.sqrt(2.0 * prm.max_accel * free))
-        return self._limit(-speed if backward else speed, prm.k_heading * err, obs.twist)
+        return self._limit(-speed if backward else speed, omega, obs.twist)
 
     def evade(self, command: Twist2D, scene: Scene, obs: Observation) -> Twist2D:
         """The safety check on the field's command against tracked obstacles.
@@ -842,19 +902,22 @@ class PotentialFieldPlanner:
         targets[0] = command.v, command.omega
         limits = np.array(
             [prm.max_accel, prm.max_yaw_accel, prm.evasion_horizon, _EVASION_STEP,
-             prm.robot_radius]
+             prm.robot_radius, prm.evasion_turn, prm.near_horizon, prm.evasion_gap]
         )  # fmt: skip
         statics, clearance, grid = self._evasion_statics(scene)
         pose = (x, y, obs.pose.yaw, obs.twist.v, obs.twist.omega)
-        moving, still, now = primitive_gaps(
+        contact, moving, still, now = primitive_gaps(
             pose, targets, limits, scene.centres, scene.velocities, scene.radii, statics,
             clearance, grid,
         )  # fmt: skip
         floor = min(0.0, now)  # inside the (conservative) static band already: do not go deeper
-        if moving[0] >= prm.evasion_gap or still[0] < floor:
+        if contact[0] == np.inf or still[0] < floor:
             return command
-        scales = (prm.evasion_gap, prm.safety_margin, prm.max_speed, prm.max_yaw_rate)
-        best = best_primitive(targets, moving, still, floor, scales)
+        scales = (
+            prm.evasion_horizon, prm.evasion_gap, prm.safety_margin, prm.max_speed,
+            prm.max_yaw_rate,
+        )  # fmt: skip
+        best = best_primitive(targets, contact, moving, still, floor, scales)
         if best == 0:
             return command
         return self._limit(float(targets[best, 0]), float(targets[best, 1]), obs.twist)

@@ -42,6 +42,7 @@ import numpy.typing as npt
 from zenav.local.apf import untracked_points, velocity_window
 from zenav.local.fields import FloatArray
 from zenav.local.types import LocalCommand, Observation, TrackedObstacle, Twist2D
+from zenav.params import require_non_negative, require_positive
 
 _MIN_YAW_RATE = 1e-6
 """Yaw rates below this (rad/s) are predicted as this one: a huge-radius arc, i.e. a line."""
@@ -77,21 +78,17 @@ class DwaParams:
     goal_tolerance: float = 0.1  # zero command within this distance of the goal, m
 
     def __post_init__(self) -> None:
-        positive = (
+        require_positive(
+            self,
             "max_speed", "max_yaw_rate", "max_accel", "max_yaw_accel", "dt", "sim_time",
             "sim_step", "clearance_cap", "point_resolution",
         )  # fmt: skip
-        for name in positive:
-            if not getattr(self, name) > 0.0:
-                raise ValueError(f"DwaParams.{name} must be > 0, got {getattr(self, name)}")
-        non_negative = (
+        require_non_negative(
+            self,
             "alpha", "beta", "gamma", "delta", "robot_radius", "safety_margin", "contact_margin",
             "obstacle_margin",
             "goal_tolerance",
         )  # fmt: skip
-        for name in non_negative:
-            if getattr(self, name) < 0.0:
-                raise ValueError(f"DwaParams.{name} must be >= 0, got {getattr(self, name)}")
         if self.min_speed >= self.max_speed:
             raise ValueError(f"DwaParams.min_speed must be < max_speed, got {self.min_speed}")
         if self.v_samples < 1 or self.omega_samples < 1:

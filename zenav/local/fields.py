@@ -59,19 +59,30 @@ def goal_factor(rho_g: float, p: float, d_star: float) -> tuple[float, float]:
 
 
 @numba.njit(cache=True)
+def _surface(
+    x: float, y: float, px: float, py: float, radius: float, rho_min: float
+) -> tuple[float, float, float]:
+    """Surface distance of one obstacle and the unit vector obstacle -> robot (0 at its centre)."""
+    dx, dy = x - px, y - py
+    d = math.sqrt(dx * dx + dy * dy)
+    rho = max(d - radius, rho_min)
+    if d > 0.0:
+        return rho, dx / d, dy / d
+    return rho, 0.0, 0.0
+
+
+@numba.njit(cache=True)
 def _geometry(
     x: float, y: float, points: FloatArray, radius: FloatArray, rho_min: float
 ) -> tuple[FloatArray, FloatArray]:
     """Surface distances (n,) and unit vectors obstacle -> robot (n, 2)."""
     n = points.shape[0]
     rho = np.empty(n)
-    away = np.zeros((n, 2))
+    away = np.empty((n, 2))
     for i in range(n):
-        dx, dy = x - points[i, 0], y - points[i, 1]
-        d = math.sqrt(dx * dx + dy * dy)
-        rho[i] = max(d - radius[i], rho_min)
-        if d > 0.0:
-            away[i, 0], away[i, 1] = dx / d, dy / d
+        rho[i], away[i, 0], away[i, 1] = _surface(
+            x, y, points[i, 0], points[i, 1], radius[i], rho_min
+        )
     return rho, away
 
 
@@ -142,6 +153,46 @@ def khatib_repulsive_potential(
 
 
 @numba.njit(cache=True)
+def _repulsion(
+    x: float,
+    y: float,
+    points: FloatArray,
+    radius: FloatArray,
+    influence: FloatArray,
+    gx: float,
+    gy: float,
+    k_rep: float,
+    p: float,
+    d_star: float,
+    rho_min: float,
+    improved: bool,
+    rep1: FloatArray,
+    rep2: FloatArray,
+) -> tuple[float, float]:
+    """The summed repulsion of :func:`repulsion_components`; when ``rep1`` and ``rep2`` have a
+    row per obstacle (zero-filled), each obstacle's ``F_rep1`` and ``F_rep2`` are stored there."""
+    store = rep1.shape[0] > 0
+    tx, ty = gx - x, gy - y
+    rho_g = math.sqrt(tx * tx + ty * ty)
+    factor, slope = goal_factor(rho_g, p, d_star) if improved else (1.0, 0.0)
+    ux, uy = (tx / rho_g, ty / rho_g) if rho_g > 0.0 else (0.0, 0.0)
+    fx = fy = 0.0
+    for i in range(points.shape[0]):
+        rho, ax, ay = _surface(x, y, points[i, 0], points[i, 1], radius[i], rho_min)
+        if rho > influence[i]:
+            continue
+        excess = 1.0 / rho - 1.0 / influence[i]
+        m1 = k_rep * excess * factor / (rho * rho)
+        m2 = 0.5 * k_rep * excess * excess * slope
+        r1x, r1y, r2x, r2y = m1 * ax, m1 * ay, m2 * ux, m2 * uy
+        fx += r1x + r2x
+        fy += r1y + r2y
+        if store:
+            rep1[i, 0], rep1[i, 1], rep2[i, 0], rep2[i, 1] = r1x, r1y, r2x, r2y
+    return fx, fy
+
+
+@numba.njit(cache=True)
 def repulsion_components(
     x: float,
     y: float,
@@ -163,22 +214,11 @@ def repulsion_components(
     (``F_rep1``), and ``1/2 k_rep (1/rho - 1/r)^2 g'`` along robot -> goal (``F_rep2``,
     ``g' = p min(rho_g, d_star)^(p-1)``).
     """
-    rho, away = _geometry(x, y, points, radius, rho_min)
     n = points.shape[0]
-    rep1 = np.zeros((n, 2))
-    rep2 = np.zeros((n, 2))
-    tx, ty = gx - x, gy - y
-    rho_g = math.sqrt(tx * tx + ty * ty)
-    factor, slope = goal_factor(rho_g, p, d_star) if improved else (1.0, 0.0)
-    ux, uy = (tx / rho_g, ty / rho_g) if rho_g > 0.0 else (0.0, 0.0)
-    for i in range(n):
-        if rho[i] > influence[i]:
-            continue
-        excess = 1.0 / rho[i] - 1.0 / influence[i]
-        m1 = k_rep * excess * factor / (rho[i] * rho[i])
-        rep1[i, 0], rep1[i, 1] = m1 * away[i, 0], m1 * away[i, 1]
-        m2 = 0.5 * k_rep * excess * excess * slope
-        rep2[i, 0], rep2[i, 1] = m2 * ux, m2 * uy
+    rep1, rep2 = np.zeros((n, 2)), np.zeros((n, 2))
+    _repulsion(
+        x, y, points, radius, influence, gx, gy, k_rep, p, d_star, rho_min, improved, rep1, rep2
+    )
     return rep1, rep2
 
 
@@ -197,15 +237,12 @@ def repulsion_total(
     rho_min: float,
     improved: bool,
 ) -> tuple[float, float]:
-    """The sum over obstacles of :func:`repulsion_components` (Eq. 12), on scalars."""
-    rep1, rep2 = repulsion_components(
-        x, y, points, radius, influence, gx, gy, k_rep, p, d_star, rho_min, improved
+    """The sum over obstacles of :func:`repulsion_components` (Eq. 12), without per-obstacle
+    arrays: the local planner's hot path."""
+    none = np.zeros((0, 2))
+    return _repulsion(
+        x, y, points, radius, influence, gx, gy, k_rep, p, d_star, rho_min, improved, none, none
     )
-    fx = fy = 0.0
-    for i in range(points.shape[0]):
-        fx += rep1[i, 0] + rep2[i, 0]
-        fy += rep1[i, 1] + rep2[i, 1]
-    return fx, fy
 
 
 def khatib_repulsive_force(

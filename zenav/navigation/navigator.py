@@ -61,6 +61,7 @@ from zenav.local.types import (
 from zenav.navigation.outcome import Event, Outcome
 from zenav.navigation.progress import ProgressMonitor, ProgressParams
 from zenav.navigation.subgoals import Point, SubGoalKind, SubGoalParams, SubGoalQueue
+from zenav.params import require_non_negative, require_positive
 from zenav.planning.astar import PlanStatus
 from zenav.planning.global_planner import GlobalPlan, GlobalPlannerParams, plan_path
 
@@ -124,23 +125,13 @@ class NavigatorParams:
     wait_radius: float = 3.0
 
     def __post_init__(self) -> None:
-        positive = ("goal_tolerance", "static_match_cells", "block_lookahead", "virtual_offset")
-        for name in positive:
-            if not getattr(self, name) > 0.0:
-                raise ValueError(f"{name} must be > 0, got {getattr(self, name)}")
-        non_negative = (
-            "block_clearance",
-            "replan_min_interval_s",
-            "route_margin",
-            "escalation_reset",
-            "moving_speed",
-            "start_search",
-            "sight_lost_s",
-            "wait_radius",
+        require_positive(
+            self, "goal_tolerance", "static_match_cells", "block_lookahead", "virtual_offset"
         )
-        for name in non_negative:
-            if getattr(self, name) < 0.0:
-                raise ValueError(f"{name} must be >= 0, got {getattr(self, name)}")
+        require_non_negative(
+            self, "block_clearance", "replan_min_interval_s", "route_margin", "escalation_reset",
+            "moving_speed", "start_search", "sight_lost_s", "wait_radius",
+        )  # fmt: skip
         if self.collision_radius is not None and self.collision_radius < 0.0:
             raise ValueError(f"collision_radius must be >= 0, got {self.collision_radius}")
         if self.carrot_distance is not None and not self.carrot_distance > 0.0:

@@ -11,6 +11,8 @@ import math
 from collections import deque
 from dataclasses import dataclass
 
+from zenav.params import require_non_negative, require_positive
+
 
 @dataclass(frozen=True)
 class ProgressParams:
@@ -35,13 +37,10 @@ class ProgressParams:
     min_heading_change: float = 0.05
 
     def __post_init__(self) -> None:
-        for name in ("window_s", "min_progress", "oscillation_window_s"):
-            if not getattr(self, name) > 0.0:
-                raise ValueError(f"{name} must be > 0, got {getattr(self, name)}")
+        require_positive(self, "window_s", "min_progress", "oscillation_window_s")
         if self.max_sign_changes < 1:
             raise ValueError(f"max_sign_changes must be >= 1, got {self.max_sign_changes}")
-        if self.min_yaw_rate < 0.0 or self.min_heading_change < 0.0:
-            raise ValueError("min_yaw_rate and min_heading_change must be >= 0")
+        require_non_negative(self, "min_yaw_rate", "min_heading_change")
 
 
 @dataclass(frozen=True)

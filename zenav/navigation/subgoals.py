@@ -24,6 +24,7 @@ import numpy.typing as npt
 
 from zenav.local.types import TrackedObstacle
 from zenav.navigation.outcome import Event
+from zenav.params import require_non_negative, require_positive
 
 Point = tuple[float, float]
 
@@ -60,12 +61,10 @@ class SubGoalParams:
     scan_clearance: float = 0.5
 
     def __post_init__(self) -> None:
-        if not self.reach_radius > 0.0:
-            raise ValueError(f"reach_radius must be > 0, got {self.reach_radius}")
+        require_positive(self, "reach_radius")
         if self.pass_radius < self.reach_radius:
             raise ValueError(f"pass_radius must be >= reach_radius, got {self.pass_radius}")
-        if self.obstacle_influence < 0.0 or self.scan_clearance < 0.0:
-            raise ValueError("obstacle_influence and scan_clearance must be >= 0")
+        require_non_negative(self, "obstacle_influence", "scan_clearance")
 
 
 def _passed(position: Point, goal: SubGoal) -> bool:

@@ -10,12 +10,11 @@ small numba kernels: a 720-beam scan costs tens of microseconds.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numba
 import numpy as np
 import numpy.typing as npt
-from scipy.ndimage import distance_transform_edt
 
 from zenav.grid import OccupancyGrid
 
@@ -29,10 +28,10 @@ MAX_HALF_ANGLE = float(np.deg2rad(80.0))
 class StaticMapFilter:
     """Tells scan points explained by the static map from unexplained (possibly moving) ones.
 
-    A point is *static* when its cell lies within ``tolerance_cells`` of an occupied cell of the
-    map. The Euclidean distance field to the occupied cells is computed once, in the constructor,
-    so each scan costs one lookup per point. Unknown cells count as not occupied (a person standing
-    in unexplored space is not explained by the map), and points outside the map are unexplained.
+    A point is *static* when its cell lies within ``tolerance_cells`` (centre to centre) of an
+    occupied cell of the map. That neighbourhood is marked once, in the constructor, so each scan
+    costs one lookup per point. Unknown cells count as not occupied (a person standing in
+    unexplored space is not explained by the map), and points outside the map are unexplained.
     """
 
     def __init__(
@@ -40,36 +39,50 @@ class StaticMapFilter:
     ) -> None:
         if tolerance_cells < 0.0:
             raise ValueError(f"tolerance_cells must be >= 0, got {tolerance_cells}")
-        occupied = grid.occupied(occupied_threshold)
+        reach = int(min(np.floor(tolerance_cells), grid.height + grid.width))
+        dr, dc = np.mgrid[-reach : reach + 1, -reach : reach + 1]
+        inside = np.sqrt(dr * dr + dc * dc) <= tolerance_cells
         self.grid = grid
         self.tolerance_cells = tolerance_cells
-        self.distance_cells: FloatArray = (
-            distance_transform_edt(~occupied).astype(np.float64)
-            if occupied.any()
-            else np.full(occupied.shape, np.inf)
+        self.near_static = _dilate(
+            np.ascontiguousarray(grid.occupied(occupied_threshold)),
+            np.column_stack((dr[inside], dc[inside])).astype(np.int64),
         )
-        """Distance (in cells, centre to centre) from each cell to the nearest occupied cell."""
+        """``True`` for the cells within ``tolerance_cells`` of an occupied cell."""
 
     def dynamic_mask(self, points: npt.ArrayLike) -> npt.NDArray[np.bool_]:
         """``True`` for the points ``(n, 2)`` that the static map does not explain."""
         xy = np.ascontiguousarray(points, dtype=np.float64).reshape(-1, 2)
         x0, y0, _ = self.grid.origin
-        return _unexplained(
-            xy, self.distance_cells, x0, y0, self.grid.resolution, self.tolerance_cells
-        )
+        return _unexplained(xy, self.near_static, x0, y0, self.grid.resolution)
+
+
+@numba.njit(cache=True)
+def _dilate(occupied: npt.NDArray[np.bool_], offsets: IntArray) -> npt.NDArray[np.bool_]:
+    """Cells that some occupied cell reaches by one of the ``(d_row, d_col)`` ``offsets``."""
+    h, w = occupied.shape
+    out = np.zeros((h, w), dtype=np.bool_)
+    for r in range(h):
+        for c in range(w):
+            if occupied[r, c]:
+                for k in range(offsets.shape[0]):
+                    rr, cc = r + offsets[k, 0], c + offsets[k, 1]
+                    if 0 <= rr < h and 0 <= cc < w:
+                        out[rr, cc] = True
+    return out
 
 
 @numba.njit(cache=True)
 def _unexplained(
-    points: FloatArray, distance: FloatArray, x0: float, y0: float, res: float, tol: float
+    points: FloatArray, near_static: npt.NDArray[np.bool_], x0: float, y0: float, res: float
 ) -> npt.NDArray[np.bool_]:
-    """Points outside the grid or in a cell farther than ``tol`` cells from an occupied one."""
+    """Points outside the grid or in a cell that is not ``near_static``."""
     out = np.ones(points.shape[0], dtype=np.bool_)
     for i in range(points.shape[0]):
         row = int(np.floor((points[i, 1] - y0) / res))
         col = int(np.floor((points[i, 0] - x0) / res))
-        if 0 <= row < distance.shape[0] and 0 <= col < distance.shape[1]:
-            out[i] = distance[row, col] > tol
+        if 0 <= row < near_static.shape[0] and 0 <= col < near_static.shape[1]:
+            out[i] = not near_static[row, col]
     return out
 
 
@@ -251,21 +264,68 @@ def _fit_circles(
     return counts, centroids, centres, radii
 
 
+@numba.njit(cache=True)
+def _clusters(
+    points: FloatArray,
+    sx: float,
+    sy: float,
+    link2: float,
+    min_points: int,
+    max_radius: float,
+) -> tuple[FloatArray, FloatArray, FloatArray, IntArray, IntArray]:
+    """Link, fit and filter in one kernel: the kept clusters' arrays and each point's label."""
+    labels = _link_labels(points, link2)
+    counts, centroids, centres, radii = _fit_circles(points, labels, sx, sy)
+    new_index = np.full(counts.size, -1, dtype=np.int64)
+    kept = 0
+    for c in range(counts.size):
+        if counts[c] >= min_points and radii[c] <= max_radius:
+            new_index[c] = kept
+            kept += 1
+    keep = new_index >= 0
+    for i in range(labels.size):
+        labels[i] = new_index[labels[i]]
+    return centroids[keep], centres[keep], radii[keep], counts[keep], labels
+
+
+@numba.njit(cache=True)
+def _unexplained_clusters(
+    points: FloatArray,
+    near_static: npt.NDArray[np.bool_],
+    x0: float,
+    y0: float,
+    res: float,
+    sx: float,
+    sy: float,
+    link2: float,
+    min_points: int,
+    max_radius: float,
+) -> tuple[FloatArray, FloatArray, FloatArray, IntArray, IntArray]:
+    """:func:`_clusters` of the points not ``near_static`` (static points are labelled -1)."""
+    dynamic = _unexplained(points, near_static, x0, y0, res)
+    labels = np.full(points.shape[0], -1, dtype=np.int64)
+    index = np.flatnonzero(dynamic)
+    centroids, centres, radii, counts, sub = _clusters(
+        points[index], sx, sy, link2, min_points, max_radius
+    )
+    labels[index] = sub
+    return centroids, centres, radii, counts, labels
+
+
 def cluster_points(
     points: npt.ArrayLike, sensor: tuple[float, float], params: ClusterParams
 ) -> ScanClusters:
     """Cluster map-frame scan points ``(n, 2)`` (beam order is fastest) seen from ``sensor``."""
     xy = np.ascontiguousarray(points, dtype=np.float64).reshape(-1, 2)
-    labels = single_linkage_labels(xy, params.link_distance)
-    counts, centroids, centres, radii = _fit_circles(xy, labels, sensor[0], sensor[1])
-    keep = (counts >= params.min_points) & (radii <= params.max_radius)
-    new_index = np.where(keep, np.cumsum(keep) - 1, -1)
     return ScanClusters(
-        centroids=centroids[keep],
-        centres=centres[keep],
-        radii=radii[keep],
-        counts=counts[keep],
-        labels=new_index[labels],
+        *_clusters(
+            xy,
+            float(sensor[0]),
+            float(sensor[1]),
+            params.link_distance * params.link_distance,
+            params.min_points,
+            params.max_radius,
+        )
     )
 
 
@@ -279,11 +339,21 @@ def detect_obstacles(
 
     ``labels`` refers to the input points: static points are labelled ``-1``.
     """
-    xy = np.ascontiguousarray(points, dtype=np.float64).reshape(-1, 2)
     if static_filter is None:
-        return cluster_points(xy, sensor, params)
-    dynamic = static_filter.dynamic_mask(xy)
-    clusters = cluster_points(xy[dynamic], sensor, params)
-    labels = np.full(xy.shape[0], -1, dtype=np.int64)
-    labels[dynamic] = clusters.labels
-    return replace(clusters, labels=labels)
+        return cluster_points(points, sensor, params)
+    xy = np.ascontiguousarray(points, dtype=np.float64).reshape(-1, 2)
+    x0, y0, _ = static_filter.grid.origin
+    return ScanClusters(
+        *_unexplained_clusters(
+            xy,
+            static_filter.near_static,
+            x0,
+            y0,
+            static_filter.grid.resolution,
+            float(sensor[0]),
+            float(sensor[1]),
+            params.link_distance * params.link_distance,
+            params.min_points,
+            params.max_radius,
+        )
+    )

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 import numpy.typing as npt
 
@@ -36,7 +37,46 @@ class LaserScan:
 
     def points(self, pose: Pose2D) -> npt.NDArray[np.float64]:
         """Map-frame hit points ``(n, 2)`` of the valid returns, seen from ``pose``."""
-        valid = self.valid
-        theta = pose.yaw + self.angles[valid]
-        r = self.ranges[valid].astype(np.float64)
-        return np.column_stack((pose.x + r * np.cos(theta), pose.y + r * np.sin(theta)))
+        r, theta = _valid_polar(
+            self.ranges, self.angle_min, self.angle_increment, self.range_min, self.range_max,
+            pose.yaw,
+        )  # fmt: skip
+        return _to_map(r, np.cos(theta), np.sin(theta), pose.x, pose.y)
+
+
+@numba.njit(cache=True)
+def _valid_polar(
+    ranges: npt.NDArray[np.float32],
+    angle_min: float,
+    increment: float,
+    range_min: float,
+    range_max: float,
+    yaw: float,
+) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
+    """Range (m) and map-frame bearing of each valid return: one pass, no temporaries."""
+    r = np.empty(ranges.size)
+    theta = np.empty(ranges.size)
+    n = 0
+    for i in range(ranges.size):
+        value = ranges[i]
+        if np.isfinite(value) and value >= range_min and value < range_max:
+            r[n] = value
+            theta[n] = yaw + (angle_min + increment * i)
+            n += 1
+    return r[:n], theta[:n]
+
+
+@numba.njit(cache=True)
+def _to_map(
+    r: npt.NDArray[np.float64],
+    cos: npt.NDArray[np.float64],
+    sin: npt.NDArray[np.float64],
+    x: float,
+    y: float,
+) -> npt.NDArray[np.float64]:
+    """Points ``(x + r cos, y + r sin)`` as an ``(n, 2)`` array."""
+    out = np.empty((r.size, 2))
+    for i in range(r.size):
+        out[i, 0] = x + r[i] * cos[i]
+        out[i, 1] = y + r[i] * sin[i]
+    return out

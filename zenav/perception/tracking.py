@@ -24,6 +24,7 @@ from scipy.optimize import linear_sum_assignment
 
 from zenav.grid import OccupancyGrid
 from zenav.local.types import Pose2D, TrackedObstacle
+from zenav.params import require_positive
 from zenav.perception.clustering import (
     ClusterParams,
     ScanClusters,
@@ -75,10 +76,9 @@ class TrackerParams:
     radius_smoothing: float = 0.3
 
     def __post_init__(self) -> None:
-        positive = ("gate_distance", "accel_std", "measurement_std", "initial_velocity_std")
-        for name in positive:
-            if not getattr(self, name) > 0.0:
-                raise ValueError(f"TrackerParams.{name} must be > 0, got {getattr(self, name)}")
+        require_positive(
+            self, "gate_distance", "accel_std", "measurement_std", "initial_velocity_std"
+        )
         if self.confirm_hits < 1 or self.max_misses < 0:
             raise ValueError("TrackerParams needs confirm_hits >= 1 and max_misses >= 0")
         if not 0.0 < self.radius_smoothing <= 1.0:
@@ -156,58 +156,56 @@ class ObstacleTracker:
     def update(
         self, stamp: float, points: npt.ArrayLike, robot_pose: Pose2D
     ) -> tuple[TrackedObstacle, ...]:
-        """Feed one scan's map-frame points ``(n, 2)``; the confirmed obstacles, in id order."""
-        return tuple(t.obstacle for t in self.update_tracks(stamp, points, robot_pose))
+        """Feed one scan's map-frame points ``(n, 2)``; the confirmed obstacles, in id order.
+
+        Raises :class:`StampError` unless ``stamp`` is finite and later than the previous scan's.
+        """
+        self._update(stamp, points, robot_pose)
+        x, radius = self._x, self._radius
+        return tuple(
+            TrackedObstacle(
+                position=(float(x[i, 0]), float(x[i, 1])),
+                velocity=(float(x[i, 2]), float(x[i, 3])),
+                radius=float(radius[i]),
+            )
+            for i in np.flatnonzero(self._confirmed)
+        )
 
     def update_tracks(
         self, stamp: float, points: npt.ArrayLike, robot_pose: Pose2D
     ) -> tuple[Track, ...]:
-        """As :meth:`update`, returning the confirmed :class:`Track` records (with their ids).
+        """As :meth:`update`, returning the confirmed :class:`Track` records (with their ids)."""
+        self._update(stamp, points, robot_pose)
+        return tuple(t for t in self.tracks if t.confirmed)
 
-        Raises :class:`StampError` unless ``stamp`` is finite and later than the previous scan's.
-        """
+    def _update(self, stamp: float, points: npt.ArrayLike, robot_pose: Pose2D) -> None:
+        """One scan: predict, detect, associate, correct, prune and spawn."""
         if not np.isfinite(stamp) or (self._stamp is not None and not stamp > self._stamp):
             raise StampError(f"scan stamp {stamp} does not follow the previous one {self._stamp}")
-        if self._stamp is not None:
+        if self._stamp is not None and self._ids.size:
             self._predict(stamp - self._stamp)
         self._stamp = stamp
         sensor = (robot_pose.x, robot_pose.y)
         clusters = detect_obstacles(points, sensor, self.params.clustering, self.static_filter)
         self.last_clusters = clusters
-        rows, cols = self._associate(clusters.centres)
-        self._correct(rows, clusters.centres[cols], clusters.radii[cols])
-        missed = np.ones(self._ids.size, dtype=np.bool_)
-        missed[rows] = False
-        self._misses[missed] += 1
+        if self._ids.size == 0 and len(clusters) == 0:
+            return
+        p = self.params
+        rows, cols = _gated_assignment(self._x, clusters.centres, p.gate_distance)
+        _record_hits(
+            self._x, self._P, self._radius, self._hits, self._misses, rows,
+            clusters.centres[cols], clusters.radii[cols], p.measurement_std**2, p.radius_smoothing,
+        )  # fmt: skip
         self._prune()
-        unmatched = np.ones(len(clusters), dtype=np.bool_)
-        unmatched[cols] = False
-        self._spawn(clusters.centres[unmatched], clusters.radii[unmatched])
+        if cols.size < len(clusters):
+            unmatched = np.ones(len(clusters), dtype=np.bool_)
+            unmatched[cols] = False
+            self._spawn(clusters.centres[unmatched], clusters.radii[unmatched])
         self._confirmed |= self._hits >= self.params.confirm_hits
-        return tuple(t for t in self.tracks if t.confirmed)
 
     def _predict(self, dt: float) -> None:
         """Constant-velocity prediction of every track over ``dt`` seconds."""
         _cv_predict(self._x, self._P, dt, self.params.accel_std**2)
-
-    def _associate(self, centres: FloatArray) -> tuple[IntArray, IntArray]:
-        """Track and cluster indices of the optimal assignment within ``gate_distance``."""
-        if self._ids.size == 0 or centres.shape[0] == 0:
-            return np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64)
-        gap = self._x[:, None, :2] - centres[None, :, :]
-        cost = np.hypot(gap[..., 0], gap[..., 1])
-        cost[cost > self.params.gate_distance] = _INFEASIBLE
-        rows, cols = linear_sum_assignment(cost)
-        inside = cost[rows, cols] < _INFEASIBLE
-        return rows[inside].astype(np.int64), cols[inside].astype(np.int64)
-
-    def _correct(self, rows: IntArray, centres: FloatArray, radii: FloatArray) -> None:
-        """Kalman update of tracks ``rows`` with their measured centres; running radius."""
-        _cv_correct(self._x, self._P, rows, centres, self.params.measurement_std**2)
-        alpha = self.params.radius_smoothing
-        self._radius[rows] += alpha * (radii - self._radius[rows])
-        self._hits[rows] += 1
-        self._misses[rows] = 0
 
     def _prune(self) -> None:
         """Delete tentative tracks that missed and confirmed ones past ``max_misses``."""
@@ -237,6 +235,44 @@ class ObstacleTracker:
         self._confirmed = np.concatenate((self._confirmed, np.zeros(n, dtype=np.bool_)))
 
 
+def _gated_assignment(a: FloatArray, b: FloatArray, gate: float) -> tuple[IntArray, IntArray]:
+    """Rows of ``a`` and of ``b`` (positions in their first two columns) paired by the optimal
+    assignment on centre distance, pairs farther than ``gate`` left out.
+
+    With one row on either side the optimum is the closest pair, found without the solver.
+    """
+    cost = _gated_cost(a, b, gate)
+    if min(cost.shape) <= 1:
+        return _closest_pair(cost)
+    rows, cols = linear_sum_assignment(cost)
+    inside = cost[rows, cols] < _INFEASIBLE
+    return rows[inside].astype(np.int64), cols[inside].astype(np.int64)
+
+
+@numba.njit(cache=True)
+def _gated_cost(a: FloatArray, b: FloatArray, gate: float) -> FloatArray:
+    """Distances between the rows' positions, ``_INFEASIBLE`` beyond ``gate``."""
+    cost = np.empty((a.shape[0], b.shape[0]))
+    for i in range(a.shape[0]):
+        for j in range(b.shape[0]):
+            d = np.hypot(a[i, 0] - b[j, 0], a[i, 1] - b[j, 1])
+            cost[i, j] = d if d <= gate else _INFEASIBLE
+    return cost
+
+
+@numba.njit(cache=True)
+def _closest_pair(cost: FloatArray) -> tuple[IntArray, IntArray]:
+    """The optimal assignment of a one-row or one-column ``cost``: its least feasible entry."""
+    rows, cols = np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64)
+    if cost.size == 0:
+        return rows, cols
+    k = np.argmin(cost.ravel())
+    if cost.ravel()[k] >= _INFEASIBLE:
+        return rows, cols
+    n = cost.shape[1]
+    return np.array([k // n], dtype=np.int64), np.array([k % n], dtype=np.int64)
+
+
 @numba.njit(cache=True)
 def _cv_predict(x: FloatArray, P: FloatArray, dt: float, accel_var: float) -> None:
     """In place: x <- F x and P <- F P F^T + Q for the states (x, y, vx, vy).
@@ -257,6 +293,31 @@ def _cv_predict(x: FloatArray, P: FloatArray, dt: float, accel_var: float) -> No
             for j in range(4):
                 if i % 2 == j % 2:
                     P[t, i, j] += accel_var * g[i // 2] * g[j // 2]
+
+
+@numba.njit(cache=True)
+def _record_hits(
+    x: FloatArray,
+    P: FloatArray,
+    radius: FloatArray,
+    hits: IntArray,
+    misses: IntArray,
+    rows: IntArray,
+    centres: FloatArray,
+    radii: FloatArray,
+    meas_var: float,
+    alpha: float,
+) -> None:
+    """In place: tracks ``rows`` get their measurement (Kalman update, running radius with weight
+    ``alpha``, one more hit, misses reset); every other track one more miss."""
+    _cv_correct(x, P, rows, centres, meas_var)
+    for t in range(misses.size):
+        misses[t] += 1
+    for k in range(rows.size):
+        t = rows[k]
+        radius[t] += alpha * (radii[k] - radius[t])
+        hits[t] += 1
+        misses[t] = 0
 
 
 @numba.njit(cache=True)
@@ -304,10 +365,7 @@ def truth_errors(
         return pos_err, vel_err
     est = np.array([o.position for o in obstacles], dtype=np.float64)
     est_v = np.array([o.velocity for o in obstacles], dtype=np.float64)
-    dist = np.hypot(*(truth[:, None, :] - est[None, :, :]).transpose(2, 0, 1))
-    rows, cols = linear_sum_assignment(np.where(dist <= max_distance, dist, _INFEASIBLE))
-    ok = dist[rows, cols] <= max_distance
-    rows, cols = rows[ok], cols[ok]
-    pos_err[rows] = dist[rows, cols]
+    rows, cols = _gated_assignment(truth, est, max_distance)
+    pos_err[rows] = np.hypot(*(truth[rows] - est[cols]).T)
     vel_err[rows] = np.hypot(*(truth_v[rows] - est_v[cols]).T)
     return pos_err, vel_err

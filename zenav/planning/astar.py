@@ -29,6 +29,7 @@ import numba
 import numpy as np
 import numpy.typing as npt
 
+from zenav.choices import Heuristic as Heuristic
 from zenav.costmap import INSCRIBED, LETHAL, MAX_NON_OBSTACLE, NO_INFORMATION, Costmap
 from zenav.grid import Cell
 
@@ -64,26 +65,6 @@ class PlanStatus(StrEnum):
     START_OCCUPIED = "start_occupied"
     GOAL_OCCUPIED = "goal_occupied"
     NO_VALID_PATH = "no_valid_path"
-
-
-class Heuristic(StrEnum):
-    """A* heuristics (paper Eq. 2-3), all in metres; ``d`` = |dx|, |dy| to the goal in cells.
-
-    - ``octile``: ``(sqrt2 - 1) * min(d) + max(d)``, the exact obstacle-free 8-connected cost;
-      the tightest admissible choice and the default (what Eq. 3 almost certainly means).
-    - ``euclidean``: Eq. 2, the "traditional" A* heuristic; admissible, weaker than octile.
-    - ``paper-eq3``: Eq. 3 exactly as printed, ``(sqrt2 - 1) * max(d) + min(d)``; admissible and
-      consistent but weaker than Euclidean (0.41 * dy for dx = 0), so it expands *more* nodes.
-    - ``manhattan``: ``|dx| + |dy|``; overestimates diagonal moves, so it is inadmissible with
-      8-connectivity: fast but NOT optimal (paths may be longer than the optimum).
-    - ``zero``: no heuristic, i.e. Dijkstra.
-    """
-
-    OCTILE = "octile"
-    EUCLIDEAN = "euclidean"
-    PAPER_EQ3 = "paper-eq3"
-    MANHATTAN = "manhattan"
-    ZERO = "zero"
 
 
 _HEURISTIC_CODE = {

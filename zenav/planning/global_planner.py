@@ -13,6 +13,7 @@ import numpy as np
 import numpy.typing as npt
 
 from zenav.costmap import Costmap
+from zenav.params import require_non_negative, require_positive
 from zenav.planning.astar import Algorithm, GridPlan, Heuristic, PlanStatus, plan_cells
 from zenav.planning.geometry import segment_free
 from zenav.planning.keynodes import key_nodes
@@ -42,8 +43,11 @@ class GlobalPlannerParams:
     sample_spacing: float | None = None
 
     def __post_init__(self) -> None:
-        if self.cost_weight < 0.0:
-            raise ValueError(f"cost_weight must be >= 0, got {self.cost_weight}")
+        require_non_negative(self, "cost_weight", "min_turn_radius")
+        if self.goal_tolerance is not None:
+            require_non_negative(self, "goal_tolerance")
+        if self.sample_spacing is not None:
+            require_positive(self, "sample_spacing")
         if self.algorithm == "jps" and self.cost_weight != 0.0:
             raise ValueError("jump-point search needs a binary grid: cost_weight must be 0")
 
@@ -54,12 +58,6 @@ class GlobalPlannerParams:
             return self.algorithm
         binary_octile = self.cost_weight == 0.0 and self.heuristic is Heuristic.OCTILE
         return "jps" if binary_octile else "astar"
-        if self.goal_tolerance is not None and self.goal_tolerance < 0.0:
-            raise ValueError(f"goal_tolerance must be >= 0, got {self.goal_tolerance}")
-        if self.min_turn_radius < 0.0:
-            raise ValueError(f"min_turn_radius must be >= 0, got {self.min_turn_radius}")
-        if self.sample_spacing is not None and not self.sample_spacing > 0.0:
-            raise ValueError(f"sample_spacing must be > 0, got {self.sample_spacing}")
 
 
 @dataclass(frozen=True, eq=False)

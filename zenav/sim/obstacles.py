@@ -125,12 +125,19 @@ class ObstacleSnapshot:
 
 
 def snapshot(obstacles: tuple[MovingObstacle, ...], t: float) -> ObstacleSnapshot:
-    """The obstacles present at time ``t`` with their true positions and velocities."""
+    """The obstacles present at time ``t`` with their true positions and velocities.
+
+    The arrays are read-only, so one snapshot can be shared by every reader of that instant.
+    """
     index = [i for i, ob in enumerate(obstacles) if ob.present(t)]
-    states = [obstacles[i].state(t) for i in index]
-    return ObstacleSnapshot(
-        index=np.asarray(index, dtype=np.int64),
-        centres=np.asarray([p for p, _ in states], dtype=np.float64).reshape(-1, 2),
-        velocities=np.asarray([v for _, v in states], dtype=np.float64).reshape(-1, 2),
-        radii=np.asarray([obstacles[i].radius for i in index], dtype=np.float64),
+    states = np.array([[*p, *v] for p, v in (obstacles[i].state(t) for i in index)])
+    states = states.reshape(-1, 4)
+    out = ObstacleSnapshot(
+        index=np.array(index, dtype=np.int64),
+        centres=states[:, :2],
+        velocities=states[:, 2:],
+        radii=np.array([obstacles[i].radius for i in index], dtype=np.float64),
     )
+    for array in (out.index, out.centres, out.velocities, out.radii):
+        array.flags.writeable = False
+    return out

@@ -16,12 +16,13 @@ from __future__ import annotations
 import dataclasses
 import time
 from dataclasses import dataclass
-from enum import StrEnum
 from typing import Any
 
 import numpy as np
 import numpy.typing as npt
 
+from zenav.choices import Heuristic, SimMode
+from zenav.choices import PlannerName as PlannerName
 from zenav.costmap import Costmap, InflationParams, inflate
 from zenav.grid import OccupancyGrid
 from zenav.local.apf import ApfParams, ApfPlanner, DynamicIapfPlanner
@@ -30,20 +31,8 @@ from zenav.local.types import LocalPlanner, TrackedObstacle
 from zenav.navigation.navigator import Navigator, NavigatorParams
 from zenav.navigation.outcome import Outcome
 from zenav.perception.tracking import ObstacleTracker, truth_errors
-from zenav.planning.astar import Heuristic
 from zenav.planning.global_planner import GlobalPlannerParams
-from zenav.sim.scenario import Scenario, ScenarioError, SimMode
-
-
-class PlannerName(StrEnum):
-    """The planners ``zenav sim`` can run: the paper's hybrid and its baselines."""
-
-    HYBRID = "hybrid"  # A* key nodes as sub-goals of the improved APF with the dynamic field
-    ASTAR_DWA = "astar-dwa"  # the "traditional hybrid" of Table IV
-    APF = "apf"  # Khatib's APF straight to the goal
-    IAPF = "iapf"  # improved APF (Eq. 13-25) straight to the goal
-    DWA = "dwa"  # the dynamic window approach straight to the goal
-
+from zenav.sim.scenario import Scenario, ScenarioError
 
 DWA_CARROT = 0.5
 """A* + DWA tracks the route through a point this far ahead (m), as a DWA follows a global path;
@@ -292,7 +281,7 @@ def _clearance(
     """The robot disc's true clearance to walls and moving obstacles (negative: overlap)."""
     row, col = grid.world_to_cell(pose.x, pose.y)
     wall = field_m[row, col] - radius if grid.contains((row, col)) else -radius
-    if len(truth.radii) == 0:
+    if truth.radii.size == 0:
         return float(wall)
-    gaps = np.hypot(*(truth.centres - (pose.x, pose.y)).T) - truth.radii - radius
-    return float(min(wall, gaps.min()))
+    gaps = np.hypot(truth.centres[:, 0] - pose.x, truth.centres[:, 1] - pose.y)
+    return float(min(wall, (gaps - truth.radii - radius).min()))

@@ -12,12 +12,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, fields
-from enum import StrEnum
 from pathlib import Path
 from typing import Any
 
 import yaml
 
+from zenav.choices import SimMode as SimMode
 from zenav.grid import OccupancyGrid
 from zenav.local.types import Pose2D
 from zenav.sim.lidar import LidarParams
@@ -35,13 +35,6 @@ class ScenarioError(ValueError):
         self.source = source
         self.field = field
         super().__init__(f"{source}: {field}: {problem}; {fix}")
-
-
-class SimMode(StrEnum):
-    KINEMATIC = "kinematic"
-    """Differential drive: the planner's cmd_vel is applied with speed and acceleration limits."""
-    GEOMETRIC = "geometric"
-    """The paper's point robot: each cycle moves a fixed ``step`` along the planner's direction."""
 
 
 @dataclass(frozen=True, eq=False)

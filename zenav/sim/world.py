@@ -12,6 +12,7 @@ import math
 from dataclasses import dataclass
 from enum import StrEnum
 
+import numba
 import numpy as np
 import numpy.typing as npt
 
@@ -65,22 +66,37 @@ def disc_hits_cells(
     is compared with the radius; touching is not overlapping, except that a point robot
     (``radius == 0``) collides with the closed squares it stands in.
     """
-    res, ox, oy = grid.resolution, grid.origin[0], grid.origin[1]
+    ox, oy = grid.origin[0], grid.origin[1]
+    return bool(_disc_hits(occupied, grid.resolution, ox, oy, x, y, radius))
+
+
+@numba.njit(cache=True)
+def _disc_hits(
+    occupied: npt.NDArray[np.bool_],
+    res: float,
+    ox: float,
+    oy: float,
+    x: float,
+    y: float,
+    radius: float,
+) -> bool:
+    """:func:`disc_hits_cells` on the occupied squares of the disc's bounding window."""
+    h, w = occupied.shape
     c0 = max(math.ceil((x - radius - ox) / res) - 1, 0)  # a square whose edge is touched, too
-    c1 = min(math.floor((x + radius - ox) / res), grid.width - 1)
+    c1 = min(math.floor((x + radius - ox) / res), w - 1)
     r0 = max(math.ceil((y - radius - oy) / res) - 1, 0)
-    r1 = min(math.floor((y + radius - oy) / res), grid.height - 1)
-    if c0 > c1 or r0 > r1:
-        return False
-    rows, cols = np.nonzero(occupied[r0 : r1 + 1, c0 : c1 + 1])
-    if rows.size == 0:
-        return False
-    x_lo = ox + (cols + c0) * res
-    y_lo = oy + (rows + r0) * res
-    ddx = np.clip(x, x_lo, x_lo + res) - x
-    ddy = np.clip(y, y_lo, y_lo + res) - y
-    d2 = ddx * ddx + ddy * ddy
-    return bool(np.any((d2 < radius * radius) | (d2 == 0.0)))
+    r1 = min(math.floor((y + radius - oy) / res), h - 1)
+    for row in range(r0, r1 + 1):
+        for col in range(c0, c1 + 1):
+            if occupied[row, col]:
+                x_lo = ox + col * res
+                y_lo = oy + row * res
+                ddx = min(max(x, x_lo), x_lo + res) - x
+                ddy = min(max(y, y_lo), y_lo + res) - y
+                d2 = ddx * ddx + ddy * ddy
+                if d2 < radius * radius or d2 == 0.0:
+                    return True
+    return False
 
 
 class World:
@@ -123,6 +139,8 @@ class World:
         self._odom = start_pose
         self._scan: LaserScan | None = None
         self._scan_tick = -1
+        self._snapshot: ObstacleSnapshot | None = None
+        self._snapshot_time = 0.0
         self._collisions: list[Collision] = []
         self._contacts: frozenset[tuple[CollisionKind, int]] = frozenset()
         self._update_contacts()
@@ -192,8 +210,15 @@ class World:
         return tuple(self._collisions[count:])
 
     def obstacle_snapshot(self) -> ObstacleSnapshot:
-        """The obstacles present now, with true positions and velocities (arrays)."""
-        return snapshot(self.obstacles, self._time)
+        """The obstacles present now, with true positions and velocities (read-only arrays).
+
+        Computed once per simulated instant: the lidar, the contact check and the caller's ground
+        truth all read the same snapshot.
+        """
+        if self._snapshot is None or self._snapshot_time != self._time:
+            self._snapshot = snapshot(self.obstacles, self._time)
+            self._snapshot_time = self._time
+        return self._snapshot
 
     def obstacle_truth(self) -> tuple[TrackedObstacle, ...]:
         """Ground truth for tracking: the present obstacles, in definition order."""
@@ -231,9 +256,12 @@ class World:
         if disc_hits_cells(self._walls, self.grid, pose.x, pose.y, radius):
             contacts.add((CollisionKind.WALL, -1))
         snap = self.obstacle_snapshot()
-        gap = np.hypot(snap.centres[:, 0] - pose.x, snap.centres[:, 1] - pose.y) - snap.radii
-        for i in snap.index[gap < radius]:
-            contacts.add((CollisionKind.OBSTACLE, int(i)))
+        if snap.radii.size:
+            gap = np.hypot(snap.centres[:, 0] - pose.x, snap.centres[:, 1] - pose.y) - snap.radii
+            for i in snap.index[gap < radius]:
+                contacts.add((CollisionKind.OBSTACLE, int(i)))
+        if contacts == self._contacts:
+            return
         for kind, index in sorted(contacts - self._contacts):
             self._collisions.append(Collision(self._time, kind, index, (pose.x, pose.y)))
         self._contacts = frozenset(contacts)
