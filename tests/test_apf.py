@@ -437,7 +437,6 @@ def test_backs_off_from_an_obstacle_coming_head_on() -> None:
     assert command.v < 0.0  # reversing at once (turning around would take a second)
 
 
-
 def test_free_distance_along_an_arc() -> None:
     from zenav.local.apf import free_distance_ahead
 
@@ -453,3 +452,24 @@ def test_free_distance_along_an_arc() -> None:
     # A disc already touching a point is not stopped by it while moving away.
     behind = np.array([[-0.2, 0.0]])
     assert free_distance_ahead(behind, 0.0, 0.0, 0.0, 0.27, none, no_radii, 0.5, 1.0) == 1.0
+
+
+def test_a_planner_reused_over_cycles_commands_as_a_fresh_one() -> None:
+    # Between scans the same scan and tracks are passed again while the robot moves: the
+    # planner's per-scan cache must not change a command, nor keep one scan's obstacles for
+    # the next.
+    _, costmap = wall_map()
+    rng = np.random.default_rng(3)
+    reused = DynamicIapfPlanner(ApfParams(), costmap)
+    person = TrackedObstacle(position=(2.0, 1.2), velocity=(-0.4, 0.1), radius=0.25)
+    scans = [
+        (np.vstack((wall(2.45, 1.0, 3.0), rng.uniform(0.5, 3.5, (30, 2)))), (person,)),
+        (np.vstack((wall(2.45, 1.5, 3.0), rng.uniform(0.5, 3.5, (30, 2)))), ()),
+    ]
+    for scan, tracks in scans:
+        for x, y, yaw in [(1.0, 2.0, 0.0), (1.1, 2.1, 0.3), (1.3, 1.8, -0.4)]:
+            obs = observe(x, y, yaw, goal=(3.2, 2.5), scan=scan, obstacles=tracks,
+                          twist=Twist2D(0.3, 0.1))  # fmt: skip
+            fresh = DynamicIapfPlanner(ApfParams(), costmap)
+            assert reused.compute(obs) == fresh.compute(obs)
+            np.testing.assert_array_equal(reused.scene(obs).points, fresh.scene(obs).points)

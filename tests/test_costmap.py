@@ -7,7 +7,14 @@ import math
 import numpy as np
 import pytest
 
-from zenav.costmap import INSCRIBED, LETHAL, NO_INFORMATION, InflationParams, inflate
+from zenav.costmap import (
+    INSCRIBED,
+    LETHAL,
+    NO_INFORMATION,
+    InflationParams,
+    inflate,
+    with_obstacles,
+)
 from zenav.grid import OCCUPIED, UNKNOWN, OccupancyGrid
 
 
@@ -60,3 +67,35 @@ def test_bad_parameters_are_rejected() -> None:
         InflationParams(robot_radius=-1.0)
     with pytest.raises(ValueError, match="lethal_threshold"):
         InflationParams(lethal_threshold=0)
+
+
+@pytest.mark.parametrize("allow_unknown", [True, False])
+def test_adding_obstacles_equals_inflating_the_updated_grid(allow_unknown: bool) -> None:
+    rng = np.random.default_rng(7)
+    data = np.where(rng.random((120, 90)) < 0.01, OCCUPIED, 0).astype(np.int8)
+    data[:4, :] = OCCUPIED
+    data[60:64, 30:50] = UNKNOWN
+    grid = OccupancyGrid(data, 0.05, (1.0, -2.0, 0.0))
+    params = InflationParams(robot_radius=0.2, inflation_radius=0.6, allow_unknown=allow_unknown)
+    base = inflate(grid, params)
+    for count in (1, 5, 40):
+        cells = np.column_stack((rng.integers(0, 120, count), rng.integers(0, 90, count)))
+        updated = with_obstacles(base, cells)
+        changed = data.copy()
+        changed[cells[:, 0], cells[:, 1]] = OCCUPIED
+        full = inflate(OccupancyGrid(changed, 0.05, grid.origin), params)
+        np.testing.assert_array_equal(updated.grid.data, changed)
+        np.testing.assert_array_equal(updated.clearance, full.clearance)
+        np.testing.assert_array_equal(updated.cost, full.cost)
+        assert updated.clearance.min() == 0.0 and (updated.clearance <= base.clearance).all()
+
+
+def test_adding_obstacles_to_an_empty_map_inflates_it() -> None:
+    empty = inflate(OccupancyGrid(np.zeros((30, 30), dtype=np.int8), 0.05))
+    cells = np.array([[15, 15]])
+    updated = with_obstacles(empty, cells)
+    data = np.zeros((30, 30), dtype=np.int8)
+    data[15, 15] = OCCUPIED
+    expected = inflate(OccupancyGrid(data, 0.05))
+    np.testing.assert_array_equal(updated.clearance, expected.clearance)
+    np.testing.assert_array_equal(updated.cost, expected.cost)

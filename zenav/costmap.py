@@ -7,13 +7,14 @@ and cost decays exponentially out to ``inflation_radius`` exactly as Nav2's ``In
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 import numpy.typing as npt
 from scipy import ndimage
 
-from zenav.grid import OccupancyGrid
+from zenav.grid import OCCUPIED, OccupancyGrid
 from zenav.params import require_non_negative
 
 FREE_SPACE = 0
@@ -85,21 +86,63 @@ class Costmap:
 def inflate(grid: OccupancyGrid, params: InflationParams | None = None) -> Costmap:
     """Inflate ``grid`` into a :class:`Costmap` (exact Euclidean distances between cell centres)."""
     params = params or InflationParams()
-    lethal = grid.occupied(params.lethal_threshold)
-    unknown = grid.unknown()
-    obstacle = lethal if params.allow_unknown else lethal | unknown
+    obstacle = _obstacles(grid, params)
     if obstacle.any():
         cells = ndimage.distance_transform_edt(~obstacle)
         clearance = np.asarray(cells, dtype=np.float64) * grid.resolution
     else:
         clearance = np.full(grid.data.shape, np.inf)
+    return Costmap(
+        grid=grid, params=params, cost=_cost(grid, clearance, params), clearance=clearance
+    )
 
+
+def with_obstacles(costmap: Costmap, cells: npt.NDArray[np.int64]) -> Costmap:
+    """``costmap`` with ``cells`` ((k, 2) rows and columns inside the grid) occupied: equal to
+    inflating the updated grid, but re-inflated only in a window around them.
+
+    Added obstacles only shrink distances, so each clearance becomes the smaller of the old one
+    and the distance to the nearest added cell; a cell farther from them than the largest old
+    clearance keeps its own, so the window is their bounding box grown by that much.
+    """
+    grid = costmap.grid
+    data = grid.data.copy()
+    data[cells[:, 0], cells[:, 1]] = OCCUPIED
+    updated = OccupancyGrid(data, grid.resolution, grid.origin)
+    largest = float(np.max(costmap.clearance))
+    if not math.isfinite(largest):  # no obstacle yet: every cell changes
+        return inflate(updated, costmap.params)
+    margin = math.ceil(largest / grid.resolution) + 1
+    r0, c0 = np.maximum(cells.min(axis=0) - margin, 0)
+    r1, c1 = np.minimum(cells.max(axis=0) + margin + 1, data.shape)
+    added = np.zeros((r1 - r0, c1 - c0), dtype=bool)
+    added[cells[:, 0] - r0, cells[:, 1] - c0] = True
+    near = np.asarray(ndimage.distance_transform_edt(~added), dtype=np.float64) * grid.resolution
+    clearance = costmap.clearance.copy()
+    window = clearance[r0:r1, c0:c1]
+    np.minimum(window, near, out=window)
+    cost = costmap.cost.copy()
+    part = OccupancyGrid(data[r0:r1, c0:c1], grid.resolution)
+    cost[r0:r1, c0:c1] = _cost(part, window, costmap.params)
+    return Costmap(grid=updated, params=costmap.params, cost=cost, clearance=clearance)
+
+
+def _obstacles(grid: OccupancyGrid, params: InflationParams) -> npt.NDArray[np.bool_]:
+    """The cells distances are measured to: lethal ones, and unknown ones unless allowed."""
+    lethal = grid.occupied(params.lethal_threshold)
+    return lethal if params.allow_unknown else lethal | grid.unknown()
+
+
+def _cost(
+    grid: OccupancyGrid, clearance: npt.NDArray[np.float64], params: InflationParams
+) -> npt.NDArray[np.uint8]:
+    """Nav2's cost of each cell of ``grid`` from its ``clearance``."""
     decay = (INSCRIBED - 1) * np.exp(
         -params.cost_scaling_factor * np.maximum(clearance - params.robot_radius, 0.0)
     )
     cost = np.where(clearance <= params.inflation_radius, decay, 0.0).astype(np.uint8)
     cost[clearance <= params.robot_radius] = INSCRIBED
     if not params.allow_unknown:
-        cost[unknown] = NO_INFORMATION
-    cost[lethal] = LETHAL
-    return Costmap(grid=grid, params=params, cost=cost, clearance=clearance)
+        cost[grid.unknown()] = NO_INFORMATION
+    cost[grid.occupied(params.lethal_threshold)] = LETHAL
+    return cost

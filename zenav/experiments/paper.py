@@ -49,10 +49,14 @@ def _length(result: RunResult) -> str:
     return f"{result.path_length_m:.2f}" if result.outcome is Outcome.REACHED else "∞"
 
 
+def _time(result: RunResult) -> str:
+    """Time to the goal: infinite for a run that never got there."""
+    return f"{result.time_s:.2f}" if result.outcome is Outcome.REACHED else "∞"
+
+
 def _row(label: str, result: RunResult, *extra: str) -> str:
-    time = f"{result.time_s:.2f}" if result.outcome is Outcome.REACHED else "∞"
     cells = " | ".join(extra)
-    return f"| {label} | {result.outcome.value} | {_length(result)} | {time} | {cells} |"
+    return f"| {label} | {result.outcome.value} | {_length(result)} | {_time(result)} | {cells} |"
 
 
 def _pct(new: float, old: float) -> float:
@@ -146,7 +150,7 @@ def table_iii() -> str:
         Claim(
             "the hybrid is faster than IAPF and DWA",
             hybrid.outcome is Outcome.REACHED and all(hybrid.time_s <= r.time_s for r in reached),
-            f"hybrid {hybrid.time_s:.2f}, IAPF {iapf.time_s:.2f}, DWA {dwa.time_s:.2f} s simulated",
+            f"hybrid {_time(hybrid)}, IAPF {_time(iapf)}, DWA {_time(dwa)} s simulated",
             "hybrid 8.14, IAPF 10.43, DWA 28.21 s",
         ),
         Claim(

@@ -63,8 +63,9 @@ the attraction and the force points behind the robot, it backs off at up to ``re
 instead of turning around (too slow to clear a moving obstacle's way). With tracked obstacles
 near, the command then passes the evasion check of :meth:`PotentialFieldPlanner.evade`. Commands
 are clamped to the speed limits and to the acceleration limits over one ``control_period``.
-Within ``goal_tolerance`` of the goal the command is zero. The planners are stateless and
-deterministic.
+Within ``goal_tolerance`` of the goal the command is zero. The planners are deterministic and
+keep no state between cycles but a cache of what depends on the scan and the tracked obstacles
+alone (callers pass the same objects again until the next scan, as the navigator does).
 """
 
 from __future__ import annotations
@@ -176,51 +177,73 @@ def _tracked_arrays(
 
 
 @numba.njit(cache=True)
+def _covered(px: float, py: float, centres: FloatArray, covers: FloatArray) -> bool:
+    """Whether ``(px, py)`` lies in one of the discs ``(centres, covers)``."""
+    for k in range(centres.shape[0]):
+        if (px - centres[k, 0]) ** 2 + (py - centres[k, 1]) ** 2 <= covers[k] * covers[k]:
+            return True
+    return False
+
+
+@numba.njit(cache=True)
 def _untracked_near(
     points: FloatArray, x: float, y: float, reach: float, centres: FloatArray, covers: FloatArray
 ) -> FloatArray:
     """Points within ``reach`` of ``(x, y)`` and outside every disc ``(centres, covers)``."""
-    keep = np.zeros(points.shape[0], dtype=np.bool_)
+    out = np.empty_like(points)
+    n = 0
     for i in range(points.shape[0]):
         px, py = points[i, 0], points[i, 1]
-        if (px - x) ** 2 + (py - y) ** 2 > reach * reach:
+        if (px - x) ** 2 + (py - y) ** 2 > reach * reach or _covered(px, py, centres, covers):
             continue
-        keep[i] = True
-        for k in range(centres.shape[0]):
-            if (px - centres[k, 0]) ** 2 + (py - centres[k, 1]) ** 2 <= covers[k] * covers[k]:
-                keep[i] = False
-                break
-    return points[keep]
+        out[n, 0], out[n, 1] = px, py
+        n += 1
+    return out[:n]
 
 
 @numba.njit(cache=True)
 def _split_scan(
     points: FloatArray,
-    x: float,
-    y: float,
-    reach: float,
     centres: FloatArray,
     covers: FloatArray,
-    clearance: FloatArray,
-    grid: tuple[float, float, float, float],
+    explained: npt.NDArray[np.bool_],
+    origin: tuple[float, float, float],
 ) -> tuple[FloatArray, int]:
-    """The points within ``reach`` of ``(x, y)`` and outside every disc ``(centres, covers)``,
-    those the map explains first: ``(points, n_mapped)``. ``grid = (x0, y0, resolution,
-    match)``: a point is the map's when its cell is within ``match`` of an obstacle cell."""
-    x0, y0, res, match = grid
-    keep = _untracked_near(points, x, y, reach, centres, covers)
-    mapped = _mapped(keep, clearance, x0, y0, res, match)
-    out = np.empty_like(keep)
-    n = int(mapped.sum())
-    head, tail = 0, n
-    for i in range(keep.shape[0]):
-        if mapped[i]:
-            out[head] = keep[i]
-            head += 1
+    """The points outside every disc ``(centres, covers)``, those the map explains (in an
+    ``explained`` cell of the grid at ``origin = (x0, y0, resolution)``) first, each part in scan
+    order: ``(points, n_mapped)``."""
+    out, rest = np.empty_like(points), np.empty_like(points)
+    n = m = 0
+    for i in range(points.shape[0]):
+        px, py = points[i, 0], points[i, 1]
+        if _covered(px, py, centres, covers):
+            continue
+        if _in_cell(px, py, explained, origin):
+            out[n, 0], out[n, 1] = px, py
+            n += 1
         else:
-            out[tail] = keep[i]
-            tail += 1
-    return out, n
+            rest[m, 0], rest[m, 1] = px, py
+            m += 1
+    for j in range(m):
+        out[n + j, 0], out[n + j, 1] = rest[j, 0], rest[j, 1]
+    return out[: n + m], n
+
+
+@numba.njit(cache=True)
+def _within(
+    points: FloatArray, n_mapped: int, x: float, y: float, reach: float
+) -> tuple[FloatArray, int]:
+    """The points within ``reach`` of ``(x, y)``, in order, and how many of them are among the
+    first ``n_mapped``."""
+    out = np.empty_like(points)
+    n = mapped = 0
+    for i in range(points.shape[0]):
+        if (points[i, 0] - x) ** 2 + (points[i, 1] - y) ** 2 > reach * reach:
+            continue
+        out[n, 0], out[n, 1] = points[i, 0], points[i, 1]
+        n += 1
+        mapped += i < n_mapped
+    return out[:n], mapped
 
 
 def untracked_points(
@@ -238,24 +261,45 @@ def untracked_points(
 
 
 @numba.njit(cache=True)
-def _mapped(
-    points: FloatArray, clearance: FloatArray, x0: float, y0: float, res: float, match: float
-) -> npt.NDArray[np.bool_]:
-    out = np.zeros(points.shape[0], dtype=np.bool_)
+def _in_cell(
+    px: float, py: float, cells: npt.NDArray[np.bool_], origin: tuple[float, float, float]
+) -> bool:
+    """Whether ``(px, py)`` lies in a true cell of ``cells`` (grid at ``origin = (x0, y0,
+    resolution)``)."""
+    x0, y0, res = origin
+    row = math.floor((py - y0) / res)
+    col = math.floor((px - x0) / res)
+    return 0 <= row < cells.shape[0] and 0 <= col < cells.shape[1] and bool(cells[row, col])
+
+
+@numba.njit(cache=True)
+def _unexplained(
+    points: FloatArray, explained: npt.NDArray[np.bool_], origin: tuple[float, float, float]
+) -> FloatArray:
+    out = np.empty_like(points)
+    n = 0
     for i in range(points.shape[0]):
-        row = math.floor((points[i, 1] - y0) / res)
-        col = math.floor((points[i, 0] - x0) / res)
-        if 0 <= row < clearance.shape[0] and 0 <= col < clearance.shape[1]:
-            out[i] = clearance[row, col] <= match
-    return out
+        if not _in_cell(points[i, 0], points[i, 1], explained, origin):
+            out[n, 0], out[n, 1] = points[i, 0], points[i, 1]
+            n += 1
+    return out[:n]
 
 
-def mapped_mask(points: FloatArray, costmap: Costmap, match: float) -> npt.NDArray[np.bool_]:
-    """Which points (n, 2) lie in a cell within ``match`` (m) of an obstacle cell of the map."""
+def explained_cells(costmap: Costmap, match: float) -> npt.NDArray[np.bool_]:
+    """The cells within ``match`` (m) of an obstacle cell of the map: a scan point in one is
+    the map's."""
+    return np.asarray(costmap.clearance <= match)
+
+
+def unexplained_points(
+    points: FloatArray, explained: npt.NDArray[np.bool_], costmap: Costmap
+) -> FloatArray:
+    """The points (n, 2) in no ``explained`` cell (:func:`explained_cells`) of the costmap's
+    grid: what the static map does not explain, in order."""
     grid = costmap.grid
-    x0, y0, _ = grid.origin
+    origin = (grid.origin[0], grid.origin[1], grid.resolution)
     xy = np.ascontiguousarray(points, dtype=np.float64).reshape(-1, 2)
-    return _mapped(xy, costmap.clearance, x0, y0, grid.resolution, match)
+    return _unexplained(xy, explained, origin)
 
 
 @numba.njit(cache=True)
@@ -279,17 +323,6 @@ def _map_cells(
                 out[n, 0], out[n, 1] = cx, cy
                 n += 1
     return out[:n]
-
-
-def map_obstacle_points(
-    costmap: Costmap, obstacle_mask: npt.NDArray[np.bool_], centre: FloatArray, radius: float
-) -> FloatArray:
-    """Centres (n, 2) of the map's obstacle cells within ``radius`` of ``centre``."""
-    grid = costmap.grid
-    x0, y0, _ = grid.origin
-    return _map_cells(
-        obstacle_mask, x0, y0, grid.resolution, float(centre[0]), float(centre[1]), radius
-    )
 
 
 @numba.njit(cache=True)
@@ -365,6 +398,8 @@ def _representatives(
 ) -> FloatArray:
     """Steps 2-4 of the obstacle model (see :func:`cluster_representatives`), for the points
     within ``reach`` of ``(cx, cy)``."""
+    if points.shape[0] == 0:
+        return np.empty((0, 2))
     n_bins = math.ceil(2.0 * math.pi / bearing_bin)
     best = np.full(n_bins, np.inf)
     index = np.full(n_bins, -1)
@@ -380,7 +415,9 @@ def _representatives(
     m = bins.size
     if m == 0:
         return np.empty((0, 2))
-    kept = points[index[bins]]
+    kept = np.empty((m, 2))
+    for j in range(m):
+        kept[j, 0], kept[j, 1] = points[index[bins[j]], 0], points[index[bins[j]], 1]
     label = np.zeros(m, dtype=np.int64)
     for j in range(1, m):
         step = math.hypot(kept[j, 0] - kept[j - 1, 0], kept[j, 1] - kept[j - 1, 1])
@@ -391,7 +428,8 @@ def _representatives(
             if label[j] == last:
                 label[j] = 0  # the last and first points are one obstacle
     label_of = np.full(n_bins, -1)
-    label_of[bins] = label
+    for j in range(m):
+        label_of[bins[j]] = label[j]
     half = min(max(1, round(0.5 * window / bearing_bin)), (n_bins - 1) // 2)
     winner = np.ones(m, dtype=np.bool_)
     for j in range(m):
@@ -403,7 +441,13 @@ def _representatives(
             if best[rival] < mine or (best[rival] == mine and rival < b):
                 winner[j] = False
                 break
-    return kept[winner]
+    out = np.empty((int(winner.sum()), 2))
+    n = 0
+    for j in range(m):
+        if winner[j]:
+            out[n, 0], out[n, 1] = kept[j, 0], kept[j, 1]
+            n += 1
+    return out
 
 
 def cluster_representatives(
@@ -423,6 +467,126 @@ def cluster_representatives(
     xy = np.ascontiguousarray(points, dtype=np.float64).reshape(-1, 2)
     cx, cy = np.asarray(centre, dtype=np.float64)
     return _representatives(xy, float(cx), float(cy), gap, bearing_bin, window, math.inf)
+
+
+@numba.njit(cache=True)
+def _static_sources(
+    points: FloatArray,
+    n_mapped: int,
+    mask: npt.NDArray[np.bool_],
+    origin: tuple[float, float, float],
+    x: float,
+    y: float,
+    vx: float,
+    vy: float,
+    model: tuple[float, float, float, float, float, float, float, float, float],
+) -> tuple[FloatArray, FloatArray]:
+    """With a costmap: the representative static obstacle points and their influence radii,
+    walls (the ``n_mapped`` points the map explains and the ``mask`` cells within ``band``) first.
+
+    ``origin = (x0, y0, resolution)`` of ``mask``; ``model = (cluster_gap, bearing_bin,
+    local_min_window, reach, band, map_influence, obstacle_band, time_headway, r)``.
+    """
+    gap, bearing_bin, window, reach, band, map_influence, obstacle_band, headway, r = model
+    cells = _map_cells(mask, origin[0], origin[1], origin[2], x, y, band)
+    seen = np.concatenate((points[:n_mapped], cells))
+    walls = _representatives(seen, x, y, gap, bearing_bin, window, band)
+    others = _representatives(points[n_mapped:], x, y, gap, bearing_bin, window, reach)
+    influence = closing_influence(
+        x, y, vx, vy, others, np.zeros_like(others), obstacle_band, headway, r
+    )
+    radii = np.concatenate((np.full(walls.shape[0], map_influence), influence))
+    return np.concatenate((walls, others)), radii
+
+
+@numba.njit(cache=True)
+def _lane_sources(
+    x: float,
+    y: float,
+    vx: float,
+    vy: float,
+    gx: float,
+    gy: float,
+    centres: FloatArray,
+    velocities: FloatArray,
+    radii: FloatArray,
+    model: tuple[float, float, float, float, float],
+) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+    """With a costmap: the tracked obstacles' repulsion sources (centres, then their lanes'
+    nearest points), their radii plus ``body``, field influence radii, and the closing-speed
+    influence radii of their velocity term. ``model = (body, obstacle_band, time_headway, r,
+    prediction_horizon)``."""
+    body, band, headway, r, horizon = model
+    radius = radii + body
+    closing = closing_influence(x, y, vx, vy, centres, velocities, band, headway, r)
+    lanes = sweep_points(x, y, gx, gy, centres, velocities, horizon)
+    lane_influence = np.full(radii.shape[0], min(r, band))
+    points = np.concatenate((centres, lanes))
+    influence = np.concatenate((closing, lane_influence))
+    return points, np.concatenate((radius, radius)), influence, closing
+
+
+@numba.njit(cache=True)
+def _field(
+    state: tuple[float, float, float, float, float, float, float, float],
+    points: FloatArray,
+    n_mapped: int,
+    tracked: tuple[FloatArray, FloatArray, FloatArray],
+    mask: npt.NDArray[np.bool_],
+    origin: tuple[float, float, float],
+    static_model: tuple[float, float, float, float, float, float, float, float, float],
+    lane_model: tuple[float, float, float, float, float],
+    gains: tuple[float, float, float, float, float, float, float],
+    flags: tuple[bool, bool, bool],
+) -> tuple[float, float, float, float, float, float]:
+    """The field at the robot: ``(attraction, repulsion, moving)`` as three ``(x, y)`` pairs.
+
+    ``state = (x, y, vx, vy, gx, gy, wx, wy)``: the robot, its velocity, the goal and Eq. 17's
+    goal velocity; ``tracked = (centres, velocities, radii)``; ``gains = (k_att, attraction
+    exponent, k_rep, k_v, p, d_star, rho_min)``; ``flags = (with a costmap, improved
+    repulsion, dynamic field)``; the models as for :func:`_static_sources` (or, without a
+    costmap, its first four entries) and :func:`_lane_sources`.
+    """
+    x, y, vx, vy, gx, gy, wx, wy = state
+    centres, velocities, radii = tracked
+    k_att, exponent, k_rep, k_v, p, d_star, rho_min = gains
+    with_map, improved, dynamic = flags
+    body, r = lane_model[0], lane_model[3]
+    if with_map:
+        static, influence = _static_sources(
+            points, n_mapped, mask, origin, x, y, vx, vy, static_model
+        )
+    else:
+        gap, bearing_bin, window, reach = static_model[:4]
+        static = _representatives(points, x, y, gap, bearing_bin, window, reach)
+        influence = np.full(static.shape[0], r)
+    radius = np.full(static.shape[0], body)
+    sx, sy = fields.repulsion_total(
+        x, y, static, radius, influence, gx, gy, k_rep, p, d_star, rho_min, improved
+    )
+    mx = my = 0.0
+    velocity_influence = np.full(radii.shape[0], r)
+    if centres.shape[0] > 0:
+        sources, source_radius, source_influence = centres, radii + body, velocity_influence
+        if with_map:
+            sources, source_radius, source_influence, velocity_influence = _lane_sources(
+                x, y, vx, vy, gx, gy, centres, velocities, radii, lane_model
+            )
+        mx, my = fields.repulsion_total(
+            x, y, sources, source_radius, source_influence, gx, gy, k_rep, p, d_star, rho_min,
+            improved,
+        )  # fmt: skip
+    ax, ay = fields.attraction(x, y, gx, gy, k_att, exponent, d_star)
+    if dynamic:  # Eq. 18's velocity term: the same form, in velocity space
+        bx, by = fields.attraction(vx, vy, wx, wy, k_v, p, np.inf)
+        ax, ay = ax + bx, ay + by
+        if centres.shape[0] > 0:
+            ex, ey, _ = fields.velocity_repulsion(
+                x, y, vx, vy, centres, velocities, radii + body, k_rep, velocity_influence,
+                rho_min,
+            )  # fmt: skip
+            mx, my = mx + ex, my + ey
+    return ax, ay, sx + mx, sy + my, mx, my
 
 
 ARC_STEP = 0.05
@@ -472,16 +636,25 @@ def free_distance_ahead(
                 continue
             best = min(best, max(ahead - math.sqrt(reach * reach - side * side), 0.0))
         return best
+    near = np.empty(n_points + centres.shape[0], dtype=np.int64)
+    start = np.empty(near.shape[0])
+    m = 0
+    for i in range(near.shape[0]):  # the arc stays within ``limit`` of its start: skip the rest
+        px, py, reach = _source(points, centres, radii, radius, i)
+        bound = limit + reach + 1e-6
+        if (px - x) ** 2 + (py - y) ** 2 <= bound * bound:
+            near[m], start[m] = i, math.hypot(px - x, py - y)
+            m += 1
     arc = 0.0
     while arc < limit:
         arc = min(arc + ARC_STEP, limit)
         heading = yaw + curvature * arc
         qx = x + (math.sin(heading) - s) / curvature
         qy = y - (math.cos(heading) - c) / curvature
-        for i in range(n_points + centres.shape[0]):
-            px, py, reach = _source(points, centres, radii, radius, i)
+        for j in range(m):
+            px, py, reach = _source(points, centres, radii, radius, near[j])
             d = math.hypot(px - qx, py - qy)
-            if d < reach and d < math.hypot(px - x, py - y):
+            if d < reach and d < start[j]:
                 return max(arc - ARC_STEP, 0.0)
     return limit
 
@@ -496,9 +669,16 @@ def _static_gap(
     robot_radius: float,
 ) -> float:
     """The robot disc's gap to the points and (conservatively) to the map's obstacle cells."""
+    nearest = np.inf
+    for j in range(points.shape[0]):
+        dx, dy = x - points[j, 0], y - points[j, 1]
+        nearest = min(nearest, dx * dx + dy * dy)
+    bound = nearest * (1.0 + 1e-9)  # only points this near can hold the smallest gap
     gap = np.inf
     for j in range(points.shape[0]):
-        gap = min(gap, math.hypot(x - points[j, 0], y - points[j, 1]) - robot_radius)
+        dx, dy = x - points[j, 0], y - points[j, 1]
+        if dx * dx + dy * dy <= bound:
+            gap = min(gap, math.hypot(dx, dy) - robot_radius)
     x0, y0, res = grid
     row, col = math.floor((y - y0) / res), math.floor((x - x0) / res)
     if 0 <= row < clearance.shape[0] and 0 <= col < clearance.shape[1]:
@@ -507,9 +687,59 @@ def _static_gap(
 
 
 @numba.njit(cache=True)
-def primitive_gaps(
+def _primitive(
     pose: tuple[float, float, float, float, float],
-    targets: FloatArray,
+    target: tuple[float, float],
+    limits: FloatArray,
+    tracked: tuple[FloatArray, FloatArray, FloatArray],
+    statics: tuple[FloatArray, FloatArray, tuple[float, float, float]],
+    floor: float,
+) -> tuple[float, float, float]:
+    """One primitive of :func:`choose_primitive`: its contact time, its smallest gap to the
+    tracked obstacles ``(centres, velocities, radii)`` and its smallest gap to the static ones
+    ``(points, clearance, grid)`` within ``near`` seconds."""
+    centres, velocities, radii = tracked
+    points, clearance, grid = statics
+    accel, yaw_accel, horizon, step = limits[0], limits[1], limits[2], limits[3]
+    robot_radius, turn, near, keep = limits[4], limits[5], limits[6], limits[7]
+    contact = moving = still = np.inf
+    px, py, th, v, w = pose
+    halted = False
+    t = 0.0
+    while t < horizon:
+        t += step
+        if not halted:
+            rate = target[1] if t <= turn else 0.0
+            v += min(max(target[0] - v, -accel * step), accel * step)
+            w += min(max(rate - w, -yaw_accel * step), yaw_accel * step)
+            qx = px + v * step * math.cos(th + w * step)
+            qy = py + v * step * math.sin(th + w * step)
+            gap = _static_gap(qx, qy, points, clearance, grid, robot_radius)
+            if t <= near:
+                still = min(still, gap)
+            if gap < floor and t > near:
+                halted = True
+            else:
+                th += w * step
+                px, py = qx, qy
+        for i in range(centres.shape[0]):
+            for sign in (1.0, -1.0):
+                if sign < 0.0 and t > near:
+                    break
+                ox = centres[i, 0] + sign * velocities[i, 0] * t
+                oy = centres[i, 1] + sign * velocities[i, 1] * t
+                gap = math.hypot(px - ox, py - oy) - radii[i] - robot_radius
+                moving = min(moving, gap)
+                if gap < keep:
+                    contact = min(contact, t)
+    return contact, moving, still
+
+
+@numba.njit(cache=True)
+def choose_primitive(
+    pose: tuple[float, float, float, float, float],
+    command: tuple[float, float],
+    fan: FloatArray,
     limits: FloatArray,
     centres: FloatArray,
     velocities: FloatArray,
@@ -517,59 +747,52 @@ def primitive_gaps(
     points: FloatArray,
     clearance: FloatArray,
     grid: tuple[float, float, float],
-) -> tuple[FloatArray, FloatArray, FloatArray, float]:
-    """Predict each target command ``targets[k] = (v, omega)``, approached from the current
-    twist at the limits: when a tracked obstacle first comes within ``keep`` (S,; ``inf``: not
-    within ``horizon``), the smallest gap to them (S,) and to static obstacles within ``near``
-    seconds (S,); and the static gap now.
+    scales: tuple[float, float, float, float, float],
+) -> int:
+    """The evasion check: the row of ``fan`` (commands ``(v, omega)``, row 0 a placeholder) to
+    drive, 0 (keep ``command``, the field's own) unless holding it brings a tracked obstacle
+    within ``keep``. Obstacles that cannot come that close within ``horizon`` at the robot's
+    speed plus theirs are not looked at.
+
+    Each target is predicted approached from the current twist at the limits: when a tracked
+    obstacle first comes within ``keep`` (``inf``: not within ``horizon``), the smallest gap to
+    them and to static obstacles within ``near`` seconds; the others are predicted only when
+    row 0 fails, and :func:`best_primitive` picks among them.
 
     ``pose = (x, y, yaw, v, omega)``; ``limits = (max_accel, max_yaw_accel, horizon, step,
-    robot_radius, turn, near, keep)``. A primitive turns at ``omega`` for ``turn`` seconds, then
-    drives straight (a side-step needs both). After ``near`` seconds it halts where it would go
-    deeper into static obstacles than it starts (later cycles brake for them). Obstacles keep
-    their velocity; within ``near`` seconds they may also turn back at once (an obstacle pacing
-    a corridor may reverse at any time). Static obstacles are the ``points`` plus the map's
-    obstacle cells through its ``clearance`` field (m, to cell centres, less a cell diagonal;
-    ``grid = (x0, y0, resolution)``; a 1 x 1 ``inf`` field: none). Gaps are surface to surface
-    (negative: overlap).
+    robot_radius, turn, near, keep)``; ``scales`` as for :func:`best_primitive`. A primitive turns
+    at ``omega`` for ``turn`` seconds, then drives straight (a side-step needs both). After
+    ``near`` seconds it halts where it would go deeper into static obstacles than it starts
+    (later cycles brake for them). Obstacles keep their velocity; within ``near`` seconds they
+    may also turn back at once (an obstacle pacing a corridor may reverse at any time). Static
+    obstacles are the ``points`` plus the map's obstacle cells through its ``clearance`` field
+    (m, to cell centres, less a cell diagonal; ``grid = (x0, y0, resolution)``; a 1 x 1 ``inf``
+    field: none). Gaps are surface to surface (negative: overlap); a robot already inside the
+    (conservative) static band may not go deeper.
     """
-    accel, yaw_accel, horizon, step = limits[0], limits[1], limits[2], limits[3]
-    robot_radius, turn, near, keep = limits[4], limits[5], limits[6], limits[7]
+    horizon, robot_radius, keep = limits[2], limits[4], limits[7]
+    near = False
+    for i in range(centres.shape[0]):
+        speed = math.hypot(velocities[i, 0], velocities[i, 1])
+        reach = (abs(pose[3]) + speed) * horizon + keep
+        gap = math.hypot(centres[i, 0] - pose[0], centres[i, 1] - pose[1]) - radii[i]
+        near = near or gap - robot_radius <= reach
+    if not near:
+        return 0
+    targets = fan.copy()
+    targets[0, 0], targets[0, 1] = command
     now = _static_gap(pose[0], pose[1], points, clearance, grid, robot_radius)
     floor = min(now, 0.0)
     n = targets.shape[0]
     contact, moving, still = np.full(n, np.inf), np.full(n, np.inf), np.full(n, np.inf)
     for k in range(n):
-        px, py, th, v, w = pose
-        halted = False
-        t = 0.0
-        while t < horizon:
-            t += step
-            if not halted:
-                rate = targets[k, 1] if t <= turn else 0.0
-                v += min(max(targets[k, 0] - v, -accel * step), accel * step)
-                w += min(max(rate - w, -yaw_accel * step), yaw_accel * step)
-                qx = px + v * step * math.cos(th + w * step)
-                qy = py + v * step * math.sin(th + w * step)
-                gap = _static_gap(qx, qy, points, clearance, grid, robot_radius)
-                if t <= near:
-                    still[k] = min(still[k], gap)
-                if gap < floor and t > near:
-                    halted = True
-                else:
-                    th += w * step
-                    px, py = qx, qy
-            for i in range(centres.shape[0]):
-                for sign in (1.0, -1.0):
-                    if sign < 0.0 and t > near:
-                        break
-                    ox = centres[i, 0] + sign * velocities[i, 0] * t
-                    oy = centres[i, 1] + sign * velocities[i, 1] * t
-                    gap = math.hypot(px - ox, py - oy) - radii[i] - robot_radius
-                    moving[k] = min(moving[k], gap)
-                    if gap < keep:
-                        contact[k] = min(contact[k], t)
-    return contact, moving, still, now
+        target = (targets[k, 0], targets[k, 1])
+        contact[k], moving[k], still[k] = _primitive(
+            pose, target, limits, (centres, velocities, radii), (points, clearance, grid), floor
+        )
+        if k == 0 and (contact[0] == np.inf or still[0] < floor):
+            return 0
+    return best_primitive(targets, contact, moving, still, floor, scales)
 
 
 @numba.njit(cache=True)
@@ -624,7 +847,10 @@ def _velocity(obs: Observation) -> tuple[float, float]:
 
 
 _NO_FIELD = np.full((1, 1), np.inf)
-"""A clearance field without obstacles, for :func:`primitive_gaps` without a map."""
+"""A clearance field without obstacles, for :func:`choose_primitive` without a map."""
+_NO_POINTS = np.empty((0, 2))
+_NO_MASK = np.zeros((1, 1), dtype=np.bool_)
+"""An obstacle mask without obstacles, for :func:`_field` without a map."""
 
 
 def _wrap(angle: float) -> float:
@@ -685,8 +911,7 @@ class PotentialFieldPlanner:
         self.costmap = costmap
         self.improved_repulsion = improved_repulsion
         self.dynamic_field = dynamic_field
-        self._obstacle_mask = None if costmap is None else costmap.clearance <= 0.0
-        self._attraction_exponent = self.params.p if dynamic_field else 2.0
+        self._obstacle_mask = _NO_MASK if costmap is None else costmap.clearance <= 0.0
         prm = self.params
         self._fan = np.array(  # row 0 is a placeholder for the field's own command
             [(0.0, 0.0)]
@@ -696,113 +921,72 @@ class PotentialFieldPlanner:
                 for w in _EVASION_RATES
             ]
         )
+        self._evasion_limits = np.array(
+            [prm.max_accel, prm.max_yaw_accel, prm.evasion_horizon, _EVASION_STEP,
+             prm.robot_radius, prm.evasion_turn, prm.near_horizon, prm.evasion_gap]
+        )  # fmt: skip
+        self._evasion_scales = (
+            prm.evasion_horizon, prm.evasion_gap, prm.safety_margin, prm.max_speed,
+            prm.max_yaw_rate,
+        )  # fmt: skip
+        self._reach = max(prm.r, prm.max_speed * prm.evasion_horizon) + prm.body_radius
+        self._explained, self._origin = _NO_MASK, (0.0, 0.0, 1.0)
+        if costmap is not None:
+            res = costmap.grid.resolution
+            self._explained = explained_cells(costmap, prm.map_match + math.sqrt(2.0) * res)
+            self._origin = (costmap.grid.origin[0], costmap.grid.origin[1], res)
+        self._static_model = (
+            prm.cluster_gap, prm.bearing_bin, prm.local_min_window, prm.r + prm.body_radius,
+            prm.map_influence + prm.body_radius, prm.map_influence, prm.obstacle_band,
+            prm.time_headway, prm.r,
+        )  # fmt: skip
+        self._lane_model = (
+            prm.body_radius,
+            prm.obstacle_band,
+            prm.time_headway,
+            prm.r,
+            prm.prediction_horizon,
+        )
+        self._gains = (
+            prm.k_att, prm.p if dynamic_field else 2.0, prm.k_rep, prm.k_v, prm.p, prm.d_star,
+            prm.rho_min,
+        )  # fmt: skip
+        self._flags = (costmap is not None, improved_repulsion, dynamic_field)
+        self._tracked_key: tuple[TrackedObstacle, ...] | None = None
+        self._scan_key: object = None
+        self._per_scan = ((_NO_POINTS, 0), _tracked_arrays(()))
 
     def reset(self) -> None:
-        """Nothing to forget: the planner is stateless."""
+        """Nothing to forget: the per-scan cache is keyed on the scan and the tracks."""
 
     def scene(self, obs: Observation) -> Scene:
         """The obstacle model of ``obs`` (see :class:`Scene`)."""
-        prm = self.params
-        centres, velocities, radii = _tracked_arrays(obs.obstacles)
-        xy = np.ascontiguousarray(obs.scan_points, dtype=np.float64).reshape(-1, 2)
-        reach = max(prm.r, prm.max_speed * prm.evasion_horizon) + prm.body_radius
-        clearance, grid = _NO_FIELD, (0.0, 0.0, 1.0, -1.0)
-        if self.costmap is not None:
-            x0, y0, _ = self.costmap.grid.origin
-            clearance = self.costmap.clearance
-            res = self.costmap.grid.resolution
-            grid = (x0, y0, res, prm.map_match + math.sqrt(2.0) * res)
-        points, n_mapped = _split_scan(
-            xy, obs.pose.x, obs.pose.y, reach, centres, radii + prm.obstacle_margin, clearance, grid
-        )
+        if obs.obstacles is not self._tracked_key or obs.scan_points is not self._scan_key:
+            centres, velocities, radii = _tracked_arrays(obs.obstacles)
+            xy = np.ascontiguousarray(obs.scan_points, dtype=np.float64).reshape(-1, 2)
+            covers = radii + self.params.obstacle_margin
+            split = _split_scan(xy, centres, covers, self._explained, self._origin)
+            self._per_scan = split, (centres, velocities, radii)
+            self._tracked_key, self._scan_key = obs.obstacles, obs.scan_points
+        (candidates, n_candidates), (centres, velocities, radii) = self._per_scan
+        points, n_mapped = _within(candidates, n_candidates, obs.pose.x, obs.pose.y, self._reach)
         return Scene(points, n_mapped, centres, velocities, radii, _velocity(obs))
-
-    def static_obstacles(
-        self, obs: Observation, scene: Scene | None = None
-    ) -> tuple[FloatArray, FloatArray]:
-        """The representative static obstacle points (k, 2) and their influence radii (k,)."""
-        prm = self.params
-        scene = scene or self.scene(obs)
-        x, y = obs.pose.x, obs.pose.y
-        reach = prm.r + prm.body_radius
-        if self.costmap is None or self._obstacle_mask is None:
-            reps = self._representatives(scene.points, x, y, reach)
-            return reps, np.full(reps.shape[0], prm.r)
-        band = prm.map_influence + prm.body_radius
-        cells = map_obstacle_points(self.costmap, self._obstacle_mask, np.array([x, y]), band)
-        walls = self._representatives(np.concatenate((scene.mapped, cells)), x, y, band)
-        others = self._representatives(scene.unmapped, x, y, reach)
-        vx, vy = scene.velocity
-        influence = closing_influence(
-            x, y, vx, vy, others, np.zeros_like(others), prm.obstacle_band, prm.time_headway, prm.r
-        )
-        radii = np.concatenate((np.full(walls.shape[0], prm.map_influence), influence))
-        return np.concatenate((walls, others)), radii
-
-    def _representatives(self, points: FloatArray, x: float, y: float, reach: float) -> FloatArray:
-        prm = self.params
-        return _representatives(
-            points, x, y, prm.cluster_gap, prm.bearing_bin, prm.local_min_window, reach
-        )
-
-    def _moving_sources(
-        self, obs: Observation, scene: Scene
-    ) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
-        """Repulsion sources of the tracked obstacles: points, radii (plus the robot's), field
-        influence radii, and the influence radii of their velocity term (Eq. 25)."""
-        prm = self.params
-        radius = scene.radii + prm.body_radius
-        if self.costmap is None:
-            influence = np.full(scene.radii.shape[0], prm.r)
-            return scene.centres, radius, influence, influence
-        x, y = obs.pose.x, obs.pose.y
-        vx, vy = scene.velocity
-        closing = closing_influence(
-            x, y, vx, vy, scene.centres, scene.velocities, prm.obstacle_band, prm.time_headway,
-            prm.r,
-        )  # fmt: skip
-        lanes = sweep_points(
-            x, y, float(obs.goal[0]), float(obs.goal[1]), scene.centres, scene.velocities,
-            prm.prediction_horizon,
-        )  # fmt: skip
-        band = np.full(scene.radii.shape[0], min(prm.r, prm.obstacle_band))
-        points = np.concatenate((scene.centres, lanes))
-        return points, np.concatenate((radius, radius)), np.concatenate((closing, band)), closing
 
     def forces(self, obs: Observation, scene: Scene | None = None) -> FieldForces:
         """Attraction and summed repulsion at the robot (Eq. 12)."""
-        prm = self.params
-        scene = scene or self.scene(obs)
-        x, y = obs.pose.x, obs.pose.y
-        gx, gy = float(obs.goal[0]), float(obs.goal[1])
-        common = (gx, gy, prm.k_rep, prm.p, prm.d_star, prm.rho_min, self.improved_repulsion)
-        static, influence = self.static_obstacles(obs, scene)
-        radius = np.full(static.shape[0], prm.body_radius)
-        sx, sy = fields.repulsion_total(x, y, static, radius, influence, *common)
-        mx = my = 0.0
-        tracked = scene.centres.shape[0] > 0
-        if tracked:
-            sources, source_radius, source_influence, velocity_influence = self._moving_sources(
-                obs, scene
-            )
-            mx, my = fields.repulsion_total(x, y, sources, source_radius, source_influence, *common)
-        ax, ay = fields.attraction(x, y, gx, gy, prm.k_att, self._attraction_exponent, prm.d_star)
-        if self.dynamic_field:  # Eq. 18's velocity term: the same form, in velocity space
-            vx, vy = scene.velocity
-            wx, wy = self.goal_velocity(obs)
-            bx, by = fields.attraction(vx, vy, wx, wy, prm.k_v, prm.p, math.inf)
-            ax, ay = ax + bx, ay + by
-            if tracked:
-                ex, ey, _ = fields.velocity_repulsion(
-                    x, y, vx, vy, scene.centres, scene.velocities, scene.radii + prm.body_radius,
-                    prm.k_rep, velocity_influence, prm.rho_min,
-                )  # fmt: skip
-                mx, my = mx + ex, my + ey
-        return FieldForces(
-            attraction=np.array([ax, ay]),
-            repulsion=np.array([sx + mx, sy + my]),
-            moving=np.array([mx, my]),
-        )
+        ax, ay, rx, ry, mx, my = self._field(obs, scene or self.scene(obs))
+        return FieldForces(np.array([ax, ay]), np.array([rx, ry]), np.array([mx, my]))
+
+    def _field(self, obs: Observation, scene: Scene) -> tuple[float, ...]:
+        """The kernel of :meth:`forces`: attraction, repulsion and moving part as floats."""
+        vx, vy = scene.velocity
+        wx, wy = self.goal_velocity(obs) if self.dynamic_field else (0.0, 0.0)
+        state = (obs.pose.x, obs.pose.y, vx, vy, float(obs.goal[0]), float(obs.goal[1]), wx, wy)
+        return _field(
+            state, scene.points, scene.n_mapped, (scene.centres, scene.velocities, scene.radii),
+            self._obstacle_mask, self._origin, self._static_model, self._lane_model, self._gains,
+            self._flags,
+        )  # fmt: skip
 
     def goal_velocity(self, obs: Observation) -> tuple[float, float]:
         """Eq. 17's ``v_goal``: the velocity the robot should have, toward the (sub-)goal.
@@ -829,13 +1013,13 @@ class PotentialFieldPlanner:
         if rho_g <= prm.goal_tolerance:
             return LocalCommand(cmd_vel=Twist2D(0.0, 0.0), direction=(0.0, 0.0))
         scene = self.scene(obs)
-        field = self.forces(obs, scene)
-        fx, fy = float(field.total[0]), float(field.total[1])
+        ax, ay, rx, ry, mx, my = self._field(obs, scene)
+        fx, fy = ax + rx, ay + ry
         magnitude = math.hypot(fx, fy)
         if not magnitude > 0.0:
             return LocalCommand(cmd_vel=self._limit(0.0, 0.0, obs.twist), direction=(0.0, 0.0))
         direction = (fx / magnitude, fy / magnitude)
-        evading = math.hypot(*field.moving) > math.hypot(*field.attraction)
+        evading = math.hypot(mx, my) > math.hypot(ax, ay)
         command = self._follow(direction, rho_g, scene, obs, evading)
         if scene.centres.shape[0]:
             command = self.evade(command, scene, obs)
@@ -868,7 +1052,7 @@ class PotentialFieldPlanner:
         heading = obs.pose.yaw + (math.pi if backward else 0.0)
         x, y = obs.pose.x, obs.pose.y
         body, centres, radii = prm.body_radius, scene.centres, scene.radii
-        free = free_distance_ahead(scene.points, x, y, heading, body, centres, radii)
+        free = free_distance_ahead(scene.points, x, y, heading, body, centres, radii, 0.0, math.inf)
         omega = min(max(prm.k_heading * err, -prm.max_yaw_rate), prm.max_yaw_rate)
         stopping = obs.twist.v**2 / (2.0 * prm.max_accel) + ARC_STEP
         if omega != 0.0 and free >= stopping:  # turning while it brakes: does the arc hit?
@@ -891,41 +1075,20 @@ class PotentialFieldPlanner:
         gaps (:func:`best_primitive`) is taken instead, its first step within the acceleration
         limits.
         """
-        prm = self.params
-        x, y = obs.pose.x, obs.pose.y
-        speeds = np.hypot(scene.velocities[:, 0], scene.velocities[:, 1])
-        reach = (abs(obs.twist.v) + speeds) * prm.evasion_horizon + prm.evasion_gap
-        gaps = np.hypot(scene.centres[:, 0] - x, scene.centres[:, 1] - y) - scene.radii
-        if not np.any(gaps - prm.robot_radius <= reach):
-            return command
-        targets = self._fan.copy()
-        targets[0] = command.v, command.omega
-        limits = np.array(
-            [prm.max_accel, prm.max_yaw_accel, prm.evasion_horizon, _EVASION_STEP,
-             prm.robot_radius, prm.evasion_turn, prm.near_horizon, prm.evasion_gap]
-        )  # fmt: skip
         statics, clearance, grid = self._evasion_statics(scene)
-        pose = (x, y, obs.pose.yaw, obs.twist.v, obs.twist.omega)
-        contact, moving, still, now = primitive_gaps(
-            pose, targets, limits, scene.centres, scene.velocities, scene.radii, statics,
-            clearance, grid,
+        pose = (obs.pose.x, obs.pose.y, obs.pose.yaw, obs.twist.v, obs.twist.omega)
+        best = choose_primitive(
+            pose, (command.v, command.omega), self._fan, self._evasion_limits, scene.centres,
+            scene.velocities, scene.radii, statics, clearance, grid, self._evasion_scales,
         )  # fmt: skip
-        floor = min(0.0, now)  # inside the (conservative) static band already: do not go deeper
-        if contact[0] == np.inf or still[0] < floor:
-            return command
-        scales = (
-            prm.evasion_horizon, prm.evasion_gap, prm.safety_margin, prm.max_speed,
-            prm.max_yaw_rate,
-        )  # fmt: skip
-        best = best_primitive(targets, contact, moving, still, floor, scales)
         if best == 0:
             return command
-        return self._limit(float(targets[best, 0]), float(targets[best, 1]), obs.twist)
+        return self._limit(float(self._fan[best, 0]), float(self._fan[best, 1]), obs.twist)
 
     def _evasion_statics(
         self, scene: Scene
     ) -> tuple[FloatArray, FloatArray, tuple[float, float, float]]:
-        """Static obstacles for :func:`primitive_gaps`: with a costmap, the unmapped scan points
+        """Static obstacles for :func:`choose_primitive`: with a costmap, the unmapped scan points
         and the map's clearance field; without, all scan points."""
         if self.costmap is None:
             return scene.points, _NO_FIELD, (0.0, 0.0, 1.0)

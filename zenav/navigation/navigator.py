@@ -47,9 +47,8 @@ import numba
 import numpy as np
 import numpy.typing as npt
 
-from zenav.costmap import Costmap, inflate
-from zenav.grid import OCCUPIED, OccupancyGrid
-from zenav.local.apf import mapped_mask
+from zenav.costmap import Costmap, with_obstacles
+from zenav.local.apf import explained_cells, unexplained_points
 from zenav.local.types import (
     LocalCommand,
     LocalPlanner,
@@ -60,7 +59,13 @@ from zenav.local.types import (
 )
 from zenav.navigation.outcome import Event, Outcome
 from zenav.navigation.progress import ProgressMonitor, ProgressParams
-from zenav.navigation.subgoals import Point, SubGoalKind, SubGoalParams, SubGoalQueue
+from zenav.navigation.subgoals import (
+    Point,
+    SubGoalKind,
+    SubGoalParams,
+    SubGoalQueue,
+    polyline_gap,
+)
 from zenav.params import require_non_negative, require_positive
 from zenav.planning.astar import PlanStatus
 from zenav.planning.global_planner import GlobalPlan, GlobalPlannerParams, plan_path
@@ -161,31 +166,44 @@ def _polyline_arc(path: FloatArray) -> FloatArray:
 
 
 @numba.njit(cache=True)
-def polyline_gap(points: FloatArray, path: FloatArray) -> float:
-    """Smallest distance (m) from the points (n, 2) to the polyline ``path`` (a single vertex is
-    a point); inf without points."""
-    best = np.inf
-    for i in range(points.shape[0]):
-        px, py = points[i, 0], points[i, 1]
-        if path.shape[0] == 1:
-            best = min(best, math.hypot(px - path[0, 0], py - path[0, 1]))
-            continue
-        for j in range(path.shape[0] - 1):
-            ax, ay = path[j, 0], path[j, 1]
-            ux, uy = path[j + 1, 0] - ax, path[j + 1, 1] - ay
-            length2 = max(ux * ux + uy * uy, 1e-18)
-            t = min(max(((px - ax) * ux + (py - ay) * uy) / length2, 0.0), 1.0)
-            best = min(best, math.hypot(px - ax - t * ux, py - ay - t * uy))
-    return best
-
-
-@numba.njit(cache=True)
-def _count_within(points: FloatArray, x: float, y: float, radius: float) -> int:
+def _collision(
+    data: npt.NDArray[np.int8],
+    origin: tuple[float, float, float],
+    lethal: int,
+    points: FloatArray,
+    x: float,
+    y: float,
+    radius: float,
+    min_points: int,
+) -> bool:
+    """Whether ``(x, y)`` lies off the grid ``data`` (``origin = (x0, y0, resolution)``) or in a
+    cell at or above ``lethal``, or at least ``min_points`` points lie within ``radius`` of it."""
+    x0, y0, res = origin
+    row, col = math.floor((y - y0) / res), math.floor((x - x0) / res)
+    if not (0 <= row < data.shape[0] and 0 <= col < data.shape[1]) or data[row, col] >= lethal:
+        return True
     count = 0
     for i in range(points.shape[0]):
         if (points[i, 0] - x) ** 2 + (points[i, 1] - y) ** 2 < radius * radius:
             count += 1
-    return count
+    return count >= min_points
+
+
+@numba.njit(cache=True)
+def _off_discs(points: FloatArray, centres: FloatArray, reach: FloatArray) -> FloatArray:
+    """The points (n, 2) farther than ``reach[k]`` from every centre ``k``, in order."""
+    keep = np.ones(points.shape[0], dtype=np.bool_)
+    for k in range(centres.shape[0]):
+        for i in range(points.shape[0]):
+            gap = math.hypot(points[i, 0] - centres[k, 0], points[i, 1] - centres[k, 1])
+            keep[i] = keep[i] and gap > reach[k]
+    out = np.empty((int(keep.sum()), 2))
+    n = 0
+    for i in range(points.shape[0]):
+        if keep[i]:
+            out[n, 0], out[n, 1] = points[i, 0], points[i, 1]
+            n += 1
+    return out
 
 
 @numba.njit(cache=True)
@@ -225,6 +243,26 @@ def _sight_clear(
         if clearance[row, col] <= min(full, radius + t * length):
             return False
     return True
+
+
+@numba.njit(cache=True)
+def _in_sight(
+    clearance: FloatArray,
+    origin: tuple[float, float, float],
+    a: tuple[float, float],
+    b: tuple[float, float],
+    radius: float,
+    full: float,
+    blockers: FloatArray,
+) -> bool:
+    """:func:`_sight_clear` on the grid at ``origin = (x0, y0, resolution)``, with no blocker
+    nearer than ``full`` to the segment ``a -> b``."""
+    x0, y0, res = origin
+    if not _sight_clear(clearance, x0, y0, res, a, b, radius, full):
+        return False
+    if blockers.shape[0] == 0:
+        return True
+    return polyline_gap(blockers, np.array([[a[0], a[1]], [b[0], b[1]]])) >= full
 
 
 def _nearest_free(costmap: Costmap, position: Point, radius: float) -> Point | None:
@@ -279,8 +317,12 @@ class Navigator:
         self.global_params = global_params or GlobalPlannerParams()
         radius = self.params.collision_radius
         self.collision_radius = costmap.params.robot_radius if radius is None else radius
+        tolerance = self.params.static_match_cells * costmap.grid.resolution
+        self._explained = explained_cells(costmap, tolerance)
         self._scan_key: object = None
         self._scan_cache = (np.empty((0, 2)), np.empty((0, 2)))
+        self._standing_key: tuple[object, object] = (None, None)
+        self._standing_cache = _NONE
         self._reset_run(0.0, (0.0, 0.0))
 
     # ----------------------------------------------------------------- run lifecycle
@@ -355,7 +397,11 @@ class Navigator:
         scan_points: npt.ArrayLike | None = None,
         obstacles: Sequence[TrackedObstacle] = (),
     ) -> NavigatorStep:
-        """One cycle: ``scan_points`` are the map-frame lidar hits, ``obstacles`` tracked."""
+        """One cycle: ``scan_points`` are the map-frame lidar hits, ``obstacles`` tracked.
+
+        Until the next scan, callers pass the same ``scan_points`` and ``obstacles`` objects
+        again (unchanged): what depends on them alone is computed once.
+        """
         if self._queue is None and self._outcome is None:
             raise RuntimeError("Navigator.step() before start()")
         if self._outcome is not None:
@@ -411,11 +457,13 @@ class Navigator:
         cell or off the map. One stray return (range noise) is no contact, as in Nav2's
         collision monitor (``min_points``)."""
         grid = self.costmap.grid
-        cell = grid.world_to_cell(*position)
-        if not grid.contains(cell) or grid.data[cell] >= self.costmap.params.lethal_threshold:
-            return True
-        count = _count_within(points, position[0], position[1], self.collision_radius)
-        return count >= self.params.collision_points
+        return bool(
+            _collision(
+                grid.data, (grid.origin[0], grid.origin[1], grid.resolution),
+                self.costmap.params.lethal_threshold, points, position[0], position[1],
+                self.collision_radius, self.params.collision_points,
+            )
+        )  # fmt: skip
 
     def _scan(self, scan_points: npt.ArrayLike | None) -> tuple[FloatArray, FloatArray]:
         """The scan as an (n, 2) array and its points the static map does not explain (new
@@ -425,23 +473,25 @@ class Navigator:
             return np.empty((0, 2)), np.empty((0, 2))
         if scan_points is not self._scan_key:
             points = np.asarray(scan_points, dtype=np.float64).reshape(-1, 2)
-            tolerance = self.params.static_match_cells * self.costmap.grid.resolution
             self._scan_key = scan_points
-            self._scan_cache = (points, points[~mapped_mask(points, self.costmap, tolerance)])
+            self._scan_cache = (points, unexplained_points(points, self._explained, self.costmap))
         return self._scan_cache
 
     def _standing(self, blockers: FloatArray, obstacles: Sequence[TrackedObstacle]) -> FloatArray:
         """The blockers that are not on a moving tracked obstacle (one faster than
         ``moving_speed``): those pass, and the local planner avoids them; the route is replanned
-        only around what stays."""
+        only around what stays. Computed once per scan and set of tracks."""
+        if blockers is self._standing_key[0] and obstacles is self._standing_key[1]:
+            return self._standing_cache  # the same scan and tracks as last cycle
+        self._standing_key = (blockers, obstacles)
+        self._standing_cache = blockers
         moving = [o for o in obstacles if math.hypot(*o.velocity) > self.params.moving_speed]
         if not moving or len(blockers) == 0:
             return blockers
-        keep = np.ones(len(blockers), dtype=bool)
-        for o in moving:
-            reach = o.radius + self.params.block_clearance
-            keep &= np.hypot(blockers[:, 0] - o.position[0], blockers[:, 1] - o.position[1]) > reach
-        return blockers[keep]
+        centres = np.array([o.position for o in moving], dtype=np.float64)
+        reach = np.array([o.radius for o in moving]) + self.params.block_clearance
+        self._standing_cache = _off_discs(blockers, centres, reach)
+        return self._standing_cache
 
     # ----------------------------------------------------------------- sub-goals and stalls
 
@@ -478,15 +528,12 @@ class Navigator:
         blocker."""
         costmap = self._route_costmap
         grid = costmap.grid
-        full = costmap.params.robot_radius
-        clear = _sight_clear(
-            costmap.clearance, grid.origin[0], grid.origin[1], grid.resolution, a, b,
-            self.collision_radius, full,
+        return bool(
+            _in_sight(
+                costmap.clearance, (grid.origin[0], grid.origin[1], grid.resolution), a, b,
+                self.collision_radius, costmap.params.robot_radius, blockers,
+            )
         )  # fmt: skip
-        if not clear or len(blockers) == 0:
-            return bool(clear)
-        gap = polyline_gap(blockers, np.array([a, b]))
-        return gap >= full
 
     def _watch_progress(
         self,
@@ -757,7 +804,7 @@ class Navigator:
         return plan
 
     def _costmap_with(self, blockers: FloatArray, position: Point) -> Costmap:
-        """The static costmap with the blockers' cells set occupied and re-inflated.
+        """The static costmap with the blockers' cells set occupied and re-inflated around them.
 
         Blockers within the robot's inscribed radius (plus a cell) are left out, or the robot's own
         cell would be inscribed and A* would refuse to start.
@@ -775,9 +822,7 @@ class Navigator:
         )
         if not inside.any():
             return self.costmap
-        data = grid.data.copy()
-        data[cells[inside, 0], cells[inside, 1]] = OCCUPIED
-        return inflate(OccupancyGrid(data, grid.resolution, grid.origin), self.costmap.params)
+        return with_obstacles(self.costmap, cells[inside])
 
     def _remaining_route_blocked(self, costmap: Costmap) -> bool:
         """Whether blockers close part of the remaining route that the static map leaves open."""
