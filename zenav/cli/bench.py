@@ -62,10 +62,11 @@ def nav(
     jobs: Annotated[int, typer.Option(min=1, help="worker processes")] = os.cpu_count() or 1,
     as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
 ) -> None:
-    """Run a batch of scenarios and tabulate outcome rates, median time, length and clearance."""
+    """Run a batch of scenarios and tabulate outcome rates, median time, length and clearance;
+    with several planners, the first against each other on the scenarios both reached."""
     from rich.progress import Progress
 
-    from zenav.experiments.navbench import render, run_batch, tabulate
+    from zenav.experiments.navbench import paired, render, render_paired, run_batch, tabulate
     from zenav.sim.scenario import ScenarioError
 
     for path in scenarios:
@@ -79,7 +80,11 @@ def nav(
         except ScenarioError as error:
             fail(str(error))
     table = tabulate(rows)
+    pairs = paired(rows, planners[0].value) if len(set(planners)) > 1 else []
     if as_json:
-        typer.echo(json.dumps({"table": table, "runs": [r.__dict__ for r in rows]}))
+        out = {"table": table, "paired": pairs, "runs": [r.__dict__ for r in rows]}
+        typer.echo(json.dumps(out))
     else:
         typer.echo(render(table))
+        if pairs:
+            typer.echo("\n" + render_paired(pairs))

@@ -90,6 +90,62 @@ def tabulate(rows: Sequence[BatchRow]) -> list[dict[str, Any]]:
     return table
 
 
+def paired(rows: Sequence[BatchRow], reference: str) -> list[dict[str, Any]]:
+    """``reference`` against each other planner on the scenarios both reached, per set: medians
+    of length and time, and of the per-scenario ratio reference / other (below 1: shorter,
+    faster). A planner's own medians cover different scenarios; these compare like with like."""
+    runs = {(row.planner, row.scenario): row for row in rows}
+    others = sorted({row.planner for row in rows} - {reference})
+    table = []
+    for other in others:
+        for kind in ("all", "static", "dynamic"):
+            pairs = [
+                (runs[(reference, row.scenario)].summary, row.summary)
+                for row in rows
+                if row.planner == other
+                and kind in ("all", "dynamic" if row.dynamic else "static")
+                and (reference, row.scenario) in runs
+                and row.summary["outcome"] == Outcome.REACHED
+                and runs[(reference, row.scenario)].summary["outcome"] == Outcome.REACHED
+            ]
+            ratio = {
+                key: _median([a[key] / b[key] for a, b in pairs if b[key] > 0.0])
+                for key in ("path_length_m", "time_s")
+            }
+            table.append(
+                {
+                    "reference": reference,
+                    "other": other,
+                    "set": kind,
+                    "both_reached": len(pairs),
+                    "reference_length_m_median": _median([a["path_length_m"] for a, _ in pairs]),
+                    "other_length_m_median": _median([b["path_length_m"] for _, b in pairs]),
+                    "length_ratio_median": ratio["path_length_m"],
+                    "reference_time_s_median": _median([a["time_s"] for a, _ in pairs]),
+                    "other_time_s_median": _median([b["time_s"] for _, b in pairs]),
+                    "time_ratio_median": ratio["time_s"],
+                }
+            )
+    return table
+
+
+def render_paired(table: Sequence[dict[str, Any]]) -> str:
+    """The :func:`paired` table as markdown."""
+    lines = [
+        "| planner | against | set | both reached | length / m | its length / m | length ratio "
+        "| time / s | its time / s | time ratio |",
+        "|---|---|---|---:|---:|---:|---:|---:|---:|---:|",
+    ]
+    for r in table:
+        lines.append(
+            f"| {r['reference']} | {r['other']} | {r['set']} | {r['both_reached']} "
+            f"| {r['reference_length_m_median']:.2f} | {r['other_length_m_median']:.2f} "
+            f"| {r['length_ratio_median']:.3f} | {r['reference_time_s_median']:.2f} "
+            f"| {r['other_time_s_median']:.2f} | {r['time_ratio_median']:.3f} |"
+        )
+    return "\n".join(lines)
+
+
 def render(table: Sequence[dict[str, Any]]) -> str:
     """The batch table as markdown (rates in %, medians over reached runs)."""
     lines = [

@@ -1,0 +1,52 @@
+"""The batch benchmark's tables: outcome rates, medians, and the paired comparison."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import pytest
+
+from zenav.experiments.navbench import BatchRow, paired, render_paired, tabulate
+
+
+def row(scenario: str, planner: str, outcome: str, length: float, time: float) -> BatchRow:
+    summary: dict[str, Any] = {
+        "outcome": outcome,
+        "path_length_m": length,
+        "time_s": time,
+        "collisions": int(outcome == "collision"),
+        "min_clearance_m": 0.1,
+        "control_step_ms_p50": 0.2,
+    }
+    return BatchRow(scenario, planner, scenario.startswith("dyn"), summary)
+
+
+ROWS = [
+    row("static_a", "hybrid", "reached", 10.0, 20.0),
+    row("static_a", "dwa", "reached", 12.0, 30.0),
+    row("static_b", "hybrid", "reached", 5.0, 10.0),
+    row("static_b", "dwa", "timeout", 1.0, 99.0),  # not reached: left out of the pairs
+    row("dyn_a", "hybrid", "collision", 3.0, 4.0),
+    row("dyn_a", "dwa", "reached", 8.0, 16.0),
+]
+
+
+def test_rates_and_medians_per_planner_and_set() -> None:
+    table = {(r["planner"], r["set"]): r for r in tabulate(ROWS)}
+    assert table[("hybrid", "static")]["reached_rate"] == 1.0
+    assert table[("hybrid", "dynamic")]["collision_rate"] == 1.0
+    assert table[("dwa", "all")]["timeout_rate"] == pytest.approx(1 / 3)
+    assert table[("dwa", "all")]["path_length_m_median"] == 10.0  # over its reached runs
+
+
+def test_paired_compares_only_scenarios_both_reached() -> None:
+    table = {(r["other"], r["set"]): r for r in paired(ROWS, "hybrid")}
+    static = table[("dwa", "static")]
+    assert static["both_reached"] == 1
+    assert static["reference_length_m_median"] == 10.0 and static["other_length_m_median"] == 12.0
+    assert static["length_ratio_median"] == pytest.approx(10.0 / 12.0)
+    assert static["time_ratio_median"] == pytest.approx(20.0 / 30.0)
+    assert table[("dwa", "dynamic")]["both_reached"] == 0
+    assert "| hybrid | dwa | static | 1 | 10.00 | 12.00 | 0.833 |" in render_paired(
+        list(table.values())
+    )
