@@ -7,6 +7,7 @@ import math
 
 import numpy as np
 import pytest
+from observations import observe
 
 from zenav.costmap import Costmap, InflationParams, inflate
 from zenav.grid import OCCUPIED, OccupancyGrid
@@ -23,8 +24,6 @@ from zenav.local.apf import (
 )
 from zenav.local.types import (
     LocalPlanner,
-    Observation,
-    Pose2D,
     TrackedObstacle,
     Twist2D,
 )
@@ -32,28 +31,6 @@ from zenav.local.types import (
 PAPER = {"safety_margin": 0.0, "d_star": math.inf}  # the paper's field, unsaturated
 POINT_ROBOT = ApfParams(robot_radius=0.0, **PAPER)
 BIN = math.radians(1.0)
-
-
-def observe(
-    x: float = 0.0,
-    y: float = 0.0,
-    yaw: float = 0.0,
-    *,
-    goal: tuple[float, float] = (10.0, 0.0),
-    scan: np.ndarray | None = None,
-    twist: Twist2D | None = None,
-    obstacles: tuple[TrackedObstacle, ...] = (),
-    final_goal: bool = True,
-) -> Observation:
-    return Observation(
-        stamp=0.0,
-        pose=Pose2D(x, y, yaw),
-        twist=twist or Twist2D(),
-        scan_points=np.empty((0, 2)) if scan is None else scan,
-        goal=goal,
-        final_goal=final_goal,
-        obstacles=obstacles,
-    )
 
 
 def wall(x: float, y0: float, y1: float, n: int = 41) -> np.ndarray:

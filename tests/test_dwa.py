@@ -6,30 +6,11 @@ import math
 
 import numpy as np
 import pytest
+from observations import observe
 
 from zenav.local.apf import velocity_window
 from zenav.local.dwa import DwaParams, DwaPlanner, contact_distance, thin_points, unicycle_states
-from zenav.local.types import LocalPlanner, Observation, Pose2D, TrackedObstacle, Twist2D
-
-
-def observe(
-    x: float = 0.0,
-    y: float = 0.0,
-    yaw: float = 0.0,
-    *,
-    goal: tuple[float, float] = (5.0, 0.0),
-    scan: np.ndarray | None = None,
-    twist: Twist2D | None = None,
-    obstacles: tuple[TrackedObstacle, ...] = (),
-) -> Observation:
-    return Observation(
-        stamp=0.0,
-        pose=Pose2D(x, y, yaw),
-        twist=twist or Twist2D(),
-        scan_points=np.empty((0, 2)) if scan is None else scan,
-        goal=goal,
-        obstacles=obstacles,
-    )
+from zenav.local.types import LocalPlanner, TrackedObstacle, Twist2D
 
 
 def wall(x: float, y0: float, y1: float, spacing: float = 0.02) -> np.ndarray:
@@ -55,7 +36,7 @@ def step(
 def test_is_a_local_planner() -> None:
     planner: LocalPlanner = DwaPlanner()
     planner.reset()
-    assert isinstance(planner.compute(observe()).cmd_vel, Twist2D)
+    assert isinstance(planner.compute(observe(goal=(5.0, 0.0))).cmd_vel, Twist2D)
 
 
 def test_unicycle_states_by_hand() -> None:
@@ -204,7 +185,7 @@ def test_avoids_the_predicted_position_of_a_moving_obstacle() -> None:
 def test_brakes_when_nothing_is_admissible() -> None:
     angles = np.linspace(-np.pi, np.pi, 360, endpoint=False)
     cage = 0.15 * np.column_stack((np.cos(angles), np.sin(angles)))  # inside the robot radius
-    command = DwaPlanner().compute(observe(scan=cage, twist=Twist2D(0.3, 0.0)))
+    command = DwaPlanner().compute(observe(goal=(5.0, 0.0), scan=cage, twist=Twist2D(0.3, 0.0)))
     assert command.direction == (0.0, 0.0)
     assert command.cmd_vel.v == pytest.approx(0.2)  # 0.3 - max_accel * dt
 

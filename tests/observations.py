@@ -1,0 +1,30 @@
+"""One local-planner observation for the planner tests: a pose, a twist, scan points, a goal."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from zenav.local.types import Observation, Pose2D, TrackedObstacle, Twist2D
+
+
+def observe(
+    x: float = 0.0,
+    y: float = 0.0,
+    yaw: float = 0.0,
+    *,
+    goal: tuple[float, float] = (10.0, 0.0),
+    scan: np.ndarray | None = None,
+    twist: Twist2D | None = None,
+    obstacles: tuple[TrackedObstacle, ...] = (),
+    final_goal: bool = True,
+) -> Observation:
+    """The robot at ``(x, y, yaw)`` seeing map-frame ``scan`` points (none by default)."""
+    return Observation(
+        stamp=0.0,
+        pose=Pose2D(x, y, yaw),
+        twist=twist or Twist2D(),
+        scan_points=np.empty((0, 2)) if scan is None else scan,
+        goal=goal,
+        final_goal=final_goal,
+        obstacles=obstacles,
+    )
