@@ -15,6 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 import numpy.typing as npt
 import pytest
+from scipy.optimize import linear_sum_assignment
 
 from zenav.grid import FREE, OCCUPIED, UNKNOWN, OccupancyGrid
 from zenav.local.types import Pose2D, TrackedObstacle
@@ -32,6 +33,8 @@ from zenav.perception.tracking import (
     Track,
     TrackerParams,
     _gated_assignment,
+    _gated_cost,
+    _gated_matches,
     truth_errors,
 )
 
@@ -359,12 +362,39 @@ def best_matching(dist: FloatArray, gate: float) -> list[tuple[int, int]]:
 
 def test_gated_assignment_is_the_optimal_matching_within_the_gate() -> None:
     rng = np.random.default_rng(3)
-    for _ in range(200):  # one-row cases take the closest-pair path, the others the solver
+    for _ in range(200):  # one-row cases take the closest-pair path, the others may need the solver
         a = rng.random((int(rng.integers(1, 4)), 2))
         b = rng.random((int(rng.integers(1, 4)), 2))
         rows, cols = _gated_assignment(a, b, 0.4)
         dist = np.hypot(*(a[:, None, :] - b[None, :, :]).transpose(2, 0, 1))
         assert sorted(zip(rows.tolist(), cols.tolist(), strict=True)) == best_matching(dist, 0.4)
+
+
+def test_gated_matches_without_the_solver_are_the_solvers() -> None:
+    rng = np.random.default_rng(5)
+    for _ in range(500):  # sparse gates mostly leave no choice, so the solver is mostly skipped
+        a = rng.random((int(rng.integers(0, 5)), 2)) * 3.0
+        b = rng.random((int(rng.integers(0, 5)), 2)) * 3.0
+        cost = _gated_cost(a, b, 0.5)
+        expected = np.full(len(a), -1)
+        if cost.size:
+            rows, cols = linear_sum_assignment(cost)
+            inside = cost[rows, cols] < 1e9
+            expected[rows[inside]] = cols[inside]
+        assert _gated_matches(cost).tolist() == expected.tolist()
+
+
+def test_many_tracks_outgrow_the_initial_table() -> None:
+    blob = np.array([[0.0, 0.0], [0.05, 0.0], [0.1, 0.0]])
+    points = np.concatenate([blob + np.array([2.0 + k, 5.0]) for k in range(40)])
+    tracker = ObstacleTracker(params=TrackerParams(confirm_hits=2))
+    pose = Pose2D(20.0, 0.0, 0.0)
+    assert tracker.update(0.0, points, pose) == ()
+    tracks = tracker.update_tracks(0.1, points, pose)
+    assert [t.id for t in tracks] == list(range(40))
+    assert all(t.hits == 2 and t.misses == 0 for t in tracks)
+    tracks = tracker.update_tracks(0.2, points[: 3 * 30], pose)  # 30 fed, 10 coast
+    assert [(t.hits, t.misses) for t in tracks] == [(3, 0)] * 30 + [(2, 1)] * 10
 
 
 def test_static_filter_tolerance_unknown_and_outside() -> None:

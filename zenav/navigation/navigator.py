@@ -485,8 +485,10 @@ class Navigator:
             return self._standing_cache  # the same scan and tracks as last cycle
         self._standing_key = (blockers, obstacles)
         self._standing_cache = blockers
+        if len(blockers) == 0:
+            return blockers
         moving = [o for o in obstacles if math.hypot(*o.velocity) > self.params.moving_speed]
-        if not moving or len(blockers) == 0:
+        if not moving:
             return blockers
         centres = np.array([o.position for o in moving], dtype=np.float64)
         reach = np.array([o.radius for o in moving]) + self.params.block_clearance
@@ -755,16 +757,15 @@ class Navigator:
         """Move the route index forward to the nearest path vertex within the next stretch."""
         start = self._path_index
         reach = self._arc[start] + self.params.block_lookahead + self.params.subgoals.pass_radius
-        stop = max(int(np.searchsorted(self._arc, reach, side="right")), start + 1)
+        stop = max(int(self._arc.searchsorted(reach, side="right")), start + 1)
         self._path_index = _nearest_vertex(self._path, start, stop, position[0], position[1])
 
     def _route_ahead_blocked(self, blockers: FloatArray) -> bool:
         if len(blockers) == 0:
             return False
         start = self._path_index
-        stop = int(
-            np.searchsorted(self._arc, self._arc[start] + self.params.block_lookahead, side="right")
-        )
+        reach = self._arc[start] + self.params.block_lookahead
+        stop = int(self._arc.searchsorted(reach, side="right"))
         ahead = self._path[start : max(stop, start + 1)]
         return polyline_gap(blockers, ahead) <= self.params.block_clearance
 

@@ -3,10 +3,12 @@
 Section II's dynamic repulsion (Eq. 19) needs each obstacle's velocity v_obs, which a real robot
 is not told. :class:`ObstacleTracker` estimates it: each scan's unexplained points are clustered
 into circles (:mod:`zenav.perception.clustering`), the circles are associated to tracks by a gated
-optimal assignment (Hungarian, on centre distance), and each track runs a constant-velocity Kalman
-filter (state x, y, vx, vy; white-noise acceleration). A track is reported once it has
-``confirm_hits`` hits and deleted after ``max_misses`` consecutive misses. Time comes only from
-scan stamps.
+optimal assignment (on centre distance; the Hungarian solver runs only when the gate leaves a
+choice), and each track runs a constant-velocity Kalman filter (state x, y, vx, vy; white-noise
+acceleration). A track is reported once it has ``confirm_hits`` hits and deleted after
+``max_misses`` consecutive misses. Time comes only from scan stamps. The tracks live in
+fixed-capacity arrays that one compiled kernel updates per scan (predict, gate, correct, prune,
+spawn; the solver, when needed, runs halfway), so a scan costs little beyond its clustering.
 
 Known limits: two obstacles closer than the link distance form one cluster (one track is fed,
 the other coasts); after a long gap between scans, tracks may fail the gate and be re-born.
@@ -14,6 +16,8 @@ the other coasts); after a long gap between scans, tracks may fail the gate and 
 
 from __future__ import annotations
 
+import dataclasses
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
@@ -34,9 +38,17 @@ from zenav.perception.clustering import (
 
 FloatArray = npt.NDArray[np.float64]
 IntArray = npt.NDArray[np.int64]
+BoolArray = npt.NDArray[np.bool_]
+TableArrays = tuple[FloatArray, FloatArray, IntArray, IntArray, IntArray, FloatArray, BoolArray]
+"""A track table's arrays (:class:`_TrackTable`): x, P, ids, hits, misses, radius, confirmed."""
+UpdateSettings = tuple[float, float, float, int, int]
+"""Measurement variance, a new track's velocity variance, radius smoothing, confirm hits and
+max misses (:class:`TrackerParams`)."""
 
 _INFEASIBLE = 1e9
 """Assignment cost of a pair outside the gate (finite, so the solver always succeeds)."""
+_INITIAL_CAPACITY = 16
+"""Tracks the table has room for before its first growth."""
 
 
 class StampError(ValueError):
@@ -102,6 +114,51 @@ class Track:
         return TrackedObstacle(position=self.position, velocity=self.velocity, radius=self.radius)
 
 
+@dataclass
+class _TrackTable:
+    """Every track's filter state in fixed-capacity arrays: the first ``count`` rows are the live
+    tracks, in id order. Preallocated so that an update rewrites rows instead of reallocating."""
+
+    x: FloatArray  # (capacity, 4): x, y, vx, vy
+    P: FloatArray  # (capacity, 4, 4): the state covariance
+    ids: IntArray
+    hits: IntArray
+    misses: IntArray
+    radius: FloatArray
+    confirmed: BoolArray
+    count: int = 0
+
+    @classmethod
+    def empty(cls, capacity: int) -> _TrackTable:
+        """A table with room for ``capacity`` tracks and none live."""
+        return cls(
+            x=np.zeros((capacity, 4)),
+            P=np.zeros((capacity, 4, 4)),
+            ids=np.zeros(capacity, dtype=np.int64),
+            hits=np.zeros(capacity, dtype=np.int64),
+            misses=np.zeros(capacity, dtype=np.int64),
+            radius=np.zeros(capacity),
+            confirmed=np.zeros(capacity, dtype=np.bool_),
+        )
+
+    @property
+    def arrays(self) -> TableArrays:
+        """The arrays, in the order the kernels take them."""
+        return self.x, self.P, self.ids, self.hits, self.misses, self.radius, self.confirmed
+
+    def reserve(self, size: int) -> None:
+        """Grow the arrays (at least doubling them) until ``size`` tracks fit."""
+        capacity = self.ids.size
+        if size <= capacity:
+            return
+        grown = _TrackTable.empty(max(size, 2 * capacity))
+        for f in dataclasses.fields(self):
+            old = getattr(self, f.name)
+            if isinstance(old, np.ndarray):
+                getattr(grown, f.name)[:capacity] = old
+                setattr(self, f.name, getattr(grown, f.name))
+
+
 class ObstacleTracker:
     """Multi-target tracker of moving obstacles in map-frame lidar points (Section II).
 
@@ -127,30 +184,25 @@ class ObstacleTracker:
         """Forget every track and the last stamp; ids start again from 0."""
         self._stamp: float | None = None
         self._next_id = 0
-        self._x: FloatArray = np.zeros((0, 4))
-        self._P: FloatArray = np.zeros((0, 4, 4))
-        self._ids: IntArray = np.zeros(0, dtype=np.int64)
-        self._hits: IntArray = np.zeros(0, dtype=np.int64)
-        self._misses: IntArray = np.zeros(0, dtype=np.int64)
-        self._radius: FloatArray = np.zeros(0)
-        self._confirmed = np.zeros(0, dtype=np.bool_)
+        self._table = _TrackTable.empty(_INITIAL_CAPACITY)
         self.last_clusters: ScanClusters | None = None
         """The clusters of the latest scan (for visualisation and diagnostics)."""
 
     @property
     def tracks(self) -> tuple[Track, ...]:
         """Every live track, tentative ones included, in id order."""
+        t = self._table
         return tuple(
             Track(
-                id=int(self._ids[i]),
-                position=(float(self._x[i, 0]), float(self._x[i, 1])),
-                velocity=(float(self._x[i, 2]), float(self._x[i, 3])),
-                radius=float(self._radius[i]),
-                hits=int(self._hits[i]),
-                misses=int(self._misses[i]),
-                confirmed=bool(self._confirmed[i]),
+                id=int(t.ids[i]),
+                position=(float(t.x[i, 0]), float(t.x[i, 1])),
+                velocity=(float(t.x[i, 2]), float(t.x[i, 3])),
+                radius=float(t.radius[i]),
+                hits=int(t.hits[i]),
+                misses=int(t.misses[i]),
+                confirmed=bool(t.confirmed[i]),
             )
-            for i in range(self._ids.size)
+            for i in range(t.count)
         )
 
     def update(
@@ -161,14 +213,14 @@ class ObstacleTracker:
         Raises :class:`StampError` unless ``stamp`` is finite and later than the previous scan's.
         """
         self._update(stamp, points, robot_pose)
-        x, radius = self._x, self._radius
+        t = self._table
+        n = t.count
         return tuple(
-            TrackedObstacle(
-                position=(float(x[i, 0]), float(x[i, 1])),
-                velocity=(float(x[i, 2]), float(x[i, 3])),
-                radius=float(radius[i]),
+            TrackedObstacle(position=(s[0], s[1]), velocity=(s[2], s[3]), radius=r)
+            for s, r, confirmed in zip(
+                t.x[:n].tolist(), t.radius[:n].tolist(), t.confirmed[:n].tolist(), strict=True
             )
-            for i in np.flatnonzero(self._confirmed)
+            if confirmed
         )
 
     def update_tracks(
@@ -179,74 +231,88 @@ class ObstacleTracker:
         return tuple(t for t in self.tracks if t.confirmed)
 
     def _update(self, stamp: float, points: npt.ArrayLike, robot_pose: Pose2D) -> None:
-        """One scan: predict, detect, associate, correct, prune and spawn."""
-        if not np.isfinite(stamp) or (self._stamp is not None and not stamp > self._stamp):
+        """One scan: detect, then predict, associate, correct, prune and spawn in one kernel.
+
+        The tracks change only once the scan has been clustered, so a failing scan leaves them
+        (and the last stamp) as they were.
+        """
+        if not math.isfinite(stamp) or (self._stamp is not None and not stamp > self._stamp):
             raise StampError(f"scan stamp {stamp} does not follow the previous one {self._stamp}")
-        if self._stamp is not None and self._ids.size:
-            self._predict(stamp - self._stamp)
-        self._stamp = stamp
-        sensor = (robot_pose.x, robot_pose.y)
-        clusters = detect_obstacles(points, sensor, self.params.clustering, self.static_filter)
+        p = self.params
+        clusters = detect_obstacles(
+            points, (robot_pose.x, robot_pose.y), p.clustering, self.static_filter
+        )
         self.last_clusters = clusters
-        if self._ids.size == 0 and len(clusters) == 0:
-            return
-        p = self.params
-        rows, cols = _gated_assignment(self._x, clusters.centres, p.gate_distance)
-        _record_hits(
-            self._x, self._P, self._radius, self._hits, self._misses, rows,
-            clusters.centres[cols], clusters.radii[cols], p.measurement_std**2, p.radius_smoothing,
+        t = self._table
+        t.reserve(t.count + len(clusters))
+        dt = 0.0 if self._stamp is None else stamp - self._stamp
+        centres, radii = clusters.centres, clusters.radii
+        update = (
+            p.measurement_std**2, p.initial_velocity_std**2, p.radius_smoothing, p.confirm_hits,
+            p.max_misses,
         )  # fmt: skip
-        self._prune()
-        if cols.size < len(clusters):
-            unmatched = np.ones(len(clusters), dtype=np.bool_)
-            unmatched[cols] = False
-            self._spawn(clusters.centres[unmatched], clusters.radii[unmatched])
-        self._confirmed |= self._hits >= self.params.confirm_hits
-
-    def _predict(self, dt: float) -> None:
-        """Constant-velocity prediction of every track over ``dt`` seconds."""
-        _cv_predict(self._x, self._P, dt, self.params.accel_std**2)
-
-    def _prune(self) -> None:
-        """Delete tentative tracks that missed and confirmed ones past ``max_misses``."""
-        keep = self._misses <= np.where(self._confirmed, self.params.max_misses, 0)
-        if keep.all():
-            return
-        self._x, self._P, self._ids = self._x[keep], self._P[keep], self._ids[keep]
-        self._hits, self._misses = self._hits[keep], self._misses[keep]
-        self._radius, self._confirmed = self._radius[keep], self._confirmed[keep]
-
-    def _spawn(self, centres: FloatArray, radii: FloatArray) -> None:
-        """Start a tentative track, at rest with a wide velocity prior, per unmatched cluster."""
-        n = centres.shape[0]
-        if n == 0:
-            return
-        p = self.params
-        x = np.column_stack((centres, np.zeros((n, 2))))
-        P0 = np.diag([p.measurement_std**2] * 2 + [p.initial_velocity_std**2] * 2)
-        ids = self._next_id + np.arange(n, dtype=np.int64)
-        self._next_id += n
-        self._x = np.concatenate((self._x, x))
-        self._P = np.concatenate((self._P, np.broadcast_to(P0, (n, 4, 4))))
-        self._ids = np.concatenate((self._ids, ids))
-        self._hits = np.concatenate((self._hits, np.ones(n, dtype=np.int64)))
-        self._misses = np.concatenate((self._misses, np.zeros(n, dtype=np.int64)))
-        self._radius = np.concatenate((self._radius, radii))
-        self._confirmed = np.concatenate((self._confirmed, np.zeros(n, dtype=np.bool_)))
+        arrays = t.arrays
+        count, next_id, cost = _track_scan(
+            arrays, t.count, self._next_id, dt, p.accel_std**2, p.gate_distance, centres, radii,
+            update,
+        )  # fmt: skip
+        if count < 0:  # the gate leaves a choice: solve the assignment, then finish the update
+            matches = _gated_matches(cost)
+            count, next_id = _correct_prune_spawn(
+                arrays, t.count, self._next_id, matches, centres, radii, update
+            )
+        self._stamp, t.count, self._next_id = stamp, count, next_id
 
 
 def _gated_assignment(a: FloatArray, b: FloatArray, gate: float) -> tuple[IntArray, IntArray]:
     """Rows of ``a`` and of ``b`` (positions in their first two columns) paired by the optimal
-    assignment on centre distance, pairs farther than ``gate`` left out.
+    assignment on centre distance, pairs farther than ``gate`` left out (:func:`_gated_matches`)."""
+    match = _gated_matches(_gated_cost(a, b, gate))
+    rows = np.flatnonzero(match >= 0)
+    return rows, match[rows]
 
-    With one row on either side the optimum is the closest pair, found without the solver.
+
+def _gated_matches(cost: FloatArray) -> IntArray:
+    """Each row's column in the optimal assignment of the gated ``cost`` (:func:`_gated_cost`),
+    -1 for a row left unpaired or paired only beyond the gate.
+
+    The solver runs only when the gate leaves a choice (:func:`_forced_matches`).
     """
-    cost = _gated_cost(a, b, gate)
-    if min(cost.shape) <= 1:
-        return _closest_pair(cost)
-    rows, cols = linear_sum_assignment(cost)
-    inside = cost[rows, cols] < _INFEASIBLE
-    return rows[inside].astype(np.int64), cols[inside].astype(np.int64)
+    match, forced = _forced_matches(cost)
+    if not forced:
+        rows, cols = linear_sum_assignment(cost)
+        inside = cost[rows, cols] < _INFEASIBLE
+        match[rows[inside]] = cols[inside]
+    return match
+
+
+@numba.njit(cache=True)
+def _forced_matches(cost: FloatArray) -> tuple[IntArray, bool]:
+    """The gated assignment of ``cost`` where it needs no solver, and whether it did not.
+
+    With one row or one column, the optimum is the least feasible entry (the first of equals).
+    Otherwise, when no row and no column has two entries within the gate, the optimum pairs
+    every feasible entry: any other assignment pays ``_INFEASIBLE`` at least once more. Else the
+    rows are all -1 and the flag is false.
+    """
+    rows, cols = cost.shape
+    match = np.full(rows, -1, dtype=np.int64)
+    if rows <= 1 or cols <= 1:
+        if cost.size:
+            k = np.argmin(cost.ravel())
+            if cost.ravel()[k] < _INFEASIBLE:
+                match[k // cols] = k % cols
+        return match, True
+    taken = np.zeros(cols, dtype=np.bool_)
+    for i in range(rows):
+        for j in range(cols):
+            if cost[i, j] < _INFEASIBLE:
+                if match[i] >= 0 or taken[j]:
+                    match[:] = -1
+                    return match, False
+                match[i] = j
+                taken[j] = True
+    return match, True
 
 
 @numba.njit(cache=True)
@@ -261,16 +327,32 @@ def _gated_cost(a: FloatArray, b: FloatArray, gate: float) -> FloatArray:
 
 
 @numba.njit(cache=True)
-def _closest_pair(cost: FloatArray) -> tuple[IntArray, IntArray]:
-    """The optimal assignment of a one-row or one-column ``cost``: its least feasible entry."""
-    rows, cols = np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64)
-    if cost.size == 0:
-        return rows, cols
-    k = np.argmin(cost.ravel())
-    if cost.ravel()[k] >= _INFEASIBLE:
-        return rows, cols
-    n = cost.shape[1]
-    return np.array([k // n], dtype=np.int64), np.array([k % n], dtype=np.int64)
+def _track_scan(
+    arrays: TableArrays,
+    n: int,
+    next_id: int,
+    dt: float,
+    accel_var: float,
+    gate: float,
+    centres: FloatArray,
+    radii: FloatArray,
+    update: UpdateSettings,
+) -> tuple[int, int, FloatArray]:
+    """One scan's tracking in place on the first ``n`` tracks of ``arrays``: predict over ``dt``,
+    gate against the clusters (``centres``, ``radii``), then :func:`_correct_prune_spawn`.
+
+    Returns the new track count, the next id and the gated cost. When the gate leaves a choice
+    (:func:`_forced_matches`) only the prediction is done and the count is -1: the caller solves
+    the assignment of the cost and runs :func:`_correct_prune_spawn` itself.
+    """
+    x, P = arrays[0], arrays[1]
+    _cv_predict(x[:n], P[:n], dt, accel_var)
+    cost = _gated_cost(x[:n], centres, gate)
+    match, forced = _forced_matches(cost)
+    if not forced:
+        return -1, next_id, cost
+    count, next_id = _correct_prune_spawn(arrays, n, next_id, match, centres, radii, update)
+    return count, next_id, cost
 
 
 @numba.njit(cache=True)
@@ -296,53 +378,78 @@ def _cv_predict(x: FloatArray, P: FloatArray, dt: float, accel_var: float) -> No
 
 
 @numba.njit(cache=True)
-def _record_hits(
-    x: FloatArray,
-    P: FloatArray,
-    radius: FloatArray,
-    hits: IntArray,
-    misses: IntArray,
-    rows: IntArray,
+def _correct_prune_spawn(
+    arrays: TableArrays,
+    n: int,
+    next_id: int,
+    match: IntArray,
     centres: FloatArray,
     radii: FloatArray,
-    meas_var: float,
-    alpha: float,
-) -> None:
-    """In place: tracks ``rows`` get their measurement (Kalman update, running radius with weight
-    ``alpha``, one more hit, misses reset); every other track one more miss."""
-    _cv_correct(x, P, rows, centres, meas_var)
-    for t in range(misses.size):
+    update: UpdateSettings,
+) -> tuple[int, int]:
+    """In place on ``arrays``, whose first ``n`` tracks are ``match``ed to the clusters
+    (``centres``, ``radii``); returns the new track count and next id.
+
+    A matched track gets its cluster (Kalman update, running radius, one more hit, misses reset),
+    the others one more miss. Tentative tracks that missed and confirmed ones past their miss
+    limit are deleted (the rest keep their order); each unmatched cluster then starts a tentative
+    track at rest, and tracks with enough hits are confirmed (``update`` holds the settings). The
+    arrays must have room for the spawned tracks.
+    """
+    x, P, ids, hits, misses, radius, confirmed = arrays
+    meas_var, velocity_var, alpha, confirm_hits, max_misses = update
+    taken = np.zeros(centres.shape[0], dtype=np.bool_)
+    for t in range(n):
         misses[t] += 1
-    for k in range(rows.size):
-        t = rows[k]
-        radius[t] += alpha * (radii[k] - radius[t])
-        hits[t] += 1
-        misses[t] = 0
+        c = match[t]
+        if c >= 0:
+            _cv_correct(x[t], P[t], centres[c, 0], centres[c, 1], meas_var)
+            radius[t] += alpha * (radii[c] - radius[t])
+            hits[t] += 1
+            misses[t] = 0
+            taken[c] = True
+    kept = 0
+    for t in range(n):
+        if misses[t] <= (max_misses if confirmed[t] else 0):
+            x[kept], P[kept], ids[kept] = x[t], P[t], ids[t]
+            hits[kept], misses[kept] = hits[t], misses[t]
+            radius[kept], confirmed[kept] = radius[t], confirmed[t]
+            kept += 1
+    for c in range(centres.shape[0]):
+        if not taken[c]:
+            x[kept, :2], x[kept, 2:] = centres[c], 0.0
+            P[kept] = 0.0
+            for i in range(4):
+                P[kept, i, i] = meas_var if i < 2 else velocity_var
+            ids[kept], hits[kept], misses[kept] = next_id, 1, 0
+            radius[kept], confirmed[kept] = radii[c], False
+            next_id += 1
+            kept += 1
+    for t in range(kept):
+        confirmed[t] = confirmed[t] or hits[t] >= confirm_hits
+    return kept, next_id
 
 
 @numba.njit(cache=True)
-def _cv_correct(
-    x: FloatArray, P: FloatArray, rows: IntArray, z: FloatArray, meas_var: float
-) -> None:
-    """In place: Kalman update of states ``rows`` with position measurements ``z`` (H = [I 0])."""
-    for k in range(rows.size):
-        t = rows[k]
-        a, b = P[t, 0, 0] + meas_var, P[t, 0, 1]
-        c, d = P[t, 1, 0], P[t, 1, 1] + meas_var
-        det = a * d - b * c
-        gain = np.empty((4, 2))
-        for i in range(4):
-            gain[i, 0] = (P[t, i, 0] * d - P[t, i, 1] * c) / det
-            gain[i, 1] = (P[t, i, 1] * a - P[t, i, 0] * b) / det
-        e0, e1 = z[k, 0] - x[t, 0], z[k, 1] - x[t, 1]
-        top = P[t, :2, :].copy()
-        for i in range(4):
-            x[t, i] += gain[i, 0] * e0 + gain[i, 1] * e1
-            for j in range(4):
-                P[t, i, j] -= gain[i, 0] * top[0, j] + gain[i, 1] * top[1, j]
-        for i in range(4):
-            for j in range(i):
-                P[t, i, j] = P[t, j, i] = 0.5 * (P[t, i, j] + P[t, j, i])
+def _cv_correct(x: FloatArray, P: FloatArray, zx: float, zy: float, meas_var: float) -> None:
+    """In place: Kalman update of one state ``x`` (4,) and covariance ``P`` (4, 4) with the
+    position measurement ``(zx, zy)`` (H = [I 0])."""
+    a, b = P[0, 0] + meas_var, P[0, 1]
+    c, d = P[1, 0], P[1, 1] + meas_var
+    det = a * d - b * c
+    gain = np.empty((4, 2))
+    for i in range(4):
+        gain[i, 0] = (P[i, 0] * d - P[i, 1] * c) / det
+        gain[i, 1] = (P[i, 1] * a - P[i, 0] * b) / det
+    e0, e1 = zx - x[0], zy - x[1]
+    top = P[:2, :].copy()
+    for i in range(4):
+        x[i] += gain[i, 0] * e0 + gain[i, 1] * e1
+        for j in range(4):
+            P[i, j] -= gain[i, 0] * top[0, j] + gain[i, 1] * top[1, j]
+    for i in range(4):
+        for j in range(i):
+            P[i, j] = P[j, i] = 0.5 * (P[i, j] + P[j, i])
 
 
 def truth_errors(
