@@ -161,10 +161,11 @@ def run(
     pose_at: Callable[[float], Pose2D],
     duration: float,
     seed: int = 0,
+    params: TrackerParams | None = None,
 ) -> Run:
     """Track ``movers`` for ``duration`` seconds of 10 Hz scans taken from ``pose_at(t)``."""
     rng = np.random.default_rng(seed)
-    tracker = ObstacleTracker(room_grid())
+    tracker = ObstacleTracker(room_grid(), params)
     steps = round(duration / DT)
     tracks: list[tuple[Track, ...]] = []
     pos_err = np.full((steps, len(movers)), np.nan)
@@ -274,6 +275,15 @@ def test_bad_params_are_rejected(bad: dict[str, float]) -> None:
         TrackerParams(**bad)  # type: ignore[arg-type]
 
 
+@pytest.mark.parametrize(
+    "bad",
+    [{"link_distance": 0.0}, {"min_points": 0}, {"group_extent": -1.0}, {"piece_length": 0.0}],
+)
+def test_bad_cluster_params_are_rejected(bad: dict[str, float]) -> None:
+    with pytest.raises(ValueError):
+        ClusterParams(**bad)  # type: ignore[arg-type]
+
+
 def test_reset_restarts_ids() -> None:
     rng = np.random.default_rng(0)
     tracker = ObstacleTracker(room_grid(), TrackerParams(confirm_hits=1))
@@ -335,6 +345,40 @@ def test_small_and_wall_sized_clusters_are_dropped() -> None:
     clusters = cluster_points(np.concatenate((pair, wall)), (0.0, 0.0), ClusterParams())
     assert len(clusters) == 0
     assert np.all(clusters.labels == -1)
+
+
+def test_a_group_is_cut_into_one_circle_per_member() -> None:
+    """Three touching discs near the sensor fit one circle wider than ``max_radius``: cut along
+    the outline, each member gets its own circle (a whole group is not dropped as a wall)."""
+    th = np.linspace(-np.pi, np.pi, BEAMS, endpoint=False)
+    dirs = np.column_stack((np.cos(th), np.sin(th)))
+    members = np.array([[1.0, -0.5], [1.0, 0.0], [1.0, 0.5]])
+    ranges = np.min([ray_circle(np.zeros(2), dirs, c, 0.28) for c in members], axis=0)
+    seen = np.isfinite(ranges)
+    points = dirs[seen] * ranges[seen, None]
+    assert len(cluster_points(points, (0.0, 0.0), ClusterParams(group_extent=0.0))) == 0
+    clusters = cluster_points(points, (0.0, 0.0), ClusterParams())
+    assert len(clusters) == 3
+    nearest = np.hypot(*(clusters.centres[:, None] - members[None]).transpose(2, 0, 1)).min(axis=1)
+    assert np.all(nearest < 0.1)
+    assert np.all(np.abs(clusters.radii - 0.28) < 0.06)
+
+
+def test_a_group_walking_at_the_robot_stays_tracked() -> None:
+    """A group of three walking shoulder to shoulder at the robot: once near, single linkage
+    chains them into one cluster too wide for a person; cut into pieces, every member is tracked
+    with its velocity. Left whole (``group_extent`` 0), the tracker loses the group."""
+    movers = tuple(
+        Mover(0.28, linear((14.0, 10.0 + dy), (10.9, 10.0 + dy), SPEED)) for dy in (-0.5, 0.0, 0.5)
+    )
+    near = slice(round(5.0 / DT), round(6.0 / DT))  # the last second: 1.0-1.5 m from the robot
+    cut = run(movers, fixed_pose, duration=6.0)
+    assert np.all(np.isfinite(cut.vel_err[near]))
+    assert np.median(cut.vel_err[near]) < 0.1
+    whole = run(
+        movers, fixed_pose, 6.0, params=TrackerParams(clustering=ClusterParams(group_extent=0.0))
+    )
+    assert all(len(tracks) == 0 for tracks in whole.tracks[near])
 
 
 @pytest.mark.parametrize("tolerance", [0.0, 1.0, 1.5, 2.0, 2.3])

@@ -3,13 +3,15 @@
 The dynamic potential field of Section II needs obstacle positions and velocities, which a real
 robot must estimate from successive scans. This module is the per-scan half: it selects the scan
 points that no occupied cell of the static map explains, groups them by Euclidean single linkage
-and fits each group a circle as seen from the sensor (centre, radius). The tracker
+and fits each group a circle as seen from the sensor (centre, radius); a cluster too wide for
+one obstacle but small enough to be a group of them is cut into one circle per member. The tracker
 (:mod:`zenav.perception.tracking`) associates those circles over time. The per-point loops are
 small numba kernels: a 720-beam scan costs tens of microseconds.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numba
@@ -17,6 +19,7 @@ import numpy as np
 import numpy.typing as npt
 
 from zenav.grid import OccupancyGrid
+from zenav.params import require_non_negative, require_positive
 
 FloatArray = npt.NDArray[np.float64]
 IntArray = npt.NDArray[np.int64]
@@ -92,12 +95,26 @@ class ClusterParams:
 
     ``link_distance`` (m): two points closer than this belong to the same cluster (single linkage).
     ``min_points``: smaller clusters are dropped as noise.
-    ``max_radius`` (m): clusters fitted a larger circle are dropped (unmapped walls, furniture).
+    ``max_radius`` (m): clusters fitted a larger circle are dropped (unmapped walls, furniture),
+    unless they are a *group*:
+    ``group_extent`` (m): a cluster fitted a circle larger than ``max_radius`` whose points span at
+    most this much (bounding-box diagonal) is a group of obstacles walking close together, which
+    single linkage chains into one; it is cut into equal pieces no longer than ``piece_length``
+    (m) along its outline (points in beam order), and each piece gets its own circle. Dropping
+    it would leave the tracker blind to a group walking at the robot. 0 drops every large cluster.
     """
 
     link_distance: float = 0.3
     min_points: int = 3
     max_radius: float = 1.0
+    group_extent: float = 2.5
+    piece_length: float = 0.6
+
+    def __post_init__(self) -> None:
+        require_positive(self, "link_distance", "max_radius", "piece_length")
+        require_non_negative(self, "group_extent")
+        if self.min_points < 1:
+            raise ValueError(f"ClusterParams.min_points must be >= 1, got {self.min_points}")
 
 
 @dataclass(frozen=True, eq=False)
@@ -265,6 +282,63 @@ def _fit_circles(
 
 
 @numba.njit(cache=True)
+def _split_groups(
+    points: FloatArray,
+    labels: IntArray,
+    radii: FloatArray,
+    max_radius: float,
+    group_extent: float,
+    piece_length: float,
+) -> tuple[IntArray, bool]:
+    """Labels with each group (see :class:`ClusterParams`) cut into pieces in beam order,
+    renumbered by first point; and whether any cluster was cut."""
+    k = radii.size
+    lo, hi = np.full((k, 2), np.inf), np.full((k, 2), -np.inf)
+    for i in range(labels.size):
+        for c in range(2):
+            lo[labels[i], c] = min(lo[labels[i], c], points[i, c])
+            hi[labels[i], c] = max(hi[labels[i], c], points[i, c])
+    group = np.zeros(k, dtype=np.bool_)
+    for c in range(k):
+        span = math.hypot(hi[c, 0] - lo[c, 0], hi[c, 1] - lo[c, 1])
+        group[c] = radii[c] > max_radius and span <= group_extent
+    if not group.any():
+        return labels, False
+    along = np.zeros(labels.size)  # path length along the group's points, in beam order
+    total = np.zeros(k)
+    last = np.full(k, -1, dtype=np.int64)
+    for i in range(labels.size):
+        c = labels[i]
+        if group[c]:
+            if last[c] >= 0:
+                total[c] += math.hypot(
+                    points[i, 0] - points[last[c], 0], points[i, 1] - points[last[c], 1]
+                )
+            along[i], last[c] = total[c], i
+    first = np.zeros(k, dtype=np.int64)  # a group's pieces are numbered from k up
+    fresh = k
+    for c in range(k):
+        if group[c]:
+            first[c] = fresh
+            fresh += max(math.ceil(total[c] / piece_length), 1)
+    raw = labels.copy()
+    for i in range(labels.size):
+        c = labels[i]
+        if group[c]:
+            pieces = max(math.ceil(total[c] / piece_length), 1)
+            raw[i] = first[c] + min(int(along[i] / total[c] * pieces), pieces - 1)
+    order = np.full(fresh, -1, dtype=np.int64)
+    out = np.empty(labels.size, dtype=np.int64)
+    count = 0
+    for i in range(labels.size):
+        if order[raw[i]] < 0:
+            order[raw[i]] = count
+            count += 1
+        out[i] = order[raw[i]]
+    return out, True
+
+
+@numba.njit(cache=True)
 def _clusters(
     points: FloatArray,
     sx: float,
@@ -272,10 +346,16 @@ def _clusters(
     link2: float,
     min_points: int,
     max_radius: float,
+    group_extent: float,
+    piece_length: float,
 ) -> tuple[FloatArray, FloatArray, FloatArray, IntArray, IntArray]:
-    """Link, fit and filter in one kernel: the kept clusters' arrays and each point's label."""
+    """Link, fit, cut groups and filter in one kernel: the kept clusters' arrays and each point's
+    label."""
     labels = _link_labels(points, link2)
     counts, centroids, centres, radii = _fit_circles(points, labels, sx, sy)
+    labels, cut = _split_groups(points, labels, radii, max_radius, group_extent, piece_length)
+    if cut:
+        counts, centroids, centres, radii = _fit_circles(points, labels, sx, sy)
     new_index = np.full(counts.size, -1, dtype=np.int64)
     kept = 0
     for c in range(counts.size):
@@ -300,13 +380,15 @@ def _unexplained_clusters(
     link2: float,
     min_points: int,
     max_radius: float,
+    group_extent: float,
+    piece_length: float,
 ) -> tuple[FloatArray, FloatArray, FloatArray, IntArray, IntArray]:
     """:func:`_clusters` of the points not ``near_static`` (static points are labelled -1)."""
     dynamic = _unexplained(points, near_static, x0, y0, res)
     labels = np.full(points.shape[0], -1, dtype=np.int64)
     index = np.flatnonzero(dynamic)
     centroids, centres, radii, counts, sub = _clusters(
-        points[index], sx, sy, link2, min_points, max_radius
+        points[index], sx, sy, link2, min_points, max_radius, group_extent, piece_length
     )
     labels[index] = sub
     return centroids, centres, radii, counts, labels
@@ -325,6 +407,8 @@ def cluster_points(
             params.link_distance * params.link_distance,
             params.min_points,
             params.max_radius,
+            params.group_extent,
+            params.piece_length,
         )
     )
 
@@ -355,5 +439,7 @@ def detect_obstacles(
             params.link_distance * params.link_distance,
             params.min_points,
             params.max_radius,
+            params.group_extent,
+            params.piece_length,
         )
     )

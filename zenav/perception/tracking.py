@@ -11,7 +11,8 @@ fixed-capacity arrays that one compiled kernel updates per scan (predict, gate, 
 spawn; the solver, when needed, runs halfway), so a scan costs little beyond its clustering.
 
 Known limits: two obstacles closer than the link distance form one cluster (one track is fed,
-the other coasts); after a long gap between scans, tracks may fail the gate and be re-born.
+the other coasts) unless together they are too wide for one (a group, cut into pieces by the
+clustering); after a long gap between scans, tracks may fail the gate and be re-born.
 """
 
 from __future__ import annotations
@@ -63,7 +64,7 @@ class TrackerParams:
     |---|---|---|
     | static_tolerance_cells | 2.0 | a point within this many cells of an occupied cell is static |
     | occupied_threshold | 65 | occupancy (%) at which a map cell counts as occupied |
-    | clustering | ClusterParams() | link distance 0.3 m, >= 3 points, radius <= 1 m |
+    | clustering | ClusterParams() | link distance 0.3 m, >= 3 points, radius <= 1 m, groups cut |
     | gate_distance | 0.5 m | largest predicted-to-measured centre distance for an association |
     | accel_std | 1.0 m/s^2 | process noise: std of the unmodelled acceleration |
     | measurement_std | 0.05 m | std of a measured circle centre |
@@ -163,8 +164,9 @@ class ObstacleTracker:
     """Multi-target tracker of moving obstacles in map-frame lidar points (Section II).
 
     ``grid`` is the static map whose explained points are ignored; without one every point is
-    clustered (clusters larger than ``clustering.max_radius`` are still dropped). The sensor is
-    assumed at the robot pose's position. Deterministic: same inputs, same tracks and ids.
+    clustered (clusters larger than ``clustering.max_radius`` that are not a group of obstacles
+    are still dropped). The sensor is assumed at the robot pose's position. Deterministic: same
+    inputs, same tracks and ids.
     """
 
     def __init__(
