@@ -23,6 +23,9 @@ from zenav.params import require_non_negative, require_positive
 
 FloatArray = npt.NDArray[np.float64]
 IntArray = npt.NDArray[np.int64]
+ClusterSettings = tuple[float, int, float, float, float]
+""":class:`ClusterParams` as the kernels take them: squared link distance, min points, max
+radius, group extent, piece length."""
 
 MAX_HALF_ANGLE = float(np.deg2rad(80.0))
 """Cap on a cluster's angular half-width: beyond it the sensor is (nearly) inside the circle."""
@@ -115,6 +118,14 @@ class ClusterParams:
         require_non_negative(self, "group_extent")
         if self.min_points < 1:
             raise ValueError(f"ClusterParams.min_points must be >= 1, got {self.min_points}")
+
+    @property
+    def settings(self) -> ClusterSettings:
+        """The parameters as the clustering kernels take them."""
+        return (
+            self.link_distance * self.link_distance, self.min_points, self.max_radius,
+            self.group_extent, self.piece_length,
+        )  # fmt: skip
 
 
 @dataclass(frozen=True, eq=False)
@@ -340,17 +351,11 @@ def _split_groups(
 
 @numba.njit(cache=True)
 def _clusters(
-    points: FloatArray,
-    sx: float,
-    sy: float,
-    link2: float,
-    min_points: int,
-    max_radius: float,
-    group_extent: float,
-    piece_length: float,
+    points: FloatArray, sx: float, sy: float, settings: ClusterSettings
 ) -> tuple[FloatArray, FloatArray, FloatArray, IntArray, IntArray]:
     """Link, fit, cut groups and filter in one kernel: the kept clusters' arrays and each point's
     label."""
+    link2, min_points, max_radius, group_extent, piece_length = settings
     labels = _link_labels(points, link2)
     counts, centroids, centres, radii = _fit_circles(points, labels, sx, sy)
     labels, cut = _split_groups(points, labels, radii, max_radius, group_extent, piece_length)
@@ -377,19 +382,13 @@ def _unexplained_clusters(
     res: float,
     sx: float,
     sy: float,
-    link2: float,
-    min_points: int,
-    max_radius: float,
-    group_extent: float,
-    piece_length: float,
+    settings: ClusterSettings,
 ) -> tuple[FloatArray, FloatArray, FloatArray, IntArray, IntArray]:
     """:func:`_clusters` of the points not ``near_static`` (static points are labelled -1)."""
     dynamic = _unexplained(points, near_static, x0, y0, res)
     labels = np.full(points.shape[0], -1, dtype=np.int64)
     index = np.flatnonzero(dynamic)
-    centroids, centres, radii, counts, sub = _clusters(
-        points[index], sx, sy, link2, min_points, max_radius, group_extent, piece_length
-    )
+    centroids, centres, radii, counts, sub = _clusters(points[index], sx, sy, settings)
     labels[index] = sub
     return centroids, centres, radii, counts, labels
 
@@ -399,18 +398,7 @@ def cluster_points(
 ) -> ScanClusters:
     """Cluster map-frame scan points ``(n, 2)`` (beam order is fastest) seen from ``sensor``."""
     xy = np.ascontiguousarray(points, dtype=np.float64).reshape(-1, 2)
-    return ScanClusters(
-        *_clusters(
-            xy,
-            float(sensor[0]),
-            float(sensor[1]),
-            params.link_distance * params.link_distance,
-            params.min_points,
-            params.max_radius,
-            params.group_extent,
-            params.piece_length,
-        )
-    )
+    return ScanClusters(*_clusters(xy, float(sensor[0]), float(sensor[1]), params.settings))
 
 
 def detect_obstacles(
@@ -436,10 +424,6 @@ def detect_obstacles(
             static_filter.grid.resolution,
             float(sensor[0]),
             float(sensor[1]),
-            params.link_distance * params.link_distance,
-            params.min_points,
-            params.max_radius,
-            params.group_extent,
-            params.piece_length,
+            params.settings,
         )
     )
