@@ -57,6 +57,7 @@ BENCH = [
     ["python", "-m", "bench.astar_bench", "movingai"],
     ["zenav", "experiment", "table1"],
     ["python", "-m", "bench.nav_speed"],
+    ["python", "-m", "bench.nav_seeds"],
     [
         "zenav",
         "bench",
