@@ -347,12 +347,14 @@ def test_small_and_wall_sized_clusters_are_dropped() -> None:
     assert np.all(clusters.labels == -1)
 
 
-def test_a_group_is_cut_into_one_circle_per_member() -> None:
+@pytest.mark.parametrize("side", [1.0, -1.0], ids=["ahead", "behind-across-the-scan-seam"])
+def test_a_group_is_cut_into_one_circle_per_member(side: float) -> None:
     """Three touching discs near the sensor fit one circle wider than ``max_radius``: cut along
-    the outline, each member gets its own circle (a whole group is not dropped as a wall)."""
+    the outline, each member gets its own circle (a whole group is not dropped as a wall). Behind
+    the sensor the group straddles the scan's first and last beams."""
     th = np.linspace(-np.pi, np.pi, BEAMS, endpoint=False)
     dirs = np.column_stack((np.cos(th), np.sin(th)))
-    members = np.array([[1.0, -0.5], [1.0, 0.0], [1.0, 0.5]])
+    members = np.array([[side, -0.5], [side, 0.0], [side, 0.5]])
     ranges = np.min([ray_circle(np.zeros(2), dirs, c, 0.28) for c in members], axis=0)
     seen = np.isfinite(ranges)
     points = dirs[seen] * ranges[seen, None]

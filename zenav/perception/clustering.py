@@ -301,8 +301,8 @@ def _split_groups(
     group_extent: float,
     piece_length: float,
 ) -> tuple[IntArray, bool]:
-    """Labels with each group (see :class:`ClusterParams`) cut into pieces in beam order,
-    renumbered by first point; and whether any cluster was cut."""
+    """Labels with each group (see :class:`ClusterParams`) cut into equal pieces along its
+    outline (:func:`_outline`), renumbered by first point; and whether any cluster was cut."""
     k = radii.size
     lo, hi = np.full((k, 2), np.inf), np.full((k, 2), -np.inf)
     for i in range(labels.size):
@@ -315,17 +315,17 @@ def _split_groups(
         group[c] = radii[c] > max_radius and span <= group_extent
     if not group.any():
         return labels, False
-    along = np.zeros(labels.size)  # path length along the group's points, in beam order
+    along = np.zeros(labels.size)  # path length along each group's outline
     total = np.zeros(k)
-    last = np.full(k, -1, dtype=np.int64)
-    for i in range(labels.size):
-        c = labels[i]
+    by_cluster = np.argsort(labels, kind="mergesort")  # beam order within each cluster
+    begin = 0
+    while begin < labels.size:
+        c, end = labels[by_cluster[begin]], begin
+        while end < labels.size and labels[by_cluster[end]] == c:
+            end += 1
         if group[c]:
-            if last[c] >= 0:
-                total[c] += math.hypot(
-                    points[i, 0] - points[last[c], 0], points[i, 1] - points[last[c], 1]
-                )
-            along[i], last[c] = total[c], i
+            _outline(points, by_cluster[begin:end], along, total, c)
+        begin = end
     first = np.zeros(k, dtype=np.int64)  # a group's pieces are numbered from k up
     fresh = k
     for c in range(k):
@@ -347,6 +347,30 @@ def _split_groups(
             count += 1
         out[i] = order[raw[i]]
     return out, True
+
+
+@numba.njit(cache=True)
+def _outline(
+    points: FloatArray, members: IntArray, along: FloatArray, total: FloatArray, c: int
+) -> None:
+    """In place: each of cluster ``c``'s ``members`` (point indices in beam order) gets its path
+    length along the outline, and ``total[c]`` the whole length. The outline starts after the
+    widest step between beam-order neighbours, wrapping round: its two ends, or the scan's seam
+    when the cluster straddles it (beam 0 follows the last beam)."""
+    m = members.size
+    widest, cut = -1.0, 0
+    for a in range(m):
+        i, j = members[a], members[(a + 1) % m]
+        step = math.hypot(points[j, 0] - points[i, 0], points[j, 1] - points[i, 1])
+        if step > widest:
+            widest, cut = step, a
+    length = 0.0
+    prev = members[(cut + 1) % m]
+    for a in range(m):
+        i = members[(cut + 1 + a) % m]
+        length += math.hypot(points[i, 0] - points[prev, 0], points[i, 1] - points[prev, 1])
+        along[i], prev = length, i
+    total[c] = length
 
 
 @numba.njit(cache=True)
