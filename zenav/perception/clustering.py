@@ -103,7 +103,7 @@ class ClusterParams:
     ``group_extent`` (m): a cluster fitted a circle larger than ``max_radius`` whose points span at
     most this much (bounding-box diagonal) is a group of obstacles walking close together, which
     single linkage chains into one; it is cut into equal pieces no longer than ``piece_length``
-    (m) along its outline (points in beam order), and each piece gets its own circle. Dropping
+    (m) along its outline, and each piece gets its own circle. Dropping
     it would leave the tracker blind to a group walking at the robot. 0 drops every large cluster.
     """
 
@@ -327,17 +327,17 @@ def _split_groups(
             _outline(points, by_cluster[begin:end], along, total, c)
         begin = end
     first = np.zeros(k, dtype=np.int64)  # a group's pieces are numbered from k up
+    pieces = np.ones(k, dtype=np.int64)
     fresh = k
     for c in range(k):
         if group[c]:
-            first[c] = fresh
-            fresh += max(math.ceil(total[c] / piece_length), 1)
+            first[c], pieces[c] = fresh, max(math.ceil(total[c] / piece_length), 1)
+            fresh += pieces[c]
     raw = labels.copy()
     for i in range(labels.size):
         c = labels[i]
         if group[c]:
-            pieces = max(math.ceil(total[c] / piece_length), 1)
-            raw[i] = first[c] + min(int(along[i] / total[c] * pieces), pieces - 1)
+            raw[i] = first[c] + min(int(along[i] / total[c] * pieces[c]), pieces[c] - 1)
     order = np.full(fresh, -1, dtype=np.int64)
     out = np.empty(labels.size, dtype=np.int64)
     count = 0
