@@ -273,6 +273,21 @@ def test_goal_to_the_side_turns_in_place_within_the_acceleration_limit() -> None
     assert behind.cmd_vel.v == 0.0 and behind.cmd_vel.omega < 0.0
 
 
+def test_at_the_start_it_turns_on_the_spot_until_aligned() -> None:
+    # Goal 45 deg to the left: past start_alignment (0.3 rad) a started planner would drive off
+    # at 0.5 * cos(45 deg); a new run first turns on the spot.
+    planner = IapfPlanner(ApfParams())
+    turning = Twist2D(omega=1.2)
+    aside = observe(goal=(5.0, 5.0), twist=turning)
+    first = planner.compute(aside).cmd_vel
+    assert first.v == 0.0 and first.omega == pytest.approx(1.5 * math.pi / 4)
+    # Within 0.3 rad (0.2 here) it drives, and from then on it turns while driving.
+    assert planner.compute(observe(goal=(5.0, 1.0), twist=turning)).cmd_vel.v > 0.0
+    assert planner.compute(aside).cmd_vel.v == pytest.approx(0.1)  # window from rest: 1 * 0.1
+    planner.reset()  # a new run aligns again
+    assert planner.compute(aside).cmd_vel.v == 0.0
+
+
 def test_slows_down_near_the_final_goal_only() -> None:
     # Goal 0.5 m ahead, moving at 0.3 m/s: |F| = 3 * 0.5 = 1.5 against 3 * 1.0 at the slow-down
     # radius, so v = 0.5 * 1.5 / 3 = 0.25 (within the window [0.2, 0.4]).

@@ -127,6 +127,7 @@ class ApfParams:
     evasion_horizon: float = 3.0  # how far ahead that gap is predicted, s
     evasion_turn: float = 1.0  # an evasion primitive turns this long, then drives straight, s
     near_horizon: float = 1.5  # primitives must not meet static obstacles this soon, s
+    start_alignment: float = 0.3  # at the start, turn on the spot until heading error below, rad
 
     def __post_init__(self) -> None:
         require_positive(
@@ -140,6 +141,7 @@ class ApfParams:
             self,
             "k_v", "reverse_speed", "robot_radius", "safety_margin", "obstacle_margin",
             "map_match", "map_influence", "obstacle_band", "time_headway", "prediction_horizon",
+            "start_alignment",
         )  # fmt: skip
         if self.p < 1.0:
             raise ValueError(f"ApfParams.p must be >= 1 (finite forces at the goal), got {self.p}")
@@ -955,9 +957,12 @@ class PotentialFieldPlanner:
         self._tracked_key: tuple[TrackedObstacle, ...] | None = None
         self._scan_key: object = None
         self._per_scan = ((_NO_POINTS, 0), _tracked_arrays(()))
+        self._aligning = True
 
     def reset(self) -> None:
-        """Nothing to forget: the per-scan cache is keyed on the scan and the tracks."""
+        """A new run: align with the field before driving (the per-scan cache is keyed on the scan
+        and the tracks, so it needs no reset)."""
+        self._aligning = True
 
     def scene(self, obs: Observation) -> Scene:
         """The obstacle model of ``obs`` (see :class:`Scene`)."""
@@ -1038,13 +1043,17 @@ class PotentialFieldPlanner:
         When tracked obstacles out-push the attraction (``evading``) and the force points behind
         the robot, back off instead (at most ``reverse_speed``), steering the rear toward
         ``direction``: turning around first is too slow to get out of a moving obstacle's way.
+        At the start of a run it turns on the spot until within ``start_alignment`` of
+        ``direction`` (as Nav2's rotation shim does): driving off while turning sweeps an arc.
         """
         prm = self.params
         err = _wrap(math.atan2(direction[1], direction[0]) - obs.pose.yaw)
         backward = evading and prm.reverse_speed > 0.0 and math.cos(err) < 0.0
         if backward:
             err = _wrap(err - math.pi)
-        speed = (prm.reverse_speed if backward else prm.max_speed) * max(0.0, math.cos(err))
+        self._aligning = self._aligning and not evading and abs(err) > prm.start_alignment
+        speed = 0.0 if self._aligning else max(0.0, math.cos(err))
+        speed *= prm.reverse_speed if backward else prm.max_speed
         if obs.final_goal:
             speed *= min(1.0, rho_g / prm.slowdown_radius)
         else:  # a sub-goal is a turning point: arrive slowly enough to turn there
