@@ -22,6 +22,7 @@ from zenav.mapio import load_map
 from zenav.planning.geometry import segment_free
 from zenav.planning.global_planner import plan_path
 from zenav.sim.generate import (
+    GAP_STEP,
     GenerationError,
     ScenarioParams,
     generate_scenarios,
@@ -236,6 +237,17 @@ def test_every_generated_scenario_is_valid() -> None:
         for obstacle in scenario.obstacles:
             assert 0.2 <= obstacle.radius <= 0.35 and 0.2 <= obstacle.speed <= 0.6
         assert_obstacles_valid(scenario, keep_out=ScenarioParams().keep_out)
+
+
+def test_generated_obstacles_pass_each_other_never_through() -> None:
+    """Over the whole run (sampled between the generator's own check instants) no two moving
+    obstacles overlap."""
+    for path in generated_files():
+        scenario = load_scenario(path)
+        times = np.arange(0.5 * GAP_STEP, scenario.timeout, GAP_STEP)
+        for a, b in itertools.combinations(scenario.obstacles, 2):
+            closest = min(math.dist(a.state(t)[0], b.state(t)[0]) for t in times)
+            assert closest >= a.radius + b.radius, scenario.name
 
 
 def test_generated_scenarios_are_plannable() -> None:

@@ -1,20 +1,20 @@
 name: gen001_office_dynamic
 map: ../../maps/office.yaml
-start: [27.475, 28.275, 0.5124]
-goal: [36.825, 24.725]
-robot: {radius: 0.18}
+start: [33.825, 14.475, 0.4836]
+goal: [1.025, 1.125]
+robot: {radius: 0.25}
 obstacles:
-- radius: 0.309
-  speed: 0.291
+- radius: 0.222
+  speed: 0.296
   motion: pingpong
   waypoints:
-  - [33.341, 24.021]
-  - [34.332, 26.911]
-- radius: 0.348
-  speed: 0.461
+  - [24.364, 15.271]
+  - [24.422, 12.317]
+- radius: 0.349
+  speed: 0.563
   motion: pingpong
   waypoints:
-  - [34.508, 23.51]
-  - [34.907, 26.364]
-timeout: 110.0
+  - [20.997, 16.407]
+  - [21.084, 12.771]
+timeout: 240.0
 seed: 1

@@ -1,20 +1,14 @@
 name: gen003_room_00_dynamic
 map: ../../maps/generated/room_00.yaml
-start: [0.625, 7.375, -2.6029]
-goal: [5.175, 9.525]
-robot: {radius: 0.18}
+start: [8.825, 5.825, 1.376]
+goal: [3.525, 1.525]
+robot: {radius: 0.22}
 obstacles:
-- radius: 0.244
-  speed: 0.447
+- radius: 0.292
+  speed: 0.387
   motion: pingpong
   waypoints:
-  - [4.796, 7.031]
-  - [2.679, 9.56]
-- radius: 0.345
-  speed: 0.269
-  motion: pingpong
-  waypoints:
-  - [4.669, 7.725]
-  - [3.372, 9.274]
-timeout: 90.0
+  - [4.648, 3.468]
+  - [8.517, 2.108]
+timeout: 100.0
 seed: 3

@@ -12,5 +12,11 @@ obstacles:
   - [2.292, 5.181]
   - [2.481, 6.172]
   - [0.608, 6.531]
+- radius: 0.284
+  speed: 0.406
+  motion: pingpong
+  waypoints:
+  - [4.582, 7.124]
+  - [3.343, 5.637]
 timeout: 110.0
 seed: 7

@@ -1,16 +1,14 @@
 name: gen019_room_01_dynamic
 map: ../../maps/generated/room_01.yaml
-start: [8.525, 0.625, 1.2136]
-goal: [3.125, 9.275]
-robot: {radius: 0.25}
+start: [8.775, 6.525, -1.2432]
+goal: [9.325, 0.925]
+robot: {radius: 0.22}
 obstacles:
-- radius: 0.246
-  speed: 0.488
-  motion: loop
+- radius: 0.228
+  speed: 0.526
+  motion: pingpong
   waypoints:
-  - [2.074, 6.359]
-  - [0.38, 6.238]
-  - [0.424, 5.637]
-  - [2.117, 5.759]
-timeout: 130.0
+  - [6.248, 5.885]
+  - [7.222, 4.395]
+timeout: 110.0
 seed: 19

@@ -1,16 +1,14 @@
 name: gen023_room_02_dynamic
 map: ../../maps/generated/room_02.yaml
-start: [8.525, 2.875, -2.0395]
-goal: [0.925, 2.875]
-robot: {radius: 0.15}
+start: [1.225, 6.175, -2.2941]
+goal: [9.375, 0.925]
+robot: {radius: 0.18}
 obstacles:
-- radius: 0.278
-  speed: 0.48
-  motion: loop
+- radius: 0.201
+  speed: 0.383
+  motion: pingpong
   waypoints:
-  - [4.922, 5.728]
-  - [5.484, 4.216]
-  - [6.129, 4.456]
-  - [5.567, 5.967]
+  - [2.133, 3.59]
+  - [3.423, 5.323]
 timeout: 110.0
 seed: 23

@@ -1,14 +1,14 @@
 name: gen027_room_02_dynamic
 map: ../../maps/generated/room_02.yaml
-start: [8.775, 7.325, 2.1308]
-goal: [1.175, 3.325]
-robot: {radius: 0.18}
+start: [2.725, 0.475, 0.7977]
+goal: [9.225, 4.125]
+robot: {radius: 0.22}
 obstacles:
-- radius: 0.212
-  speed: 0.56
+- radius: 0.292
+  speed: 0.46
   motion: pingpong
   waypoints:
-  - [4.706, 7.246]
-  - [6.151, 6.007]
-timeout: 100.0
+  - [6.354, 3.144]
+  - [4.846, 7.387]
+timeout: 110.0
 seed: 27

@@ -10,5 +10,11 @@ obstacles:
   waypoints:
   - [8.023, 13.95]
   - [7.847, 17.833]
+- radius: 0.304
+  speed: 0.315
+  motion: pingpong
+  waypoints:
+  - [5.106, 12.822]
+  - [1.22, 12.822]
 timeout: 260.0
 seed: 29

@@ -10,5 +10,11 @@ obstacles:
   waypoints:
   - [4.502, 4.59]
   - [5.98, 6.067]
+- radius: 0.242
+  speed: 0.504
+  motion: pingpong
+  waypoints:
+  - [4.033, 5.448]
+  - [5.474, 7.116]
 timeout: 140.0
 seed: 31

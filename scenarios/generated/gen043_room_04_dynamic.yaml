@@ -1,14 +1,14 @@
 name: gen043_room_04_dynamic
 map: ../../maps/generated/room_04.yaml
-start: [1.125, 2.475, -1.3879]
-goal: [4.025, 8.675]
-robot: {radius: 0.18}
+start: [3.275, 9.225, -1.6808]
+goal: [3.275, 1.725]
+robot: {radius: 0.15}
 obstacles:
-- radius: 0.227
-  speed: 0.282
+- radius: 0.207
+  speed: 0.475
   motion: pingpong
   waypoints:
-  - [4.408, 5.387]
-  - [1.299, 7.955]
-timeout: 90.0
+  - [0.867, 7.063]
+  - [4.853, 7.063]
+timeout: 100.0
 seed: 43

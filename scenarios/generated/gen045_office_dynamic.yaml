@@ -18,5 +18,11 @@ obstacles:
   waypoints:
   - [25.283, 17.488]
   - [25.283, 14.363]
+- radius: 0.317
+  speed: 0.596
+  motion: pingpong
+  waypoints:
+  - [21.073, 17.652]
+  - [21.073, 15.137]
 timeout: 240.0
 seed: 45

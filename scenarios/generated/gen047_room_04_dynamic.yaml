@@ -10,11 +10,11 @@ obstacles:
   waypoints:
   - [0.488, 4.182]
   - [2.908, 2.053]
-- radius: 0.283
-  speed: 0.225
+- radius: 0.331
+  speed: 0.346
   motion: pingpong
   waypoints:
-  - [0.517, 4.256]
-  - [3.282, 1.825]
+  - [0.859, 2.987]
+  - [2.652, 1.41]
 timeout: 90.0
 seed: 47

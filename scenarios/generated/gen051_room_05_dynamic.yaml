@@ -10,11 +10,5 @@ obstacles:
   waypoints:
   - [3.919, 4.141]
   - [6.058, 5.143]
-- radius: 0.269
-  speed: 0.423
-  motion: pingpong
-  waypoints:
-  - [3.579, 3.994]
-  - [6.164, 4.757]
 timeout: 100.0
 seed: 51

@@ -10,11 +10,17 @@ obstacles:
   waypoints:
   - [19.12, 11.881]
   - [19.12, 14.889]
-- radius: 0.303
-  speed: 0.207
+- radius: 0.224
+  speed: 0.544
   motion: pingpong
   waypoints:
-  - [19.259, 12.546]
-  - [19.259, 15.08]
+  - [15.635, 12.365]
+  - [15.635, 15.685]
+- radius: 0.348
+  speed: 0.438
+  motion: pingpong
+  waypoints:
+  - [20.748, 11.515]
+  - [20.748, 15.39]
 timeout: 160.0
 seed: 53

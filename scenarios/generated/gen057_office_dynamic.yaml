@@ -1,14 +1,14 @@
 name: gen057_office_dynamic
 map: ../../maps/office.yaml
-start: [36.575, 21.375, 2.82]
-goal: [29.675, 14.375]
-robot: {radius: 0.18}
+start: [37.925, 3.675, 1.8628]
+goal: [4.725, 3.575]
+robot: {radius: 0.22}
 obstacles:
-- radius: 0.294
-  speed: 0.316
+- radius: 0.306
+  speed: 0.296
   motion: pingpong
   waypoints:
-  - [33.326, 18.687]
-  - [35.233, 18.241]
-timeout: 110.0
+  - [19.044, 15.439]
+  - [19.13, 11.841]
+timeout: 290.0
 seed: 57

@@ -10,11 +10,11 @@ obstacles:
   waypoints:
   - [20.642, 25.467]
   - [19.189, 26.92]
-- radius: 0.34
-  speed: 0.263
+- radius: 0.326
+  speed: 0.381
   motion: pingpong
   waypoints:
-  - [20.965, 25.648]
-  - [19.467, 27.146]
+  - [17.188, 17.031]
+  - [15.248, 18.971]
 timeout: 190.0
 seed: 69

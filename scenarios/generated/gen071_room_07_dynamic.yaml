@@ -10,11 +10,11 @@ obstacles:
   waypoints:
   - [3.513, 5.344]
   - [1.708, 5.047]
-- radius: 0.247
-  speed: 0.517
+- radius: 0.219
+  speed: 0.383
   motion: pingpong
   waypoints:
-  - [3.511, 5.408]
-  - [0.989, 4.993]
+  - [3.635, 6.305]
+  - [1.569, 5.966]
 timeout: 90.0
 seed: 71

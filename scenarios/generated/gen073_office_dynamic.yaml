@@ -10,11 +10,11 @@ obstacles:
   waypoints:
   - [27.684, 28.691]
   - [27.808, 26.395]
-- radius: 0.252
-  speed: 0.596
+- radius: 0.227
+  speed: 0.549
   motion: pingpong
   waypoints:
-  - [28.057, 29.528]
-  - [28.224, 26.434]
+  - [22.005, 29.699]
+  - [22.177, 26.507]
 timeout: 160.0
 seed: 73

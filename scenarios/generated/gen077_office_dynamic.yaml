@@ -10,11 +10,17 @@ obstacles:
   waypoints:
   - [10.56, 12.898]
   - [8.013, 12.718]
-- radius: 0.286
-  speed: 0.24
+- radius: 0.324
+  speed: 0.326
   motion: pingpong
   waypoints:
-  - [10.408, 12.325]
-  - [7.524, 12.121]
+  - [19.429, 13.935]
+  - [19.429, 17.08]
+- radius: 0.243
+  speed: 0.421
+  motion: pingpong
+  waypoints:
+  - [12.063, 13.838]
+  - [9.933, 15.969]
 timeout: 250.0
 seed: 77

@@ -10,5 +10,11 @@ obstacles:
   waypoints:
   - [18.895, 12.885]
   - [18.895, 15.195]
+- radius: 0.238
+  speed: 0.468
+  motion: pingpong
+  waypoints:
+  - [21.042, 11.953]
+  - [21.042, 15.191]
 timeout: 110.0
 seed: 81

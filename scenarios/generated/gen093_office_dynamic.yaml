@@ -12,12 +12,6 @@ obstacles:
   - [8.441, 12.134]
   - [8.362, 12.761]
   - [11.361, 13.14]
-- radius: 0.272
-  speed: 0.483
-  motion: pingpong
-  waypoints:
-  - [10.288, 12.244]
-  - [7.658, 11.911]
 - radius: 0.303
   speed: 0.46
   motion: pingpong

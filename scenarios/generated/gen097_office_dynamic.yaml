@@ -10,5 +10,11 @@ obstacles:
   waypoints:
   - [33.463, 8.228]
   - [29.891, 8.729]
+- radius: 0.326
+  speed: 0.283
+  motion: pingpong
+  waypoints:
+  - [33.381, 11.767]
+  - [30.899, 11.419]
 timeout: 140.0
 seed: 97

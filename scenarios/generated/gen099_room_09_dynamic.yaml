@@ -1,14 +1,14 @@
 name: gen099_room_09_dynamic
 map: ../../maps/generated/room_09.yaml
-start: [3.675, 3.775, 3.0079]
-goal: [4.875, 8.725]
+start: [5.625, 6.675, 1.8076]
+goal: [8.525, 0.725]
 robot: {radius: 0.15}
 obstacles:
-- radius: 0.339
-  speed: 0.525
+- radius: 0.238
+  speed: 0.565
   motion: pingpong
   waypoints:
-  - [6.096, 4.95]
-  - [4.125, 6.56]
-timeout: 90.0
+  - [6.339, 2.034]
+  - [7.822, 3.966]
+timeout: 100.0
 seed: 99

@@ -10,11 +10,5 @@ obstacles:
   waypoints:
   - [7.17, 5.776]
   - [7.783, 2.222]
-- radius: 0.261
-  speed: 0.222
-  motion: pingpong
-  waypoints:
-  - [7.456, 5.587]
-  - [7.942, 2.769]
 timeout: 100.0
 seed: 103

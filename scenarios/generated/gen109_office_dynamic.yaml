@@ -10,5 +10,11 @@ obstacles:
   waypoints:
   - [36.533, 15.308]
   - [34.007, 17.983]
+- radius: 0.245
+  speed: 0.537
+  motion: pingpong
+  waypoints:
+  - [26.972, 14.427]
+  - [25.158, 17.101]
 timeout: 140.0
 seed: 109

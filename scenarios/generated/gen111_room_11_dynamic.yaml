@@ -1,14 +1,14 @@
 name: gen111_room_11_dynamic
 map: ../../maps/generated/room_11.yaml
-start: [9.575, 1.525, -2.2795]
-goal: [4.275, 7.175]
-robot: {radius: 0.18}
+start: [9.375, 5.025, -1.2708]
+goal: [4.275, 9.625]
+robot: {radius: 0.15}
 obstacles:
-- radius: 0.201
-  speed: 0.283
+- radius: 0.235
+  speed: 0.588
   motion: pingpong
   waypoints:
-  - [8.918, 4.384]
-  - [7.134, 2.13]
-timeout: 100.0
+  - [4.867, 6.084]
+  - [2.05, 6.807]
+timeout: 110.0
 seed: 111

@@ -10,11 +10,5 @@ obstacles:
   waypoints:
   - [8.541, 6.605]
   - [6.155, 8.725]
-- radius: 0.315
-  speed: 0.45
-  motion: pingpong
-  waypoints:
-  - [8.665, 6.764]
-  - [6.909, 8.325]
 timeout: 90.0
 seed: 119

@@ -10,12 +10,6 @@ obstacles:
   waypoints:
   - [24.452, 19.149]
   - [27.769, 16.883]
-- radius: 0.348
-  speed: 0.365
-  motion: pingpong
-  waypoints:
-  - [24.566, 18.74]
-  - [27.221, 16.99]
 - radius: 0.235
   speed: 0.275
   motion: pingpong

@@ -12,17 +12,17 @@ obstacles:
   - [25.613, 11.81]
   - [25.535, 12.982]
   - [23.39, 12.838]
-- radius: 0.286
-  speed: 0.327
-  motion: pingpong
-  waypoints:
-  - [23.761, 12.894]
-  - [25.524, 13.012]
 - radius: 0.32
   speed: 0.202
   motion: pingpong
   waypoints:
   - [23.166, 15.313]
   - [26.926, 15.313]
+- radius: 0.302
+  speed: 0.48
+  motion: pingpong
+  waypoints:
+  - [23.269, 10.499]
+  - [27.02, 10.751]
 timeout: 130.0
 seed: 125

@@ -10,11 +10,11 @@ obstacles:
   waypoints:
   - [5.191, 4.62]
   - [6.965, 5.884]
-- radius: 0.238
-  speed: 0.454
+- radius: 0.289
+  speed: 0.202
   motion: pingpong
   waypoints:
-  - [4.169, 4.604]
-  - [6.458, 6.235]
+  - [4.283, 5.532]
+  - [6.153, 6.865]
 timeout: 90.0
 seed: 131

@@ -12,17 +12,17 @@ obstacles:
   - [20.844, 12.336]
   - [19.361, 12.259]
   - [19.148, 16.334]
-- radius: 0.29
-  speed: 0.234
-  motion: pingpong
-  waypoints:
-  - [19.156, 14.967]
-  - [19.251, 13.158]
 - radius: 0.244
   speed: 0.26
   motion: pingpong
   waypoints:
   - [30.976, 15.412]
   - [31.04, 12.524]
+- radius: 0.271
+  speed: 0.258
+  motion: pingpong
+  waypoints:
+  - [24.27, 15.243]
+  - [24.431, 12.172]
 timeout: 160.0
 seed: 133

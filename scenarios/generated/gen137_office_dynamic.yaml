@@ -10,11 +10,11 @@ obstacles:
   waypoints:
   - [19.449, 13.264]
   - [21.063, 11.649]
-- radius: 0.265
-  speed: 0.454
+- radius: 0.284
+  speed: 0.56
   motion: pingpong
   waypoints:
-  - [18.973, 13.474]
-  - [20.864, 11.649]
+  - [23.866, 17.856]
+  - [26.408, 15.852]
 timeout: 150.0
 seed: 137

@@ -10,17 +10,17 @@ obstacles:
   waypoints:
   - [5.771, 5.456]
   - [6.311, 3.231]
-- radius: 0.217
-  speed: 0.262
-  motion: pingpong
-  waypoints:
-  - [6.054, 6.161]
-  - [6.892, 2.958]
 - radius: 0.262
   speed: 0.221
   motion: pingpong
   waypoints:
   - [6.156, 6.618]
   - [6.938, 3.63]
+- radius: 0.301
+  speed: 0.472
+  motion: pingpong
+  waypoints:
+  - [4.94, 5.979]
+  - [5.345, 3.235]
 timeout: 110.0
 seed: 139

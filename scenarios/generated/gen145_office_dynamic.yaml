@@ -16,13 +16,11 @@ obstacles:
   waypoints:
   - [8.064, 12.837]
   - [10.737, 12.992]
-- radius: 0.241
-  speed: 0.546
-  motion: loop
+- radius: 0.267
+  speed: 0.422
+  motion: pingpong
   waypoints:
-  - [7.62, 7.763]
-  - [12.038, 8.018]
-  - [11.988, 8.87]
-  - [7.57, 8.615]
+  - [8.485, 8.734]
+  - [11.628, 8.916]
 timeout: 170.0
 seed: 145

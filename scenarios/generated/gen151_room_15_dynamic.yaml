@@ -10,17 +10,17 @@ obstacles:
   waypoints:
   - [7.969, 8.81]
   - [6.048, 6.929]
-- radius: 0.256
-  speed: 0.359
+- radius: 0.274
+  speed: 0.201
   motion: pingpong
   waypoints:
-  - [8.146, 8.847]
-  - [6.083, 6.827]
-- radius: 0.262
-  speed: 0.471
+  - [6.381, 9.548]
+  - [5.451, 8.023]
+- radius: 0.338
+  speed: 0.233
   motion: pingpong
   waypoints:
-  - [7.848, 8.728]
-  - [5.727, 6.651]
+  - [8.492, 8.203]
+  - [7.061, 6.801]
 timeout: 90.0
 seed: 151

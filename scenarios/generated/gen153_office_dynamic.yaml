@@ -1,26 +1,16 @@
 name: gen153_office_dynamic
 map: ../../maps/office.yaml
-start: [31.425, 27.425, -3.0917]
-goal: [18.975, 23.475]
-robot: {radius: 0.18}
+start: [14.475, 18.325, 0.3477]
+goal: [23.025, 2.225]
+robot: {radius: 0.15}
 obstacles:
-- radius: 0.254
-  speed: 0.432
-  motion: pingpong
+- radius: 0.336
+  speed: 0.383
+  motion: loop
   waypoints:
-  - [22.3, 28.208]
-  - [22.424, 26.112]
-- radius: 0.25
-  speed: 0.283
-  motion: pingpong
-  waypoints:
-  - [28.149, 29.288]
-  - [28.308, 26.593]
-- radius: 0.209
-  speed: 0.559
-  motion: pingpong
-  waypoints:
-  - [22.095, 29.642]
-  - [22.33, 25.643]
-timeout: 120.0
+  - [17.138, 13.976]
+  - [18.265, 15.305]
+  - [17.43, 16.012]
+  - [16.304, 14.683]
+timeout: 140.0
 seed: 153

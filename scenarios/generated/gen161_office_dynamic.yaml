@@ -10,11 +10,11 @@ obstacles:
   waypoints:
   - [24.545, 13.615]
   - [24.545, 16.123]
-- radius: 0.33
-  speed: 0.202
+- radius: 0.266
+  speed: 0.34
   motion: pingpong
   waypoints:
-  - [24.36, 13.644]
-  - [24.36, 16.025]
+  - [30.927, 12.097]
+  - [30.852, 16.089]
 timeout: 150.0
 seed: 161

@@ -16,11 +16,11 @@ obstacles:
   waypoints:
   - [4.23, 9.367]
   - [4.881, 5.97]
-- radius: 0.34
-  speed: 0.5
+- radius: 0.32
+  speed: 0.567
   motion: pingpong
   waypoints:
-  - [3.55, 8.234]
-  - [3.636, 5.581]
+  - [6.508, 8.949]
+  - [7.589, 7.253]
 timeout: 90.0
 seed: 167

@@ -10,5 +10,11 @@ obstacles:
   waypoints:
   - [7.42, 4.002]
   - [8.879, 2.209]
+- radius: 0.304
+  speed: 0.5
+  motion: pingpong
+  waypoints:
+  - [7.03, 3.37]
+  - [8.561, 1.489]
 timeout: 120.0
 seed: 171

@@ -1,14 +1,14 @@
 name: gen173_office_dynamic
 map: ../../maps/office.yaml
-start: [18.925, 13.725, 1.1772]
-goal: [12.175, 24.325]
-robot: {radius: 0.15}
+start: [9.925, 17.825, -0.0471]
+goal: [11.825, 25.025]
+robot: {radius: 0.18}
 obstacles:
-- radius: 0.2
-  speed: 0.418
+- radius: 0.343
+  speed: 0.31
   motion: pingpong
   waypoints:
-  - [17.375, 16.094]
-  - [15.817, 14.167]
-timeout: 120.0
+  - [15.368, 19.106]
+  - [13.487, 17.224]
+timeout: 140.0
 seed: 173

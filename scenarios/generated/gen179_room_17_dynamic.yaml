@@ -12,5 +12,11 @@ obstacles:
   - [4.553, 9.599]
   - [3.873, 9.507]
   - [4.401, 5.612]
+- radius: 0.212
+  speed: 0.423
+  motion: pingpong
+  waypoints:
+  - [5.888, 6.328]
+  - [5.525, 9.187]
 timeout: 120.0
 seed: 179

@@ -10,5 +10,13 @@ obstacles:
   waypoints:
   - [6.49, 7.735]
   - [7.923, 6.072]
+- radius: 0.222
+  speed: 0.281
+  motion: loop
+  waypoints:
+  - [6.791, 8.62]
+  - [8.391, 6.765]
+  - [9.207, 7.469]
+  - [7.607, 9.324]
 timeout: 100.0
 seed: 187

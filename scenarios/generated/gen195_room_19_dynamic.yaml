@@ -10,5 +10,11 @@ obstacles:
   waypoints:
   - [5.921, 3.102]
   - [8.414, 4.172]
+- radius: 0.247
+  speed: 0.425
+  motion: pingpong
+  waypoints:
+  - [5.356, 4.257]
+  - [7.157, 6.058]
 timeout: 110.0
 seed: 195

@@ -10,11 +10,5 @@ obstacles:
   waypoints:
   - [4.073, 5.378]
   - [7.704, 5.981]
-- radius: 0.259
-  speed: 0.328
-  motion: pingpong
-  waypoints:
-  - [4.58, 5.412]
-  - [6.813, 5.725]
 timeout: 110.0
 seed: 199

@@ -16,7 +16,7 @@ scenarios:
 - file: gen003_room_00_dynamic.yaml
   map: ../../maps/generated/room_00.yaml
   dynamic: true
-  obstacles: 2
+  obstacles: 1
 - file: gen004_office_static.yaml
   map: ../../maps/office.yaml
   dynamic: false
@@ -32,7 +32,7 @@ scenarios:
 - file: gen007_room_00_dynamic.yaml
   map: ../../maps/generated/room_00.yaml
   dynamic: true
-  obstacles: 1
+  obstacles: 2
 - file: gen008_office_static.yaml
   map: ../../maps/office.yaml
   dynamic: false
@@ -120,7 +120,7 @@ scenarios:
 - file: gen029_office_dynamic.yaml
   map: ../../maps/office.yaml
   dynamic: true
-  obstacles: 1
+  obstacles: 2
 - file: gen030_room_02_static.yaml
   map: ../../maps/generated/room_02.yaml
   dynamic: false
@@ -128,7 +128,7 @@ scenarios:
 - file: gen031_room_03_dynamic.yaml
   map: ../../maps/generated/room_03.yaml
   dynamic: true
-  obstacles: 1
+  obstacles: 2
 - file: gen032_office_static.yaml
   map: ../../maps/office.yaml
   dynamic: false
@@ -168,7 +168,7 @@ scenarios:
 - file: gen041_office_dynamic.yaml
   map: ../../maps/office.yaml
   dynamic: true
-  obstacles: 3
+  obstacles: 1
 - file: gen042_room_04_static.yaml
   map: ../../maps/generated/room_04.yaml
   dynamic: false
@@ -184,7 +184,7 @@ scenarios:
 - file: gen045_office_dynamic.yaml
   map: ../../maps/office.yaml
   dynamic: true
-  obstacles: 2
+  obstacles: 3
 - file: gen046_room_04_static.yaml
   map: ../../maps/generated/room_04.yaml
   dynamic: false
@@ -208,7 +208,7 @@ scenarios:
 - file: gen051_room_05_dynamic.yaml
   map: ../../maps/generated/room_05.yaml
   dynamic: true
-  obstacles: 2
+  obstacles: 1
 - file: gen052_office_static.yaml
   map: ../../maps/office.yaml
   dynamic: false
@@ -216,7 +216,7 @@ scenarios:
 - file: gen053_office_dynamic.yaml
   map: ../../maps/office.yaml
   dynamic: true
-  obstacles: 2
+  obstacles: 3
 - file: gen054_room_05_static.yaml
   map: ../../maps/generated/room_05.yaml
   dynamic: false
@@ -240,7 +240,7 @@ scenarios:
 - file: gen059_room_05_dynamic.yaml
   map: ../../maps/generated/room_05.yaml
   dynamic: true
-  obstacles: 2
+  obstacles: 1
 - file: gen060_office_static.yaml
   map: ../../maps/office.yaml
   dynamic: false
@@ -304,7 +304,7 @@ scenarios:
 - file: gen075_room_07_dynamic.yaml
   map: ../../maps/generated/room_07.yaml
   dynamic: true
-  obstacles: 3
+  obstacles: 2
 - file: gen076_office_static.yaml
   map: ../../maps/office.yaml
   dynamic: false
@@ -312,7 +312,7 @@ scenarios:
 - file: gen077_office_dynamic.yaml
   map: ../../maps/office.yaml
   dynamic: true
-  obstacles: 2
+  obstacles: 3
 - file: gen078_room_07_static.yaml
   map: ../../maps/generated/room_07.yaml
   dynamic: false
@@ -328,7 +328,7 @@ scenarios:
 - file: gen081_office_dynamic.yaml
   map: ../../maps/office.yaml
   dynamic: true
-  obstacles: 1
+  obstacles: 2
 - file: gen082_room_08_static.yaml
   map: ../../maps/generated/room_08.yaml
   dynamic: false
@@ -368,7 +368,7 @@ scenarios:
 - file: gen091_room_09_dynamic.yaml
   map: ../../maps/generated/room_09.yaml
   dynamic: true
-  obstacles: 2
+  obstacles: 1
 - file: gen092_office_static.yaml
   map: ../../maps/office.yaml
   dynamic: false
@@ -376,7 +376,7 @@ scenarios:
 - file: gen093_office_dynamic.yaml
   map: ../../maps/office.yaml
   dynamic: true
-  obstacles: 3
+  obstacles: 2
 - file: gen094_room_09_static.yaml
   map: ../../maps/generated/room_09.yaml
   dynamic: false
@@ -392,7 +392,7 @@ scenarios:
 - file: gen097_office_dynamic.yaml
   map: ../../maps/office.yaml
   dynamic: true
-  obstacles: 1
+  obstacles: 2
 - file: gen098_room_09_static.yaml
   map: ../../maps/generated/room_09.yaml
   dynamic: false
@@ -416,7 +416,7 @@ scenarios:
 - file: gen103_room_10_dynamic.yaml
   map: ../../maps/generated/room_10.yaml
   dynamic: true
-  obstacles: 2
+  obstacles: 1
 - file: gen104_office_static.yaml
   map: ../../maps/office.yaml
   dynamic: false
@@ -440,7 +440,7 @@ scenarios:
 - file: gen109_office_dynamic.yaml
   map: ../../maps/office.yaml
   dynamic: true
-  obstacles: 1
+  obstacles: 2
 - file: gen110_room_10_static.yaml
   map: ../../maps/generated/room_10.yaml
   dynamic: false
@@ -480,7 +480,7 @@ scenarios:
 - file: gen119_room_11_dynamic.yaml
   map: ../../maps/generated/room_11.yaml
   dynamic: true
-  obstacles: 2
+  obstacles: 1
 - file: gen120_office_static.yaml
   map: ../../maps/office.yaml
   dynamic: false
@@ -488,7 +488,7 @@ scenarios:
 - file: gen121_office_dynamic.yaml
   map: ../../maps/office.yaml
   dynamic: true
-  obstacles: 3
+  obstacles: 2
 - file: gen122_room_12_static.yaml
   map: ../../maps/generated/room_12.yaml
   dynamic: false
@@ -544,7 +544,7 @@ scenarios:
 - file: gen135_room_13_dynamic.yaml
   map: ../../maps/generated/room_13.yaml
   dynamic: true
-  obstacles: 2
+  obstacles: 1
 - file: gen136_office_static.yaml
   map: ../../maps/office.yaml
   dynamic: false
@@ -616,7 +616,7 @@ scenarios:
 - file: gen153_office_dynamic.yaml
   map: ../../maps/office.yaml
   dynamic: true
-  obstacles: 3
+  obstacles: 1
 - file: gen154_room_15_static.yaml
   map: ../../maps/generated/room_15.yaml
   dynamic: false
@@ -656,7 +656,7 @@ scenarios:
 - file: gen163_room_16_dynamic.yaml
   map: ../../maps/generated/room_16.yaml
   dynamic: true
-  obstacles: 3
+  obstacles: 1
 - file: gen164_office_static.yaml
   map: ../../maps/office.yaml
   dynamic: false
@@ -664,7 +664,7 @@ scenarios:
 - file: gen165_office_dynamic.yaml
   map: ../../maps/office.yaml
   dynamic: true
-  obstacles: 1
+  obstacles: 3
 - file: gen166_room_16_static.yaml
   map: ../../maps/generated/room_16.yaml
   dynamic: false
@@ -688,7 +688,7 @@ scenarios:
 - file: gen171_room_17_dynamic.yaml
   map: ../../maps/generated/room_17.yaml
   dynamic: true
-  obstacles: 1
+  obstacles: 2
 - file: gen172_office_static.yaml
   map: ../../maps/office.yaml
   dynamic: false
@@ -720,7 +720,7 @@ scenarios:
 - file: gen179_room_17_dynamic.yaml
   map: ../../maps/generated/room_17.yaml
   dynamic: true
-  obstacles: 1
+  obstacles: 2
 - file: gen180_office_static.yaml
   map: ../../maps/office.yaml
   dynamic: false
@@ -752,7 +752,7 @@ scenarios:
 - file: gen187_room_18_dynamic.yaml
   map: ../../maps/generated/room_18.yaml
   dynamic: true
-  obstacles: 1
+  obstacles: 2
 - file: gen188_office_static.yaml
   map: ../../maps/office.yaml
   dynamic: false
@@ -784,7 +784,7 @@ scenarios:
 - file: gen195_room_19_dynamic.yaml
   map: ../../maps/generated/room_19.yaml
   dynamic: true
-  obstacles: 1
+  obstacles: 2
 - file: gen196_office_static.yaml
   map: ../../maps/office.yaml
   dynamic: false
@@ -800,4 +800,4 @@ scenarios:
 - file: gen199_room_19_dynamic.yaml
   map: ../../maps/generated/room_19.yaml
   dynamic: true
-  obstacles: 2
+  obstacles: 1

@@ -21,7 +21,7 @@ import numpy.typing as npt
 from zenav.costmap import Costmap, InflationParams, inflate
 from zenav.grid import FREE, OCCUPIED, OccupancyGrid
 from zenav.planning.global_planner import GlobalPlannerParams, plan_path
-from zenav.sim.obstacles import Motion
+from zenav.sim.obstacles import Motion, MovingObstacle
 
 ROUTE_PLANNER = GlobalPlannerParams(algorithm="astar")
 """Plain A* pins the routes obstacles are placed across, so the set never changes with defaults."""
@@ -33,6 +33,9 @@ FloatArray = npt.NDArray[np.float64]
 
 DECIMALS = 3
 """Coordinates are rounded to mm before any check, so the checked values are the written ones."""
+
+GAP_STEP = 0.05
+"""Sampling period (s) of the obstacle-gap check: at 2 x 0.6 m/s closing, 0.06 m per sample."""
 
 
 class GenerationError(RuntimeError):
@@ -67,7 +70,9 @@ class ScenarioParams:
     Start and goal are checked (free, connected by A*) for the robot radius plus
     ``planning_margin``, the footprint padding a navigator adds for global planning. Moving
     obstacle paths cross the A* route and keep ``robot_radius + radius + keep_out`` from the
-    start and the goal along their whole polyline.
+    start and the goal along their whole polyline. Moving obstacles keep ``obstacle_gap`` between
+    their edges at every instant of the run (sampled every ``GAP_STEP`` up to the timeout): they
+    pass each other, as people and robots do, never through each other.
     """
 
     robot_radii: tuple[float, ...] = (0.15, 0.18, 0.22, 0.25)
@@ -79,10 +84,11 @@ class ScenarioParams:
     crossing_half_length: Range = (0.8, 2.5)
     loop_depth: Range = (0.6, 1.5)
     keep_out: float = 0.5
+    obstacle_gap: float = 0.1
     route_window: Range = (0.2, 0.8)
     scenarios_per_room: int = 5
     attempts: int = 200
-    obstacle_attempts: int = 30
+    obstacle_attempts: int = 300
 
 
 @dataclass(frozen=True, eq=False)
@@ -371,17 +377,39 @@ def _obstacles(
     path: FloatArray,
     keep: list[Point],
     robot_radius: float,
+    horizon: float,
     p: ScenarioParams,
 ) -> list[dict[str, Any]]:
-    """Up to a drawn number of crossing obstacles (fewer where the route leaves no room)."""
+    """Up to a drawn number of crossing obstacles (fewer where the route leaves no room), each
+    keeping ``obstacle_gap`` from the ones before it over ``horizon`` seconds."""
+    times = np.arange(0.0, horizon + GAP_STEP, GAP_STEP)
     found: list[dict[str, Any]] = []
+    tracks: list[tuple[FloatArray, float]] = []
     for _ in range(_count(rng, p.obstacle_count)):
         for _ in range(p.obstacle_attempts):
             obstacle = _crossing_obstacle(rng, ctx, path, keep, robot_radius, p)
-            if obstacle is not None:
+            if obstacle is None:
+                continue
+            track, radius = _track(obstacle, times), obstacle["radius"]
+            if all(
+                np.hypot(*(track - other).T).min() >= radius + other_radius + p.obstacle_gap
+                for other, other_radius in tracks
+            ):
                 found.append(obstacle)
+                tracks.append((track, radius))
                 break
     return found
+
+
+def _track(obstacle: dict[str, Any], times: FloatArray) -> FloatArray:
+    """Centres (n, 2) of a generated obstacle at ``times``, as the simulator moves it."""
+    moving = MovingObstacle(
+        radius=obstacle["radius"],
+        waypoints=tuple(tuple(q) for q in obstacle["waypoints"]),
+        speed=obstacle["speed"],
+        motion=Motion(obstacle["motion"]),
+    )
+    return np.array([moving.state(float(t))[0] for t in times])
 
 
 def _draw(
@@ -407,8 +435,11 @@ def _draw(
         plan = plan_path(ctx.costmap(planning_radius), start, goal, ROUTE_PLANNER)
         if not plan.ok or plan.route is None:
             continue
+        timeout = float(10 * math.ceil((60.0 + 4.0 * plan.route.length_m) / 10))
         obstacles = (
-            _obstacles(rng, ctx, plan.path, [start, goal], robot_radius, p) if dynamic else []
+            _obstacles(rng, ctx, plan.path, [start, goal], robot_radius, timeout, p)
+            if dynamic
+            else []
         )
         if dynamic and not obstacles:
             continue
@@ -421,7 +452,7 @@ def _draw(
         }
         if obstacles:
             scenario["obstacles"] = obstacles
-        scenario["timeout"] = float(10 * math.ceil((60.0 + 4.0 * plan.route.length_m) / 10))
+        scenario["timeout"] = timeout
         scenario["seed"] = seed
         return scenario
     raise GenerationError(f"{name}: no valid start/goal on {map_name} in {p.attempts} attempts")
