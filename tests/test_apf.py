@@ -420,6 +420,18 @@ def test_the_evasion_check_leaves_a_safe_command_alone_and_replaces_an_unsafe_on
     assert planner.evade(command, planner.scene(obs), obs).v < 0.3
 
 
+def test_a_command_into_a_wall_is_no_reason_to_skip_the_evasion_check() -> None:
+    # Driving at a wall 0.5 m ahead while a person walks down onto the robot's track: holding
+    # the field's command both hits the wall and loses the gap, so a primitive clear of the wall
+    # (turning or backing away) must replace it, not the command be kept for the wall's sake.
+    _, costmap = wall_map()
+    planner = DynamicIapfPlanner(ApfParams(max_speed=0.5), costmap)
+    person = TrackedObstacle(position=(2.0, 3.0), velocity=(0.0, -0.6), radius=0.25)
+    obs = observe(2.0, 2.05, twist=Twist2D(v=0.5), goal=(3.0, 2.05), obstacles=(person,))
+    command = Twist2D(0.5, 0.0)
+    assert planner.evade(command, planner.scene(obs), obs) != command
+
+
 def test_backs_off_from_an_obstacle_coming_head_on() -> None:
     _, costmap = wall_map()
     planner = DynamicIapfPlanner(ApfParams(), costmap)

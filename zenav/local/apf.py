@@ -758,8 +758,9 @@ def choose_primitive(
 
     Each target is predicted approached from the current twist at the limits: when a tracked
     obstacle first comes within ``keep`` (``inf``: not within ``horizon``), the smallest gap to
-    them and to static obstacles within ``near`` seconds; the others are predicted only when
-    row 0 fails, and :func:`best_primitive` picks among them.
+    them and to static obstacles within ``near`` seconds. The others are predicted only when
+    row 0 loses the gap, and :func:`best_primitive` picks among them; that row 0 also meets a
+    static obstacle is then one more reason to replace it, never a reason to keep it.
 
     ``pose = (x, y, yaw, v, omega)``; ``limits = (max_accel, max_yaw_accel, horizon, step,
     robot_radius, turn, near, keep)``; ``scales`` as for :func:`best_primitive`. A primitive turns
@@ -792,7 +793,7 @@ def choose_primitive(
         contact[k], moving[k], still[k] = _primitive(
             pose, target, limits, (centres, velocities, radii), (points, clearance, grid), floor
         )
-        if k == 0 and (contact[0] == np.inf or still[0] < floor):
+        if k == 0 and contact[0] == np.inf:
             return 0
     return best_primitive(targets, contact, moving, still, floor, scales)
 
