@@ -38,7 +38,7 @@ STEP_SCENARIOS = (
     "scenarios/generated/gen001_office_dynamic.yaml",
     "scenarios/generated/gen003_room_00_dynamic.yaml",
 )
-LONG_SCENARIO = "scenarios/generated/gen069_office_dynamic.yaml"
+LONG_SCENARIO = "scenarios/generated/gen029_office_dynamic.yaml"
 """An office run the hybrid needs more than 60 s for, so the 60 s cut always applies."""
 BEAMS = (360, 720)
 SIM_SECONDS = 60.0
