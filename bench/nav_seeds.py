@@ -17,6 +17,7 @@ import sys
 import tempfile
 from dataclasses import asdict, dataclass
 from pathlib import Path
+from typing import Any
 
 from zenav.choices import PlannerName
 from zenav.cli.scenarios import write_set
@@ -56,10 +57,15 @@ class SetResult:
             dynamic_runs=len(dynamic),
             dynamic_reached=len(dynamic) - len(failed),
             dynamic_collisions=sum(r.summary["outcome"] == Outcome.COLLISION for r in dynamic),
-            dynamic_failures=[
-                f"{Path(r.scenario).stem[:6]} {r.summary['outcome']}" for r in failed
-            ],
+            dynamic_failures=[_failure(r.scenario, r.summary) for r in failed],
         )
+
+
+def _failure(scenario: str, summary: dict[str, Any]) -> str:
+    """A failed run as ``gen067 collision (wall)``: the scenario, its outcome, what it hit."""
+    label = f"{Path(scenario).stem[:6]} {summary['outcome']}"
+    kind = summary["collision_kind"]
+    return label if kind is None else f"{label} ({kind})"
 
 
 def run_set(name: str, folder: Path, jobs: int) -> SetResult:

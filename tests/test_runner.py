@@ -20,6 +20,7 @@ from zenav.mapio import save_map
 from zenav.navigation.outcome import Outcome
 from zenav.sim.runner import PlannerName, RunResult, RunSettings, run
 from zenav.sim.scenario import ScenarioError, SimMode, load_scenario
+from zenav.sim.world import CollisionKind
 
 RES = 0.05
 
@@ -109,6 +110,24 @@ def test_hybrid_crosses_a_room_through_a_door(office_room: Path) -> None:
     crossing = int(np.argmax(x > 3.0))
     assert 1.5 < y[crossing] < 2.5
     assert result.path_length_m < 1.2 * math.dist((1.0, 1.0), (5.2, 3.0))
+
+
+def test_a_collision_ends_the_run_and_says_what_was_hit(tmp_path: Path) -> None:
+    # A 1 m disc appears on the robot 1 s in: no robot gets 1.2 m away in time.
+    drop = {"radius": 1.0, "waypoints": [[1.0, 1.5]], "appear": True, "start_time": 1.0}
+    path = write_scenario(
+        tmp_path, "drop", walled(9.0, 3.0), RES, start=[1.0, 1.5, 0.0], goal=[8.0, 1.5],
+        obstacles=[drop], timeout=10.0,
+    )  # fmt: skip
+    result = simulate(path)
+    assert result.outcome is Outcome.COLLISION and result.collisions == 1
+    assert result.contact is CollisionKind.OBSTACLE
+    assert result.summary()["collision_kind"] == "obstacle"
+    assert result.time_s == pytest.approx(1.0, abs=0.06)
+    clear = write_scenario(
+        tmp_path, "clear", walled(9.0, 3.0), RES, start=[1.0, 1.5, 0.0], goal=[3.0, 1.5]
+    )
+    assert simulate(clear).summary()["collision_kind"] is None
 
 
 def test_hybrid_gets_past_a_person_crossing_its_corridor(crossing: Path) -> None:

@@ -33,6 +33,7 @@ from zenav.navigation.outcome import Outcome
 from zenav.perception.tracking import ObstacleTracker, truth_errors
 from zenav.planning.global_planner import GlobalPlannerParams
 from zenav.sim.scenario import Scenario, ScenarioError
+from zenav.sim.world import CollisionKind
 
 DWA_CARROT = 0.5
 """A* + DWA tracks the route through a point this far ahead (m), as a DWA follows a global path;
@@ -72,6 +73,7 @@ class RunResult:
     cycles: int
     min_clearance_m: float
     collisions: int
+    contact: CollisionKind | None  # what the first collision was with (None: no collision)
     plan_time_ms: float
     control_step_ms: npt.NDArray[np.float64]
     replans: int
@@ -95,6 +97,7 @@ class RunResult:
             "cycles": self.cycles,
             "min_clearance_m": self.min_clearance_m,
             "collisions": self.collisions,
+            "collision_kind": None if self.contact is None else self.contact.value,
             "plan_time_ms": self.plan_time_ms,
             "control_step_ms_p50": float(np.percentile(steps, 50)) if steps.size else None,
             "control_step_ms_p99": float(np.percentile(steps, 99)) if steps.size else None,
@@ -263,6 +266,7 @@ def run(scenario: Scenario, settings: RunSettings | None = None) -> RunResult:
         cycles=world.steps,
         min_clearance_m=float(min_clearance),
         collisions=len(world.collisions),
+        contact=world.collisions[0].kind if world.collisions else None,
         plan_time_ms=plan_time_ms,
         control_step_ms=np.asarray(step_ms),
         replans=navigator.replans,
