@@ -19,6 +19,7 @@ from zenav.local.apf import (
     IapfPlanner,
     PotentialFieldPlanner,
     cluster_representatives,
+    steering_direction,
     untracked_points,
     velocity_window,
 )
@@ -247,6 +248,47 @@ def test_dynamic_planner_at_its_goal_velocity_without_tracked_obstacles_is_iapf(
     np.testing.assert_allclose(
         DynamicIapfPlanner().forces(obs).total, IapfPlanner().forces(obs).total
     )
+
+
+def test_steering_bisects_the_field_and_the_velocity_term() -> None:
+    # The field less the term points along x, the term along y: 45 degrees, whatever the scale.
+    for scale in (1.0, 100.0):
+        heading = steering_direction((scale, 0.5), (0.0, 0.5))
+        assert heading == pytest.approx((math.sqrt(0.5), math.sqrt(0.5)))
+    # Without a velocity term (or with nothing but it) the heading is the field's direction.
+    assert steering_direction((3.0, 4.0), (0.0, 0.0)) == pytest.approx((0.6, 0.8))
+    assert steering_direction((0.0, 2.0), (0.0, 2.0)) == pytest.approx((0.0, 1.0))
+    # Exactly against the field less the term, the field's own direction is kept.
+    assert steering_direction((-1.0, 0.0), (1.0, 0.0)) == pytest.approx((-1.0, 0.0))
+
+
+def test_steering_never_points_against_the_potentials_descent() -> None:
+    rng = np.random.default_rng(4)
+    totals, terms = rng.normal(size=(500, 2)) * 10.0, rng.normal(size=(500, 2))
+    for field, term in zip(totals, terms, strict=True):
+        heading = steering_direction((field[0], field[1]), (term[0], term[1]))
+        assert math.hypot(*heading) == pytest.approx(1.0)
+        assert float(np.dot(heading, field - term)) >= 0.0
+
+
+def test_dynamic_planner_reports_the_field_and_steers_on_the_bisector() -> None:
+    # A wall ahead and to the left, the robot slower than its goal velocity: the velocity term
+    # points along the course, so the heading turns away from the wall less than the field does.
+    obs = observe(goal=(4.0, 0.0), scan=wall(2.0, 0.3, 1.0), twist=Twist2D(v=0.4))
+    planner = DynamicIapfPlanner(POINT_ROBOT)
+    forces = planner.forces(obs)
+    assert forces.velocity[0] > 0.0 and forces.velocity[1] == 0.0
+    hx, hy = steering_direction((forces.total[0], forces.total[1]), (forces.velocity[0], 0.0))
+    heading, field = math.atan2(hy, hx), math.atan2(forces.total[1], forces.total[0])
+    assert field < heading < 0.0
+    command = planner.compute(obs)
+    assert command.direction == pytest.approx(tuple(forces.total / np.linalg.norm(forces.total)))
+    assert command.cmd_vel.omega == pytest.approx(POINT_ROBOT.k_heading * heading)
+    # With an obstacle tracked (here far behind, standing), it steers on the field itself.
+    far = TrackedObstacle(position=(-20.0, 0.0), velocity=(0.0, 0.0), radius=0.3)
+    tracked = dataclasses.replace(obs, obstacles=(far,))
+    assert planner.forces(tracked).total == pytest.approx(forces.total)
+    assert planner.compute(tracked).cmd_vel.omega == pytest.approx(POINT_ROBOT.k_heading * field)
 
 
 # --- control mode --------------------------------------------------------------------------------

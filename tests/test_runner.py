@@ -112,6 +112,25 @@ def test_hybrid_crosses_a_room_through_a_door(office_room: Path) -> None:
     assert result.path_length_m < 1.2 * math.dist((1.0, 1.0), (5.2, 3.0))
 
 
+def test_hybrid_enters_a_narrow_passage_at_an_angle_and_drives_its_middle(tmp_path: Path) -> None:
+    # A 4 m passage 0.6 m wide; the robot (radius 0.18) enters it from below at about 35 degrees.
+    # Summing Eq. 17's velocity term with the safety bands' repulsion, it bounced from band to band
+    # (+-0.09 m) and timed out at the far end; steering on the bisector damps that.
+    data = walled(8.0, 2.0)
+    box(data, 2.0, 0.0, 6.0, 1.0)
+    box(data, 2.0, 1.6, 6.0, 2.0)
+    path = write_scenario(
+        tmp_path, "passage", data, RES, start=[0.6, 0.4, 0.0], goal=[7.4, 0.4],
+        robot={"radius": 0.18}, timeout=60.0, seed=2,
+    )  # fmt: skip
+    result = simulate(path)
+    assert result.outcome is Outcome.REACHED and result.collisions == 0
+    x, y = result.trajectory[:, 1], result.trajectory[:, 2]
+    inside = (x > 2.2) & (x < 5.8)
+    assert np.abs(y[inside] - 1.3).max() < 0.05
+    assert result.path_length_m < 7.4  # start -> passage -> goal in straight lines: 7.3 m
+
+
 def test_a_collision_ends_the_run_and_says_what_was_hit(tmp_path: Path) -> None:
     # A 1 m disc appears on the robot 1 s in: no robot gets 1.2 m away in time.
     drop = {"radius": 1.0, "waypoints": [[1.0, 1.5]], "appear": True, "start_time": 1.0}

@@ -53,19 +53,21 @@ paper's gains were tuned on a 30 x 30 grid of 1 m cells and stay the defaults):
   obstacles, and checks every command against their predicted motion.
 
 Output. ``direction`` is the unit total force (the paper's geometric mode moves ``step`` along it
-per cycle). ``cmd_vel`` steers a differential-drive robot toward it: ``omega = k_heading * err``
-and ``v = max_speed * max(0, cos err)``, scaled by ``rho_g / slowdown_radius`` near the final goal,
-capped at ``sqrt(corner_speed^2 + 2 max_accel rho_g)`` toward a sub-goal (a key node is a turn)
-and at ``sqrt(2 max_accel d)``, where ``d`` is how far the robot disc (radius plus
-``safety_margin``) can drive straight ahead before it touches a scan point or a tracked obstacle
-(Fox et al.'s admissible velocity: it can always stop in time). When tracked obstacles out-push
-the attraction and the force points behind the robot, it backs off at up to ``reverse_speed``
-instead of turning around (too slow to clear a moving obstacle's way). With tracked obstacles
-near, the command then passes the evasion check of :meth:`PotentialFieldPlanner.evade`. Commands
-are clamped to the speed limits and to the acceleration limits over one ``control_period``.
-Within ``goal_tolerance`` of the goal the command is zero. The planners are deterministic and
-keep no state between cycles but a cache of what depends on the scan and the tracked obstacles
-alone (callers pass the same objects again until the next scan, as the navigator does).
+per cycle). ``cmd_vel`` steers a differential-drive robot toward it (with the dynamic field and no
+tracked obstacle, toward :func:`steering_direction`, which keeps Eq. 17's damping near walls):
+``omega = k_heading * err`` and ``v = max_speed * max(0, cos err)``, scaled by
+``rho_g / slowdown_radius`` near the final goal, capped at
+``sqrt(corner_speed^2 + 2 max_accel rho_g)`` toward a sub-goal (a key node is a turn) and at
+``sqrt(2 max_accel d)``, where ``d`` is how far the robot disc (radius plus ``safety_margin``) can
+drive straight ahead before it touches a scan point or a tracked obstacle (Fox et al.'s admissible
+velocity: it can always stop in time). When tracked obstacles out-push the attraction and the force
+points behind the robot, it backs off at up to ``reverse_speed`` instead of turning around (too slow
+to clear a moving obstacle's way). With tracked obstacles near, the command then passes the evasion
+check of :meth:`PotentialFieldPlanner.evade`. Commands are clamped to the speed limits and to the
+acceleration limits over one ``control_period``. Within ``goal_tolerance`` of the goal the command
+is zero. The planners are deterministic and keep no state between cycles but a cache of what depends
+on the scan and the tracked obstacles alone (callers pass the same objects again until the next
+scan, as the navigator does).
 """
 
 from __future__ import annotations
@@ -155,11 +157,13 @@ class ApfParams:
 @dataclass(frozen=True, eq=False)
 class FieldForces:
     """The field at the robot: attraction and repulsion (each including its velocity term), (2,);
-    ``moving`` is the part of the repulsion that tracked obstacles exert."""
+    ``moving`` is the part of the repulsion that tracked obstacles exert, ``velocity`` the part of
+    the attraction that is Eq. 17's velocity term ``k_v (v_goal - v)``."""
 
     attraction: FloatArray
     repulsion: FloatArray
     moving: FloatArray
+    velocity: FloatArray
 
     @property
     def total(self) -> FloatArray:
@@ -540,8 +544,9 @@ def _field(
     lane_model: tuple[float, float, float, float, float],
     gains: tuple[float, float, float, float, float, float, float],
     flags: tuple[bool, bool, bool],
-) -> tuple[float, float, float, float, float, float]:
-    """The field at the robot: ``(attraction, repulsion, moving)`` as three ``(x, y)`` pairs.
+) -> tuple[float, float, float, float, float, float, float, float]:
+    """The field at the robot: ``(attraction, repulsion, moving, velocity)`` as four ``(x, y)``
+    pairs, ``velocity`` being Eq. 17's velocity term (part of the attraction; 0 without it).
 
     ``state = (x, y, vx, vy, gx, gy, wx, wy)``: the robot, its velocity, the goal and Eq. 17's
     goal velocity; ``tracked = (centres, velocities, radii)``; ``gains = (k_att, attraction
@@ -588,7 +593,9 @@ def _field(
                 rho_min,
             )  # fmt: skip
             mx, my = mx + ex, my + ey
-    return ax, ay, sx + mx, sy + my, mx, my
+    else:
+        bx = by = 0.0
+    return ax, ay, sx + mx, sy + my, mx, my, bx, by
 
 
 ARC_STEP = 0.05
@@ -830,6 +837,33 @@ def best_primitive(
     return best
 
 
+def steering_direction(
+    field: tuple[float, float], velocity_term: tuple[float, float]
+) -> tuple[float, float]:
+    """The unit heading the drive steers to: the bisector of the field less Eq. 17's velocity term
+    ``k_v (v_goal - v)`` and that term's direction; ``field`` (not zero) includes the term.
+
+    Summed as in Eq. 17, the velocity term (a few units) vanishes beside the repulsion near a wall
+    (growing as 1/rho^2), so the damping it brings is lost where it is needed: in a passage
+    between two safety bands the robot bounces from one to the other. Taking its direction with
+    the field's weight keeps that damping at any field strength. The bisector stays within 90
+    degrees of the field less the term (the potential's negative gradient), so the robot still
+    descends the potential; exactly against it, the field's direction is kept. Not used while an
+    obstacle is tracked: yielding leaves the course on purpose, and the term would pull the robot
+    back into the obstacle's way.
+    """
+    total = math.hypot(*field)
+    own = (field[0] / total, field[1] / total)
+    bx, by = velocity_term
+    fx, fy = field[0] - bx, field[1] - by
+    f, b = math.hypot(fx, fy), math.hypot(bx, by)
+    if f == 0.0 or b == 0.0:  # the field is the velocity term alone, or has none
+        return own
+    hx, hy = fx / f + bx / b, fy / f + by / b
+    h = math.hypot(hx, hy)
+    return (hx / h, hy / h) if h > 0.0 else own
+
+
 def velocity_window(
     current: float, low: float, high: float, accel: float, dt: float
 ) -> tuple[float, float]:
@@ -980,8 +1014,10 @@ class PotentialFieldPlanner:
 
     def forces(self, obs: Observation, scene: Scene | None = None) -> FieldForces:
         """Attraction and summed repulsion at the robot (Eq. 12)."""
-        ax, ay, rx, ry, mx, my = self._field(obs, scene or self.scene(obs))
-        return FieldForces(np.array([ax, ay]), np.array([rx, ry]), np.array([mx, my]))
+        ax, ay, rx, ry, mx, my, bx, by = self._field(obs, scene or self.scene(obs))
+        return FieldForces(
+            np.array([ax, ay]), np.array([rx, ry]), np.array([mx, my]), np.array([bx, by])
+        )
 
     def _field(self, obs: Observation, scene: Scene) -> tuple[float, ...]:
         """The kernel of :meth:`forces`: attraction, repulsion and moving part as floats."""
@@ -1019,14 +1055,17 @@ class PotentialFieldPlanner:
         if rho_g <= prm.goal_tolerance:
             return LocalCommand(cmd_vel=Twist2D(0.0, 0.0), direction=(0.0, 0.0))
         scene = self.scene(obs)
-        ax, ay, rx, ry, mx, my = self._field(obs, scene)
+        ax, ay, rx, ry, mx, my, bx, by = self._field(obs, scene)
         fx, fy = ax + rx, ay + ry
         magnitude = math.hypot(fx, fy)
         if not magnitude > 0.0:
             return LocalCommand(cmd_vel=self._limit(0.0, 0.0, obs.twist), direction=(0.0, 0.0))
         direction = (fx / magnitude, fy / magnitude)
         evading = math.hypot(mx, my) > math.hypot(ax, ay)
-        command = self._follow(direction, rho_g, scene, obs, evading)
+        heading = direction
+        if not scene.centres.shape[0]:  # yielding to tracked obstacles leaves the course on purpose
+            heading = steering_direction((fx, fy), (bx, by))
+        command = self._follow(heading, rho_g, scene, obs, evading)
         if scene.centres.shape[0]:
             command = self.evade(command, scene, obs)
         return LocalCommand(cmd_vel=command, direction=direction)
