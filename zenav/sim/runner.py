@@ -81,7 +81,7 @@ class RunResult:
     escalations: int
     velocity_error_median: float | None
     trajectory: npt.NDArray[np.float64]  # (n, 4): t, x, y, yaw
-    global_path: npt.NDArray[np.float64]
+    global_path: npt.NDArray[np.float64]  # (n, 2): the route planned at the start (not replans)
     obstacle_tracks: npt.NDArray[np.float64]  # (n, k, 2): true obstacle centres per cycle
 
     def summary(self, *, trajectory: bool = True) -> dict[str, Any]:
@@ -210,7 +210,7 @@ def run(scenario: Scenario, settings: RunSettings | None = None) -> RunResult:
     clearance_field = _true_clearance_field(costmap)
 
     outcome = navigator.start(world.time, world.pose, scenario.goal)
-    plan_time_ms = navigator.plan.grid_plan.plan_time_ms if navigator.plan is not None else 0.0
+    first_plan = navigator.plan
     step_ms: list[float] = []
     trajectory: list[tuple[float, float, float, float]] = []
     tracks: list[npt.NDArray[np.float64]] = []
@@ -267,14 +267,14 @@ def run(scenario: Scenario, settings: RunSettings | None = None) -> RunResult:
         min_clearance_m=float(min_clearance),
         collisions=len(world.collisions),
         contact=world.collisions[0].kind if world.collisions else None,
-        plan_time_ms=plan_time_ms,
+        plan_time_ms=first_plan.grid_plan.plan_time_ms if first_plan is not None else 0.0,
         control_step_ms=np.asarray(step_ms),
         replans=navigator.replans,
         skips=navigator.skips,
         escalations=navigator.escalations,
         velocity_error_median=float(np.median(finite)) if finite.size else None,
         trajectory=np.asarray(trajectory, dtype=np.float64).reshape(-1, 4),
-        global_path=navigator.plan.path if navigator.plan is not None else np.empty((0, 2)),
+        global_path=first_plan.path if first_plan is not None else np.empty((0, 2)),
         obstacle_tracks=obstacle_tracks,
     )
 
