@@ -336,6 +336,33 @@ def test_heading_oscillation_of_the_commanded_direction() -> None:
 # ----------------------------------------------------------------------------- navigator
 
 
+class SeeingPlanner(StillPlanner):
+    """Records the tracked obstacles it is handed."""
+
+    def __init__(self) -> None:
+        self.seen: list[tuple[TrackedObstacle, ...]] = []
+
+    def compute(self, obs: Observation) -> LocalCommand:
+        self.seen.append(obs.obstacles)
+        return super().compute(obs)
+
+
+def test_the_local_planner_is_handed_moving_tracks_and_ones_that_just_slowed_down() -> None:
+    planner = SeeingPlanner()
+    nav = Navigator(costmap_of(empty_room()), planner, quiet_params(moving_speed=0.1))
+    here = Pose2D(2.0, 2.0, 0.0)
+    nav.start(0.0, here, (8.0, 8.0))
+    box = TrackedObstacle((4.0, 4.0), (0.02, 0.0), 0.2, track_id=1)  # standing throughout
+    pacer = [TrackedObstacle((5.0, 4.0), (v, 0.0), 0.2, track_id=2) for v in (0.5, 0.05, 0.0)]
+    for stamp, turning in ((0.1, pacer[0]), (1.0, pacer[1]), (2.1, pacer[2]), (2.2, pacer[2])):
+        nav.step(stamp, here, obstacles=(box, turning))
+    # The pacer stays moving for moving_memory (2 s) after it was last fast; the box never is.
+    assert [[o.track_id for o in seen] for seen in planner.seen] == [[2], [2], [2], []]
+    # Without a track id only the speed counts.
+    nav.step(2.3, here, obstacles=(TrackedObstacle((5.0, 4.0), (0.05, 0.0), 0.2),))
+    assert planner.seen[-1] == ()
+
+
 def test_hybrid_reaches_the_goal_around_a_pillar() -> None:
     data = pillar_room()
     nav = Navigator(costmap_of(data), StraightPlanner(), quiet_params())

@@ -131,6 +131,27 @@ def test_hybrid_enters_a_narrow_passage_at_an_angle_and_drives_its_middle(tmp_pa
     assert result.path_length_m < 7.4  # start -> passage -> goal in straight lines: 7.3 m
 
 
+@pytest.mark.parametrize("appear", [False, True])
+def test_hybrid_drives_round_a_box_left_in_its_corridor(tmp_path: Path, appear: bool) -> None:
+    # An unmapped 0.6 m box on the route, there from the start or appearing at 1 s. It is tracked
+    # but stands, so the route is replanned round it and the local planner sees it as a static
+    # obstacle; handed over as a track, its velocity terms kept the robot off the new route until
+    # the timeout.
+    box_ = {"radius": 0.3, "waypoints": [[4.5, 1.5]]}
+    if appear:
+        box_ |= {"start_time": 1.0, "appear": True}
+    path = write_scenario(
+        tmp_path, "box", walled(9.0, 3.0), RES, start=[1.0, 1.5, 0.0], goal=[8.0, 1.5],
+        obstacles=[box_], timeout=60.0, seed=1,
+    )  # fmt: skip
+    result = simulate(path)
+    assert result.outcome is Outcome.REACHED and result.collisions == 0
+    assert result.replans >= 1
+    # The global path is the route planned at the start, through the box it had not seen yet.
+    assert tuple(result.global_path[0]) == pytest.approx((1.0, 1.5))
+    assert np.abs(result.global_path[:, 1] - 1.5).max() < 0.01
+
+
 def test_a_collision_ends_the_run_and_says_what_was_hit(tmp_path: Path) -> None:
     # A 1 m disc appears on the robot 1 s in: no robot gets 1.2 m away in time.
     drop = {"radius": 1.0, "waypoints": [[1.0, 1.5]], "appear": True, "start_time": 1.0}

@@ -28,11 +28,13 @@ class Twist2D:
 
 @dataclass(frozen=True)
 class TrackedObstacle:
-    """A moving obstacle as perceived: map-frame centre (m), velocity (m/s) and radius (m)."""
+    """A moving obstacle as perceived: map-frame centre (m), velocity (m/s) and radius (m);
+    ``track_id`` names the same obstacle from scan to scan (None: not known)."""
 
     position: tuple[float, float]
     velocity: tuple[float, float]
     radius: float
+    track_id: int | None = None
 
 
 @dataclass(frozen=True, eq=False)

@@ -96,8 +96,13 @@ class NavigatorParams:
     - ``virtual_candidates``: candidates tried on each side (at 1, 2, ... ``virtual_offset``).
     - ``escalation_reset``: final-goal progress since a stall that restarts the escape ladder.
     - ``lookahead_nodes``: how many key nodes ahead may come into sight (0: only reached/passed).
-    - ``moving_speed``: scan points on a tracked obstacle faster than this (m/s) never block
-      the route (it moves on; the local planner avoids it).
+    - ``moving_speed``: a tracked obstacle faster than this (m/s) is moving: its scan points
+      never block the route (it moves on) and the local planner avoids it as a moving obstacle.
+      A slower one is static to both: the route is replanned around it, and the local planner
+      sees its scan points, not a track (whose velocity terms and evasion check would keep the
+      robot off the replanned route).
+    - ``moving_memory``: a track that was moving this recently (s) still is (it may be turning
+      back, slowing down through 0).
     - ``carrot_distance``: None, the local planner targets the sub-goal (the paper's hybrid);
       otherwise the route point this far ahead of the robot (path tracking, as for A* + DWA).
     - ``start_search``: how far a replan looks for a free start when the robot is in the band.
@@ -124,6 +129,7 @@ class NavigatorParams:
     escalation_reset: float = 1.0
     lookahead_nodes: int = 3
     moving_speed: float = 0.1
+    moving_memory: float = 2.0
     carrot_distance: float | None = None
     start_search: float = 0.5
     sight_lost_s: float = 1.0
@@ -135,7 +141,7 @@ class NavigatorParams:
         )
         require_non_negative(
             self, "block_clearance", "replan_min_interval_s", "route_margin", "escalation_reset",
-            "moving_speed", "start_search", "sight_lost_s", "wait_radius",
+            "moving_speed", "moving_memory", "start_search", "sight_lost_s", "wait_radius",
         )  # fmt: skip
         if self.collision_radius is not None and self.collision_radius < 0.0:
             raise ValueError(f"collision_radius must be >= 0, got {self.collision_radius}")
@@ -323,12 +329,15 @@ class Navigator:
         self._scan_cache = (np.empty((0, 2)), np.empty((0, 2)))
         self._standing_key: tuple[object, object] = (None, None)
         self._standing_cache = _NONE
+        self._moving_key: object = None
+        self._moving_cache: tuple[TrackedObstacle, ...] = ()
         self._reset_run(0.0, (0.0, 0.0))
 
     # ----------------------------------------------------------------- run lifecycle
 
     def _reset_run(self, stamp: float, goal: Point) -> None:
         self.replans = self.skips = self.virtual_subgoals = self.escalations = 0
+        self._last_fast: dict[int, float] = {}  # track id -> last stamp it was faster than moving
         self.goal = goal
         self.plan: GlobalPlan | None = None
         self._route_costmap = self.costmap
@@ -414,8 +423,9 @@ class Navigator:
             return self._finish(Outcome.REACHED, [Event.REACHED])
 
         events: list[Event] = []
+        moving = self._moving(obstacles, stamp)
         if self.plan is not None:
-            events += self._follow_route(stamp, position, self._standing(blockers, obstacles))
+            events += self._follow_route(stamp, position, self._standing(blockers, moving))
         events += self._update_subgoals(stamp, position, obstacles, blockers)
         events += self._watch_progress(stamp, position, points, blockers, obstacles)
         if self._outcome is not None:
@@ -429,7 +439,7 @@ class Navigator:
             scan_points=points,
             goal=goal,
             final_goal=final,
-            obstacles=tuple(obstacles),
+            obstacles=moving,
         )
         self._last_command = self.local_planner.compute(obs)
         return NavigatorStep(self._last_command, None, tuple(events), obs.goal)
@@ -477,23 +487,41 @@ class Navigator:
             self._scan_cache = (points, unexplained_points(points, self._explained, self.costmap))
         return self._scan_cache
 
-    def _standing(self, blockers: FloatArray, obstacles: Sequence[TrackedObstacle]) -> FloatArray:
-        """The blockers that are not on a moving tracked obstacle (one faster than
-        ``moving_speed``): those pass, and the local planner avoids them; the route is replanned
-        only around what stays. Computed once per scan and set of tracks."""
-        if blockers is self._standing_key[0] and obstacles is self._standing_key[1]:
+    def _standing(self, blockers: FloatArray, moving: tuple[TrackedObstacle, ...]) -> FloatArray:
+        """The blockers that are not on a ``moving`` tracked obstacle (:meth:`_moving`): those
+        pass, and the local planner avoids them; the route is replanned only around what stays.
+        Computed once per scan and set of tracks."""
+        if blockers is self._standing_key[0] and moving is self._standing_key[1]:
             return self._standing_cache  # the same scan and tracks as last cycle
-        self._standing_key = (blockers, obstacles)
+        self._standing_key = (blockers, moving)
         self._standing_cache = blockers
-        if len(blockers) == 0:
-            return blockers
-        moving = [o for o in obstacles if math.hypot(*o.velocity) > self.params.moving_speed]
-        if not moving:
+        if len(blockers) == 0 or not moving:
             return blockers
         centres = np.array([o.position for o in moving], dtype=np.float64)
         reach = np.array([o.radius for o in moving]) + self.params.block_clearance
         self._standing_cache = _off_discs(blockers, centres, reach)
         return self._standing_cache
+
+    def _moving(
+        self, obstacles: Sequence[TrackedObstacle], stamp: float
+    ) -> tuple[TrackedObstacle, ...]:
+        """The moving tracked obstacles, the ones the local planner is handed: faster than
+        ``moving_speed`` now or, by track id, within the last ``moving_memory`` seconds (an
+        obstacle turning back slows down through 0). A standing one is a static obstacle (its
+        scan points), which the route is replanned around. Computed once per set of tracks."""
+        if obstacles is self._moving_key:
+            return self._moving_cache
+        self._moving_key = obstacles
+        p, last = self.params, self._last_fast
+        for o in obstacles:
+            if o.track_id is not None and math.hypot(*o.velocity) > p.moving_speed:
+                last[o.track_id] = stamp
+        for track in [i for i, t in last.items() if stamp - t > p.moving_memory]:
+            del last[track]
+        self._moving_cache = tuple(
+            o for o in obstacles if math.hypot(*o.velocity) > p.moving_speed or o.track_id in last
+        )
+        return self._moving_cache
 
     # ----------------------------------------------------------------- sub-goals and stalls
 

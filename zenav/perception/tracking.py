@@ -112,7 +112,7 @@ class Track:
 
     @property
     def obstacle(self) -> TrackedObstacle:
-        return TrackedObstacle(position=self.position, velocity=self.velocity, radius=self.radius)
+        return TrackedObstacle(self.position, self.velocity, self.radius, self.id)
 
 
 @dataclass
@@ -217,12 +217,12 @@ class ObstacleTracker:
         self._update(stamp, points, robot_pose)
         t = self._table
         n = t.count
+        rows = zip(t.x[:n].tolist(), t.radius[:n].tolist(), t.ids[:n].tolist(), strict=True)
+        confirmed = t.confirmed[:n].tolist()
         return tuple(
-            TrackedObstacle(position=(s[0], s[1]), velocity=(s[2], s[3]), radius=r)
-            for s, r, confirmed in zip(
-                t.x[:n].tolist(), t.radius[:n].tolist(), t.confirmed[:n].tolist(), strict=True
-            )
-            if confirmed
+            TrackedObstacle((s[0], s[1]), (s[2], s[3]), r, i)
+            for (s, r, i), kept in zip(rows, confirmed, strict=True)
+            if kept
         )
 
     def update_tracks(
