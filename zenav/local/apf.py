@@ -1020,7 +1020,7 @@ class PotentialFieldPlanner:
         )
 
     def _field(self, obs: Observation, scene: Scene) -> tuple[float, ...]:
-        """The kernel of :meth:`forces`: attraction, repulsion and moving part as floats."""
+        """The kernel of :meth:`forces`: attraction, repulsion, moving part and velocity term."""
         vx, vy = scene.velocity
         wx, wy = self.goal_velocity(obs) if self.dynamic_field else (0.0, 0.0)
         state = (obs.pose.x, obs.pose.y, vx, vy, float(obs.goal[0]), float(obs.goal[1]), wx, wy)
