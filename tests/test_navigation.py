@@ -754,6 +754,27 @@ def test_the_skip_rung_is_passed_over_when_the_next_node_is_hidden() -> None:
     assert nav.skips == 0
 
 
+@pytest.mark.parametrize(("offset", "climbs"), [(0.8, False), (2.0, True)])
+def test_a_stall_giving_way_to_a_moving_obstacle_climbs_no_rung(
+    offset: float, climbs: bool
+) -> None:
+    # A person pacing 0.8 m from the robot's edge is within yield_radius (1 m): the stall is the
+    # robot giving way, and a skipped or virtual sub-goal would send it round or into the person.
+    # At 2 m (within wait_radius only) the ladder is climbed, and its last rung waits.
+    data = empty_room()
+    nav = Navigator(
+        costmap_of(data), StillPlanner(), quiet_params(progress=ProgressParams(window_s=1.0))
+    )
+    pose = Pose2D(2.0, 5.0, 0.0)
+    assert nav.start(0.0, pose, (8.0, 5.0)) is None
+    person = TrackedObstacle(position=(2.0, 5.0 + offset + 0.25), velocity=(0.5, 0.0), radius=0.25)
+    events: list[str] = []
+    for k in range(1, 100):
+        events += nav.step(k * DT, pose, obstacles=(person,)).events
+    assert Event.WAITING in events and nav.outcome is None
+    assert any(e.startswith("escalate_") for e in events) is climbs
+
+
 def test_a_stall_beside_a_moving_obstacle_waits_instead_of_giving_up() -> None:
     data = empty_room()
     params = quiet_params(progress=ProgressParams(window_s=1.0))

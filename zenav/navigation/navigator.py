@@ -25,10 +25,11 @@ Per control cycle the navigator decides, from the observation alone (time from s
    by the :class:`~zenav.navigation.progress.ProgressMonitor`, the next rung of a fixed ladder,
    skip the sub-goal -> virtual sub-goal -> replan with the blocker added -> give up (``STUCK``),
    or, with a moving tracked obstacle within ``wait_radius``, wait and start the ladder over (the
-   run may still time out); a rung that does not apply (no sub-goal left to skip or the next one
-   out of sight, no free virtual point, no global plan) is passed over. The ladder restarts after
-   real progress: a key node reached, passed or seen ahead, or the final goal
-   ``escalation_reset`` closer than when the stall began;
+   run may still time out). A stall with a moving tracked obstacle within ``yield_radius`` is the
+   robot giving way, not a local minimum: it waits without climbing. A rung that does not apply (no
+   sub-goal left to skip or the next one out of sight, no free virtual point, no global plan) is
+   passed over. The ladder restarts after real progress: a key node reached, passed or seen ahead,
+   or the final goal ``escalation_reset`` closer than when the stall began;
 5. the command: the local planner's, for an observation whose ``goal`` is the current sub-goal
    (or, with ``carrot_distance``, the route point that far ahead of the robot).
 
@@ -109,6 +110,9 @@ class NavigatorParams:
     - ``sight_lost_s``: a key node hidden by the static map this long triggers a replan.
     - ``wait_radius``: with a moving tracked obstacle this close, the ladder's last rung waits
       (starts the ladder over) instead of giving up: the way may clear.
+    - ``yield_radius``: with a moving tracked obstacle this close (m, to its edge), a stall is
+      the robot giving way: it waits without climbing the ladder (a skipped sub-goal or a
+      virtual one would only send it round the obstacle, or into its way).
     """
 
     use_global_plan: bool = True
@@ -134,6 +138,7 @@ class NavigatorParams:
     start_search: float = 0.5
     sight_lost_s: float = 1.0
     wait_radius: float = 3.0
+    yield_radius: float = 1.0
 
     def __post_init__(self) -> None:
         require_positive(
@@ -142,6 +147,7 @@ class NavigatorParams:
         require_non_negative(
             self, "block_clearance", "replan_min_interval_s", "route_margin", "escalation_reset",
             "moving_speed", "moving_memory", "start_search", "sight_lost_s", "wait_radius",
+            "yield_radius",
         )  # fmt: skip
         if self.collision_radius is not None and self.collision_radius < 0.0:
             raise ValueError(f"collision_radius must be >= 0, got {self.collision_radius}")
@@ -601,7 +607,10 @@ class Navigator:
         blockers: FloatArray,
         obstacles: Sequence[TrackedObstacle],
     ) -> list[Event]:
-        """Climb the escape ladder to the next rung that applies."""
+        """Climb the escape ladder to the next rung that applies (none while giving way)."""
+        if self._moving_nearby(position, obstacles, self.params.yield_radius):
+            self._level = 0
+            return [Event.WAITING]
         rungs: tuple[Callable[[], list[Event]], ...] = (
             lambda: self._escape_skip(position, blockers),
             lambda: self._escape_virtual(position, points, blockers, obstacles),
@@ -612,18 +621,19 @@ class Navigator:
             events = rungs[self._level - 1]()
             if events:
                 return events
-        if self._moving_nearby(position, obstacles):
+        if self._moving_nearby(position, obstacles, self.params.wait_radius):
             self._level = 0  # the way may clear: start the ladder over (the timeout still counts)
             return [Event.WAITING]
         self._end(Outcome.STUCK)
         return [Event.ESCALATE_STUCK]
 
-    def _moving_nearby(self, position: Point, obstacles: Sequence[TrackedObstacle]) -> bool:
-        """Whether a tracked obstacle faster than ``moving_speed`` is within ``wait_radius``."""
-        p = self.params
+    def _moving_nearby(
+        self, position: Point, obstacles: Sequence[TrackedObstacle], radius: float
+    ) -> bool:
+        """Whether a tracked obstacle faster than ``moving_speed`` is within ``radius``."""
         return any(
-            math.hypot(*o.velocity) > p.moving_speed
-            and math.dist(position, o.position) - o.radius <= p.wait_radius
+            math.hypot(*o.velocity) > self.params.moving_speed
+            and math.dist(position, o.position) - o.radius <= radius
             for o in obstacles
         )
 
