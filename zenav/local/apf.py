@@ -65,9 +65,9 @@ points behind the robot, it backs off at up to ``reverse_speed`` instead of turn
 to clear a moving obstacle's way). With tracked obstacles near, the command then passes the evasion
 check of :meth:`PotentialFieldPlanner.evade`. Commands are clamped to the speed limits and to the
 acceleration limits over one ``control_period``. Within ``goal_tolerance`` of the goal the command
-is zero. The planners are deterministic and keep no state between cycles but a cache of what depends
-on the scan and the tracked obstacles alone (callers pass the same objects again until the next
-scan, as the navigator does).
+is zero. The planners are deterministic and keep no state between cycles but whether the start
+alignment is done and a cache of what depends on the scan and the tracked obstacles alone
+(callers pass the same objects again until the next scan, as the navigator does).
 """
 
 from __future__ import annotations

@@ -519,13 +519,14 @@ class Navigator:
             return self._moving_cache
         self._moving_key = obstacles
         p, last = self.params, self._last_fast
-        for o in obstacles:
-            if o.track_id is not None and math.hypot(*o.velocity) > p.moving_speed:
+        fast = [math.hypot(*o.velocity) > p.moving_speed for o in obstacles]
+        for o, now in zip(obstacles, fast, strict=True):
+            if now and o.track_id is not None:
                 last[o.track_id] = stamp
         for track in [i for i, t in last.items() if stamp - t > p.moving_memory]:
             del last[track]
         self._moving_cache = tuple(
-            o for o in obstacles if math.hypot(*o.velocity) > p.moving_speed or o.track_id in last
+            o for o, now in zip(obstacles, fast, strict=True) if now or o.track_id in last
         )
         return self._moving_cache
 
