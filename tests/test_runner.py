@@ -170,6 +170,16 @@ def test_a_collision_ends_the_run_and_says_what_was_hit(tmp_path: Path) -> None:
     assert simulate(clear).summary()["collision_kind"] is None
 
 
+def test_a_pacer_driving_the_robot_round_a_wall_end_does_not_press_it_into_the_wall() -> None:
+    # Generated scenario 79: evading a pacer, the robot turned round the end of a thin wall and
+    # grazed it (the evasion check bounds walls per map cell); the collision guard holds every
+    # command's braking arc off the scan points.
+    path = Path(__file__).parents[1] / "scenarios" / "generated" / "gen079_room_07_dynamic.yaml"
+    result = simulate(path)
+    assert result.contact is not CollisionKind.WALL
+    assert result.outcome is Outcome.REACHED
+
+
 def test_hybrid_gets_past_a_person_crossing_its_corridor(crossing: Path) -> None:
     result = simulate(crossing)
     assert result.outcome is Outcome.REACHED

@@ -63,8 +63,10 @@ drive straight ahead before it touches a scan point or a tracked obstacle (Fox e
 velocity: it can always stop in time). When tracked obstacles out-push the attraction and the force
 points behind the robot, it backs off at up to ``reverse_speed`` instead of turning around (too slow
 to clear a moving obstacle's way). With tracked obstacles near, the command then passes the evasion
-check of :meth:`PotentialFieldPlanner.evade`. Commands are clamped to the speed limits and to the
-acceleration limits over one ``control_period``. Within ``goal_tolerance`` of the goal the command
+check of :meth:`PotentialFieldPlanner.evade`. Last, the collision guard
+(:mod:`zenav.local.guard`) holds the command's braking arc ``guard_margin`` off the scan points.
+Commands are clamped to the speed limits and to the acceleration limits over one
+``control_period``. Within ``goal_tolerance`` of the goal the command
 is zero. The planners are deterministic and keep no state between cycles but whether the start
 alignment is done and a cache of what depends on the scan and the tracked obstacles alone
 (callers pass the same objects again until the next scan, as the navigator does).
@@ -82,6 +84,7 @@ import numpy.typing as npt
 from zenav.costmap import Costmap
 from zenav.local import fields
 from zenav.local.fields import FloatArray
+from zenav.local.guard import guard
 from zenav.local.types import LocalCommand, Observation, TrackedObstacle, Twist2D
 from zenav.params import require_non_negative, require_positive
 
@@ -129,6 +132,7 @@ class ApfParams:
     evasion_horizon: float = 3.0  # how far ahead that gap is predicted, s
     evasion_turn: float = 1.0  # an evasion primitive turns this long, then drives straight, s
     near_horizon: float = 1.5  # primitives must not meet static obstacles this soon, s
+    guard_margin: float = 0.01  # the collision guard keeps this gap to every scan point, m
     start_alignment: float = 0.3  # at the start, turn on the spot until heading error below, rad
 
     def __post_init__(self) -> None:
@@ -143,7 +147,7 @@ class ApfParams:
             self,
             "k_v", "reverse_speed", "robot_radius", "safety_margin", "obstacle_margin",
             "map_match", "map_influence", "obstacle_band", "time_headway", "prediction_horizon",
-            "start_alignment",
+            "start_alignment", "guard_margin",
         )  # fmt: skip
         if self.p < 1.0:
             raise ValueError(f"ApfParams.p must be >= 1 (finite forces at the goal), got {self.p}")
@@ -992,6 +996,10 @@ class PotentialFieldPlanner:
         self._tracked_key: tuple[TrackedObstacle, ...] | None = None
         self._scan_key: object = None
         self._per_scan = ((_NO_POINTS, 0), _tracked_arrays(()))
+        self._guard_limits = (
+            prm.robot_radius, prm.guard_margin, prm.max_accel, prm.max_yaw_accel,
+            prm.control_period,
+        )  # fmt: skip
         self._aligning = True
 
     def reset(self) -> None:
@@ -1068,7 +1076,11 @@ class PotentialFieldPlanner:
         command = self._follow(heading, rho_g, scene, obs, evading)
         if scene.centres.shape[0]:
             command = self.evade(command, scene, obs)
-        return LocalCommand(cmd_vel=command, direction=direction)
+        pose = (obs.pose.x, obs.pose.y, obs.pose.yaw)
+        guarded = guard(command, obs.twist, scene.points, pose, self._guard_limits)
+        return LocalCommand(
+            cmd_vel=self._limit(guarded.v, guarded.omega, obs.twist), direction=direction
+        )
 
     def _follow(
         self,

@@ -103,7 +103,7 @@ class NavigatorParams:
       sees its scan points, not a track (whose velocity terms and evasion check would keep the
       robot off the replanned route).
     - ``moving_memory``: a track that was moving this recently (s) still is (it may be turning
-      back, slowing down through 0).
+      back, slowing down through 0), for the local planner and the rules below alike.
     - ``carrot_distance``: None, the local planner targets the sub-goal (the paper's hybrid);
       otherwise the route point this far ahead of the robot (path tracking, as for A* + DWA).
     - ``start_search``: how far a replan looks for a free start when the robot is in the band.
@@ -277,6 +277,11 @@ def _in_sight(
     return polyline_gap(blockers, np.array([[a[0], a[1]], [b[0], b[1]]])) >= full
 
 
+def _nearby(position: Point, obstacles: Sequence[TrackedObstacle], radius: float) -> bool:
+    """Whether one of ``obstacles`` comes within ``radius`` of ``position`` (surface distance)."""
+    return any(math.dist(position, o.position) - o.radius <= radius for o in obstacles)
+
+
 def _nearest_free(costmap: Costmap, position: Point, radius: float) -> Point | None:
     """The centre of the traversable cell nearest to ``position`` within ``radius``, or None."""
     grid = costmap.grid
@@ -433,7 +438,7 @@ class Navigator:
         if self.plan is not None:
             events += self._follow_route(stamp, position, self._standing(blockers, moving))
         events += self._update_subgoals(stamp, position, obstacles, blockers)
-        events += self._watch_progress(stamp, position, points, blockers, obstacles)
+        events += self._watch_progress(stamp, position, points, blockers, obstacles, moving)
         if self._outcome is not None:
             return NavigatorStep(STOP, self._outcome, tuple(events), self.subgoal)
 
@@ -579,6 +584,7 @@ class Navigator:
         points: FloatArray,
         blockers: FloatArray,
         obstacles: Sequence[TrackedObstacle],
+        moving: tuple[TrackedObstacle, ...],
     ) -> list[Event]:
         goal_distance = math.dist(position, self.goal)
         if self._level and goal_distance < self._stall_goal_distance - self.params.escalation_reset:
@@ -595,7 +601,7 @@ class Navigator:
         if self._level == 0:
             self._stall_goal_distance = goal_distance
         events = [Event.NO_PROGRESS if status.no_progress else Event.OSCILLATION]
-        events += self._escalate(stamp, position, points, blockers, obstacles)
+        events += self._escalate(stamp, position, points, blockers, obstacles, moving)
         self.escalations += 1
         self._monitor.reset(stamp)
         return events
@@ -607,9 +613,11 @@ class Navigator:
         points: FloatArray,
         blockers: FloatArray,
         obstacles: Sequence[TrackedObstacle],
+        moving: tuple[TrackedObstacle, ...],
     ) -> list[Event]:
-        """Climb the escape ladder to the next rung that applies (none while giving way)."""
-        if self._moving_nearby(position, obstacles, self.params.yield_radius):
+        """Climb the escape ladder to the next rung that applies (none while giving way to a
+        ``moving`` obstacle, see :meth:`_moving`)."""
+        if _nearby(position, moving, self.params.yield_radius):
             self._level = 0
             return [Event.WAITING]
         rungs: tuple[Callable[[], list[Event]], ...] = (
@@ -622,21 +630,11 @@ class Navigator:
             events = rungs[self._level - 1]()
             if events:
                 return events
-        if self._moving_nearby(position, obstacles, self.params.wait_radius):
+        if _nearby(position, moving, self.params.wait_radius):
             self._level = 0  # the way may clear: start the ladder over (the timeout still counts)
             return [Event.WAITING]
         self._end(Outcome.STUCK)
         return [Event.ESCALATE_STUCK]
-
-    def _moving_nearby(
-        self, position: Point, obstacles: Sequence[TrackedObstacle], radius: float
-    ) -> bool:
-        """Whether a tracked obstacle faster than ``moving_speed`` is within ``radius``."""
-        return any(
-            math.hypot(*o.velocity) > self.params.moving_speed
-            and math.dist(position, o.position) - o.radius <= radius
-            for o in obstacles
-        )
 
     def _escape_skip(self, position: Point, blockers: FloatArray) -> list[Event]:
         """Skip the sub-goal, if the next one is in sight (with a route) or there is one at all."""
