@@ -5,8 +5,8 @@
 Every change is tuned on ``scenarios/generated/`` (seed 0), so its figures there flatter it.
 This benchmark generates a set of the same kind for each other seed (the code of
 ``zenav scenarios generate``, into a temporary folder) and runs the hybrid on all of them and on
-the committed set. One row per set: static and dynamic reached rates, dynamic collision and
-timeout-or-stuck rates, and the dynamic runs that failed; a last row sums the sets.
+the committed set. One row per set: static, standing and dynamic reached rates, dynamic collision
+and timeout-or-stuck rates, and the runs that failed; a last row sums the sets.
 """
 
 from __future__ import annotations
@@ -15,11 +15,10 @@ import argparse
 import json
 import sys
 import tempfile
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, fields
 from pathlib import Path
-from typing import Any
 
-from zenav.choices import PlannerName
+from zenav.choices import PlannerName, ScenarioKind
 from zenav.cli.scenarios import write_set
 from zenav.experiments.navbench import BatchRow, run_batch
 from zenav.mapio import load_map
@@ -39,33 +38,42 @@ class SetResult:
     name: str
     static_runs: int
     static_reached: int
+    standing_runs: int
+    standing_reached: int
     dynamic_runs: int
     dynamic_reached: int
     dynamic_collisions: int
-    dynamic_failures: list[str]
+    failures: list[str]
 
     @classmethod
     def of(cls, name: str, rows: list[BatchRow]) -> SetResult:
         """Count the outcomes of one set's ``rows``."""
-        static = [r.summary["outcome"] for r in rows if not r.dynamic]
-        dynamic = [r for r in rows if r.dynamic]
-        failed = [r for r in dynamic if r.summary["outcome"] != Outcome.REACHED]
+        runs = {kind: [r for r in rows if r.kind == kind] for kind in ScenarioKind}
+        reached = {
+            kind: sum(r.summary["outcome"] == Outcome.REACHED for r in members)
+            for kind, members in runs.items()
+        }
+        dynamic = runs[ScenarioKind.DYNAMIC]
         return cls(
             name=name,
-            static_runs=len(static),
-            static_reached=static.count(Outcome.REACHED),
+            static_runs=len(runs[ScenarioKind.STATIC]),
+            static_reached=reached[ScenarioKind.STATIC],
+            standing_runs=len(runs[ScenarioKind.STANDING]),
+            standing_reached=reached[ScenarioKind.STANDING],
             dynamic_runs=len(dynamic),
-            dynamic_reached=len(dynamic) - len(failed),
+            dynamic_reached=reached[ScenarioKind.DYNAMIC],
             dynamic_collisions=sum(r.summary["outcome"] == Outcome.COLLISION for r in dynamic),
-            dynamic_failures=[_failure(r.scenario, r.summary) for r in failed],
+            failures=[_failure(r) for r in rows if r.summary["outcome"] != Outcome.REACHED],
         )
 
 
-def _failure(scenario: str, summary: dict[str, Any]) -> str:
-    """A failed run as ``gen067 collision (wall)``: the scenario, its outcome, what it hit."""
-    label = f"{Path(scenario).stem[:6]} {summary['outcome']}"
-    kind = summary["collision_kind"]
-    return label if kind is None else f"{label} ({kind})"
+def _failure(row: BatchRow) -> str:
+    """A failed run as ``gen067 collision (wall)``: the scenario, its outcome, what it hit; a
+    static or standing one names its kind (``gen054 standing timeout``)."""
+    kind = "" if row.kind is ScenarioKind.DYNAMIC else f" {row.kind}"
+    label = f"{Path(row.scenario).stem[:6]}{kind} {row.summary['outcome']}"
+    contact = row.summary["collision_kind"]
+    return label if contact is None else f"{label} ({contact})"
 
 
 def run_set(name: str, folder: Path, jobs: int) -> SetResult:
@@ -83,15 +91,12 @@ def generated_set(seed: int, root: Path) -> Path:
 
 def total(results: list[SetResult]) -> SetResult:
     """The sets summed into one row."""
-    return SetResult(
-        name="all",
-        static_runs=sum(r.static_runs for r in results),
-        static_reached=sum(r.static_reached for r in results),
-        dynamic_runs=sum(r.dynamic_runs for r in results),
-        dynamic_reached=sum(r.dynamic_reached for r in results),
-        dynamic_collisions=sum(r.dynamic_collisions for r in results),
-        dynamic_failures=[],
-    )
+    counts = {
+        f.name: sum(getattr(r, f.name) for r in results)
+        for f in fields(SetResult)
+        if f.type in (int, "int")
+    }
+    return SetResult(name="all", failures=[], **counts)
 
 
 def _rate(count: int, runs: int) -> str:
@@ -101,17 +106,18 @@ def _rate(count: int, runs: int) -> str:
 def render(results: list[SetResult]) -> str:
     """The results as a markdown table."""
     lines = [
-        "| set | static reached | dynamic reached | dynamic collisions "
-        "| dynamic timeout or stuck | failed dynamic runs |",
-        "|---|---:|---:|---:|---:|---|",
+        "| set | static reached | standing reached | dynamic reached | dynamic collisions "
+        "| dynamic timeout or stuck | failed runs |",
+        "|---|---:|---:|---:|---:|---:|---|",
     ]
     for r in results:
         other = r.dynamic_runs - r.dynamic_reached - r.dynamic_collisions
         lines.append(
             f"| {r.name} | {_rate(r.static_reached, r.static_runs)} "
+            f"| {_rate(r.standing_reached, r.standing_runs)} "
             f"| {_rate(r.dynamic_reached, r.dynamic_runs)} "
             f"| {_rate(r.dynamic_collisions, r.dynamic_runs)} | {_rate(other, r.dynamic_runs)} "
-            f"| {', '.join(r.dynamic_failures)} |"
+            f"| {', '.join(r.failures)} |"
         )
     return "\n".join(lines)
 

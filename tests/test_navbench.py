@@ -6,6 +6,7 @@ from typing import Any
 
 import pytest
 
+from zenav.choices import ScenarioKind
 from zenav.experiments.navbench import BatchRow, paired, render_paired, tabulate
 
 
@@ -18,7 +19,8 @@ def row(scenario: str, planner: str, outcome: str, length: float, time: float) -
         "min_clearance_m": 0.1,
         "control_step_ms_p50": 0.2,
     }
-    return BatchRow(scenario, planner, scenario.startswith("dyn"), summary)
+    kind = ScenarioKind.DYNAMIC if scenario.startswith("dyn") else ScenarioKind.STATIC
+    return BatchRow(scenario, planner, kind, summary)
 
 
 ROWS = [
@@ -32,7 +34,12 @@ ROWS = [
 
 
 def test_rates_and_medians_per_planner_and_set() -> None:
-    table = {(r["planner"], r["set"]): r for r in tabulate(ROWS)}
+    rows = tabulate(ROWS)
+    # Planner by planner: all runs first, then each kind the runs have (none standing here).
+    assert [(r["planner"], r["set"]) for r in rows] == [
+        (planner, kind) for planner in ("hybrid", "dwa") for kind in ("all", "static", "dynamic")
+    ]
+    table = {(r["planner"], r["set"]): r for r in rows}
     assert table[("hybrid", "static")]["reached_rate"] == 1.0
     assert table[("hybrid", "dynamic")]["collision_rate"] == 1.0
     assert table[("dwa", "all")]["timeout_rate"] == pytest.approx(1 / 3)

@@ -25,6 +25,9 @@ from zenav.sim.world import CollisionKind
 RES = 0.05
 
 
+GENERATED = Path(__file__).parents[1] / "scenarios" / "generated"
+
+
 def box(data: npt.NDArray[np.int8], x0: float, y0: float, x1: float, y1: float) -> None:
     """Mark the map-frame rectangle [x0, x1] x [y0, y1] occupied (origin at (0, 0))."""
     data[round(y0 / RES) : round(y1 / RES), round(x0 / RES) : round(x1 / RES)] = OCCUPIED
@@ -174,8 +177,7 @@ def test_a_pacer_driving_the_robot_round_a_wall_end_does_not_press_it_into_the_w
     # Generated scenario 79: evading a pacer, the robot turned round the end of a thin wall and
     # grazed it (the evasion check bounds walls per map cell); the collision guard holds every
     # command's braking arc off the scan points.
-    path = Path(__file__).parents[1] / "scenarios" / "generated" / "gen079_room_07_dynamic.yaml"
-    result = simulate(path)
+    result = simulate(GENERATED / "gen079_room_07_dynamic.yaml")
     assert result.contact is not CollisionKind.WALL
     assert result.outcome is Outcome.REACHED
 

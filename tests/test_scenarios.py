@@ -15,6 +15,7 @@ import scipy.ndimage
 import yaml
 from typer.testing import CliRunner
 
+from zenav.choices import ScenarioKind
 from zenav.cli.scenarios import app
 from zenav.costmap import InflationParams, inflate
 from zenav.grid import FREE, OCCUPIED, OccupancyGrid
@@ -73,9 +74,10 @@ def assert_start_goal_free(scenario: Scenario) -> OccupancyGrid:
     return grid
 
 
-def assert_plannable(scenario: Scenario) -> float:
-    """A* with key nodes succeeds for the robot radius plus the planning margin; route length."""
-    grid = grid_of(scenario.map_path)
+def assert_plannable(scenario: Scenario, grid: OccupancyGrid | None = None) -> float:
+    """A* with key nodes succeeds for the robot radius plus the planning margin, on the
+    scenario's map or on ``grid``; the route length."""
+    grid = grid or grid_of(scenario.map_path)
     radius = scenario.robot.radius + PLANNING_MARGIN
     costmap = inflate(grid, InflationParams(robot_radius=radius, inflation_radius=radius))
     plan = plan_path(costmap, (scenario.start.x, scenario.start.y), scenario.goal)
@@ -215,28 +217,60 @@ def test_index_lists_every_generated_file() -> None:
     assert index()["count"] == len(listed) >= 200
 
 
-def test_generated_set_is_half_dynamic_half_office() -> None:
+def test_generated_set_is_half_dynamic_a_quarter_standing_half_office() -> None:
     entries = index()["scenarios"]
     assert isinstance(entries, list)
-    dynamic = [entry["dynamic"] for entry in entries]
+    kinds = [entry["kind"] for entry in entries]
     office = [entry["map"].endswith("/office.yaml") for entry in entries]
-    assert sum(dynamic) == len(entries) // 2 and sum(office) == len(entries) // 2
-    assert [entry["obstacles"] > 0 for entry in entries] == dynamic
+    assert kinds.count("dynamic") == len(entries) // 2 and sum(office) == len(entries) // 2
+    assert kinds.count("standing") == kinds.count("static") == len(entries) // 4
+    assert [entry["obstacles"] > 0 for entry in entries] == [k != "static" for k in kinds]
     rooms = {entry["map"] for entry in entries} - {"../../maps/office.yaml"}
     assert 1 < len(rooms) <= 40
 
 
 def test_every_generated_scenario_is_valid() -> None:
+    p = ScenarioParams()
     for path in generated_files():
         scenario = load_scenario(path)
         assert_start_goal_free(scenario)
         start = (scenario.start.x, scenario.start.y)
-        assert math.dist(start, scenario.goal) >= ScenarioParams().min_distance
-        assert bool(scenario.obstacles) == scenario.name.endswith("_dynamic")
+        assert math.dist(start, scenario.goal) >= p.min_distance
+        assert scenario.name.endswith(f"_{scenario.kind}")
         assert len(scenario.obstacles) <= 3
         for obstacle in scenario.obstacles:
-            assert 0.2 <= obstacle.radius <= 0.35 and 0.2 <= obstacle.speed <= 0.6
-        assert_obstacles_valid(scenario, keep_out=ScenarioParams().keep_out)
+            if scenario.kind is ScenarioKind.DYNAMIC:
+                assert p.obstacle_radius[0] <= obstacle.radius <= p.obstacle_radius[1]
+                assert p.obstacle_speed[0] <= obstacle.speed <= p.obstacle_speed[1]
+            else:
+                assert p.standing_radius[0] <= obstacle.radius <= p.standing_radius[1]
+                assert not obstacle.moving
+        assert_obstacles_valid(scenario, keep_out=p.keep_out)
+
+
+def test_standing_obstacles_appear_out_of_reach_and_leave_the_goal_reachable() -> None:
+    """An appearing one appears before the robot, at top speed, can come within the keep-out of
+    it; A* still joins start and goal round all of them (every 4th standing scenario)."""
+    keep_out = ScenarioParams().keep_out
+    standing = [s for s in map(load_scenario, generated_files()) if s.kind == "standing"]
+    assert any(o.appear for s in standing for o in s.obstacles)
+    for scenario in standing:
+        start = (scenario.start.x, scenario.start.y)
+        for obstacle in scenario.obstacles:
+            spot, margin = obstacle.waypoints[0], scenario.robot.radius + obstacle.radius
+            if obstacle.appear:
+                reach = scenario.robot.max_speed * obstacle.start_time
+                assert math.dist(spot, start) - reach >= margin + keep_out, scenario.name
+    for scenario in standing[::4]:
+        grid = grid_of(scenario.map_path)
+        rows, cols = np.indices(grid.data.shape)
+        xs = grid.origin[0] + (cols + 0.5) * grid.resolution
+        ys = grid.origin[1] + (rows + 0.5) * grid.resolution
+        data = grid.data.copy()
+        for obstacle in scenario.obstacles:
+            (cx, cy), r = obstacle.waypoints[0], obstacle.radius
+            data[np.hypot(xs - cx, ys - cy) <= r + grid.resolution] = OCCUPIED
+        assert_plannable(scenario, OccupancyGrid(data, grid.resolution, grid.origin))
 
 
 def test_generated_obstacles_pass_each_other_never_through() -> None:
@@ -315,11 +349,11 @@ def test_generator_matches_the_committed_prefix_and_mixes_kinds() -> None:
         committed = yaml.safe_load(path.read_text())
         assert item.with_map(committed["map"]) == committed
         assert list(committed)[:4] == ["name", "map", "start", "goal"]
-    assert [(s.map_name == "office", s.dynamic) for s in items] == [
-        (True, False),
-        (True, True),
-        (False, False),
-        (False, True),
+    assert [(s.map_name == "office", s.kind) for s in items] == [
+        (True, "static"),
+        (True, "dynamic"),
+        (False, "static"),
+        (False, "dynamic"),
     ]
     assert items[2].grid is items[3].grid is not None and items[0].grid is None
 

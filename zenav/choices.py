@@ -44,3 +44,11 @@ class SimMode(StrEnum):
     """Differential drive: the planner's cmd_vel is applied with speed and acceleration limits."""
     GEOMETRIC = "geometric"
     """The paper's point robot: each cycle moves a fixed ``step`` along the planner's direction."""
+
+
+class ScenarioKind(StrEnum):
+    """What a scenario has beside its static map: the benchmark tables split runs by it."""
+
+    STATIC = "static"  # nothing: the map is the world
+    STANDING = "standing"  # unmapped obstacles that stand still (boxes, carts), some appearing
+    DYNAMIC = "dynamic"  # moving obstacles

@@ -12,6 +12,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
+from matplotlib.patches import Circle
 
 from zenav.costmap import INSCRIBED, Costmap
 from zenav.grid import OccupancyGrid
@@ -97,16 +98,17 @@ def plot_run(grid: OccupancyGrid, result: RunResult, path: Path, *, title: str =
         lw=2.0,
         label=f"{result.planner.value}: {result.outcome.value}, {result.path_length_m:.2f} m",
     )
-    for k in range(result.obstacle_tracks.shape[1]):
-        track = result.obstacle_tracks[:, k]
-        ax.plot(
-            track[:, 0],
-            track[:, 1],
-            ":",
-            color="tab:green",
-            lw=1.5,
-            label="moving obstacles" if k == 0 else None,
-        )
+    labels = {"moving": "moving obstacles", "standing": "standing obstacles"}
+    for k, radius in enumerate(result.obstacle_radii):
+        track = result.obstacle_tracks[:, k][~np.isnan(result.obstacle_tracks[:, k, 0])]
+        if not len(track):
+            continue
+        if np.ptp(track, axis=0).max() > 0.0:
+            ax.plot(*track.T, ":", color="tab:green", lw=1.5, label=labels.pop("moving", None))
+        else:  # a box: its disc, where it stands (appearing or there from the start)
+            disc = Circle(tuple(track[0]), radius, color="tab:olive", alpha=0.8)
+            disc.set_label(labels.pop("standing", None))
+            ax.add_patch(disc)
     if len(trajectory):
         ax.plot(trajectory[0, 1], trajectory[0, 2], "s", color="tab:green", ms=8, label="start")
         ax.plot(trajectory[-1, 1], trajectory[-1, 2], "o", color="tab:red", ms=6)

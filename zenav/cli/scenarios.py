@@ -56,7 +56,7 @@ def write_set(
         written.append(path)
         obstacles = len(item.scenario.get("obstacles", []))
         entries.append(
-            {"file": path.name, "map": map_path, "dynamic": item.dynamic, "obstacles": obstacles}
+            {"file": path.name, "map": map_path, "kind": str(item.kind), "obstacles": obstacles}
         )
     index = out / INDEX
     _dump({"seed": seed, "count": len(items), "scenarios": entries}, index, flow=False)
@@ -75,7 +75,8 @@ def generate(
     ),
     office_map: Annotated[Path, typer.Option(help="the office map")] = Path("maps/office.yaml"),
 ) -> None:
-    """Generate half office, half random-room scenarios, half of them with moving obstacles."""
+    """Generate half office, half random-room scenarios: half with moving obstacles, a quarter
+    with standing unmapped ones, a quarter with none."""
     from zenav.sim.generate import GenerationError, generate_scenarios
 
     office = open_map(office_map)
@@ -84,10 +85,13 @@ def generate(
     except GenerationError as error:
         fail(str(error))
     written = write_set(items, seed, out, maps_out, office_map)
-    dynamic = sum(item.dynamic for item in items)
+    kinds = ", ".join(
+        f"{sum(item.kind == kind for item in items)} {kind}"
+        for kind in dict.fromkeys(item.kind for item in items)
+    )
     rooms = len({item.map_name for item in items if item.grid is not None})
     size_kb = sum(path.stat().st_size for path in written) / 1024
     typer.echo(
-        f"{len(items)} scenarios ({dynamic} dynamic) on the office and {rooms} random rooms: "
+        f"{len(items)} scenarios ({kinds}) on the office and {rooms} random rooms: "
         f"{len(written)} files, {size_kb:.0f} KB, index {out / INDEX}"
     )

@@ -9,6 +9,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from zenav.choices import ScenarioKind
 from zenav.navigation.outcome import Outcome
 from zenav.sim.runner import PlannerName, RunSettings, run
 from zenav.sim.scenario import load_scenario
@@ -20,7 +21,7 @@ class BatchRow:
 
     scenario: str
     planner: str
-    dynamic: bool
+    kind: ScenarioKind
     summary: dict[str, Any]
 
 
@@ -28,7 +29,7 @@ def _run_one(job: tuple[str, str]) -> BatchRow:
     path, planner = job
     scenario = load_scenario(path)
     result = run(scenario, RunSettings(planner=PlannerName(planner), record_trajectory=False))
-    return BatchRow(str(path), planner, bool(scenario.obstacles), result.summary(trajectory=False))
+    return BatchRow(str(path), planner, scenario.kind, result.summary(trajectory=False))
 
 
 def run_batch(
@@ -62,15 +63,23 @@ def _median(values: list[float]) -> float:
     return statistics.median(values) if values else float("nan")
 
 
+def _sets(rows: Sequence[BatchRow]) -> list[str]:
+    """``all``, then each kind of scenario the rows hold, in :class:`ScenarioKind` order."""
+    return ["all", *(str(kind) for kind in ScenarioKind if any(r.kind == kind for r in rows))]
+
+
 def tabulate(rows: Sequence[BatchRow]) -> list[dict[str, Any]]:
-    """Per planner (and static/dynamic split): outcome rates and medians over reached runs."""
+    """Per planner (all runs, then by :class:`ScenarioKind`): outcome rates and medians over
+    reached runs."""
     table = []
     groups: dict[tuple[str, str], list[BatchRow]] = {}
     for row in rows:
-        kind = "dynamic" if row.dynamic else "static"
-        for key in ((row.planner, "all"), (row.planner, kind)):
+        for key in ((row.planner, "all"), (row.planner, str(row.kind))):
             groups.setdefault(key, []).append(row)
-    for (planner, kind), members in groups.items():
+    planners = list(dict.fromkeys(row.planner for row in rows))
+    order = [(planner, kind) for planner in planners for kind in _sets(rows)]
+    for planner, kind in (key for key in order if key in groups):
+        members = groups[(planner, kind)]
         outcomes = [m.summary["outcome"] for m in members]
         reached = [m.summary for m in members if m.summary["outcome"] == Outcome.REACHED]
         n = len(members)
@@ -98,12 +107,12 @@ def paired(rows: Sequence[BatchRow], reference: str) -> list[dict[str, Any]]:
     others = sorted({row.planner for row in rows} - {reference})
     table = []
     for other in others:
-        for kind in ("all", "static", "dynamic"):
+        for kind in _sets(rows):
             pairs = [
                 (runs[(reference, row.scenario)].summary, row.summary)
                 for row in rows
                 if row.planner == other
-                and kind in ("all", "dynamic" if row.dynamic else "static")
+                and kind in ("all", row.kind)
                 and (reference, row.scenario) in runs
                 and row.summary["outcome"] == Outcome.REACHED
                 and runs[(reference, row.scenario)].summary["outcome"] == Outcome.REACHED

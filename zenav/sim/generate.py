@@ -1,9 +1,10 @@
-"""Seeded benchmark scenarios: cluttered random rooms; start, goal and moving obstacles on a map.
+"""Seeded benchmark scenarios: cluttered random rooms; start, goal and obstacles on a map.
 
 Pure: a seed in, :class:`~zenav.grid.OccupancyGrid` rooms and scenario mappings (the YAML keys of
 :mod:`zenav.sim.scenario`) out; ``zenav scenarios generate`` writes them. Scenario ``i`` and room
 ``k`` each draw from their own generator, seeded by ``(seed, 0, i)`` and ``(seed, 1, k)``, so a
-shorter run reproduces the first scenarios of a longer one exactly.
+shorter run reproduces the first scenarios of a longer one exactly; a standing scenario's
+obstacles draw from ``(seed, 2, i)``, so its start and goal are those of a static one.
 """
 
 from __future__ import annotations
@@ -18,10 +19,12 @@ import numba
 import numpy as np
 import numpy.typing as npt
 
+from zenav.choices import ScenarioKind
 from zenav.costmap import Costmap, InflationParams, inflate
 from zenav.grid import FREE, OCCUPIED, OccupancyGrid
 from zenav.planning.global_planner import GlobalPlannerParams, plan_path
 from zenav.sim.obstacles import Motion, MovingObstacle
+from zenav.sim.robot import RobotParams
 
 ROUTE_PLANNER = GlobalPlannerParams(algorithm="astar")
 """Plain A* pins the routes obstacles are placed across, so the set never changes with defaults."""
@@ -36,6 +39,10 @@ DECIMALS = 3
 
 GAP_STEP = 0.05
 """Sampling period (s) of the obstacle-gap check: at 2 x 0.6 m/s closing, 0.06 m per sample."""
+
+ROBOT_SPEED = RobotParams().max_speed
+"""The generated robots' top speed (the default): an appearing obstacle appears before the
+robot can be near it."""
 
 
 class GenerationError(RuntimeError):
@@ -73,6 +80,12 @@ class ScenarioParams:
     start and the goal along their whole polyline. Moving obstacles keep ``obstacle_gap`` between
     their edges at every instant of the run (sampled every ``GAP_STEP`` up to the timeout): they
     pass each other, as people and robots do, never through each other.
+
+    Standing obstacles (boxes, carts: discs the map does not show) stand on or beside the route,
+    up to ``standing_offset`` off it, off walls and as far from the start and the goal as moving
+    ones; with ``standing_appear`` chance one appears on its spot at a time the robot, at top
+    speed, cannot yet be that near. The goal stays reachable round all of them (A* for the
+    planning radius on the map with the discs drawn in).
     """
 
     robot_radii: tuple[float, ...] = (0.15, 0.18, 0.22, 0.25)
@@ -85,6 +98,10 @@ class ScenarioParams:
     loop_depth: Range = (0.6, 1.5)
     keep_out: float = 0.5
     obstacle_gap: float = 0.1
+    standing_count: tuple[int, int] = (1, 3)
+    standing_radius: Range = (0.2, 0.5)
+    standing_offset: float = 0.6
+    standing_appear: float = 0.5
     route_window: Range = (0.2, 0.8)
     scenarios_per_room: int = 5
     attempts: int = 200
@@ -104,7 +121,7 @@ class GeneratedScenario:
     map_name: str
     scenario: dict[str, Any]
     grid: OccupancyGrid | None
-    dynamic: bool
+    kind: ScenarioKind
 
     def with_map(self, map_path: str) -> dict[str, Any]:
         """The scenario mapping with ``map`` set to ``map_path`` (key order kept)."""
@@ -401,6 +418,78 @@ def _obstacles(
     return found
 
 
+def _standing_obstacle(
+    rng: np.random.Generator,
+    ctx: _MapContext,
+    path: FloatArray,
+    ends: tuple[Point, Point],
+    robot_radius: float,
+    p: ScenarioParams,
+) -> dict[str, Any] | None:
+    """A still disc on or beside the route, maybe appearing, or ``None`` if invalid."""
+    radius = round(_uniform(rng, p.standing_radius), DECIMALS)
+    total = float(np.sum(np.linalg.norm(np.diff(path, axis=0), axis=1)))
+    centre, tangent = _route_point(path, _uniform(rng, p.route_window) * total)
+    normal = np.array([-tangent[1], tangent[0]])
+    spot = _round(centre + _uniform(rng, (-p.standing_offset, p.standing_offset)) * normal)
+    clear = robot_radius + radius + p.keep_out
+    if not ctx.disc_free(np.array([spot]), radius) or min(math.dist(spot, q) for q in ends) < clear:
+        return None
+    obstacle: dict[str, Any] = {"radius": radius, "waypoints": [list(spot)]}
+    if rng.random() < p.standing_appear:  # the robot needs longer than this to come that near
+        latest = (math.dist(spot, ends[0]) - clear) / ROBOT_SPEED
+        obstacle |= {"appear": True, "start_time": round(_uniform(rng, (0.3, 0.9)) * latest, 1)}
+    return obstacle
+
+
+def _overlap(a: dict[str, Any], b: dict[str, Any], gap: float) -> bool:
+    """Whether two standing obstacles come nearer than ``gap`` edge to edge."""
+    return math.dist(a["waypoints"][0], b["waypoints"][0]) < a["radius"] + b["radius"] + gap
+
+
+def _reachable(
+    ctx: _MapContext, ends: tuple[Point, Point], radius: float, discs: list[dict[str, Any]]
+) -> bool:
+    """Whether A* joins the ends for a disc of ``radius`` on the map with ``discs`` drawn in
+    (every cell whose centre is within a disc's radius plus half a cell)."""
+    grid = ctx.grid
+    data = grid.data.copy()
+    rows, cols = np.indices(data.shape)
+    xs = grid.origin[0] + (cols + 0.5) * grid.resolution
+    ys = grid.origin[1] + (rows + 0.5) * grid.resolution
+    for disc in discs:
+        (cx, cy), reach = disc["waypoints"][0], disc["radius"] + 0.5 * grid.resolution
+        data[(xs - cx) ** 2 + (ys - cy) ** 2 <= reach * reach] = OCCUPIED
+    blocked = OccupancyGrid(data, grid.resolution, grid.origin)
+    costmap = inflate(blocked, InflationParams(robot_radius=radius, inflation_radius=radius))
+    return plan_path(costmap, ends[0], ends[1], ROUTE_PLANNER).ok
+
+
+def _standing(
+    rng: np.random.Generator,
+    ctx: _MapContext,
+    path: FloatArray,
+    ends: tuple[Point, Point],
+    radii: tuple[float, float],
+    p: ScenarioParams,
+) -> list[dict[str, Any]]:
+    """Up to a drawn number of standing obstacles (:func:`_standing_obstacle`), ``obstacle_gap``
+    apart, each kept only if the goal stays reachable for the planning radius;
+    ``radii = (robot, planning)``."""
+    found: list[dict[str, Any]] = []
+    for _ in range(_count(rng, p.standing_count)):
+        for _ in range(p.obstacle_attempts):
+            obstacle = _standing_obstacle(rng, ctx, path, ends, radii[0], p)
+            if obstacle is None or any(
+                _overlap(obstacle, other, p.obstacle_gap) for other in found
+            ):
+                continue
+            if _reachable(ctx, ends, radii[1], [*found, obstacle]):
+                found.append(obstacle)
+                break
+    return found
+
+
 def _track(obstacle: dict[str, Any], times: FloatArray) -> FloatArray:
     """Centres (n, 2) of a generated obstacle at ``times``, as the simulator moves it."""
     moving = MovingObstacle(
@@ -418,10 +507,12 @@ def _draw(
     name: str,
     map_name: str,
     seed: int,
-    dynamic: bool,
+    kind: ScenarioKind,
     p: ScenarioParams,
+    standing_rng: np.random.Generator,
 ) -> dict[str, Any]:
-    """Start, goal, robot radius and (when ``dynamic``) crossing obstacles, all validated."""
+    """Start, goal, robot radius and the ``kind``'s obstacles (crossing ones, or standing ones
+    drawn from ``standing_rng``), all validated."""
     grid = ctx.grid
     for _ in range(p.attempts):
         robot_radius = float(p.robot_radii[int(rng.integers(len(p.robot_radii)))])
@@ -436,12 +527,13 @@ def _draw(
         if not plan.ok or plan.route is None:
             continue
         timeout = float(10 * math.ceil((60.0 + 4.0 * plan.route.length_m) / 10))
-        obstacles = (
-            _obstacles(rng, ctx, plan.path, [start, goal], robot_radius, timeout, p)
-            if dynamic
-            else []
-        )
-        if dynamic and not obstacles:
+        obstacles: list[dict[str, Any]] = []
+        if kind is ScenarioKind.DYNAMIC:
+            obstacles = _obstacles(rng, ctx, plan.path, [start, goal], robot_radius, timeout, p)
+        elif kind is ScenarioKind.STANDING:
+            radii = (robot_radius, planning_radius)
+            obstacles = _standing(standing_rng, ctx, plan.path, (start, goal), radii, p)
+        if kind is not ScenarioKind.STATIC and not obstacles:
             continue
         scenario: dict[str, Any] = {
             "name": name,
@@ -466,14 +558,17 @@ def generate_scenarios(
     room: RoomParams | None = None,
 ) -> list[GeneratedScenario]:
     """``count`` scenarios: by index ``i % 4`` office static, office dynamic, room static, room
-    dynamic (so half office, half random rooms, half with moving obstacles); each random room is
+    dynamic (so half office, half random rooms, half with moving obstacles), every other
+    static pair standing instead (``i % 8`` 4 and 6: a quarter of the set); each random room is
     shared by ``params.scenarios_per_room`` consecutive room scenarios."""
     p = params or ScenarioParams()
     office = _MapContext(office_grid)
     rooms: dict[int, _MapContext] = {}
     out: list[GeneratedScenario] = []
     for i in range(count):
-        dynamic = i % 2 == 1
+        kind = ScenarioKind.DYNAMIC if i % 2 else ScenarioKind.STATIC
+        if kind is ScenarioKind.STATIC and i % 8 >= 4:
+            kind = ScenarioKind.STANDING
         if i % 4 < 2:
             ctx, map_name = office, "office"
         else:
@@ -481,9 +576,9 @@ def generate_scenarios(
             if k not in rooms:
                 rooms[k] = _MapContext(random_room(np.random.default_rng([seed, 1, k]), room))
             ctx, map_name = rooms[k], f"room_{k:02d}"
-        name = f"gen{i:03d}_{map_name}_{'dynamic' if dynamic else 'static'}"
-        rng = np.random.default_rng([seed, 0, i])
-        scenario = _draw(rng, ctx, name, map_name, i, dynamic, p)
+        name = f"gen{i:03d}_{map_name}_{kind}"
+        rng, standing_rng = (np.random.default_rng([seed, stream, i]) for stream in (0, 2))
+        scenario = _draw(rng, ctx, name, map_name, i, kind, p, standing_rng)
         grid = None if ctx is office else ctx.grid
-        out.append(GeneratedScenario(name, map_name, scenario, grid, dynamic))
+        out.append(GeneratedScenario(name, map_name, scenario, grid, kind))
     return out

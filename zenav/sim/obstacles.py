@@ -89,6 +89,11 @@ class MovingObstacle:
     def present(self, t: float) -> bool:
         return not (self.appear and t < self.start_time)
 
+    @property
+    def moving(self) -> bool:
+        """Whether it ever moves: a speed and a second waypoint."""
+        return self.speed > 0.0 and len(self.waypoints) > 1
+
     def state(self, t: float) -> tuple[tuple[float, float], tuple[float, float]]:
         """Position (m) and velocity (m/s) at time ``t`` (also defined while absent)."""
         points, cum = self._path

@@ -82,7 +82,8 @@ class RunResult:
     velocity_error_median: float | None
     trajectory: npt.NDArray[np.float64]  # (n, 4): t, x, y, yaw
     global_path: npt.NDArray[np.float64]  # (n, 2): the route planned at the start (not replans)
-    obstacle_tracks: npt.NDArray[np.float64]  # (n, k, 2): true obstacle centres per cycle
+    obstacle_tracks: npt.NDArray[np.float64]  # (n, k, 2): true centres per cycle (nan: absent)
+    obstacle_radii: npt.NDArray[np.float64]  # (k,): the scenario's obstacles' radii
 
     def summary(self, *, trajectory: bool = True) -> dict[str, Any]:
         """A JSON-ready summary; ``trajectory`` rows are ``[t, x, y, yaw]``."""
@@ -232,7 +233,9 @@ def run(scenario: Scenario, settings: RunSettings | None = None) -> RunResult:
         truth = world.obstacle_snapshot()
         if settings.record_trajectory:
             trajectory.append((world.time, world.pose.x, world.pose.y, world.pose.yaw))
-            tracks.append(truth.centres.copy())
+            centres = np.full((len(scenario.obstacles), 2), np.nan)  # nan: not there yet
+            centres[truth.index] = truth.centres
+            tracks.append(centres)
         if fresh and len(truth.radii):
             velocity_errors.append(
                 truth_errors(obstacles_tracked, truth.centres, truth.velocities)[1]
@@ -252,10 +255,7 @@ def run(scenario: Scenario, settings: RunSettings | None = None) -> RunResult:
 
     errors = np.concatenate(velocity_errors) if velocity_errors else np.empty(0)
     finite = errors[np.isfinite(errors)]
-    width = max((len(t) for t in tracks), default=0)
-    obstacle_tracks = np.full((len(tracks), width, 2), np.nan)
-    for i, centres in enumerate(tracks):
-        obstacle_tracks[i, : len(centres)] = centres
+    obstacle_tracks = np.array(tracks).reshape(len(tracks), len(scenario.obstacles), 2)
     return RunResult(
         scenario=scenario.name,
         planner=settings.planner,
@@ -276,6 +276,7 @@ def run(scenario: Scenario, settings: RunSettings | None = None) -> RunResult:
         trajectory=np.asarray(trajectory, dtype=np.float64).reshape(-1, 4),
         global_path=first_plan.path if first_plan is not None else np.empty((0, 2)),
         obstacle_tracks=obstacle_tracks,
+        obstacle_radii=np.array([o.radius for o in scenario.obstacles], dtype=np.float64),
     )
 
 

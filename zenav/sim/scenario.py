@@ -17,6 +17,7 @@ from typing import Any
 
 import yaml
 
+from zenav.choices import ScenarioKind
 from zenav.choices import SimMode as SimMode
 from zenav.grid import OccupancyGrid
 from zenav.local.types import Pose2D
@@ -57,6 +58,13 @@ class Scenario:
     step: float = 0.1
     odometry: OdometryParams = field(default_factory=OdometryParams)
     planner: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def kind(self) -> ScenarioKind:
+        """Dynamic with a moving obstacle, standing with only still ones, else static."""
+        if any(o.moving for o in self.obstacles):
+            return ScenarioKind.DYNAMIC
+        return ScenarioKind.STANDING if self.obstacles else ScenarioKind.STATIC
 
     def load_map(self) -> OccupancyGrid:
         """The scenario's map, read with :func:`zenav.mapio.load_map`."""

@@ -1,7 +1,0 @@
-name: gen014_room_01_static
-map: ../../maps/generated/room_01.yaml
-start: [7.225, 4.175, -3.1105]
-goal: [1.175, 4.975]
-robot: {radius: 0.25}
-timeout: 110.0
-seed: 14

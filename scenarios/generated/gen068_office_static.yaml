@@ -1,7 +1,0 @@
-name: gen068_office_static
-map: ../../maps/office.yaml
-start: [32.975, 28.475, -0.3191]
-goal: [8.975, 23.475]
-robot: {radius: 0.18}
-timeout: 220.0
-seed: 68

@@ -1,7 +1,0 @@
-name: gen102_room_10_static
-map: ../../maps/generated/room_10.yaml
-start: [3.375, 1.825, 2.0455]
-goal: [8.675, 3.275]
-robot: {radius: 0.18}
-timeout: 90.0
-seed: 102

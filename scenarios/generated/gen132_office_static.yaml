@@ -1,7 +1,0 @@
-name: gen132_office_static
-map: ../../maps/office.yaml
-start: [36.875, 28.425, -0.3859]
-goal: [24.925, 27.425]
-robot: {radius: 0.25}
-timeout: 110.0
-seed: 132

@@ -1,7 +1,0 @@
-name: gen140_office_static
-map: ../../maps/office.yaml
-start: [16.825, 17.575, 0.2644]
-goal: [6.375, 27.825]
-robot: {radius: 0.22}
-timeout: 150.0
-seed: 140

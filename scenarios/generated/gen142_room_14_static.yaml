@@ -1,7 +1,0 @@
-name: gen142_room_14_static
-map: ../../maps/generated/room_14.yaml
-start: [2.425, 8.675, -1.3433]
-goal: [3.825, 3.475]
-robot: {radius: 0.18}
-timeout: 90.0
-seed: 142

@@ -1,7 +1,0 @@
-name: gen164_office_static
-map: ../../maps/office.yaml
-start: [11.625, 4.825, -1.4354]
-goal: [18.075, 1.025]
-robot: {radius: 0.25}
-timeout: 180.0
-seed: 164

@@ -1,7 +1,0 @@
-name: gen196_office_static
-map: ../../maps/office.yaml
-start: [11.675, 10.625, 1.2213]
-goal: [26.475, 4.425]
-robot: {radius: 0.18}
-timeout: 180.0
-seed: 196
