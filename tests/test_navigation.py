@@ -363,6 +363,24 @@ def test_the_local_planner_is_handed_moving_tracks_and_ones_that_just_slowed_dow
     assert planner.seen[-1] == ()
 
 
+def test_a_box_whose_filtered_speed_wanders_is_not_moving_a_walker_is() -> None:
+    # The centre fitted to a box seen from a moving robot wanders with the part in view, and the
+    # filter reads 0.3 m/s; a walker at 0.3 m/s is displaced by as much. Over the moving window
+    # (1 s) the box stays within 3 cm, so once the memory of its first sighting (2 s) is over
+    # only the walker is handed to the local planner.
+    planner = SeeingPlanner()
+    nav = Navigator(costmap_of(empty_room()), planner, quiet_params())
+    here = Pose2D(2.0, 2.0, 0.0)
+    nav.start(0.0, here, (8.0, 8.0))
+    for k in range(1, 31):
+        stamp, jitter = 0.1 * k, 0.03 * (-1) ** k
+        box = TrackedObstacle((4.0 + jitter, 4.0), (0.3, 0.0), 0.2, track_id=1)
+        walker = TrackedObstacle((1.0 + 0.3 * stamp, 6.0), (0.3, 0.0), 0.2, track_id=2)
+        nav.step(stamp, here, obstacles=(box, walker))
+    assert [o.track_id for o in planner.seen[0]] == [1, 2]  # first seen: the speed is all
+    assert [o.track_id for o in planner.seen[-1]] == [2]
+
+
 def test_hybrid_reaches_the_goal_around_a_pillar() -> None:
     data = pillar_room()
     nav = Navigator(costmap_of(data), StraightPlanner(), quiet_params())

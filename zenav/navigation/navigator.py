@@ -41,6 +41,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from collections import deque
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
@@ -58,6 +59,7 @@ from zenav.local.types import (
     TrackedObstacle,
     Twist2D,
 )
+from zenav.navigation.obstacle_memory import ObstacleMemory
 from zenav.navigation.outcome import Event, Outcome
 from zenav.navigation.progress import ProgressMonitor, ProgressParams
 from zenav.navigation.subgoals import (
@@ -104,6 +106,12 @@ class NavigatorParams:
       robot off the replanned route).
     - ``moving_memory``: a track that was moving this recently (s) still is (it may be turning
       back, slowing down through 0), for the local planner and the rules below alike.
+    - ``moving_window``: a track is moving only if it is also displaced at ``moving_speed`` on
+      average over this long (s; since it was born, while younger): the centre fitted to a box
+      seen from a moving robot wanders with the part in view, and its filtered speed with it.
+    - ``blocker_memory_s``: route checks and replans see the standing blockers of this long ago
+      (s) too, until a scan sees through them (:mod:`zenav.navigation.obstacle_memory`): a box
+      hidden behind another is not forgotten, so the route does not flip back through it.
     - ``carrot_distance``: None, the local planner targets the sub-goal (the paper's hybrid);
       otherwise the route point this far ahead of the robot (path tracking, as for A* + DWA).
     - ``start_search``: how far a replan looks for a free start when the robot is in the band.
@@ -134,6 +142,8 @@ class NavigatorParams:
     lookahead_nodes: int = 3
     moving_speed: float = 0.1
     moving_memory: float = 2.0
+    moving_window: float = 1.0
+    blocker_memory_s: float = 20.0
     carrot_distance: float | None = None
     start_search: float = 0.5
     sight_lost_s: float = 1.0
@@ -146,8 +156,8 @@ class NavigatorParams:
         )
         require_non_negative(
             self, "block_clearance", "replan_min_interval_s", "route_margin", "escalation_reset",
-            "moving_speed", "moving_memory", "start_search", "sight_lost_s", "wait_radius",
-            "yield_radius",
+            "moving_speed", "moving_memory", "moving_window", "blocker_memory_s", "start_search",
+            "sight_lost_s", "wait_radius", "yield_radius",
         )  # fmt: skip
         if self.collision_radius is not None and self.collision_radius < 0.0:
             raise ValueError(f"collision_radius must be >= 0, got {self.collision_radius}")
@@ -349,6 +359,10 @@ class Navigator:
     def _reset_run(self, stamp: float, goal: Point) -> None:
         self.replans = self.skips = self.virtual_subgoals = self.escalations = 0
         self._last_fast: dict[int, float] = {}  # track id -> last stamp it was faster than moving
+        self._seen: dict[int, deque[tuple[float, float, float]]] = {}  # id -> (stamp, x, y)
+        resolution = self.costmap.grid.resolution
+        self._memory = ObstacleMemory(resolution, self.params.blocker_memory_s)
+        self._memory_key: object = None
         self.goal = goal
         self.plan: GlobalPlan | None = None
         self._route_costmap = self.costmap
@@ -436,7 +450,9 @@ class Navigator:
         events: list[Event] = []
         moving = self._moving(obstacles, stamp)
         if self.plan is not None:
-            events += self._follow_route(stamp, position, self._standing(blockers, moving))
+            standing = self._standing(blockers, moving)
+            remembered = self._remember(stamp, position, points, standing, moving)
+            events += self._follow_route(stamp, position, remembered)
         events += self._update_subgoals(stamp, position, obstacles, blockers)
         events += self._watch_progress(stamp, position, points, blockers, obstacles, moving)
         if self._outcome is not None:
@@ -513,27 +529,69 @@ class Navigator:
         self._standing_cache = _off_discs(blockers, centres, reach)
         return self._standing_cache
 
+    def _remember(
+        self,
+        stamp: float,
+        position: Point,
+        points: FloatArray,
+        standing: FloatArray,
+        moving: tuple[TrackedObstacle, ...],
+    ) -> FloatArray:
+        """The standing blockers with those the obstacle memory keeps out of view (see
+        :mod:`zenav.navigation.obstacle_memory`), seen from ``position``; near a ``moving``
+        track, within how far it goes in ``moving_memory``, nothing is kept. Once per scan."""
+        if standing is not self._memory_key:
+            self._memory_key = standing
+            centres = np.array([o.position for o in moving], dtype=np.float64).reshape(-1, 2)
+            speeds = np.array([math.hypot(*o.velocity) for o in moving])
+            radii = np.array([o.radius for o in moving])
+            reach = radii + self.params.block_clearance + speeds * self.params.moving_memory
+            self._memory.update(stamp, position, points, standing, (centres, reach))
+        return self._memory.points
+
     def _moving(
         self, obstacles: Sequence[TrackedObstacle], stamp: float
     ) -> tuple[TrackedObstacle, ...]:
         """The moving tracked obstacles, the ones the local planner is handed: faster than
-        ``moving_speed`` now or, by track id, within the last ``moving_memory`` seconds (an
-        obstacle turning back slows down through 0). A standing one is a static obstacle (its
-        scan points), which the route is replanned around. Computed once per set of tracks."""
+        ``moving_speed`` now and displaced that fast over ``moving_window`` (:meth:`_displaced`),
+        or, by track id, so within the last ``moving_memory`` seconds (an obstacle turning back
+        slows down through 0). A standing one is a static obstacle (its scan points), which the
+        route is replanned around. Computed once per set of tracks."""
         if obstacles is self._moving_key:
             return self._moving_cache
         self._moving_key = obstacles
         p, last = self.params, self._last_fast
-        fast = [math.hypot(*o.velocity) > p.moving_speed for o in obstacles]
+        fast = [
+            math.hypot(*o.velocity) > p.moving_speed and self._displaced(o, stamp)
+            for o in obstacles
+        ]
         for o, now in zip(obstacles, fast, strict=True):
             if now and o.track_id is not None:
                 last[o.track_id] = stamp
         for track in [i for i, t in last.items() if stamp - t > p.moving_memory]:
             del last[track]
+        live = {o.track_id for o in obstacles}
+        for track in [i for i in self._seen if i not in live]:
+            del self._seen[track]
         self._moving_cache = tuple(
             o for o, now in zip(obstacles, fast, strict=True) if now or o.track_id in last
         )
         return self._moving_cache
+
+    def _displaced(self, obstacle: TrackedObstacle, stamp: float) -> bool:
+        """Whether the track has moved at ``moving_speed`` on average since ``moving_window``
+        seconds ago (since it was first seen, while younger; a track without id: yes)."""
+        if obstacle.track_id is None:
+            return True
+        seen = self._seen.setdefault(obstacle.track_id, deque())
+        seen.append((stamp, *obstacle.position))
+        while len(seen) > 2 and stamp - seen[1][0] >= self.params.moving_window:
+            seen.popleft()  # the oldest kept is the newest at least the window old
+        t0, x0, y0 = seen[0]
+        if stamp <= t0:
+            return True  # first seen now: the filtered speed is all there is
+        distance = math.hypot(obstacle.position[0] - x0, obstacle.position[1] - y0)
+        return distance > self.params.moving_speed * (stamp - t0)
 
     # ----------------------------------------------------------------- sub-goals and stalls
 
