@@ -561,9 +561,10 @@ class Navigator:
             return self._moving_cache
         self._moving_key = obstacles
         p, last = self.params, self._last_fast
+        displaced = [self._displaced(o, stamp) for o in obstacles]  # every sighting recorded
         fast = [
-            math.hypot(*o.velocity) > p.moving_speed and self._displaced(o, stamp)
-            for o in obstacles
+            math.hypot(*o.velocity) > p.moving_speed and shifted
+            for o, shifted in zip(obstacles, displaced, strict=True)
         ]
         for o, now in zip(obstacles, fast, strict=True):
             if now and o.track_id is not None:
