@@ -32,11 +32,13 @@ def sweep_gap(
     command: tuple[float, float],
     travel: float,
     radius: float,
+    bound: float = 1.0,
 ) -> tuple[float, float]:
     """The disc's gap (surface to nearest point) now, and its smallest over the arc of
-    ``command = (v, omega)`` (its curvature; backward when ``v < 0``) for ``travel`` metres."""
+    ``command = (v, omega)`` (its curvature; backward when ``v < 0``) for ``travel`` metres,
+    to the points that can come within ``bound`` of it (the others' gap stays above that)."""
     x, y, yaw = pose
-    reach = travel + radius + 1.0
+    reach = travel + radius + bound
     near = np.empty(points.shape[0], dtype=np.int64)
     m = 0
     now = np.inf
@@ -87,17 +89,22 @@ def guard(
     radius, margin, accel, yaw_accel, period = limits
     if command.v == 0.0 or points.shape[0] == 0:
         return command
+    travel = braking_travel(command.v, period, accel)
+    now, smallest = sweep_gap(points, pose, (command.v, command.omega), travel, radius, margin)
+    if smallest >= min(margin, now) - 1e-9:
+        return command  # the common case: nothing to slow for
     brake = max(abs(twist.v) - accel * period, 0.0) * math.copysign(1.0, command.v)
     if abs(brake) > abs(command.v):
         brake = command.v
-    speeds = [command.v + (brake - command.v) * k / 4.0 for k in range(5)]
-    turns = [command.omega, twist.omega - yaw_accel * period, twist.omega + yaw_accel * period]
-    candidates = [(v, command.omega) for v in speeds] + [(brake, w) for w in turns[1:]]
-    best, best_gap = candidates[-1], -np.inf
+    speeds = [command.v + (brake - command.v) * k / 4.0 for k in range(1, 5)]
+    turns = (twist.omega - yaw_accel * period, twist.omega + yaw_accel * period)
+    candidates = [(v, command.omega) for v in speeds] + [(brake, w) for w in turns]
+    best, best_gap = (command.v, command.omega), smallest
     for v, w in candidates:
         if v == 0.0:
             return Twist2D(0.0, w)
-        now, smallest = sweep_gap(points, pose, (v, w), braking_travel(v, period, accel), radius)
+        travel = braking_travel(v, period, accel)
+        now, smallest = sweep_gap(points, pose, (v, w), travel, radius, margin)
         if smallest >= min(margin, now) - 1e-9:
             return Twist2D(v, w)
         if smallest > best_gap:

@@ -36,7 +36,7 @@ class ObstacleMemory:
         self.memory_s = memory_s
         self.bearing_tolerance = bearing_tolerance
         self.see_through = see_through
-        self._cells = np.empty((0, 2), dtype=np.int64)
+        self._keys = np.empty(0, dtype=np.int64)  # one per cell, see _cell_keys
         self._points = np.empty((0, 2))
         self._stamps = np.empty(0)
 
@@ -56,23 +56,24 @@ class ObstacleMemory:
         """Clear what ``scan`` (all returns, from ``origin``) sees through, what has expired and
         what lies within the ``moving = (centres, reach)`` discs, mark ``blockers``; the
         remembered points, the new ones included."""
+        if not len(self._points) and not len(blockers):
+            return self._points
+        keys, first = np.unique(self._cell_keys(blockers), return_index=True)
         keep = stamp - self._stamps <= self.memory_s
+        keep &= ~np.isin(self._keys, keys)  # a cell seen again takes the new point and stamp
         keep &= ~self._seen_through(origin, scan)
         centres, reach = moving
         for (cx, cy), r in zip(centres, reach, strict=True):
             keep &= np.hypot(self._points[:, 0] - cx, self._points[:, 1] - cy) > r
-        cells = np.floor(blockers / self.resolution).astype(np.int64)
-        old = ~_rows_in(self._cells, cells)  # a cell seen again takes the new point and stamp
-        keep &= old
-        self._cells = np.concatenate((self._cells[keep], cells))
-        self._points = np.concatenate((self._points[keep], blockers))
-        self._stamps = np.concatenate((self._stamps[keep], np.full(len(blockers), stamp)))
-        _, first = np.unique(self._cells, axis=0, return_index=True)  # one point per cell
-        if len(first) < len(self._cells):
-            order = np.sort(first)
-            self._cells, self._points = self._cells[order], self._points[order]
-            self._stamps = self._stamps[order]
+        self._keys = np.concatenate((self._keys[keep], keys))
+        self._points = np.concatenate((self._points[keep], blockers[first]))
+        self._stamps = np.concatenate((self._stamps[keep], np.full(len(keys), stamp)))
         return self._points
+
+    def _cell_keys(self, points: FloatArray) -> npt.NDArray[np.int64]:
+        """One integer per cell of side ``resolution`` (row and column packed in 64 bits)."""
+        cells = np.floor(points / self.resolution).astype(np.int64)
+        return (cells[:, 1] << np.int64(32)) + cells[:, 0]
 
     def _seen_through(self, origin: tuple[float, float], scan: FloatArray) -> npt.NDArray[np.bool_]:
         """Which remembered points a return of ``scan`` lies beyond, on the same bearing."""
@@ -89,16 +90,6 @@ class ObstacleMemory:
         left = (right - 1) % len(bearings)
         seen = np.zeros(len(at), dtype=np.bool_)
         for side in (left, right):
-            gap = np.abs(np.angle(np.exp(1j * (bearings[side] - at))))
+            gap = np.abs((bearings[side] - at + math.pi) % (2.0 * math.pi) - math.pi)
             seen |= (gap <= self.bearing_tolerance) & (ranges[side] > distance + self.see_through)
         return seen
-
-
-def _rows_in(rows: npt.NDArray[np.int64], among: npt.NDArray[np.int64]) -> npt.NDArray[np.bool_]:
-    """Which of ``rows`` (n, 2) also occur in ``among`` (m, 2)."""
-    if not len(rows) or not len(among):
-        return np.zeros(len(rows), dtype=np.bool_)
-    shift = np.int64(1) << np.int64(32)
-    a = rows[:, 0] * shift + rows[:, 1]
-    b = among[:, 0] * shift + among[:, 1]
-    return np.isin(a, b)
