@@ -381,6 +381,25 @@ def test_a_box_whose_filtered_speed_wanders_is_not_moving_a_walker_is() -> None:
     assert [o.track_id for o in planner.seen[-1]] == [2]
 
 
+@pytest.mark.parametrize("memory_s", [20.0, 0.0])
+def test_a_blocker_out_of_view_keeps_the_route_round_it_while_remembered(memory_s: float) -> None:
+    # A box on the straight route is seen for 3 s, then drops out of the scan (hidden, say,
+    # behind another). Replans every second would take the straight route back through it;
+    # remembered, the box keeps the route round it, forgotten (memory 0) it does not.
+    params = quiet_params(blocker_memory_s=memory_s, replan_period_s=1.0, route_margin=0.0)
+    nav = Navigator(costmap_of(empty_room()), StillPlanner(), params)
+    here = Pose2D(1.0, 2.0, 0.0)
+    nav.start(0.0, here, (8.0, 2.0))
+    box = np.array([[4.0 + dx, 2.0 + dy] for dx in (-0.1, 0.0, 0.1) for dy in (-0.1, 0.0, 0.1)])
+    for k in range(1, 31):
+        nav.step(0.1 * k, here, scan_points=box.copy())
+    assert nav.plan is not None and polyline_gap(box, nav.plan.path) > 0.3  # replanned round it
+    for k in range(31, 81):
+        nav.step(0.1 * k, here, scan_points=np.empty((0, 2)))
+    gap = polyline_gap(box, nav.plan.path)
+    assert gap > 0.3 if memory_s else gap < 0.1
+
+
 def test_hybrid_reaches_the_goal_around_a_pillar() -> None:
     data = pillar_room()
     nav = Navigator(costmap_of(data), StraightPlanner(), quiet_params())
