@@ -63,11 +63,10 @@ drive straight ahead before it touches a scan point or a tracked obstacle (Fox e
 velocity: it can always stop in time). When tracked obstacles out-push the attraction and the force
 points behind the robot, it backs off at up to ``reverse_speed`` instead of turning around (too slow
 to clear a moving obstacle's way). With tracked obstacles near, the command then passes the evasion
-check of :meth:`PotentialFieldPlanner.evade`. Last, the collision guard
-(:mod:`zenav.local.guard`) holds the command's braking arc ``guard_margin`` off the scan points.
-Commands are clamped to the speed limits and to the acceleration limits over one
-``control_period``. Within ``goal_tolerance`` of the goal the command
-is zero. The planners are deterministic and keep no state between cycles but whether the start
+check of :meth:`PotentialFieldPlanner.evade`. Last, the collision guard (:mod:`zenav.local.guard`)
+holds the command's braking arc ``guard_margin`` off the scan points. Commands are clamped to the
+speed limits and to the acceleration limits over one ``control_period``. Within
+``goal_tolerance`` of the goal the command is zero. The planners are deterministic and keep no state between cycles but whether the start
 alignment is done and a cache of what depends on the scan and the tracked obstacles alone
 (callers pass the same objects again until the next scan, as the navigator does).
 """
