@@ -66,9 +66,10 @@ to clear a moving obstacle's way). With tracked obstacles near, the command then
 check of :meth:`PotentialFieldPlanner.evade`. Last, the collision guard (:mod:`zenav.local.guard`)
 holds the command's braking arc ``guard_margin`` off the scan points. Commands are clamped to the
 speed limits and to the acceleration limits over one ``control_period``. Within
-``goal_tolerance`` of the goal the command is zero. The planners are deterministic and keep no state between cycles but whether the start
-alignment is done and a cache of what depends on the scan and the tracked obstacles alone
-(callers pass the same objects again until the next scan, as the navigator does).
+``goal_tolerance`` of the goal the command is zero. The planners are deterministic and keep no
+state between cycles but whether the start alignment is done and a cache of what depends on the
+scan and the tracked obstacles alone (callers pass the same objects again until the next scan,
+as the navigator does).
 """
 
 from __future__ import annotations
