@@ -7,12 +7,18 @@ import math
 import numpy as np
 import pytest
 
-from zenav.local.guard import braking_travel, guard, sweep_gap
+from zenav.local.guard import GuardLimits, braking_travel, guard, sweep_gap
 from zenav.local.types import Twist2D
 
-RADIUS, MARGIN, ACCEL, YAW_ACCEL, PERIOD = 0.2, 0.02, 1.0, 3.0, 0.1
-LIMITS = (RADIUS, MARGIN, ACCEL, YAW_ACCEL, PERIOD)
+RADIUS, MARGIN, TRACK_MARGIN, ACCEL, YAW_ACCEL, PERIOD = 0.2, 0.02, 0.05, 1.0, 3.0, 0.1
+LIMITS = GuardLimits(RADIUS, MARGIN, TRACK_MARGIN, ACCEL, YAW_ACCEL, PERIOD)
 ORIGIN = (0.0, 0.0, 0.0)
+NO_TRACKS = (np.empty((0, 2)), np.empty(0))
+
+
+def gap(points: np.ndarray, *args: object) -> tuple[float, float]:
+    """:func:`sweep_gap` to scan points (size 0)."""
+    return sweep_gap(points, np.zeros(len(points)), *args)  # type: ignore[arg-type]
 
 
 def wall_at(x: float, n: int = 401) -> np.ndarray:
@@ -22,27 +28,27 @@ def wall_at(x: float, n: int = 401) -> np.ndarray:
 
 def test_straight_toward_a_point_loses_the_travel() -> None:
     points = np.array([[1.0, 0.0]])
-    now, smallest = sweep_gap(points, ORIGIN, (0.5, 0.0), 0.3, RADIUS)
+    now, smallest = gap(points, ORIGIN, (0.5, 0.0), 0.3, RADIUS)
     assert now == pytest.approx(0.8)
     assert smallest == pytest.approx(0.5)
 
 
 def test_backward_moves_away_from_a_point_ahead() -> None:
     points = np.array([[1.0, 0.0]])
-    now, smallest = sweep_gap(points, ORIGIN, (-0.5, 0.0), 0.3, RADIUS)
+    now, smallest = gap(points, ORIGIN, (-0.5, 0.0), 0.3, RADIUS)
     assert smallest == pytest.approx(now)
 
 
 def test_an_arc_keeps_its_distance_to_its_centre() -> None:
     """Curvature 2 turns about (0, 0.5): a point there stays 0.5 m from the robot centre."""
-    now, smallest = sweep_gap(np.array([[0.0, 0.5]]), ORIGIN, (0.5, 1.0), 1.0, RADIUS)
+    now, smallest = gap(np.array([[0.0, 0.5]]), ORIGIN, (0.5, 1.0), 1.0, RADIUS)
     assert now == pytest.approx(0.3)
     assert smallest == pytest.approx(0.3, abs=1e-9)
 
 
 def test_an_arc_swings_into_a_point_beside_it() -> None:
     """Turning left at radius 0.5 from (0, 0) reaches (0.5, 0.5) after a quarter circle."""
-    now, smallest = sweep_gap(np.array([[0.5, 0.5]]), ORIGIN, (0.5, 1.0), math.pi / 4, RADIUS)
+    now, smallest = gap(np.array([[0.5, 0.5]]), ORIGIN, (0.5, 1.0), math.pi / 4, RADIUS)
     assert now == pytest.approx(math.hypot(0.5, 0.5) - RADIUS)
     assert smallest == pytest.approx(-RADIUS, abs=0.02)
 
@@ -54,36 +60,56 @@ def test_braking_travel() -> None:
 
 def test_a_clear_command_passes_unchanged() -> None:
     command = Twist2D(0.5, 0.3)
-    assert guard(command, Twist2D(0.5, 0.3), wall_at(3.0), ORIGIN, LIMITS) == command
+    assert guard(command, Twist2D(0.5, 0.3), wall_at(3.0), NO_TRACKS, ORIGIN, LIMITS) == command
 
 
 def test_toward_a_wall_it_slows_to_a_speed_that_stops_in_time() -> None:
     points = wall_at(0.5)  # 0.17 m of gap from x = 0.13: 0.5 m/s needs 0.175 m
-    out = guard(Twist2D(0.5, 0.0), Twist2D(0.5, 0.0), points, (0.13, 0.0, 0.0), LIMITS)
+    out = guard(Twist2D(0.5, 0.0), Twist2D(0.5, 0.0), points, NO_TRACKS, (0.13, 0.0, 0.0), LIMITS)
     travel = braking_travel(out.v, PERIOD, ACCEL)
     assert 0.0 <= out.v < 0.5
-    assert sweep_gap(points, (0.13, 0.0, 0.0), (out.v, 0.0), travel, RADIUS)[1] >= MARGIN
+    assert gap(points, (0.13, 0.0, 0.0), (out.v, 0.0), travel, RADIUS)[1] >= MARGIN
 
 
 def test_nearer_than_the_margin_it_may_slide_along_but_not_come_nearer() -> None:
     points = wall_at(0.21)  # 1 cm of gap, facing along the wall
     along = Twist2D(0.3, 0.0)
-    assert guard(along, along, points, (0.0, 0.0, math.pi / 2), LIMITS) == along
-    into = guard(Twist2D(0.3, -0.3), along, points, (0.0, 0.0, math.pi / 2), LIMITS)
+    assert guard(along, along, points, NO_TRACKS, (0.0, 0.0, math.pi / 2), LIMITS) == along
+    into = guard(Twist2D(0.3, -0.3), along, points, NO_TRACKS, (0.0, 0.0, math.pi / 2), LIMITS)
     assert (into.v, into.omega) == pytest.approx((0.2, 0.3))  # slowed, turned away
     travel = braking_travel(into.v, PERIOD, ACCEL)
-    now, smallest = sweep_gap(points, (0.0, 0.0, math.pi / 2), (into.v, into.omega), travel, RADIUS)
+    now, smallest = gap(points, (0.0, 0.0, math.pi / 2), (into.v, into.omega), travel, RADIUS)
     assert smallest >= now - 1e-9
 
 
 def test_turning_on_the_spot_and_an_empty_scan_pass() -> None:
     spin = Twist2D(0.0, 1.0)
-    assert guard(spin, Twist2D(), wall_at(0.2), ORIGIN, LIMITS) == spin
+    assert guard(spin, Twist2D(), wall_at(0.2), NO_TRACKS, ORIGIN, LIMITS) == spin
     drive = Twist2D(0.5, 0.0)
-    assert guard(drive, drive, np.empty((0, 2)), ORIGIN, LIMITS) == drive
+    assert guard(drive, drive, np.empty((0, 2)), NO_TRACKS, ORIGIN, LIMITS) == drive
 
 
 def test_at_speed_against_a_wall_it_brakes_as_hard_as_allowed() -> None:
     """0.5 m/s, 0.1 m from a wall: nothing is clear; the slowest speed in reach keeps most gap."""
-    out = guard(Twist2D(0.5, 0.0), Twist2D(0.5, 0.0), wall_at(0.3), ORIGIN, LIMITS)
+    out = guard(Twist2D(0.5, 0.0), Twist2D(0.5, 0.0), wall_at(0.3), NO_TRACKS, ORIGIN, LIMITS)
     assert out.v == pytest.approx(0.4)
+
+
+def test_a_disc_counts_from_its_surface() -> None:
+    """A tracked obstacle of radius 0.3 centred 1 m ahead: 0.5 m of gap, 0.2 m after 0.3 m."""
+    now, smallest = sweep_gap(
+        np.array([[1.0, 0.0]]), np.array([0.3]), ORIGIN, (0.5, 0.0), 0.3, RADIUS
+    )
+    assert (now, smallest) == pytest.approx((0.5, 0.2))
+
+
+def test_it_brakes_for_a_tracked_obstacle_it_would_run_into() -> None:
+    """The planner takes tracked obstacles out of the scan; the guard still holds them off."""
+    tracks = (np.array([[0.7, 0.0]]), np.array([0.3]))  # 0.2 m of gap: 0.5 m/s needs 0.175 m
+    out = guard(Twist2D(0.5, 0.0), Twist2D(0.5, 0.0), np.empty((0, 2)), tracks, ORIGIN, LIMITS)
+    travel = braking_travel(out.v, PERIOD, ACCEL)
+    assert 0.0 <= out.v < 0.5
+    assert sweep_gap(*tracks, ORIGIN, (out.v, 0.0), travel, RADIUS)[1] >= TRACK_MARGIN - 1e-9
+    far = (np.array([[3.0, 0.0]]), np.array([0.3]))
+    drive = Twist2D(0.5, 0.0)
+    assert guard(drive, drive, np.empty((0, 2)), far, ORIGIN, LIMITS) == drive

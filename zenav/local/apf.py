@@ -64,12 +64,12 @@ velocity: it can always stop in time). When tracked obstacles out-push the attra
 points behind the robot, it backs off at up to ``reverse_speed`` instead of turning around (too slow
 to clear a moving obstacle's way). With tracked obstacles near, the command then passes the evasion
 check of :meth:`PotentialFieldPlanner.evade`. Last, the collision guard (:mod:`zenav.local.guard`)
-holds the command's braking arc ``guard_margin`` off the scan points. Commands are clamped to the
-speed limits and to the acceleration limits over one ``control_period``. Within
-``goal_tolerance`` of the goal the command is zero. The planners are deterministic and keep no
-state between cycles but whether the start alignment is done and a cache of what depends on the
-scan and the tracked obstacles alone (callers pass the same objects again until the next scan,
-as the navigator does).
+holds the command's braking arc ``guard_margin`` off the scan points and ``guard_track_margin``
+off the tracked obstacles. Commands are clamped to the speed limits and to the acceleration
+limits over one ``control_period``. Within ``goal_tolerance`` of the goal the command is zero.
+The planners are deterministic and keep no state between cycles but whether the start alignment
+is done and a cache of what depends on the scan and the tracked obstacles alone (callers pass the
+same objects again until the next scan, as the navigator does).
 """
 
 from __future__ import annotations
@@ -84,7 +84,7 @@ import numpy.typing as npt
 from zenav.costmap import Costmap
 from zenav.local import fields
 from zenav.local.fields import FloatArray
-from zenav.local.guard import guard
+from zenav.local.guard import GuardLimits, guard
 from zenav.local.types import LocalCommand, Observation, TrackedObstacle, Twist2D
 from zenav.params import require_non_negative, require_positive
 
@@ -133,6 +133,7 @@ class ApfParams:
     evasion_turn: float = 1.0  # an evasion primitive turns this long, then drives straight, s
     near_horizon: float = 1.5  # primitives must not meet static obstacles this soon, s
     guard_margin: float = 0.01  # the collision guard keeps this gap to every scan point, m
+    guard_track_margin: float = 0.05  # and this one to every tracked obstacle, m
     start_alignment: float = 0.3  # at the start, turn on the spot until heading error below, rad
 
     def __post_init__(self) -> None:
@@ -147,7 +148,7 @@ class ApfParams:
             self,
             "k_v", "reverse_speed", "robot_radius", "safety_margin", "obstacle_margin",
             "map_match", "map_influence", "obstacle_band", "time_headway", "prediction_horizon",
-            "start_alignment", "guard_margin",
+            "start_alignment", "guard_margin", "guard_track_margin",
         )  # fmt: skip
         if self.p < 1.0:
             raise ValueError(f"ApfParams.p must be >= 1 (finite forces at the goal), got {self.p}")
@@ -996,9 +997,9 @@ class PotentialFieldPlanner:
         self._tracked_key: tuple[TrackedObstacle, ...] | None = None
         self._scan_key: object = None
         self._per_scan = ((_NO_POINTS, 0), _tracked_arrays(()))
-        self._guard_limits = (
-            prm.robot_radius, prm.guard_margin, prm.max_accel, prm.max_yaw_accel,
-            prm.control_period,
+        self._guard_limits = GuardLimits(
+            prm.robot_radius, prm.guard_margin, prm.guard_track_margin, prm.max_accel,
+            prm.max_yaw_accel, prm.control_period,
         )  # fmt: skip
         self._aligning = True
 
@@ -1077,7 +1078,8 @@ class PotentialFieldPlanner:
         if scene.centres.shape[0]:
             command = self.evade(command, scene, obs)
         pose = (obs.pose.x, obs.pose.y, obs.pose.yaw)
-        guarded = guard(command, obs.twist, scene.points, pose, self._guard_limits)
+        tracked = (scene.centres, scene.radii)
+        guarded = guard(command, obs.twist, scene.points, tracked, pose, self._guard_limits)
         return LocalCommand(
             cmd_vel=self._limit(guarded.v, guarded.omega, obs.twist), direction=direction
         )

@@ -1,19 +1,22 @@
-"""The collision guard: the last check on a cmd_vel, against the scan it was computed from.
+"""The collision guard: the last check on a cmd_vel, against the scan and the tracked obstacles.
 
 A circular differential-drive robot can always avoid driving into what it sees: turning on the
 spot sweeps nothing. The guard holds a command to that. It predicts the robot disc along the
 command's arc for one control period and then braking at ``max_accel`` on the same arc (both
 wheels slowed alike), and requires that the gap to the scan points never falls below
 ``min(margin, gap now)``: a robot already closer than ``margin`` may slide along or back away,
-never come nearer. A command that fails is slowed toward the slowest speed the acceleration
-limit allows, then, at that speed, turned; if none passes, the one keeping the largest gap wins.
-Points of moving obstacles count at their current place only: the guard keeps the robot from
-running into them, evading them is the planner's job.
+never come nearer. The tracked obstacles, which the planner takes out of the scan, are discs
+held to ``track_margin`` alike, at their current place: the guard keeps the robot from running
+into them, evading one that runs into it is the planner's job (holding the robot to a moving
+obstacle's predicted place vetoes the side-steps that clear its way). A command that fails is
+slowed toward the slowest speed the acceleration limit allows, then, at that speed, turned; if
+none passes, the one falling least short wins.
 """
 
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numba
 import numpy as np
@@ -25,25 +28,54 @@ SWEEP_STEP = 0.02
 """Sampling step (m) along the guarded arc."""
 
 
+class GuardLimits(NamedTuple):
+    """What the guard needs of the robot: radius (m), the gaps it keeps to scan points and to
+    tracked obstacles (m), the acceleration limits (m/s^2, rad/s^2) and the control period (s)."""
+
+    radius: float
+    margin: float
+    track_margin: float
+    max_accel: float
+    max_yaw_accel: float
+    period: float
+
+
+@numba.njit(cache=True)
+def _arc_point(
+    pose: tuple[float, float, float], sign: float, curvature: float, s: float
+) -> tuple[float, float]:
+    """Where the robot centre is after driving ``s`` metres (backward when ``sign < 0``) on the
+    arc of ``curvature`` from ``pose``."""
+    x, y, yaw = pose
+    if abs(curvature) * s < 1e-9:
+        return x + sign * s * math.cos(yaw), y + sign * s * math.sin(yaw)
+    heading = yaw + curvature * s  # the yaw turns by curvature per metre driven, either way
+    qx = x + sign * (math.sin(heading) - math.sin(yaw)) / curvature
+    qy = y - sign * (math.cos(heading) - math.cos(yaw)) / curvature
+    return qx, qy
+
+
 @numba.njit(cache=True)
 def sweep_gap(
     points: FloatArray,
+    sizes: FloatArray,
     pose: tuple[float, float, float],
     command: tuple[float, float],
     travel: float,
     radius: float,
     bound: float = 1.0,
 ) -> tuple[float, float]:
-    """The disc's gap (surface to nearest point) now, and its smallest over the arc of
-    ``command = (v, omega)`` (its curvature; backward when ``v < 0``) for ``travel`` metres,
-    to the points that can come within ``bound`` of it (the others' gap stays above that)."""
-    x, y, yaw = pose
+    """The disc's gap (surface to surface) now, and its smallest over the arc of
+    ``command = (v, omega)`` (its curvature; backward when ``v < 0``) for ``travel`` metres, to
+    the discs ``(points, sizes)`` (scan points: size 0) that can come within ``bound`` of it (the
+    others' gap stays above that)."""
+    x, y, _ = pose
     reach = travel + radius + bound
     near = np.empty(points.shape[0], dtype=np.int64)
     m = 0
     now = np.inf
     for i in range(points.shape[0]):
-        d = math.hypot(points[i, 0] - x, points[i, 1] - y)
+        d = math.hypot(points[i, 0] - x, points[i, 1] - y) - sizes[i]
         now = min(now, d - radius)
         if d <= reach:
             near[m] = i
@@ -55,16 +87,11 @@ def sweep_gap(
     smallest = now
     n = max(1, math.ceil(travel / SWEEP_STEP))
     for k in range(1, n + 1):
-        s = travel * k / n
-        heading = yaw + curvature * s  # the yaw turns by curvature per metre driven, either way
-        if abs(curvature) * s < 1e-9:
-            qx, qy = x + sign * s * math.cos(yaw), y + sign * s * math.sin(yaw)
-        else:
-            qx = x + sign * (math.sin(heading) - math.sin(yaw)) / curvature
-            qy = y - sign * (math.cos(heading) - math.cos(yaw)) / curvature
+        qx, qy = _arc_point(pose, sign, curvature, travel * k / n)
         for j in range(m):
             i = near[j]
-            smallest = min(smallest, math.hypot(points[i, 0] - qx, points[i, 1] - qy) - radius)
+            d = math.hypot(points[i, 0] - qx, points[i, 1] - qy) - sizes[i]
+            smallest = min(smallest, d - radius)
     return now, smallest
 
 
@@ -73,40 +100,55 @@ def braking_travel(speed: float, period: float, accel: float) -> float:
     return abs(speed) * period + speed * speed / (2.0 * accel)
 
 
+def _shortfall(
+    command: tuple[float, float],
+    points: FloatArray,
+    tracked: tuple[FloatArray, FloatArray],
+    pose: tuple[float, float, float],
+    limits: GuardLimits,
+) -> float:
+    """How far ``command`` falls short of the guard's gaps (<= 0: it passes)."""
+    radius, margin, track_margin, accel, _, period = limits
+    travel = braking_travel(command[0], period, accel)
+    now, smallest = sweep_gap(
+        points, np.zeros(points.shape[0]), pose, command, travel, radius, margin
+    )
+    centres, radii = tracked
+    now_t, smallest_t = sweep_gap(centres, radii, pose, command, travel, radius, track_margin)
+    return max(min(margin, now) - smallest, min(track_margin, now_t) - smallest_t)
+
+
 def guard(
     command: Twist2D,
     twist: Twist2D,
     points: FloatArray,
+    tracked: tuple[FloatArray, FloatArray],
     pose: tuple[float, float, float],
-    limits: tuple[float, float, float, float, float],
+    limits: GuardLimits,
 ) -> Twist2D:
-    """``command`` if its braking arc keeps clear of ``points``, else the nearest command within
-    one period's acceleration of ``twist`` that does (see the module docstring).
-
-    ``limits = (radius, margin, max_accel, max_yaw_accel, period)``: ``radius`` is the robot's,
-    ``command`` is already within the acceleration limits.
-    """
-    radius, margin, accel, yaw_accel, period = limits
-    if command.v == 0.0 or points.shape[0] == 0:
+    """``command`` if its braking arc keeps clear of ``points`` and of the ``tracked`` discs
+    ``(centres, radii)``, else the nearest command within one period's acceleration
+    of ``twist`` that does (see the module docstring); ``command`` is already within the
+    acceleration limits."""
+    if command.v == 0.0 or points.shape[0] + tracked[0].shape[0] == 0:
         return command
-    travel = braking_travel(command.v, period, accel)
-    now, smallest = sweep_gap(points, pose, (command.v, command.omega), travel, radius, margin)
-    if smallest >= min(margin, now) - 1e-9:
+    short = _shortfall((command.v, command.omega), points, tracked, pose, limits)
+    if short <= 1e-9:
         return command  # the common case: nothing to slow for
+    accel, yaw_accel, period = limits.max_accel, limits.max_yaw_accel, limits.period
     brake = max(abs(twist.v) - accel * period, 0.0) * math.copysign(1.0, command.v)
     if abs(brake) > abs(command.v):
         brake = command.v
     speeds = [command.v + (brake - command.v) * k / 4.0 for k in range(1, 5)]
     turns = (twist.omega - yaw_accel * period, twist.omega + yaw_accel * period)
     candidates = [(v, command.omega) for v in speeds] + [(brake, w) for w in turns]
-    best, best_gap = (command.v, command.omega), smallest
+    best, best_short = (command.v, command.omega), short
     for v, w in candidates:
         if v == 0.0:
             return Twist2D(0.0, w)
-        travel = braking_travel(v, period, accel)
-        now, smallest = sweep_gap(points, pose, (v, w), travel, radius, margin)
-        if smallest >= min(margin, now) - 1e-9:
+        short = _shortfall((v, w), points, tracked, pose, limits)
+        if short <= 1e-9:
             return Twist2D(v, w)
-        if smallest > best_gap:
-            best, best_gap = (v, w), smallest
+        if short < best_short:
+            best, best_short = (v, w), short
     return Twist2D(*best)
