@@ -320,6 +320,21 @@ def test_circle_fit_removes_centroid_bias() -> None:
         assert clusters.radii[0] == pytest.approx(0.3, abs=0.03)
 
 
+def test_a_partly_hidden_circle_keeps_its_centre() -> None:
+    """With one side of the arc hidden (by an obstacle in front, say) the sensor-view circle
+    shrinks toward the visible part; the least-squares fit to the arc keeps the true centre."""
+    pose = Pose2D(8.0, 10.0, 0.0)
+    mover = Mover(0.4, lambda t: (np.array([10.0, 10.0]), np.zeros(2)))
+    scan = make_scan(0.0, pose, (mover,), np.random.default_rng(0))
+    points = scan.points(pose)
+    near = np.hypot(points[:, 0] - 10.0, points[:, 1] - 10.0) < 0.6
+    for keep in (near, near & (points[:, 1] > 9.95)):  # whole near side, then its upper part
+        clusters = cluster_points(points[keep], (pose.x, pose.y), ClusterParams())
+        assert len(clusters) == 1
+        assert np.hypot(*(clusters.centres[0] - 10.0)) < 0.02  # 0.23 m by the sensor view alone
+        assert clusters.radii[0] == pytest.approx(0.4, abs=0.02)
+
+
 def test_arc_centroid_offset_far_limit() -> None:
     s = 1e-4
     assert arc_centroid_offset(s) / s == pytest.approx(np.pi / 4, rel=1e-3)

@@ -289,7 +289,85 @@ def _fit_circles(
         centres[c, 0] = sx + (centroids[c, 0] - sx) * scale
         centres[c, 1] = sy + (centroids[c, 1] - sy) * scale
         radii[c] = np.hypot(centres[c, 0] - sx, centres[c, 1] - sy) * s
+    _least_squares_circles(points, labels, counts, centroids, centres, radii, sx, sy)
     return counts, centroids, centres, radii
+
+
+FIT_MIN_POINTS = 6
+"""Clusters with fewer points keep the sensor-view circle: a least-squares fit is ill-posed."""
+GEOMETRIC_STEPS = 3
+"""Gauss-Newton steps refining the algebraic fit to the points' geometric distances."""
+FIT_RESIDUAL = 0.02
+"""RMS distance (m) of the points to a least-squares circle for the fit to be believed."""
+
+
+@numba.njit(cache=True)
+def _least_squares_circles(
+    points: FloatArray,
+    labels: IntArray,
+    counts: IntArray,
+    centroids: FloatArray,
+    centres: FloatArray,
+    radii: FloatArray,
+    sx: float,
+    sy: float,
+) -> None:
+    """In place: the circle fitted to each cluster's points by least squares (Kasa's algebraic
+    fit refined by Gauss-Newton on the points' distances) where it is believable: enough points, RMS
+    within :data:`FIT_RESIDUAL`, centre beyond the centroid as seen from ``(sx, sy)``, sensor
+    outside.
+
+    The sensor-view circle of :func:`_fit_circles` assumes the whole near side is in view; when
+    part of an obstacle is hidden or its edge is grazed, its centre slides with the part in view
+    as the robot moves, and a standing obstacle looks as if it moved. The arc's own curvature does
+    not depend on how much of it is seen.
+    """
+    k = counts.size
+    normal = np.zeros((k, 3, 3))
+    rhs = np.zeros((k, 3))
+    for i in range(labels.size):
+        c = labels[i]
+        x, y = points[i, 0] - centroids[c, 0], points[i, 1] - centroids[c, 1]
+        row = (x, y, 1.0)
+        z = -(x * x + y * y)
+        for a in range(3):
+            rhs[c, a] += row[a] * z
+            for b in range(3):
+                normal[c, a, b] += row[a] * row[b]
+    for c in range(k):
+        if counts[c] < FIT_MIN_POINTS or abs(np.linalg.det(normal[c])) < 1e-12:
+            continue
+        a, b, d = np.linalg.solve(normal[c], rhs[c])
+        r2 = 0.25 * (a * a + b * b) - d
+        if not r2 > 0.0:
+            continue
+        cx, cy, r = centroids[c, 0] - 0.5 * a, centroids[c, 1] - 0.5 * b, math.sqrt(r2)
+        for _ in range(GEOMETRIC_STEPS):  # Gauss-Newton on the distances: Kasa's fit is biased
+            jtj, jtr = np.zeros((3, 3)), np.zeros(3)
+            for i in range(labels.size):
+                if labels[i] != c:
+                    continue
+                dx, dy = points[i, 0] - cx, points[i, 1] - cy
+                d = max(math.hypot(dx, dy), 1e-9)
+                jac = (-dx / d, -dy / d, -1.0)
+                for u in range(3):
+                    jtr[u] += jac[u] * (d - r)
+                    for w in range(3):
+                        jtj[u, w] += jac[u] * jac[w]
+            if abs(np.linalg.det(jtj)) < 1e-12:
+                break
+            step = np.linalg.solve(jtj, jtr)
+            cx, cy, r = cx - step[0], cy - step[1], r - step[2]
+        out = (cx - sx) * (centroids[c, 0] - sx) + (cy - sy) * (centroids[c, 1] - sy)
+        reach = (centroids[c, 0] - sx) ** 2 + (centroids[c, 1] - sy) ** 2
+        if out <= reach or math.hypot(cx - sx, cy - sy) <= r:
+            continue  # the centre is not behind the arc, or the sensor would be inside
+        sq = 0.0
+        for i in range(labels.size):
+            if labels[i] == c:
+                sq += (math.hypot(points[i, 0] - cx, points[i, 1] - cy) - r) ** 2
+        if sq / counts[c] <= FIT_RESIDUAL * FIT_RESIDUAL:
+            centres[c, 0], centres[c, 1], radii[c] = cx, cy, r
 
 
 @numba.njit(cache=True)
