@@ -18,6 +18,7 @@ from zenav.local.apf import (
     DynamicIapfPlanner,
     IapfPlanner,
     PotentialFieldPlanner,
+    best_primitive,
     cluster_representatives,
     steering_direction,
     untracked_points,
@@ -519,3 +520,14 @@ def test_a_planner_reused_over_cycles_commands_as_a_fresh_one() -> None:
             fresh = DynamicIapfPlanner(ApfParams(), costmap)
             assert reused.compute(obs) == fresh.compute(obs)
             np.testing.assert_array_equal(reused.scene(obs).points, fresh.scene(obs).points)
+
+
+@pytest.mark.parametrize(("dip", "chosen"), [(0.01, 1), (0.05, 0)])
+def test_an_evasion_may_dip_into_the_static_band_by_the_slack(dip: float, chosen: int) -> None:
+    """Row 0 (stand still) loses the gap at once; row 1 never does but dips ``dip`` into the
+    conservative static band: taken within the 0.02 m slack, not beyond it."""
+    targets = np.array([[0.0, 0.0], [0.5, 0.0]])
+    contact, moving = np.array([0.1, np.inf]), np.array([-0.1, 0.3])
+    still = np.array([0.05, -dip])
+    scales = (3.0, 0.25, 0.05, 0.5, 1.5, 0.02)
+    assert best_primitive(targets, contact, moving, still, 0.0, scales) == chosen

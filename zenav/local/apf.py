@@ -132,6 +132,7 @@ class ApfParams:
     evasion_horizon: float = 3.0  # how far ahead that gap is predicted, s
     evasion_turn: float = 1.0  # an evasion primitive turns this long, then drives straight, s
     near_horizon: float = 1.5  # primitives must not meet static obstacles this soon, s
+    evasion_slack: float = 0.02  # but may dip this far into the conservative static band, m
     guard_margin: float = 0.01  # the collision guard keeps this gap to every scan point, m
     guard_track_margin: float = 0.05  # and this one to every tracked obstacle, m
     start_alignment: float = 0.3  # at the start, turn on the spot until heading error below, rad
@@ -148,7 +149,7 @@ class ApfParams:
             self,
             "k_v", "reverse_speed", "robot_radius", "safety_margin", "obstacle_margin",
             "map_match", "map_influence", "obstacle_band", "time_headway", "prediction_horizon",
-            "start_alignment", "guard_margin", "guard_track_margin",
+            "start_alignment", "guard_margin", "guard_track_margin", "evasion_slack",
         )  # fmt: skip
         if self.p < 1.0:
             raise ValueError(f"ApfParams.p must be >= 1 (finite forces at the goal), got {self.p}")
@@ -761,7 +762,7 @@ def choose_primitive(
     points: FloatArray,
     clearance: FloatArray,
     grid: tuple[float, float, float],
-    scales: tuple[float, float, float, float, float],
+    scales: tuple[float, float, float, float, float, float],
 ) -> int:
     """The evasion check: the row of ``fan`` (commands ``(v, omega)``, row 0 a placeholder) to
     drive, 0 (keep ``command``, the field's own) unless holding it brings a tracked obstacle
@@ -817,17 +818,19 @@ def best_primitive(
     moving: FloatArray,
     still: FloatArray,
     floor: float,
-    scales: tuple[float, float, float, float, float],
+    scales: tuple[float, float, float, float, float, float],
 ) -> int:
     """The primitive that loses the gap to tracked obstacles latest (``contact``, capped at the
     horizon), then keeps the largest gaps, to them up to ``gap`` and to static ones up to
-    ``margin``, among those whose static gap stays at or above ``floor``; ties go to the one
-    nearest to ``targets[0]`` (row 0: the field's own command, returned when no other is
-    strictly better). ``scales = (horizon, gap, margin, max_speed, max_yaw_rate)``."""
-    horizon, gap, margin, max_speed, max_yaw_rate = scales
+    ``margin``, among those whose static gap stays at or above ``floor - slack``; ties go to the
+    one nearest to ``targets[0]`` (row 0: the field's own command, returned when no other is
+    strictly better). ``scales = (horizon, gap, margin, max_speed, max_yaw_rate, slack)``: the
+    static band takes a whole cell diagonal off the clearance to cell centres, the worst case,
+    and a robot held off it by a millimetre would stand in an oncoming obstacle's way."""
+    horizon, gap, margin, max_speed, max_yaw_rate, slack = scales
     best, best_score = 0, -np.inf
     for k in range(targets.shape[0]):
-        if still[k] < floor:
+        if still[k] < floor - slack:
             continue
         dv = (targets[k, 0] - targets[0, 0]) / max_speed
         dw = (targets[k, 1] - targets[0, 1]) / max_yaw_rate
@@ -969,7 +972,7 @@ class PotentialFieldPlanner:
         )  # fmt: skip
         self._evasion_scales = (
             prm.evasion_horizon, prm.evasion_gap, prm.safety_margin, prm.max_speed,
-            prm.max_yaw_rate,
+            prm.max_yaw_rate, prm.evasion_slack,
         )  # fmt: skip
         self._reach = max(prm.r, prm.max_speed * prm.evasion_horizon) + prm.body_radius
         self._explained, self._origin = _NO_MASK, (0.0, 0.0, 1.0)
@@ -1134,9 +1137,9 @@ class PotentialFieldPlanner:
         If holding ``command`` would bring a tracked obstacle (keeping its velocity, or turning
         back) within ``evasion_gap`` over ``evasion_horizon``, the target command among a fan
         of primitives (forward, stop, reverse; turning both ways) that touches no static obstacle
-        (or, already touching the conservative static band, goes no deeper) and keeps the largest
-        gaps (:func:`best_primitive`) is taken instead, its first step within the acceleration
-        limits.
+        (or, already touching the conservative static band, goes no deeper; ``evasion_slack``
+        allowed either way) and keeps the largest gaps (:func:`best_primitive`) is taken
+        instead, its first step within the acceleration limits.
         """
         statics, clearance, grid = self._evasion_statics(scene)
         pose = (obs.pose.x, obs.pose.y, obs.pose.yaw, obs.twist.v, obs.twist.omega)
