@@ -704,7 +704,7 @@ def _static_gap(
 @numba.njit(cache=True)
 def _primitive(
     pose: tuple[float, float, float, float, float],
-    target: tuple[float, float],
+    target: tuple[float, float, float],
     limits: FloatArray,
     tracked: tuple[FloatArray, FloatArray, FloatArray],
     statics: tuple[FloatArray, FloatArray, tuple[float, float, float]],
@@ -724,8 +724,8 @@ def _primitive(
     while t < horizon:
         t += step
         if not halted:
-            rate = target[1] if t <= turn else 0.0
-            v += min(max(target[0] - v, -accel * step), accel * step)
+            rate, speed = (target[1], target[0]) if t <= turn else (0.0, target[2])
+            v += min(max(speed - v, -accel * step), accel * step)
             w += min(max(rate - w, -yaw_accel * step), yaw_accel * step)
             qx = px + v * step * math.cos(th + w * step)
             qy = py + v * step * math.sin(th + w * step)
@@ -764,10 +764,10 @@ def choose_primitive(
     grid: tuple[float, float, float],
     scales: tuple[float, float, float, float, float, float],
 ) -> int:
-    """The evasion check: the row of ``fan`` (commands ``(v, omega)``, row 0 a placeholder) to
-    drive, 0 (keep ``command``, the field's own) unless holding it brings a tracked obstacle
-    within ``keep``. Obstacles that cannot come that close within ``horizon`` at the robot's
-    speed plus theirs are not looked at.
+    """The evasion check: the row of ``fan`` (primitives ``(v, omega, v after the turn)``, row 0
+    a placeholder) to drive, 0 (keep ``command``, the field's own) unless holding it brings a
+    tracked obstacle within ``keep``. Obstacles that cannot come that close within ``horizon``
+    at the robot's speed plus theirs are not looked at.
 
     Each target is predicted approached from the current twist at the limits: when a tracked
     obstacle first comes within ``keep`` (``inf``: not within ``horizon``), the smallest gap to
@@ -777,7 +777,9 @@ def choose_primitive(
 
     ``pose = (x, y, yaw, v, omega)``; ``limits = (max_accel, max_yaw_accel, horizon, step,
     robot_radius, turn, near, keep)``; ``scales`` as for :func:`best_primitive`. A primitive turns
-    at ``omega`` for ``turn`` seconds, then drives straight (a side-step needs both). After
+    at ``omega`` for ``turn`` seconds at ``v``, then drives straight on at its last speed (a
+    side-step needs both; a pivot turns on the spot first, the way out for a robot facing a
+    wall). After
     ``near`` seconds it halts where it would go deeper into static obstacles than it starts
     (later cycles brake for them). Obstacles keep their velocity; within ``near`` seconds they
     may also turn back at once (an obstacle pacing a corridor may reverse at any time). Static
@@ -796,13 +798,13 @@ def choose_primitive(
     if not near:
         return 0
     targets = fan.copy()
-    targets[0, 0], targets[0, 1] = command
+    targets[0, 0], targets[0, 1], targets[0, 2] = command[0], command[1], command[0]
     now = _static_gap(pose[0], pose[1], points, clearance, grid, robot_radius)
     floor = min(now, 0.0)
     n = targets.shape[0]
     contact, moving, still = np.full(n, np.inf), np.full(n, np.inf), np.full(n, np.inf)
     for k in range(n):
-        target = (targets[k, 0], targets[k, 1])
+        target = (targets[k, 0], targets[k, 1], targets[k, 2])
         contact[k], moving[k], still[k] = _primitive(
             pose, target, limits, (centres, velocities, radii), (points, clearance, grid), floor
         )
@@ -958,13 +960,12 @@ class PotentialFieldPlanner:
         self.dynamic_field = dynamic_field
         self._obstacle_mask = _NO_MASK if costmap is None else costmap.clearance <= 0.0
         prm = self.params
+        speeds = [s * (prm.max_speed if s >= 0.0 else prm.reverse_speed) for s in _EVASION_SPEEDS]
+        rates = [w * prm.max_yaw_rate for w in _EVASION_RATES]
         self._fan = np.array(  # row 0 is a placeholder for the field's own command
-            [(0.0, 0.0)]
-            + [
-                (s * (prm.max_speed if s >= 0.0 else prm.reverse_speed), w * prm.max_yaw_rate)
-                for s in _EVASION_SPEEDS
-                for w in _EVASION_RATES
-            ]
+            [(0.0, 0.0, 0.0)]
+            + [(v, w, v) for v in speeds for w in rates]
+            + [(0.0, w, prm.max_speed) for w in rates if w != 0.0]  # pivots
         )
         self._evasion_limits = np.array(
             [prm.max_accel, prm.max_yaw_accel, prm.evasion_horizon, _EVASION_STEP,
@@ -1136,10 +1137,10 @@ class PotentialFieldPlanner:
 
         If holding ``command`` would bring a tracked obstacle (keeping its velocity, or turning
         back) within ``evasion_gap`` over ``evasion_horizon``, the target command among a fan
-        of primitives (forward, stop, reverse; turning both ways) that touches no static obstacle
-        (or, already touching the conservative static band, goes no deeper; ``evasion_slack``
-        allowed either way) and keeps the largest gaps (:func:`best_primitive`) is taken
-        instead, its first step within the acceleration limits.
+        of primitives (forward, stop, reverse, pivot; turning both ways) that touches no static
+        obstacle (or, already touching the conservative static band, goes no deeper;
+        ``evasion_slack`` allowed either way) and keeps the largest gaps (:func:`best_primitive`)
+        is taken instead, its first step within the acceleration limits.
         """
         statics, clearance, grid = self._evasion_statics(scene)
         pose = (obs.pose.x, obs.pose.y, obs.pose.yaw, obs.twist.v, obs.twist.omega)
