@@ -550,3 +550,17 @@ def test_facing_a_wall_with_an_obstacle_behind_the_robot_pivots_away() -> None:
     assert choose_primitive(still, (0.0, 0.0), with_pivot, limits, *chaser, *statics, scales) == 2
     without = np.array([[0.0, 0.0, 0.0], stay, *others])
     assert choose_primitive(still, (0.0, 0.0), without, limits, *chaser, *statics, scales) == 0
+
+
+def test_a_robot_wedged_in_a_passage_still_turns_on_the_spot() -> None:
+    """Standing still 0.01 m inside its safety margin in a 0.65 m passage, turned across it: the
+    braking-arc check must not stop the turn (a disc turning on the spot sweeps nothing), or the
+    robot stays put for good."""
+    xs = np.linspace(-2.0, 2.0, 401)
+    scan = np.concatenate(
+        (np.column_stack((xs, np.full(401, -0.31))), np.column_stack((xs, np.full(401, 0.34))))
+    )
+    planner = DynamicIapfPlanner(ApfParams(robot_radius=0.25))
+    planner.compute(observe(0.0, 0.0, math.pi / 2, scan=scan, goal=(1.2, 0.0)))  # aligned: driving
+    command = planner.compute(observe(0.0, 0.0, math.radians(153.5), scan=scan, goal=(1.2, 0.0)))
+    assert command.cmd_vel.omega != 0.0

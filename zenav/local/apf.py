@@ -1122,7 +1122,7 @@ class PotentialFieldPlanner:
         free = free_distance_ahead(scene.points, x, y, heading, body, centres, radii, 0.0, math.inf)
         omega = min(max(prm.k_heading * err, -prm.max_yaw_rate), prm.max_yaw_rate)
         stopping = obs.twist.v**2 / (2.0 * prm.max_accel) + ARC_STEP
-        if omega != 0.0 and free >= stopping:  # turning while it brakes: does the arc hit?
+        if omega != 0.0 and obs.twist.v != 0.0 and free >= stopping:  # does its braking arc hit?
             curvature = omega / max(abs(obs.twist.v), ARC_STEP)  # either way round
             swept = free_distance_ahead(
                 scene.points, x, y, heading, body, centres, radii, curvature, stopping
