@@ -779,14 +779,13 @@ def choose_primitive(
     robot_radius, turn, near, keep)``; ``scales`` as for :func:`best_primitive`. A primitive turns
     at ``omega`` for ``turn`` seconds at ``v``, then drives straight on at its last speed (a
     side-step needs both; a pivot turns on the spot first, the way out for a robot facing a
-    wall). After
-    ``near`` seconds it halts where it would go deeper into static obstacles than it starts
-    (later cycles brake for them). Obstacles keep their velocity; within ``near`` seconds they
-    may also turn back at once (an obstacle pacing a corridor may reverse at any time). Static
-    obstacles are the ``points`` plus the map's obstacle cells through its ``clearance`` field
-    (m, to cell centres, less a cell diagonal; ``grid = (x0, y0, resolution)``; a 1 x 1 ``inf``
-    field: none). Gaps are surface to surface (negative: overlap); a robot already inside the
-    (conservative) static band may not go deeper.
+    wall). After ``near`` seconds it halts where it would go deeper into static obstacles than
+    it starts (later cycles brake for them). Obstacles keep their velocity; within ``near``
+    seconds they may also turn back at once (an obstacle pacing a corridor may reverse at any
+    time). Static obstacles are the ``points`` plus the map's obstacle cells through its
+    ``clearance`` field (m, to cell centres, less a cell diagonal; ``grid = (x0, y0,
+    resolution)``; a 1 x 1 ``inf`` field: none). Gaps are surface to surface (negative:
+    overlap); a robot already inside the (conservative) static band may not go deeper.
     """
     horizon, robot_radius, keep = limits[2], limits[4], limits[7]
     near = False
