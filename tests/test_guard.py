@@ -16,9 +16,15 @@ ORIGIN = (0.0, 0.0, 0.0)
 NO_TRACKS = (np.empty((0, 2)), np.empty(0))
 
 
-def gap(points: np.ndarray, *args: object) -> tuple[float, float]:
+def gap(
+    points: np.ndarray,
+    pose: tuple[float, float, float],
+    command: tuple[float, float],
+    travel: float,
+    radius: float,
+) -> tuple[float, float]:
     """:func:`sweep_gap` to scan points (size 0)."""
-    return sweep_gap(points, np.zeros(len(points)), *args)  # type: ignore[arg-type]
+    return sweep_gap(points, np.zeros(len(points)), pose, command, travel, radius)
 
 
 def wall_at(x: float, n: int = 401) -> np.ndarray:
