@@ -7,11 +7,14 @@ from typing import Any
 import pytest
 
 from zenav.choices import ScenarioKind
-from zenav.experiments.navbench import BatchRow, paired, render_paired, tabulate
+from zenav.experiments.navbench import BatchRow, paired, render, render_paired, spl, tabulate
 
 
-def row(scenario: str, planner: str, outcome: str, length: float, time: float) -> BatchRow:
+def row(
+    scenario: str, planner: str, outcome: str, length: float, time: float, route: float | None = 8.0
+) -> BatchRow:
     summary: dict[str, Any] = {
+        "route_length_m": route,
         "outcome": outcome,
         "path_length_m": length,
         "time_s": time,
@@ -55,5 +58,20 @@ def test_paired_compares_only_scenarios_both_reached() -> None:
     assert static["time_ratio_median"] == pytest.approx(20.0 / 30.0)
     assert table[("dwa", "dynamic")]["both_reached"] == 0
     assert "| hybrid | dwa | static | 1 | 10.00 | 12.00 | 0.833 |" in render_paired(
+        list(table.values())
+    )
+
+
+def test_spl_weights_success_by_the_route_over_the_driven_length() -> None:
+    assert spl(row("s", "p", "reached", 10.0, 1.0, route=8.0).summary) == pytest.approx(0.8)
+    # Stopping within the goal tolerance drives less than the route: capped at 1.
+    assert spl(row("s", "p", "reached", 7.8, 1.0, route=8.0).summary) == 1.0
+    assert spl(row("s", "p", "collision", 3.0, 1.0).summary) == 0.0
+    assert spl(row("s", "p", "reached", 5.0, 1.0, route=None).summary) == 0.0
+    table = {(r["planner"], r["set"]): r for r in tabulate(ROWS)}
+    # hybrid: 8/10 and 8/8 reached, one collision; dwa: 8/12 and 8/8 reached, one timeout.
+    assert table[("hybrid", "all")]["spl"] == pytest.approx((0.8 + 1.0 + 0.0) / 3)
+    assert table[("dwa", "static")]["spl"] == pytest.approx((8.0 / 12.0 + 0.0) / 2)
+    assert "| hybrid | static | 2 | 100.0 % | 0.0 % | 0.0 % | 0.0 % | 0.0 % | 0.900 |" in render(
         list(table.values())
     )

@@ -115,6 +115,17 @@ def test_hybrid_crosses_a_room_through_a_door(office_room: Path) -> None:
     assert result.path_length_m < 1.2 * math.dist((1.0, 1.0), (5.2, 3.0))
 
 
+def test_every_planner_gets_the_same_route_length_for_spl(office_room: Path) -> None:
+    # SPL's reference: the hybrid's own first route; for a standalone baseline, planned alike.
+    hybrid, dwa = simulate(office_room), simulate(office_room, "dwa")
+    assert hybrid.route_length_m == dwa.route_length_m
+    assert hybrid.route_length_m == pytest.approx(
+        float(np.sum(np.hypot(*np.diff(hybrid.global_path, axis=0).T))), rel=0.02
+    )
+    assert math.dist((1.0, 1.0), (5.2, 3.0)) < hybrid.route_length_m
+    assert dwa.summary(trajectory=False)["route_length_m"] == dwa.route_length_m
+
+
 def test_hybrid_enters_a_narrow_passage_at_an_angle_and_drives_its_middle(tmp_path: Path) -> None:
     # A 4 m passage 0.6 m wide; the robot (radius 0.18) enters it from below at about 35 degrees.
     # Summing Eq. 17's velocity term with the safety bands' repulsion, it bounced from band to band

@@ -68,9 +68,20 @@ def _sets(rows: Sequence[BatchRow]) -> list[str]:
     return ["all", *(str(kind) for kind in ScenarioKind if any(r.kind == kind for r in rows))]
 
 
+def spl(summary: dict[str, Any]) -> float:
+    """One run's success weighted by path length (Anderson et al. 2018, "On Evaluation of
+    Embodied Navigation Agents"): ``l / max(p, l)`` if reached, else 0, ``l`` the planned
+    start-to-goal route's length and ``p`` the driven one. Their mean scores success and
+    length together, over every run: a detour costs a little, a failure all."""
+    route = summary.get("route_length_m")
+    if summary["outcome"] != Outcome.REACHED or not route:
+        return 0.0
+    return float(route / max(summary["path_length_m"], route))
+
+
 def tabulate(rows: Sequence[BatchRow]) -> list[dict[str, Any]]:
-    """Per planner (all runs, then by :class:`ScenarioKind`): outcome rates and medians over
-    reached runs."""
+    """Per planner (all runs, then by :class:`ScenarioKind`): outcome rates, SPL (the mean of
+    :func:`spl`) and medians over reached runs."""
     table = []
     groups: dict[tuple[str, str], list[BatchRow]] = {}
     for row in rows:
@@ -90,6 +101,7 @@ def tabulate(rows: Sequence[BatchRow]) -> list[dict[str, Any]]:
                 "runs": n,
                 **{f"{o.value}_rate": outcomes.count(o.value) / n for o in Outcome},
                 "collisions": sum(m.summary["collisions"] for m in members),
+                "spl": statistics.fmean(spl(m.summary) for m in members),
                 "time_s_median": _median([s["time_s"] for s in reached]),
                 "path_length_m_median": _median([s["path_length_m"] for s in reached]),
                 "min_clearance_m_median": _median([m.summary["min_clearance_m"] for m in members]),
@@ -158,16 +170,16 @@ def render_paired(table: Sequence[dict[str, Any]]) -> str:
 def render(table: Sequence[dict[str, Any]]) -> str:
     """The batch table as markdown (rates in %, medians over reached runs)."""
     lines = [
-        "| planner | set | runs | reached | collision | timeout | stuck | no_path | time / s "
-        "| length / m | min clearance / m | step p50 / ms |",
-        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
+        "| planner | set | runs | reached | collision | timeout | stuck | no_path | SPL "
+        "| time / s | length / m | min clearance / m | step p50 / ms |",
+        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for r in table:
         lines.append(
             f"| {r['planner']} | {r['set']} | {r['runs']} | {100 * r['reached_rate']:.1f} % "
             f"| {100 * r['collision_rate']:.1f} % | {100 * r['timeout_rate']:.1f} % "
             f"| {100 * r['stuck_rate']:.1f} % | {100 * r['no_path_rate']:.1f} % "
-            f"| {r['time_s_median']:.2f} | {r['path_length_m_median']:.2f} "
+            f"| {r['spl']:.3f} | {r['time_s_median']:.2f} | {r['path_length_m_median']:.2f} "
             f"| {r['min_clearance_m_median']:.3f} | {r['control_step_ms_p50']:.3f} |"
         )
     return "\n".join(lines)

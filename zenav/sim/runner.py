@@ -14,6 +14,7 @@ route through a carrot ``DWA_CARROT`` ahead.
 from __future__ import annotations
 
 import dataclasses
+import math
 import time
 from dataclasses import dataclass
 from typing import Any
@@ -31,7 +32,7 @@ from zenav.local.types import LocalPlanner, TrackedObstacle
 from zenav.navigation.navigator import Navigator, NavigatorParams
 from zenav.navigation.outcome import Outcome
 from zenav.perception.tracking import ObstacleTracker, truth_errors
-from zenav.planning.global_planner import GlobalPlannerParams
+from zenav.planning.global_planner import GlobalPlan, GlobalPlannerParams, plan_path
 from zenav.sim.scenario import Scenario, ScenarioError
 from zenav.sim.world import CollisionKind
 
@@ -82,6 +83,7 @@ class RunResult:
     velocity_error_median: float | None
     trajectory: npt.NDArray[np.float64]  # (n, 4): t, x, y, yaw
     global_path: npt.NDArray[np.float64]  # (n, 2): the route planned at the start (not replans)
+    route_length_m: float  # the start-to-goal route's length, for every planner (nan: none)
     obstacle_tracks: npt.NDArray[np.float64]  # (n, k, 2): true centres per cycle (nan: absent)
     obstacle_radii: npt.NDArray[np.float64]  # (k,): the scenario's obstacles' radii
 
@@ -106,6 +108,7 @@ class RunResult:
             "skips": self.skips,
             "escalations": self.escalations,
             "velocity_error_median": self.velocity_error_median,
+            "route_length_m": self.route_length_m if math.isfinite(self.route_length_m) else None,
         }
         if trajectory:
             out["trajectory"] = self.trajectory.tolist()
@@ -212,6 +215,11 @@ def run(scenario: Scenario, settings: RunSettings | None = None) -> RunResult:
 
     outcome = navigator.start(world.time, world.pose, scenario.goal)
     first_plan = navigator.plan
+    reference = (
+        first_plan
+        if first_plan is not None
+        else plan_path(costmap, (world.pose.x, world.pose.y), scenario.goal, global_params)
+    )
     step_ms: list[float] = []
     trajectory: list[tuple[float, float, float, float]] = []
     tracks: list[npt.NDArray[np.float64]] = []
@@ -275,9 +283,16 @@ def run(scenario: Scenario, settings: RunSettings | None = None) -> RunResult:
         velocity_error_median=float(np.median(finite)) if finite.size else None,
         trajectory=np.asarray(trajectory, dtype=np.float64).reshape(-1, 4),
         global_path=first_plan.path if first_plan is not None else np.empty((0, 2)),
+        route_length_m=_route_length(reference),
         obstacle_tracks=obstacle_tracks,
         obstacle_radii=np.array([o.radius for o in scenario.obstacles], dtype=np.float64),
     )
+
+
+def _route_length(plan: GlobalPlan) -> float:
+    """The planned route's length (m; nan without a route): the reference length of SPL, the
+    same for every planner, since the standalone baselines get a route planned for it alone."""
+    return plan.route.length_m if plan.ok and plan.route is not None else math.nan
 
 
 def _clearance(
