@@ -534,22 +534,26 @@ def test_an_evasion_may_dip_into_the_static_band_by_the_slack(dip: float, chosen
     assert best_primitive(targets, contact, moving, still, 0.0, scales) == chosen
 
 
-def test_facing_a_wall_with_an_obstacle_behind_the_robot_pivots_away() -> None:
+def test_facing_a_wall_with_an_obstacle_behind_the_robot_turns_on_the_spot_first() -> None:
     """A wall 0.13 m ahead, an obstacle coming up from behind along the robot's line: driving on
     or turning while driving meets the wall, backing off meets the obstacle, turning on the spot
-    and staying is run into; only the pivot (turn on the spot, then drive off) gets out."""
+    and staying is run into. Every primitive loses the gap, so two-step ones are predicted: the
+    way that keeps it longest turns on the spot first and then drives off turning. With a pivot
+    row or without one (the two steps then compose it), the robot turns on the spot."""
     wall = np.column_stack((np.full(401, 0.35), np.linspace(-2.0, 2.0, 401)))
     stay, pivot = [0.0, 1.5, 0.0], [0.0, 1.5, 0.8]
     others = [[-0.5, 0.0, -0.5], [0.4, 1.5, 0.4]]
-    limits = np.array([1.0, 3.0, 3.0, 0.1, 0.22, 1.0, 1.5, 0.25])
+    limits = np.array([1.0, 3.0, 3.0, 0.1, 0.22, 1.0, 1.5, 0.25, 0.5])
     chaser = (np.array([[-1.5, 0.0]]), np.array([[0.5, 0.0]]), np.array([0.3]))
     statics = (wall, np.full((1, 1), np.inf), (0.0, 0.0, 1.0))
     scales = (3.0, 0.25, 0.05, 0.8, 1.5, 0.02)
     still = (0.0, 0.0, 0.0, 0.0, 0.0)
-    with_pivot = np.array([[0.0, 0.0, 0.0], stay, pivot, *others])
-    assert choose_primitive(still, (0.0, 0.0), with_pivot, limits, *chaser, *statics, scales) == 2
-    without = np.array([[0.0, 0.0, 0.0], stay, *others])
-    assert choose_primitive(still, (0.0, 0.0), without, limits, *chaser, *statics, scales) == 0
+    for fan in (
+        np.array([[0.0, 0.0, 0.0], stay, pivot, *others]),
+        np.array([[0.0, 0.0, 0.0], stay, *others]),
+    ):
+        chosen = choose_primitive(still, (0.0, 0.0), fan, limits, *chaser, *statics, scales)
+        assert tuple(fan[chosen, :2]) == (0.0, 1.5)
 
 
 def test_a_robot_wedged_in_a_passage_still_turns_on_the_spot() -> None:

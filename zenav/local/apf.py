@@ -131,6 +131,7 @@ class ApfParams:
     evasion_gap: float = 0.25  # with tracked obstacles: smallest predicted gap kept, m
     evasion_horizon: float = 3.0  # how far ahead that gap is predicted, s
     evasion_turn: float = 1.0  # an evasion primitive turns this long, then drives straight, s
+    evasion_lead: float = 0.5  # when no primitive keeps the gap: first step of a two-step one, s
     near_horizon: float = 1.5  # primitives must not meet static obstacles this soon, s
     evasion_slack: float = 0.02  # but may dip this far into the conservative static band, m
     guard_margin: float = 0.01  # the collision guard keeps this gap to every scan point, m
@@ -143,7 +144,7 @@ class ApfParams:
             "k_att", "k_rep", "r", "step", "d_star", "rho_min", "cluster_gap", "bearing_bin",
             "local_min_window", "goal_tolerance", "k_heading", "max_speed", "max_yaw_rate",
             "max_accel", "max_yaw_accel", "control_period", "slowdown_radius", "corner_speed",
-            "evasion_gap", "evasion_horizon", "evasion_turn", "near_horizon",
+            "evasion_gap", "evasion_horizon", "evasion_turn", "evasion_lead", "near_horizon",
         )  # fmt: skip
         require_non_negative(
             self,
@@ -709,10 +710,12 @@ def _primitive(
     tracked: tuple[FloatArray, FloatArray, FloatArray],
     statics: tuple[FloatArray, FloatArray, tuple[float, float, float]],
     floor: float,
+    lead: tuple[float, float, float] = (0.0, 0.0, 0.0),
 ) -> tuple[float, float, float]:
     """One primitive of :func:`choose_primitive`: its contact time, its smallest gap to the
     tracked obstacles ``(centres, velocities, radii)`` and its smallest gap to the static ones
-    ``(points, clearance, grid)`` within ``near`` seconds."""
+    ``(points, clearance, grid)`` within ``near`` seconds. ``lead = (v, omega, duration)`` is
+    driven first (a two-step escape), the primitive after it."""
     centres, velocities, radii = tracked
     points, clearance, grid = statics
     accel, yaw_accel, horizon, step = limits[0], limits[1], limits[2], limits[3]
@@ -724,7 +727,12 @@ def _primitive(
     while t < horizon:
         t += step
         if not halted:
-            rate, speed = (target[1], target[0]) if t <= turn else (0.0, target[2])
+            if t <= lead[2]:
+                rate, speed = lead[1], lead[0]
+            elif t - lead[2] <= turn:
+                rate, speed = target[1], target[0]
+            else:
+                rate, speed = 0.0, target[2]
             v += min(max(speed - v, -accel * step), accel * step)
             w += min(max(rate - w, -yaw_accel * step), yaw_accel * step)
             qx = px + v * step * math.cos(th + w * step)
@@ -773,17 +781,22 @@ def choose_primitive(
     obstacle first comes within ``keep`` (``inf``: not within ``horizon``), the smallest gap to
     them and to static obstacles within ``near`` seconds. The others are predicted only when
     row 0 loses the gap, and :func:`best_primitive` picks among them; that row 0 also meets a
-    static obstacle is then one more reason to replace it, never a reason to keep it.
+    static obstacle is then one more reason to replace it, never a reason to keep it. When every
+    row loses the gap too, two-step primitives are predicted (each row for ``lead`` seconds, then
+    each row from there: back off and then turn away, turn on the spot and then drive round),
+    and the first step of one that scores higher (:func:`_score`) is driven instead: a robot
+    boxed in by a wall and an obstacle often has only such a way out. The search is quadratic in
+    the rows (576 predictions for the planner's 24), so it is run only then.
 
     ``pose = (x, y, yaw, v, omega)``; ``limits = (max_accel, max_yaw_accel, horizon, step,
-    robot_radius, turn, near, keep)``; ``scales`` as for :func:`best_primitive`. A primitive turns
-    at ``omega`` for ``turn`` seconds at ``v``, then drives straight on at its last speed (a
-    side-step needs both; a pivot turns on the spot first, the way out for a robot facing a
-    wall). After ``near`` seconds it halts where it would go deeper into static obstacles than
-    it starts (later cycles brake for them). Obstacles keep their velocity; within ``near``
-    seconds they may also turn back at once (an obstacle pacing a corridor may reverse at any
-    time). Static obstacles are the ``points`` plus the map's obstacle cells through its
-    ``clearance`` field (m, to cell centres, less a cell diagonal; ``grid = (x0, y0,
+    robot_radius, turn, near, keep, lead)``; ``scales`` as for :func:`best_primitive`. A
+    primitive turns at ``omega`` for ``turn`` seconds at ``v``, then drives straight on at its
+    last speed (a side-step needs both; a pivot turns on the spot first, the way out for a robot
+    facing a wall). After ``near`` seconds it halts where it would go deeper into static
+    obstacles than it starts (later cycles brake for them). Obstacles keep their velocity;
+    within ``near`` seconds they may also turn back at once (an obstacle pacing a corridor may
+    reverse at any time). Static obstacles are the ``points`` plus the map's obstacle cells
+    through its ``clearance`` field (m, to cell centres, less a cell diagonal; ``grid = (x0, y0,
     resolution)``; a 1 x 1 ``inf`` field: none). Gaps are surface to surface (negative:
     overlap); a robot already inside the (conservative) static band may not go deeper.
     """
@@ -809,7 +822,47 @@ def choose_primitive(
         )
         if k == 0 and contact[0] == np.inf:
             return 0
-    return best_primitive(targets, contact, moving, still, floor, scales)
+    best = best_primitive(targets, contact, moving, still, floor, scales)
+    if contact[best] == np.inf:
+        return best
+    # No primitive keeps the gap: two steps, each row for ``lead`` seconds, then each row.
+    best_score = _score(targets, best, contact[best], moving[best], still[best], scales)
+    lead_best = best
+    for k in range(1, n):
+        lead = (targets[k, 0], targets[k, 1], limits[8])
+        for j in range(1, n):
+            target = (targets[j, 0], targets[j, 1], targets[j, 2])
+            c, m, s = _primitive(
+                pose, target, limits, (centres, velocities, radii), (points, clearance, grid),
+                floor, lead,
+            )  # fmt: skip
+            if s < floor - scales[5]:
+                continue
+            score = _score(targets, k, c, m, s, scales)
+            if score > best_score:
+                lead_best, best_score = k, score
+    return lead_best
+
+
+@numba.njit(cache=True)
+def _score(
+    targets: FloatArray,
+    k: int,
+    contact: float,
+    moving: float,
+    still: float,
+    scales: tuple[float, float, float, float, float, float],
+) -> float:
+    """The score :func:`best_primitive` ranks row ``k`` of ``targets`` by (higher: better)."""
+    horizon, gap, margin, max_speed, max_yaw_rate, _ = scales
+    dv = (targets[k, 0] - targets[0, 0]) / max_speed
+    dw = (targets[k, 1] - targets[0, 1]) / max_yaw_rate
+    return (
+        min(contact, horizon)
+        + min(moving, gap)
+        + min(still, margin)
+        - 1e-3 * math.sqrt(dv * dv + dw * dw)
+    )
 
 
 @numba.njit(cache=True)
@@ -828,19 +881,11 @@ def best_primitive(
     strictly better). ``scales = (horizon, gap, margin, max_speed, max_yaw_rate, slack)``: the
     static band takes a whole cell diagonal off the clearance to cell centres, the worst case,
     and a robot held off it by a millimetre would stand in an oncoming obstacle's way."""
-    horizon, gap, margin, max_speed, max_yaw_rate, slack = scales
     best, best_score = 0, -np.inf
     for k in range(targets.shape[0]):
-        if still[k] < floor - slack:
+        if still[k] < floor - scales[5]:
             continue
-        dv = (targets[k, 0] - targets[0, 0]) / max_speed
-        dw = (targets[k, 1] - targets[0, 1]) / max_yaw_rate
-        score = (
-            min(contact[k], horizon)
-            + min(moving[k], gap)
-            + min(still[k], margin)
-            - 1e-3 * math.sqrt(dv * dv + dw * dw)
-        )
+        score = _score(targets, k, contact[k], moving[k], still[k], scales)
         if score > best_score:
             best, best_score = k, score
     return best
@@ -968,7 +1013,8 @@ class PotentialFieldPlanner:
         )
         self._evasion_limits = np.array(
             [prm.max_accel, prm.max_yaw_accel, prm.evasion_horizon, _EVASION_STEP,
-             prm.robot_radius, prm.evasion_turn, prm.near_horizon, prm.evasion_gap]
+             prm.robot_radius, prm.evasion_turn, prm.near_horizon, prm.evasion_gap,
+             prm.evasion_lead]
         )  # fmt: skip
         self._evasion_scales = (
             prm.evasion_horizon, prm.evasion_gap, prm.safety_margin, prm.max_speed,
@@ -1138,8 +1184,9 @@ class PotentialFieldPlanner:
         back) within ``evasion_gap`` over ``evasion_horizon``, the target command among a fan
         of primitives (forward, stop, reverse, pivot; turning both ways) that touches no static
         obstacle (or, already touching the conservative static band, goes no deeper;
-        ``evasion_slack`` allowed either way) and keeps the largest gaps (:func:`best_primitive`)
-        is taken instead, its first step within the acceleration limits.
+        ``evasion_slack`` allowed either way) and keeps the largest gaps (:func:`best_primitive`;
+        when none keeps the gap, the first ``evasion_lead`` seconds of a two-step one may do
+        better) is taken instead, its first step within the acceleration limits.
         """
         statics, clearance, grid = self._evasion_statics(scene)
         pose = (obs.pose.x, obs.pose.y, obs.pose.yaw, obs.twist.v, obs.twist.omega)
