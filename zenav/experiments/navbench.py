@@ -73,7 +73,7 @@ def spl(summary: dict[str, Any]) -> float:
     Embodied Navigation Agents"): ``l / max(p, l)`` if reached, else 0, ``l`` the planned
     start-to-goal route's length and ``p`` the driven one. Their mean scores success and
     length together, over every run: a detour costs a little, a failure all."""
-    route = summary.get("route_length_m")
+    route = summary["route_length_m"]  # None: no route was planned
     if summary["outcome"] != Outcome.REACHED or not route:
         return 0.0
     return float(route / max(summary["path_length_m"], route))
