@@ -58,6 +58,7 @@ BENCH = [
     ["zenav", "experiment", "table1"],
     ["python", "-m", "bench.nav_speed"],
     ["python", "-m", "bench.nav_seeds"],
+    ["python", "-m", "bench.nav_yield"],
     [
         "zenav",
         "bench",

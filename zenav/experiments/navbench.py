@@ -7,12 +7,15 @@ from collections.abc import Callable, Iterable, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 from zenav.choices import ScenarioKind
 from zenav.navigation.outcome import Outcome
 from zenav.sim.runner import PlannerName, RunSettings, run
 from zenav.sim.scenario import load_scenario
+
+J = TypeVar("J")
+R = TypeVar("R")
 
 
 @dataclass(frozen=True)
@@ -32,6 +35,33 @@ def _run_one(job: tuple[str, str]) -> BatchRow:
     return BatchRow(str(path), planner, scenario.kind, result.summary(trajectory=False))
 
 
+def map_jobs(
+    function: Callable[[J], R],
+    work: Sequence[J],
+    *,
+    jobs: int = 1,
+    progress: Callable[[R], None] | None = None,
+) -> list[R]:
+    """``function`` over ``work`` in order, in ``jobs`` worker processes (``function`` must be a
+    module-level function and the jobs picklable); ``progress`` sees each result as it comes."""
+    out: list[R] = []
+    results: Iterable[R]
+    if jobs > 1:
+        pool = ProcessPoolExecutor(max_workers=jobs)
+        results = pool.map(function, work)
+    else:
+        pool, results = None, map(function, work)
+    try:
+        for result in results:
+            out.append(result)
+            if progress is not None:
+                progress(result)
+    finally:
+        if pool is not None:
+            pool.shutdown()
+    return out
+
+
 def run_batch(
     scenarios: Sequence[Path],
     planners: Sequence[PlannerName],
@@ -41,22 +71,7 @@ def run_batch(
 ) -> list[BatchRow]:
     """Run every planner on every scenario; ``jobs`` worker processes (each run is independent)."""
     work = [(str(path), planner.value) for planner in planners for path in scenarios]
-    rows: list[BatchRow] = []
-    results: Iterable[BatchRow]
-    if jobs > 1:
-        pool = ProcessPoolExecutor(max_workers=jobs)
-        results = pool.map(_run_one, work)
-    else:
-        pool, results = None, map(_run_one, work)
-    try:
-        for row in results:
-            rows.append(row)
-            if progress is not None:
-                progress(row)
-    finally:
-        if pool is not None:
-            pool.shutdown()
-    return rows
+    return map_jobs(_run_one, work, jobs=jobs, progress=progress)
 
 
 def _median(values: list[float]) -> float:
