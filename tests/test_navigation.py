@@ -41,6 +41,7 @@ from zenav.navigation import (
 )
 from zenav.navigation.navigator import polyline_gap
 from zenav.planning.global_planner import GlobalPlannerParams
+from zenav.sim.lidar import cast_rays, chessboard_clearance
 
 RES = 0.25
 DT = 0.1
@@ -347,38 +348,111 @@ class SeeingPlanner(StillPlanner):
         return super().compute(obs)
 
 
+Disc = tuple[tuple[float, float], float]  # centre (m), radius (m)
+
+
+def disc_scan(pose: Pose2D, discs: list[Disc]) -> npt.NDArray[np.float64]:
+    """The returns of a 360-beam lidar at ``pose`` in the empty room with ``discs`` in it (every
+    beam returns: the room is within range)."""
+    angles = np.linspace(-math.pi, math.pi, 360, endpoint=False)
+    beams = np.column_stack((np.cos(angles), np.sin(angles)))
+    centres = np.array([c for c, _ in discs], dtype=np.float64).reshape(-1, 2)
+    radii = np.array([r for _, r in discs], dtype=np.float64)
+    clear = chessboard_clearance(empty_room() > 0)
+    ranges = cast_rays(clear, RES, 0.0, 0.0, (pose.x, pose.y, 0.0), beams, 20.0, centres, radii)
+    hit = np.isfinite(ranges)
+    return np.array([pose.x, pose.y]) + ranges[hit, None] * beams[hit]
+
+
+def watch(
+    nav: Navigator, here: Pose2D, stamps: list[float], world: Callable[[float], list[Disc]],
+    tracks: Callable[[float], tuple[TrackedObstacle, ...]],
+) -> list[NavigatorStep]:  # fmt: skip
+    """Step ``nav`` at ``stamps`` with the scan of ``world(t)`` and the tracks ``tracks(t)``."""
+    return [
+        nav.step(t, here, scan_points=disc_scan(here, world(t)), obstacles=tracks(t))
+        for t in stamps
+    ]
+
+
+def pacing(t: float, centre: tuple[float, float], axis: int) -> tuple[Disc, TrackedObstacle]:
+    """A person (radius 0.25 m) pacing 1 m to and fro at 0.5 m/s along ``axis`` (0: x, 1: y)
+    about ``centre``: the disc a scan sees and its (true) track."""
+    phase = (0.5 * t) % 2.0
+    along, speed = (phase - 0.5, 0.5) if phase < 1.0 else (1.5 - phase, -0.5)
+    position = (centre[0] + along * (axis == 0), centre[1] + along * (axis == 1))
+    velocity = (speed * (axis == 0), speed * (axis == 1))
+    return (position, 0.25), TrackedObstacle(position, velocity, 0.25, track_id=7)
+
+
 def test_the_local_planner_is_handed_moving_tracks_and_ones_that_just_slowed_down() -> None:
     planner = SeeingPlanner()
     nav = Navigator(costmap_of(empty_room()), planner, quiet_params(moving_speed=0.1))
-    here = Pose2D(2.0, 2.0, 0.0)
+    here = Pose2D(5.0, 1.0, 0.0)
     nav.start(0.0, here, (8.0, 8.0))
-    box = TrackedObstacle((4.0, 4.0), (0.02, 0.0), 0.2, track_id=1)  # standing throughout
-    pacer = [TrackedObstacle((5.0, 4.0), (v, 0.0), 0.2, track_id=2) for v in (0.5, 0.05, 0.0)]
-    for stamp, turning in ((0.1, pacer[0]), (1.0, pacer[1]), (2.1, pacer[2]), (2.2, pacer[2])):
-        nav.step(stamp, here, obstacles=(box, turning))
-    # The pacer stays moving for moving_memory (2 s) after it was last fast; the box never is.
-    assert [[o.track_id for o in seen] for seen in planner.seen] == [[2], [2], [2], []]
-    # Without a track id only the speed counts.
-    nav.step(2.3, here, obstacles=(TrackedObstacle((5.0, 4.0), (0.05, 0.0), 0.2),))
-    assert planner.seen[-1] == ()
+
+    def pacer_x(t: float) -> float:  # 0.5 m/s until 1 s, then 0.05 m/s, standing from 2 s
+        return 5.0 + 0.5 * min(t, 1.0) + 0.05 * min(max(t - 1.0, 0.0), 1.0)
+
+    def speed(t: float) -> float:
+        return 0.5 if t <= 1.0 else 0.05 if t <= 2.0 else 0.0
+
+    def world(t: float) -> list[Disc]:
+        return [((4.0, 4.0), 0.2), ((pacer_x(t), 4.0), 0.2)]
+
+    def tracks(t: float) -> tuple[TrackedObstacle, ...]:
+        box = TrackedObstacle((4.0, 4.0), (0.02, 0.0), 0.2, track_id=1)  # standing throughout
+        return box, TrackedObstacle((pacer_x(t), 4.0), (speed(t), 0.0), 0.2, track_id=2)
+
+    watch(nav, here, [0.1 * k for k in range(1, 36)], world, tracks)
+    handed = [[o.track_id for o in seen] for seen in planner.seen]
+    # First seen, nothing is known to move. Then the pacer, crossing the robot's view, enters
+    # space seen free: it is moving, and stays so for moving_memory (2 s) after it was last fast
+    # (at 1 s) even when it stands. The box never is.
+    assert handed[0] == [] and all(h == [2] for h in handed[5:30]) and handed[-1] == []
+    assert not any(1 in h for h in handed)
 
 
-def test_a_box_whose_filtered_speed_wanders_is_not_moving_a_walker_is() -> None:
-    # The centre fitted to a box seen from a moving robot wanders with the part in view, and the
-    # filter reads 0.3 m/s; a walker at 0.3 m/s is displaced by as much. Over the moving window
-    # (1 s) the box stays within 3 cm, so once the memory of its first sighting (2 s) is over
-    # only the walker is handed to the local planner.
+def test_a_box_whose_fitted_centre_drifts_is_not_moving_a_walker_is() -> None:
+    # The centre fitted to a box drifts as the robot moves round it or another box hides part
+    # of it: here 0.2 m/s for 2 s, which the filter reads as speed and which displaces the track
+    # as much as a walker's. Only its returns tell them apart: the walker's enter space that
+    # beams passed through a moment before, the box's stay where the beams stopped.
     planner = SeeingPlanner()
     nav = Navigator(costmap_of(empty_room()), planner, quiet_params())
     here = Pose2D(2.0, 2.0, 0.0)
     nav.start(0.0, here, (8.0, 8.0))
-    for k in range(1, 31):
-        stamp, jitter = 0.1 * k, 0.03 * (-1) ** k
-        box = TrackedObstacle((4.0 + jitter, 4.0), (0.3, 0.0), 0.2, track_id=1)
-        walker = TrackedObstacle((1.0 + 0.3 * stamp, 6.0), (0.3, 0.0), 0.2, track_id=2)
-        nav.step(stamp, here, obstacles=(box, walker))
-    assert [o.track_id for o in planner.seen[0]] == [1, 2]  # first seen: the speed is all
-    assert [o.track_id for o in planner.seen[-1]] == [2]
+
+    def world(t: float) -> list[Disc]:
+        return [((4.0, 4.0), 0.2), ((1.0 + 0.3 * t, 6.0), 0.2)]
+
+    def tracks(t: float) -> tuple[TrackedObstacle, ...]:
+        box = TrackedObstacle((3.8 + 0.2 * t, 4.0), (0.2, 0.0), 0.25, track_id=1)
+        return box, TrackedObstacle((1.0 + 0.3 * t, 6.0), (0.3, 0.0), 0.2, track_id=2)
+
+    watch(nav, here, [0.1 * k for k in range(1, 21)], world, tracks)
+    handed = [[o.track_id for o in seen] for seen in planner.seen]
+    assert all(h == [2] for h in handed[10:]) and not any(1 in h for h in handed)
+
+
+def test_a_track_out_of_view_keeps_what_it_was() -> None:
+    # No returns near a track (it coasts behind something): no evidence either way. One seen
+    # moving stays moving for moving_memory; one never seen moving is not made so by its drift.
+    planner = SeeingPlanner()
+    nav = Navigator(costmap_of(empty_room()), planner, quiet_params())
+    here = Pose2D(2.0, 2.0, 0.0)
+    nav.start(0.0, here, (8.0, 8.0))
+
+    def world(t: float) -> list[Disc]:
+        return [((1.0 + 0.3 * t, 6.0), 0.2)] if t <= 1.0 else []
+
+    def tracks(t: float) -> tuple[TrackedObstacle, ...]:
+        ghost = TrackedObstacle((6.0 + 0.3 * t, 3.0), (0.3, 0.0), 0.2, track_id=1)
+        return ghost, TrackedObstacle((1.0 + 0.3 * t, 6.0), (0.3, 0.0), 0.2, track_id=2)
+
+    watch(nav, here, [0.1 * k for k in range(1, 36)], world, tracks)
+    handed = [[o.track_id for o in seen] for seen in planner.seen]
+    assert handed[5] == [2] and handed[25] == [2] and handed[-1] == []
 
 
 @pytest.mark.parametrize("memory_s", [20.0, 0.0])
@@ -804,10 +878,12 @@ def test_a_stall_giving_way_to_a_moving_obstacle_climbs_no_rung(
     )
     pose = Pose2D(2.0, 5.0, 0.0)
     assert nav.start(0.0, pose, (8.0, 5.0)) is None
-    person = TrackedObstacle(position=(2.0, 5.0 + offset + 0.25), velocity=(0.5, 0.0), radius=0.25)
-    events: list[str] = []
-    for k in range(1, 100):
-        events += nav.step(k * DT, pose, obstacles=(person,)).events
+    lane = (2.0, 5.0 + offset + 0.25)
+    steps = watch(
+        nav, pose, [k * DT for k in range(1, 100)],
+        lambda t: [pacing(t, lane, 0)[0]], lambda t: (pacing(t, lane, 0)[1],),
+    )  # fmt: skip
+    events = [e for step in steps for e in step.events]
     assert Event.WAITING in events and nav.outcome is None
     assert any(e.startswith("escalate_") for e in events) is climbs
 
@@ -818,12 +894,12 @@ def test_a_stall_beside_a_moving_obstacle_waits_instead_of_giving_up() -> None:
     nav = Navigator(costmap_of(data), StillPlanner(), params)
     pose = Pose2D(2.0, 5.0, 0.0)
     assert nav.start(0.0, pose, (8.0, 5.0)) is None
-    person = TrackedObstacle(position=(3.0, 5.5), velocity=(0.0, 0.5), radius=0.25)
-    events: list[str] = []
-    for k in range(1, 200):
-        step = nav.step(k * DT, pose, obstacles=(person,))
-        events += step.events
-        assert step.outcome is None  # never STUCK while the way may clear
+    steps = watch(
+        nav, pose, [k * DT for k in range(1, 200)],
+        lambda t: [pacing(t, (3.0, 5.5), 1)[0]], lambda t: (pacing(t, (3.0, 5.5), 1)[1],),
+    )  # fmt: skip
+    events = [e for step in steps for e in step.events]
+    assert all(step.outcome is None for step in steps)  # never STUCK while the way may clear
     assert Event.WAITING in events and Event.ESCALATE_STUCK not in events
     # Once the person has gone, the same stall gives up honestly.
     for k in range(200, 400):

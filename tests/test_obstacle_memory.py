@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 
-from zenav.navigation.obstacle_memory import ObstacleMemory
+from zenav.navigation.obstacle_memory import ObstacleMemory, segment_distance
 
 ORIGIN = (0.0, 0.0)
 BOX = np.array([[2.0, 0.0]])  # a blocker 2 m ahead, bearing 0
@@ -42,13 +42,36 @@ def test_seen_from_elsewhere_the_same_bearing_test_applies() -> None:
     assert len(memory.update(1.0, (2.0, -2.0), wall, BOX[:0])) == 0
 
 
-def test_what_lies_on_a_moving_obstacle_is_cleared() -> None:
+def test_a_beam_grazing_past_it_does_not_clear_it() -> None:
+    # A return 3 m away 0.8 deg off the box's bearing passes 2.8 cm from it at its range, more
+    # than half a cell (2.5 cm): it grazed past. At 0.5 deg (1.7 cm) it went through the cell.
     memory = ObstacleMemory(0.05, memory_s=60.0)
     memory.update(0.0, ORIGIN, BOX, BOX)
-    far = (np.array([[3.0, 0.0]]), np.array([0.5]))
+
+    def beam(degrees: float) -> np.ndarray:
+        return 3.0 * np.array([[math.cos(math.radians(degrees)), math.sin(math.radians(degrees))]])
+
+    assert len(memory.update(1.0, ORIGIN, beam(0.8), BOX[:0])) == 1
+    assert len(memory.update(2.0, ORIGIN, beam(0.5), BOX[:0])) == 0
+
+
+def test_what_lies_on_a_moving_obstacle_s_trail_is_cleared() -> None:
+    memory = ObstacleMemory(0.05, memory_s=60.0)
+    memory.update(0.0, ORIGIN, BOX, BOX)
+    reach = np.array([0.5])
+    far = (np.array([[3.0, 2.0]]), np.array([[3.0, 1.0]]), reach)  # 1.4 m off the box
     assert len(memory.update(0.1, ORIGIN, BOX[:0], BOX[:0], far)) == 1
-    near = (np.array([[2.3, 0.0]]), np.array([0.5]))
+    # From (3, 1) to (2.2, 0.2): both ends are more than 0.5 m away, the trail passes 0.28 m off.
+    near = (np.array([[3.0, 1.0]]), np.array([[2.2, 0.2]]), reach)
     assert len(memory.update(0.2, ORIGIN, BOX[:0], BOX[:0], near)) == 0
+
+
+def test_segment_distance() -> None:
+    points = np.array([[0.0, 1.0], [-1.0, 0.0], [3.0, 4.0]])
+    np.testing.assert_allclose(
+        segment_distance(points, (0.0, 0.0), (2.0, 0.0)), [1.0, 1.0, 4.123105625617661]
+    )
+    np.testing.assert_allclose(segment_distance(points, (0.0, 0.0), (0.0, 0.0)), [1.0, 1.0, 5.0])
 
 
 def test_one_point_per_cell_the_latest() -> None:

@@ -59,7 +59,7 @@ from zenav.local.types import (
     TrackedObstacle,
     Twist2D,
 )
-from zenav.navigation.obstacle_memory import ObstacleMemory
+from zenav.navigation.obstacle_memory import ObstacleMemory, seen_through
 from zenav.navigation.outcome import Event, Outcome
 from zenav.navigation.progress import ProgressMonitor, ProgressParams
 from zenav.navigation.subgoals import (
@@ -112,6 +112,10 @@ class NavigatorParams:
     - ``blocker_memory_s``: route checks and replans see the standing blockers of this long ago
       (s) too, until a scan sees through them (:mod:`zenav.navigation.obstacle_memory`): a box
       hidden behind another is not forgotten, so the route does not flip back through it.
+    - ``free_space_share``: a track is moving only if this share of its returns lie where a scan
+      of the last ``moving_window`` saw free space (a beam passed beyond them): the centre
+      fitted to a standing box wanders as the robot moves round it or another hides part of it,
+      but its returns never enter space seen free.
     - ``carrot_distance``: None, the local planner targets the sub-goal (the paper's hybrid);
       otherwise the route point this far ahead of the robot (path tracking, as for A* + DWA).
     - ``start_search``: how far a replan looks for a free start when the robot is in the band.
@@ -144,6 +148,7 @@ class NavigatorParams:
     moving_memory: float = 2.0
     moving_window: float = 1.0
     blocker_memory_s: float = 20.0
+    free_space_share: float = 0.25
     carrot_distance: float | None = None
     start_search: float = 0.5
     sight_lost_s: float = 1.0
@@ -159,6 +164,8 @@ class NavigatorParams:
             "moving_speed", "moving_memory", "moving_window", "blocker_memory_s", "start_search",
             "sight_lost_s", "wait_radius", "yield_radius",
         )  # fmt: skip
+        if not 0.0 <= self.free_space_share <= 1.0:
+            raise ValueError(f"free_space_share must be in [0, 1], got {self.free_space_share}")
         if self.collision_radius is not None and self.collision_radius < 0.0:
             raise ValueError(f"collision_radius must be >= 0, got {self.collision_radius}")
         if self.carrot_distance is not None and not self.carrot_distance > 0.0:
@@ -360,6 +367,7 @@ class Navigator:
         self.replans = self.skips = self.virtual_subgoals = self.escalations = 0
         self._last_fast: dict[int, float] = {}  # track id -> last stamp it was faster than moving
         self._seen: dict[int, deque[tuple[float, float, float]]] = {}  # id -> (stamp, x, y)
+        self._recent_scans: deque[tuple[float, Point, FloatArray]] = deque()
         resolution = self.costmap.grid.resolution
         self._memory = ObstacleMemory(resolution, self.params.blocker_memory_s)
         self._memory_key: object = None
@@ -448,7 +456,8 @@ class Navigator:
             return self._finish(Outcome.REACHED, [Event.REACHED])
 
         events: list[Event] = []
-        moving = self._moving(obstacles, stamp)
+        self._record_scan(stamp, position, points)
+        moving = self._moving(obstacles, stamp, blockers)
         if self.plan is not None:
             standing = self._standing(blockers, moving)
             remembered = self._remember(stamp, position, points, standing, moving)
@@ -538,32 +547,41 @@ class Navigator:
         moving: tuple[TrackedObstacle, ...],
     ) -> FloatArray:
         """The standing blockers with those the obstacle memory keeps out of view (see
-        :mod:`zenav.navigation.obstacle_memory`), seen from ``position``; near a ``moving``
-        track, within how far it goes in ``moving_memory``, nothing is kept. Once per scan."""
+        :mod:`zenav.navigation.obstacle_memory`), seen from ``position``; along a ``moving``
+        track's trail (from where it was ``moving_window`` ago, or first seen, to where it is),
+        within its radius plus ``block_clearance``, nothing is kept. Once per scan."""
         if standing is not self._memory_key:
             self._memory_key = standing
-            centres = np.array([o.position for o in moving], dtype=np.float64).reshape(-1, 2)
-            speeds = np.array([math.hypot(*o.velocity) for o in moving])
-            radii = np.array([o.radius for o in moving])
-            reach = radii + self.params.block_clearance + speeds * self.params.moving_memory
-            self._memory.update(stamp, position, points, standing, (centres, reach))
+            ends = np.array([o.position for o in moving], dtype=np.float64).reshape(-1, 2)
+            starts = np.array(
+                [
+                    self._seen[o.track_id][0][1:] if o.track_id in self._seen else o.position
+                    for o in moving
+                ],
+                dtype=np.float64,
+            ).reshape(-1, 2)
+            reach = np.array([o.radius for o in moving]) + self.params.block_clearance
+            self._memory.update(stamp, position, points, standing, (starts, ends, reach))
         return self._memory.points
 
     def _moving(
-        self, obstacles: Sequence[TrackedObstacle], stamp: float
+        self, obstacles: Sequence[TrackedObstacle], stamp: float, blockers: FloatArray
     ) -> tuple[TrackedObstacle, ...]:
         """The moving tracked obstacles, the ones the local planner is handed: faster than
-        ``moving_speed`` now and displaced that fast over ``moving_window`` (:meth:`_displaced`),
-        or, by track id, so within the last ``moving_memory`` seconds (an obstacle turning back
-        slows down through 0). A standing one is a static obstacle (its scan points), which the
-        route is replanned around. Computed once per set of tracks."""
+        ``moving_speed`` now, displaced that fast over ``moving_window`` (:meth:`_displaced`)
+        and entering space seen free (:meth:`_entering_free_space`), or, by track id, so within
+        the last ``moving_memory`` seconds (an obstacle turning back slows down through 0). A
+        standing one is a static obstacle (its scan points), which the route is replanned
+        around. Computed once per set of tracks."""
         if obstacles is self._moving_key:
             return self._moving_cache
         self._moving_key = obstacles
         p, last = self.params, self._last_fast
         displaced = [self._displaced(o, stamp) for o in obstacles]  # every sighting recorded
         fast = [
-            math.hypot(*o.velocity) > p.moving_speed and shifted
+            math.hypot(*o.velocity) > p.moving_speed
+            and shifted
+            and self._entering_free_space(o, stamp, blockers)
             for o, shifted in zip(obstacles, displaced, strict=True)
         ]
         for o, now in zip(obstacles, fast, strict=True):
@@ -578,6 +596,50 @@ class Navigator:
             o for o, now in zip(obstacles, fast, strict=True) if now or o.track_id in last
         )
         return self._moving_cache
+
+    def _record_scan(self, stamp: float, position: Point, points: FloatArray) -> None:
+        """Keep each new scan (with the position it was taken from) for ``moving_window``."""
+        scans = self._recent_scans
+        if len(points) and (not scans or points is not scans[-1][2]):
+            scans.append((stamp, position, points))
+        while scans and stamp - scans[0][0] > self.params.moving_window:
+            scans.popleft()
+
+    def _entering_free_space(
+        self, obstacle: TrackedObstacle, stamp: float, blockers: FloatArray
+    ) -> bool:
+        """Whether ``free_space_share`` (and at least two) of the track's returns (the blockers
+        within its radius plus ``block_clearance``), each taken a cell deeper toward the track's
+        centre, lie where an earlier scan of the last ``moving_window`` saw through (a beam passed
+        beyond): the inside of a moving obstacle is space seen free a moment ago, while no beam
+        has passed through a standing one, however its fitted centre wanders as the robot moves
+        round it or another hides part of it. Without returns (a track coasting out of view) there
+        is no evidence: no (one seen moving stays so for ``moving_memory``). Only beams that
+        returned count (the scan is its returns), and one going straight away is not seen to
+        move (its face recedes into its own inside): to the route it stands, the local planner
+        sees its returns, and the obstacle memory forgets its trail as scans see through it."""
+        x, y = obstacle.position
+        res = self.costmap.grid.resolution
+        offset = blockers - (x, y)
+        distance = np.hypot(offset[:, 0], offset[:, 1])
+        own = distance <= obstacle.radius + self.params.block_clearance
+        if not own.any():
+            return False
+        depth = np.minimum(res, 0.5 * distance[own])[:, None]  # toward the centre
+        inside = blockers[own] - depth * offset[own] / np.maximum(distance[own], 1e-9)[:, None]
+        free = np.zeros(len(inside), dtype=np.bool_)
+        memory = self._memory
+        for when, origin, scan in self._recent_scans:
+            if when < stamp:
+                free |= seen_through(
+                    origin,
+                    scan,
+                    inside,
+                    memory.bearing_tolerance,
+                    memory.see_through,
+                    memory.lateral,
+                )
+        return bool(free.sum() >= 2 and free.mean() >= self.params.free_space_share)
 
     def _displaced(self, obstacle: TrackedObstacle, stamp: float) -> bool:
         """Whether the track has moved at ``moving_speed`` on average since ``moving_window``

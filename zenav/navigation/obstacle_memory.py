@@ -18,11 +18,16 @@ import numpy.typing as npt
 FloatArray = npt.NDArray[np.float64]
 
 
+_NO_TRAILS = (np.empty((0, 2)), np.empty((0, 2)), np.empty(0))
+
+
 class ObstacleMemory:
     """Blocker points kept by map cell (the latest point seen in each), with their last sighting.
 
     ``resolution`` is the cell size (m); a remembered point is cleared by a scan return within
-    ``bearing_tolerance`` (rad) of its bearing and more than ``see_through`` (m) farther away.
+    ``bearing_tolerance`` (rad) of its bearing, on a beam passing within half a cell of it, and
+    more than ``see_through`` (m) farther away (a beam grazing past a box's edge does not clear
+    the box).
     """
 
     def __init__(
@@ -36,6 +41,7 @@ class ObstacleMemory:
         self.memory_s = memory_s
         self.bearing_tolerance = bearing_tolerance
         self.see_through = see_through
+        self.lateral = 0.5 * resolution
         self._keys = np.empty(0, dtype=np.int64)  # one per cell, see _cell_keys
         self._points = np.empty((0, 2))
         self._stamps = np.empty(0)
@@ -51,20 +57,23 @@ class ObstacleMemory:
         origin: tuple[float, float],
         scan: FloatArray,
         blockers: FloatArray,
-        moving: tuple[FloatArray, FloatArray] = (np.empty((0, 2)), np.empty(0)),
+        moving: tuple[FloatArray, FloatArray, FloatArray] = _NO_TRAILS,
     ) -> FloatArray:
         """Clear what ``scan`` (all returns, from ``origin``) sees through, what has expired and
-        what lies within the ``moving = (centres, reach)`` discs, mark ``blockers``; the
+        what lies within ``reach[k]`` of the segment from ``starts[k]`` to ``ends[k]``, ``moving =
+        (starts, ends, reach)`` (the trails of moving obstacles), mark ``blockers``; the
         remembered points, the new ones included."""
         if not len(self._points) and not len(blockers):
             return self._points
         keys, first = np.unique(self._cell_keys(blockers), return_index=True)
         keep = stamp - self._stamps <= self.memory_s
         keep &= ~np.isin(self._keys, keys)  # a cell seen again takes the new point and stamp
-        keep &= ~self._seen_through(origin, scan)
-        centres, reach = moving
-        for (cx, cy), r in zip(centres, reach, strict=True):
-            keep &= np.hypot(self._points[:, 0] - cx, self._points[:, 1] - cy) > r
+        keep &= ~seen_through(
+            origin, scan, self._points, self.bearing_tolerance, self.see_through, self.lateral
+        )
+        starts, ends, reach = moving
+        for a, b, r in zip(starts, ends, reach, strict=True):
+            keep &= segment_distance(self._points, a, b) > r
         self._keys = np.concatenate((self._keys[keep], keys))
         self._points = np.concatenate((self._points[keep], blockers[first]))
         self._stamps = np.concatenate((self._stamps[keep], np.full(len(keys), stamp)))
@@ -75,21 +84,45 @@ class ObstacleMemory:
         cells = np.floor(points / self.resolution).astype(np.int64)
         return (cells[:, 1] << np.int64(32)) + cells[:, 0]
 
-    def _seen_through(self, origin: tuple[float, float], scan: FloatArray) -> npt.NDArray[np.bool_]:
-        """Which remembered points a return of ``scan`` lies beyond, on the same bearing."""
-        if not len(self._points) or not len(scan):
-            return np.zeros(len(self._points), dtype=np.bool_)
-        dx, dy = scan[:, 0] - origin[0], scan[:, 1] - origin[1]
-        bearings, ranges = np.arctan2(dy, dx), np.hypot(dx, dy)
-        order = np.argsort(bearings)
-        bearings, ranges = bearings[order], ranges[order]
-        mx, my = self._points[:, 0] - origin[0], self._points[:, 1] - origin[1]
-        at, distance = np.arctan2(my, mx), np.hypot(mx, my)
-        # The nearest return by bearing on either side (wrapping round at +-pi).
-        right = np.searchsorted(bearings, at) % len(bearings)
-        left = (right - 1) % len(bearings)
-        seen = np.zeros(len(at), dtype=np.bool_)
-        for side in (left, right):
-            gap = np.abs((bearings[side] - at + math.pi) % (2.0 * math.pi) - math.pi)
-            seen |= (gap <= self.bearing_tolerance) & (ranges[side] > distance + self.see_through)
-        return seen
+
+def seen_through(
+    origin: tuple[float, float],
+    scan: FloatArray,
+    points: FloatArray,
+    bearing_tolerance: float,
+    margin: float,
+    lateral: float = math.inf,
+) -> npt.NDArray[np.bool_]:
+    """Which ``points`` a return of ``scan`` (taken from ``origin``) lies beyond, on the same
+    bearing (within ``bearing_tolerance``, and passing within ``lateral`` of the point) and more
+    than ``margin`` farther: the beam passed through them, so they were free when ``scan`` was
+    taken."""
+    if not len(points) or not len(scan):
+        return np.zeros(len(points), dtype=np.bool_)
+    dx, dy = scan[:, 0] - origin[0], scan[:, 1] - origin[1]
+    bearings, ranges = np.arctan2(dy, dx), np.hypot(dx, dy)
+    order = np.argsort(bearings)
+    bearings, ranges = bearings[order], ranges[order]
+    mx, my = points[:, 0] - origin[0], points[:, 1] - origin[1]
+    at, distance = np.arctan2(my, mx), np.hypot(mx, my)
+    # The nearest return by bearing on either side (wrapping round at +-pi).
+    right = np.searchsorted(bearings, at) % len(bearings)
+    left = (right - 1) % len(bearings)
+    seen = np.zeros(len(at), dtype=np.bool_)
+    for side in (left, right):
+        gap = np.abs((bearings[side] - at + math.pi) % (2.0 * math.pi) - math.pi)
+        near = (gap <= bearing_tolerance) & (gap * distance <= lateral)
+        seen |= near & (ranges[side] > distance + margin)
+    return seen
+
+
+def segment_distance(
+    points: FloatArray, a: npt.ArrayLike, b: npt.ArrayLike
+) -> npt.NDArray[np.float64]:
+    """Each point's distance (m) to the segment from ``a`` to ``b`` (a point when they meet)."""
+    a, b = np.asarray(a, dtype=np.float64), np.asarray(b, dtype=np.float64)
+    ab = b - a
+    length2 = float(ab @ ab)
+    t = np.zeros(len(points)) if length2 == 0.0 else np.clip((points - a) @ ab / length2, 0.0, 1.0)
+    nearest = a + t[:, None] * ab
+    return np.hypot(points[:, 0] - nearest[:, 0], points[:, 1] - nearest[:, 1])
