@@ -1,10 +1,10 @@
-"""What moving obstacles cost each planner in path length: every dynamic scenario run as it is and
-again with its obstacles taken out.
+"""What obstacles the map does not show cost each planner in path length: every dynamic (or
+standing) scenario run as it is and again with its obstacles taken out.
 
-    python -m bench.nav_yield [SCENARIO_DIR] [--planner hybrid --planner astar-dwa] [--jobs 2]
-                              [--json]
+    python -m bench.nav_yield [SCENARIO_DIR] [--kind dynamic|standing]
+                              [--planner hybrid --planner astar-dwa] [--jobs 2] [--json]
 
-``zenav bench nav`` pairs the planners on the dynamic scenarios both reach. That ratio mixes two
+``zenav bench nav`` pairs the planners on the scenarios both reach. That ratio mixes two
 things: how each follows the route (the same route for both) and what each does about the
 obstacles. Here each planner also runs every scenario without its obstacles, which separates them:
 
@@ -14,7 +14,8 @@ obstacles. Here each planner also runs every scenario without its obstacles, whi
 - *met*: the share of runs whose obstacle-free trajectory, replayed against the obstacles' true
   motion, would have touched one (at that planner's pace the obstacle was in its way).
 
-All on the scenarios every planner reached both ways. Default: the committed set.
+All on the scenarios every planner reached both ways. Default: the committed set's dynamic
+scenarios; ``--kind standing`` asks the same of the boxes the map does not show.
 """
 
 from __future__ import annotations
@@ -86,13 +87,11 @@ def _run(job: tuple[str, str]) -> YieldRun:
     )
 
 
-def run_yield(folder: Path, planners: list[PlannerName], jobs: int) -> list[YieldRun]:
-    """Every planner on every dynamic scenario of ``folder``, with and without its obstacles."""
-    paths = [
-        str(p)
-        for p in sorted(folder.glob("gen*.yaml"))
-        if load_scenario(p).kind is ScenarioKind.DYNAMIC
-    ]
+def run_yield(
+    folder: Path, planners: list[PlannerName], jobs: int, kind: ScenarioKind = ScenarioKind.DYNAMIC
+) -> list[YieldRun]:
+    """Every planner on every ``kind`` scenario of ``folder``, with and without its obstacles."""
+    paths = [str(p) for p in sorted(folder.glob("gen*.yaml")) if load_scenario(p).kind is kind]
     return map_jobs(_run, [(p, planner.value) for planner in planners for p in paths], jobs=jobs)
 
 
@@ -155,11 +154,18 @@ def main(argv: list[str] | None = None) -> int:
         action="append",
         help="planners (default: hybrid and astar-dwa); the first is the reference",
     )
+    parser.add_argument(
+        "--kind",
+        type=ScenarioKind,
+        choices=[ScenarioKind.DYNAMIC, ScenarioKind.STANDING],
+        default=ScenarioKind.DYNAMIC,
+        help="which scenarios (default: dynamic)",
+    )
     parser.add_argument("--jobs", type=int, default=2, help="worker processes")
     parser.add_argument("--json", action="store_true", help="print JSON instead of markdown")
     args = parser.parse_args(argv)
     planners = args.planner or [PlannerName.HYBRID, PlannerName.ASTAR_DWA]
-    runs = run_yield(args.folder, planners, args.jobs)
+    runs = run_yield(args.folder, planners, args.jobs, args.kind)
     table = tabulate(runs, planners[0].value)
     if args.json:
         print(json.dumps(table, indent=2))

@@ -59,7 +59,7 @@ from zenav.local.types import (
     TrackedObstacle,
     Twist2D,
 )
-from zenav.navigation.obstacle_memory import ObstacleMemory, seen_through
+from zenav.navigation.obstacle_memory import Beams, ObstacleMemory
 from zenav.navigation.outcome import Event, Outcome
 from zenav.navigation.progress import ProgressMonitor, ProgressParams
 from zenav.navigation.subgoals import (
@@ -367,7 +367,7 @@ class Navigator:
         self.replans = self.skips = self.virtual_subgoals = self.escalations = 0
         self._last_fast: dict[int, float] = {}  # track id -> last stamp it was faster than moving
         self._seen: dict[int, deque[tuple[float, float, float]]] = {}  # id -> (stamp, x, y)
-        self._recent_scans: deque[tuple[float, Point, FloatArray]] = deque()
+        self._recent_scans: deque[tuple[float, FloatArray, Beams]] = deque()
         resolution = self.costmap.grid.resolution
         self._memory = ObstacleMemory(resolution, self.params.blocker_memory_s)
         self._memory_key: object = None
@@ -598,10 +598,11 @@ class Navigator:
         return self._moving_cache
 
     def _record_scan(self, stamp: float, position: Point, points: FloatArray) -> None:
-        """Keep each new scan (with the position it was taken from) for ``moving_window``."""
+        """Keep each new scan's beams (from the position it was taken at) for
+        ``moving_window``."""
         scans = self._recent_scans
-        if len(points) and (not scans or points is not scans[-1][2]):
-            scans.append((stamp, position, points))
+        if len(points) and (not scans or points is not scans[-1][1]):
+            scans.append((stamp, points, Beams.of(position, points)))
         while scans and stamp - scans[0][0] > self.params.moving_window:
             scans.popleft()
 
@@ -628,18 +629,15 @@ class Navigator:
         depth = np.minimum(res, 0.5 * distance[own])[:, None]  # toward the centre
         inside = blockers[own] - depth * offset[own] / np.maximum(distance[own], 1e-9)[:, None]
         free = np.zeros(len(inside), dtype=np.bool_)
-        memory = self._memory
-        for when, origin, scan in self._recent_scans:
+        memory, need = self._memory, max(2, math.ceil(self.params.free_space_share * len(inside)))
+        for when, _, beams in self._recent_scans:  # oldest first: the farthest it has moved
             if when < stamp:
-                free |= seen_through(
-                    origin,
-                    scan,
-                    inside,
-                    memory.bearing_tolerance,
-                    memory.see_through,
-                    memory.lateral,
+                free |= beams.seen_through(
+                    inside, memory.bearing_tolerance, memory.see_through, memory.lateral
                 )
-        return bool(free.sum() >= 2 and free.mean() >= self.params.free_space_share)
+                if free.sum() >= need:
+                    return True
+        return False
 
     def _displaced(self, obstacle: TrackedObstacle, stamp: float) -> bool:
         """Whether the track has moved at ``moving_speed`` on average since ``moving_window``

@@ -11,7 +11,9 @@ Pure numpy; time comes from scan stamps.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
+import numba
 import numpy as np
 import numpy.typing as npt
 
@@ -68,8 +70,9 @@ class ObstacleMemory:
         keys, first = np.unique(self._cell_keys(blockers), return_index=True)
         keep = stamp - self._stamps <= self.memory_s
         keep &= ~np.isin(self._keys, keys)  # a cell seen again takes the new point and stamp
-        keep &= ~seen_through(
-            origin, scan, self._points, self.bearing_tolerance, self.see_through, self.lateral
+        beams = Beams.of(origin, scan)
+        keep &= ~beams.seen_through(
+            self._points, self.bearing_tolerance, self.see_through, self.lateral
         )
         starts, ends, reach = moving
         for a, b, r in zip(starts, ends, reach, strict=True):
@@ -85,34 +88,60 @@ class ObstacleMemory:
         return (cells[:, 1] << np.int64(32)) + cells[:, 0]
 
 
-def seen_through(
-    origin: tuple[float, float],
-    scan: FloatArray,
+@dataclass(frozen=True, eq=False)
+class Beams:
+    """A scan's returns as beams from ``origin``, where it was taken: their bearings (rad,
+    sorted) and ranges (m). Built once per scan for :meth:`seen_through`."""
+
+    origin: tuple[float, float]
+    bearings: FloatArray
+    ranges: FloatArray
+
+    @classmethod
+    def of(cls, origin: tuple[float, float], scan: FloatArray) -> Beams:
+        dx, dy = scan[:, 0] - origin[0], scan[:, 1] - origin[1]
+        bearings = np.arctan2(dy, dx)
+        order = np.argsort(bearings)
+        return cls(origin, bearings[order], np.hypot(dx, dy)[order])
+
+    def seen_through(
+        self, points: FloatArray, bearing_tolerance: float, margin: float, lateral: float = math.inf
+    ) -> npt.NDArray[np.bool_]:
+        """Which ``points`` a return lies beyond, on the same bearing (within
+        ``bearing_tolerance``, and passing within ``lateral`` of the point) and more than
+        ``margin`` farther: the beam passed through them, so they were free when it was cast."""
+        ox, oy = self.origin
+        return _seen_through(
+            self.bearings, self.ranges, ox, oy, np.ascontiguousarray(points, dtype=np.float64),
+            bearing_tolerance, margin, lateral,
+        )  # fmt: skip
+
+
+@numba.njit(cache=True)
+def _seen_through(
+    bearings: FloatArray,
+    ranges: FloatArray,
+    ox: float,
+    oy: float,
     points: FloatArray,
     bearing_tolerance: float,
     margin: float,
-    lateral: float = math.inf,
+    lateral: float,
 ) -> npt.NDArray[np.bool_]:
-    """Which ``points`` a return of ``scan`` (taken from ``origin``) lies beyond, on the same
-    bearing (within ``bearing_tolerance``, and passing within ``lateral`` of the point) and more
-    than ``margin`` farther: the beam passed through them, so they were free when ``scan`` was
-    taken."""
-    if not len(points) or not len(scan):
-        return np.zeros(len(points), dtype=np.bool_)
-    dx, dy = scan[:, 0] - origin[0], scan[:, 1] - origin[1]
-    bearings, ranges = np.arctan2(dy, dx), np.hypot(dx, dy)
-    order = np.argsort(bearings)
-    bearings, ranges = bearings[order], ranges[order]
-    mx, my = points[:, 0] - origin[0], points[:, 1] - origin[1]
-    at, distance = np.arctan2(my, mx), np.hypot(mx, my)
-    # The nearest return by bearing on either side (wrapping round at +-pi).
-    right = np.searchsorted(bearings, at) % len(bearings)
-    left = (right - 1) % len(bearings)
-    seen = np.zeros(len(at), dtype=np.bool_)
-    for side in (left, right):
-        gap = np.abs((bearings[side] - at + math.pi) % (2.0 * math.pi) - math.pi)
-        near = (gap <= bearing_tolerance) & (gap * distance <= lateral)
-        seen |= near & (ranges[side] > distance + margin)
+    """The kernel of :meth:`Beams.seen_through`: the nearest beam by bearing on either side of
+    each point (wrapping round at +-pi)."""
+    n = bearings.shape[0]
+    seen = np.zeros(points.shape[0], dtype=np.bool_)
+    if n == 0:
+        return seen
+    for i in range(points.shape[0]):
+        mx, my = points[i, 0] - ox, points[i, 1] - oy
+        at, distance = math.atan2(my, mx), math.hypot(mx, my)
+        right = np.searchsorted(bearings, at) % n
+        for side in ((right - 1) % n, right):
+            gap = abs((bearings[side] - at + math.pi) % (2.0 * math.pi) - math.pi)
+            if gap <= bearing_tolerance and gap * distance <= lateral:
+                seen[i] = seen[i] or ranges[side] > distance + margin
     return seen
 
 
