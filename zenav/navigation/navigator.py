@@ -367,7 +367,8 @@ class Navigator:
         self.replans = self.skips = self.virtual_subgoals = self.escalations = 0
         self._last_fast: dict[int, float] = {}  # track id -> last stamp it was faster than moving
         self._seen: dict[int, deque[tuple[float, float, float]]] = {}  # id -> (stamp, x, y)
-        self._recent_scans: deque[tuple[float, FloatArray, Beams]] = deque()
+        self._recent_scans: deque[tuple[float, Beams]] = deque()
+        self._beams = Beams((0.0, 0.0), np.empty((0, 2)))  # the latest scan's
         resolution = self.costmap.grid.resolution
         self._memory = ObstacleMemory(resolution, self.params.blocker_memory_s)
         self._memory_key: object = None
@@ -460,7 +461,7 @@ class Navigator:
         moving = self._moving(obstacles, stamp, blockers)
         if self.plan is not None:
             standing = self._standing(blockers, moving)
-            remembered = self._remember(stamp, position, points, standing, moving)
+            remembered = self._remember(stamp, standing, moving)
             events += self._follow_route(stamp, position, remembered)
         events += self._update_subgoals(stamp, position, obstacles, blockers)
         events += self._watch_progress(stamp, position, points, blockers, obstacles, moving)
@@ -539,15 +540,10 @@ class Navigator:
         return self._standing_cache
 
     def _remember(
-        self,
-        stamp: float,
-        position: Point,
-        points: FloatArray,
-        standing: FloatArray,
-        moving: tuple[TrackedObstacle, ...],
+        self, stamp: float, standing: FloatArray, moving: tuple[TrackedObstacle, ...]
     ) -> FloatArray:
         """The standing blockers with those the obstacle memory keeps out of view (see
-        :mod:`zenav.navigation.obstacle_memory`), seen from ``position``; along a ``moving``
+        :mod:`zenav.navigation.obstacle_memory`), as the latest scan sees them; along a ``moving``
         track's trail (from where it was ``moving_window`` ago, or first seen, to where it is),
         within its radius plus ``block_clearance``, nothing is kept. Once per scan."""
         if standing is not self._memory_key:
@@ -561,7 +557,7 @@ class Navigator:
                 dtype=np.float64,
             ).reshape(-1, 2)
             reach = np.array([o.radius for o in moving]) + self.params.block_clearance
-            self._memory.update(stamp, position, points, standing, (starts, ends, reach))
+            self._memory.update(stamp, self._beams, standing, (starts, ends, reach))
         return self._memory.points
 
     def _moving(
@@ -598,11 +594,13 @@ class Navigator:
         return self._moving_cache
 
     def _record_scan(self, stamp: float, position: Point, points: FloatArray) -> None:
-        """Keep each new scan's beams (from the position it was taken at) for
-        ``moving_window``."""
+        """Take a new scan's beams (from the position it was taken at), for the obstacle memory
+        and, kept for ``moving_window``, for the free-space test."""
         scans = self._recent_scans
-        if len(points) and (not scans or points is not scans[-1][1]):
-            scans.append((stamp, points, Beams.of(position, points)))
+        if points is not self._beams.scan:
+            self._beams = Beams(position, points)
+            if len(points):
+                scans.append((stamp, self._beams))
         while scans and stamp - scans[0][0] > self.params.moving_window:
             scans.popleft()
 
@@ -630,7 +628,7 @@ class Navigator:
         inside = blockers[own] - depth * offset[own] / np.maximum(distance[own], 1e-9)[:, None]
         free = np.zeros(len(inside), dtype=np.bool_)
         memory, need = self._memory, max(2, math.ceil(self.params.free_space_share * len(inside)))
-        for when, _, beams in self._recent_scans:  # oldest first: the farthest it has moved
+        for when, beams in self._recent_scans:  # oldest first: the farthest it has moved
             if when < stamp:
                 free |= beams.seen_through(
                     inside, memory.bearing_tolerance, memory.see_through, memory.lateral

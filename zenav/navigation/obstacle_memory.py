@@ -11,7 +11,7 @@ Pure numpy; time comes from scan stamps.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from functools import cached_property
 
 import numba
 import numpy as np
@@ -56,12 +56,11 @@ class ObstacleMemory:
     def update(
         self,
         stamp: float,
-        origin: tuple[float, float],
-        scan: FloatArray,
+        scan: Beams,
         blockers: FloatArray,
         moving: tuple[FloatArray, FloatArray, FloatArray] = _NO_TRAILS,
     ) -> FloatArray:
-        """Clear what ``scan`` (all returns, from ``origin``) sees through, what has expired and
+        """Clear what ``scan`` (all returns, as beams) sees through, what has expired and
         what lies within ``reach[k]`` of the segment from ``starts[k]`` to ``ends[k]``, ``moving =
         (starts, ends, reach)`` (the trails of moving obstacles), mark ``blockers``; the
         remembered points, the new ones included."""
@@ -70,8 +69,7 @@ class ObstacleMemory:
         keys, first = np.unique(self._cell_keys(blockers), return_index=True)
         keep = stamp - self._stamps <= self.memory_s
         keep &= ~np.isin(self._keys, keys)  # a cell seen again takes the new point and stamp
-        beams = Beams.of(origin, scan)
-        keep &= ~beams.seen_through(
+        keep &= ~scan.seen_through(
             self._points, self.bearing_tolerance, self.see_through, self.lateral
         )
         starts, ends, reach = moving
@@ -88,21 +86,22 @@ class ObstacleMemory:
         return (cells[:, 1] << np.int64(32)) + cells[:, 0]
 
 
-@dataclass(frozen=True, eq=False)
 class Beams:
-    """A scan's returns as beams from ``origin``, where it was taken: their bearings (rad,
-    sorted) and ranges (m). Built once per scan for :meth:`seen_through`."""
+    """A scan's returns as beams from ``origin``, where it was taken, for :meth:`seen_through`:
+    their bearings are sorted on the first question (once per scan, and not at all for a scan
+    nobody asks about)."""
 
-    origin: tuple[float, float]
-    bearings: FloatArray
-    ranges: FloatArray
+    def __init__(self, origin: tuple[float, float], scan: FloatArray) -> None:
+        self.origin = origin
+        self.scan = scan
 
-    @classmethod
-    def of(cls, origin: tuple[float, float], scan: FloatArray) -> Beams:
-        dx, dy = scan[:, 0] - origin[0], scan[:, 1] - origin[1]
+    @cached_property
+    def _sorted(self) -> tuple[FloatArray, FloatArray]:
+        """Bearings (rad, ascending) and ranges (m) of the returns."""
+        dx, dy = self.scan[:, 0] - self.origin[0], self.scan[:, 1] - self.origin[1]
         bearings = np.arctan2(dy, dx)
         order = np.argsort(bearings)
-        return cls(origin, bearings[order], np.hypot(dx, dy)[order])
+        return bearings[order], np.hypot(dx, dy)[order]
 
     def seen_through(
         self, points: FloatArray, bearing_tolerance: float, margin: float, lateral: float = math.inf
@@ -110,9 +109,9 @@ class Beams:
         """Which ``points`` a return lies beyond, on the same bearing (within
         ``bearing_tolerance``, and passing within ``lateral`` of the point) and more than
         ``margin`` farther: the beam passed through them, so they were free when it was cast."""
-        ox, oy = self.origin
+        (ox, oy), (bearings, ranges) = self.origin, self._sorted
         return _seen_through(
-            self.bearings, self.ranges, ox, oy, np.ascontiguousarray(points, dtype=np.float64),
+            bearings, ranges, ox, oy, np.ascontiguousarray(points, dtype=np.float64),
             bearing_tolerance, margin, lateral,
         )  # fmt: skip
 
