@@ -3,9 +3,11 @@
 Replanning round only what the current scan shows forgets a box the moment another hides it,
 and the route flips back through it. As Nav2's obstacle layer does, a cell where a blocker was
 seen stays marked until a later scan sees through it (a return from farther along the same
-bearing) or ``memory_s`` passes without it being seen again. What lies on a moving obstacle is
-cleared too: its points were marked while its track was young, and they trail behind it.
-Pure numpy; time comes from scan stamps.
+bearing) or ``memory_s`` passes without it being seen again. What lies along a moving
+obstacle's trail is cleared too: its points were marked while it was not yet known to move, and
+they trail behind it. :class:`Beams` answers "which points did this scan see through", for the
+memory and the navigator's free-space test alike. Numpy and one numba kernel; time comes from
+scan stamps.
 """
 
 from __future__ import annotations
