@@ -193,6 +193,17 @@ def test_a_pacer_driving_the_robot_round_a_wall_end_does_not_press_it_into_the_w
     assert result.outcome is Outcome.REACHED
 
 
+def test_a_box_hidden_behind_another_stays_in_the_route_checks() -> None:
+    # Generated scenario 54: two boxes block the gap the route takes, the nearer hiding part of
+    # the farther. The centre fitted to the half-hidden box wandered, its track read as moving,
+    # its returns left the route checks and the memory of it was wiped: the route flipped back
+    # through it 40 times and the run timed out. No beam passes through a standing box, so its
+    # track stands, and the route goes round both.
+    result = simulate(GENERATED / "gen054_room_05_standing.yaml")
+    assert result.outcome is Outcome.REACHED and result.collisions == 0
+    assert result.replans < 20
+
+
 def test_hybrid_gets_past_a_person_crossing_its_corridor(crossing: Path) -> None:
     result = simulate(crossing)
     assert result.outcome is Outcome.REACHED
