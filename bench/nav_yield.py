@@ -24,7 +24,6 @@ import argparse
 import dataclasses
 import json
 import math
-import statistics
 import sys
 from dataclasses import dataclass
 from pathlib import Path
@@ -33,7 +32,7 @@ import numpy as np
 import numpy.typing as npt
 
 from zenav.choices import PlannerName, ScenarioKind
-from zenav.experiments.navbench import map_jobs
+from zenav.experiments.navbench import map_jobs, median
 from zenav.navigation.outcome import Outcome
 from zenav.sim.obstacles import MovingObstacle, snapshot
 from zenav.sim.runner import RunSettings, run
@@ -114,17 +113,13 @@ def tabulate(runs: list[YieldRun], reference: str) -> list[dict[str, float | int
             {
                 "planner": planner,
                 "both_reached": len(both),
-                "length_ratio": _median([r.length_m / o.length_m for r, o in pairs]),
-                "free_length_ratio": _median([r.free_length_m / o.free_length_m for r, o in pairs]),
-                "yield_cost": _median([o.length_m / o.free_length_m for o in own]),
+                "length_ratio": median([r.length_m / o.length_m for r, o in pairs]),
+                "free_length_ratio": median([r.free_length_m / o.free_length_m for r, o in pairs]),
+                "yield_cost": median([o.length_m / o.free_length_m for o in own]),
                 "met_share": sum(o.free_gap_m < 0.0 for o in own) / len(own) if own else math.nan,
             }
         )
     return table
-
-
-def _median(values: list[float]) -> float:
-    return statistics.median(values) if values else math.nan
 
 
 def render(table: list[dict[str, float | int | str]], reference: str) -> str:

@@ -74,7 +74,8 @@ def run_batch(
     return map_jobs(_run_one, work, jobs=jobs, progress=progress)
 
 
-def _median(values: list[float]) -> float:
+def median(values: list[float]) -> float:
+    """The median, ``nan`` for no values (a planner that reached nothing has no median)."""
     return statistics.median(values) if values else float("nan")
 
 
@@ -117,10 +118,10 @@ def tabulate(rows: Sequence[BatchRow]) -> list[dict[str, Any]]:
                 **{f"{o.value}_rate": outcomes.count(o.value) / n for o in Outcome},
                 "collisions": sum(m.summary["collisions"] for m in members),
                 "spl": statistics.fmean(spl(m.summary) for m in members),
-                "time_s_median": _median([s["time_s"] for s in reached]),
-                "path_length_m_median": _median([s["path_length_m"] for s in reached]),
-                "min_clearance_m_median": _median([m.summary["min_clearance_m"] for m in members]),
-                "control_step_ms_p50": _median([m.summary["control_step_ms_p50"] for m in members]),
+                "time_s_median": median([s["time_s"] for s in reached]),
+                "path_length_m_median": median([s["path_length_m"] for s in reached]),
+                "min_clearance_m_median": median([m.summary["min_clearance_m"] for m in members]),
+                "control_step_ms_p50": median([m.summary["control_step_ms_p50"] for m in members]),
             }
         )
     return table
@@ -145,7 +146,7 @@ def paired(rows: Sequence[BatchRow], reference: str) -> list[dict[str, Any]]:
                 and runs[(reference, row.scenario)].summary["outcome"] == Outcome.REACHED
             ]
             ratio = {
-                key: _median([a[key] / b[key] for a, b in pairs if b[key] > 0.0])
+                key: median([a[key] / b[key] for a, b in pairs if b[key] > 0.0])
                 for key in ("path_length_m", "time_s")
             }
             table.append(
@@ -154,11 +155,11 @@ def paired(rows: Sequence[BatchRow], reference: str) -> list[dict[str, Any]]:
                     "other": other,
                     "set": kind,
                     "both_reached": len(pairs),
-                    "reference_length_m_median": _median([a["path_length_m"] for a, _ in pairs]),
-                    "other_length_m_median": _median([b["path_length_m"] for _, b in pairs]),
+                    "reference_length_m_median": median([a["path_length_m"] for a, _ in pairs]),
+                    "other_length_m_median": median([b["path_length_m"] for _, b in pairs]),
                     "length_ratio_median": ratio["path_length_m"],
-                    "reference_time_s_median": _median([a["time_s"] for a, _ in pairs]),
-                    "other_time_s_median": _median([b["time_s"] for _, b in pairs]),
+                    "reference_time_s_median": median([a["time_s"] for a, _ in pairs]),
+                    "other_time_s_median": median([b["time_s"] for _, b in pairs]),
                     "time_ratio_median": ratio["time_s"],
                 }
             )
