@@ -69,6 +69,8 @@ BENCH = [
         "--planner",
         "astar-dwa",
         "--planner",
+        "iastar-dwa",
+        "--planner",
         "apf",
     ],
 ]

@@ -2,7 +2,7 @@
 standing) scenario run as it is and again with its obstacles taken out.
 
     python -m bench.nav_yield [SCENARIO_DIR] [--kind dynamic|standing]
-                              [--planner hybrid --planner astar-dwa] [--jobs 2] [--json]
+                              [--planner hybrid --planner iastar-dwa] [--jobs 2] [--json]
 
 ``zenav bench nav`` pairs the planners on the scenarios both reach. That ratio mixes two
 things: how each follows the route (the same route for both) and what each does about the
@@ -147,7 +147,7 @@ def main(argv: list[str] | None = None) -> int:
         "--planner",
         type=PlannerName,
         action="append",
-        help="planners (default: hybrid and astar-dwa); the first is the reference",
+        help="planners (default: hybrid and iastar-dwa); the first is the reference",
     )
     parser.add_argument(
         "--kind",
@@ -159,7 +159,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--jobs", type=int, default=2, help="worker processes")
     parser.add_argument("--json", action="store_true", help="print JSON instead of markdown")
     args = parser.parse_args(argv)
-    planners = args.planner or [PlannerName.HYBRID, PlannerName.ASTAR_DWA]
+    planners = args.planner or [PlannerName.HYBRID, PlannerName.IASTAR_DWA]
     runs = run_yield(args.folder, planners, args.jobs, args.kind)
     table = tabulate(runs, planners[0].value)
     if args.json:

@@ -126,6 +126,30 @@ def test_every_planner_gets_the_same_route_length_for_spl(office_room: Path) -> 
     assert dwa.summary(trajectory=False)["route_length_m"] == dwa.route_length_m
 
 
+def test_astar_dwa_tracks_traditional_astar_cells_iastar_dwa_the_hybrid_route(
+    office_room: Path,
+) -> None:
+    # Table IV's traditional hybrid follows every cell of a Euclidean-heuristic A* path (steps of
+    # one cell or one diagonal, no arcs); improved A* + DWA the hybrid's own smoothed route.
+    hybrid = simulate(office_room)
+    traditional, improved = simulate(office_room, "astar-dwa"), simulate(office_room, "iastar-dwa")
+
+    def compass_share(path: npt.NDArray[np.float64]) -> float:
+        """The share of the path's steps heading along one of the eight grid directions."""
+        heading = np.arctan2(*np.diff(path, axis=0).T[::-1]) / (math.pi / 4)
+        return float(np.mean(np.isclose(heading, np.round(heading), atol=1e-6)))
+
+    assert compass_share(traditional.global_path) > 0.9
+    assert compass_share(hybrid.global_path) < 0.3
+    np.testing.assert_array_equal(improved.global_path, hybrid.global_path)
+    route = float(np.sum(np.hypot(*np.diff(traditional.global_path, axis=0).T)))
+    assert route > hybrid.route_length_m  # the cells' zigzag is longer than the arcs
+    # SPL's reference is the improved route for all three: the traditional one is not "optimal".
+    assert traditional.route_length_m == improved.route_length_m == hybrid.route_length_m
+    assert traditional.outcome is Outcome.REACHED
+    assert traditional.path_length_m > improved.path_length_m
+
+
 def test_hybrid_enters_a_narrow_passage_at_an_angle_and_drives_its_middle(tmp_path: Path) -> None:
     # A 4 m passage 0.6 m wide; the robot (radius 0.18) enters it from below at about 35 degrees.
     # Summing Eq. 17's velocity term with the safety bands' repulsion, it bounced from band to band

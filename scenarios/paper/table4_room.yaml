@@ -1,5 +1,6 @@
 # Paper Table IV: the real-robot test in a 4.5 m room (Gmapping map, TurtleBot-like robot).
-# Compare A* + DWA ("traditional hybrid", runner planner astar-dwa) with the hybrid.
+# Compare A* + DWA (the "traditional hybrid": traditional A*'s cells tracked by DWA, runner
+# planner astar-dwa) with the hybrid.
 # Start just inside the doorway, goal behind the table (maps/README.md). The narrowest gap on
 # the route, table to box, is 0.8 m: 2 x (0.18 m radius + 0.1 m planning padding) = 0.56 m fits.
 name: table4_room

@@ -17,7 +17,7 @@ from zenav.costmap import InflationParams, inflate
 from zenav.experiments import table1
 from zenav.mapio import load_map
 from zenav.navigation.outcome import Outcome
-from zenav.planning.global_planner import plan_path
+from zenav.planning.global_planner import TRADITIONAL, plan_path
 from zenav.sim.runner import PlannerName, RunResult, RunSettings, run
 from zenav.sim.scenario import SimMode, load_scenario
 
@@ -59,8 +59,28 @@ def _row(label: str, result: RunResult, *extra: str) -> str:
     return f"| {label} | {result.outcome.value} | {_length(result)} | {_time(result)} | {cells} |"
 
 
-def _pct(new: float, old: float) -> float:
-    return 100.0 * (1.0 - new / old) if old else math.nan
+def _change(new: float, old: float) -> str:
+    """The relative change from ``old`` to ``new`` as the paper prints it: "-10.3 %" is less."""
+    return f"{100.0 * (new / old - 1.0):+.1f} %" if old else "nan"
+
+
+UNITS = {"path_length_m": ("m", ".2f"), "time_s": ("s", ".2f"), "cycles": ("cycles", "d")}
+"""The unit and format of each run figure a claim compares."""
+
+
+def _versus(text: str, old: RunResult, new: RunResult, what: str, claimed: str) -> Claim:
+    """The claim that ``new`` has the smaller ``what`` (a key of :data:`UNITS`) than ``old``:
+    measurable only if both reached the goal."""
+    if not (old.outcome is Outcome.REACHED and new.outcome is Outcome.REACHED):
+        reached = ", ".join(r.planner.value for r in (old, new) if r.outcome is Outcome.REACHED)
+        return Claim(text, False, f"not both reached (reached: {reached or 'none'})", claimed)
+    unit, spec = UNITS[what]
+    a, b = getattr(old, what), getattr(new, what)
+    measured = f"{a:{spec}} -> {b:{spec}} {unit} ({_change(b, a)})"
+    return Claim(text, b < a, measured, claimed)
+
+
+ABLATION = "no claim, improved A* + DWA follows the hybrid's route"
 
 
 def table_i(repeats: int = 25) -> str:
@@ -90,19 +110,16 @@ def table_ii() -> str:
     apf, iapf = runs["path planning", PlannerName.APF], runs["path planning", PlannerName.IAPF]
     c_apf = runs["complex obstacles", PlannerName.APF]
     c_iapf = runs["complex obstacles", PlannerName.IAPF]
-    both = apf.outcome is Outcome.REACHED and iapf.outcome is Outcome.REACHED
     claims = [
-        Claim(
+        _versus(
             "IAPF's path is shorter than APF's (static)",
-            both and iapf.path_length_m < apf.path_length_m,
-            f"{_length(apf)} -> {_length(iapf)} m",
+            apf,
+            iapf,
+            "path_length_m",
             "49.97 -> 48.00 m (-3.9 %)",
         ),
-        Claim(
-            "IAPF needs fewer cycles than APF (static)",
-            both and iapf.cycles < apf.cycles,
-            f"{apf.cycles} -> {iapf.cycles} cycles" if both else "one of them did not arrive",
-            "447 -> 440 cycles",
+        _versus(
+            "IAPF needs fewer cycles than APF (static)", apf, iapf, "cycles", "447 -> 440 cycles"
         ),
         Claim(
             "traditional APF fails with the goal among obstacles, IAPF reaches it",
@@ -173,7 +190,12 @@ def dynamic() -> str:
     ]
     results = []
     for name in ("fig10a_dynamic.yaml", "fig10b_dynamic.yaml"):
-        for planner in (PlannerName.HYBRID, PlannerName.ASTAR_DWA, PlannerName.APF):
+        for planner in (
+            PlannerName.HYBRID,
+            PlannerName.ASTAR_DWA,
+            PlannerName.IASTAR_DWA,
+            PlannerName.APF,
+        ):
             result = _run(name, planner)
             results.append((planner, result))
             error = result.velocity_error_median
@@ -199,39 +221,46 @@ def table_iv() -> str:
     """Table IV: the 4.5 m room, A* + DWA (the traditional hybrid) against the hybrid.
 
     The paper's "nodes" are the global path's nodes: all A* cells for the traditional hybrid,
-    the key nodes for the improved one.
+    the key nodes for the improved one. Improved A* + DWA (the hybrid's route, DWA's tracking)
+    is shown beside them, so that what the route and what the local planner bring can be told
+    apart: the paper's claims are against its traditional hybrid, two more lines against it.
     """
     scenario = load_scenario(SCENARIOS / "table4_room.yaml")
     old = run(scenario, RunSettings(planner=PlannerName.ASTAR_DWA))
+    routed = run(scenario, RunSettings(planner=PlannerName.IASTAR_DWA))
     new = run(scenario, RunSettings(planner=PlannerName.HYBRID))
     radius = scenario.robot.radius
     costmap = inflate(scenario.load_map(), InflationParams(robot_radius=radius))
-    plan = plan_path(costmap, (scenario.start.x, scenario.start.y), scenario.goal)
-    cells, keys = len(plan.grid_plan.cells), len(plan.key_nodes)
+    start = (scenario.start.x, scenario.start.y)
+    cells = len(plan_path(costmap, start, scenario.goal, TRADITIONAL).grid_plan.cells)
+    keys = len(plan_path(costmap, start, scenario.goal).key_nodes)
     lines = [
         "### Table IV: the 4.5 m room\n",
         "| algorithm | outcome | path length / m | time / s | global path nodes |",
         "|---|---|---:|---:|---:|",
         _row("A* + DWA", old, f"{cells} (A* cells)"),
+        _row("improved A* + DWA", routed, f"{keys} (key nodes)"),
         _row("hybrid", new, f"{keys} (key nodes)"),
     ]
-    both = old.outcome is Outcome.REACHED and new.outcome is Outcome.REACHED
     claims = [
-        Claim(
+        _versus(
             "the hybrid's path is shorter than A* + DWA's",
-            both and new.path_length_m < old.path_length_m,
-            f"{_length(old)} -> {_length(new)} m "
-            f"({_pct(new.path_length_m, old.path_length_m):.1f} %)"
-            if both
-            else "not both reached",
+            old,
+            new,
+            "path_length_m",
             "3.66 -> 3.24 m (-10.3 %)",
         ),
-        Claim(
-            "the hybrid is faster than A* + DWA",
-            both and new.time_s < old.time_s,
-            f"{old.time_s:.2f} -> {new.time_s:.2f} s ({_pct(new.time_s, old.time_s):.1f} %)",
-            "54.42 -> 48.36 s (-12.5 %)",
+        _versus(
+            "the hybrid is faster than A* + DWA", old, new, "time_s", "54.42 -> 48.36 s (-12.5 %)"
         ),
+        _versus(
+            "the hybrid's path is shorter than improved A* + DWA's",
+            routed,
+            new,
+            "path_length_m",
+            ABLATION,
+        ),
+        _versus("the hybrid is faster than improved A* + DWA", routed, new, "time_s", ABLATION),
         Claim(
             "key-node pruning removes redundant nodes",
             keys < cells,

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 from zenav.costmap import Costmap
 from zenav.planning.astar import Heuristic
-from zenav.planning.global_planner import GlobalPlan, GlobalPlannerParams, plan_path
+from zenav.planning.global_planner import TRADITIONAL, GlobalPlan, GlobalPlannerParams, plan_path
 
 PAPER: dict[str, dict[str, float]] = {
     "traditional": {"length_m": 22.42, "time_s": 5.9, "expansions": 166},
@@ -23,9 +23,7 @@ PAPER: dict[str, dict[str, float]] = {
 """Table I as printed (the traditional path has turning points, the improved one none)."""
 
 VARIANTS: dict[str, GlobalPlannerParams] = {
-    "traditional": GlobalPlannerParams(
-        heuristic=Heuristic.EUCLIDEAN, algorithm="astar", prune=False, smooth=False
-    ),
+    "traditional": TRADITIONAL,
     "improved": GlobalPlannerParams(heuristic=Heuristic.OCTILE, algorithm="astar"),
     "paper-eq3": GlobalPlannerParams(heuristic=Heuristic.PAPER_EQ3, algorithm="astar"),
 }

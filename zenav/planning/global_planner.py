@@ -60,6 +60,13 @@ class GlobalPlannerParams:
         return "jps" if binary_octile else "astar"
 
 
+TRADITIONAL = GlobalPlannerParams(
+    heuristic=Heuristic.EUCLIDEAN, algorithm="astar", prune=False, smooth=False
+)
+"""The paper's "traditional" A* (Table I, and Table IV's traditional hybrid): the Euclidean
+heuristic of Eq. 2 and every grid cell of the path, with neither key nodes nor arcs."""
+
+
 @dataclass(frozen=True, eq=False)
 class GlobalPlan:
     """A planned route: the grid search result, its key nodes and the (smoothed) path."""

@@ -7,8 +7,11 @@ reads are the control-step timings, which are reported and never decide anything
 Each scan is projected into the map frame once, from the odometry pose it was taken at, and that
 array is what the tracker, the navigator and the local planner see until the next scan (as a
 robot transforms a scan at its stamp); the navigator computes what depends on the scan alone once
-per scan. The hybrid's local planner gets the costmap its route is planned on; A* + DWA tracks the
-route through a carrot ``DWA_CARROT`` ahead.
+per scan. The hybrid's local planner gets the costmap its route is planned on. The two DWA
+hybrids track their route through a carrot ``DWA_CARROT`` ahead: A* + DWA, the paper's
+"traditional hybrid", the traditional A*'s cells (Table IV), improved A* + DWA the hybrid's own
+route, so that it differs from the hybrid in the local planner alone. SPL's reference length is
+the improved route for every planner.
 """
 
 from __future__ import annotations
@@ -32,13 +35,17 @@ from zenav.local.types import LocalPlanner, TrackedObstacle
 from zenav.navigation.navigator import Navigator, NavigatorParams
 from zenav.navigation.outcome import Outcome
 from zenav.perception.tracking import ObstacleTracker, truth_errors
-from zenav.planning.global_planner import GlobalPlan, GlobalPlannerParams, plan_path
+from zenav.planning.global_planner import TRADITIONAL, GlobalPlan, GlobalPlannerParams, plan_path
 from zenav.sim.scenario import Scenario, ScenarioError
 from zenav.sim.world import CollisionKind
 
 DWA_CARROT = 0.5
-"""A* + DWA tracks the route through a point this far ahead (m), as a DWA follows a global path;
-the hybrid targets the key nodes themselves (the paper's Section III)."""
+"""The DWA hybrids track their route through a point this far ahead (m), as a DWA follows a
+global path; the hybrid targets the key nodes themselves (the paper's Section III)."""
+
+DWA_PLANNERS = (PlannerName.DWA, PlannerName.ASTAR_DWA, PlannerName.IASTAR_DWA)
+ROUTED = (PlannerName.HYBRID, PlannerName.ASTAR_DWA, PlannerName.IASTAR_DWA)
+"""The planners that follow a global route (the rest aim straight at the goal)."""
 
 GLOBAL_KEYS = {"heuristic", "cost_weight", "footprint_padding"}
 """Scenario ``planner:`` keys for the global planner; the rest go to the local planner."""
@@ -141,7 +148,7 @@ def local_planner(
         "max_yaw_accel": robot.max_yaw_accel,
         "robot_radius": robot.radius,
     }
-    is_dwa = name in (PlannerName.DWA, PlannerName.ASTAR_DWA)
+    is_dwa = name in DWA_PLANNERS
     params_cls: type[ApfParams] | type[DwaParams] = DwaParams if is_dwa else ApfParams
     period = (
         {"dt": scenario.dt} if is_dwa else {"control_period": scenario.dt, "step": scenario.step}
@@ -185,9 +192,15 @@ def run(scenario: Scenario, settings: RunSettings | None = None) -> RunResult:
     mode = settings.mode or scenario.mode
     overrides = dict(scenario.planner)
     padding = float(overrides.pop("footprint_padding", settings.footprint_padding))
-    global_params = GlobalPlannerParams(
+    route_params = GlobalPlannerParams(
         heuristic=Heuristic(overrides.pop("heuristic", settings.heuristic)),
         cost_weight=float(overrides.pop("cost_weight", settings.cost_weight)),
+    )
+    traditional = settings.planner is PlannerName.ASTAR_DWA
+    global_params = (
+        dataclasses.replace(TRADITIONAL, cost_weight=route_params.cost_weight)
+        if traditional
+        else route_params
     )
 
     grid = scenario.load_map()
@@ -198,7 +211,7 @@ def run(scenario: Scenario, settings: RunSettings | None = None) -> RunResult:
         InflationParams(robot_radius=radius + padding, inflation_radius=radius + padding + 0.5),
     )
     planner = local_planner(settings.planner, scenario, overrides, costmap, mode)
-    hybrid = settings.planner in (PlannerName.HYBRID, PlannerName.ASTAR_DWA)
+    hybrid = settings.planner in ROUTED
     navigator = Navigator(
         costmap,
         planner,
@@ -206,7 +219,7 @@ def run(scenario: Scenario, settings: RunSettings | None = None) -> RunResult:
             use_global_plan=hybrid,
             goal_tolerance=scenario.goal_tolerance,
             collision_radius=radius,
-            carrot_distance=DWA_CARROT if settings.planner is PlannerName.ASTAR_DWA else None,
+            carrot_distance=DWA_CARROT if settings.planner in DWA_PLANNERS and hybrid else None,
         ),
         global_params,
     )
@@ -217,8 +230,8 @@ def run(scenario: Scenario, settings: RunSettings | None = None) -> RunResult:
     first_plan = navigator.plan
     reference = (
         first_plan
-        if first_plan is not None
-        else plan_path(costmap, (world.pose.x, world.pose.y), scenario.goal, global_params)
+        if first_plan is not None and global_params == route_params
+        else plan_path(costmap, (world.pose.x, world.pose.y), scenario.goal, route_params)
     )
     step_ms: list[float] = []
     trajectory: list[tuple[float, float, float, float]] = []
@@ -291,7 +304,8 @@ def run(scenario: Scenario, settings: RunSettings | None = None) -> RunResult:
 
 def _route_length(plan: GlobalPlan) -> float:
     """The planned route's length (m; nan without a route): the reference length of SPL, the
-    same for every planner, since the standalone baselines get a route planned for it alone."""
+    improved route for every planner (the standalone baselines and A* + DWA get one planned
+    for it alone)."""
     return plan.route.length_m if plan.ok and plan.route is not None else math.nan
 
 
