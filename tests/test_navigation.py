@@ -351,28 +351,42 @@ class SeeingPlanner(StillPlanner):
 Disc = tuple[tuple[float, float], float]  # centre (m), radius (m)
 
 
-def disc_scan(pose: Pose2D, discs: list[Disc]) -> npt.NDArray[np.float64]:
-    """The returns of a 360-beam lidar at ``pose`` in the empty room with ``discs`` in it (every
-    beam returns: the room is within range)."""
+def disc_beams(
+    pose: Pose2D, discs: list[Disc], range_max: float = 20.0
+) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
+    """The returns of a 360-beam lidar at ``pose`` in the empty room with ``discs`` in it, and
+    the ends (at ``range_max``) of its beams that met nothing (none by default: the room is
+    within range)."""
     angles = np.linspace(-math.pi, math.pi, 360, endpoint=False)
     beams = np.column_stack((np.cos(angles), np.sin(angles)))
     centres = np.array([c for c, _ in discs], dtype=np.float64).reshape(-1, 2)
     radii = np.array([r for _, r in discs], dtype=np.float64)
-    clear = chessboard_clearance(empty_room() > 0)
-    ranges = cast_rays(clear, RES, 0.0, 0.0, (pose.x, pose.y, 0.0), beams, 20.0, centres, radii)
+    field = chessboard_clearance(empty_room() > 0)
+    here = (pose.x, pose.y, 0.0)
+    ranges = cast_rays(field, RES, 0.0, 0.0, here, beams, range_max, centres, radii)
     hit = np.isfinite(ranges)
-    return np.array([pose.x, pose.y]) + ranges[hit, None] * beams[hit]
+    origin = np.array([pose.x, pose.y])
+    return origin + ranges[hit, None] * beams[hit], origin + range_max * beams[~hit]
+
+
+def disc_scan(pose: Pose2D, discs: list[Disc]) -> npt.NDArray[np.float64]:
+    """The returns of :func:`disc_beams` alone."""
+    return disc_beams(pose, discs)[0]
 
 
 def watch(
     nav: Navigator, here: Pose2D, stamps: list[float], world: Callable[[float], list[Disc]],
-    tracks: Callable[[float], tuple[TrackedObstacle, ...]],
+    tracks: Callable[[float], tuple[TrackedObstacle, ...]], range_max: float = 20.0,
+    clear: bool = True,
 ) -> list[NavigatorStep]:  # fmt: skip
-    """Step ``nav`` at ``stamps`` with the scan of ``world(t)`` and the tracks ``tracks(t)``."""
-    return [
-        nav.step(t, here, scan_points=disc_scan(here, world(t)), obstacles=tracks(t))
-        for t in stamps
-    ]
+    """Step ``nav`` at ``stamps`` with the scan of ``world(t)`` (its beams that met nothing
+    passed too unless not ``clear``) and the tracks ``tracks(t)``."""
+    steps = []
+    for t in stamps:
+        points, ends = disc_beams(here, world(t), range_max)
+        free = ends if clear else None
+        steps.append(nav.step(t, here, scan_points=points, obstacles=tracks(t), scan_clear=free))
+    return steps
 
 
 def pacing(t: float, centre: tuple[float, float], axis: int) -> tuple[Disc, TrackedObstacle]:
@@ -433,6 +447,33 @@ def test_a_box_whose_fitted_centre_drifts_is_not_moving_a_walker_is() -> None:
     watch(nav, here, [0.1 * k for k in range(1, 21)], world, tracks)
     handed = [[o.track_id for o in seen] for seen in planner.seen]
     assert all(h == [2] for h in handed[10:]) and not any(1 in h for h in handed)
+
+
+@pytest.mark.parametrize("clear", [True, False])
+def test_a_walker_in_open_space_is_seen_to_move_by_the_beams_that_met_nothing(
+    clear: bool,
+) -> None:
+    # The lidar reaches 3 m and nothing stands behind the walker, who circles the robot 2 m
+    # away: its returns enter space that only beams without a return saw free. Without them
+    # there is no evidence that it moves.
+    planner = SeeingPlanner()
+    nav = Navigator(costmap_of(empty_room()), planner, quiet_params())
+    here = Pose2D(5.0, 5.0, 0.0)
+    nav.start(0.0, here, (8.0, 8.0))
+
+    def centre(t: float) -> tuple[float, float]:
+        return 5.0 + 2.0 * math.cos(0.15 * t), 5.0 + 2.0 * math.sin(0.15 * t)
+
+    def world(t: float) -> list[Disc]:
+        return [(centre(t), 0.2)]
+
+    def tracks(t: float) -> tuple[TrackedObstacle, ...]:
+        velocity = (-0.3 * math.sin(0.15 * t), 0.3 * math.cos(0.15 * t))
+        return (TrackedObstacle(centre(t), velocity, 0.2, track_id=2),)
+
+    watch(nav, here, [0.1 * k for k in range(1, 21)], world, tracks, range_max=3.0, clear=clear)
+    handed = [[o.track_id for o in seen] for seen in planner.seen]
+    assert all(h == ([2] if clear else []) for h in handed[10:])
 
 
 def test_a_track_out_of_view_keeps_what_it_was() -> None:

@@ -36,6 +36,14 @@ def test_an_occluder_keeps_it_a_return_beyond_it_clears_it() -> None:
     assert len(memory.update(3.0, Beams(ORIGIN, ring(3.0)), BOX[:0])) == 0  # seen through: gone
 
 
+def test_a_beam_that_met_nothing_sees_through_as_a_return_beyond_does() -> None:
+    none = np.empty((0, 2))
+    tolerance = math.radians(1.0)
+    assert not Beams(ORIGIN, none, ring(1.5)).seen_through(BOX, tolerance, 0.1)  # short of it
+    assert Beams(ORIGIN, none, ring(8.0)).seen_through(BOX, tolerance, 0.1)  # range_max beyond
+    assert Beams(ORIGIN, ring(3.0)).seen_through(BOX, tolerance, 0.1)  # a return beyond
+
+
 def test_seen_from_elsewhere_the_same_bearing_test_applies() -> None:
     memory = ObstacleMemory(0.05, memory_s=60.0)
     memory.update(0.0, Beams(ORIGIN, BOX), BOX)

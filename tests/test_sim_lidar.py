@@ -63,6 +63,11 @@ def test_scan_points_drop_invalid_returns_and_rotate_with_the_pose() -> None:
     # bearings -90 and 45 degrees, i.e. map bearings 0 and 135 degrees
     expected = [[2.0, 2.0], [1.0 - math.sqrt(2.0), 2.0 + math.sqrt(2.0)]]
     np.testing.assert_allclose(points, expected, atol=1e-12)
+    # Beams 1 (inf) and 5 (range_max) met nothing: their ends at range_max, map bearings 45
+    # and 225 degrees. Too near (2) and nan (4) say nothing of the space beyond.
+    clear = scan.clear_points(Pose2D(1.0, 2.0, np.pi / 2))
+    h = 8.0 / math.sqrt(2.0)
+    np.testing.assert_allclose(clear, [[1.0 + h, 2.0 + h], [1.0 - h, 2.0 - h]], atol=1e-9)
 
 
 def test_beam_layout_is_centred_on_the_heading() -> None:

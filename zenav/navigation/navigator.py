@@ -439,8 +439,11 @@ class Navigator:
         twist: Twist2D | None = None,
         scan_points: npt.ArrayLike | None = None,
         obstacles: Sequence[TrackedObstacle] = (),
+        scan_clear: npt.ArrayLike | None = None,
     ) -> NavigatorStep:
-        """One cycle: ``scan_points`` are the map-frame lidar hits, ``obstacles`` tracked.
+        """One cycle: ``scan_points`` are the map-frame lidar hits, ``obstacles`` tracked and
+        ``scan_clear`` the ends of the scan's beams that met nothing (at the range limit, see
+        :meth:`LaserScan.clear_points`; None: none), space seen free.
 
         Until the next scan, callers pass the same ``scan_points`` and ``obstacles`` objects
         again (unchanged): what depends on them alone is computed once.
@@ -457,7 +460,7 @@ class Navigator:
             return self._finish(Outcome.REACHED, [Event.REACHED])
 
         events: list[Event] = []
-        self._record_scan(stamp, position, points)
+        self._record_scan(stamp, position, points, scan_clear)
         moving = self._moving(obstacles, stamp, blockers)
         if self.plan is not None:
             standing = self._standing(blockers, moving)
@@ -593,14 +596,20 @@ class Navigator:
         )
         return self._moving_cache
 
-    def _record_scan(self, stamp: float, position: Point, points: FloatArray) -> None:
-        """Take a new scan's beams (from the position it was taken at), for the obstacle memory
-        and, kept for ``moving_window``, for the free-space test."""
+    def _record_scan(
+        self, stamp: float, position: Point, points: FloatArray, clear: npt.ArrayLike | None
+    ) -> None:
+        """Take a new scan's beams (from the position it was taken at): its returns for the
+        obstacle memory, which only a return from beyond clears (as Nav2's obstacle layer by
+        default: a beam that met nothing may have grazed past a box), and, kept for
+        ``moving_window``, its returns and beams that met nothing for the free-space test."""
         scans = self._recent_scans
         if points is not self._beams.scan:
             self._beams = Beams(position, points)
-            if len(points):
-                scans.append((stamp, self._beams))
+            ends = np.empty((0, 2)) if clear is None else np.asarray(clear, dtype=np.float64)
+            every = Beams(position, points, ends.reshape(-1, 2)) if len(ends) else self._beams
+            if len(points) or len(ends):
+                scans.append((stamp, every))
         while scans and stamp - scans[0][0] > self.params.moving_window:
             scans.popleft()
 
@@ -613,10 +622,11 @@ class Navigator:
         beyond): the inside of a moving obstacle is space seen free a moment ago, while no beam
         has passed through a standing one, however its fitted centre wanders as the robot moves
         round it or another hides part of it. Without returns (a track coasting out of view) there
-        is no evidence: no (one seen moving stays so for ``moving_memory``). Only beams that
-        returned count (the scan is its returns), and one going straight away is not seen to
-        move (its face recedes into its own inside): to the route it stands, the local planner
-        sees its returns, and the obstacle memory forgets its trail as scans see through it."""
+        is no evidence: no (one seen moving stays so for ``moving_memory``). A beam sees through
+        by returning from beyond, or by meeting nothing within range. One going straight away is
+        not seen to move (its face recedes into its own inside): to the route it stands, the
+        local planner sees its returns, and the obstacle memory forgets its trail as scans see
+        through it."""
         x, y = obstacle.position
         res = self.costmap.grid.resolution
         offset = blockers - (x, y)

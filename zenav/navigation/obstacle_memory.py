@@ -89,18 +89,23 @@ class ObstacleMemory:
 
 
 class Beams:
-    """A scan's returns as beams from ``origin``, where it was taken, for :meth:`seen_through`:
-    their bearings are sorted on the first question (once per scan, and not at all for a scan
-    nobody asks about)."""
+    """A scan's beams from ``origin``, where it was taken, for :meth:`seen_through`: its returns
+    ``scan`` and the ends of its beams that met nothing (``clear``, at the range limit). Their
+    bearings are sorted on the first question (once per scan, and not at all for a scan nobody
+    asks about)."""
 
-    def __init__(self, origin: tuple[float, float], scan: FloatArray) -> None:
+    def __init__(
+        self, origin: tuple[float, float], scan: FloatArray, clear: FloatArray | None = None
+    ) -> None:
         self.origin = origin
         self.scan = scan
+        self.clear = np.empty((0, 2)) if clear is None else clear
 
     @cached_property
     def _sorted(self) -> tuple[FloatArray, FloatArray]:
-        """Bearings (rad, ascending) and ranges (m) of the returns."""
-        dx, dy = self.scan[:, 0] - self.origin[0], self.scan[:, 1] - self.origin[1]
+        """Bearings (rad, ascending) and ranges (m) of every beam."""
+        ends = np.concatenate((self.scan, self.clear)) if len(self.clear) else self.scan
+        dx, dy = ends[:, 0] - self.origin[0], ends[:, 1] - self.origin[1]
         bearings = np.arctan2(dy, dx)
         order = np.argsort(bearings)
         return bearings[order], np.hypot(dx, dy)[order]
@@ -108,7 +113,7 @@ class Beams:
     def seen_through(
         self, points: FloatArray, bearing_tolerance: float, margin: float, lateral: float = math.inf
     ) -> npt.NDArray[np.bool_]:
-        """Which ``points`` a return lies beyond, on the same bearing (within
+        """Which ``points`` a beam ends beyond, on the same bearing (within
         ``bearing_tolerance``, and passing within ``lateral`` of the point) and more than
         ``margin`` farther: the beam passed through them, so they were free when it was cast."""
         (ox, oy), (bearings, ranges) = self.origin, self._sorted

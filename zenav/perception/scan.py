@@ -43,6 +43,16 @@ class LaserScan:
         )  # fmt: skip
         return _to_map(r, np.cos(theta), np.sin(theta), pose.x, pose.y)
 
+    def clear_points(self, pose: Pose2D) -> npt.NDArray[np.float64]:
+        """Map-frame ends ``(n, 2)``, at ``range_max``, of the beams that met nothing within it
+        (``inf`` or at least ``range_max``; ``nan`` and too-near readings tell nothing): space
+        those beams saw free."""
+        r = self.ranges
+        clear = np.isinf(r) | (r >= self.range_max)
+        theta = pose.yaw + self.angles[clear]
+        ranges = np.full(theta.size, self.range_max)
+        return _to_map(ranges, np.cos(theta), np.sin(theta), pose.x, pose.y)
+
 
 @numba.njit(cache=True)
 def _valid_polar(

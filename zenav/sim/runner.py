@@ -239,16 +239,18 @@ def run(scenario: Scenario, settings: RunSettings | None = None) -> RunResult:
     velocity_errors: list[npt.NDArray[np.float64]] = []
     min_clearance = np.inf
     obstacles_tracked: tuple[TrackedObstacle, ...] = ()
-    points = np.empty((0, 2))
+    points = clear = np.empty((0, 2))
     while outcome is None:
         pose = world.odom_pose
         scan, fresh = world.scan()
         if fresh:  # projected once, from the pose the scan was taken at
-            points = scan.points(pose)
+            points, clear = scan.points(pose), scan.clear_points(pose)
         tick = time.perf_counter()
         if fresh:
             obstacles_tracked = tracker.update(scan.stamp, points, pose)
-        decision = navigator.step(world.time, pose, world.twist, points, obstacles_tracked)
+        decision = navigator.step(
+            world.time, pose, world.twist, points, obstacles_tracked, scan_clear=clear
+        )
         step_ms.append(1e3 * (time.perf_counter() - tick))
 
         truth = world.obstacle_snapshot()
