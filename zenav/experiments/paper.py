@@ -223,7 +223,8 @@ def table_iv() -> str:
     The paper's "nodes" are the global path's nodes: all A* cells for the traditional hybrid,
     the key nodes for the improved one. Improved A* + DWA (the hybrid's route, DWA's tracking)
     is shown beside them, so that what the route and what the local planner bring can be told
-    apart: the paper's claims are against its traditional hybrid, two more lines against it.
+    apart: the paper's claims are against its traditional hybrid, two more lines compare the
+    hybrid with improved A* + DWA.
     """
     scenario = load_scenario(SCENARIOS / "table4_room.yaml")
     old = run(scenario, RunSettings(planner=PlannerName.ASTAR_DWA))

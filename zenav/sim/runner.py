@@ -8,10 +8,10 @@ Each scan is projected into the map frame once, from the odometry pose it was ta
 array is what the tracker, the navigator and the local planner see until the next scan (as a
 robot transforms a scan at its stamp); the navigator computes what depends on the scan alone once
 per scan. The hybrid's local planner gets the costmap its route is planned on. The two DWA
-hybrids track their route through a carrot ``DWA_CARROT`` ahead: A* + DWA, the paper's
-"traditional hybrid", the traditional A*'s cells (Table IV), improved A* + DWA the hybrid's own
-route, so that it differs from the hybrid in the local planner alone. SPL's reference length is
-the improved route for every planner.
+hybrids track their route through a carrot ``DWA_CARROT`` ahead: A* + DWA (the paper's
+"traditional hybrid", Table IV) the cells of a traditional A* path, improved A* + DWA the
+hybrid's own route, so that it differs from the hybrid in the local planner alone. SPL's
+reference length is the improved route for every planner.
 """
 
 from __future__ import annotations
@@ -44,6 +44,7 @@ DWA_CARROT = 0.5
 global path; the hybrid targets the key nodes themselves (the paper's Section III)."""
 
 DWA_PLANNERS = (PlannerName.DWA, PlannerName.ASTAR_DWA, PlannerName.IASTAR_DWA)
+"""The planners whose local planner is DWA."""
 ROUTED = (PlannerName.HYBRID, PlannerName.ASTAR_DWA, PlannerName.IASTAR_DWA)
 """The planners that follow a global route (the rest aim straight at the goal)."""
 
