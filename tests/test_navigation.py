@@ -299,6 +299,28 @@ def test_reset_gives_a_full_window() -> None:
     assert monitor.update(3.9, 5.0, 9.0).no_progress
 
 
+def test_standing_still_stalls_however_often_the_target_is_reset() -> None:
+    # Each replan hands the robot a new target at its own position (reset every 2 s, a target
+    # distance that "improves" each time): the distance window never fills, the robot's own
+    # displacement does. Moving 0.4 m restarts it; a verdict starts the next window.
+    params = ProgressParams(window_s=6.0, min_progress=0.3, still_window_s=5.0)
+    monitor = ProgressMonitor(params)
+    fired = []
+    for k in range(121):
+        t = 0.1 * k
+        if k % 20 == 0:
+            monitor.reset(t)
+        x = 0.4 if t >= 3.0 else 0.01 * (k % 3)  # jitters in place, steps 0.4 m at 3 s
+        if monitor.update(t, 5.0 - 0.35 * (k % 20 == 0), 9.0, position=(x, 0.0)).no_progress:
+            fired.append(round(t, 1))
+    assert fired == [8.0]
+    monitor = ProgressMonitor(params)  # driving 0.05 m per cycle, targets reset as often
+    for k in range(100):
+        if k % 20 == 0:
+            monitor.reset(0.1 * k)
+        assert not monitor.update(0.1 * k, 5.0, 9.0, position=(0.05 * k, 0.0)).stalled
+
+
 def test_yaw_rate_oscillation_in_place_is_a_stall_but_a_zigzag_that_advances_is_not() -> None:
     params = ProgressParams(window_s=10.0, oscillation_window_s=2.0, max_sign_changes=6)
     monitor = ProgressMonitor(params)

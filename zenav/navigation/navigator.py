@@ -28,8 +28,9 @@ Per control cycle the navigator decides, from the observation alone (time from s
    run may still time out). A stall with a moving tracked obstacle within ``yield_radius`` is the
    robot giving way, not a local minimum: it waits without climbing. A rung that does not apply (no
    sub-goal left to skip or the next one out of sight, no free virtual point, no global plan) is
-   passed over. The ladder restarts after real progress: a key node reached, passed or seen ahead,
-   or the final goal ``escalation_reset`` closer than when the stall began;
+   passed over. The ladder restarts after real progress: a key node reached, passed or seen ahead
+   away from where the robot last stalled (a replan's first node lies at the robot), or the final
+   goal ``escalation_reset`` closer than when the stall began;
 5. the command: the local planner's, for an observation whose ``goal`` is the current sub-goal
    (or, with ``carrot_distance``, the route point that far ahead of the robot).
 
@@ -385,6 +386,7 @@ class Navigator:
         self._hidden_since: float | None = None
         self._level = 0
         self._stall_goal_distance = math.inf
+        self._stall_position: Point = (math.inf, math.inf)  # where the last stall was
         self._last_command = STOP
         self._monitor = ProgressMonitor(self.params.progress)
 
@@ -681,7 +683,9 @@ class Navigator:
             self._monitor.reset(stamp)
         self.skips += events.count(Event.SUBGOAL_SKIPPED)
         progress = (Event.SUBGOAL_REACHED, Event.SUBGOAL_PASSED, Event.SUBGOAL_LOOKAHEAD)
-        if any(event in progress for event in events):
+        if any(event in progress for event in events) and (
+            math.dist(position, self._stall_position) > self.params.progress.min_progress
+        ):
             self._level = 0
         return events
 
@@ -722,11 +726,13 @@ class Navigator:
             goal_distance,
             self._last_command.cmd_vel.omega,
             self._last_command.direction,
+            position,
         )
         if not status.stalled:
             return []
         if self._level == 0:
             self._stall_goal_distance = goal_distance
+        self._stall_position = position
         events = [Event.NO_PROGRESS if status.no_progress else Event.OSCILLATION]
         events += self._escalate(stamp, position, points, blockers, obstacles, moving)
         self.escalations += 1

@@ -27,6 +27,10 @@ class ProgressParams:
       same window (a zig-zag that still advances down a corridor is not a stall).
     - ``min_yaw_rate`` (rad/s) and ``min_heading_change`` (rad): dead bands below which a yaw rate
       or a heading change has no sign (so a robot driving straight does not "oscillate" on noise).
+    - ``still_window_s`` (s): no progress is also declared when the robot has not left a disc of
+      radius ``min_progress`` for this long, however often its target changed (as Nav2's progress
+      checker): target changes restart the distance window, and a robot whose replans keep
+      handing it a new target at its own position would otherwise never stall.
     """
 
     window_s: float = 6.0
@@ -35,9 +39,10 @@ class ProgressParams:
     max_sign_changes: int = 8
     min_yaw_rate: float = 0.1
     min_heading_change: float = 0.05
+    still_window_s: float = 15.0
 
     def __post_init__(self) -> None:
-        require_positive(self, "window_s", "min_progress", "oscillation_window_s")
+        require_positive(self, "window_s", "min_progress", "oscillation_window_s", "still_window_s")
         if self.max_sign_changes < 1:
             raise ValueError(f"max_sign_changes must be >= 1, got {self.max_sign_changes}")
         require_non_negative(self, "min_yaw_rate", "min_heading_change")
@@ -83,7 +88,8 @@ class ProgressMonitor:
     """Watches the distances to the current target and final goal, and the commanded turning.
 
     Call :meth:`update` once per control cycle; call :meth:`reset` whenever the target changes on
-    purpose (a sub-goal advance, an escape) so the new target gets a full window.
+    purpose (a sub-goal advance, an escape) so the new target gets a full window. The standing
+    still test is not reset: only the robot's own displacement restarts it.
     """
 
     def __init__(self, params: ProgressParams | None = None) -> None:
@@ -94,6 +100,7 @@ class ProgressMonitor:
         self._heading: float | None = None
         self._yaw_flips = _SignFlips()
         self._heading_flips = _SignFlips()
+        self._anchor: tuple[float, float, float] | None = None  # stamp, x, y: where it stands
 
     def reset(self, stamp: float | None = None) -> None:
         """Forget the history; the window restarts at ``stamp`` (or at the next update)."""
@@ -111,11 +118,14 @@ class ProgressMonitor:
         goal_distance: float,
         yaw_rate: float = 0.0,
         direction: tuple[float, float] = (0.0, 0.0),
+        position: tuple[float, float] | None = None,
     ) -> ProgressStatus:
-        """Record one cycle: distances (m), the yaw-rate command (rad/s) and commanded direction."""
+        """Record one cycle: distances (m), the yaw-rate command (rad/s), commanded direction and
+        the robot's position (m; None: no standing still test)."""
         p = self.params
         if self._window_start is None:
             self.reset(stamp)
+        still = position is not None and self._standing_still(stamp, position)
         if self._improved(target_distance, goal_distance):
             self._last_improvement = stamp
         self._yaw_flips.add(stamp, _sign(yaw_rate, p.min_yaw_rate))
@@ -127,9 +137,21 @@ class ProgressMonitor:
             self._heading_flips.count(stamp - p.oscillation_window_s),
         )
         return ProgressStatus(
-            no_progress=stale >= p.window_s,
+            no_progress=stale >= p.window_s or still,
             oscillating=flips > p.max_sign_changes and stale >= p.oscillation_window_s,
         )
+
+    def _standing_still(self, stamp: float, position: tuple[float, float]) -> bool:
+        """Whether the robot has stayed within ``min_progress`` of where it stood for
+        ``still_window_s``; each verdict starts a new window, so stalls repeat at that period."""
+        anchor = self._anchor
+        if anchor is None or math.dist(position, anchor[1:]) > self.params.min_progress:
+            self._anchor = (stamp, *position)
+            return False
+        if stamp - anchor[0] < self.params.still_window_s:
+            return False
+        self._anchor = (stamp, *position)
+        return True
 
     def _improved(self, target_distance: float, goal_distance: float) -> bool:
         """Ratchet: an improvement is ``min_progress`` better than the best seen at the last one."""
