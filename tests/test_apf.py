@@ -25,14 +25,9 @@ from zenav.local.apf import (
     untracked_points,
     velocity_window,
 )
-from zenav.local.types import (
-    LocalPlanner,
-    TrackedObstacle,
-    Twist2D,
-)
+from zenav.local.types import LocalPlanner, Observation, TrackedObstacle, Twist2D
 
-PAPER = {"safety_margin": 0.0, "d_star": math.inf}  # the paper's field, unsaturated
-POINT_ROBOT = ApfParams(robot_radius=0.0, **PAPER)
+POINT_ROBOT = ApfParams(robot_radius=0.0, safety_margin=0.0, d_star=math.inf)  # the paper's field
 BIN = math.radians(1.0)
 
 
@@ -568,3 +563,59 @@ def test_a_robot_wedged_in_a_passage_still_turns_on_the_spot() -> None:
     planner.compute(observe(0.0, 0.0, math.pi / 2, scan=scan, goal=(1.2, 0.0)))  # aligned: driving
     command = planner.compute(observe(0.0, 0.0, math.radians(153.5), scan=scan, goal=(1.2, 0.0)))
     assert command.cmd_vel.omega != 0.0
+
+
+def open_floor() -> Costmap:
+    """A 10 m x 6 m floor without obstacles: the hybrid's costmap, nothing to steer round."""
+    grid = OccupancyGrid(data=np.zeros((60, 100), dtype=np.int8), resolution=0.1, origin=(0, 0, 0))
+    return inflate(grid, InflationParams(robot_radius=0.0, inflation_radius=0.0))
+
+
+def on_course(obstacle: TrackedObstacle, stamp: float = 0.0) -> Observation:
+    """Driving at 0.5 m/s along y = 3 toward a sub-goal 6 m ahead, ``obstacle`` tracked."""
+    obs = observe(1.0, 3.0, goal=(7.0, 3.0), twist=Twist2D(0.5), obstacles=(obstacle,),
+                  final_goal=False)  # fmt: skip
+    return dataclasses.replace(obs, stamp=stamp)
+
+
+CROSSING = TrackedObstacle(position=(3.0, 4.5), velocity=(0.0, -0.5), radius=0.25)
+"""A walker that crosses the robot's line 2 m ahead as the robot would get there."""
+
+
+def test_gives_way_to_an_obstacle_crossing_its_course() -> None:
+    # Holding 0.5 m/s meets the walker where it crosses; slowed to half (the first share that
+    # keeps 0.5 m off it), the robot passes behind it, so it stays on its course (no turn) and
+    # brakes within the acceleration limit. The paper's dynamic field steers round instead.
+    giving_way = DynamicIapfPlanner(ApfParams(), open_floor()).compute(on_course(CROSSING))
+    assert giving_way.cmd_vel == Twist2D(v=0.4, omega=0.0)
+    steering = DynamicIapfPlanner(ApfParams(yield_shares=()), open_floor())
+    assert steering.compute(on_course(CROSSING)).cmd_vel.omega < -0.1
+
+
+def test_does_not_give_way_to_an_obstacle_on_its_line() -> None:
+    # One coming up from behind faster than the robot: slowing down would let it catch up.
+    chaser = TrackedObstacle(position=(-0.5, 3.0), velocity=(0.7, 0.0), radius=0.25)
+    planner = DynamicIapfPlanner(ApfParams(), open_floor())
+    steering = DynamicIapfPlanner(ApfParams(yield_shares=()), open_floor())
+    assert planner.compute(on_course(chaser)) == steering.compute(on_course(chaser))
+
+
+def test_once_giving_way_fails_the_field_steers_for_a_doubling_hold() -> None:
+    # A walker about to cross just ahead: not even braking to a stop keeps it 0.5 m off, so the
+    # field steers, and goes on steering round the far walker for yield_hold (2 s), then for
+    # twice that when giving way fails again at once.
+    close = TrackedObstacle(position=(1.6, 3.6), velocity=(0.0, -0.5), radius=0.25)
+    planner = DynamicIapfPlanner(ApfParams(), open_floor())
+    steering = DynamicIapfPlanner(ApfParams(yield_shares=()), open_floor())
+    assert planner.compute(on_course(close)) == steering.compute(on_course(close))
+    assert planner.compute(on_course(CROSSING, 1.9)).cmd_vel.omega < -0.1  # held: steering
+    assert planner.compute(on_course(CROSSING, 2.1)).cmd_vel.omega == 0.0  # giving way again
+    planner.compute(on_course(close, 2.5))  # fails again 0.5 s after the hold: 4 s now
+    assert planner.compute(on_course(CROSSING, 6.4)).cmd_vel.omega < -0.1
+    assert planner.compute(on_course(CROSSING, 6.6)).cmd_vel.omega == 0.0
+
+
+@pytest.mark.parametrize("shares", [(0.5, 1.0), (1.0, 0.0), (1.5,)])
+def test_yield_shares_must_fall_within_zero_to_one(shares: tuple[float, ...]) -> None:
+    with pytest.raises(ValueError, match="yield_shares"):
+        ApfParams(yield_shares=shares)

@@ -137,6 +137,11 @@ class ApfParams:
     guard_margin: float = 0.01  # the collision guard keeps this gap to every scan point, m
     guard_track_margin: float = 0.05  # and this one to every tracked obstacle, m
     start_alignment: float = 0.3  # at the start, turn on the spot until heading error below, rad
+    # Giving way (with a costmap; see PotentialFieldPlanner._give_way).
+    yield_shares: tuple[float, ...] = (1.0, 0.75, 0.5, 0.25)  # of the course's speed; (): never
+    yield_gap: float = 0.5  # the predicted gap to tracked obstacles that giving way keeps, m
+    yield_angle: float = math.radians(45.0)  # only to ones crossing the heading at least this, rad
+    yield_hold: float = 2.0  # once the field steers round, it does so this long (doubling), s
 
     def __post_init__(self) -> None:
         require_positive(
@@ -145,15 +150,21 @@ class ApfParams:
             "local_min_window", "goal_tolerance", "k_heading", "max_speed", "max_yaw_rate",
             "max_accel", "max_yaw_accel", "control_period", "slowdown_radius", "corner_speed",
             "evasion_gap", "evasion_horizon", "evasion_turn", "evasion_lead", "near_horizon",
+            "yield_gap", "yield_hold",
         )  # fmt: skip
         require_non_negative(
             self,
             "k_v", "reverse_speed", "robot_radius", "safety_margin", "obstacle_margin",
             "map_match", "map_influence", "obstacle_band", "time_headway", "prediction_horizon",
-            "start_alignment", "guard_margin", "guard_track_margin", "evasion_slack",
+            "start_alignment", "guard_margin", "guard_track_margin", "evasion_slack", "yield_angle",
         )  # fmt: skip
         if self.p < 1.0:
             raise ValueError(f"ApfParams.p must be >= 1 (finite forces at the goal), got {self.p}")
+        shares = self.yield_shares
+        if any(not 0.0 < x <= 1.0 for x in shares) or list(shares) != sorted(shares, reverse=True):
+            raise ValueError(
+                f"ApfParams.yield_shares must fall from at most 1 to above 0, got {shares}"
+            )
 
     @property
     def body_radius(self) -> float:
@@ -759,6 +770,55 @@ def _primitive(
 
 
 @numba.njit(cache=True)
+def _within_reach(
+    x: float,
+    y: float,
+    speed: float,
+    tracked: tuple[FloatArray, FloatArray, FloatArray],
+    limits: FloatArray,
+) -> bool:
+    """Whether a tracked obstacle ``(centres, velocities, radii)`` could come within ``keep`` of
+    the robot at ``(x, y)`` within ``horizon``, the robot no faster than ``speed`` (``limits`` as
+    for :func:`choose_primitive`): the others need no prediction."""
+    centres, velocities, radii = tracked
+    horizon, robot_radius, keep = limits[2], limits[4], limits[7]
+    for i in range(centres.shape[0]):
+        closing = (speed + math.hypot(velocities[i, 0], velocities[i, 1])) * horizon + keep
+        if math.hypot(centres[i, 0] - x, centres[i, 1] - y) - radii[i] - robot_radius <= closing:
+            return True
+    return False
+
+
+@numba.njit(cache=True)
+def yield_share(
+    pose: tuple[float, float, float, float, float],
+    command: tuple[float, float],
+    shares: FloatArray,
+    limits: FloatArray,
+    tracked: tuple[FloatArray, FloatArray, FloatArray],
+    statics: tuple[FloatArray, FloatArray, tuple[float, float, float]],
+) -> float:
+    """The largest of ``shares`` of ``command``'s speed whose hold keeps every tracked obstacle
+    beyond ``keep`` over ``horizon``, as :func:`_primitive` predicts them (turning back within
+    ``near`` included); -1 when none does, or when braking to a stop would not keep it: the
+    robot slows down only where it may also stand and wait. ``limits`` as for
+    :func:`choose_primitive`."""
+    fastest = max(abs(pose[3]), abs(command[0]))  # the robot's speed stays within these
+    if not _within_reach(pose[0], pose[1], fastest, tracked, limits):
+        return shares[0]  # none can come within keep: every share keeps it
+    points, clearance, grid = statics
+    floor = min(_static_gap(pose[0], pose[1], points, clearance, grid, limits[4]), 0.0)
+    stop = (0.0, 0.0, 0.0)
+    if _primitive(pose, stop, limits, tracked, statics, floor)[0] != np.inf:
+        return -1.0
+    for share in shares:
+        v = command[0] * share
+        if _primitive(pose, (v, command[1], v), limits, tracked, statics, floor)[0] == np.inf:
+            return share
+    return -1.0
+
+
+@numba.njit(cache=True)
 def choose_primitive(
     pose: tuple[float, float, float, float, float],
     command: tuple[float, float],
@@ -800,18 +860,11 @@ def choose_primitive(
     resolution)``; a 1 x 1 ``inf`` field: none). Gaps are surface to surface (negative:
     overlap); a robot already inside the (conservative) static band may not go deeper.
     """
-    horizon, robot_radius, keep = limits[2], limits[4], limits[7]
-    near = False
-    for i in range(centres.shape[0]):
-        speed = math.hypot(velocities[i, 0], velocities[i, 1])
-        reach = (abs(pose[3]) + speed) * horizon + keep
-        gap = math.hypot(centres[i, 0] - pose[0], centres[i, 1] - pose[1]) - radii[i]
-        near = near or gap - robot_radius <= reach
-    if not near:
+    if not _within_reach(pose[0], pose[1], abs(pose[3]), (centres, velocities, radii), limits):
         return 0
     targets = fan.copy()
     targets[0, 0], targets[0, 1], targets[0, 2] = command[0], command[1], command[0]
-    now = _static_gap(pose[0], pose[1], points, clearance, grid, robot_radius)
+    now = _static_gap(pose[0], pose[1], points, clearance, grid, limits[4])
     floor = min(now, 0.0)
     n = targets.shape[0]
     contact, moving, still = np.full(n, np.inf), np.full(n, np.inf), np.full(n, np.inf)
@@ -1016,6 +1069,9 @@ class PotentialFieldPlanner:
              prm.robot_radius, prm.evasion_turn, prm.near_horizon, prm.evasion_gap,
              prm.evasion_lead]
         )  # fmt: skip
+        self._yield_shares = np.array(prm.yield_shares, dtype=np.float64)
+        self._yield_limits = self._evasion_limits.copy()
+        self._yield_limits[7] = prm.yield_gap
         self._evasion_scales = (
             prm.evasion_horizon, prm.evasion_gap, prm.safety_margin, prm.max_speed,
             prm.max_yaw_rate, prm.evasion_slack,
@@ -1051,11 +1107,13 @@ class PotentialFieldPlanner:
             prm.max_yaw_accel, prm.control_period,
         )  # fmt: skip
         self._aligning = True
+        self._steer_until, self._steer_count = -math.inf, 0
 
     def reset(self) -> None:
         """A new run: align with the field before driving (the per-scan cache is keyed on the scan
         and the tracks, so it needs no reset)."""
         self._aligning = True
+        self._steer_until, self._steer_count = -math.inf, 0
 
     def scene(self, obs: Observation) -> Scene:
         """The obstacle model of ``obs`` (see :class:`Scene`)."""
@@ -1123,9 +1181,11 @@ class PotentialFieldPlanner:
         heading = direction
         if not scene.centres.shape[0]:  # yielding to tracked obstacles leaves the course on purpose
             heading = steering_direction((fx, fy), (bx, by))
-        command = self._follow(heading, rho_g, scene, obs, evading)
-        if scene.centres.shape[0]:
-            command = self.evade(command, scene, obs)
+        command = self._give_way(obs, scene, rho_g, (ax + rx - mx, ay + ry - my), (bx, by))
+        if command is None:
+            command = self._follow(heading, rho_g, scene, obs, evading)
+            if scene.centres.shape[0]:
+                command = self.evade(command, scene, obs)
         pose = (obs.pose.x, obs.pose.y, obs.pose.yaw)
         tracked = (scene.centres, scene.radii)
         guarded = guard(command, obs.twist, scene.points, tracked, pose, self._guard_limits)
@@ -1133,13 +1193,54 @@ class PotentialFieldPlanner:
             cmd_vel=self._limit(guarded.v, guarded.omega, obs.twist), direction=direction
         )
 
+    def _give_way(
+        self,
+        obs: Observation,
+        scene: Scene,
+        rho_g: float,
+        static_field: tuple[float, float],
+        velocity_term: tuple[float, float],
+    ) -> Twist2D | None:
+        """With a costmap, to tracked obstacles crossing the robot's heading: its course (the
+        command of the field without them), slowed to the first of ``yield_shares`` that keeps
+        them ``yield_gap`` away (:func:`yield_share`), as a driver gives way at a crossing.
+
+        None, and the dynamic field steers round them as the paper's does, when no share keeps
+        the gap, when one moves along the robot's line (slowing down lets one from behind catch
+        up) or within ``yield_hold`` (doubling, up to 8 times, while giving way keeps failing
+        again at once) of the last time no share did: a short pacing lane beside the robot would
+        otherwise hold it in a loop of creeping up and backing off.
+        """
+        prm = self.params
+        if self.costmap is None or not scene.centres.shape[0] or not prm.yield_shares:
+            return None
+        speeds = np.hypot(scene.velocities[:, 0], scene.velocities[:, 1])
+        c, s = math.cos(obs.pose.yaw), math.sin(obs.pose.yaw)
+        along = np.abs(scene.velocities[:, 0] * c + scene.velocities[:, 1] * s)
+        if obs.stamp < self._steer_until or np.any(along > math.cos(prm.yield_angle) * speeds):
+            return None
+        if not math.hypot(*static_field) > 0.0:
+            return None
+        course = self._follow(steering_direction(static_field, velocity_term), rho_g, scene, obs)
+        pose = (obs.pose.x, obs.pose.y, obs.pose.yaw, obs.twist.v, obs.twist.omega)
+        share = yield_share(
+            pose, (course.v, course.omega), self._yield_shares, self._yield_limits,
+            (scene.centres, scene.velocities, scene.radii), self._evasion_statics(scene),
+        )  # fmt: skip
+        if share >= 0.0:
+            return self._limit(course.v * share, course.omega, obs.twist)
+        again = obs.stamp - self._steer_until < prm.yield_hold
+        self._steer_count = self._steer_count + 1 if again else 0
+        self._steer_until = obs.stamp + prm.yield_hold * 2.0 ** min(self._steer_count, 3)
+        return None
+
     def _follow(
         self,
         direction: tuple[float, float],
         rho_g: float,
         scene: Scene,
         obs: Observation,
-        evading: bool,
+        evading: bool = False,
     ) -> Twist2D:
         """Turn toward ``direction``; drive forward as far as aligned and as the way ahead is free.
 
