@@ -1,0 +1,1 @@
+"""Recording and deterministic replay of zenav's messages in MCAP."""
