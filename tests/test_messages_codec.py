@@ -8,6 +8,7 @@ import json
 from typing import Any
 
 import msgspec
+import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -169,3 +170,12 @@ def test_json_schema_inlines_nested_types_with_their_constraints() -> None:
     assert header["properties"]["stamp"] == {"type": "integer", "minimum": 0}
     scan_schema = json_schema(LaserScan)["properties"]
     assert scan_schema["ranges"] == {"type": "string", "contentEncoding": "base64"}
+
+
+def test_numpy_scalars_encode_as_the_numbers_they_hold() -> None:
+    stamp: Any = np.int64(7)  # as a numpy computation hands them over, past the type hints
+    omega: Any = np.float32(0.25)
+    msg = CmdVel(header=Header(stamp=stamp), twist=Twist(np.float64(0.5), omega))
+    assert decode(encode(msg), CmdVel) == CmdVel(header=Header(stamp=7), twist=Twist(0.5, 0.25))
+    with pytest.raises(TypeError, match="cannot encode objects of type object"):
+        encode(CmdVel(header=Header(stamp=object()), twist=Twist()))  # type: ignore[arg-type]

@@ -15,13 +15,22 @@ import functools
 from typing import Any, TypeVar
 
 import msgspec
+import numpy as np
 
 from zenav.messages.common import SCHEMA_VERSION, Message
 
 M = TypeVar("M", bound=Message)
 Buffer = bytes | bytearray | memoryview
 
-_encoder = msgspec.msgpack.Encoder()
+
+def _numpy_scalar(obj: object) -> object:
+    """numpy scalars encode as the Python numbers they hold (msgspec takes Python's own only)."""
+    if isinstance(obj, np.generic):
+        return obj.item()
+    raise TypeError(f"cannot encode objects of type {type(obj).__name__}")
+
+
+_encoder = msgspec.msgpack.Encoder(enc_hook=_numpy_scalar)
 
 
 class MessageError(ValueError):
