@@ -1,0 +1,181 @@
+"""Wire-format benchmark: zenav.messages encode and decode against pickle of the same message.
+
+    python -m bench.messages_bench [--repeats N] [--json]
+
+Times :func:`zenav.messages.encode` and :func:`zenav.messages.decode` (msgpack with full
+validation) on a 720-beam scan, an odometry, a cmd_vel, a 300-point route and a 1000 x 1000
+map, and ``pickle`` (protocol 5, no validation) of the same Struct in the same run. Each figure
+is the median over ``--repeats`` batches of the per-call time (µs); a batch runs long enough
+(about 2 ms) that the timer's resolution does not matter. Ratios are pickle / zenav: above 1,
+zenav is faster.
+"""
+
+from __future__ import annotations
+
+import argparse
+import itertools
+import json
+import math
+import pickle
+import statistics
+import time
+from collections.abc import Callable
+from dataclasses import asdict, dataclass
+
+import numpy as np
+
+from zenav.messages import (
+    CmdVel,
+    GridSearch,
+    Header,
+    LaserScan,
+    Line,
+    Message,
+    OccupancyGrid,
+    Odometry,
+    Pose2D,
+    Route,
+    Twist,
+    decode,
+    encode,
+    pack_points,
+)
+
+BATCH_S = 2e-3
+
+
+@dataclass(frozen=True)
+class Row:
+    """One message: payload sizes (bytes) and median per-call times (µs)."""
+
+    message: str
+    bytes: int
+    pickle_bytes: int
+    encode_us: float
+    decode_us: float
+    pickle_dumps_us: float
+    pickle_loads_us: float
+
+    @property
+    def encode_ratio(self) -> float:
+        return self.pickle_dumps_us / self.encode_us
+
+    @property
+    def decode_ratio(self) -> float:
+        return self.pickle_loads_us / self.decode_us
+
+
+def messages() -> dict[str, Message]:
+    """The benchmark's messages, seeded."""
+    rng = np.random.default_rng(0)
+    header = Header(stamp=1_700_000_000_000_000_000, frame_id="map", seq=12345)
+    ranges = rng.uniform(0.1, 8.0, 720).astype(np.float32)
+    ranges[::9] = np.inf
+    scan = LaserScan.from_ranges(
+        ranges,
+        header=Header(stamp=header.stamp, frame_id="base_scan", seq=12345),
+        angle_min=-math.pi,
+        angle_increment=2.0 * math.pi / 720,
+        range_min=0.12,
+        range_max=8.0,
+        scan_time=0.1,
+    )
+    pose, twist = Pose2D(12.5, 3.25, 0.7), Twist(0.45, -0.3)
+    nodes = np.column_stack([np.arange(20.0), (np.arange(20) % 2) * 1.5])
+    path = np.column_stack([np.linspace(0.0, 19.0, 300), rng.uniform(0.0, 1.5, 300)])
+    route = Route(
+        header=header,
+        goal_id="0f8e3c1d9b2a4e6f8a7b6c5d4e3f2a1b",
+        route_id=3,
+        map_id="3f2a1b0c9d8e7f6a",
+        start=(0.0, 0.0),
+        goal=(19.0, 1.5),
+        key_nodes=pack_points(nodes),
+        path=pack_points(path),
+        segments=tuple(Line(a, b) for a, b in itertools.pairwise(map(tuple, nodes.tolist()))),
+        min_clearance_m=0.35,
+        search=GridSearch(
+            cost=27.3,
+            length_m=27.3,
+            expansions=48211,
+            plan_time_ms=4.2,
+            start_cell=(0, 0),
+            goal_cell=(30, 380),
+            cells=412,
+        ),
+    )
+    cells = rng.choice(np.array([-1, 0, 100], dtype=np.int8), size=(1000, 1000), p=[0.1, 0.8, 0.1])
+    grid = OccupancyGrid.from_array(cells, header=header, resolution=0.05, origin=Pose2D(-25, -25))
+    return {
+        "LaserScan (720 beams)": scan,
+        "Odometry": Odometry(header=header, child_frame_id="base_link", pose=pose, twist=twist),
+        "CmdVel": CmdVel(header=header, twist=twist),
+        "Route (300 points)": route,
+        "OccupancyGrid (1000 x 1000)": grid,
+    }
+
+
+def median_us(call: Callable[[], object], repeats: int) -> float:
+    """The median over ``repeats`` batches of one call's time (µs)."""
+    number = 1
+    while True:  # the batch size: doubled until a batch takes BATCH_S
+        start = time.perf_counter()
+        for _ in range(number):
+            call()
+        if time.perf_counter() - start >= BATCH_S:
+            break
+        number *= 2
+    times = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        for _ in range(number):
+            call()
+        times.append((time.perf_counter() - start) / number * 1e6)
+    return statistics.median(times)
+
+
+def measure(name: str, msg: Message, repeats: int) -> Row:
+    cls = type(msg)
+    data, pickled = encode(msg), pickle.dumps(msg, protocol=5)
+    assert decode(data, cls) == msg and pickle.loads(pickled) == msg
+    return Row(
+        message=name,
+        bytes=len(data),
+        pickle_bytes=len(pickled),
+        encode_us=median_us(lambda: encode(msg), repeats),
+        decode_us=median_us(lambda: decode(data, cls), repeats),
+        pickle_dumps_us=median_us(lambda: pickle.dumps(msg, protocol=5), repeats),
+        pickle_loads_us=median_us(lambda: pickle.loads(pickled), repeats),
+    )
+
+
+def table(rows: list[Row]) -> str:
+    lines = [
+        "| message | bytes | encode µs | pickle.dumps µs | ratio | decode µs | pickle.loads µs "
+        "| ratio |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|",
+    ]
+    for r in rows:
+        lines.append(
+            f"| {r.message} | {r.bytes} | {r.encode_us:.2f} | {r.pickle_dumps_us:.2f} "
+            f"| {r.encode_ratio:.2f} | {r.decode_us:.2f} | {r.pickle_loads_us:.2f} "
+            f"| {r.decode_ratio:.2f} |"
+        )
+    return "\n".join(lines)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--repeats", type=int, default=101, help="batches per figure (median)")
+    parser.add_argument("--json", action="store_true", help="print the rows as JSON")
+    args = parser.parse_args()
+    rows = [measure(name, msg, args.repeats) for name, msg in messages().items()]
+    if args.json:
+        ratios = [{"encode_ratio": r.encode_ratio, "decode_ratio": r.decode_ratio} for r in rows]
+        print(json.dumps([asdict(r) | q for r, q in zip(rows, ratios, strict=True)], indent=2))
+    else:
+        print(table(rows))
+
+
+if __name__ == "__main__":
+    main()
