@@ -179,3 +179,34 @@ def test_numpy_scalars_encode_as_the_numbers_they_hold() -> None:
     assert decode(encode(msg), CmdVel) == CmdVel(header=Header(stamp=7), twist=Twist(0.5, 0.25))
     with pytest.raises(TypeError, match="cannot encode objects of type object"):
         encode(CmdVel(header=Header(stamp=object()), twist=Twist()))  # type: ignore[arg-type]
+
+
+wire_values = st.recursive(
+    st.none()
+    | st.booleans()
+    | st.integers(-(2**63), 2**64 - 1)
+    | st.floats()
+    | st.text(max_size=8)
+    | st.binary(max_size=40),
+    lambda inner: st.lists(inner, max_size=4) | st.dictionaries(st.text(max_size=8), inner),
+    max_leaves=8,
+)
+
+
+@settings(max_examples=400)
+@given(st.sampled_from(ENCODED), st.data(), wire_values)
+def test_any_value_in_any_field_raises_only_message_error(
+    encoded: tuple[type[Message], bytes], data: st.DataObject, value: Any
+) -> None:
+    """One field (at any depth) replaced by an arbitrary msgpack value."""
+    cls, payload = encoded
+    fields = msgspec.msgpack.decode(payload)
+    node = fields
+    while True:
+        key = data.draw(st.sampled_from(sorted(node)))
+        if not isinstance(node[key], dict) or not node[key] or data.draw(st.booleans()):
+            break
+        node = node[key]
+    node[key] = value
+    with contextlib.suppress(MessageError):
+        decode(msgspec.msgpack.encode(fields), cls)
