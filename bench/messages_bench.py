@@ -6,8 +6,10 @@ Times :func:`zenav.messages.encode` and :func:`zenav.messages.decode` (msgpack w
 validation) on a 720-beam scan, an odometry, a cmd_vel, a 300-point route and a 1000 x 1000
 map, and ``pickle`` (protocol 5, no validation) of the same Struct in the same run. Each figure
 is the median over ``--repeats`` batches of the per-call time (µs); a batch runs long enough
-(about 2 ms) that the timer's resolution does not matter. Ratios are pickle / zenav: above 1,
-zenav is faster.
+(about 2 ms) that the timer's resolution does not matter. Times are the benchmarking thread's
+CPU time, so other processes on a shared machine do not inflate them, and zenav's batches
+alternate with pickle's so that both see the same caches and clock speed. Ratios are
+pickle / zenav: above 1, zenav is faster.
 """
 
 from __future__ import annotations
@@ -115,38 +117,46 @@ def messages() -> dict[str, Message]:
     }
 
 
-def median_us(call: Callable[[], object], repeats: int) -> float:
-    """The median over ``repeats`` batches of one call's time (µs)."""
+def _batch_size(call: Callable[[], object]) -> int:
+    """How many calls make a batch of at least ``BATCH_S`` (doubled from one)."""
     number = 1
-    while True:  # the batch size: doubled until a batch takes BATCH_S
-        start = time.perf_counter()
+    while True:
+        start = time.thread_time()
         for _ in range(number):
             call()
-        if time.perf_counter() - start >= BATCH_S:
-            break
+        if time.thread_time() - start >= BATCH_S:
+            return number
         number *= 2
-    times = []
+
+
+def paired_median_us(
+    zenav: Callable[[], object], baseline: Callable[[], object], repeats: int
+) -> tuple[float, float]:
+    """The median per-call time (µs) of each of two calls over ``repeats`` batches, their
+    batches interleaved so that both see the same load on a shared machine."""
+    calls = (zenav, baseline)
+    numbers = [_batch_size(call) for call in calls]
+    times: tuple[list[float], list[float]] = ([], [])
     for _ in range(repeats):
-        start = time.perf_counter()
-        for _ in range(number):
-            call()
-        times.append((time.perf_counter() - start) / number * 1e6)
-    return statistics.median(times)
+        for call, number, samples in zip(calls, numbers, times, strict=True):
+            start = time.thread_time()
+            for _ in range(number):
+                call()
+            samples.append((time.thread_time() - start) / number * 1e6)
+    return statistics.median(times[0]), statistics.median(times[1])
 
 
 def measure(name: str, msg: Message, repeats: int) -> Row:
     cls = type(msg)
     data, pickled = encode(msg), pickle.dumps(msg, protocol=5)
     assert decode(data, cls) == msg and pickle.loads(pickled) == msg
-    return Row(
-        message=name,
-        bytes=len(data),
-        pickle_bytes=len(pickled),
-        encode_us=median_us(lambda: encode(msg), repeats),
-        decode_us=median_us(lambda: decode(data, cls), repeats),
-        pickle_dumps_us=median_us(lambda: pickle.dumps(msg, protocol=5), repeats),
-        pickle_loads_us=median_us(lambda: pickle.loads(pickled), repeats),
+    encode_us, dumps_us = paired_median_us(
+        lambda: encode(msg), lambda: pickle.dumps(msg, protocol=5), repeats
     )
+    decode_us, loads_us = paired_median_us(
+        lambda: decode(data, cls), lambda: pickle.loads(pickled), repeats
+    )
+    return Row(name, len(data), len(pickled), encode_us, decode_us, dumps_us, loads_us)
 
 
 def table(rows: list[Row]) -> str:
@@ -166,7 +176,7 @@ def table(rows: list[Row]) -> str:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--repeats", type=int, default=101, help="batches per figure (median)")
+    parser.add_argument("--repeats", type=int, default=301, help="batches per figure (median)")
     parser.add_argument("--json", action="store_true", help="print the rows as JSON")
     args = parser.parse_args()
     rows = [measure(name, msg, args.repeats) for name, msg in messages().items()]
