@@ -3,19 +3,18 @@
     python -m bench.messages_bench [--repeats N] [--json]
 
 Times :func:`zenav.messages.encode` and :func:`zenav.messages.decode` (msgpack with full
-validation) on a 720-beam scan, an odometry, a cmd_vel, a 300-point route and a 1000 x 1000
-map, and ``pickle`` (protocol 5, no validation) of the same Struct in the same run. Each figure
-is the median over ``--repeats`` batches of the per-call time (µs); a batch runs long enough
-(about 2 ms) that the timer's resolution does not matter. Times are the benchmarking thread's
-CPU time, so other processes on a shared machine do not inflate them, and zenav's batches
-alternate with pickle's so that both see the same caches and clock speed. Ratios are
-pickle / zenav: above 1, zenav is faster.
+validation) on a 720-beam scan, an odometry, a cmd_vel, a route planned across the office map
+(380 points, lines and arcs) and a 1000 x 1000 map, and ``pickle`` (protocol 5, no validation)
+of the same Struct in the same run. Each figure is the median over ``--repeats`` batches of the
+per-call time (µs); a batch runs long enough (about 2 ms) that the timer's resolution does not
+matter. Times are the benchmarking thread's CPU time, so other processes on a shared machine do
+not inflate them, and zenav's batches alternate with pickle's so that both see the same caches
+and clock speed. Ratios are pickle / zenav: above 1, zenav is faster.
 """
 
 from __future__ import annotations
 
 import argparse
-import itertools
 import json
 import math
 import pickle
@@ -23,15 +22,16 @@ import statistics
 import time
 from collections.abc import Callable
 from dataclasses import asdict, dataclass
+from pathlib import Path
 
 import numpy as np
 
+from zenav.costmap import InflationParams, inflate
+from zenav.mapio import load_map
 from zenav.messages import (
     CmdVel,
-    GridSearch,
     Header,
     LaserScan,
-    Line,
     Message,
     OccupancyGrid,
     Odometry,
@@ -40,9 +40,12 @@ from zenav.messages import (
     Twist,
     decode,
     encode,
-    pack_points,
 )
+from zenav.planning.global_planner import GlobalPlannerParams, plan_path
 
+REPO = Path(__file__).resolve().parents[1]
+DEMO_ROUTE = ((3.0, 1.2), (38.5, 28.5))
+"""The README's route across the office map, resampled every 0.15 m: 380 points, 17 segments."""
 BATCH_S = 2e-3
 
 
@@ -83,28 +86,10 @@ def messages() -> dict[str, Message]:
         scan_time=0.1,
     )
     pose, twist = Pose2D(12.5, 3.25, 0.7), Twist(0.45, -0.3)
-    nodes = np.column_stack([np.arange(20.0), (np.arange(20) % 2) * 1.5])
-    path = np.column_stack([np.linspace(0.0, 19.0, 300), rng.uniform(0.0, 1.5, 300)])
-    route = Route(
-        header=header,
-        goal_id="0f8e3c1d9b2a4e6f8a7b6c5d4e3f2a1b",
-        route_id=3,
-        map_id="3f2a1b0c9d8e7f6a",
-        start=(0.0, 0.0),
-        goal=(19.0, 1.5),
-        key_nodes=pack_points(nodes),
-        path=pack_points(path),
-        segments=tuple(Line(a, b) for a, b in itertools.pairwise(map(tuple, nodes.tolist()))),
-        min_clearance_m=0.35,
-        search=GridSearch(
-            cost=27.3,
-            length_m=27.3,
-            expansions=48211,
-            plan_time_ms=4.2,
-            start_cell=(0, 0),
-            goal_cell=(30, 380),
-            cells=412,
-        ),
+    office = inflate(load_map(REPO / "maps" / "office.yaml"), InflationParams())
+    plan = plan_path(office, *DEMO_ROUTE, GlobalPlannerParams(sample_spacing=0.15))
+    route = Route.from_plan(
+        plan, header=header, goal_id="0f8e3c1d9b2a4e6f8a7b6c5d4e3f2a1b", route_id=3, map_id="office"
     )
     cells = rng.choice(np.array([-1, 0, 100], dtype=np.int8), size=(1000, 1000), p=[0.1, 0.8, 0.1])
     grid = OccupancyGrid.from_array(cells, header=header, resolution=0.05, origin=Pose2D(-25, -25))
@@ -112,7 +97,7 @@ def messages() -> dict[str, Message]:
         "LaserScan (720 beams)": scan,
         "Odometry": Odometry(header=header, child_frame_id="base_link", pose=pose, twist=twist),
         "CmdVel": CmdVel(header=header, twist=twist),
-        "Route (300 points)": route,
+        f"Route ({route.path_array().shape[0]} points)": route,
         "OccupancyGrid (1000 x 1000)": grid,
     }
 

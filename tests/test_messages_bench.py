@@ -25,7 +25,7 @@ def test_the_benchmark_reports_every_message() -> None:
         "LaserScan (720 beams)",
         "Odometry",
         "CmdVel",
-        "Route (300 points)",
+        "Route (380 points)",
         "OccupancyGrid (1000 x 1000)",
     ]
     assert all(row["decode_us"] > 0 and row["encode_ratio"] > 0 for row in rows)
