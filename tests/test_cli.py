@@ -167,6 +167,25 @@ def test_sim_bad_scenario_names_file_and_field(tmp_path: Path) -> None:
     assert "Traceback" not in done.stderr
 
 
+def test_bench_nav_reports_a_bad_map_from_its_worker_processes(tmp_path: Path) -> None:
+    # The map's error is raised in a worker process and must reach the command whole.
+    (tmp_path / "broken.pgm").write_bytes(b"P5\n")
+    (tmp_path / "broken.yaml").write_text(
+        "image: broken.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\n"
+        "occupied_thresh: 0.65\nfree_thresh: 0.196\n"
+    )
+    runs = []
+    for name in ("a.yaml", "b.yaml"):
+        runs.append(tmp_path / name)
+        runs[-1].write_text("map: broken.yaml\nstart: [1.0, 1.0]\ngoal: [2.0, 2.0]\n")
+    done = zenav("bench", "nav", *map(str, runs), "--jobs", "2")
+    assert done.returncode == 2
+    assert done.stderr == (
+        "zenav: broken.yaml: image: file 'broken.pgm' is not a readable image (Reached EOF while "
+        "reading header); point it at a PGM, PNG or BMP map image\n"
+    )
+
+
 @pytest.mark.parametrize("args", [["--help"], ["plan", "--help"], ["sim", "--help"]])
 def test_help_loads_no_numerical_module(args: list[str]) -> None:
     # Help is printed from the command definitions alone: numba, scipy and the simulator

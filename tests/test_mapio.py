@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import importlib.util
 import itertools
+import pickle
 from pathlib import Path
 from types import ModuleType
 
@@ -226,6 +227,7 @@ def test_upstream_missing_images(shared_data: Path, name: str) -> None:
         ("resolution: 0.05", "resolution: abc", "resolution", "'abc'"),
         ("resolution: 0.05", "resolution: -1", "resolution", "not positive"),
         ("resolution: 0.05", "resolution: .nan", "resolution", "nan"),
+        ("resolution: 0.05", f"resolution: {10**400}", "resolution", "expected a number"),
         ("origin: [0, 0, 0]", "origin: [0, 0]", "origin", "[x, y, yaw]"),
         ("origin: [0, 0, 0]", "origin: [a, 0, 0]", "origin", "'a'"),
         ("negate: 0", "negate: 2", "negate", "0 or 1"),
@@ -237,6 +239,10 @@ def test_upstream_missing_images(shared_data: Path, name: str) -> None:
         ("image: map.pgm", "image: 42", "image", "42"),
         ("image: map.pgm", "image: [", "yaml", "syntax error at line"),
         (GOOD_YAML, "- just\n- a list\n", "yaml", "list"),
+        ("image: map.pgm", "image: " + "x" * 300, "image", "not found"),
+        (GOOD_YAML, "a: " + "[" * 5000 + "]" * 5000, "yaml", "nested too deeply"),
+        (GOOD_YAML, "a: " + "9" * 5000, "yaml", "too many digits"),
+        (GOOD_YAML, "a: b\n\x00", "yaml", "character #x0000 at offset 5 is not allowed"),
     ],
 )
 def test_bad_yaml(tmp_path: Path, old: str, new: str, field: str, words: str) -> None:
@@ -249,6 +255,23 @@ def test_bad_yaml(tmp_path: Path, old: str, new: str, field: str, words: str) ->
 
 def test_missing_yaml(tmp_path: Path) -> None:
     assert_map_error(tmp_path / "absent.yaml", "file", "not found", str(tmp_path))
+
+
+def test_yaml_that_is_not_utf8(tmp_path: Path) -> None:
+    path = tmp_path / "map.yaml"
+    path.write_bytes(GOOD_YAML.replace("map.pgm", "carte_\xe9.pgm").encode("latin-1"))
+    assert_map_error(path, "file", "not UTF-8 text (byte 0xe9 at offset 13)", "save it as UTF-8")
+
+
+def test_map_errors_cross_processes_intact(tmp_path: Path) -> None:
+    error = assert_map_error(tmp_path / "absent.yaml", "file", "not found")
+    copy = pickle.loads(pickle.dumps(error))
+    assert (type(copy), str(copy), copy.path, copy.field) == (
+        MapError,
+        str(error),
+        error.path,
+        error.field,
+    )
 
 
 @pytest.mark.parametrize(

@@ -71,6 +71,7 @@ def test_tiny_map_no_flip(tmp_path: Path, newline: str) -> None:
         (MAP.replace("type octile", "type tile"), "type", "octile"),
         (MAP.replace("height 3", "height three"), "height", "positive integer"),
         (MAP.replace("width 4\n", ""), "width", "positive integer"),
+        (MAP.replace("width 4", "width " + "4" * 5000), "width", "positive integer"),
         (MAP.replace("map\n", "grid\n"), "header line 4", "'grid'"),
         ("type octile\nheight 1\nwidth 1\n", "map", "no 'map' line"),
         (MAP.replace("..T.", "..\xe9."), "file", "non-ASCII"),
@@ -107,6 +108,8 @@ def test_scenarios_accept_version_1_0(tmp_path: Path) -> None:
         (SCEN.replace("\t3.5", ""), "line 2", "got 8"),
         (SCEN.replace("3.5", "long"), "line 2", "long"),
         (SCEN.replace("\t4\t", "\tfour\t"), "line 2", "four"),
+        (SCEN.replace("\t0\t0\t3", "\t-1\t0\t3"), "line 2", "start (-1, 0) is outside the 4x3"),
+        (SCEN.replace("\t3\t0\t3.5", "\t3\t3\t3.5"), "line 2", "goal (3, 3) is outside the 4x3"),
     ],
 )
 def test_bad_scenarios(tmp_path: Path, text: str, field: str, words: str) -> None:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import pickle
 from pathlib import Path
 
 import numpy as np
@@ -95,6 +96,9 @@ def test_error_names_file_field_and_fix(tree: Path) -> None:
     assert str(err.value) == f"{path}: robot.max_speed: must be > 0, got -1; fix the value"
     assert (err.value.source, err.value.field) == (str(path), "robot.max_speed")
     assert isinstance(err.value, ValueError)
+    # It crosses from a worker process (zenav bench nav --jobs) intact.
+    copy = pickle.loads(pickle.dumps(err.value))
+    assert (type(copy), str(copy), copy.field) == (ScenarioError, str(err.value), err.value.field)
 
 
 @pytest.mark.parametrize(
@@ -142,6 +146,9 @@ def test_error_names_file_field_and_fix(tree: Path) -> None:
             "> 0",
         ),
         ({"planner": [1, 2]}, "planner", "mapping"),
+        ({"timeout": 10**400}, "timeout", "finite number"),
+        ({"map": "../maps/\x00.yaml"}, "map", "not a usable path"),
+        ({"map": "x" * 300}, "map", "not a usable path"),
     ],
 )
 def test_validation_errors(tree: Path, changes: dict[str, object], field: str, words: str) -> None:
@@ -154,12 +161,17 @@ def test_validation_errors(tree: Path, changes: dict[str, object], field: str, w
 
 
 def test_unreadable_and_malformed_files(tree: Path) -> None:
-    with pytest.raises(ScenarioError, match="cannot read"):
-        load_scenario(tree / "scenarios" / "absent.yaml")
-    with pytest.raises(ScenarioError, match="not valid YAML"):
+    absent = tree / "scenarios" / "absent.yaml"
+    with pytest.raises(ScenarioError, match=rf"^{absent}: file: not found \({absent}\)"):
+        load_scenario(absent)
+    with pytest.raises(ScenarioError, match=r": yaml: syntax error at line 2, column 1: "):
         load_scenario(write(tree, "start: [1, 2\n"))
     with pytest.raises(ScenarioError, match="document: must be a mapping"):
         load_scenario(write(tree, "- 1\n- 2\n"))
+    latin1 = write(tree, "name: caf\xe9\n")
+    latin1.write_bytes("name: café\n".encode("latin-1"))
+    with pytest.raises(ScenarioError, match=r": file: is not UTF-8 text \(byte 0xe9 at offset 9\)"):
+        load_scenario(latin1)
 
 
 def test_load_map_reads_the_map_server_file(tree: Path) -> None:

@@ -67,6 +67,7 @@ def nav(
     from rich.progress import Progress
 
     from zenav.experiments.navbench import paired, render, render_paired, run_batch, tabulate
+    from zenav.mapio import MapError
     from zenav.sim.scenario import ScenarioError
 
     for path in scenarios:
@@ -77,7 +78,7 @@ def nav(
         task = bar.add_task("simulating", total=len(scenarios) * len(planners))
         try:
             rows = run_batch(scenarios, planners, jobs=jobs, progress=lambda _: bar.advance(task))
-        except ScenarioError as error:
+        except (ScenarioError, MapError) as error:  # a scenario file, or the map it names
             fail(str(error))
     table = tabulate(rows)
     pairs = paired(rows, planners[0].value) if len(set(planners)) > 1 else []

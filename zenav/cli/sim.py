@@ -26,6 +26,7 @@ def sim(
 
     Exits 0 when the goal is reached, 1 for any other outcome, 2 for a bad scenario file.
     """
+    from zenav.mapio import MapError
     from zenav.navigation.outcome import Outcome
     from zenav.sim.runner import RunSettings, run
     from zenav.sim.scenario import ScenarioError, load_scenario
@@ -33,7 +34,7 @@ def sim(
     try:
         scenario = load_scenario(scenario_path)
         result = run(scenario, RunSettings(planner=planner, mode=mode, seed=seed))
-    except ScenarioError as error:
+    except (ScenarioError, MapError) as error:  # the scenario file, or the map it names
         fail(str(error))
     if plot is not None:
         from zenav.plotting import plot_run

@@ -20,7 +20,8 @@ import yaml
 from PIL import Image
 
 from zenav.grid import FREE, OCCUPIED, UNKNOWN, OccupancyGrid
-from zenav.mapio.errors import MapError
+from zenav.mapio.errors import MapError, brief
+from zenav.mapio.yamlfile import YamlFileError, load_yaml_file
 
 FREE_PIXEL = 254
 OCCUPIED_PIXEL = 0
@@ -63,20 +64,9 @@ class MapMetadata:
 
 def _load_yaml_document(path: Path) -> dict[str, Any]:
     try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise MapError(
-            path, "file", f"not found ({path.resolve()})", "check the map YAML path"
-        ) from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise MapError(path, "file", f"cannot be read ({exc})", "check the file") from None
-    try:
-        doc = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
-        problem = getattr(exc, "problem", None) or "invalid YAML"
-        raise MapError(path, "yaml", f"syntax error{where}: {problem}", "fix the YAML") from None
+        doc = load_yaml_file(path)
+    except YamlFileError as exc:
+        raise MapError(path, exc.field, exc.problem, exc.fix) from None
     if not isinstance(doc, dict):
         raise MapError(
             path, "yaml", f"expected a mapping of keys, got {type(doc).__name__}", _KEYS_FIX
@@ -89,17 +79,22 @@ def _number(path: Path, key: str, value: object, example: str = "0.05") -> float
     if not isinstance(value, bool) and isinstance(value, int | float | str):
         try:
             number = float(value)
-        except ValueError:
+        except (ValueError, OverflowError):  # not a number, or an integer no float can hold
             number = math.nan
         if math.isfinite(number):
             return number
-    raise MapError(path, key, f"expected a number, got {value!r}", f"write e.g. '{key}: {example}'")
+    raise MapError(
+        path, key, f"expected a number, got {brief(value)}", f"write e.g. '{key}: {example}'"
+    )
 
 
 def _image_path(path: Path, value: object) -> Path:
     if not isinstance(value, str) or not value.strip():
         raise MapError(
-            path, "image", f"expected a file name, got {value!r}", "write e.g. 'image: map.pgm'"
+            path,
+            "image",
+            f"expected a file name, got {brief(value)}",
+            "write e.g. 'image: map.pgm'",
         )
     image = Path(value)
     return image if image.is_absolute() else path.parent / image
@@ -108,7 +103,10 @@ def _image_path(path: Path, value: object) -> Path:
 def _origin(path: Path, value: object) -> tuple[float, float, float]:
     if not isinstance(value, list) or len(value) != 3:
         raise MapError(
-            path, "origin", f"expected [x, y, yaw], got {value!r}", "write e.g. 'origin: [0, 0, 0]'"
+            path,
+            "origin",
+            f"expected [x, y, yaw], got {brief(value)}",
+            "write e.g. 'origin: [0, 0, 0]'",
         )
     x, y, yaw = (_number(path, "origin", v, "[0.0, 0.0, 0.0]") for v in value)
     return x, y, yaw
@@ -117,7 +115,7 @@ def _origin(path: Path, value: object) -> tuple[float, float, float]:
 def _negate(path: Path, value: object) -> bool:
     if isinstance(value, bool) or value in (0, 1):
         return bool(value)
-    raise MapError(path, "negate", f"expected 0 or 1, got {value!r}", "write 'negate: 0'")
+    raise MapError(path, "negate", f"expected 0 or 1, got {brief(value)}", "write 'negate: 0'")
 
 
 def _mode(path: Path, value: object) -> MapMode:
@@ -126,7 +124,7 @@ def _mode(path: Path, value: object) -> MapMode:
         raise MapError(
             path,
             "mode",
-            f"unknown mode {value!r}",
+            f"unknown mode {brief(value)}",
             f"use one of {', '.join(choices)} (default trinary)",
         )
     return MapMode(str(value))
@@ -195,11 +193,15 @@ def _image_channels(image: Image.Image) -> tuple[FloatArray, FloatArray | None]:
 
 
 def _read_image(yaml_path: Path, image_path: Path) -> tuple[FloatArray, FloatArray | None]:
-    if not image_path.is_file():
+    try:
+        found = image_path.is_file()
+    except OSError:  # a name too long for the file system, say
+        found = False
+    if not found:
         raise MapError(
             yaml_path,
             "image",
-            f"file '{image_path.name}' not found (looked in {image_path.parent.resolve()})",
+            f"file '{image_path.name}' not found (looked in {image_path.parent.absolute()})",
             "fix the path, relative to the YAML file",
         )
     try:

@@ -15,7 +15,7 @@ import numpy as np
 import numpy.typing as npt
 
 from zenav.grid import FREE, OCCUPIED, OccupancyGrid
-from zenav.mapio.errors import MapError
+from zenav.mapio.errors import MapError, brief
 
 PASSABLE = ".GS"
 """Terrain characters a unit may stand on."""
@@ -91,7 +91,7 @@ def _parse_header(path: Path, lines: list[str]) -> tuple[int, int, int]:
             raise MapError(
                 path,
                 f"header line {number + 1}",
-                f"expected 'key value' or 'map', got {line!r}",
+                f"expected 'key value' or 'map', got {brief(line)}",
                 f"the header is 'type octile', 'height H', 'width W', 'map'; {_FORMAT_FIX}",
             )
         header[words[0]] = words[1]
@@ -99,7 +99,7 @@ def _parse_header(path: Path, lines: list[str]) -> tuple[int, int, int]:
         raise MapError(path, "map", "no 'map' line ends the header", f"add it; {_FORMAT_FIX}")
     if header.get("type") != "octile":
         raise MapError(
-            path, "type", f"expected 'octile', got {header.get('type')!r}", "use an octile map"
+            path, "type", f"expected 'octile', got {brief(header.get('type'))}", "use an octile map"
         )
     height = _positive_int(path, header, "height")
     width = _positive_int(path, header, "width")
@@ -108,11 +108,12 @@ def _parse_header(path: Path, lines: list[str]) -> tuple[int, int, int]:
 
 def _positive_int(path: Path, header: dict[str, str], key: str) -> int:
     value = header.get(key)
-    if value is None or not value.isdigit() or int(value) == 0:
+    # at most nine digits: no map is a billion cells across, and int() refuses 4300 digits
+    if value is None or not value.isdigit() or len(value) > 9 or int(value) == 0:
         raise MapError(
             path,
             key,
-            f"expected a positive integer, got {value!r}",
+            f"expected a positive integer, got {brief(value)}",
             f"fix the header; {_FORMAT_FIX}",
         )
     return int(value)
@@ -163,7 +164,10 @@ def _parse_version(path: Path, line: str) -> None:
         ok = False
     if not ok:
         raise MapError(
-            path, "line 1", f"expected 'version 1', got {line!r}", "only version 1 is supported"
+            path,
+            "line 1",
+            f"expected 'version 1', got {brief(line)}",
+            "only version 1 is supported",
         )
 
 
@@ -180,7 +184,15 @@ def _parse_scenario(path: Path, number: int, line: str) -> Scenario:
         bucket, width, height, sx, sy, gx, gy = (int(fields[i]) for i in (0, 2, 3, 4, 5, 6, 7))
         optimal_length = float(fields[8])
     except ValueError as exc:
-        raise MapError(path, f"line {number}", str(exc), "fix the number") from None
+        raise MapError(path, f"line {number}", brief(str(exc)), "fix the number") from None
+    for name, (x, y) in (("start", (sx, sy)), ("goal", (gx, gy))):
+        if not (0 <= x < width and 0 <= y < height):
+            raise MapError(
+                path,
+                f"line {number}",
+                f"{name} ({x}, {y}) is outside the {width}x{height} map the line names",
+                "fix the coordinates or the map size",
+            )
     return Scenario(bucket, fields[1], width, height, (sx, sy), (gx, gy), optimal_length)
 
 

@@ -32,11 +32,12 @@ from zenav.grid import OccupancyGrid
 from zenav.local.apf import ApfParams, ApfPlanner, DynamicIapfPlanner
 from zenav.local.dwa import DwaParams, DwaPlanner
 from zenav.local.types import LocalPlanner, TrackedObstacle
+from zenav.mapio.errors import brief
 from zenav.navigation.navigator import Navigator, NavigatorParams
 from zenav.navigation.outcome import Outcome
 from zenav.perception.tracking import ObstacleTracker, truth_errors
 from zenav.planning.global_planner import TRADITIONAL, GlobalPlan, GlobalPlannerParams, plan_path
-from zenav.sim.scenario import Scenario, ScenarioError
+from zenav.sim.scenario import Scenario, ScenarioError, is_finite_number
 from zenav.sim.world import CollisionKind
 
 DWA_CARROT = 0.5
@@ -179,6 +180,20 @@ def local_planner(
     return DynamicIapfPlanner(params, costmap)  # the hybrid knows the map its route was planned on
 
 
+def _global_number(
+    scenario: Scenario, overrides: dict[str, Any], key: str, default: float
+) -> float:
+    """The global-planning override ``key`` (popped from ``overrides``): a finite number >= 0."""
+    value = overrides.pop(key, default)
+    if not is_finite_number(value) or value < 0:
+        raise ScenarioError(
+            str(scenario.source),
+            f"planner.{key}",
+            f"must be a finite number >= 0, got {brief(value)}",
+        )
+    return float(value)
+
+
 def _true_clearance_field(costmap: Costmap) -> npt.NDArray[np.float64]:
     """Distance (m) from each cell centre to the nearest occupied cell's edge, on the true map
     (the costmap's obstacle cells are the map's occupied ones: its clearance, less half a cell)."""
@@ -192,10 +207,18 @@ def run(scenario: Scenario, settings: RunSettings | None = None) -> RunResult:
         scenario = dataclasses.replace(scenario, seed=settings.seed)
     mode = settings.mode or scenario.mode
     overrides = dict(scenario.planner)
-    padding = float(overrides.pop("footprint_padding", settings.footprint_padding))
+    padding = _global_number(scenario, overrides, "footprint_padding", settings.footprint_padding)
+    heuristic = overrides.pop("heuristic", settings.heuristic)
+    if heuristic not in tuple(Heuristic):
+        raise ScenarioError(
+            str(scenario.source),
+            "planner.heuristic",
+            f"unknown heuristic {brief(heuristic)}",
+            f"use one of {', '.join(Heuristic)}",
+        )
     route_params = GlobalPlannerParams(
-        heuristic=Heuristic(overrides.pop("heuristic", settings.heuristic)),
-        cost_weight=float(overrides.pop("cost_weight", settings.cost_weight)),
+        heuristic=Heuristic(heuristic),
+        cost_weight=_global_number(scenario, overrides, "cost_weight", settings.cost_weight),
     )
     traditional = settings.planner is PlannerName.ASTAR_DWA
     global_params = (

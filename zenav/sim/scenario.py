@@ -13,14 +13,14 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field, fields
 from pathlib import Path
-from typing import Any
-
-import yaml
+from typing import Any, TypeGuard
 
 from zenav.choices import ScenarioKind
 from zenav.choices import SimMode as SimMode
 from zenav.grid import OccupancyGrid
 from zenav.local.types import Pose2D
+from zenav.mapio.errors import brief
+from zenav.mapio.yamlfile import YamlFileError, load_yaml_file
 from zenav.sim.lidar import LidarParams
 from zenav.sim.obstacles import Motion, MovingObstacle
 from zenav.sim.robot import OdometryParams, RobotParams
@@ -34,8 +34,12 @@ class ScenarioError(ValueError):
 
     def __init__(self, source: str, field: str, problem: str, fix: str = FIX_VALUE) -> None:
         self.source = source
-        self.field = field
+        self.field, self.problem, self.fix = field, problem, fix
         super().__init__(f"{source}: {field}: {problem}; {fix}")
+
+    def __reduce__(self) -> tuple[type[ScenarioError], tuple[str, str, str, str]]:
+        """Pickled by its parts, so it crosses from a worker process intact."""
+        return type(self), (self.source, self.field, self.problem, self.fix)
 
 
 @dataclass(frozen=True, eq=False)
@@ -117,6 +121,17 @@ POINT_SHAPES = {2: "[x, y]", 3: "[x, y, yaw]"}
 OBSTACLE_KEYS = ("radius", "speed", "waypoints", "motion", "start_time", "appear")
 
 
+def is_finite_number(value: object) -> TypeGuard[float | int]:
+    """A YAML number (not a bool) that is finite and within a float's range (YAML integers are
+    unbounded)."""
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        return False
+    try:
+        return math.isfinite(value)
+    except OverflowError:
+        return False
+
+
 class _Reader:
     """Typed field readers that raise :class:`ScenarioError` for one source file."""
 
@@ -128,7 +143,7 @@ class _Reader:
 
     def mapping(self, value: object, key: str) -> dict[str, Any]:
         if not isinstance(value, dict) or not all(isinstance(k, str) for k in value):
-            raise self.error(key, f"must be a mapping of names to values, got {value!r}")
+            raise self.error(key, f"must be a mapping of names to values, got {brief(value)}")
         return value
 
     def known_keys(self, data: dict[str, Any], key: str, known: tuple[str, ...]) -> None:
@@ -140,30 +155,26 @@ class _Reader:
                 )
 
     def number(self, value: object, key: str) -> float | int:
-        if (
-            isinstance(value, bool)
-            or not isinstance(value, int | float)
-            or not math.isfinite(value)
-        ):
-            raise self.error(key, f"must be a finite number, got {value!r}")
+        if not is_finite_number(value):
+            raise self.error(key, f"must be a finite number, got {brief(value)}")
         return value
 
     def integer(self, value: object, key: str) -> int:
         number = self.number(value, key)
         if number != int(number):
-            raise self.error(key, f"must be an integer, got {value!r}")
+            raise self.error(key, f"must be an integer, got {brief(value)}")
         return int(number)
 
     def positive(self, value: object, key: str) -> float | int:
         number = self.number(value, key)
         if number <= 0:
-            raise self.error(key, f"must be > 0, got {value!r}")
+            raise self.error(key, f"must be > 0, got {brief(value)}")
         return number
 
     def point(self, value: object, key: str, sizes: tuple[int, ...] = (2,)) -> tuple[float, ...]:
         shape = " or ".join(POINT_SHAPES[n] for n in sizes)
         if not isinstance(value, list | tuple) or len(value) not in sizes:
-            raise self.error(key, f"must be a list {shape}, got {value!r}")
+            raise self.error(key, f"must be a list {shape}, got {brief(value)}")
         return tuple(float(self.number(v, f"{key}[{i}]")) for i, v in enumerate(value))
 
     def params(self, cls: type[Any], value: object, key: str) -> Any:
@@ -194,15 +205,17 @@ class _Reader:
         raw_points = data["waypoints"]
         if not isinstance(raw_points, list) or not raw_points:
             raise self.error(
-                f"{key}.waypoints", f"must be a non-empty list of [x, y], got {raw_points!r}"
+                f"{key}.waypoints", f"must be a non-empty list of [x, y], got {brief(raw_points)}"
             )
         points = tuple(self.point(p, f"{key}.waypoints[{i}]") for i, p in enumerate(raw_points))
         motion = data.get("motion", str(Motion.LOOP))
         if motion not in tuple(Motion):
-            raise self.error(f"{key}.motion", f"must be one of {', '.join(Motion)}, got {motion!r}")
+            raise self.error(
+                f"{key}.motion", f"must be one of {', '.join(Motion)}, got {brief(motion)}"
+            )
         appear = data.get("appear", False)
         if not isinstance(appear, bool):
-            raise self.error(f"{key}.appear", f"must be true or false, got {appear!r}")
+            raise self.error(f"{key}.appear", f"must be true or false, got {brief(appear)}")
         kwargs = {
             "radius": self.number(data["radius"], f"{key}.radius"),
             "waypoints": tuple((p[0], p[1]) for p in points),
@@ -226,21 +239,25 @@ def parse_scenario(data: object, source: str | Path, base_dir: str | Path) -> Sc
             raise r.error(key, "missing", f"add a '{key}:' entry")
     map_value = doc["map"]
     if not isinstance(map_value, str) or not map_value:
-        raise r.error("map", f"must be a path to a map file, got {map_value!r}")
-    map_path = (Path(base_dir) / map_value).resolve()
-    if not map_path.is_file():
+        raise r.error("map", f"must be a path to a map file, got {brief(map_value)}")
+    try:
+        map_path = (Path(base_dir) / map_value).resolve()
+        found = map_path.is_file()
+    except (OSError, ValueError) as exc:  # a NUL byte, or a name too long for the file system
+        raise r.error("map", f"not a usable path ({exc})", "fix the path") from None
+    if not found:
         raise r.error("map", f"file not found: {map_path}", "fix the path (relative to this file)")
     start = r.point(doc["start"], "start", sizes=(2, 3))
     goal = r.point(doc["goal"], "goal")
     name = doc.get("name", Path(src).stem)
     if not isinstance(name, str):
-        raise r.error("name", f"must be a string, got {name!r}")
+        raise r.error("name", f"must be a string, got {brief(name)}")
     raw_obstacles = doc.get("obstacles") or []
     if not isinstance(raw_obstacles, list):
-        raise r.error("obstacles", f"must be a list of mappings, got {raw_obstacles!r}")
+        raise r.error("obstacles", f"must be a list of mappings, got {brief(raw_obstacles)}")
     mode = doc.get("mode", str(SimMode.KINEMATIC))
     if mode not in tuple(SimMode):
-        raise r.error("mode", f"must be one of {', '.join(SimMode)}, got {mode!r}")
+        raise r.error("mode", f"must be one of {', '.join(SimMode)}, got {brief(mode)}")
     seed = r.integer(doc.get("seed", 0), "seed")
     if seed < 0:
         raise r.error("seed", f"must be >= 0, got {seed}")
@@ -266,15 +283,8 @@ def parse_scenario(data: object, source: str | Path, base_dir: str | Path) -> Sc
 
 def load_scenario(path: str | Path) -> Scenario:
     """Read and validate the scenario YAML at ``path``."""
-    src = str(path)
     try:
-        text = Path(path).read_text(encoding="utf-8")
-    except OSError as exc:
-        raise ScenarioError(
-            src, "file", f"cannot read it ({exc.strerror})", "fix the path"
-        ) from None
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        raise ScenarioError(src, "yaml", f"not valid YAML ({exc})", "fix the syntax") from None
-    return parse_scenario(data, src, Path(path).parent)
+        data = load_yaml_file(Path(path))
+    except YamlFileError as exc:
+        raise ScenarioError(str(path), exc.field, exc.problem, exc.fix) from None
+    return parse_scenario(data, str(path), Path(path).parent)

@@ -1,0 +1,1 @@
+"""What the tests share: helpers that build their inputs."""
