@@ -7,9 +7,10 @@ import math
 
 import numpy as np
 import pytest
-from observations import observe
+from helpers.observations import observe
+from helpers.worlds import point_costmap, wall
 
-from zenav.costmap import Costmap, InflationParams, inflate
+from zenav.costmap import Costmap
 from zenav.grid import OCCUPIED, OccupancyGrid
 from zenav.local import fields
 from zenav.local.apf import (
@@ -25,15 +26,11 @@ from zenav.local.apf import (
     untracked_points,
     velocity_window,
 )
-from zenav.local.types import LocalPlanner, Observation, TrackedObstacle, Twist2D
+from zenav.local.types import LocalPlanner, Observation, Pose2D, TrackedObstacle, Twist2D
+from zenav.sim.robot import integrate_unicycle
 
 POINT_ROBOT = ApfParams(robot_radius=0.0, safety_margin=0.0, d_star=math.inf)  # the paper's field
 BIN = math.radians(1.0)
-
-
-def wall(x: float, y0: float, y1: float, n: int = 41) -> np.ndarray:
-    ys = np.linspace(y0, y1, n)
-    return np.column_stack((np.full(n, x), ys))
 
 
 def test_params_carry_the_paper_defaults() -> None:
@@ -123,7 +120,7 @@ def wall_map() -> tuple[OccupancyGrid, Costmap]:
     data = np.zeros((40, 40), dtype=np.int8)
     data[10:30, 25] = OCCUPIED  # a wall at x = 2.5 .. 2.6 (0.1 m cells), y = 1 .. 3
     grid = OccupancyGrid(data=data, resolution=0.1, origin=(0.0, 0.0, 0.0))
-    return grid, inflate(grid, InflationParams(robot_radius=0.0, inflation_radius=0.0))
+    return grid, point_costmap(grid)
 
 
 def test_costmap_obstacles_repel_and_merge_with_the_scan() -> None:
@@ -190,7 +187,7 @@ def test_goal_beside_an_obstacle_is_unreachable_for_apf_but_not_for_iapf() -> No
     # 5 * (1/0.5 - 1/3) / 0.5^2 = 33.3 against zero attraction, so traditional APF stalls where
     # 3 d = 5 (1/(0.5 + d) - 1/3) / (0.5 + d)^2, i.e. d ~ 0.6 m short, and dithers there.
     goal = (5.0, 0.3)
-    obstacle = wall(5.5, -0.5, 0.5, n=11)
+    obstacle = wall(5.5, -0.5, 0.5, spacing=0.1)
 
     reached, cycles, trail = run_point_robot(ApfPlanner(POINT_ROBOT), goal, obstacle)
     assert not reached
@@ -385,17 +382,15 @@ def test_control_mode_reaches_a_goal_beside_an_obstacle() -> None:
     prm = ApfParams()
     planner = IapfPlanner(prm)
     goal, obstacle = (4.0, 1.0), wall(4.6, 0.0, 2.0)
-    x, y, yaw, twist = 0.0, 0.0, 0.0, Twist2D()
+    pose, twist = Pose2D(0.0, 0.0, 0.0), Twist2D()
     for _ in range(400):
-        command = planner.compute(observe(x, y, yaw, goal=goal, scan=obstacle, twist=twist))
-        twist = command.cmd_vel
+        obs = observe(pose.x, pose.y, pose.yaw, goal=goal, scan=obstacle, twist=twist)
+        twist = planner.compute(obs).cmd_vel
         if twist == Twist2D(0.0, 0.0):
             break
-        yaw += twist.omega * prm.control_period
-        x += twist.v * math.cos(yaw) * prm.control_period
-        y += twist.v * math.sin(yaw) * prm.control_period
-        assert np.min(np.hypot(obstacle[:, 0] - x, obstacle[:, 1] - y)) > prm.robot_radius
-    assert math.hypot(goal[0] - x, goal[1] - y) <= prm.goal_tolerance
+        pose = integrate_unicycle(pose, twist, prm.control_period)
+        assert np.min(np.hypot(obstacle[:, 0] - pose.x, obstacle[:, 1] - pose.y)) > prm.robot_radius
+    assert math.hypot(goal[0] - pose.x, goal[1] - pose.y) <= prm.goal_tolerance
 
 
 # --- production behaviour: saturation, braking, lanes, evasion ---------------------------------
@@ -535,12 +530,12 @@ def test_facing_a_wall_with_an_obstacle_behind_the_robot_turns_on_the_spot_first
     and staying is run into. Every primitive loses the gap, so two-step ones are predicted: the
     way that keeps it longest turns on the spot first and then drives off turning. With a pivot
     row or without one (the two steps then compose it), the robot turns on the spot."""
-    wall = np.column_stack((np.full(401, 0.35), np.linspace(-2.0, 2.0, 401)))
+    ahead = wall(0.35, -2.0, 2.0, spacing=0.01)
     stay, pivot = [0.0, 1.5, 0.0], [0.0, 1.5, 0.8]
     others = [[-0.5, 0.0, -0.5], [0.4, 1.5, 0.4]]
     limits = np.array([1.0, 3.0, 3.0, 0.1, 0.22, 1.0, 1.5, 0.25, 0.5])
     chaser = (np.array([[-1.5, 0.0]]), np.array([[0.5, 0.0]]), np.array([0.3]))
-    statics = (wall, np.full((1, 1), np.inf), (0.0, 0.0, 1.0))
+    statics = (ahead, np.full((1, 1), np.inf), (0.0, 0.0, 1.0))
     scales = (3.0, 0.25, 0.05, 0.8, 1.5, 0.02)
     still = (0.0, 0.0, 0.0, 0.0, 0.0)
     for fan in (
@@ -567,8 +562,7 @@ def test_a_robot_wedged_in_a_passage_still_turns_on_the_spot() -> None:
 
 def open_floor() -> Costmap:
     """A 10 m x 6 m floor without obstacles: the hybrid's costmap, nothing to steer round."""
-    grid = OccupancyGrid(data=np.zeros((60, 100), dtype=np.int8), resolution=0.1, origin=(0, 0, 0))
-    return inflate(grid, InflationParams(robot_radius=0.0, inflation_radius=0.0))
+    return point_costmap(OccupancyGrid(np.zeros((60, 100), dtype=np.int8), 0.1))
 
 
 def on_course(obstacle: TrackedObstacle, stamp: float = 0.0) -> Observation:

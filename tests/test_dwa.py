@@ -6,31 +6,19 @@ import math
 
 import numpy as np
 import pytest
-from observations import observe
+from helpers.observations import observe
+from helpers.worlds import wall
 
 from zenav.local.apf import velocity_window
 from zenav.local.dwa import DwaParams, DwaPlanner, contact_distance, thin_points, unicycle_states
-from zenav.local.types import LocalPlanner, TrackedObstacle, Twist2D
-
-
-def wall(x: float, y0: float, y1: float, spacing: float = 0.02) -> np.ndarray:
-    ys = np.arange(y0, y1 + 1e-9, spacing)
-    return np.column_stack((np.full(ys.size, x), ys))
+from zenav.local.types import LocalPlanner, Pose2D, TrackedObstacle, Twist2D
+from zenav.sim.robot import integrate_unicycle
 
 
 def dense_path(pose: tuple[float, float, float], command: Twist2D, duration: float) -> np.ndarray:
     times = np.linspace(0.0, duration, 2001)
     x, y, _ = unicycle_states(pose, np.array([command.v]), np.array([command.omega]), times)
     return np.column_stack((x[0], y[0]))
-
-
-def step(
-    pose: tuple[float, float, float], command: Twist2D, dt: float
-) -> tuple[float, float, float]:
-    x, y, yaw = unicycle_states(
-        pose, np.array([command.v]), np.array([command.omega]), np.array([dt])
-    )
-    return float(x[0, 0]), float(y[0, 0]), float(yaw[0, 0])
 
 
 def test_is_a_local_planner() -> None:
@@ -113,15 +101,15 @@ def test_open_space_drives_toward_the_goal() -> None:
 
 
 def test_reaches_an_open_space_goal() -> None:
-    planner, pose, twist = DwaPlanner(), (0.0, 0.0, 0.0), Twist2D()
+    planner, pose, twist = DwaPlanner(), Pose2D(0.0, 0.0, 0.0), Twist2D()
     goal = (3.0, 2.0)
     for _ in range(200):
-        command = planner.compute(observe(*pose, goal=goal, twist=twist))
+        command = planner.compute(observe(pose.x, pose.y, pose.yaw, goal=goal, twist=twist))
         if command.cmd_vel == Twist2D(0.0, 0.0):
             break
         twist = command.cmd_vel
-        pose = step(pose, twist, planner.params.dt)
-    assert math.hypot(goal[0] - pose[0], goal[1] - pose[1]) <= planner.params.goal_tolerance
+        pose = integrate_unicycle(pose, twist, planner.params.dt)
+    assert math.hypot(goal[0] - pose.x, goal[1] - pose.y) <= planner.params.goal_tolerance
 
 
 def min_distance(path: np.ndarray, points: np.ndarray) -> float:
@@ -130,7 +118,7 @@ def min_distance(path: np.ndarray, points: np.ndarray) -> float:
 
 def test_wall_ahead_picks_a_command_that_can_still_stop_before_it() -> None:
     prm = DwaParams()
-    scan = wall(0.65, -1.0, 1.0)
+    scan = wall(0.65, -1.0, 1.0, spacing=0.02)
     obs = observe(goal=(3.0, 0.3), scan=scan, twist=Twist2D(0.4, 0.3))
     command = DwaPlanner(prm).compute(obs)
     assert command.direction != (0.0, 0.0)
@@ -147,13 +135,14 @@ def test_wall_ahead_picks_a_command_that_can_still_stop_before_it() -> None:
 
 def test_never_collides_with_a_wall_in_closed_loop() -> None:
     prm = DwaParams()
-    planner, pose, twist = DwaPlanner(prm), (0.0, 0.0, 0.0), Twist2D(0.5, 0.0)
-    scan = wall(1.2, -1.0, 1.0)
+    planner, pose, twist = DwaPlanner(prm), Pose2D(0.0, 0.0, 0.0), Twist2D(0.5, 0.0)
+    scan = wall(1.2, -1.0, 1.0, spacing=0.02)
     for _ in range(100):
-        command = planner.compute(observe(*pose, goal=(3.0, 0.0), scan=scan, twist=twist))
+        obs = observe(pose.x, pose.y, pose.yaw, goal=(3.0, 0.0), scan=scan, twist=twist)
+        command = planner.compute(obs)
         twist = command.cmd_vel
-        pose = step(pose, twist, prm.dt)
-        assert np.min(np.hypot(scan[:, 0] - pose[0], scan[:, 1] - pose[1])) >= prm.robot_radius
+        pose = integrate_unicycle(pose, twist, prm.dt)
+        assert np.min(np.hypot(scan[:, 0] - pose.x, scan[:, 1] - pose.y)) >= prm.robot_radius
 
 
 def test_avoids_the_predicted_position_of_a_moving_obstacle() -> None:

@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 import pytest
+from helpers.worlds import wall
 
 from zenav.local.guard import GuardLimits, braking_travel, guard, sweep_gap
 from zenav.local.types import Twist2D
@@ -27,9 +28,9 @@ def gap(
     return sweep_gap(points, np.zeros(len(points)), pose, command, travel, radius)
 
 
-def wall_at(x: float, n: int = 401) -> np.ndarray:
+def wall_at(x: float) -> np.ndarray:
     """Points on the line x = ``x``, 1 cm apart, from y = -2 to 2."""
-    return np.column_stack((np.full(n, x), np.linspace(-2.0, 2.0, n)))
+    return wall(x, -2.0, 2.0, spacing=0.01)
 
 
 def test_straight_toward_a_point_loses_the_travel() -> None:

@@ -8,39 +8,13 @@ from fractions import Fraction
 import numpy as np
 import numpy.typing as npt
 import pytest
+from helpers.worlds import point_costmap, random_costmap, random_plan
 
-from zenav.costmap import Costmap, InflationParams, inflate
 from zenav.grid import OccupancyGrid
-from zenav.planning.astar import plan_cells
 from zenav.planning.geometry import line_of_sight, segment_free
 from zenav.planning.keynodes import drop_collinear, key_nodes
 
 SEEDS = range(40)
-
-
-def random_costmap(seed: int, size: int = 60, resolution: float = 0.1) -> Costmap:
-    """A seeded map with 10-25 % of its cells under small random blocks, inflated by one cell."""
-    rng = np.random.default_rng(seed)
-    data = np.zeros((size, size), dtype=np.int8)
-    density = rng.uniform(0.10, 0.25)
-    while np.mean(data > 0) < density:
-        row, col = rng.integers(0, size, 2)
-        height, width = rng.integers(1, 5, 2)
-        data[row : row + height, col : col + width] = 100
-    grid = OccupancyGrid(data, resolution, origin=(-1.3, 2.1, 0.0))
-    return inflate(grid, InflationParams(robot_radius=resolution, inflation_radius=3 * resolution))
-
-
-def random_plan(seed: int) -> tuple[Costmap, npt.NDArray[np.int64]]:
-    """A random map and an A* path of at least 20 cells between two random traversable cells."""
-    costmap = random_costmap(seed)
-    rng = np.random.default_rng(1000 + seed)
-    free = np.argwhere(costmap.traversable)
-    while True:
-        start, goal = free[rng.integers(len(free), size=2)]
-        plan = plan_cells(costmap, (int(start[0]), int(start[1])), (int(goal[0]), int(goal[1])))
-        if plan.ok and len(plan.cells) >= 20:
-            return costmap, plan.cells
 
 
 def touched_cells_free(
@@ -114,9 +88,7 @@ def test_segment_free_between_cell_centres_equals_line_of_sight(seed: int) -> No
 def test_segment_free_off_centre() -> None:
     data = np.zeros((4, 4), dtype=np.int8)
     data[1, 1] = 100
-    costmap = inflate(
-        OccupancyGrid(data, 1.0), InflationParams(robot_radius=0.0, inflation_radius=0.0)
-    )
+    costmap = point_costmap(OccupancyGrid(data, 1.0))
     assert segment_free(costmap, (0.2, 0.2), (3.8, 0.9))
     assert not segment_free(costmap, (0.2, 0.2), (3.8, 2.5))
     assert not segment_free(costmap, (0.0, 0.0), (2.0, 2.0))  # through the blocked cell

@@ -9,8 +9,8 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
+from helpers.worlds import point_costmap
 
-from zenav.costmap import InflationParams, inflate
 from zenav.mapio.movingai import load_movingai_map, load_scenarios
 from zenav.planning.astar import Algorithm, plan_cells
 from zenav.planning.movingai_bench import length_tolerance, run_movingai, sample
@@ -46,7 +46,7 @@ def test_sampled_scenarios_match_the_oracle(
 def test_scenario_xy_is_grid_row_y_col_x(shared_data: Path) -> None:
     """On the non-square den312d map, swapping x and y leaves the map or changes the length."""
     map_path, scen_path = paths(shared_data, "den312d")
-    costmap = inflate(load_movingai_map(map_path), InflationParams(0.0, 0.0))
+    costmap = point_costmap(load_movingai_map(map_path))
     scenario = load_scenarios(scen_path)[-1]
     (sx, sy), (gx, gy) = scenario.start, scenario.goal
     plan = plan_cells(costmap, (sy, sx), (gy, gx))

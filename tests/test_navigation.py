@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import numpy.typing as npt
 import pytest
+from helpers.worlds import walled_room
 
 from zenav.costmap import Costmap, InflationParams, inflate
 from zenav.grid import OCCUPIED, OccupancyGrid
@@ -42,6 +43,7 @@ from zenav.navigation import (
 from zenav.navigation.navigator import polyline_gap
 from zenav.planning.global_planner import GlobalPlannerParams
 from zenav.sim.lidar import cast_rays, chessboard_clearance
+from zenav.sim.robot import integrate_unicycle
 
 RES = 0.25
 DT = 0.1
@@ -96,10 +98,9 @@ class ParkPlanner:
 # ----------------------------------------------------------------------------- worlds
 
 
-def empty_room(size: int = 40) -> npt.NDArray[np.int8]:
-    data = np.zeros((size, size), dtype=np.int8)
-    data[0, :] = data[-1, :] = data[:, 0] = data[:, -1] = OCCUPIED
-    return data
+def empty_room() -> npt.NDArray[np.int8]:
+    """A 10 m room: 40 x 40 cells inside one-cell walls."""
+    return walled_room(10.0, 10.0, RES)
 
 
 def costmap_of(data: npt.NDArray[np.int8]) -> Costmap:
@@ -187,10 +188,7 @@ def drive(
         run.outcome = out.outcome
         if unicycle:
             twist = out.command.cmd_vel
-            yaw = pose.yaw + twist.omega * DT
-            nxt = Pose2D(
-                pose.x + twist.v * DT * math.cos(yaw), pose.y + twist.v * DT * math.sin(yaw), yaw
-            )
+            nxt = integrate_unicycle(pose, twist, DT)
         else:
             dx, dy = out.command.direction
             nxt = Pose2D(pose.x + STEP * dx, pose.y + STEP * dy, pose.yaw)

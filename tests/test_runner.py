@@ -14,6 +14,7 @@ import numpy as np
 import numpy.typing as npt
 import pytest
 import yaml
+from helpers.worlds import walled_room
 
 from zenav.grid import FREE, OCCUPIED, OccupancyGrid
 from zenav.mapio import save_map
@@ -33,13 +34,9 @@ def box(data: npt.NDArray[np.int8], x0: float, y0: float, x1: float, y1: float) 
     data[round(y0 / RES) : round(y1 / RES), round(x0 / RES) : round(x1 / RES)] = OCCUPIED
 
 
-def walled(width: float, height: float, res: float = RES) -> npt.NDArray[np.int8]:
-    """A free ``width`` x ``height`` m room with 0.1 m (at least one cell) outer walls."""
-    rows, cols = round(height / res), round(width / res)
-    data = np.full((rows, cols), FREE, dtype=np.int8)
-    t = max(1, round(0.1 / res))
-    data[:t, :] = data[-t:, :] = data[:, :t] = data[:, -t:] = OCCUPIED
-    return data
+def walled(width: float, height: float) -> npt.NDArray[np.int8]:
+    """A free ``width`` x ``height`` m room with 0.1 m outer walls."""
+    return walled_room(width, height, RES, wall=0.1)
 
 
 def write_scenario(

@@ -9,8 +9,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
+from helpers.worlds import walled_grid
 
-from zenav.grid import OCCUPIED, OccupancyGrid
+from zenav.grid import OccupancyGrid
 from zenav.local.types import Pose2D
 from zenav.mapio import save_map
 from zenav.sim.obstacles import Motion
@@ -32,10 +33,7 @@ seed: 1
 
 def office() -> OccupancyGrid:
     """A 40 x 25 m walled floor at 0.05 m."""
-    data = np.zeros((500, 800), dtype=np.int8)
-    data[[0, -1], :] = OCCUPIED
-    data[:, [0, -1]] = OCCUPIED
-    return OccupancyGrid(data, 0.05)
+    return walled_grid(40.0, 25.0, 0.05)
 
 
 @pytest.fixture

@@ -7,8 +7,9 @@ import math
 import numpy as np
 import numpy.typing as npt
 import pytest
+from helpers.worlds import walled_grid
 
-from zenav.grid import OCCUPIED, UNKNOWN, OccupancyGrid
+from zenav.grid import UNKNOWN, OccupancyGrid
 from zenav.local.types import Pose2D
 from zenav.perception.scan import LaserScan
 from zenav.sim.lidar import Lidar, LidarParams, cast_rays, chessboard_clearance
@@ -17,12 +18,9 @@ RES = 0.1
 NO_CIRCLES = (np.zeros((0, 2)), np.zeros(0))
 
 
-def box_room(cells: int = 40) -> OccupancyGrid:
-    """A square room with a one-cell wall: free interior from RES to (cells - 1) * RES."""
-    data = np.zeros((cells, cells), dtype=np.int8)
-    data[[0, -1], :] = OCCUPIED
-    data[:, [0, -1]] = OCCUPIED
-    return OccupancyGrid(data, RES)
+def box_room() -> OccupancyGrid:
+    """A 4 m square room with a one-cell wall: free interior from RES to 4 - RES."""
+    return walled_grid(4.0, 4.0, RES)
 
 
 def box_ranges(x: float, y: float, angles: npt.NDArray[np.float64], lo: float, hi: float) -> list:

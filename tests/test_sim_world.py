@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 import pytest
+from helpers.worlds import walled_grid
 
 from zenav.grid import OCCUPIED, OccupancyGrid
 from zenav.local.types import Pose2D, Twist2D
@@ -17,12 +18,9 @@ from zenav.sim.world import CollisionKind, World, disc_hits_cells
 RES = 0.1
 
 
-def room(width: int = 40, height: int = 30) -> OccupancyGrid:
-    """A walled room of ``width`` x ``height`` cells: free from RES to (n - 1) * RES."""
-    data = np.zeros((height, width), dtype=np.int8)
-    data[[0, -1], :] = OCCUPIED
-    data[:, [0, -1]] = OCCUPIED
-    return OccupancyGrid(data, RES)
+def room() -> OccupancyGrid:
+    """A 4 x 3 m room with one-cell walls: free from RES to 4 - RES and 3 - RES."""
+    return walled_grid(4.0, 3.0, RES)
 
 
 def make_world(obstacles: tuple[MovingObstacle, ...] = (), **kwargs: object) -> World:

@@ -8,10 +8,10 @@ import math
 import numpy as np
 import numpy.typing as npt
 import pytest
-from test_keynodes import SEEDS, random_plan
+from helpers.worlds import point_costmap, random_plan
 
-from zenav.costmap import Costmap, InflationParams, inflate
-from zenav.grid import OccupancyGrid
+from zenav.costmap import Costmap
+from zenav.grid import OCCUPIED, OccupancyGrid
 from zenav.planning.keynodes import key_nodes
 from zenav.planning.smoothing import (
     ArcSegment,
@@ -23,16 +23,21 @@ from zenav.planning.smoothing import (
     smooth_path,
 )
 
+SEEDS = range(40)
+"""The seeds of the random maps and plans (as test_keynodes')."""
+
 
 def open_costmap(
-    size: int = 80, resolution: float = 1.0, blocked: tuple[tuple[int, int], ...] = ()
+    size: int = 80,
+    resolution: float = 1.0,
+    blocked: tuple[tuple[int, int], ...] = (),
+    origin: tuple[float, float] = (-10.0, -10.0),
 ) -> Costmap:
     """An obstacle-free map (cells listed in ``blocked`` are lethal), with no inflation."""
     data = np.zeros((size, size), dtype=np.int8)
     for cell in blocked:
-        data[cell] = 100
-    grid = OccupancyGrid(data, resolution, origin=(-10.0, -10.0, 0.0))
-    return inflate(grid, InflationParams(robot_radius=0.0, inflation_radius=0.0))
+        data[cell] = OCCUPIED
+    return point_costmap(OccupancyGrid(data, resolution, origin=(*origin, 0.0)))
 
 
 def polyline_length(points: npt.ArrayLike) -> float:
@@ -129,13 +134,7 @@ def test_shared_segment_is_split_between_its_two_fillets() -> None:
 
 def corner_case(*blocked: tuple[int, int]) -> tuple[npt.NDArray[np.float64], Costmap]:
     """An L turn through cell centres (0,0) -> (0,8) -> (8,8) on a 1 m grid at the origin."""
-    data = np.zeros((12, 12), dtype=np.int8)
-    for cell in blocked:
-        data[cell] = 100
-    costmap = inflate(
-        OccupancyGrid(data, 1.0), InflationParams(robot_radius=0.0, inflation_radius=0.0)
-    )
-    return np.array([[0.5, 0.5], [8.5, 0.5], [8.5, 8.5]]), costmap
+    return np.array([[0.5, 0.5], [8.5, 0.5], [8.5, 8.5]]), open_costmap(12, 1.0, blocked, (0, 0))
 
 
 def test_colliding_fillet_is_shrunk_until_free() -> None:
@@ -168,9 +167,7 @@ def test_fillet_shrinks_into_a_one_cell_corridor() -> None:
     data = np.full((70, 70), 100, dtype=np.int8)
     data[0, :65] = 0
     data[:65, 64] = 0
-    costmap = inflate(
-        OccupancyGrid(data, 1.0), InflationParams(robot_radius=0.0, inflation_radius=0.0)
-    )
+    costmap = point_costmap(OccupancyGrid(data, 1.0))
     points = np.array([[0.5, 0.5], [64.5, 0.5], [64.5, 64.5]])
     path = smooth_path(points, costmap)
     (arc,) = arcs(path)
@@ -184,10 +181,7 @@ def test_corner_is_kept_when_every_fillet_collides() -> None:
     # the turn (x < 1, y < 1) is blocked: every fillet, however small, enters it.
     data = np.zeros((10, 10), dtype=np.int8)
     data[:6, :6] = 100
-    costmap = inflate(
-        OccupancyGrid(data, 1.0, origin=(-5.0, -5.0, 0.0)),
-        InflationParams(robot_radius=0.0, inflation_radius=0.0),
-    )
+    costmap = point_costmap(OccupancyGrid(data, 1.0, origin=(-5.0, -5.0, 0.0)))
     points = np.array([[1.0, -3.0], [1.0, 1.0], [-3.0, 1.0]])
     path = smooth_path(points, costmap)
     assert not arcs(path)

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 import numpy.typing as npt
 import pytest
+from helpers.worlds import wall
 from scipy.optimize import linear_sum_assignment
 
 from zenav.grid import FREE, OCCUPIED, UNKNOWN, OccupancyGrid
@@ -356,8 +357,9 @@ def test_single_linkage_is_order_free_and_joins_wraparound() -> None:
 
 def test_small_and_wall_sized_clusters_are_dropped() -> None:
     pair = np.array([[2.0, 0.0], [2.0, 0.05]])
-    wall = np.column_stack((np.full(100, 4.0), np.linspace(-3.0, 3.0, 100)))
-    clusters = cluster_points(np.concatenate((pair, wall)), (0.0, 0.0), ClusterParams())
+    clusters = cluster_points(
+        np.concatenate((pair, wall(4.0, -3.0, 3.0, spacing=0.06))), (0.0, 0.0), ClusterParams()
+    )
     assert len(clusters) == 0
     assert np.all(clusters.labels == -1)
 
