@@ -1,10 +1,12 @@
-"""Shared fixtures: the location of the third-party test data (never copied into the repo)."""
+"""Shared fixtures: the third-party test data (never copied into the repo) and per-test RNGs."""
 
 from __future__ import annotations
 
+import hashlib
 import os
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 REPO = Path(__file__).resolve().parents[1]
@@ -24,3 +26,11 @@ def shared_data() -> Path:
             "SOURCES.md, maps/ and movingai/"
         )
     return path
+
+
+@pytest.fixture
+def rng(request: pytest.FixtureRequest) -> np.random.Generator:
+    """A generator seeded from the test's own id: its samples do not depend on which tests ran
+    before it, or in what order."""
+    digest = hashlib.sha256(request.node.nodeid.encode()).digest()
+    return np.random.default_rng(int.from_bytes(digest[:8], "little"))

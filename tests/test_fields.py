@@ -130,51 +130,50 @@ def test_no_obstacles_means_no_repulsion() -> None:
 
 # --- forces are minus the gradients of their potentials --------------------------------------
 
-RNG = np.random.default_rng(20240607)
 OBSTACLES = np.array([[1.0, 0.5], [-0.5, 1.5], [0.3, -1.2], [2.5, 2.5]])
 GOAL = np.array([3.0, -1.0])
 
 
-def sample_positions(n: int = 20) -> list[np.ndarray]:
+def sample_positions(rng: np.random.Generator, n: int = 20) -> list[np.ndarray]:
     """Robot positions whose distance to every obstacle is >= 0.2 (away from the rho clamp)."""
     out: list[np.ndarray] = []
     while len(out) < n:
-        x = RNG.uniform(-2.0, 3.0, size=2)
+        x = rng.uniform(-2.0, 3.0, size=2)
         if np.min(np.linalg.norm(OBSTACLES - x, axis=1)) >= 0.2:
             out.append(x)
     return out
 
 
 @pytest.mark.parametrize("p", [1.0, 2.0, 3.0])
-def test_attraction_is_minus_gradient(p: float) -> None:
-    for x in sample_positions():
+def test_attraction_is_minus_gradient(p: float, rng: np.random.Generator) -> None:
+    for x in sample_positions(rng):
         grad = numerical_gradient(lambda y: fields.attractive_potential(y, GOAL, K_ATT, p), x)
         np.testing.assert_allclose(fields.attractive_force(x, GOAL, K_ATT, p), -grad, rtol=1e-5)
 
 
 @pytest.mark.parametrize("radius", [0.0, 0.1])
-def test_khatib_repulsion_is_minus_gradient(radius: float) -> None:
+def test_khatib_repulsion_is_minus_gradient(radius: float, rng: np.random.Generator) -> None:
     def potential(y: np.ndarray) -> float:
         return fields.khatib_repulsive_potential(y, OBSTACLES, K_REP, R, radius)
 
-    for x in sample_positions():
+    for x in sample_positions(rng):
         force = fields.khatib_repulsive_force(x, OBSTACLES, K_REP, R, radius)
         np.testing.assert_allclose(force, -numerical_gradient(potential, x), rtol=1e-5, atol=1e-6)
 
 
 @pytest.mark.parametrize("p", [1.0, 2.0, 3.0])
-def test_improved_repulsion_is_minus_gradient(p: float) -> None:
+def test_improved_repulsion_is_minus_gradient(p: float, rng: np.random.Generator) -> None:
     def potential(y: np.ndarray) -> float:
         return fields.improved_repulsive_potential(y, OBSTACLES, GOAL, K_REP, R, p, 0.1)
 
-    for x in sample_positions():
+    for x in sample_positions(rng):
         force = fields.improved_repulsive_force(x, OBSTACLES, GOAL, K_REP, R, p, 0.1)
         np.testing.assert_allclose(force, -numerical_gradient(potential, x), rtol=1e-5, atol=1e-5)
 
 
-def test_velocity_attraction_is_minus_velocity_gradient() -> None:
+def test_velocity_attraction_is_minus_velocity_gradient(rng: np.random.Generator) -> None:
     goal_velocity = np.array([0.2, -0.1])
-    for v in RNG.uniform(-1.0, 1.0, size=(20, 2)):
+    for v in rng.uniform(-1.0, 1.0, size=(20, 2)):
         grad = numerical_gradient(
             lambda u: fields.velocity_attractive_potential(u, goal_velocity, K_V, 2.5), v
         )
@@ -182,11 +181,11 @@ def test_velocity_attraction_is_minus_velocity_gradient() -> None:
         np.testing.assert_allclose(force, -grad, rtol=1e-5, atol=1e-8)
 
 
-def test_velocity_repulsion_is_minus_velocity_gradient() -> None:
+def test_velocity_repulsion_is_minus_velocity_gradient(rng: np.random.Generator) -> None:
     positions = np.array([[1.0, 0.0], [0.0, 1.5], [-1.0, -1.0]])
     velocities = np.array([[-0.5, 0.0], [0.3, -0.4], [0.0, 0.2]])
     checked = 0
-    for v in RNG.uniform(-1.0, 1.0, size=(30, 2)):
+    for v in rng.uniform(-1.0, 1.0, size=(30, 2)):
         relative = v - velocities
         toward = positions
         if np.min(np.abs(np.sum(relative * toward, axis=1))) < 1e-3:
@@ -228,9 +227,11 @@ def test_saturated_repulsion_is_the_field_of_a_goal_d_star_ahead() -> None:
 
 
 @pytest.mark.parametrize("p", [1.0, 2.0])
-def test_saturated_forces_are_minus_gradients_within_d_star(p: float) -> None:
+def test_saturated_forces_are_minus_gradients_within_d_star(
+    p: float, rng: np.random.Generator
+) -> None:
     d_star = 10.0  # every sampled position is within d* of GOAL
-    for x in sample_positions(10):
+    for x in sample_positions(rng, 10):
 
         def potential(y: np.ndarray) -> float:
             return fields.improved_repulsive_potential(
