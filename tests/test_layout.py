@@ -14,9 +14,14 @@ def _setuptools() -> dict[str, Any]:
     return tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["setuptools"]
 
 
+DATA_PACKAGES = {"zenav.maps": ROOT / "maps", "zenav.scenarios": ROOT / "scenarios"}
+"""The shipped maps and scenarios: data packages outside the source roots."""
+
+
 def _package_dirs() -> dict[str, Path]:
-    """Every folder holding Python modules under a source root, by its package name."""
-    found: dict[str, Path] = {}
+    """Every folder holding Python modules under a source root, by its package name, and the
+    data packages."""
+    found: dict[str, Path] = dict(DATA_PACKAGES)
     for root in {ROOT, ROOT / "messages", ROOT / "services", ROOT / "replay"}:
         for module in (root / "zenav").rglob("*.py"):
             folder = module.parent
@@ -34,6 +39,16 @@ def test_the_parts_map_to_their_folders() -> None:
     for name, folder in _package_dirs().items():
         if name in mapping:
             assert ROOT / mapping[name] == folder
+
+
+def test_every_shipped_map_and_scenario_is_package_data() -> None:
+    """A map or scenario added to maps/ or scenarios/ ships in the wheel."""
+    globs = _setuptools()["package-data"]
+    for name, folder in DATA_PACKAGES.items():
+        assert (folder / "__init__.py").is_file(), name
+        files = {p for p in folder.rglob("*") if p.suffix in (".yaml", ".pgm")}
+        shipped = {p for pattern in globs[name] for p in folder.glob(pattern)}
+        assert files and files == shipped, sorted(files ^ shipped)
 
 
 def _imports(path: Path) -> set[str]:

@@ -6,16 +6,17 @@ from typing import Annotated
 import typer
 
 from zenav.cli.common import fail, open_map
+from zenav.shipped import maps_folder
 
-MAPS = Path(__file__).resolve().parents[2] / "maps"
+GRID30 = maps_folder() / "grid30.yaml"
+"""The shipped grid of Table I, wherever zenav is installed."""
 
 app = typer.Typer(help="Rebuild the paper's tables as markdown.", no_args_is_help=True)
 
 
 @app.command()
 def table1(
-    map_path: Annotated[Path, typer.Option("--map", help="the 30 x 30 m, 1 m grid")] = MAPS
-    / "grid30.yaml",
+    map_path: Annotated[Path, typer.Option("--map", help="the 30 x 30 m, 1 m grid")] = GRID30,
     start: Annotated[tuple[float, float], typer.Option(help="start X Y, m")] = (1.5, 1.5),
     goal: Annotated[tuple[float, float], typer.Option(help="goal X Y, m")] = (28.5, 28.5),
     repeats: Annotated[int, typer.Option(min=1, help="runs per variant for the median time")] = 25,

@@ -7,11 +7,14 @@ from typing import TYPE_CHECKING, Annotated, Any
 import typer
 
 from zenav.cli.common import fail, open_map
+from zenav.shipped import maps_folder
 
 if TYPE_CHECKING:
     from zenav.sim.generate import GeneratedScenario
 
 INDEX = "index.yaml"
+OFFICE = maps_folder() / "office.yaml"
+"""The shipped office map, wherever zenav is installed."""
 
 app = typer.Typer(help="Benchmark scenario sets.", no_args_is_help=True)
 
@@ -73,7 +76,7 @@ def generate(
     maps_out: Annotated[Path, typer.Option(help="folder for the random-room maps")] = Path(
         "maps/generated"
     ),
-    office_map: Annotated[Path, typer.Option(help="the office map")] = Path("maps/office.yaml"),
+    office_map: Annotated[Path, typer.Option(help="the office map")] = OFFICE,
 ) -> None:
     """Generate half office, half random-room scenarios: half with moving obstacles, a quarter
     with standing unmapped ones, a quarter with none."""

@@ -18,12 +18,12 @@ from zenav.experiments import table1
 from zenav.mapio import load_map
 from zenav.navigation.outcome import Outcome
 from zenav.planning.global_planner import TRADITIONAL, plan_path
+from zenav.shipped import maps_folder, scenarios_folder
 from zenav.sim.runner import PlannerName, RunResult, RunSettings, run
 from zenav.sim.scenario import SimMode, load_scenario
 
-REPO = Path(__file__).resolve().parents[2]
-SCENARIOS = REPO / "scenarios" / "paper"
-GRID30 = REPO / "maps" / "grid30.yaml"
+SCENARIOS = scenarios_folder() / "paper"
+GRID30 = maps_folder() / "grid30.yaml"
 GRID30_ROUTE = ((1.5, 1.5), (28.5, 28.5))
 
 
