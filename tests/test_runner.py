@@ -26,7 +26,7 @@ from zenav.sim.world import CollisionKind
 RES = 0.05
 
 
-GENERATED = Path(__file__).parents[1] / "scenarios" / "generated"
+FIXTURES = Path(__file__).parent / "fixtures"
 
 
 def box(data: npt.NDArray[np.int8], x0: float, y0: float, x1: float, y1: float) -> None:
@@ -209,7 +209,7 @@ def test_a_pacer_driving_the_robot_round_a_wall_end_does_not_press_it_into_the_w
     # Generated scenario 79: evading a pacer, the robot turned round the end of a thin wall and
     # grazed it (the evasion check bounds walls per map cell); the collision guard holds every
     # command's braking arc off the scan points.
-    result = simulate(GENERATED / "gen079_room_07_dynamic.yaml")
+    result = simulate(FIXTURES / "pacer_round_a_wall_end.yaml")
     assert result.contact is not CollisionKind.WALL
     assert result.outcome is Outcome.REACHED
 
@@ -220,7 +220,7 @@ def test_a_box_hidden_behind_another_stays_in_the_route_checks() -> None:
     # its returns left the route checks and the memory of it was wiped: the route flipped back
     # through it 40 times and the run timed out. No beam passes through a standing box, so its
     # track stands, and the route goes round both.
-    result = simulate(GENERATED / "gen054_room_05_standing.yaml")
+    result = simulate(FIXTURES / "box_hidden_behind_a_box.yaml")
     assert result.outcome is Outcome.REACHED and result.collisions == 0
     assert result.replans < 20
 
