@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 from helpers.observations import observe
 from helpers.worlds import point_costmap, wall
+from scipy.optimize import brentq
 
 from zenav.costmap import Costmap
 from zenav.grid import OCCUPIED, OccupancyGrid
@@ -45,11 +46,14 @@ def test_params_carry_the_paper_defaults() -> None:
 
 
 def test_planners_are_local_planners() -> None:
+    # At rest facing a goal 10 m straight ahead with nothing in the way, each sets off toward
+    # it at the speed one control period of acceleration reaches (1.0 m/s^2 * 0.1 s).
     planners: list[LocalPlanner] = [ApfPlanner(), IapfPlanner(), DynamicIapfPlanner()]
     for planner in planners:
         planner.reset()
         assert isinstance(planner, PotentialFieldPlanner)
-        assert isinstance(planner.compute(observe()), object)
+        command = planner.compute(observe())
+        assert (command.cmd_vel, command.direction) == (Twist2D(v=0.1, omega=0.0), (1.0, 0.0))
 
 
 # --- obstacle model ----------------------------------------------------------------------------
@@ -185,7 +189,7 @@ def run_point_robot(
 def test_goal_beside_an_obstacle_is_unreachable_for_apf_but_not_for_iapf() -> None:
     # Goal (5, 0.3) is 0.5 m in front of a 1 m wall at x = 5.5. At the goal Khatib's repulsion is
     # 5 * (1/0.5 - 1/3) / 0.5^2 = 33.3 against zero attraction, so traditional APF stalls where
-    # 3 d = 5 (1/(0.5 + d) - 1/3) / (0.5 + d)^2, i.e. d ~ 0.6 m short, and dithers there.
+    # 3 d = 5 (1/(0.5 + d) - 1/3) / (0.5 + d)^2, i.e. d = 0.658 m short, and dithers there.
     goal = (5.0, 0.3)
     obstacle = wall(5.5, -0.5, 0.5, spacing=0.1)
 
@@ -193,14 +197,19 @@ def test_goal_beside_an_obstacle_is_unreachable_for_apf_but_not_for_iapf() -> No
     assert not reached
     last = trail[-50:]
     distance = np.linalg.norm(last - np.asarray(goal), axis=1)
-    assert distance.min() > 0.5  # stops short...
+    stall = brentq(lambda d: 3 * d - 5 * (1 / (0.5 + d) - 1 / 3) / (0.5 + d) ** 2, 0.1, 2.0)
+    assert distance.min() == pytest.approx(stall, abs=POINT_ROBOT.step)  # stops short...
     assert np.ptp(last[:, 0]) <= 0.11  # ...oscillating within one step
 
     # With rho_g^p in the repulsion both F_rep1 and F_rep2 vanish at the goal: IAPF arrives.
     reached, cycles, trail = run_point_robot(IapfPlanner(POINT_ROBOT), goal, obstacle)
     assert reached
     assert np.linalg.norm(trail[-1] - np.asarray(goal)) <= POINT_ROBOT.goal_tolerance
-    assert cycles < 60  # a 5 m straight approach at 0.1 m per cycle
+    # Straight there at 0.1 m per cycle: within 2 cm of the line, in the fewest cycles.
+    along = math.hypot(*goal)
+    off_line = np.abs(trail[:, 0] * goal[1] - trail[:, 1] * goal[0]) / along
+    assert off_line.max() < 0.02
+    assert cycles == math.ceil((along - POINT_ROBOT.goal_tolerance) / POINT_ROBOT.step)
 
 
 # --- the dynamic field (Eq. 17-25) ---------------------------------------------------------------
@@ -271,7 +280,8 @@ def test_dynamic_planner_reports_the_field_and_steers_on_the_bisector() -> None:
     obs = observe(goal=(4.0, 0.0), scan=wall(2.0, 0.3, 1.0), twist=Twist2D(v=0.4))
     planner = DynamicIapfPlanner(POINT_ROBOT)
     forces = planner.forces(obs)
-    assert forces.velocity[0] > 0.0 and forces.velocity[1] == 0.0
+    # 4 m from the goal v_goal is max_speed along x: k_v (0.5 - 0.4) = 0.3 (Eq. 18).
+    np.testing.assert_allclose(forces.velocity, [0.3, 0.0])
     hx, hy = steering_direction((forces.total[0], forces.total[1]), (forces.velocity[0], 0.0))
     heading, field = math.atan2(hy, hx), math.atan2(forces.total[1], forces.total[0])
     assert field < heading < 0.0
@@ -318,7 +328,7 @@ def test_at_the_start_it_turns_on_the_spot_until_aligned() -> None:
     first = planner.compute(aside).cmd_vel
     assert first.v == 0.0 and first.omega == pytest.approx(1.5 * math.pi / 4)
     # Within 0.3 rad (0.2 here) it drives, and from then on it turns while driving.
-    assert planner.compute(observe(goal=(5.0, 1.0), twist=turning)).cmd_vel.v > 0.0
+    assert planner.compute(observe(goal=(5.0, 1.0), twist=turning)).cmd_vel.v == pytest.approx(0.1)
     assert planner.compute(aside).cmd_vel.v == pytest.approx(0.1)  # window from rest: 1 * 0.1
     planner.reset()  # a new run aligns again
     assert planner.compute(aside).cmd_vel.v == 0.0
@@ -359,14 +369,17 @@ def test_commands_never_exceed_the_limits() -> None:
         )
         v_lo, v_hi = velocity_window(twist.v, -prm.reverse_speed, prm.max_speed, prm.max_accel, 0.1)
         w_lo, w_hi = velocity_window(twist.omega, -1.5, 1.5, prm.max_yaw_accel, 0.1)
+        # Only at the goal may a command stop at once, outside the window, with no direction.
+        at_goal = math.hypot(gx - x, gy - y) <= prm.goal_tolerance
         for planner in planners:
             command = planner.compute(obs)
             assert -prm.reverse_speed <= command.cmd_vel.v <= prm.max_speed
             assert abs(command.cmd_vel.omega) <= prm.max_yaw_rate
-            assert v_lo <= command.cmd_vel.v <= v_hi or command.cmd_vel == Twist2D(0.0, 0.0)
-            assert w_lo <= command.cmd_vel.omega <= w_hi or command.cmd_vel == Twist2D(0.0, 0.0)
-            norm = math.hypot(*command.direction)
-            assert norm == pytest.approx(1.0) or norm == 0.0
+            if at_goal:
+                assert (command.cmd_vel, command.direction) == (Twist2D(0.0, 0.0), (0.0, 0.0))
+            else:
+                assert v_lo <= command.cmd_vel.v <= v_hi and w_lo <= command.cmd_vel.omega <= w_hi
+                assert math.hypot(*command.direction) == pytest.approx(1.0)
 
 
 def test_velocity_window() -> None:
@@ -463,7 +476,10 @@ def test_a_command_into_a_wall_is_no_reason_to_skip_the_evasion_check() -> None:
     person = TrackedObstacle(position=(2.0, 3.0), velocity=(0.0, -0.6), radius=0.25)
     obs = observe(2.0, 2.05, twist=Twist2D(v=0.5), goal=(3.0, 2.05), obstacles=(person,))
     command = Twist2D(0.5, 0.0)
-    assert planner.evade(command, planner.scene(obs), obs) != command
+    # The first step of a primitive that turns away, from 0.5 m/s straight on: braking and
+    # turning as hard as the limits allow (0.5 - 1.0 * 0.1 m/s, 3.0 * 0.1 rad/s).
+    chosen = planner.evade(command, planner.scene(obs), obs)
+    assert (chosen.v, abs(chosen.omega)) == pytest.approx((0.4, 0.3))
 
 
 def test_backs_off_from_an_obstacle_coming_head_on() -> None:
@@ -557,7 +573,8 @@ def test_a_robot_wedged_in_a_passage_still_turns_on_the_spot() -> None:
     planner = DynamicIapfPlanner(ApfParams(robot_radius=0.25))
     planner.compute(observe(0.0, 0.0, math.pi / 2, scan=scan, goal=(1.2, 0.0)))  # aligned: driving
     command = planner.compute(observe(0.0, 0.0, math.radians(153.5), scan=scan, goal=(1.2, 0.0)))
-    assert command.cmd_vel.omega != 0.0
+    # Clockwise, the short way round to the goal, as fast as one period from rest allows.
+    assert (command.cmd_vel.v, command.cmd_vel.omega) == pytest.approx((0.0, -0.3))
 
 
 def open_floor() -> Costmap:

@@ -152,7 +152,7 @@ def test_sim_json_reports_a_typed_outcome() -> None:
     }
     assert keys <= result.keys()
     assert result["outcome"] == "reached" and done.returncode == 0
-    assert result["collisions"] == 0 and result["min_clearance_m"] > 0.0
+    assert result["collisions"] == 0 and result["min_clearance_m"] >= 0.05  # the safety margin
     assert result["trajectory"][0][1:3] == [2.25, 0.35]
 
 

@@ -22,9 +22,12 @@ def dense_path(pose: tuple[float, float, float], command: Twist2D, duration: flo
 
 
 def test_is_a_local_planner() -> None:
+    # At rest facing a goal 5 m ahead: it sets off straight at the one period's acceleration
+    # (1.0 m/s^2 * 0.1 s).
     planner: LocalPlanner = DwaPlanner()
     planner.reset()
-    assert isinstance(planner.compute(observe(goal=(5.0, 0.0))).cmd_vel, Twist2D)
+    command = planner.compute(observe(goal=(5.0, 0.0)))
+    assert (command.cmd_vel, command.direction) == (Twist2D(0.1, 0.0), (1.0, 0.0))
 
 
 def test_unicycle_states_by_hand() -> None:
@@ -97,7 +100,8 @@ def test_open_space_drives_toward_the_goal() -> None:
     assert command.cmd_vel.omega == pytest.approx(0.0, abs=1e-9)
     assert command.direction == pytest.approx((1.0, 0.0))
     behind = planner.compute(observe(goal=(0.0, 3.0)))  # goal to the left, from rest
-    assert behind.cmd_vel.omega > 0.0
+    # Turning left as fast as one period from rest allows (3.0 rad/s^2 * 0.1 s), creeping on.
+    assert (behind.cmd_vel.v, behind.cmd_vel.omega) == pytest.approx((0.1, 0.3))
 
 
 def test_reaches_an_open_space_goal() -> None:
@@ -197,8 +201,9 @@ def test_commands_never_exceed_the_limits() -> None:
         command = planner.compute(obs).cmd_vel
         assert prm.min_speed <= command.v <= prm.max_speed
         assert abs(command.omega) <= prm.max_yaw_rate
-        if command == Twist2D(0.0, 0.0):
-            continue  # the goal was reached
+        if math.hypot(gx, gy) <= prm.goal_tolerance:  # only at the goal may it stop at once
+            assert command == Twist2D(0.0, 0.0)
+            continue
         v_lo, v_hi = velocity_window(twist.v, prm.min_speed, prm.max_speed, prm.max_accel, prm.dt)
         w_lo, w_hi = velocity_window(
             twist.omega, -prm.max_yaw_rate, prm.max_yaw_rate, prm.max_yaw_accel, prm.dt

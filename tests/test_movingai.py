@@ -12,7 +12,7 @@ import pytest
 from helpers.worlds import point_costmap
 
 from zenav.mapio.movingai import load_movingai_map, load_scenarios
-from zenav.planning.astar import Algorithm, plan_cells
+from zenav.planning.astar import Algorithm, PlanStatus, plan_cells
 from zenav.planning.movingai_bench import length_tolerance, run_movingai, sample
 
 # map name -> scenarios checked here (of 160, 320, 910, 1670 and 11960)
@@ -53,8 +53,9 @@ def test_scenario_xy_is_grid_row_y_col_x(shared_data: Path) -> None:
     assert plan.ok and abs(plan.cost - scenario.optimal_length) <= length_tolerance(
         scenario.optimal_length
     )
+    # Swapped, the goal (x 63, y 76) would be row 63, column 76: beyond the map's 65 columns.
     swapped = plan_cells(costmap, (sx, sy), (gx, gy))
-    assert not swapped.ok or abs(swapped.cost - scenario.optimal_length) > 1e-3
+    assert swapped.status is PlanStatus.GOAL_OUTSIDE_MAP
 
 
 def test_length_tolerance_follows_the_printed_precision() -> None:

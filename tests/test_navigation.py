@@ -543,7 +543,10 @@ def test_hybrid_reaches_the_goal_around_a_pillar() -> None:
     final = run.poses[-1]
     assert math.dist((final.x, final.y), (8.0, 5.0)) <= nav.params.goal_tolerance
     assert nav.plan is not None and len(nav.plan.key_nodes) >= 3
-    assert Event.SUBGOAL_REACHED in run.events() or Event.SUBGOAL_PASSED in run.events()
+    # Each key node between start and goal is reached or passed, once.
+    events = run.events()
+    visited = events.count(Event.SUBGOAL_REACHED) + events.count(Event.SUBGOAL_PASSED)
+    assert visited == len(nav.plan.key_nodes) - 2
     assert nav.escalations == nav.replans == nav.skips == nav.virtual_subgoals == 0
     # After the outcome the navigator only says stop.
     after = nav.step(999.0, final)
@@ -647,14 +650,14 @@ def test_u_trap_with_a_naive_planner_ends_stuck_never_reached() -> None:
     nav = Navigator(costmap_of(data), StraightPlanner(), params)
     goal = (8.5, 5.0)
     run = drive(nav, data > 0, (2.0, 5.0), goal, limit_s=300.0)
-    assert run.outcome in (Outcome.STUCK, Outcome.REACHED)
+    # Straight at the goal it runs into the U's bottom; the virtual sub-goal does not lead it
+    # out, so the ladder ends STUCK there, and never says REACHED on the way.
+    assert run.outcome is Outcome.STUCK
+    ladder = [e for e in run.events() if e.startswith("escalate_")]
+    assert ladder == [Event.ESCALATE_VIRTUAL, Event.ESCALATE_STUCK]
+    assert Outcome.REACHED not in [s.outcome for s in run.steps]
     last = run.poses[-1]
-    if run.outcome is Outcome.REACHED:
-        assert math.dist((last.x, last.y), goal) <= params.goal_tolerance
-    else:
-        assert math.dist((last.x, last.y), goal) > params.goal_tolerance
-        assert last.x < 5.5  # still inside the U
-    assert run.outcome is Outcome.STUCK  # what this planner actually does here
+    assert 3.0 < last.x < 5.5 and 3.5 < last.y < 6.5  # still inside the U
 
 
 def test_hybrid_avoids_the_u_trap() -> None:

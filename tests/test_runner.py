@@ -27,6 +27,8 @@ RES = 0.05
 
 
 FIXTURES = Path(__file__).parent / "fixtures"
+SAFETY_MARGIN = 0.05
+"""What the hybrid keeps between its disc and walls or people (m): its field's safety margin."""
 
 
 def box(data: npt.NDArray[np.int8], x0: float, y0: float, x1: float, y1: float) -> None:
@@ -103,7 +105,7 @@ def test_same_scenario_and_seed_give_the_same_run(crossing: Path) -> None:
 def test_hybrid_crosses_a_room_through_a_door(office_room: Path) -> None:
     result = simulate(office_room)
     assert result.outcome is Outcome.REACHED
-    assert result.collisions == 0 and result.min_clearance_m > 0.0
+    assert result.collisions == 0 and result.min_clearance_m >= SAFETY_MARGIN
     assert final_distance(result, (5.2, 3.0)) <= 0.25
     # Through the door (x = 3, y in [1.5, 2.5]), within 20 % of the straight line (4.65 m).
     x, y = result.trajectory[:, 1], result.trajectory[:, 2]
@@ -181,7 +183,7 @@ def test_hybrid_drives_round_a_box_left_in_its_corridor(tmp_path: Path, appear: 
     )  # fmt: skip
     result = simulate(path)
     assert result.outcome is Outcome.REACHED and result.collisions == 0
-    assert result.replans >= 1
+    assert result.replans == 1  # once round the box, never back through it
     # The global path is the route planned at the start, through the box it had not seen yet.
     assert tuple(result.global_path[0]) == pytest.approx((1.0, 1.5))
     assert np.abs(result.global_path[:, 1] - 1.5).max() < 0.01
@@ -228,16 +230,18 @@ def test_a_box_hidden_behind_another_stays_in_the_route_checks() -> None:
 def test_hybrid_gets_past_a_person_crossing_its_corridor(crossing: Path) -> None:
     result = simulate(crossing)
     assert result.outcome is Outcome.REACHED
-    assert result.collisions == 0 and result.min_clearance_m > 0.0
+    assert result.collisions == 0 and result.min_clearance_m >= SAFETY_MARGIN
     # The tracker followed the person: its velocity error stays well below its 0.4 m/s speed.
     assert result.velocity_error_median is not None
     assert result.velocity_error_median < 0.1
 
 
-def test_a_u_trap_ends_reached_by_an_escape_or_stuck_never_falsely_reached(
+def test_a_u_trap_holds_the_standalone_fields_and_they_end_stuck_never_falsely_reached(
     tmp_path: Path,
 ) -> None:
-    # A U open toward the start with the goal behind its bottom: the field's local minimum.
+    # A U open toward the start with the goal behind its bottom: the field's local minimum. The
+    # ladder's virtual sub-goal does not lead either field out, so each run ends STUCK short of
+    # the U's bottom (x 4.5), untouched and well before the timeout.
     data = walled(8.0, 6.0)
     box(data, 4.5, 1.5, 4.7, 4.5)  # the bottom of the U
     box(data, 3.0, 1.5, 4.7, 1.7)  # its arms, toward the start
@@ -248,13 +252,10 @@ def test_a_u_trap_ends_reached_by_an_escape_or_stuck_never_falsely_reached(
     )
     for planner in ("apf", "iapf"):
         result = simulate(path, planner)
-        assert result.outcome in (Outcome.REACHED, Outcome.STUCK), planner
-        assert result.collisions == 0, planner
-        if result.outcome is Outcome.REACHED:
-            assert final_distance(result, goal) <= 0.25, planner
-            assert result.escalations >= 1, planner  # only an escape leaves the minimum
-        else:
-            assert final_distance(result, goal) > 0.25, planner
+        assert result.outcome is Outcome.STUCK, planner
+        assert result.escalations == 2, planner  # the virtual sub-goal, then giving up
+        assert result.collisions == 0 and result.time_s < 60.0, planner
+        assert result.trajectory[-1, 1] < 4.5 and final_distance(result, goal) > 0.25, planner
 
 
 # The north-east corner of zenav's 30 x 30 m grid of 1 m cells (maps/grid30), x 15..30, y 14..30,
@@ -292,7 +293,12 @@ def test_planner_keys_of_another_planner_are_ignored_unknown_ones_rejected(
     shared = tmp_path / "shared.yaml"
     shared.write_text(yaml.safe_dump(doc), encoding="utf-8")
     assert simulate(shared, "hybrid").outcome is Outcome.REACHED
-    assert simulate(shared, "astar-dwa").cycles > 0  # the APF keys do not bother DWA
+    # DWA ignores the APF keys (r, k_att): its run is the one without them, bit for bit.
+    dwa = simulate(shared, "astar-dwa")
+    doc["planner"] = {"beta": 0.2, "footprint_padding": 0.1}
+    shared.write_text(yaml.safe_dump(doc), encoding="utf-8")
+    assert dwa.outcome is Outcome.REACHED
+    np.testing.assert_array_equal(dwa.trajectory, simulate(shared, "astar-dwa").trajectory)
     doc["planner"] = {"no_such_gain": 1.0}
     shared.write_text(yaml.safe_dump(doc), encoding="utf-8")
     with pytest.raises(ScenarioError, match=r"planner\.no_such_gain"):

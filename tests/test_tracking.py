@@ -298,7 +298,12 @@ def test_reset_restarts_ids() -> None:
 def test_update_returns_tracked_obstacles() -> None:
     result = run(PAPER_MOVERS[:1], fixed_pose, duration=1.0)
     obstacles = result.tracker.update(1.0, np.zeros((0, 2)), fixed_pose(1.0))
-    assert len(obstacles) == 1 and isinstance(obstacles[0], TrackedObstacle)
+    # The one mover, 1 s along (12, 17) -> (16, 17) at 0.5 m/s, radius 0.3: where it is.
+    (obstacle,) = obstacles
+    assert isinstance(obstacle, TrackedObstacle)
+    assert obstacle.position == pytest.approx((12.5, 17.0), abs=0.02)
+    assert obstacle.velocity == pytest.approx((0.5, 0.0), abs=0.02)
+    assert obstacle.radius == pytest.approx(0.3, abs=0.01)
 
 
 def test_circle_fit_removes_centroid_bias() -> None:
