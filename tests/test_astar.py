@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass
 
 import numpy as np
@@ -368,19 +369,19 @@ def test_adjusted_goal_that_is_unreachable_keeps_the_adjustment() -> None:
 
 
 @pytest.mark.parametrize(
-    "kwargs",
+    ("kwargs", "words"),
     [
-        {"cost_weight": -1.0},
-        {"cost_weight": math.nan},
-        {"goal_tolerance": -0.1},
-        {"heuristic": "chebyshev"},
-        {"algorithm": "dijkstra"},
-        {"algorithm": "jps", "cost_weight": 1.0},
+        ({"cost_weight": -1.0}, "cost_weight must be finite and >= 0"),
+        ({"cost_weight": math.nan}, "cost_weight must be finite and >= 0"),
+        ({"goal_tolerance": -0.1}, "goal_tolerance must be >= 0"),
+        ({"heuristic": "chebyshev"}, "'chebyshev' is not a valid Heuristic"),
+        ({"algorithm": "dijkstra"}, "algorithm must be 'astar' or 'jps'"),
+        ({"algorithm": "jps", "cost_weight": 1.0}, "jump-point search needs a binary grid"),
     ],
 )
-def test_invalid_arguments_raise(kwargs: dict[str, object]) -> None:
+def test_invalid_arguments_raise(kwargs: dict[str, object], words: str) -> None:
     costmap = inflate(OccupancyGrid(np.zeros((3, 3), dtype=np.int8), 1.0), BINARY)
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match=re.escape(words)):
         plan_cells(costmap, (0, 0), (2, 2), **kwargs)  # type: ignore[arg-type]
 
 

@@ -89,7 +89,11 @@ def test_plan_no_path_exits_3(tmp_path: Path) -> None:
     walled = tmp_path / "walled.map"
     walled.write_text("type octile\nheight 3\nwidth 5\nmap\n..@..\n..@..\n..@..\n")
     done = zenav("plan", str(walled), "--start", "0", "1", "--goal", "4", "1")
-    assert done.returncode == 3 and "no" in done.stderr.lower()
+    # Cells are (row, col) = (y, x): the wall column 2 separates x 0 from x 4.
+    assert (done.returncode, done.stderr) == (
+        3,
+        f"zenav: {walled}: no path from (1, 0) to (1, 4)\n",
+    )
 
 
 @pytest.mark.parametrize(

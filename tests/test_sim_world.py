@@ -179,7 +179,7 @@ def test_one_snapshot_per_instant_shared_read_only() -> None:
     world = make_world((ob,))
     first = world.obstacle_snapshot()
     assert world.obstacle_snapshot() is first
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match="read-only"):
         first.centres[0, 0] = 0.0
     world.step(Twist2D(), 0.05)
     moved = world.obstacle_snapshot()

@@ -272,7 +272,7 @@ def test_stamps_must_increase() -> None:
     "bad", [{"gate_distance": 0.0}, {"confirm_hits": 0}, {"radius_smoothing": 1.5}]
 )
 def test_bad_params_are_rejected(bad: dict[str, float]) -> None:
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match=next(iter(bad))):
         TrackerParams(**bad)  # type: ignore[arg-type]
 
 
@@ -281,7 +281,7 @@ def test_bad_params_are_rejected(bad: dict[str, float]) -> None:
     [{"link_distance": 0.0}, {"min_points": 0}, {"group_extent": -1.0}, {"piece_length": 0.0}],
 )
 def test_bad_cluster_params_are_rejected(bad: dict[str, float]) -> None:
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match=rf"ClusterParams\.{next(iter(bad))} must be"):
         ClusterParams(**bad)  # type: ignore[arg-type]
 
 
