@@ -18,6 +18,8 @@ from pathlib import Path
 import pytest
 import yaml
 from helpers.mutations import dump, mutate_bytes, mutate_document
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from zenav.mapio import MapError, load_map, load_movingai_map, load_scenarios
 from zenav.sim.scenario import ScenarioError, load_scenario
@@ -68,16 +70,16 @@ def write_all(folder: Path, name: str, mutants: Iterator[bytes]) -> list[Path]:
 
 
 def rejections(
-    load: Callable[[Path], object], error: type[ValueError], paths: list[Path], prefix: str = ""
+    load: Callable[[Path], object], error: type[ValueError], paths: list[Path]
 ) -> Iterator[tuple[Path, str]]:
     """Each file ``load`` rejects, with the message. It may raise nothing but ``error``, whose
-    message is one line ``<file>: <field>: <problem>; <fix>`` (``prefix`` + the file name)."""
+    message is one line ``<file>: <field>: <problem>; <fix>`` (the file by path or name)."""
     for path in paths:
         try:
             load(path)
         except error as exc:
             message = str(exc)
-            assert message.startswith(f"{prefix}{path.name}: "), message
+            assert message.startswith((f"{path}: ", f"{path.name}: ")), message
             assert "\n" not in message and "; " in message, message
             yield path, message
 
@@ -188,8 +190,7 @@ def movingai_scen_mutants(
 
 
 def test_scenario_reader_raises_only_scenario_errors(scenario_mutants: list[Path]) -> None:
-    folder = f"{scenario_mutants[0].parent}/"
-    bad = [p for p, _ in rejections(load_scenario, ScenarioError, scenario_mutants, folder)]
+    bad = [p for p, _ in rejections(load_scenario, ScenarioError, scenario_mutants)]
     assert_fuzzed(scenario_mutants, bad, "utf-8")
 
 
@@ -213,15 +214,61 @@ def test_movingai_scen_reader_raises_only_map_errors(movingai_scen_mutants: list
     assert_fuzzed(movingai_scen_mutants, bad, "ascii")
 
 
+YAML_VALUES = st.recursive(
+    st.none() | st.booleans() | st.integers() | st.floats() | st.text(max_size=20),
+    lambda inner: (
+        st.lists(inner, max_size=4) | st.dictionaries(st.text(max_size=8), inner, max_size=4)
+    ),
+    max_leaves=8,
+)
+"""Any value a YAML document can hold (integers unbounded, floats non-finite too)."""
+
+
+@pytest.mark.parametrize(
+    ("seed", "key", "load", "error"),
+    [
+        (REPO / "scenarios/paper/fig10a_dynamic.yaml", "map", load_scenario, ScenarioError),
+        (REPO / "maps/room.yaml", "image", load_map, MapError),
+    ],
+    ids=["scenario", "map"],
+)
+def test_any_value_in_any_field_is_read_or_rejected_cleanly(
+    tmp_path_factory: pytest.TempPathFactory,
+    seed: Path,
+    key: str,
+    load: Callable[[Path], object],
+    error: type[ValueError],
+) -> None:
+    doc = yaml.safe_load(with_absolute(seed.read_text(), key, seed.parent))
+    slots = [(field, None) for field in doc] + [
+        (field, inner) for field, value in doc.items() if isinstance(value, dict) for inner in value
+    ]
+    path = tmp_path_factory.mktemp("any_value") / seed.name
+
+    @settings(max_examples=60, derandomize=True, deadline=None, database=None)
+    @given(slot=st.sampled_from(slots), value=YAML_VALUES)
+    def read(slot: tuple[str, str | None], value: object) -> None:
+        mutant = yaml.safe_load(yaml.safe_dump(doc))
+        field, inner = slot
+        if inner is None:
+            mutant[field] = value
+        else:
+            mutant[field][inner] = value
+        path.write_bytes(dump(mutant))
+        list(rejections(load, error, [path]))
+
+    read()
+
+
 # --- the command line ----------------------------------------------------------------------------
 
 
 def first_rejections(
-    load: Callable[[Path], object], error: type[ValueError], paths: list[Path], prefix: str = ""
+    load: Callable[[Path], object], error: type[ValueError], paths: list[Path]
 ) -> list[tuple[Path, str]]:
     """The first rejected mutant that is not text and the first that is (each with its message)."""
     picked: dict[bool, tuple[Path, str]] = {}
-    for path, message in rejections(load, error, paths, prefix):
+    for path, message in rejections(load, error, paths):
         picked.setdefault(undecodable(path, "utf-8"), (path, message))
         if len(picked) == 2:
             break
@@ -237,8 +284,7 @@ def test_the_cli_prints_the_readers_line_alone_and_exits_2(
     shared_data: Path,
     tmp_path: Path,
 ) -> None:
-    folder = f"{scenario_mutants[0].parent}/"
-    scenarios = first_rejections(load_scenario, ScenarioError, scenario_mutants, folder)
+    scenarios = first_rejections(load_scenario, ScenarioError, scenario_mutants)
     (map_yaml, map_message), *_ = first_rejections(load_map, MapError, map_yaml_mutants)
     (image, image_message), *_ = first_rejections(load_map, MapError, image_mutants)
     (grid, grid_message), *_ = first_rejections(load_movingai_map, MapError, movingai_map_mutants)
