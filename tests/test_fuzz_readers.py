@@ -92,11 +92,14 @@ def undecodable(path: Path, encoding: str) -> bool:
     return False
 
 
-def assert_fuzzed(paths: list[Path], bad: list[Path], encoding: str) -> None:
-    """Every mutant that is not text is rejected, and the mutants are bad often enough to test."""
-    not_text = [p for p in paths if undecodable(p, encoding)]
-    assert not_text and set(not_text) <= set(bad)
-    assert len(bad) >= len(paths) // 3, f"only {len(bad)} of {len(paths)} mutants were rejected"
+def assert_fuzzed(paths: list[Path], bad: list[Path], encoding: str | None) -> None:
+    """Every mutant that is not text is rejected, and the mutants are bad often enough to test
+    (a flip in an image's pixels is a good image: a quarter of those suffices)."""
+    if encoding is not None:
+        not_text = [p for p in paths if undecodable(p, encoding)]
+        assert not_text and set(not_text) <= set(bad)
+    share = 3 if encoding is not None else 4
+    assert len(bad) >= len(paths) // share, f"only {len(bad)} of {len(paths)} mutants rejected"
 
 
 # --- the mutants ---------------------------------------------------------------------------------
@@ -189,29 +192,25 @@ def movingai_scen_mutants(
 # --- the library ---------------------------------------------------------------------------------
 
 
-def test_scenario_reader_raises_only_scenario_errors(scenario_mutants: list[Path]) -> None:
-    bad = [p for p, _ in rejections(load_scenario, ScenarioError, scenario_mutants)]
-    assert_fuzzed(scenario_mutants, bad, "utf-8")
+READERS: dict[str, tuple[str, Callable[[Path], object], type[ValueError], str | None]] = {
+    "scenario": ("scenario_mutants", load_scenario, ScenarioError, "utf-8"),
+    "map_yaml": ("map_yaml_mutants", load_map, MapError, "utf-8"),
+    "map_image": ("image_mutants", load_map, MapError, None),
+    "movingai_map": ("movingai_map_mutants", load_movingai_map, MapError, "ascii"),
+    "movingai_scen": ("movingai_scen_mutants", load_scenarios, MapError, "ascii"),
+}
+"""Each reader: its mutants (a fixture), the reader, its one error type and its text encoding
+(None: a binary image)."""
 
 
-def test_map_yaml_reader_raises_only_map_errors(map_yaml_mutants: list[Path]) -> None:
-    bad = [p for p, _ in rejections(load_map, MapError, map_yaml_mutants)]
-    assert_fuzzed(map_yaml_mutants, bad, "utf-8")
-
-
-def test_map_image_reader_raises_only_map_errors(image_mutants: list[Path]) -> None:
-    bad = [p for p, _ in rejections(load_map, MapError, image_mutants)]
-    assert len(bad) >= len(image_mutants) // 4, f"only {len(bad)} of {len(image_mutants)} rejected"
-
-
-def test_movingai_map_reader_raises_only_map_errors(movingai_map_mutants: list[Path]) -> None:
-    bad = [p for p, _ in rejections(load_movingai_map, MapError, movingai_map_mutants)]
-    assert_fuzzed(movingai_map_mutants, bad, "ascii")
-
-
-def test_movingai_scen_reader_raises_only_map_errors(movingai_scen_mutants: list[Path]) -> None:
-    bad = [p for p, _ in rejections(load_scenarios, MapError, movingai_scen_mutants)]
-    assert_fuzzed(movingai_scen_mutants, bad, "ascii")
+@pytest.mark.parametrize("reader", READERS)
+def test_a_reader_raises_only_its_documented_error(
+    reader: str, request: pytest.FixtureRequest
+) -> None:
+    fixture, load, error, encoding = READERS[reader]
+    mutants: list[Path] = request.getfixturevalue(fixture)
+    bad = [path for path, _ in rejections(load, error, mutants)]
+    assert_fuzzed(mutants, bad, encoding)
 
 
 YAML_VALUES = st.recursive(
