@@ -7,9 +7,11 @@ import math
 
 import numpy as np
 import pytest
-from observations import observe
+from helpers.observations import observe
+from helpers.worlds import point_costmap, wall
+from scipy.optimize import brentq
 
-from zenav.costmap import Costmap, InflationParams, inflate
+from zenav.costmap import Costmap
 from zenav.grid import OCCUPIED, OccupancyGrid
 from zenav.local import fields
 from zenav.local.apf import (
@@ -25,15 +27,11 @@ from zenav.local.apf import (
     untracked_points,
     velocity_window,
 )
-from zenav.local.types import LocalPlanner, Observation, TrackedObstacle, Twist2D
+from zenav.local.types import LocalPlanner, Observation, Pose2D, TrackedObstacle, Twist2D
+from zenav.sim.robot import integrate_unicycle
 
 POINT_ROBOT = ApfParams(robot_radius=0.0, safety_margin=0.0, d_star=math.inf)  # the paper's field
 BIN = math.radians(1.0)
-
-
-def wall(x: float, y0: float, y1: float, n: int = 41) -> np.ndarray:
-    ys = np.linspace(y0, y1, n)
-    return np.column_stack((np.full(n, x), ys))
 
 
 def test_params_carry_the_paper_defaults() -> None:
@@ -48,11 +46,14 @@ def test_params_carry_the_paper_defaults() -> None:
 
 
 def test_planners_are_local_planners() -> None:
+    # At rest facing a goal 10 m straight ahead with nothing in the way, each sets off toward
+    # it at the speed one control period of acceleration reaches (1.0 m/s^2 * 0.1 s).
     planners: list[LocalPlanner] = [ApfPlanner(), IapfPlanner(), DynamicIapfPlanner()]
     for planner in planners:
         planner.reset()
         assert isinstance(planner, PotentialFieldPlanner)
-        assert isinstance(planner.compute(observe()), object)
+        command = planner.compute(observe())
+        assert (command.cmd_vel, command.direction) == (Twist2D(v=0.1, omega=0.0), (1.0, 0.0))
 
 
 # --- obstacle model ----------------------------------------------------------------------------
@@ -123,7 +124,7 @@ def wall_map() -> tuple[OccupancyGrid, Costmap]:
     data = np.zeros((40, 40), dtype=np.int8)
     data[10:30, 25] = OCCUPIED  # a wall at x = 2.5 .. 2.6 (0.1 m cells), y = 1 .. 3
     grid = OccupancyGrid(data=data, resolution=0.1, origin=(0.0, 0.0, 0.0))
-    return grid, inflate(grid, InflationParams(robot_radius=0.0, inflation_radius=0.0))
+    return grid, point_costmap(grid)
 
 
 def test_costmap_obstacles_repel_and_merge_with_the_scan() -> None:
@@ -188,22 +189,27 @@ def run_point_robot(
 def test_goal_beside_an_obstacle_is_unreachable_for_apf_but_not_for_iapf() -> None:
     # Goal (5, 0.3) is 0.5 m in front of a 1 m wall at x = 5.5. At the goal Khatib's repulsion is
     # 5 * (1/0.5 - 1/3) / 0.5^2 = 33.3 against zero attraction, so traditional APF stalls where
-    # 3 d = 5 (1/(0.5 + d) - 1/3) / (0.5 + d)^2, i.e. d ~ 0.6 m short, and dithers there.
+    # 3 d = 5 (1/(0.5 + d) - 1/3) / (0.5 + d)^2, i.e. d = 0.658 m short, and dithers there.
     goal = (5.0, 0.3)
-    obstacle = wall(5.5, -0.5, 0.5, n=11)
+    obstacle = wall(5.5, -0.5, 0.5, spacing=0.1)
 
     reached, cycles, trail = run_point_robot(ApfPlanner(POINT_ROBOT), goal, obstacle)
     assert not reached
     last = trail[-50:]
     distance = np.linalg.norm(last - np.asarray(goal), axis=1)
-    assert distance.min() > 0.5  # stops short...
+    stall = brentq(lambda d: 3 * d - 5 * (1 / (0.5 + d) - 1 / 3) / (0.5 + d) ** 2, 0.1, 2.0)
+    assert distance.min() == pytest.approx(stall, abs=POINT_ROBOT.step)  # stops short...
     assert np.ptp(last[:, 0]) <= 0.11  # ...oscillating within one step
 
     # With rho_g^p in the repulsion both F_rep1 and F_rep2 vanish at the goal: IAPF arrives.
     reached, cycles, trail = run_point_robot(IapfPlanner(POINT_ROBOT), goal, obstacle)
     assert reached
     assert np.linalg.norm(trail[-1] - np.asarray(goal)) <= POINT_ROBOT.goal_tolerance
-    assert cycles < 60  # a 5 m straight approach at 0.1 m per cycle
+    # Straight there at 0.1 m per cycle: within 2 cm of the line, in the fewest cycles.
+    along = math.hypot(*goal)
+    off_line = np.abs(trail[:, 0] * goal[1] - trail[:, 1] * goal[0]) / along
+    assert off_line.max() < 0.02
+    assert cycles == math.ceil((along - POINT_ROBOT.goal_tolerance) / POINT_ROBOT.step)
 
 
 # --- the dynamic field (Eq. 17-25) ---------------------------------------------------------------
@@ -274,7 +280,8 @@ def test_dynamic_planner_reports_the_field_and_steers_on_the_bisector() -> None:
     obs = observe(goal=(4.0, 0.0), scan=wall(2.0, 0.3, 1.0), twist=Twist2D(v=0.4))
     planner = DynamicIapfPlanner(POINT_ROBOT)
     forces = planner.forces(obs)
-    assert forces.velocity[0] > 0.0 and forces.velocity[1] == 0.0
+    # 4 m from the goal v_goal is max_speed along x: k_v (0.5 - 0.4) = 0.3 (Eq. 18).
+    np.testing.assert_allclose(forces.velocity, [0.3, 0.0])
     hx, hy = steering_direction((forces.total[0], forces.total[1]), (forces.velocity[0], 0.0))
     heading, field = math.atan2(hy, hx), math.atan2(forces.total[1], forces.total[0])
     assert field < heading < 0.0
@@ -321,7 +328,7 @@ def test_at_the_start_it_turns_on_the_spot_until_aligned() -> None:
     first = planner.compute(aside).cmd_vel
     assert first.v == 0.0 and first.omega == pytest.approx(1.5 * math.pi / 4)
     # Within 0.3 rad (0.2 here) it drives, and from then on it turns while driving.
-    assert planner.compute(observe(goal=(5.0, 1.0), twist=turning)).cmd_vel.v > 0.0
+    assert planner.compute(observe(goal=(5.0, 1.0), twist=turning)).cmd_vel.v == pytest.approx(0.1)
     assert planner.compute(aside).cmd_vel.v == pytest.approx(0.1)  # window from rest: 1 * 0.1
     planner.reset()  # a new run aligns again
     assert planner.compute(aside).cmd_vel.v == 0.0
@@ -362,14 +369,17 @@ def test_commands_never_exceed_the_limits() -> None:
         )
         v_lo, v_hi = velocity_window(twist.v, -prm.reverse_speed, prm.max_speed, prm.max_accel, 0.1)
         w_lo, w_hi = velocity_window(twist.omega, -1.5, 1.5, prm.max_yaw_accel, 0.1)
+        # Only at the goal may a command stop at once, outside the window, with no direction.
+        at_goal = math.hypot(gx - x, gy - y) <= prm.goal_tolerance
         for planner in planners:
             command = planner.compute(obs)
             assert -prm.reverse_speed <= command.cmd_vel.v <= prm.max_speed
             assert abs(command.cmd_vel.omega) <= prm.max_yaw_rate
-            assert v_lo <= command.cmd_vel.v <= v_hi or command.cmd_vel == Twist2D(0.0, 0.0)
-            assert w_lo <= command.cmd_vel.omega <= w_hi or command.cmd_vel == Twist2D(0.0, 0.0)
-            norm = math.hypot(*command.direction)
-            assert norm == pytest.approx(1.0) or norm == 0.0
+            if at_goal:
+                assert (command.cmd_vel, command.direction) == (Twist2D(0.0, 0.0), (0.0, 0.0))
+            else:
+                assert v_lo <= command.cmd_vel.v <= v_hi and w_lo <= command.cmd_vel.omega <= w_hi
+                assert math.hypot(*command.direction) == pytest.approx(1.0)
 
 
 def test_velocity_window() -> None:
@@ -385,17 +395,15 @@ def test_control_mode_reaches_a_goal_beside_an_obstacle() -> None:
     prm = ApfParams()
     planner = IapfPlanner(prm)
     goal, obstacle = (4.0, 1.0), wall(4.6, 0.0, 2.0)
-    x, y, yaw, twist = 0.0, 0.0, 0.0, Twist2D()
+    pose, twist = Pose2D(0.0, 0.0, 0.0), Twist2D()
     for _ in range(400):
-        command = planner.compute(observe(x, y, yaw, goal=goal, scan=obstacle, twist=twist))
-        twist = command.cmd_vel
+        obs = observe(pose.x, pose.y, pose.yaw, goal=goal, scan=obstacle, twist=twist)
+        twist = planner.compute(obs).cmd_vel
         if twist == Twist2D(0.0, 0.0):
             break
-        yaw += twist.omega * prm.control_period
-        x += twist.v * math.cos(yaw) * prm.control_period
-        y += twist.v * math.sin(yaw) * prm.control_period
-        assert np.min(np.hypot(obstacle[:, 0] - x, obstacle[:, 1] - y)) > prm.robot_radius
-    assert math.hypot(goal[0] - x, goal[1] - y) <= prm.goal_tolerance
+        pose = integrate_unicycle(pose, twist, prm.control_period)
+        assert np.min(np.hypot(obstacle[:, 0] - pose.x, obstacle[:, 1] - pose.y)) > prm.robot_radius
+    assert math.hypot(goal[0] - pose.x, goal[1] - pose.y) <= prm.goal_tolerance
 
 
 # --- production behaviour: saturation, braking, lanes, evasion ---------------------------------
@@ -468,7 +476,10 @@ def test_a_command_into_a_wall_is_no_reason_to_skip_the_evasion_check() -> None:
     person = TrackedObstacle(position=(2.0, 3.0), velocity=(0.0, -0.6), radius=0.25)
     obs = observe(2.0, 2.05, twist=Twist2D(v=0.5), goal=(3.0, 2.05), obstacles=(person,))
     command = Twist2D(0.5, 0.0)
-    assert planner.evade(command, planner.scene(obs), obs) != command
+    # The first step of a primitive that turns away, from 0.5 m/s straight on: braking and
+    # turning as hard as the limits allow (0.5 - 1.0 * 0.1 m/s, 3.0 * 0.1 rad/s).
+    chosen = planner.evade(command, planner.scene(obs), obs)
+    assert (chosen.v, abs(chosen.omega)) == pytest.approx((0.4, 0.3))
 
 
 def test_backs_off_from_an_obstacle_coming_head_on() -> None:
@@ -535,12 +546,12 @@ def test_facing_a_wall_with_an_obstacle_behind_the_robot_turns_on_the_spot_first
     and staying is run into. Every primitive loses the gap, so two-step ones are predicted: the
     way that keeps it longest turns on the spot first and then drives off turning. With a pivot
     row or without one (the two steps then compose it), the robot turns on the spot."""
-    wall = np.column_stack((np.full(401, 0.35), np.linspace(-2.0, 2.0, 401)))
+    ahead = wall(0.35, -2.0, 2.0, spacing=0.01)
     stay, pivot = [0.0, 1.5, 0.0], [0.0, 1.5, 0.8]
     others = [[-0.5, 0.0, -0.5], [0.4, 1.5, 0.4]]
     limits = np.array([1.0, 3.0, 3.0, 0.1, 0.22, 1.0, 1.5, 0.25, 0.5])
     chaser = (np.array([[-1.5, 0.0]]), np.array([[0.5, 0.0]]), np.array([0.3]))
-    statics = (wall, np.full((1, 1), np.inf), (0.0, 0.0, 1.0))
+    statics = (ahead, np.full((1, 1), np.inf), (0.0, 0.0, 1.0))
     scales = (3.0, 0.25, 0.05, 0.8, 1.5, 0.02)
     still = (0.0, 0.0, 0.0, 0.0, 0.0)
     for fan in (
@@ -562,13 +573,13 @@ def test_a_robot_wedged_in_a_passage_still_turns_on_the_spot() -> None:
     planner = DynamicIapfPlanner(ApfParams(robot_radius=0.25))
     planner.compute(observe(0.0, 0.0, math.pi / 2, scan=scan, goal=(1.2, 0.0)))  # aligned: driving
     command = planner.compute(observe(0.0, 0.0, math.radians(153.5), scan=scan, goal=(1.2, 0.0)))
-    assert command.cmd_vel.omega != 0.0
+    # Clockwise, the short way round to the goal, as fast as one period from rest allows.
+    assert (command.cmd_vel.v, command.cmd_vel.omega) == pytest.approx((0.0, -0.3))
 
 
 def open_floor() -> Costmap:
     """A 10 m x 6 m floor without obstacles: the hybrid's costmap, nothing to steer round."""
-    grid = OccupancyGrid(data=np.zeros((60, 100), dtype=np.int8), resolution=0.1, origin=(0, 0, 0))
-    return inflate(grid, InflationParams(robot_radius=0.0, inflation_radius=0.0))
+    return point_costmap(OccupancyGrid(np.zeros((60, 100), dtype=np.int8), 0.1))
 
 
 def on_course(obstacle: TrackedObstacle, stamp: float = 0.0) -> Observation:

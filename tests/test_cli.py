@@ -89,7 +89,11 @@ def test_plan_no_path_exits_3(tmp_path: Path) -> None:
     walled = tmp_path / "walled.map"
     walled.write_text("type octile\nheight 3\nwidth 5\nmap\n..@..\n..@..\n..@..\n")
     done = zenav("plan", str(walled), "--start", "0", "1", "--goal", "4", "1")
-    assert done.returncode == 3 and "no" in done.stderr.lower()
+    # Cells are (row, col) = (y, x): the wall column 2 separates x 0 from x 4.
+    assert (done.returncode, done.stderr) == (
+        3,
+        f"zenav: {walled}: no path from (1, 0) to (1, 4)\n",
+    )
 
 
 @pytest.mark.parametrize(
@@ -152,7 +156,7 @@ def test_sim_json_reports_a_typed_outcome() -> None:
     }
     assert keys <= result.keys()
     assert result["outcome"] == "reached" and done.returncode == 0
-    assert result["collisions"] == 0 and result["min_clearance_m"] > 0.0
+    assert result["collisions"] == 0 and result["min_clearance_m"] >= 0.05  # the safety margin
     assert result["trajectory"][0][1:3] == [2.25, 0.35]
 
 
@@ -165,6 +169,25 @@ def test_sim_bad_scenario_names_file_and_field(tmp_path: Path) -> None:
     assert done.returncode == 2
     assert "bad.yaml" in done.stderr and "robot.max_speed" in done.stderr
     assert "Traceback" not in done.stderr
+
+
+def test_bench_nav_reports_a_bad_map_from_its_worker_processes(tmp_path: Path) -> None:
+    # The map's error is raised in a worker process and must reach the command whole.
+    (tmp_path / "broken.pgm").write_bytes(b"P5\n")
+    (tmp_path / "broken.yaml").write_text(
+        "image: broken.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\n"
+        "occupied_thresh: 0.65\nfree_thresh: 0.196\n"
+    )
+    runs = []
+    for name in ("a.yaml", "b.yaml"):
+        runs.append(tmp_path / name)
+        runs[-1].write_text("map: broken.yaml\nstart: [1.0, 1.0]\ngoal: [2.0, 2.0]\n")
+    done = zenav("bench", "nav", *map(str, runs), "--jobs", "2")
+    assert done.returncode == 2
+    assert done.stderr == (
+        "zenav: broken.yaml: image: file 'broken.pgm' is not a readable image (Reached EOF while "
+        "reading header); point it at a PGM, PNG or BMP map image\n"
+    )
 
 
 @pytest.mark.parametrize("args", [["--help"], ["plan", "--help"], ["sim", "--help"]])

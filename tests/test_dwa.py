@@ -6,16 +6,13 @@ import math
 
 import numpy as np
 import pytest
-from observations import observe
+from helpers.observations import observe
+from helpers.worlds import wall
 
 from zenav.local.apf import velocity_window
 from zenav.local.dwa import DwaParams, DwaPlanner, contact_distance, thin_points, unicycle_states
-from zenav.local.types import LocalPlanner, TrackedObstacle, Twist2D
-
-
-def wall(x: float, y0: float, y1: float, spacing: float = 0.02) -> np.ndarray:
-    ys = np.arange(y0, y1 + 1e-9, spacing)
-    return np.column_stack((np.full(ys.size, x), ys))
+from zenav.local.types import LocalPlanner, Pose2D, TrackedObstacle, Twist2D
+from zenav.sim.robot import integrate_unicycle
 
 
 def dense_path(pose: tuple[float, float, float], command: Twist2D, duration: float) -> np.ndarray:
@@ -24,19 +21,13 @@ def dense_path(pose: tuple[float, float, float], command: Twist2D, duration: flo
     return np.column_stack((x[0], y[0]))
 
 
-def step(
-    pose: tuple[float, float, float], command: Twist2D, dt: float
-) -> tuple[float, float, float]:
-    x, y, yaw = unicycle_states(
-        pose, np.array([command.v]), np.array([command.omega]), np.array([dt])
-    )
-    return float(x[0, 0]), float(y[0, 0]), float(yaw[0, 0])
-
-
 def test_is_a_local_planner() -> None:
+    # At rest facing a goal 5 m ahead: it sets off straight at the one period's acceleration
+    # (1.0 m/s^2 * 0.1 s).
     planner: LocalPlanner = DwaPlanner()
     planner.reset()
-    assert isinstance(planner.compute(observe(goal=(5.0, 0.0))).cmd_vel, Twist2D)
+    command = planner.compute(observe(goal=(5.0, 0.0)))
+    assert (command.cmd_vel, command.direction) == (Twist2D(0.1, 0.0), (1.0, 0.0))
 
 
 def test_unicycle_states_by_hand() -> None:
@@ -109,19 +100,20 @@ def test_open_space_drives_toward_the_goal() -> None:
     assert command.cmd_vel.omega == pytest.approx(0.0, abs=1e-9)
     assert command.direction == pytest.approx((1.0, 0.0))
     behind = planner.compute(observe(goal=(0.0, 3.0)))  # goal to the left, from rest
-    assert behind.cmd_vel.omega > 0.0
+    # Turning left as fast as one period from rest allows (3.0 rad/s^2 * 0.1 s), creeping on.
+    assert (behind.cmd_vel.v, behind.cmd_vel.omega) == pytest.approx((0.1, 0.3))
 
 
 def test_reaches_an_open_space_goal() -> None:
-    planner, pose, twist = DwaPlanner(), (0.0, 0.0, 0.0), Twist2D()
+    planner, pose, twist = DwaPlanner(), Pose2D(0.0, 0.0, 0.0), Twist2D()
     goal = (3.0, 2.0)
     for _ in range(200):
-        command = planner.compute(observe(*pose, goal=goal, twist=twist))
+        command = planner.compute(observe(pose.x, pose.y, pose.yaw, goal=goal, twist=twist))
         if command.cmd_vel == Twist2D(0.0, 0.0):
             break
         twist = command.cmd_vel
-        pose = step(pose, twist, planner.params.dt)
-    assert math.hypot(goal[0] - pose[0], goal[1] - pose[1]) <= planner.params.goal_tolerance
+        pose = integrate_unicycle(pose, twist, planner.params.dt)
+    assert math.hypot(goal[0] - pose.x, goal[1] - pose.y) <= planner.params.goal_tolerance
 
 
 def min_distance(path: np.ndarray, points: np.ndarray) -> float:
@@ -130,7 +122,7 @@ def min_distance(path: np.ndarray, points: np.ndarray) -> float:
 
 def test_wall_ahead_picks_a_command_that_can_still_stop_before_it() -> None:
     prm = DwaParams()
-    scan = wall(0.65, -1.0, 1.0)
+    scan = wall(0.65, -1.0, 1.0, spacing=0.02)
     obs = observe(goal=(3.0, 0.3), scan=scan, twist=Twist2D(0.4, 0.3))
     command = DwaPlanner(prm).compute(obs)
     assert command.direction != (0.0, 0.0)
@@ -147,13 +139,14 @@ def test_wall_ahead_picks_a_command_that_can_still_stop_before_it() -> None:
 
 def test_never_collides_with_a_wall_in_closed_loop() -> None:
     prm = DwaParams()
-    planner, pose, twist = DwaPlanner(prm), (0.0, 0.0, 0.0), Twist2D(0.5, 0.0)
-    scan = wall(1.2, -1.0, 1.0)
+    planner, pose, twist = DwaPlanner(prm), Pose2D(0.0, 0.0, 0.0), Twist2D(0.5, 0.0)
+    scan = wall(1.2, -1.0, 1.0, spacing=0.02)
     for _ in range(100):
-        command = planner.compute(observe(*pose, goal=(3.0, 0.0), scan=scan, twist=twist))
+        obs = observe(pose.x, pose.y, pose.yaw, goal=(3.0, 0.0), scan=scan, twist=twist)
+        command = planner.compute(obs)
         twist = command.cmd_vel
-        pose = step(pose, twist, prm.dt)
-        assert np.min(np.hypot(scan[:, 0] - pose[0], scan[:, 1] - pose[1])) >= prm.robot_radius
+        pose = integrate_unicycle(pose, twist, prm.dt)
+        assert np.min(np.hypot(scan[:, 0] - pose.x, scan[:, 1] - pose.y)) >= prm.robot_radius
 
 
 def test_avoids_the_predicted_position_of_a_moving_obstacle() -> None:
@@ -208,8 +201,9 @@ def test_commands_never_exceed_the_limits() -> None:
         command = planner.compute(obs).cmd_vel
         assert prm.min_speed <= command.v <= prm.max_speed
         assert abs(command.omega) <= prm.max_yaw_rate
-        if command == Twist2D(0.0, 0.0):
-            continue  # the goal was reached
+        if math.hypot(gx, gy) <= prm.goal_tolerance:  # only at the goal may it stop at once
+            assert command == Twist2D(0.0, 0.0)
+            continue
         v_lo, v_hi = velocity_window(twist.v, prm.min_speed, prm.max_speed, prm.max_accel, prm.dt)
         w_lo, w_hi = velocity_window(
             twist.omega, -prm.max_yaw_rate, prm.max_yaw_rate, prm.max_yaw_accel, prm.dt

@@ -9,10 +9,10 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
+from helpers.worlds import point_costmap
 
-from zenav.costmap import InflationParams, inflate
 from zenav.mapio.movingai import load_movingai_map, load_scenarios
-from zenav.planning.astar import Algorithm, plan_cells
+from zenav.planning.astar import Algorithm, PlanStatus, plan_cells
 from zenav.planning.movingai_bench import length_tolerance, run_movingai, sample
 
 # map name -> scenarios checked here (of 160, 320, 910, 1670 and 11960)
@@ -46,15 +46,16 @@ def test_sampled_scenarios_match_the_oracle(
 def test_scenario_xy_is_grid_row_y_col_x(shared_data: Path) -> None:
     """On the non-square den312d map, swapping x and y leaves the map or changes the length."""
     map_path, scen_path = paths(shared_data, "den312d")
-    costmap = inflate(load_movingai_map(map_path), InflationParams(0.0, 0.0))
+    costmap = point_costmap(load_movingai_map(map_path))
     scenario = load_scenarios(scen_path)[-1]
     (sx, sy), (gx, gy) = scenario.start, scenario.goal
     plan = plan_cells(costmap, (sy, sx), (gy, gx))
     assert plan.ok and abs(plan.cost - scenario.optimal_length) <= length_tolerance(
         scenario.optimal_length
     )
+    # Swapped, the goal (x 63, y 76) would be row 63, column 76: beyond the map's 65 columns.
     swapped = plan_cells(costmap, (sx, sy), (gx, gy))
-    assert not swapped.ok or abs(swapped.cost - scenario.optimal_length) > 1e-3
+    assert swapped.status is PlanStatus.GOAL_OUTSIDE_MAP
 
 
 def test_length_tolerance_follows_the_printed_precision() -> None:

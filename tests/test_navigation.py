@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import numpy.typing as npt
 import pytest
+from helpers.worlds import walled_room
 
 from zenav.costmap import Costmap, InflationParams, inflate
 from zenav.grid import OCCUPIED, OccupancyGrid
@@ -42,6 +43,7 @@ from zenav.navigation import (
 from zenav.navigation.navigator import polyline_gap
 from zenav.planning.global_planner import GlobalPlannerParams
 from zenav.sim.lidar import cast_rays, chessboard_clearance
+from zenav.sim.robot import integrate_unicycle
 
 RES = 0.25
 DT = 0.1
@@ -96,10 +98,9 @@ class ParkPlanner:
 # ----------------------------------------------------------------------------- worlds
 
 
-def empty_room(size: int = 40) -> npt.NDArray[np.int8]:
-    data = np.zeros((size, size), dtype=np.int8)
-    data[0, :] = data[-1, :] = data[:, 0] = data[:, -1] = OCCUPIED
-    return data
+def empty_room() -> npt.NDArray[np.int8]:
+    """A 10 m room: 40 x 40 cells inside one-cell walls."""
+    return walled_room(10.0, 10.0, RES)
 
 
 def costmap_of(data: npt.NDArray[np.int8]) -> Costmap:
@@ -187,10 +188,7 @@ def drive(
         run.outcome = out.outcome
         if unicycle:
             twist = out.command.cmd_vel
-            yaw = pose.yaw + twist.omega * DT
-            nxt = Pose2D(
-                pose.x + twist.v * DT * math.cos(yaw), pose.y + twist.v * DT * math.sin(yaw), yaw
-            )
+            nxt = integrate_unicycle(pose, twist, DT)
         else:
             dx, dy = out.command.direction
             nxt = Pose2D(pose.x + STEP * dx, pose.y + STEP * dy, pose.yaw)
@@ -545,7 +543,10 @@ def test_hybrid_reaches_the_goal_around_a_pillar() -> None:
     final = run.poses[-1]
     assert math.dist((final.x, final.y), (8.0, 5.0)) <= nav.params.goal_tolerance
     assert nav.plan is not None and len(nav.plan.key_nodes) >= 3
-    assert Event.SUBGOAL_REACHED in run.events() or Event.SUBGOAL_PASSED in run.events()
+    # Each key node between start and goal is reached or passed, once.
+    events = run.events()
+    visited = events.count(Event.SUBGOAL_REACHED) + events.count(Event.SUBGOAL_PASSED)
+    assert visited == len(nav.plan.key_nodes) - 2
     assert nav.escalations == nav.replans == nav.skips == nav.virtual_subgoals == 0
     # After the outcome the navigator only says stop.
     after = nav.step(999.0, final)
@@ -649,14 +650,14 @@ def test_u_trap_with_a_naive_planner_ends_stuck_never_reached() -> None:
     nav = Navigator(costmap_of(data), StraightPlanner(), params)
     goal = (8.5, 5.0)
     run = drive(nav, data > 0, (2.0, 5.0), goal, limit_s=300.0)
-    assert run.outcome in (Outcome.STUCK, Outcome.REACHED)
+    # Straight at the goal it runs into the U's bottom; the virtual sub-goal does not lead it
+    # out, so the ladder ends STUCK there, and never says REACHED on the way.
+    assert run.outcome is Outcome.STUCK
+    ladder = [e for e in run.events() if e.startswith("escalate_")]
+    assert ladder == [Event.ESCALATE_VIRTUAL, Event.ESCALATE_STUCK]
+    assert Outcome.REACHED not in [s.outcome for s in run.steps]
     last = run.poses[-1]
-    if run.outcome is Outcome.REACHED:
-        assert math.dist((last.x, last.y), goal) <= params.goal_tolerance
-    else:
-        assert math.dist((last.x, last.y), goal) > params.goal_tolerance
-        assert last.x < 5.5  # still inside the U
-    assert run.outcome is Outcome.STUCK  # what this planner actually does here
+    assert 3.0 < last.x < 5.5 and 3.5 < last.y < 6.5  # still inside the U
 
 
 def test_hybrid_avoids_the_u_trap() -> None:

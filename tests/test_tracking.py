@@ -15,6 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 import numpy.typing as npt
 import pytest
+from helpers.worlds import wall
 from scipy.optimize import linear_sum_assignment
 
 from zenav.grid import FREE, OCCUPIED, UNKNOWN, OccupancyGrid
@@ -271,7 +272,7 @@ def test_stamps_must_increase() -> None:
     "bad", [{"gate_distance": 0.0}, {"confirm_hits": 0}, {"radius_smoothing": 1.5}]
 )
 def test_bad_params_are_rejected(bad: dict[str, float]) -> None:
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match=next(iter(bad))):
         TrackerParams(**bad)  # type: ignore[arg-type]
 
 
@@ -280,7 +281,7 @@ def test_bad_params_are_rejected(bad: dict[str, float]) -> None:
     [{"link_distance": 0.0}, {"min_points": 0}, {"group_extent": -1.0}, {"piece_length": 0.0}],
 )
 def test_bad_cluster_params_are_rejected(bad: dict[str, float]) -> None:
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match=rf"ClusterParams\.{next(iter(bad))} must be"):
         ClusterParams(**bad)  # type: ignore[arg-type]
 
 
@@ -297,7 +298,12 @@ def test_reset_restarts_ids() -> None:
 def test_update_returns_tracked_obstacles() -> None:
     result = run(PAPER_MOVERS[:1], fixed_pose, duration=1.0)
     obstacles = result.tracker.update(1.0, np.zeros((0, 2)), fixed_pose(1.0))
-    assert len(obstacles) == 1 and isinstance(obstacles[0], TrackedObstacle)
+    # The one mover, 1 s along (12, 17) -> (16, 17) at 0.5 m/s, radius 0.3: where it is.
+    (obstacle,) = obstacles
+    assert isinstance(obstacle, TrackedObstacle)
+    assert obstacle.position == pytest.approx((12.5, 17.0), abs=0.02)
+    assert obstacle.velocity == pytest.approx((0.5, 0.0), abs=0.02)
+    assert obstacle.radius == pytest.approx(0.3, abs=0.01)
 
 
 def test_circle_fit_removes_centroid_bias() -> None:
@@ -356,8 +362,9 @@ def test_single_linkage_is_order_free_and_joins_wraparound() -> None:
 
 def test_small_and_wall_sized_clusters_are_dropped() -> None:
     pair = np.array([[2.0, 0.0], [2.0, 0.05]])
-    wall = np.column_stack((np.full(100, 4.0), np.linspace(-3.0, 3.0, 100)))
-    clusters = cluster_points(np.concatenate((pair, wall)), (0.0, 0.0), ClusterParams())
+    clusters = cluster_points(
+        np.concatenate((pair, wall(4.0, -3.0, 3.0, spacing=0.06))), (0.0, 0.0), ClusterParams()
+    )
     assert len(clusters) == 0
     assert np.all(clusters.labels == -1)
 
