@@ -12,7 +12,7 @@ import pytest
 from zenav.costmap import Costmap, InflationParams, inflate
 from zenav.grid import OccupancyGrid
 from zenav.planning.astar import plan_cells
-from zenav.planning.geometry import line_of_sight, segment_free
+from zenav.planning.geometry import line_of_sight, polyline_gap, segment_clear, segment_free
 from zenav.planning.keynodes import drop_collinear, key_nodes
 
 SEEDS = range(40)
@@ -122,6 +122,40 @@ def test_segment_free_off_centre() -> None:
     assert not segment_free(costmap, (0.0, 0.0), (2.0, 2.0))  # through the blocked cell
     assert not segment_free(costmap, (2.0, 0.5), (2.0, 3.5))  # along its edge: it is touched
     assert not segment_free(costmap, (0.5, 0.5), (5.0, 0.5))  # leaves the map
+
+
+def test_segment_clear_ramps_its_clearance_up_from_the_start() -> None:
+    data = np.zeros((40, 40), dtype=np.int8)
+    data[:, 20] = 100  # a wall at x 2.0-2.1
+    costmap = inflate(
+        OccupancyGrid(data, 0.1), InflationParams(robot_radius=0.5, inflation_radius=0.5)
+    )
+    inside_band, away = (1.75, 1.0), (0.5, 1.0)  # 0.3 m from the wall, then straight away from it
+    assert not costmap.free_at(np.array([inside_band]))[0]
+    assert segment_clear(
+        costmap, inside_band, away, spacing=0.5, clearance=0.5, start_clearance=0.2
+    )
+    assert not segment_clear(
+        costmap, inside_band, away, spacing=0.5, clearance=0.5, start_clearance=0.5
+    )
+    along = (1.75, 3.0)  # staying in the band: the ramp ends, the inscribed radius is not kept
+    assert not segment_clear(
+        costmap, inside_band, along, spacing=0.5, clearance=0.5, start_clearance=0.2
+    )
+    # The defaults ask only for no obstacle cell: in the band is clear, across the wall is not.
+    assert segment_clear(costmap, inside_band, along, spacing=0.25)
+    assert not segment_clear(costmap, inside_band, (2.5, 1.0), spacing=0.25)
+    assert not segment_clear(costmap, away, (-0.5, 1.0), spacing=0.25)  # leaves the map
+
+
+def test_segment_clear_keeps_the_gap_off_points() -> None:
+    costmap = inflate(OccupancyGrid(np.zeros((40, 40), dtype=np.int8), 0.1))
+    a, b = (0.5, 2.0), (3.5, 2.0)
+    near, far = np.array([[2.0, 2.25]]), np.array([[2.0, 2.5]])
+    assert polyline_gap(near, np.array([a, b])) == pytest.approx(0.25)
+    assert not segment_clear(costmap, a, b, spacing=0.25, points=near, gap=0.3)
+    assert segment_clear(costmap, a, b, spacing=0.25, points=far, gap=0.3)
+    assert segment_clear(costmap, a, b, spacing=0.25, points=near, gap=0.25)  # at the gap: clear
 
 
 def test_drop_collinear() -> None:

@@ -39,7 +39,7 @@ from zenav.navigation import (
     SubGoalParams,
     SubGoalQueue,
 )
-from zenav.navigation.navigator import polyline_gap
+from zenav.planning.geometry import polyline_gap
 from zenav.planning.global_planner import GlobalPlannerParams
 from zenav.sim.lidar import cast_rays, chessboard_clearance
 

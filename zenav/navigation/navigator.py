@@ -68,10 +68,10 @@ from zenav.navigation.subgoals import (
     SubGoalKind,
     SubGoalParams,
     SubGoalQueue,
-    polyline_gap,
 )
 from zenav.params import require_non_negative, require_positive
 from zenav.planning.astar import PlanStatus
+from zenav.planning.geometry import polyline_gap, segment_clear
 from zenav.planning.global_planner import GlobalPlan, GlobalPlannerParams, plan_path
 
 FloatArray = npt.NDArray[np.float64]
@@ -244,55 +244,6 @@ def _nearest_vertex(path: FloatArray, start: int, stop: int, x: float, y: float)
         if d < best:
             best, index = d, i
     return index
-
-
-@numba.njit(cache=True)
-def _sight_clear(
-    clearance: FloatArray,
-    x0: float,
-    y0: float,
-    res: float,
-    a: tuple[float, float],
-    b: tuple[float, float],
-    radius: float,
-    full: float,
-) -> bool:
-    """Whether every half-cell sample of ``a -> b``, at ``s`` metres from ``a``, lies in a cell
-    of clearance (:attr:`Costmap.clearance`) above ``min(full, radius + s)``; outside the map is
-    blocked. With ``full`` the costmap's inscribed radius this is its traversability (the key-node
-    test), relaxed near ``a`` down to ``radius`` so a robot inside the band can see out of it."""
-    dx, dy = b[0] - a[0], b[1] - a[1]
-    length = math.sqrt(dx * dx + dy * dy)
-    count = max(math.ceil(length / (0.5 * res)), 1)
-    for i in range(count + 1):
-        t = i / count
-        row = math.floor((a[1] + t * dy - y0) / res)
-        col = math.floor((a[0] + t * dx - x0) / res)
-        if not (0 <= row < clearance.shape[0] and 0 <= col < clearance.shape[1]):
-            return False
-        if clearance[row, col] <= min(full, radius + t * length):
-            return False
-    return True
-
-
-@numba.njit(cache=True)
-def _in_sight(
-    clearance: FloatArray,
-    origin: tuple[float, float, float],
-    a: tuple[float, float],
-    b: tuple[float, float],
-    radius: float,
-    full: float,
-    blockers: FloatArray,
-) -> bool:
-    """:func:`_sight_clear` on the grid at ``origin = (x0, y0, resolution)``, with no blocker
-    nearer than ``full`` to the segment ``a -> b``."""
-    x0, y0, res = origin
-    if not _sight_clear(clearance, x0, y0, res, a, b, radius, full):
-        return False
-    if blockers.shape[0] == 0:
-        return True
-    return polyline_gap(blockers, np.array([[a[0], a[1]], [b[0], b[1]]])) >= full
 
 
 def _nearby(position: Point, obstacles: Sequence[TrackedObstacle], radius: float) -> bool:
@@ -696,16 +647,13 @@ class Navigator:
         return lambda point: self.in_sight(position, point, blockers)
 
     def in_sight(self, a: Point, b: Point, blockers: FloatArray) -> bool:
-        """Whether the straight line ``a -> b`` keeps the sight clearance on the costmap the route
-        was planned on (see :func:`_sight_clear`) and keeps its inscribed radius off every
-        blocker."""
-        costmap = self._route_costmap
-        grid = costmap.grid
-        return bool(
-            _in_sight(
-                costmap.clearance, (grid.origin[0], grid.origin[1], grid.resolution), a, b,
-                self.collision_radius, costmap.params.robot_radius, blockers,
-            )
+        """Whether the straight line ``a -> b`` keeps the inscribed radius of the costmap the
+        route was planned on, ramping down to the collision radius at ``a`` (see
+        :func:`segment_clear`), and keeps it off every blocker."""
+        radius = self._route_costmap.params.robot_radius
+        return segment_clear(
+            self._route_costmap, a, b, spacing=0.5, clearance=radius,
+            start_clearance=self.collision_radius, points=blockers, gap=radius,
         )  # fmt: skip
 
     def _watch_progress(
@@ -866,16 +814,12 @@ class Navigator:
         return self._line_clear(here, candidate, points)
 
     def _line_clear(self, a: FloatArray, b: FloatArray, points: FloatArray) -> bool:
-        """No occupied cell on the segment and no scan point within the footprint of it.
-
-        Sampled at a quarter cell, not exact: the robot may touch a wall, which an exact check
-        would count as a hit at the segment's start.
-        """
-        count = max(int(np.ceil(np.hypot(*(b - a)) / (0.25 * self.costmap.grid.resolution))), 1)
-        samples = a + np.linspace(0.0, 1.0, count + 1)[1:, None] * (b - a)
-        if not (self.costmap.clearance_at(samples) > 0.0).all():  # no obstacle cell on it
-            return False
-        return polyline_gap(points, np.vstack([a, b])) >= self.collision_radius
+        """No obstacle cell on the segment (sampled at a quarter cell, see :func:`segment_clear`)
+        and no scan point within the footprint of it."""
+        return segment_clear(
+            self.costmap, (float(a[0]), float(a[1])), (float(b[0]), float(b[1])), spacing=0.25,
+            points=points, gap=self.collision_radius,
+        )  # fmt: skip
 
     # ----------------------------------------------------------------- the global route
 

@@ -19,13 +19,13 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from enum import StrEnum
 
-import numba
 import numpy as np
 import numpy.typing as npt
 
 from zenav.local.types import TrackedObstacle
 from zenav.navigation.outcome import Event
 from zenav.params import require_non_negative, require_positive
+from zenav.planning.geometry import polyline_gap
 
 Point = tuple[float, float]
 
@@ -66,25 +66,6 @@ class SubGoalParams:
         if self.pass_radius < self.reach_radius:
             raise ValueError(f"pass_radius must be >= reach_radius, got {self.pass_radius}")
         require_non_negative(self, "obstacle_influence", "scan_clearance")
-
-
-@numba.njit(cache=True)
-def polyline_gap(points: npt.NDArray[np.float64], path: npt.NDArray[np.float64]) -> float:
-    """Smallest distance (m) from the points (n, 2) to the polyline ``path`` (a single vertex is
-    a point); inf without points."""
-    best = np.inf
-    for i in range(points.shape[0]):
-        px, py = points[i, 0], points[i, 1]
-        if path.shape[0] == 1:
-            best = min(best, math.hypot(px - path[0, 0], py - path[0, 1]))
-            continue
-        for j in range(path.shape[0] - 1):
-            ax, ay = path[j, 0], path[j, 1]
-            ux, uy = path[j + 1, 0] - ax, path[j + 1, 1] - ay
-            length2 = max(ux * ux + uy * uy, 1e-18)
-            t = min(max(((px - ax) * ux + (py - ay) * uy) / length2, 0.0), 1.0)
-            best = min(best, math.hypot(px - ax - t * ux, py - ay - t * uy))
-    return best
 
 
 def _passed(position: Point, goal: SubGoal) -> bool:

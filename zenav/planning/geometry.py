@@ -1,12 +1,18 @@
-"""Line of sight on the costmap: the visibility test behind key-node pruning and path checks.
+"""Line of sight on the costmap: the visibility tests behind key-node pruning, path checks and the
+navigator's sight of its sub-goals.
 
-Both tests are *conservative supercover* tests: every cell the segment touches must be traversable,
-and where the segment passes exactly through a cell corner all four cells sharing that corner count.
-That is the A* rule "no corner cutting" (a diagonal step needs both side cells free) extended to
-straight lines of any slope, so a diagonal A* step is always in line of sight.
+:func:`line_of_sight` and :func:`segment_free` are exact *conservative supercover* tests: every
+cell the segment touches must be traversable, and where the segment passes exactly through a cell
+corner all four cells sharing that corner count. That is the A* rule "no corner cutting" (a
+diagonal step needs both side cells free) extended to straight lines of any slope, so a diagonal
+A* step is always in line of sight. :func:`segment_clear` is the sampled test the navigator runs
+every cycle, with a clearance that may ramp up from the segment's start and scan points to keep
+off; :func:`polyline_gap` is the distance from points to a polyline.
 """
 
 from __future__ import annotations
+
+import math
 
 import numba
 import numpy as np
@@ -127,3 +133,86 @@ def segment_free(costmap: Costmap, p: npt.ArrayLike, q: npt.ArrayLike) -> bool:
     t = np.unique(np.concatenate(params))
     t = np.concatenate([t, 0.5 * (t[:-1] + t[1:])])
     return closed_cells_free(costmap, p_xy + t[:, None] * delta)
+
+
+@numba.njit(cache=True)
+def polyline_gap(points: npt.NDArray[np.float64], path: npt.NDArray[np.float64]) -> float:
+    """Smallest distance (m) from the points (n, 2) to the polyline ``path`` (a single vertex is
+    a point); inf without points."""
+    best = np.inf
+    for i in range(points.shape[0]):
+        px, py = points[i, 0], points[i, 1]
+        if path.shape[0] == 1:
+            best = min(best, math.hypot(px - path[0, 0], py - path[0, 1]))
+            continue
+        for j in range(path.shape[0] - 1):
+            ax, ay = path[j, 0], path[j, 1]
+            ux, uy = path[j + 1, 0] - ax, path[j + 1, 1] - ay
+            length2 = max(ux * ux + uy * uy, 1e-18)
+            t = min(max(((px - ax) * ux + (py - ay) * uy) / length2, 0.0), 1.0)
+            best = min(best, math.hypot(px - ax - t * ux, py - ay - t * uy))
+    return best
+
+
+_NO_POINTS = np.empty((0, 2))
+
+
+def segment_clear(
+    costmap: Costmap,
+    a: tuple[float, float],
+    b: tuple[float, float],
+    *,
+    spacing: float,
+    clearance: float = 0.0,
+    start_clearance: float = 0.0,
+    points: npt.NDArray[np.float64] = _NO_POINTS,
+    gap: float = 0.0,
+) -> bool:
+    """Whether the segment ``a -> b`` keeps ``clearance`` (m) on the costmap and ``gap`` off
+    ``points``, sampled every ``spacing`` cells at most, ``a`` and ``b`` included.
+
+    Each sample, ``s`` metres from ``a``, must lie on the map in a cell whose
+    :attr:`Costmap.clearance` exceeds ``min(clearance, start_clearance + s)``: with the inscribed
+    radius as ``clearance`` that is traversability (the key-node test), relaxed near ``a`` down to
+    ``start_clearance`` so that a robot inside the inflated band can still see out of it; the
+    defaults ask only for no obstacle cell. Sampled, not exact as :func:`segment_free` is (every
+    cell touched, corners closed): a robot touching a wall would fail the exact test at the
+    segment's start, and the exact test has no ramp.
+    """
+    grid = costmap.grid
+    origin = (grid.origin[0], grid.origin[1], grid.resolution)
+    return bool(
+        _segment_clear(
+            costmap.clearance, origin, a, b, spacing, clearance, start_clearance, points, gap
+        )
+    )
+
+
+@numba.njit(cache=True)
+def _segment_clear(
+    clearance: npt.NDArray[np.float64],
+    origin: tuple[float, float, float],
+    a: tuple[float, float],
+    b: tuple[float, float],
+    spacing: float,
+    full: float,
+    start: float,
+    points: npt.NDArray[np.float64],
+    gap: float,
+) -> bool:
+    """The kernel of :func:`segment_clear` on the grid at ``origin = (x0, y0, resolution)``."""
+    x0, y0, res = origin
+    dx, dy = b[0] - a[0], b[1] - a[1]
+    length = math.sqrt(dx * dx + dy * dy)
+    count = max(math.ceil(length / (spacing * res)), 1)
+    for i in range(count + 1):
+        t = i / count
+        row = math.floor((a[1] + t * dy - y0) / res)
+        col = math.floor((a[0] + t * dx - x0) / res)
+        if not (0 <= row < clearance.shape[0] and 0 <= col < clearance.shape[1]):
+            return False
+        if clearance[row, col] <= min(full, start + t * length):
+            return False
+    if points.shape[0] == 0:
+        return True
+    return polyline_gap(points, np.array([[a[0], a[1]], [b[0], b[1]]])) >= gap
