@@ -212,15 +212,15 @@ def run(scenario: Scenario, settings: RunSettings | None = None) -> RunResult:
         InflationParams(robot_radius=radius + padding, inflation_radius=radius + padding + 0.5),
     )
     planner = local_planner(settings.planner, scenario, overrides, costmap, mode)
-    hybrid = settings.planner in ROUTED
+    routed = settings.planner in ROUTED
     navigator = Navigator(
         costmap,
         planner,
         NavigatorParams(
-            use_global_plan=hybrid,
+            use_global_plan=routed,
             goal_tolerance=scenario.goal_tolerance,
             collision_radius=radius,
-            carrot_distance=DWA_CARROT if settings.planner in DWA_PLANNERS and hybrid else None,
+            carrot_distance=DWA_CARROT if settings.planner in DWA_PLANNERS and routed else None,
         ),
         global_params,
     )
