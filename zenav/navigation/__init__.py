@@ -1,7 +1,8 @@
 """Navigation: the hybrid navigator's decisions (sub-goals, stall escapes, replanning, outcome)."""
 
-from zenav.navigation.navigator import Navigator, NavigatorParams, NavigatorStep
+from zenav.navigation.navigator import Navigator, NavigatorStep
 from zenav.navigation.outcome import Event, Outcome
+from zenav.navigation.params import NavigatorParams
 from zenav.navigation.progress import ProgressMonitor, ProgressParams, ProgressStatus
 from zenav.navigation.subgoals import SubGoal, SubGoalKind, SubGoalParams, SubGoalQueue
 

@@ -44,7 +44,7 @@ import dataclasses
 import math
 from collections import deque
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numba
 import numpy as np
@@ -62,14 +62,13 @@ from zenav.local.types import (
 )
 from zenav.navigation.obstacle_memory import Beams, ObstacleMemory
 from zenav.navigation.outcome import Event, Outcome
-from zenav.navigation.progress import ProgressMonitor, ProgressParams
+from zenav.navigation.params import NavigatorParams
+from zenav.navigation.progress import ProgressMonitor
 from zenav.navigation.subgoals import (
     Point,
     SubGoalKind,
-    SubGoalParams,
     SubGoalQueue,
 )
-from zenav.params import require_non_negative, require_positive
 from zenav.planning.astar import PlanStatus
 from zenav.planning.geometry import polyline_gap, segment_clear
 from zenav.planning.global_planner import GlobalPlan, GlobalPlannerParams, plan_path
@@ -77,106 +76,6 @@ from zenav.planning.global_planner import GlobalPlan, GlobalPlannerParams, plan_
 FloatArray = npt.NDArray[np.float64]
 STOP = LocalCommand(Twist2D(0.0, 0.0), (0.0, 0.0))
 _NONE = np.empty((0, 2))
-
-
-@dataclass(frozen=True)
-class NavigatorParams:
-    """Navigator parameters (lengths in m, times in s of stamp time).
-
-    - ``use_global_plan``: the hybrid (True) or a standalone local planner (False).
-    - ``goal_tolerance``: REACHED within this distance of the final goal (Nav2's xy tolerance).
-    - ``collision_radius``: footprint radius for the collision check; None: the costmap's
-      ``robot_radius``.
-    - ``collision_points``: scan returns inside the footprint that make a collision.
-    - ``static_match_cells``: a scan point within this many cells of an occupied map cell is the
-      map's; farther ones are new obstacles (blockers).
-    - ``block_lookahead``: how far ahead along the remaining route blockers are looked for.
-    - ``block_clearance``: a new scan point this close to the route blocks it.
-    - ``block_cycles``: consecutive blocked cycles before a replan is asked for.
-    - ``replan_min_interval_s``: minimum time between automatic replans (the first plan counts).
-    - ``replan_period_s``: replan periodically (hysteresis applies); None: only when blocked.
-    - ``route_margin``: an unblocked route is replaced only by one shorter by this much.
-    - ``virtual_offset``: sideways spacing of the virtual sub-goal candidates.
-    - ``virtual_candidates``: candidates tried on each side (at 1, 2, ... ``virtual_offset``).
-    - ``escalation_reset``: final-goal progress since a stall that restarts the escape ladder.
-    - ``lookahead_nodes``: how many key nodes ahead may come into sight (0: only reached/passed).
-    - ``moving_speed``: a tracked obstacle faster than this (m/s) is moving: its scan points
-      never block the route (it moves on) and the local planner avoids it as a moving obstacle.
-      A slower one is static to both: the route is replanned around it, and the local planner
-      sees its scan points, not a track (whose velocity terms and evasion check would keep the
-      robot off the replanned route).
-    - ``moving_memory``: a track that was moving this recently (s) still is (it may be turning
-      back, slowing down through 0), for the local planner and the rules below alike.
-    - ``moving_window``: a track is moving only if it is also displaced at ``moving_speed`` on
-      average over this long (s; since it was born, while younger): the centre fitted to a box
-      seen from a moving robot wanders with the part in view, and its filtered speed with it.
-    - ``blocker_memory_s``: route checks and replans see the standing blockers of this long ago
-      (s) too, until a scan sees through them (:mod:`zenav.navigation.obstacle_memory`): a box
-      hidden behind another is not forgotten, so the route does not flip back through it.
-    - ``free_space_share``: a track is moving only if this share of its returns lie where a scan
-      of the last ``moving_window`` saw free space (a beam passed beyond them): the centre
-      fitted to a standing box wanders as the robot moves round it or another hides part of it,
-      but its returns never enter space seen free.
-    - ``carrot_distance``: None, the local planner targets the sub-goal (the paper's hybrid);
-      otherwise the route point this far ahead of the robot (path tracking, as for A* + DWA).
-    - ``start_search``: how far a replan looks for a free start when the robot is in the band.
-    - ``sight_lost_s``: a key node hidden by the static map this long triggers a replan.
-    - ``wait_radius``: with a moving tracked obstacle this close, the ladder's last rung waits
-      (starts the ladder over) instead of giving up: the way may clear.
-    - ``yield_radius``: with a moving tracked obstacle this close (m, to its edge), a stall is
-      the robot giving way: it waits without climbing the ladder (a skipped sub-goal or a
-      virtual one would only send it round the obstacle, or into its way).
-    """
-
-    use_global_plan: bool = True
-    goal_tolerance: float = 0.25
-    subgoals: SubGoalParams = field(default_factory=SubGoalParams)
-    progress: ProgressParams = field(default_factory=ProgressParams)
-    collision_radius: float | None = None
-    collision_points: int = 3
-    static_match_cells: float = 1.5
-    block_lookahead: float = 2.0
-    block_clearance: float = 0.3
-    block_cycles: int = 3
-    replan_min_interval_s: float = 2.0
-    replan_period_s: float | None = None
-    route_margin: float = 0.5
-    virtual_offset: float = 1.0
-    virtual_candidates: int = 4
-    escalation_reset: float = 1.0
-    lookahead_nodes: int = 3
-    moving_speed: float = 0.1
-    moving_memory: float = 2.0
-    moving_window: float = 1.0
-    blocker_memory_s: float = 20.0
-    free_space_share: float = 0.25
-    carrot_distance: float | None = None
-    start_search: float = 0.5
-    sight_lost_s: float = 1.0
-    wait_radius: float = 3.0
-    yield_radius: float = 1.0
-
-    def __post_init__(self) -> None:
-        require_positive(
-            self, "goal_tolerance", "static_match_cells", "block_lookahead", "virtual_offset"
-        )
-        require_non_negative(
-            self, "block_clearance", "replan_min_interval_s", "route_margin", "escalation_reset",
-            "moving_speed", "moving_memory", "moving_window", "blocker_memory_s", "start_search",
-            "sight_lost_s", "wait_radius", "yield_radius",
-        )  # fmt: skip
-        if not 0.0 <= self.free_space_share <= 1.0:
-            raise ValueError(f"free_space_share must be in [0, 1], got {self.free_space_share}")
-        if self.collision_radius is not None and self.collision_radius < 0.0:
-            raise ValueError(f"collision_radius must be >= 0, got {self.collision_radius}")
-        if self.carrot_distance is not None and not self.carrot_distance > 0.0:
-            raise ValueError(f"carrot_distance must be > 0, got {self.carrot_distance}")
-        if self.replan_period_s is not None and not self.replan_period_s > 0.0:
-            raise ValueError(f"replan_period_s must be > 0, got {self.replan_period_s}")
-        if self.block_cycles < 1 or self.virtual_candidates < 1 or self.collision_points < 1:
-            raise ValueError("block_cycles, virtual_candidates and collision_points must be >= 1")
-        if self.lookahead_nodes < 0:
-            raise ValueError(f"lookahead_nodes must be >= 0, got {self.lookahead_nodes}")
 
 
 @dataclass(frozen=True, eq=False)

@@ -32,8 +32,9 @@ from zenav.grid import OccupancyGrid
 from zenav.local.apf import ApfParams, ApfPlanner, DynamicIapfPlanner
 from zenav.local.dwa import DwaParams, DwaPlanner
 from zenav.local.types import LocalPlanner, TrackedObstacle
-from zenav.navigation.navigator import Navigator, NavigatorParams
+from zenav.navigation.navigator import Navigator
 from zenav.navigation.outcome import Outcome
+from zenav.navigation.params import NavigatorParams
 from zenav.perception.tracking import ObstacleTracker, truth_errors
 from zenav.planning.global_planner import TRADITIONAL, GlobalPlan, GlobalPlannerParams, plan_path
 from zenav.sim.scenario import Scenario, ScenarioError
