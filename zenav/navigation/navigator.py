@@ -42,7 +42,6 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from collections import deque
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
@@ -60,7 +59,7 @@ from zenav.local.types import (
     TrackedObstacle,
     Twist2D,
 )
-from zenav.navigation.obstacle_memory import Beams, ObstacleMemory
+from zenav.navigation.obstacle_memory import ObstacleMemory
 from zenav.navigation.outcome import Event, Outcome
 from zenav.navigation.params import NavigatorParams
 from zenav.navigation.progress import ProgressMonitor
@@ -69,6 +68,7 @@ from zenav.navigation.subgoals import (
     SubGoalKind,
     SubGoalQueue,
 )
+from zenav.navigation.track_motion import TrackMotion, standing_blockers
 from zenav.planning.astar import PlanStatus
 from zenav.planning.geometry import polyline_gap, segment_clear
 from zenav.planning.global_planner import GlobalPlan, GlobalPlannerParams, plan_path
@@ -116,23 +116,6 @@ def _collision(
         if (points[i, 0] - x) ** 2 + (points[i, 1] - y) ** 2 < radius * radius:
             count += 1
     return count >= min_points
-
-
-@numba.njit(cache=True)
-def _off_discs(points: FloatArray, centres: FloatArray, reach: FloatArray) -> FloatArray:
-    """The points (n, 2) farther than ``reach[k]`` from every centre ``k``, in order."""
-    keep = np.ones(points.shape[0], dtype=np.bool_)
-    for k in range(centres.shape[0]):
-        for i in range(points.shape[0]):
-            gap = math.hypot(points[i, 0] - centres[k, 0], points[i, 1] - centres[k, 1])
-            keep[i] = keep[i] and gap > reach[k]
-    out = np.empty((int(keep.sum()), 2))
-    n = 0
-    for i in range(points.shape[0]):
-        if keep[i]:
-            out[n, 0], out[n, 1] = points[i, 0], points[i, 1]
-            n += 1
-    return out
 
 
 @numba.njit(cache=True)
@@ -216,12 +199,9 @@ class Navigator:
 
     def _reset_run(self, stamp: float, goal: Point) -> None:
         self.replans = self.skips = self.virtual_subgoals = self.escalations = 0
-        self._last_fast: dict[int, float] = {}  # track id -> last stamp it was faster than moving
-        self._seen: dict[int, deque[tuple[float, float, float]]] = {}  # id -> (stamp, x, y)
-        self._recent_scans: deque[tuple[float, Beams]] = deque()
-        self._beams = Beams((0.0, 0.0), np.empty((0, 2)))  # the latest scan's
         resolution = self.costmap.grid.resolution
         self._memory = ObstacleMemory(resolution, self.params.blocker_memory_s)
+        self._motion = TrackMotion(self.params, resolution, self._memory.seen_through)
         self._memory_key: object = None
         self.goal = goal
         self.plan: GlobalPlan | None = None
@@ -312,7 +292,7 @@ class Navigator:
             return self._finish(Outcome.REACHED, [Event.REACHED])
 
         events: list[Event] = []
-        self._record_scan(stamp, position, points, scan_clear)
+        self._motion.record_scan(stamp, position, points, scan_clear)
         moving = self._moving(obstacles, stamp, blockers)
         if self.plan is not None:
             standing = self._standing(blockers, moving)
@@ -380,18 +360,12 @@ class Navigator:
         return self._scan_cache
 
     def _standing(self, blockers: FloatArray, moving: tuple[TrackedObstacle, ...]) -> FloatArray:
-        """The blockers that are not on a ``moving`` tracked obstacle (:meth:`_moving`): those
-        pass, and the local planner avoids them; the route is replanned only around what stays.
+        """The blockers that are not on a ``moving`` tracked obstacle (:func:`standing_blockers`).
         Computed once per scan and set of tracks."""
         if blockers is self._standing_key[0] and moving is self._standing_key[1]:
             return self._standing_cache  # the same scan and tracks as last cycle
         self._standing_key = (blockers, moving)
-        self._standing_cache = blockers
-        if len(blockers) == 0 or not moving:
-            return blockers
-        centres = np.array([o.position for o in moving], dtype=np.float64)
-        reach = np.array([o.radius for o in moving]) + self.params.block_clearance
-        self._standing_cache = _off_discs(blockers, centres, reach)
+        self._standing_cache = standing_blockers(blockers, moving, self.params.block_clearance)
         return self._standing_cache
 
     def _remember(
@@ -403,116 +377,20 @@ class Navigator:
         within its radius plus ``block_clearance``, nothing is kept. Once per scan."""
         if standing is not self._memory_key:
             self._memory_key = standing
-            ends = np.array([o.position for o in moving], dtype=np.float64).reshape(-1, 2)
-            starts = np.array(
-                [
-                    self._seen[o.track_id][0][1:] if o.track_id in self._seen else o.position
-                    for o in moving
-                ],
-                dtype=np.float64,
-            ).reshape(-1, 2)
-            reach = np.array([o.radius for o in moving]) + self.params.block_clearance
-            self._memory.update(stamp, self._beams, standing, (starts, ends, reach))
+            trails = self._motion.trails(moving)
+            self._memory.update(stamp, self._motion.latest, standing, trails)
         return self._memory.points
 
     def _moving(
         self, obstacles: Sequence[TrackedObstacle], stamp: float, blockers: FloatArray
     ) -> tuple[TrackedObstacle, ...]:
-        """The moving tracked obstacles, the ones the local planner is handed: faster than
-        ``moving_speed`` now, displaced that fast over ``moving_window`` (:meth:`_displaced`)
-        and entering space seen free (:meth:`_entering_free_space`), or, by track id, so within
-        the last ``moving_memory`` seconds (an obstacle turning back slows down through 0). A
-        standing one is a static obstacle (its scan points), which the route is replanned
-        around. Computed once per set of tracks."""
+        """The moving tracked obstacles, the ones the local planner is handed
+        (:meth:`TrackMotion.moving`). Computed once per set of tracks."""
         if obstacles is self._moving_key:
             return self._moving_cache
         self._moving_key = obstacles
-        p, last = self.params, self._last_fast
-        displaced = [self._displaced(o, stamp) for o in obstacles]  # every sighting recorded
-        fast = [
-            math.hypot(*o.velocity) > p.moving_speed
-            and shifted
-            and self._entering_free_space(o, stamp, blockers)
-            for o, shifted in zip(obstacles, displaced, strict=True)
-        ]
-        for o, now in zip(obstacles, fast, strict=True):
-            if now and o.track_id is not None:
-                last[o.track_id] = stamp
-        for track in [i for i, t in last.items() if stamp - t > p.moving_memory]:
-            del last[track]
-        live = {o.track_id for o in obstacles}
-        for track in [i for i in self._seen if i not in live]:
-            del self._seen[track]
-        self._moving_cache = tuple(
-            o for o, now in zip(obstacles, fast, strict=True) if now or o.track_id in last
-        )
+        self._moving_cache = self._motion.moving(obstacles, stamp, blockers)
         return self._moving_cache
-
-    def _record_scan(
-        self, stamp: float, position: Point, points: FloatArray, clear: npt.ArrayLike | None
-    ) -> None:
-        """Take a new scan's beams (from the position it was taken at): its returns for the
-        obstacle memory, which only a return from beyond clears (as Nav2's obstacle layer by
-        default: a beam that met nothing may have grazed past a box), and, kept for
-        ``moving_window``, its returns and beams that met nothing for the free-space test."""
-        scans = self._recent_scans
-        if points is not self._beams.scan:
-            self._beams = Beams(position, points)
-            ends = np.empty((0, 2)) if clear is None else np.asarray(clear, dtype=np.float64)
-            every = Beams(position, points, ends.reshape(-1, 2)) if len(ends) else self._beams
-            if len(points) or len(ends):
-                scans.append((stamp, every))
-        while scans and stamp - scans[0][0] > self.params.moving_window:
-            scans.popleft()
-
-    def _entering_free_space(
-        self, obstacle: TrackedObstacle, stamp: float, blockers: FloatArray
-    ) -> bool:
-        """Whether ``free_space_share`` (and at least two) of the track's returns (the blockers
-        within its radius plus ``block_clearance``), each taken a cell deeper toward the track's
-        centre, lie where an earlier scan of the last ``moving_window`` saw through (a beam passed
-        beyond): the inside of a moving obstacle is space seen free a moment ago, while no beam
-        has passed through a standing one, however its fitted centre wanders as the robot moves
-        round it or another hides part of it. Without returns (a track coasting out of view) there
-        is no evidence: no (one seen moving stays so for ``moving_memory``). A beam sees through
-        by returning from beyond, or by meeting nothing within range. One going straight away is
-        not seen to move (its face recedes into its own inside): to the route it stands, the
-        local planner sees its returns, and the obstacle memory forgets its trail as scans see
-        through it."""
-        x, y = obstacle.position
-        res = self.costmap.grid.resolution
-        offset = blockers - (x, y)
-        distance = np.hypot(offset[:, 0], offset[:, 1])
-        own = distance <= obstacle.radius + self.params.block_clearance
-        if not own.any():
-            return False
-        depth = np.minimum(res, 0.5 * distance[own])[:, None]  # toward the centre
-        inside = blockers[own] - depth * offset[own] / np.maximum(distance[own], 1e-9)[:, None]
-        free = np.zeros(len(inside), dtype=np.bool_)
-        memory, need = self._memory, max(2, math.ceil(self.params.free_space_share * len(inside)))
-        for when, beams in self._recent_scans:  # oldest first: the farthest it has moved
-            if when < stamp:
-                free |= beams.seen_through(
-                    inside, memory.bearing_tolerance, memory.see_through, memory.lateral
-                )
-                if free.sum() >= need:
-                    return True
-        return False
-
-    def _displaced(self, obstacle: TrackedObstacle, stamp: float) -> bool:
-        """Whether the track has moved at ``moving_speed`` on average since ``moving_window``
-        seconds ago (since it was first seen, while younger; a track without id: yes)."""
-        if obstacle.track_id is None:
-            return True
-        seen = self._seen.setdefault(obstacle.track_id, deque())
-        seen.append((stamp, *obstacle.position))
-        while len(seen) > 2 and stamp - seen[1][0] >= self.params.moving_window:
-            seen.popleft()  # the oldest kept is the newest at least the window old
-        t0, x0, y0 = seen[0]
-        if stamp <= t0:
-            return True  # first seen now: the filtered speed is all there is
-        distance = math.hypot(obstacle.position[0] - x0, obstacle.position[1] - y0)
-        return distance > self.params.moving_speed * (stamp - t0)
 
     # ----------------------------------------------------------------- sub-goals and stalls
 

@@ -71,9 +71,7 @@ class ObstacleMemory:
         keys, first = np.unique(self._cell_keys(blockers), return_index=True)
         keep = stamp - self._stamps <= self.memory_s
         keep &= ~np.isin(self._keys, keys)  # a cell seen again takes the new point and stamp
-        keep &= ~scan.seen_through(
-            self._points, self.bearing_tolerance, self.see_through, self.lateral
-        )
+        keep &= ~self.seen_through(scan, self._points)
         starts, ends, reach = moving
         for a, b, r in zip(starts, ends, reach, strict=True):
             keep &= segment_distance(self._points, a, b) > r
@@ -81,6 +79,10 @@ class ObstacleMemory:
         self._points = np.concatenate((self._points[keep], blockers[first]))
         self._stamps = np.concatenate((self._stamps[keep], np.full(len(keys), stamp)))
         return self._points
+
+    def seen_through(self, scan: Beams, points: FloatArray) -> npt.NDArray[np.bool_]:
+        """Which ``points`` ``scan`` sees through, by the rule that clears this memory."""
+        return scan.seen_through(points, self.bearing_tolerance, self.see_through, self.lateral)
 
     def _cell_keys(self, points: FloatArray) -> npt.NDArray[np.int64]:
         """One integer per cell of side ``resolution`` (row and column packed in 64 bits)."""
