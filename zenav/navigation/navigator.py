@@ -40,7 +40,6 @@ the final goal is the only sub-goal and there is nothing to replan.
 
 from __future__ import annotations
 
-import dataclasses
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -49,7 +48,7 @@ import numba
 import numpy as np
 import numpy.typing as npt
 
-from zenav.costmap import Costmap, with_obstacles
+from zenav.costmap import Costmap
 from zenav.local.apf import explained_cells, unexplained_points
 from zenav.local.types import (
     LocalCommand,
@@ -63,15 +62,16 @@ from zenav.navigation.obstacle_memory import ObstacleMemory
 from zenav.navigation.outcome import Event, Outcome
 from zenav.navigation.params import NavigatorParams
 from zenav.navigation.progress import ProgressMonitor
+from zenav.navigation.replanner import Replanner
+from zenav.navigation.route import RouteFollower
 from zenav.navigation.subgoals import (
     Point,
     SubGoalKind,
     SubGoalQueue,
 )
 from zenav.navigation.track_motion import TrackMotion, standing_blockers
-from zenav.planning.astar import PlanStatus
-from zenav.planning.geometry import polyline_gap, segment_clear
-from zenav.planning.global_planner import GlobalPlan, GlobalPlannerParams, plan_path
+from zenav.planning.geometry import segment_clear
+from zenav.planning.global_planner import GlobalPlan, GlobalPlannerParams
 
 FloatArray = npt.NDArray[np.float64]
 STOP = LocalCommand(Twist2D(0.0, 0.0), (0.0, 0.0))
@@ -86,12 +86,6 @@ class NavigatorStep:
     outcome: Outcome | None
     events: tuple[str, ...]
     subgoal: Point
-
-
-def _polyline_arc(path: FloatArray) -> FloatArray:
-    """Cumulative arc length (m) at each vertex of ``path``."""
-    steps = np.hypot(*np.diff(path, axis=0).T) if len(path) > 1 else np.empty(0)
-    return np.concatenate([[0.0], np.cumsum(steps)])
 
 
 @numba.njit(cache=True)
@@ -118,50 +112,9 @@ def _collision(
     return count >= min_points
 
 
-@numba.njit(cache=True)
-def _nearest_vertex(path: FloatArray, start: int, stop: int, x: float, y: float) -> int:
-    best, index = np.inf, start
-    for i in range(start, stop):
-        d = (path[i, 0] - x) ** 2 + (path[i, 1] - y) ** 2
-        if d < best:
-            best, index = d, i
-    return index
-
-
 def _nearby(position: Point, obstacles: Sequence[TrackedObstacle], radius: float) -> bool:
     """Whether one of ``obstacles`` comes within ``radius`` of ``position`` (surface distance)."""
     return any(math.dist(position, o.position) - o.radius <= radius for o in obstacles)
-
-
-def _nearest_free(costmap: Costmap, position: Point, radius: float) -> Point | None:
-    """The centre of the traversable cell nearest to ``position`` within ``radius``, or None."""
-    grid = costmap.grid
-    row, col = grid.world_to_cell(*position)
-    k = max(math.ceil(radius / grid.resolution), 1)
-    r0, c0 = max(row - k, 0), max(col - k, 0)
-    window = costmap.traversable[r0 : row + k + 1, c0 : col + k + 1]
-    rows, cols = np.nonzero(window)
-    if rows.size == 0:
-        return None
-    centres = grid.cells_to_world(np.column_stack((rows + r0, cols + c0)))
-    gaps = np.hypot(centres[:, 0] - position[0], centres[:, 1] - position[1])
-    best = int(np.argmin(gaps))
-    if gaps[best] > radius:
-        return None
-    return float(centres[best, 0]), float(centres[best, 1])
-
-
-def _prepend(plan: GlobalPlan, position: Point) -> GlobalPlan:
-    """``plan`` (from a point near ``position``) with ``position`` put in front of its route."""
-    if not plan.ok:
-        return plan
-    here = np.array([position])
-    return dataclasses.replace(
-        plan,
-        start=position,
-        key_nodes=np.vstack((here, plan.key_nodes)),
-        path=np.vstack((here, plan.path)),
-    )
 
 
 class Navigator:
@@ -204,16 +157,11 @@ class Navigator:
         self._motion = TrackMotion(self.params, resolution, self._memory.seen_through)
         self._memory_key: object = None
         self.goal = goal
-        self.plan: GlobalPlan | None = None
-        self._route_costmap = self.costmap
         self._queue: SubGoalQueue | None = None
         self._outcome: Outcome | None = None
-        self._start_stamp = self._last_replan = stamp
-        self._path = np.empty((0, 2))
-        self._arc = np.empty(0)
-        self._path_index = 0
-        self._blocked_cycles = 0
-        self._hidden_since: float | None = None
+        self._start_stamp = stamp
+        self._route: RouteFollower | None = None
+        self._replanner = Replanner(self.global_params, self.costmap, goal, self.params, stamp)
         self._level = 0
         self._stall_goal_distance = math.inf
         self._stall_position: Point = (math.inf, math.inf)  # where the last stall was
@@ -231,7 +179,7 @@ class Navigator:
         self.local_planner.reset()
         start = (pose.x, pose.y)
         if self.params.use_global_plan:
-            plan = self._plan_from(self.costmap, start)
+            plan = self._replanner.plan_from(self.costmap, start)
             if plan is None:
                 return self._end(Outcome.NO_PATH)
             self._adopt(stamp, plan, self.costmap)
@@ -240,6 +188,11 @@ class Navigator:
                 return self._end(Outcome.NO_PATH)
             self._queue = SubGoalQueue([start, self.goal], self.params.subgoals)
         return None
+
+    @property
+    def plan(self) -> GlobalPlan | None:
+        """The route being followed (None for the standalone baselines)."""
+        return None if self._route is None else self._route.plan
 
     @property
     def outcome(self) -> Outcome | None:
@@ -294,7 +247,7 @@ class Navigator:
         events: list[Event] = []
         self._motion.record_scan(stamp, position, points, scan_clear)
         moving = self._moving(obstacles, stamp, blockers)
-        if self.plan is not None:
+        if self._route is not None:
             standing = self._standing(blockers, moving)
             remembered = self._remember(stamp, standing, moving)
             events += self._follow_route(stamp, position, remembered)
@@ -322,13 +275,10 @@ class Navigator:
         assert self._queue is not None
         current = self._queue.current
         carrot = self.params.carrot_distance
-        if carrot is None or self.plan is None or current.kind is SubGoalKind.VIRTUAL:
+        if carrot is None or self._route is None or current.kind is SubGoalKind.VIRTUAL:
             return current.point, self._queue.is_final
-        along = self._arc[self._path_index] + carrot
-        if along >= self._arc[-1]:
-            return self.goal, True
-        x = float(np.interp(along, self._arc, self._path[:, 0]))
-        return (x, float(np.interp(along, self._arc, self._path[:, 1]))), False
+        ahead = self._route.point_ahead(carrot)
+        return (self.goal, True) if ahead is None else (ahead, False)
 
     def _finish(self, outcome: Outcome, events: list[Event]) -> NavigatorStep:
         self._end(outcome)
@@ -419,19 +369,10 @@ class Navigator:
 
     def _visibility(self, position: Point, blockers: FloatArray) -> Callable[[Point], bool] | None:
         """The sight test from ``position`` on the route's costmap (None without a route)."""
-        if self.plan is None:
+        route = self._route
+        if route is None:
             return None
-        return lambda point: self.in_sight(position, point, blockers)
-
-    def in_sight(self, a: Point, b: Point, blockers: FloatArray) -> bool:
-        """Whether the straight line ``a -> b`` keeps the inscribed radius of the costmap the
-        route was planned on, ramping down to the collision radius at ``a`` (see
-        :func:`segment_clear`), and keeps it off every blocker."""
-        radius = self._route_costmap.params.robot_radius
-        return segment_clear(
-            self._route_costmap, a, b, spacing=0.5, clearance=radius,
-            start_clearance=self.collision_radius, points=blockers, gap=radius,
-        )  # fmt: skip
+        return lambda point: route.in_sight(position, point, blockers)
 
     def _watch_progress(
         self,
@@ -521,9 +462,9 @@ class Navigator:
         return [Event.ESCALATE_VIRTUAL]
 
     def _escape_replan(self, stamp: float, position: Point, blockers: FloatArray) -> list[Event]:
-        if self.plan is None:
+        if self._route is None:
             return []
-        return [Event.ESCALATE_REPLAN, self._replan(stamp, position, blockers, blocked=True)]
+        return [Event.ESCALATE_REPLAN, self._replan(stamp, position, blockers, abandon=True)]
 
     def _virtual_point(
         self,
@@ -601,124 +542,30 @@ class Navigator:
     # ----------------------------------------------------------------- the global route
 
     def _adopt(self, stamp: float, plan: GlobalPlan, costmap: Costmap) -> None:
-        self.plan = plan
-        self._route_costmap = costmap
-        self._path = plan.path if len(plan.path) else plan.key_nodes
-        self._arc = _polyline_arc(self._path)
-        self._path_index = 0
-        self._blocked_cycles = 0
-        self._hidden_since = None
+        """Follow ``plan`` (planned on ``costmap``) from its start, its key nodes as sub-goals."""
+        self._route = RouteFollower(plan, costmap, self.params, self.collision_radius)
         self._queue = SubGoalQueue(plan.key_nodes, self.params.subgoals)
         self._monitor.reset(stamp)
 
     def _follow_route(self, stamp: float, position: Point, blockers: FloatArray) -> list[Event]:
-        """Track progress along the route; replan when it stays blocked, when the sub-goal has
-        been out of sight for ``sight_lost_s`` (or periodically)."""
-        p = self.params
-        self._advance_along_route(position)
-        blocked = self._route_ahead_blocked(blockers)
-        self._blocked_cycles = self._blocked_cycles + 1 if blocked else 0
-        events: list[Event] = []
-        if self._blocked_cycles == p.block_cycles:
-            events.append(Event.PATH_BLOCKED)
-        lost = self._sight_lost(stamp, position)
-        if lost:
-            events.append(Event.SUBGOAL_HIDDEN)
-        due = self._blocked_cycles >= p.block_cycles or (
-            p.replan_period_s is not None and stamp - self._last_replan >= p.replan_period_s
-        )
-        if (due or lost) and stamp - self._last_replan >= p.replan_min_interval_s:
-            events.append(self._replan(stamp, position, blockers, blocked=lost))
+        """Track progress along the route; replan round ``blockers`` when it stays blocked, when
+        the sub-goal has been out of sight for ``sight_lost_s`` (or periodically)."""
+        assert self._route is not None and self._queue is not None
+        route = self._route
+        events = route.follow(stamp, position, blockers, self._queue.current)
+        lost = Event.SUBGOAL_HIDDEN in events
+        if self._replanner.due(stamp, route.blocked or lost):
+            events.append(self._replan(stamp, position, blockers, abandon=lost))
         return events
 
-    def _sight_lost(self, stamp: float, position: Point) -> bool:
-        """Whether the current key node or final goal has been hidden from the robot by the
-        static map (no straight way to it) for ``sight_lost_s``: the robot was pushed off its
-        route (by an obstacle, or past a node), and only a new route leads on."""
-        assert self._queue is not None
-        current = self._queue.current
-        if current.kind is SubGoalKind.VIRTUAL or self.in_sight(position, current.point, _NONE):
-            self._hidden_since = None
-            return False
-        if self._hidden_since is None:
-            self._hidden_since = stamp
-        return stamp - self._hidden_since >= self.params.sight_lost_s
-
-    def _advance_along_route(self, position: Point) -> None:
-        """Move the route index forward to the nearest path vertex within the next stretch."""
-        start = self._path_index
-        reach = self._arc[start] + self.params.block_lookahead + self.params.subgoals.pass_radius
-        stop = max(int(self._arc.searchsorted(reach, side="right")), start + 1)
-        self._path_index = _nearest_vertex(self._path, start, stop, position[0], position[1])
-
-    def _route_ahead_blocked(self, blockers: FloatArray) -> bool:
-        if len(blockers) == 0:
-            return False
-        start = self._path_index
-        reach = self._arc[start] + self.params.block_lookahead
-        stop = int(self._arc.searchsorted(reach, side="right"))
-        ahead = self._path[start : max(stop, start + 1)]
-        return polyline_gap(blockers, ahead) <= self.params.block_clearance
-
-    def _remaining_length(self, position: Point) -> float:
-        index = self._path_index
-        return math.dist(position, self._path[index]) + float(self._arc[-1] - self._arc[index])
-
-    def _replan(self, stamp: float, position: Point, blockers: FloatArray, blocked: bool) -> Event:
-        """Plan from ``position`` around ``blockers``; adopt the route if the hysteresis allows."""
-        self._last_replan = stamp
-        costmap = self._costmap_with(blockers, position)
-        plan = self._plan_from(costmap, position)
-        if plan is None:
-            return Event.REPLAN_FAILED
-        new_length = float(_polyline_arc(plan.path)[-1])
-        shorter = new_length < self._remaining_length(position) - self.params.route_margin
-        if not (blocked or shorter or self._remaining_route_blocked(costmap)):
-            return Event.REPLAN_REJECTED
-        self._adopt(stamp, plan, costmap)
-        self.replans += 1
-        return Event.REPLAN
-
-    def _plan_from(self, costmap: Costmap, position: Point) -> GlobalPlan | None:
-        """A route from ``position`` that ends within ``goal_tolerance`` of the goal, or None.
-
-        A robot that has drifted into the inflated band (A*'s ``START_OCCUPIED``) plans from
-        the nearest traversable cell within ``start_search`` instead, and the route starts with
-        the step out to it (as Nav2 planners do for a start in the inflation).
-        """
-        plan = plan_path(costmap, position, self.goal, self.global_params)
-        if plan.status is PlanStatus.START_OCCUPIED:
-            free = _nearest_free(costmap, position, self.params.start_search)
-            if free is not None:
-                plan = _prepend(plan_path(costmap, free, self.goal, self.global_params), position)
-        if not plan.ok or math.dist(plan.goal, self.goal) > self.params.goal_tolerance:
-            return None
-        return plan
-
-    def _costmap_with(self, blockers: FloatArray, position: Point) -> Costmap:
-        """The static costmap with the blockers' cells set occupied and re-inflated around them.
-
-        Blockers within the robot's inscribed radius (plus a cell) are left out, or the robot's own
-        cell would be inscribed and A* would refuse to start.
-        """
-        grid = self.costmap.grid
-        keep = np.hypot(blockers[:, 0] - position[0], blockers[:, 1] - position[1]) > (
-            self.costmap.params.robot_radius + grid.resolution
-        )
-        cells = grid.world_to_cells(blockers[keep])
-        inside = (
-            (cells[:, 0] >= 0)
-            & (cells[:, 0] < grid.height)
-            & (cells[:, 1] >= 0)
-            & (cells[:, 1] < grid.width)
-        )
-        if not inside.any():
-            return self.costmap
-        return with_obstacles(self.costmap, cells[inside])
-
-    def _remaining_route_blocked(self, costmap: Costmap) -> bool:
-        """Whether blockers close part of the remaining route that the static map leaves open."""
-        if costmap is self.costmap:
-            return False
-        remaining = self._path[self._path_index :]
-        return bool(np.any(self.costmap.free_at(remaining) & ~costmap.free_at(remaining)))
+    def _replan(
+        self, stamp: float, position: Point, blockers: FloatArray, *, abandon: bool
+    ) -> Event:
+        """Plan round ``blockers``; follow the new route if it replaces the current one (always
+        when the current one is to be ``abandon``-ed)."""
+        assert self._route is not None
+        replan = self._replanner.replan(stamp, position, blockers, self._route, abandon=abandon)
+        if replan.plan is not None:
+            self._adopt(stamp, replan.plan, replan.costmap)
+            self.replans += 1
+        return replan.event
