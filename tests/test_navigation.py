@@ -29,6 +29,7 @@ from zenav.local.types import (
 )
 from zenav.navigation import (
     Event,
+    InProcessPlanner,
     Navigator,
     NavigatorParams,
     NavigatorStep,
@@ -40,7 +41,7 @@ from zenav.navigation import (
     SubGoalQueue,
 )
 from zenav.planning.geometry import polyline_gap
-from zenav.planning.global_planner import GlobalPlannerParams
+from zenav.planning.global_planner import GlobalPlan, GlobalPlannerParams
 from zenav.sim.lidar import cast_rays, chessboard_clearance
 
 RES = 0.25
@@ -697,7 +698,7 @@ def test_timeout_helper_uses_stamp_time() -> None:
 def test_a_route_ending_short_of_the_goal_is_no_path() -> None:
     data = pillar_room()
     costmap = costmap_of(data)
-    lenient = GlobalPlannerParams(goal_tolerance=1.5)  # A* may end next to the pillar
+    lenient = InProcessPlanner(GlobalPlannerParams(goal_tolerance=1.5))  # may end by the pillar
     start, goal = Pose2D(2.0, 5.0, 0.0), (5.0, 5.0)  # the pillar's centre
     nav = Navigator(costmap, StillPlanner(), quiet_params(), lenient)
     assert nav.start(0.0, start, goal) is Outcome.NO_PATH
@@ -788,6 +789,42 @@ def test_blocked_route_is_replanned_and_the_run_completes() -> None:
     assert not blocker[rows, cols].any()  # the adopted route goes around the blocker
 
 
+@dataclass
+class RecordingRoutePlanner:
+    """The in-process route planner, remembering every request: on which costmap, from where."""
+
+    requests: list[tuple[Costmap, tuple[float, float], tuple[float, float]]] = field(
+        default_factory=list
+    )
+
+    def plan(
+        self, costmap: Costmap, start: tuple[float, float], goal: tuple[float, float]
+    ) -> GlobalPlan:
+        self.requests.append((costmap, start, goal))
+        return InProcessPlanner().plan(costmap, start, goal)
+
+
+def test_the_first_plan_and_every_replan_go_through_the_route_planner() -> None:
+    data = pillar_room()
+    costmap = costmap_of(data)
+    planner = RecordingRoutePlanner()
+    nav = Navigator(costmap, StraightPlanner(), quiet_params(), planner)
+    assert nav.start(0.0, Pose2D(2.0, 5.0, 0.0), (8.0, 5.0)) is None
+    assert planner.requests == [(costmap, (2.0, 5.0), (8.0, 5.0))]
+    blocker = _blocker_on_route(nav, 2.5)
+    planner.requests.clear()
+    run = drive(nav, (data > 0) | blocker, (2.0, 5.0), (8.0, 5.0))
+    assert run.outcome is Outcome.REACHED and nav.replans >= 1
+    first, *replans = planner.requests
+    assert first == (costmap, (2.0, 5.0), (8.0, 5.0))
+    tried = [e for e in run.events() if e in (Event.REPLAN, Event.REPLAN_REJECTED)]
+    assert tried and len(tried) <= len(replans) <= 2 * len(tried)  # twice: out of the band first
+    blocked_costmap, start, goal = replans[0]
+    assert goal == (8.0, 5.0) and start != (2.0, 5.0)  # from where the robot was then
+    added = (blocked_costmap.grid.data == OCCUPIED) & (data != OCCUPIED)
+    assert added.any() and not (added & ~blocker).any()  # round the blocker, and it alone
+
+
 def test_replan_hysteresis_no_flip_flop_between_equal_routes() -> None:
     data = pillar_room()
     costmap = costmap_of(data)
@@ -855,7 +892,10 @@ def test_navigator_params_are_validated() -> None:
 def test_global_params_reach_the_planner() -> None:
     data = pillar_room()
     rough = Navigator(
-        costmap_of(data), StillPlanner(), quiet_params(), GlobalPlannerParams(prune=False)
+        costmap_of(data),
+        StillPlanner(),
+        quiet_params(),
+        InProcessPlanner(GlobalPlannerParams(prune=False)),
     )
     assert rough.start(0.0, Pose2D(2.0, 5.0, 0.0), (8.0, 5.0)) is None
     pruned = Navigator(costmap_of(data), StillPlanner(), quiet_params())

@@ -4,10 +4,12 @@ from zenav.navigation.navigator import Navigator, NavigatorStep
 from zenav.navigation.outcome import Event, Outcome
 from zenav.navigation.params import NavigatorParams
 from zenav.navigation.progress import ProgressMonitor, ProgressParams, ProgressStatus
+from zenav.navigation.replanner import InProcessPlanner, RoutePlanner
 from zenav.navigation.subgoals import SubGoal, SubGoalKind, SubGoalParams, SubGoalQueue
 
 __all__ = [
     "Event",
+    "InProcessPlanner",
     "Navigator",
     "NavigatorParams",
     "NavigatorStep",
@@ -15,6 +17,7 @@ __all__ = [
     "ProgressMonitor",
     "ProgressParams",
     "ProgressStatus",
+    "RoutePlanner",
     "SubGoal",
     "SubGoalKind",
     "SubGoalParams",

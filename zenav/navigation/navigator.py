@@ -62,7 +62,7 @@ from zenav.navigation.obstacle_memory import ObstacleMemory
 from zenav.navigation.outcome import Event, Outcome
 from zenav.navigation.params import NavigatorParams
 from zenav.navigation.progress import ProgressMonitor
-from zenav.navigation.replanner import Replanner
+from zenav.navigation.replanner import InProcessPlanner, Replanner, RoutePlanner
 from zenav.navigation.route import RouteFollower
 from zenav.navigation.subgoals import (
     Point,
@@ -71,7 +71,7 @@ from zenav.navigation.subgoals import (
 )
 from zenav.navigation.track_motion import TrackMotion, standing_blockers
 from zenav.planning.geometry import segment_clear
-from zenav.planning.global_planner import GlobalPlan, GlobalPlannerParams
+from zenav.planning.global_planner import GlobalPlan
 
 FloatArray = npt.NDArray[np.float64]
 STOP = LocalCommand(Twist2D(0.0, 0.0), (0.0, 0.0))
@@ -120,6 +120,9 @@ def _nearby(position: Point, obstacles: Sequence[TrackedObstacle], radius: float
 class Navigator:
     """The per-cycle decision logic of a navigation run; see the module docstring.
 
+    Every plan, the first one and each replan, goes through ``route_planner`` (default: the
+    global planner pipeline in process, :class:`InProcessPlanner`).
+
     Counters (cumulative over a run): ``replans`` (routes adopted after the first), ``skips``
     (sub-goals dropped, for obstacles or as an escape), ``virtual_subgoals``, ``escalations``
     (stalls handled, including the final give-up).
@@ -130,12 +133,12 @@ class Navigator:
         costmap: Costmap,
         local_planner: LocalPlanner,
         params: NavigatorParams | None = None,
-        global_params: GlobalPlannerParams | None = None,
+        route_planner: RoutePlanner | None = None,
     ) -> None:
         self.costmap = costmap
         self.local_planner = local_planner
         self.params = params or NavigatorParams()
-        self.global_params = global_params or GlobalPlannerParams()
+        self.route_planner = route_planner if route_planner is not None else InProcessPlanner()
         radius = self.params.collision_radius
         self.collision_radius = costmap.params.robot_radius if radius is None else radius
         tolerance = self.params.static_match_cells * costmap.grid.resolution
@@ -161,7 +164,7 @@ class Navigator:
         self._outcome: Outcome | None = None
         self._start_stamp = stamp
         self._route: RouteFollower | None = None
-        self._replanner = Replanner(self.global_params, self.costmap, goal, self.params, stamp)
+        self._replanner = Replanner(self.route_planner, self.costmap, goal, self.params, stamp)
         self._level = 0
         self._stall_goal_distance = math.inf
         self._stall_position: Point = (math.inf, math.inf)  # where the last stall was

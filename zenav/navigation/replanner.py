@@ -1,22 +1,23 @@
 """Replanning: a route from the robot's pose round the blockers, adopted with hysteresis.
 
-Every plan, the first one included, is the global planner pipeline's (:func:`plan_path`). A
-replan plans on the static costmap with the blockers' cells set occupied and re-inflated round
-them. A robot that has drifted into the inflated band (A*'s ``START_OCCUPIED``) plans from the
-nearest traversable cell within ``start_search`` instead, and the route starts with the step out
-to it (as Nav2 planners do for a start in the inflation); a route that ends farther than
-``goal_tolerance`` from the goal does not count. Hysteresis: at most one automatic replan per
-``replan_min_interval_s`` (the first plan counts), and a new route replaces the current one only
-when that is abandoned (its sub-goal hidden, or an escape), closed by blockers where the static
-map leaves it open, or longer than the new one by ``route_margin``. Parameters:
-:class:`~zenav.navigation.params.NavigatorParams`.
+Every plan, the first one included, goes through a :class:`RoutePlanner`; in process that is
+:class:`InProcessPlanner`, the global planner pipeline (:func:`plan_path`). A replan plans on the
+static costmap with the blockers' cells set occupied and re-inflated round them. A robot that has
+drifted into the inflated band (A*'s ``START_OCCUPIED``) plans from the nearest traversable cell
+within ``start_search`` instead, and the route starts with the step out to it (as Nav2 planners
+do for a start in the inflation); a route that ends farther than ``goal_tolerance`` from the goal
+does not count. Hysteresis: at most one automatic replan per ``replan_min_interval_s`` (the first
+plan counts), and a new route replaces the current one only when that is abandoned (its sub-goal
+hidden, or an escape), closed by blockers where the static map leaves it open, or longer than the
+new one by ``route_margin``. Parameters: :class:`~zenav.navigation.params.NavigatorParams`.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import math
-from typing import NamedTuple
+from dataclasses import dataclass, field
+from typing import NamedTuple, Protocol
 
 import numpy as np
 import numpy.typing as npt
@@ -32,6 +33,23 @@ from zenav.planning.global_planner import GlobalPlan, GlobalPlannerParams, plan_
 FloatArray = npt.NDArray[np.float64]
 
 
+class RoutePlanner(Protocol):
+    """Plans a route from ``start`` to ``goal`` (map-frame metres) on ``costmap``; failures come
+    back typed in the plan's status, never raised."""
+
+    def plan(self, costmap: Costmap, start: Point, goal: Point) -> GlobalPlan: ...
+
+
+@dataclass(frozen=True)
+class InProcessPlanner:
+    """The :class:`RoutePlanner` that runs :func:`plan_path` in this process, with ``params``."""
+
+    params: GlobalPlannerParams = field(default_factory=GlobalPlannerParams)
+
+    def plan(self, costmap: Costmap, start: Point, goal: Point) -> GlobalPlan:
+        return plan_path(costmap, start, goal, self.params)
+
+
 class Replan(NamedTuple):
     """A replan's result: what happened and, when the route is to be replaced, the new plan and
     the costmap it was planned on."""
@@ -42,18 +60,18 @@ class Replan(NamedTuple):
 
 
 class Replanner:
-    """One run's planning to ``goal`` on the static ``costmap``, with ``global_params``; the first
+    """One run's planning to ``goal`` on the static ``costmap``, through ``planner``; the first
     plan counts from ``stamp``."""
 
     def __init__(
         self,
-        global_params: GlobalPlannerParams,
+        planner: RoutePlanner,
         costmap: Costmap,
         goal: Point,
         params: NavigatorParams,
         stamp: float,
     ) -> None:
-        self.global_params = global_params
+        self.planner = planner
         self.costmap = costmap
         self.goal = goal
         self.params = params
@@ -62,11 +80,11 @@ class Replanner:
     def plan_from(self, costmap: Costmap, position: Point) -> GlobalPlan | None:
         """A route on ``costmap`` from ``position`` that ends within ``goal_tolerance`` of the
         goal, stepping out of the inflated band first; None if there is none."""
-        plan = plan_path(costmap, position, self.goal, self.global_params)
+        plan = self.planner.plan(costmap, position, self.goal)
         if plan.status is PlanStatus.START_OCCUPIED:
             free = _nearest_free(costmap, position, self.params.start_search)
             if free is not None:
-                plan = _prepend(plan_path(costmap, free, self.goal, self.global_params), position)
+                plan = _prepend(self.planner.plan(costmap, free, self.goal), position)
         if not plan.ok or math.dist(plan.goal, self.goal) > self.params.goal_tolerance:
             return None
         return plan

@@ -35,6 +35,7 @@ from zenav.local.types import LocalPlanner, TrackedObstacle
 from zenav.navigation.navigator import Navigator
 from zenav.navigation.outcome import Outcome
 from zenav.navigation.params import NavigatorParams
+from zenav.navigation.replanner import InProcessPlanner
 from zenav.perception.tracking import ObstacleTracker, truth_errors
 from zenav.planning.global_planner import TRADITIONAL, GlobalPlan, GlobalPlannerParams, plan_path
 from zenav.sim.scenario import Scenario, ScenarioError
@@ -223,7 +224,7 @@ def run(scenario: Scenario, settings: RunSettings | None = None) -> RunResult:
             collision_radius=radius,
             carrot_distance=DWA_CARROT if settings.planner in DWA_PLANNERS and routed else None,
         ),
-        global_params,
+        InProcessPlanner(global_params),
     )
     tracker = ObstacleTracker(grid)
     clearance_field = _true_clearance_field(costmap)
