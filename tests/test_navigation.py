@@ -36,10 +36,14 @@ from zenav.navigation import (
     Outcome,
     ProgressMonitor,
     ProgressParams,
+    SubGoal,
     SubGoalKind,
     SubGoalParams,
     SubGoalQueue,
 )
+from zenav.navigation.replanner import Replanner
+from zenav.navigation.route import RouteFollower
+from zenav.navigation.track_motion import standing_blockers
 from zenav.planning.geometry import polyline_gap
 from zenav.planning.global_planner import GlobalPlan, GlobalPlannerParams
 from zenav.sim.lidar import cast_rays, chessboard_clearance
@@ -355,6 +359,43 @@ def test_heading_oscillation_of_the_commanded_direction() -> None:
         heading = 0.1 * k
         status = monitor.update(k * 0.1, 5.0, 9.0, direction=(math.cos(heading), math.sin(heading)))
         assert not status.oscillating
+
+
+# ----------------------------------------------------------------------------- route pieces
+
+
+def test_a_route_is_blocked_after_block_cycles_and_its_carrot_runs_along_it() -> None:
+    costmap = costmap_of(empty_room())
+    plan = InProcessPlanner().plan(costmap, (2.0, 5.0), (8.0, 5.0))
+    params = quiet_params(block_cycles=2)
+    route = RouteFollower(plan, costmap, params, 0.05)
+    final = SubGoal((8.0, 5.0), (2.0, 5.0), SubGoalKind.FINAL)
+    box = np.array([[3.5, 5.1]])  # on the route, 1.5 m ahead
+    assert route.follow(0.0, (2.0, 5.0), box, final) == [] and not route.blocked
+    assert route.follow(0.1, (2.0, 5.0), box, final) == [Event.PATH_BLOCKED] and route.blocked
+    assert route.follow(0.2, (2.0, 5.0), box, final) == [] and route.blocked  # said once
+    assert route.follow(0.3, (2.0, 5.0), box[:0], final) == [] and not route.blocked
+    assert route.remaining_length((2.0, 5.0)) == pytest.approx(6.0)
+    ahead = route.point_ahead(0.5)
+    assert ahead is not None and ahead == pytest.approx((2.5, 5.0))
+    assert route.point_ahead(6.0) is None  # beyond the route's end
+
+
+def test_replanning_is_due_when_needed_or_periodic_never_within_the_minimum_interval() -> None:
+    costmap = costmap_of(empty_room())
+    params = quiet_params(replan_min_interval_s=2.0, replan_period_s=5.0)
+    replanner = Replanner(InProcessPlanner(), costmap, (8.0, 5.0), params, stamp=10.0)
+    assert not replanner.due(11.9, needed=True)  # the first plan counts
+    assert replanner.due(12.0, needed=True)
+    assert not replanner.due(14.9, needed=False) and replanner.due(15.0, needed=False)
+
+
+def test_blockers_on_a_moving_track_pass_the_rest_stand() -> None:
+    walker = TrackedObstacle((5.0, 5.0), (0.5, 0.0), 0.3, track_id=1)
+    blockers = np.array([[5.2, 5.0], [5.0, 5.55], [5.0, 5.65], [2.0, 2.0]])
+    standing = standing_blockers(blockers, (walker,), clearance=0.3)
+    np.testing.assert_array_equal(standing, [[5.0, 5.65], [2.0, 2.0]])
+    assert standing_blockers(blockers, (), clearance=0.3) is blockers
 
 
 # ----------------------------------------------------------------------------- navigator

@@ -6,8 +6,8 @@ seen stays marked until a later scan sees through it (a return from farther alon
 bearing) or ``memory_s`` passes without it being seen again. What lies along a moving
 obstacle's trail is cleared too: its points were marked while it was not yet known to move, and
 they trail behind it. :class:`Beams` answers "which points did this scan see through", for the
-memory and the navigator's free-space test alike. Numpy and one numba kernel; time comes from
-scan stamps.
+memory and the free-space test of :mod:`~zenav.navigation.track_motion` alike, by one rule
+(:meth:`ObstacleMemory.seen_through`). Numpy and one numba kernel; time comes from scan stamps.
 """
 
 from __future__ import annotations

@@ -109,6 +109,7 @@ class RouteFollower:
         self._index = _nearest_vertex(self._path, start, stop, position[0], position[1])
 
     def _blocked_ahead(self, blockers: FloatArray) -> bool:
+        """Whether a blocker lies within ``block_clearance`` of the next ``block_lookahead``."""
         if len(blockers) == 0:
             return False
         start = self._index
