@@ -30,18 +30,23 @@ from zenav.local.types import (
 )
 from zenav.navigation import (
     Event,
+    InProcessPlanner,
     Navigator,
     NavigatorParams,
     NavigatorStep,
     Outcome,
     ProgressMonitor,
     ProgressParams,
+    SubGoal,
     SubGoalKind,
     SubGoalParams,
     SubGoalQueue,
 )
-from zenav.navigation.navigator import polyline_gap
-from zenav.planning.global_planner import GlobalPlannerParams
+from zenav.navigation.replanner import Replanner
+from zenav.navigation.route import RouteFollower
+from zenav.navigation.track_motion import standing_blockers
+from zenav.planning.geometry import polyline_gap
+from zenav.planning.global_planner import GlobalPlan, GlobalPlannerParams
 from zenav.sim.lidar import cast_rays, chessboard_clearance
 from zenav.sim.robot import integrate_unicycle
 
@@ -352,6 +357,43 @@ def test_heading_oscillation_of_the_commanded_direction() -> None:
         heading = 0.1 * k
         status = monitor.update(k * 0.1, 5.0, 9.0, direction=(math.cos(heading), math.sin(heading)))
         assert not status.oscillating
+
+
+# ----------------------------------------------------------------------------- route pieces
+
+
+def test_a_route_is_blocked_after_block_cycles_and_its_carrot_runs_along_it() -> None:
+    costmap = costmap_of(empty_room())
+    plan = InProcessPlanner().plan(costmap, (2.0, 5.0), (8.0, 5.0))
+    params = quiet_params(block_cycles=2)
+    route = RouteFollower(plan, costmap, params, 0.05)
+    final = SubGoal((8.0, 5.0), (2.0, 5.0), SubGoalKind.FINAL)
+    box = np.array([[3.5, 5.1]])  # on the route, 1.5 m ahead
+    assert route.follow(0.0, (2.0, 5.0), box, final) == [] and not route.blocked
+    assert route.follow(0.1, (2.0, 5.0), box, final) == [Event.PATH_BLOCKED] and route.blocked
+    assert route.follow(0.2, (2.0, 5.0), box, final) == [] and route.blocked  # said once
+    assert route.follow(0.3, (2.0, 5.0), box[:0], final) == [] and not route.blocked
+    assert route.remaining_length((2.0, 5.0)) == pytest.approx(6.0)
+    ahead = route.point_ahead(0.5)
+    assert ahead is not None and ahead == pytest.approx((2.5, 5.0))
+    assert route.point_ahead(6.0) is None  # beyond the route's end
+
+
+def test_replanning_is_due_when_needed_or_periodic_never_within_the_minimum_interval() -> None:
+    costmap = costmap_of(empty_room())
+    params = quiet_params(replan_min_interval_s=2.0, replan_period_s=5.0)
+    replanner = Replanner(InProcessPlanner(), costmap, (8.0, 5.0), params, stamp=10.0)
+    assert not replanner.due(11.9, needed=True)  # the first plan counts
+    assert replanner.due(12.0, needed=True)
+    assert not replanner.due(14.9, needed=False) and replanner.due(15.0, needed=False)
+
+
+def test_blockers_on_a_moving_track_pass_the_rest_stand() -> None:
+    walker = TrackedObstacle((5.0, 5.0), (0.5, 0.0), 0.3, track_id=1)
+    blockers = np.array([[5.2, 5.0], [5.0, 5.55], [5.0, 5.65], [2.0, 2.0]])
+    standing = standing_blockers(blockers, (walker,), clearance=0.3)
+    np.testing.assert_array_equal(standing, [[5.0, 5.65], [2.0, 2.0]])
+    assert standing_blockers(blockers, (), clearance=0.3) is blockers
 
 
 # ----------------------------------------------------------------------------- navigator
@@ -698,7 +740,7 @@ def test_timeout_helper_uses_stamp_time() -> None:
 def test_a_route_ending_short_of_the_goal_is_no_path() -> None:
     data = pillar_room()
     costmap = costmap_of(data)
-    lenient = GlobalPlannerParams(goal_tolerance=1.5)  # A* may end next to the pillar
+    lenient = InProcessPlanner(GlobalPlannerParams(goal_tolerance=1.5))  # may end by the pillar
     start, goal = Pose2D(2.0, 5.0, 0.0), (5.0, 5.0)  # the pillar's centre
     nav = Navigator(costmap, StillPlanner(), quiet_params(), lenient)
     assert nav.start(0.0, start, goal) is Outcome.NO_PATH
@@ -789,6 +831,42 @@ def test_blocked_route_is_replanned_and_the_run_completes() -> None:
     assert not blocker[rows, cols].any()  # the adopted route goes around the blocker
 
 
+@dataclass
+class RecordingRoutePlanner:
+    """The in-process route planner, remembering every request: on which costmap, from where."""
+
+    requests: list[tuple[Costmap, tuple[float, float], tuple[float, float]]] = field(
+        default_factory=list
+    )
+
+    def plan(
+        self, costmap: Costmap, start: tuple[float, float], goal: tuple[float, float]
+    ) -> GlobalPlan:
+        self.requests.append((costmap, start, goal))
+        return InProcessPlanner().plan(costmap, start, goal)
+
+
+def test_the_first_plan_and_every_replan_go_through_the_route_planner() -> None:
+    data = pillar_room()
+    costmap = costmap_of(data)
+    planner = RecordingRoutePlanner()
+    nav = Navigator(costmap, StraightPlanner(), quiet_params(), planner)
+    assert nav.start(0.0, Pose2D(2.0, 5.0, 0.0), (8.0, 5.0)) is None
+    assert planner.requests == [(costmap, (2.0, 5.0), (8.0, 5.0))]
+    blocker = _blocker_on_route(nav, 2.5)
+    planner.requests.clear()
+    run = drive(nav, (data > 0) | blocker, (2.0, 5.0), (8.0, 5.0))
+    assert run.outcome is Outcome.REACHED and nav.replans >= 1
+    first, *replans = planner.requests
+    assert first == (costmap, (2.0, 5.0), (8.0, 5.0))
+    tried = [e for e in run.events() if e in (Event.REPLAN, Event.REPLAN_REJECTED)]
+    assert tried and len(tried) <= len(replans) <= 2 * len(tried)  # twice: out of the band first
+    blocked_costmap, start, goal = replans[0]
+    assert goal == (8.0, 5.0) and start != (2.0, 5.0)  # from where the robot was then
+    added = (blocked_costmap.grid.data == OCCUPIED) & (data != OCCUPIED)
+    assert added.any() and not (added & ~blocker).any()  # round the blocker, and it alone
+
+
 def test_replan_hysteresis_no_flip_flop_between_equal_routes() -> None:
     data = pillar_room()
     costmap = costmap_of(data)
@@ -856,7 +934,10 @@ def test_navigator_params_are_validated() -> None:
 def test_global_params_reach_the_planner() -> None:
     data = pillar_room()
     rough = Navigator(
-        costmap_of(data), StillPlanner(), quiet_params(), GlobalPlannerParams(prune=False)
+        costmap_of(data),
+        StillPlanner(),
+        quiet_params(),
+        InProcessPlanner(GlobalPlannerParams(prune=False)),
     )
     assert rough.start(0.0, Pose2D(2.0, 5.0, 0.0), (8.0, 5.0)) is None
     pruned = Navigator(costmap_of(data), StillPlanner(), quiet_params())

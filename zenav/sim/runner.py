@@ -33,8 +33,10 @@ from zenav.local.apf import ApfParams, ApfPlanner, DynamicIapfPlanner
 from zenav.local.dwa import DwaParams, DwaPlanner
 from zenav.local.types import LocalPlanner, TrackedObstacle
 from zenav.mapio.errors import brief
-from zenav.navigation.navigator import Navigator, NavigatorParams
+from zenav.navigation.navigator import Navigator
 from zenav.navigation.outcome import Outcome
+from zenav.navigation.params import NavigatorParams
+from zenav.navigation.replanner import InProcessPlanner
 from zenav.perception.tracking import ObstacleTracker, truth_errors
 from zenav.planning.global_planner import TRADITIONAL, GlobalPlan, GlobalPlannerParams, plan_path
 from zenav.sim.scenario import Scenario, ScenarioError, is_finite_number
@@ -235,17 +237,17 @@ def run(scenario: Scenario, settings: RunSettings | None = None) -> RunResult:
         InflationParams(robot_radius=radius + padding, inflation_radius=radius + padding + 0.5),
     )
     planner = local_planner(settings.planner, scenario, overrides, costmap, mode)
-    hybrid = settings.planner in ROUTED
+    routed = settings.planner in ROUTED
     navigator = Navigator(
         costmap,
         planner,
         NavigatorParams(
-            use_global_plan=hybrid,
+            use_global_plan=routed,
             goal_tolerance=scenario.goal_tolerance,
             collision_radius=radius,
-            carrot_distance=DWA_CARROT if settings.planner in DWA_PLANNERS and hybrid else None,
+            carrot_distance=DWA_CARROT if settings.planner in DWA_PLANNERS and routed else None,
         ),
-        global_params,
+        InProcessPlanner(global_params),
     )
     tracker = ObstacleTracker(grid)
     clearance_field = _true_clearance_field(costmap)
