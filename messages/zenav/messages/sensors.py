@@ -155,12 +155,14 @@ class Clock(Message, frozen=True, kw_only=True):
 
 
 class GroundTruth(Message, frozen=True, kw_only=True):
-    """The simulator's true pose and velocity, and the distance (m) driven so far, for tests."""
+    """The simulator's true pose and velocity, the distance (m) driven so far and how many
+    contacts have begun so far (its bumper: a new one ends the goal as a collision)."""
 
     header: Header
     pose: Pose2D
     twist: Twist
     distance_m: NonNegFloat = 0.0
+    collisions: NonNegInt = 0
 
     def __post_init__(self) -> None:
         require_finite(self, "distance_m")

@@ -1,0 +1,198 @@
+"""The CLI's side of the wire: send goals and cancels, follow a goal's status, list services.
+
+Everything here waits with a wall-clock bound, so that ``zenav goal --wait`` ends with a typed
+reason even when no service answers.
+"""
+
+from __future__ import annotations
+
+import queue
+import time
+import uuid
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import zenoh
+
+from zenav.messages import (
+    CancelGoal,
+    GroundTruth,
+    Header,
+    Health,
+    MessageError,
+    NavigationStatus,
+    Odometry,
+    Pose2D,
+    decode,
+    encode,
+)
+from zenav.messages.keys import ANY_HEALTH, RobotKeys
+from zenav.services.transport import ZenohSettings, open_session
+
+LOCAL = "local-apf"
+"""The service that takes goals (its navigator owns the mission)."""
+
+
+@dataclass
+class Progress:
+    """What a goal's follower has seen: the newest status, and the distance driven according to
+    the ground truth (simulator) or, without one, the odometry."""
+
+    status: NavigationStatus | None = None
+    truth_m: float | None = None
+    odom_m: float = 0.0
+    truth_stamp: int = -1
+    _last_odom: tuple[float, float] | None = field(default=None, repr=False)
+
+    @property
+    def path_length_m(self) -> float:
+        return self.truth_m if self.truth_m is not None else self.odom_m
+
+
+class Client:
+    """A CLI session on robot ``robot``'s keys."""
+
+    def __init__(self, settings: ZenohSettings, robot: str) -> None:
+        self.keys = RobotKeys(robot)
+        self.session = open_session(settings)
+
+    def close(self) -> None:
+        self.session.close()
+
+    def __enter__(self) -> Client:
+        return self
+
+    def __exit__(self, *_: object) -> None:
+        self.close()
+
+    def live_services(self, key: str = ANY_HEALTH) -> list[str]:
+        """The health keys of the services alive now (their liveliness tokens)."""
+        return sorted(
+            str(reply.ok.key_expr)
+            for reply in self.session.liveliness().get(key, timeout=1.0)
+            if reply.ok is not None
+        )
+
+    def wait_for(self, service: str, timeout_s: float) -> bool:
+        """Whether ``service`` of this robot is alive within ``timeout_s``."""
+        key = self.keys.health(service)
+        deadline = time.monotonic() + timeout_s
+        while True:
+            if self.live_services(key):
+                return True
+            if time.monotonic() >= deadline:
+                return False
+            time.sleep(0.1)
+
+    def health(self, key: str = ANY_HEALTH, timeout_s: float = 2.0) -> list[Health]:
+        """Every live service's health, asked for directly."""
+        found: list[Health] = []
+        for reply in self.session.get(key, timeout=timeout_s):
+            if reply.ok is None:
+                continue
+            try:
+                found.append(decode(reply.ok.payload.to_bytes(), Health))
+            except MessageError:
+                continue
+        return sorted(found, key=lambda h: (h.robot, h.service))
+
+    def status(self, timeout_s: float = 2.0) -> NavigationStatus | None:
+        """The navigator's current status, asked for directly (None: no answer)."""
+        for reply in self.session.get(self.keys.status, timeout=timeout_s):
+            if reply.ok is not None:
+                try:
+                    return decode(reply.ok.payload.to_bytes(), NavigationStatus)
+                except MessageError:
+                    return None
+        return None
+
+    def cancel(self, goal_id: str = "") -> None:
+        self.session.put(
+            self.keys.cancel, encode(CancelGoal(header=Header(stamp=0), goal_id=goal_id))
+        )
+
+    def send_goal(self, goal: Pose2D, tolerance: float) -> str:
+        """Put a goal; its id."""
+        from zenav.messages import Goal
+
+        goal_id = uuid.uuid4().hex
+        message = Goal(header=Header(stamp=0), goal_id=goal_id, pose=goal, tolerance=tolerance)
+        self.session.put(self.keys.goal, encode(message))
+        return goal_id
+
+    def follow(
+        self,
+        start: Callable[[], str],
+        on_progress: Callable[[Progress], None],
+        timeout_s: float,
+    ) -> Progress:
+        """Subscribe to status, truth and odometry, then ``start()`` (which sends the goal and
+        returns its id), and follow that goal until a terminal status or ``timeout_s``."""
+        inbox: queue.SimpleQueue[tuple[str, bytes]] = queue.SimpleQueue()
+
+        def queue_on(key: str) -> Callable[[zenoh.Sample], None]:
+            return lambda sample: inbox.put((key, sample.payload.to_bytes()))
+
+        subscribers = [
+            self.session.declare_subscriber(key, queue_on(key))
+            for key in (self.keys.status, self.keys.truth, self.keys.odom)
+        ]
+        progress = Progress()
+        try:
+            goal_id = start()
+            deadline = time.monotonic() + timeout_s
+            while time.monotonic() < deadline:
+                try:
+                    key, payload = inbox.get(timeout=0.1)
+                except queue.Empty:
+                    continue
+                if self._update(progress, key, payload, goal_id):
+                    on_progress(progress)
+                    status = progress.status
+                    if status is not None and status.state.terminal:
+                        self._settle(progress, inbox)
+                        return progress
+        finally:
+            for subscriber in subscribers:
+                subscriber.undeclare()
+        return progress
+
+    def _update(self, progress: Progress, key: str, payload: bytes, goal_id: str) -> bool:
+        try:
+            if key == self.keys.status:
+                status = decode(payload, NavigationStatus)
+                if status.goal_id != goal_id:
+                    return False
+                progress.status = status
+                return True
+            if key == self.keys.truth:
+                truth = decode(payload, GroundTruth)
+                if truth.header.stamp >= progress.truth_stamp:
+                    progress.truth_m, progress.truth_stamp = truth.distance_m, truth.header.stamp
+                return False
+            odom = decode(payload, Odometry)
+        except MessageError:
+            return False
+        here = (odom.pose.x, odom.pose.y)
+        if progress._last_odom is not None:
+            dx, dy = here[0] - progress._last_odom[0], here[1] - progress._last_odom[1]
+            progress.odom_m += (dx * dx + dy * dy) ** 0.5
+        progress._last_odom = here
+        return False
+
+    def _settle(self, progress: Progress, inbox: queue.SimpleQueue[tuple[str, bytes]]) -> None:
+        """After the terminal status, wait briefly for the ground truth of its instant (another
+        publisher's, so it may arrive just after)."""
+        assert progress.status is not None
+        end = progress.status.header.stamp
+        deadline = time.monotonic() + 0.5
+        while progress.truth_stamp < end and progress.truth_m is not None:
+            remaining = deadline - time.monotonic()
+            if remaining <= 0.0:
+                return
+            try:
+                key, payload = inbox.get(timeout=remaining)
+            except queue.Empty:
+                return
+            if key == self.keys.truth:
+                self._update(progress, key, payload, "")

@@ -1,0 +1,148 @@
+"""The services' config file: one YAML document, a section per service, every default documented.
+
+A simulated setup names a scenario and takes the map, the robot and the planner parameters from
+it, exactly as ``zenav sim`` does; a real robot names a map and its limits instead. Unknown keys
+and bad values are errors naming the file, the field and the fix.
+"""
+
+from __future__ import annotations
+
+from enum import StrEnum
+from pathlib import Path
+
+import msgspec
+
+from zenav.choices import Heuristic
+from zenav.services.transport import ZenohSettings
+
+
+class ConfigError(ValueError):
+    """A config file is unreadable or invalid; the message names the file, field and fix."""
+
+
+class MapSection(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
+    """``map:`` — the map service.
+
+    - ``file``: a map_server YAML; default: the scenario's map.
+    """
+
+    file: str | None = None
+
+
+class RobotSection(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
+    """``robot:`` — the robot's footprint and limits; default: the scenario's robot, or these.
+
+    - ``radius`` (m) 0.22, ``max_speed`` (m/s) 0.8, ``max_yaw_rate`` (rad/s) 2.0,
+      ``max_accel`` (m/s^2) 1.0, ``max_yaw_accel`` (rad/s^2) 3.0.
+    """
+
+    radius: float = 0.22
+    max_speed: float = 0.8
+    max_yaw_rate: float = 2.0
+    max_accel: float = 1.0
+    max_yaw_accel: float = 3.0
+
+
+class PlannerSection(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
+    """``global_planner:`` — improved A* with key nodes and tangent arcs on the inflated map.
+
+    - ``footprint_padding`` (m) 0.1: added to the robot radius for global planning only.
+    - ``heuristic`` octile; ``cost_weight`` 0 (the paper's binary-grid A*).
+    A scenario's ``planner:`` keys of the same names take precedence, as in ``zenav sim``.
+    """
+
+    footprint_padding: float | None = None
+    heuristic: Heuristic | None = None
+    cost_weight: float | None = None
+
+
+class LocalSection(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
+    """``local_apf:`` — the tracker, the navigator and the hybrid's potential-field planner.
+
+    - ``scan_timeout_s`` 0.5 and ``odom_timeout_s`` 0.25: older inputs stop the robot and end
+      the mission as ``sensor_timeout`` (stamp time in simulation, wall time on a robot).
+    - ``plan_timeout_s`` 5.0: wall time to wait for the global planner's answer.
+    - ``goal_timeout_s``: a mission not ended after this long (stamp time) is a ``timeout``;
+      default: the scenario's ``timeout``, or 300.
+    - ``goal_tolerance`` (m): default the scenario's, or 0.25.
+    - ``planner``: local-planner parameters, as a scenario's ``planner:`` mapping.
+    """
+
+    scan_timeout_s: float = 0.5
+    odom_timeout_s: float = 0.25
+    plan_timeout_s: float = 5.0
+    goal_timeout_s: float | None = None
+    goal_tolerance: float | None = None
+    planner: dict[str, object] = msgspec.field(default_factory=dict)
+
+
+class Backend(StrEnum):
+    """Robot bridge backends."""
+
+    SIM = "sim"
+
+
+class BridgeSection(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
+    """``robot_bridge:`` — the robot's side: the built-in simulator by default.
+
+    - ``backend``: ``sim``.
+    - ``deadman_s`` 0.25: the robot stops when the newest cmd_vel is older than this.
+    - ``speed`` 1.0: simulated seconds per wall second (real time 1); ignored in lockstep.
+    - ``lockstep``: step the simulator only once the local planner has answered each step.
+    """
+
+    backend: Backend = Backend.SIM
+    deadman_s: float = 0.25
+    speed: float = 1.0
+    lockstep: bool = False
+
+
+class ServicesConfig(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
+    """A whole config file; every section is optional.
+
+    - ``robot_name``: the robot's namespace on the Zenoh network (``zenav/<robot_name>/...``).
+    - ``scenario``: a scenario file (relative to the config file) for a simulated setup.
+    """
+
+    robot_name: str = "robot"
+    scenario: str | None = None
+    zenoh: ZenohSettings = msgspec.field(default_factory=ZenohSettings)
+    map: MapSection = msgspec.field(default_factory=MapSection)
+    robot: RobotSection | None = None
+    global_planner: PlannerSection = msgspec.field(default_factory=PlannerSection)
+    local_apf: LocalSection = msgspec.field(default_factory=LocalSection)
+    robot_bridge: BridgeSection = msgspec.field(default_factory=BridgeSection)
+
+
+def load_config(path: str | Path | None) -> ServicesConfig:
+    """The config at ``path`` (None: every default); relative paths in it resolve against its
+    folder. Raises :class:`ConfigError` naming the file, the field and the fix."""
+    if path is None:
+        return ServicesConfig()
+    source = Path(path)
+    try:
+        data = source.read_bytes()
+    except OSError as error:
+        raise ConfigError(
+            f"{source}: file: cannot read it ({error.strerror}); fix the path"
+        ) from None
+    try:
+        config = (
+            msgspec.yaml.decode(data, type=ServicesConfig) if data.strip() else ServicesConfig()
+        )
+    except msgspec.ValidationError as error:
+        raise ConfigError(f"{source}: {_field(str(error))}; fix the value") from None
+    except msgspec.DecodeError as error:
+        raise ConfigError(f"{source}: yaml: not valid YAML ({error}); fix the syntax") from None
+    base = source.parent
+    scenario = str((base / config.scenario).resolve()) if config.scenario else None
+    map_file = str((base / config.map.file).resolve()) if config.map.file else None
+    return msgspec.structs.replace(config, scenario=scenario, map=MapSection(map_file))
+
+
+def _field(message: str) -> str:
+    """msgspec's ``"Expected ..., got ... - at `$.a.b`"`` as ``"a.b: expected ..."``."""
+    problem, _, where = message.rpartition(" - at `$.")
+    if not where:
+        return f"document: {message}"
+    return f"{where.rstrip('`')}: {problem[0].lower()}{problem[1:]}"

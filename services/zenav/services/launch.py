@@ -1,0 +1,124 @@
+"""Which services exist, which run together, and how one is started in its own process.
+
+``zenav run <service>`` calls :func:`run_service`; ``zenav up`` starts a profile's services, each
+through ``zenav run``, under a :class:`~zenav.services.supervisor.Supervisor`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from enum import StrEnum
+from pathlib import Path
+
+import msgspec
+
+from zenav.services.config import ConfigError, ServicesConfig
+from zenav.services.node import Node
+from zenav.sim.scenario import Scenario, load_scenario
+
+
+class Service(StrEnum):
+    """zenav's services."""
+
+    MAP = "map"
+    GLOBAL_PLANNER = "global-planner"
+    LOCAL_APF = "local-apf"
+    ROBOT_BRIDGE = "robot-bridge"
+
+
+class Profile(StrEnum):
+    """Which services run on this machine: all of them, a laptop's or a robot's share."""
+
+    ALL = "all"
+    LAPTOP = "laptop"
+    ROBOT = "robot"
+
+
+PROFILES: dict[Profile, tuple[Service, ...]] = {
+    Profile.ALL: tuple(Service),
+    Profile.LAPTOP: (Service.MAP, Service.GLOBAL_PLANNER),
+    Profile.ROBOT: (Service.LOCAL_APF, Service.ROBOT_BRIDGE),
+}
+"""The robot keeps the controller and the deadman: a dropped link never leaves it without one."""
+
+
+def scenario_of(config: ServicesConfig) -> Scenario | None:
+    """The config's scenario, loaded (None without one)."""
+    return load_scenario(config.scenario) if config.scenario else None
+
+
+def map_path(config: ServicesConfig, scenario: Scenario | None) -> Path:
+    """The map file the services use: the config's, else the scenario's."""
+    if config.map.file:
+        return Path(config.map.file)
+    if scenario is not None:
+        return scenario.map_path
+    raise ConfigError("config: map.file: no map; name a map file or a scenario")
+
+
+def _map(node: Node, config: ServicesConfig, scenario: Scenario | None) -> object:
+    from zenav.services.map_server import MapServer
+
+    return MapServer(node, map_path(config, scenario))
+
+
+def _global_planner(node: Node, config: ServicesConfig, scenario: Scenario | None) -> object:
+    from zenav.services.planner_server import PlannerServer
+
+    return PlannerServer(node, config, scenario)
+
+
+def _local_apf(node: Node, config: ServicesConfig, scenario: Scenario | None) -> object:
+    from zenav.services.controller import Controller
+
+    return Controller(node, config, scenario)
+
+
+def _robot_bridge(node: Node, config: ServicesConfig, scenario: Scenario | None) -> object:
+    from zenav.services.robot_bridge import RobotBridge
+    from zenav.services.sim_robot import SimRobot
+
+    if scenario is None:
+        raise ConfigError("config: scenario: the sim backend needs a scenario (its world)")
+    return RobotBridge(node, SimRobot(scenario), config.robot_bridge)
+
+
+BUILDERS: dict[Service, Callable[[Node, ServicesConfig, Scenario | None], object]] = {
+    Service.MAP: _map,
+    Service.GLOBAL_PLANNER: _global_planner,
+    Service.LOCAL_APF: _local_apf,
+    Service.ROBOT_BRIDGE: _robot_bridge,
+}
+
+
+def run_service(service: Service, config: ServicesConfig) -> int:
+    """Run ``service`` until SIGINT or SIGTERM; its exit code. Bad config raises
+    :class:`ConfigError` (or the scenario's :class:`~zenav.sim.scenario.ScenarioError`) before
+    any session is opened."""
+    scenario = scenario_of(config)
+    node = Node(service.value, config.robot_name, config.zenoh)
+    try:
+        BUILDERS[service](node, config, scenario)
+    except BaseException:
+        node.close()
+        raise
+    return node.run()
+
+
+def with_overrides(config: ServicesConfig, **changes: object) -> ServicesConfig:
+    """``config`` with the command line's options applied (None leaves a field as it is)."""
+    given = {k: v for k, v in changes.items() if v is not None}
+    bridge = {k: given.pop(k) for k in ("speed", "lockstep") if k in given}
+    zenoh = {k: given.pop(k) for k in ("connect", "listen") if k in given}
+    if "scenario" in given:
+        given["scenario"] = str(Path(str(given["scenario"])).resolve())
+    config = msgspec.structs.replace(config, **given)
+    if bridge:
+        config = msgspec.structs.replace(
+            config, robot_bridge=msgspec.structs.replace(config.robot_bridge, **bridge)
+        )
+    if zenoh:
+        config = msgspec.structs.replace(
+            config, zenoh=msgspec.structs.replace(config.zenoh, **zenoh)
+        )
+    return config

@@ -1,0 +1,344 @@
+"""A zenav service's runtime: one Zenoh session, typed inputs served on one thread, health.
+
+Zenoh delivers samples and queries on its own threads; a :class:`Node` only queues their bytes
+there, and decodes and handles them in order on the thread that calls :meth:`Node.run`, so a
+service's state is never touched by two threads and its handlers see inputs in arrival order.
+Every input is decoded with the message types' validation: a payload that fails is dropped,
+counted against its key in the service's health and logged (rate-limited); it never reaches a
+handler and never stops the service. A service declares a liveliness token and publishes its
+:class:`~zenav.messages.Health` on ``zenav/<robot>/health/<service>`` every ``health_period_s``
+(and answers a query there at once), and stops cleanly on SIGINT or SIGTERM.
+"""
+
+from __future__ import annotations
+
+import heapq
+import itertools
+import os
+import queue
+import signal
+import threading
+import time
+import traceback
+from collections import deque
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from importlib.metadata import version
+from typing import Any, Generic, TypeVar
+
+import zenoh
+
+from zenav.messages import (
+    Header,
+    Health,
+    KeyCounters,
+    LoopTiming,
+    Message,
+    MessageError,
+    decode,
+    encode,
+)
+from zenav.messages.keys import RobotKeys
+from zenav.services.log import Log
+from zenav.services.transport import ZenohSettings, open_session
+
+T = TypeVar("T", bound=Message)
+
+_TIMINGS = 1000
+"""Handler durations kept for the health's percentiles."""
+_VERSIONS = (version("zenav"), version("eclipse-zenoh"))
+
+
+@dataclass
+class _Counters:
+    received: int = 0
+    rejected: int = 0
+    published: int = 0
+    last_reject: str = ""
+
+
+@dataclass
+class _Input(Generic[T]):
+    key: str
+    type: type[T] | None  # None: an empty payload (a query without one)
+    handler: Callable[[T | None], Any]
+    query: bool = False
+    deadline_s: float | None = None
+
+
+@dataclass(order=True)
+class _Timer:
+    due: float
+    order: int
+    period_s: float = field(compare=False)
+    action: Callable[[], None] = field(compare=False)
+
+
+class Publisher(Generic[T]):
+    """A typed publisher on one key: :meth:`put` encodes and counts."""
+
+    def __init__(self, node: Node, key: str, *, express: bool = False) -> None:
+        self.key = key
+        self._counters = node.counters(key)
+        self._publisher = node.session.declare_publisher(
+            key, congestion_control=zenoh.CongestionControl.BLOCK, express=express
+        )
+
+    def put(self, message: T) -> None:
+        self._publisher.put(encode(message))
+        self._counters.published += 1
+
+
+class Node:
+    """One service process: its Zenoh session, inputs, timers, health and lifecycle."""
+
+    def __init__(
+        self,
+        service: str,
+        robot: str,
+        settings: ZenohSettings,
+        *,
+        health_period_s: float = 1.0,
+        log: Log | None = None,
+    ) -> None:
+        self.service = service
+        self.robot = robot
+        self.keys = RobotKeys(robot)
+        self.log = log or Log(service, robot)
+        self.session = open_session(settings)
+        self._inbox: queue.SimpleQueue[tuple[int, str, bytes, zenoh.Query | None] | None] = (
+            queue.SimpleQueue()
+        )
+        self._inputs: list[_Input[Any]] = []
+        self._declared: list[Any] = []
+        self._counters: dict[str, _Counters] = {}
+        self._timers: list[_Timer] = []
+        self._order = itertools.count()
+        self._timings: deque[float] = deque(maxlen=_TIMINGS)
+        self._missed = 0
+        self._errors = 0
+        self._started = time.monotonic()
+        self._stop = threading.Event()
+        self._closing = threading.Lock()
+        self.state = "ok"
+        self.stamp_ns = 0
+        """The newest message stamp the service has acted on (health reports carry it)."""
+        health_key = self.keys.health(service)
+        self._health = Publisher[Health](self, health_key)
+        self._declared.append(self.session.liveliness().declare_token(health_key))
+        self.serve(health_key, None, lambda _: self.health())
+        self.every(health_period_s, lambda: self._health.put(self.health()))
+
+    # ----------------------------------------------------------------- declaring
+
+    def counters(self, key: str) -> _Counters:
+        """The counters of ``key`` (created on first use)."""
+        return self._counters.setdefault(key, _Counters())
+
+    def subscribe(
+        self,
+        key: str,
+        message_type: type[T],
+        handler: Callable[[T], Any],
+        *,
+        deadline_s: float | None = None,
+    ) -> None:
+        """Call ``handler`` with each valid ``message_type`` sample on ``key`` (a key expression);
+        a handler that takes longer than ``deadline_s`` counts as a missed deadline."""
+        self._declared.append(
+            self.session.declare_subscriber(
+                key, self._enqueue(self._add(key, message_type, handler, False, deadline_s))
+            )
+        )
+
+    def serve(
+        self,
+        key: str,
+        request_type: type[T] | None,
+        handler: Callable[[Any], Message],
+    ) -> None:
+        """Answer queries on ``key`` whose payload is a valid ``request_type`` (None: any
+        payload, the handler gets None) with the message ``handler`` returns; an invalid request
+        gets an error reply naming the reason."""
+        index = self._add(key, request_type, handler, True, None)
+        self._declared.append(self.session.declare_queryable(key, self._enqueue(index)))
+
+    def publisher(self, key: str, message_type: type[T], *, express: bool = False) -> Publisher[T]:
+        """A typed publisher on ``key``."""
+        del message_type  # the type parameter documents what the key carries
+        return Publisher[T](self, key, express=express)
+
+    def every(self, period_s: float, action: Callable[[], None]) -> None:
+        """Run ``action`` on the service's thread every ``period_s`` of wall-clock time (health,
+        staleness checks: never a planning decision)."""
+        timer = _Timer(time.monotonic() + period_s, next(self._order), period_s, action)
+        heapq.heappush(self._timers, timer)
+
+    def _add(
+        self,
+        key: str,
+        message_type: type[Any] | None,
+        handler: Callable[[Any], Any],
+        query: bool,
+        deadline_s: float | None,
+    ) -> int:
+        self._inputs.append(_Input(key, message_type, handler, query, deadline_s))
+        return len(self._inputs) - 1
+
+    def _enqueue(self, index: int) -> Callable[[Any], None]:
+        inbox = self._inbox
+
+        def on_sample(item: Any) -> None:  # a zenoh.Sample or a zenoh.Query, on a Zenoh thread
+            if isinstance(item, zenoh.Query):
+                payload = item.payload.to_bytes() if item.payload is not None else b""
+                inbox.put((index, str(item.key_expr), payload, item))
+            else:
+                inbox.put((index, str(item.key_expr), item.payload.to_bytes(), None))
+
+        return on_sample
+
+    # ----------------------------------------------------------------- running
+
+    def run(self) -> int:
+        """Serve inputs and timers until :meth:`stop`, SIGINT or SIGTERM; 0 on a clean stop."""
+        if threading.current_thread() is threading.main_thread():
+            for signum in (signal.SIGINT, signal.SIGTERM):
+                signal.signal(signum, lambda *_: self.stop())
+        self.log.info("started", pid=os.getpid())
+        try:
+            while not self._stop.is_set():
+                self._run_timers()
+                wait = self._timers[0].due - time.monotonic() if self._timers else None
+                try:
+                    item = self._inbox.get(timeout=max(wait, 0.0) if wait is not None else None)
+                except queue.Empty:
+                    continue
+                if item is not None:
+                    self._dispatch(*item)
+        finally:
+            self.close()
+        return 0
+
+    def spin_once(self, timeout_s: float) -> bool:
+        """Handle one queued input, waiting up to ``timeout_s``; whether there was one (for
+        services that wait on an answer inside a handler, e.g. lockstep replanning)."""
+        try:
+            item = self._inbox.get(timeout=timeout_s)
+        except queue.Empty:
+            return False
+        if item is None:
+            return False
+        self._dispatch(*item)
+        return True
+
+    def stop(self) -> None:
+        """Ask :meth:`run` to return (safe from any thread and from a signal handler)."""
+        self._stop.set()
+        self._inbox.put(None)
+
+    @property
+    def stopping(self) -> bool:
+        return self._stop.is_set()
+
+    def close(self) -> None:
+        """Undeclare everything and close the session (the liveliness token goes with it);
+        safe to call more than once and from another thread than :meth:`run`'s."""
+        with self._closing:
+            if self.session.is_closed():
+                return
+            self._close()
+
+    def _close(self) -> None:
+        self.state = "stopped"
+        for entity in reversed(self._declared):
+            entity.undeclare()
+        self._declared.clear()
+        self.session.close()
+        self.log.info("stopped")
+
+    def _run_timers(self) -> None:
+        now = time.monotonic()
+        while self._timers and self._timers[0].due <= now:
+            timer = heapq.heappop(self._timers)
+            self._guarded("timer", timer.action)
+            timer.due = max(timer.due + timer.period_s, now)
+            heapq.heappush(self._timers, timer)
+
+    def _dispatch(self, index: int, key: str, payload: bytes, query: zenoh.Query | None) -> None:
+        try:
+            self._handle(self._inputs[index], key, payload, query)
+        finally:
+            if query is not None:
+                query.drop()  # the final reply: the querier need not wait for its timeout
+
+    def _handle(
+        self, spec: _Input[Any], key: str, payload: bytes, query: zenoh.Query | None
+    ) -> None:
+        counters = self.counters(spec.key)
+        counters.received += 1
+        try:
+            message = None if spec.type is None else decode(payload, spec.type)
+        except MessageError as error:
+            counters.rejected += 1
+            counters.last_reject = error.reason
+            self.log.limited("warning", "rejected", per=spec.key, key=key, reason=error.reason)
+            if query is not None:
+                query.reply_err(error.reason.encode())
+            return
+        tick = time.perf_counter()
+        answer = self._guarded(spec.key, lambda: spec.handler(message))
+        if query is not None:
+            if answer is None:
+                query.reply_err(b"the service failed to answer; see its log")
+            else:
+                query.reply(key, encode(answer))
+                counters.published += 1
+        elapsed = time.perf_counter() - tick
+        self._timings.append(elapsed)
+        if spec.deadline_s is not None and elapsed > spec.deadline_s:
+            self._missed += 1
+
+    def _guarded(self, where: str, action: Callable[[], Any]) -> Any:
+        """``action()``; an exception is a bug in the service: logged with its traceback and
+        counted, and the service carries on with its next input."""
+        try:
+            return action()
+        except Exception as error:
+            self._errors += 1
+            self.log.limited(
+                "error", "handler_failed", where, where=where, error=repr(error),
+                traceback=traceback.format_exc(),
+            )  # fmt: skip
+            return None
+
+    # ----------------------------------------------------------------- health
+
+    def health(self) -> Health:
+        """The service's health now."""
+        timings = sorted(self._timings)
+
+        def percentile(q: float) -> float:
+            return 1e3 * timings[min(int(q * len(timings)), len(timings) - 1)] if timings else 0.0
+
+        return Health(
+            header=Header(stamp=self.stamp_ns),
+            service=self.service,
+            robot=self.robot,
+            pid=os.getpid(),
+            zenav_version=_VERSIONS[0],
+            zenoh_version=_VERSIONS[1],
+            uptime_s=time.monotonic() - self._started,
+            state=self.state if not self._errors else "degraded",
+            keys={
+                key: KeyCounters(
+                    received=c.received,
+                    rejected=c.rejected,
+                    published=c.published,
+                    last_reject_reason=c.last_reject,
+                )
+                for key, c in sorted(self._counters.items())
+            },
+            loop=LoopTiming(
+                p50_ms=percentile(0.5), p99_ms=percentile(0.99), missed_deadlines=self._missed
+            ),
+        )

@@ -1,0 +1,88 @@
+"""Real Zenoh networks for the tests: free loopback endpoints, bounded waits, processes that stop.
+
+Every helper here waits with a deadline and cleans up what it started, so a failing test fails
+with a message instead of hanging, and leaves no process behind.
+"""
+
+from __future__ import annotations
+
+import signal
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
+from pathlib import Path
+from typing import IO
+
+REPO = Path(__file__).resolve().parents[2]
+
+
+def free_endpoint() -> str:
+    """A loopback TCP endpoint on a port nobody listens on now."""
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return f"tcp/127.0.0.1:{s.getsockname()[1]}"
+
+
+def eventually(check: Callable[[], bool], timeout_s: float = 10.0, poll_s: float = 0.05) -> bool:
+    """Whether ``check()`` holds within ``timeout_s``."""
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        if check():
+            return True
+        time.sleep(poll_s)
+    return check()
+
+
+def zenav(*args: str) -> list[str]:
+    """The argv of a ``zenav`` command run by this interpreter."""
+    return [sys.executable, "-m", "zenav.cli", *args]
+
+
+def run_zenav(*args: str, timeout_s: float = 120.0) -> subprocess.CompletedProcess[str]:
+    """Run a ``zenav`` command to its end; its output."""
+    return subprocess.run(zenav(*args), capture_output=True, text=True, timeout=timeout_s, cwd=REPO)
+
+
+class Running:
+    """A ``zenav`` process started by :func:`zenav_process`; its output so far in :meth:`output`."""
+
+    def __init__(self, process: subprocess.Popen[bytes], log: IO[bytes]) -> None:
+        self.process = process
+        self._log = log
+
+    def output(self) -> str:
+        self._log.flush()
+        self._log.seek(0)
+        return self._log.read().decode(errors="replace")
+
+    def alive(self) -> bool:
+        return self.process.poll() is None
+
+
+@contextmanager
+def zenav_process(args: Sequence[str], *, stop_timeout_s: float = 15.0) -> Iterator[Running]:
+    """A ``zenav`` command running in the background for the ``with`` block; SIGINT, then SIGKILL
+    after ``stop_timeout_s``, when it ends. Its output goes to a temporary file (a pipe nobody
+    reads would fill and stall it)."""
+    with tempfile.TemporaryFile() as log:
+        process = subprocess.Popen(zenav(*args), stdout=log, stderr=subprocess.STDOUT, cwd=REPO)
+        try:
+            yield Running(process, log)
+        finally:
+            stop(process, stop_timeout_s)
+
+
+def stop(process: subprocess.Popen[bytes], timeout_s: float = 15.0) -> int:
+    """SIGINT ``process``, SIGKILL it if it has not ended after ``timeout_s``; its exit code."""
+    if process.poll() is None:
+        process.send_signal(signal.SIGINT)
+        try:
+            process.wait(timeout_s)
+        except subprocess.TimeoutExpired:
+            process.kill()
+            process.wait()
+    return process.returncode
