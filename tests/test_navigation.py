@@ -42,11 +42,11 @@ from zenav.navigation import (
     SubGoalParams,
     SubGoalQueue,
 )
-from zenav.navigation.replanner import Replanner
+from zenav.navigation.replanner import PlanTicket, Replanner, RouteQuery
 from zenav.navigation.route import RouteFollower
 from zenav.navigation.track_motion import standing_blockers
 from zenav.planning.geometry import polyline_gap
-from zenav.planning.global_planner import GlobalPlan, GlobalPlannerParams
+from zenav.planning.global_planner import GlobalPlan, GlobalPlannerParams, plan_path
 from zenav.sim.lidar import cast_rays, chessboard_clearance
 from zenav.sim.robot import integrate_unicycle
 
@@ -364,7 +364,7 @@ def test_heading_oscillation_of_the_commanded_direction() -> None:
 
 def test_a_route_is_blocked_after_block_cycles_and_its_carrot_runs_along_it() -> None:
     costmap = costmap_of(empty_room())
-    plan = InProcessPlanner().plan(costmap, (2.0, 5.0), (8.0, 5.0))
+    plan = plan_path(costmap, (2.0, 5.0), (8.0, 5.0))
     params = quiet_params(block_cycles=2)
     route = RouteFollower(plan, costmap, params, 0.05)
     final = SubGoal((8.0, 5.0), (2.0, 5.0), SubGoalKind.FINAL)
@@ -835,15 +835,79 @@ def test_blocked_route_is_replanned_and_the_run_completes() -> None:
 class RecordingRoutePlanner:
     """The in-process route planner, remembering every request: on which costmap, from where."""
 
-    requests: list[tuple[Costmap, tuple[float, float], tuple[float, float]]] = field(
-        default_factory=list
-    )
+    requests: list[RouteQuery] = field(default_factory=list)
 
-    def plan(
-        self, costmap: Costmap, start: tuple[float, float], goal: tuple[float, float]
-    ) -> GlobalPlan:
-        self.requests.append((costmap, start, goal))
-        return InProcessPlanner().plan(costmap, start, goal)
+    def request(self, query: RouteQuery) -> PlanTicket:
+        self.requests.append(query)
+        return InProcessPlanner().request(query)
+
+
+@dataclass
+class LatePlanner:
+    """The in-process planner answering each request ``delay`` cycles late, as a planner service
+    answers after the round trip; :meth:`tick` is one control cycle."""
+
+    delay: int
+    waiting: list[tuple[RouteQuery, list[GlobalPlan], list[int]]] = field(default_factory=list)
+
+    def request(self, query: RouteQuery) -> PlanTicket:
+        box: list[GlobalPlan] = []
+        self.waiting.append((query, box, [self.delay]))
+        return LateTicket(box)
+
+    def tick(self) -> None:
+        for query, box, left in list(self.waiting):
+            left[0] -= 1
+            if left[0] <= 0:
+                box.append(InProcessPlanner().request(query).result())
+                self.waiting.remove((query, box, left))
+
+
+@dataclass
+class LateTicket:
+    box: list[GlobalPlan]
+
+    def result(self) -> GlobalPlan | None:
+        return self.box[0] if self.box else None
+
+
+def test_a_late_first_route_is_waited_for_standing_then_followed() -> None:
+    planner = LatePlanner(delay=5)
+    nav = Navigator(costmap_of(empty_room()), StraightPlanner(), quiet_params(), planner)
+    assert nav.start(0.0, Pose2D(2.0, 5.0, 0.0), (8.0, 5.0)) is None and nav.planning
+
+    def answer(stamp: float, nav: Navigator) -> None:
+        planner.tick()
+
+    run = drive(nav, empty_room() > 0, (2.0, 5.0), (8.0, 5.0), on_step=answer)
+    assert run.outcome is Outcome.REACHED
+    waited = [step.command.direction for step in run.steps[:4]]
+    assert waited == [(0.0, 0.0)] * 4 and run.poses[4] == Pose2D(2.0, 5.0, 0.0)
+    assert run.steps[5].command.direction != (0.0, 0.0)  # the route came: it drives
+
+
+def test_a_late_replan_keeps_the_robot_on_its_route_until_the_route_is_blocked() -> None:
+    data = pillar_room()
+    costmap = costmap_of(data)
+    planner = LatePlanner(delay=8)
+    nav = Navigator(costmap, StraightPlanner(), quiet_params(), planner)
+    nav.start(0.0, Pose2D(2.0, 5.0, 0.0), (8.0, 5.0))
+    for _ in range(8):
+        planner.tick()
+    assert nav.step(0.0, Pose2D(2.0, 5.0, 0.0)).outcome is None and not nav.planning
+    blocker = _blocker_on_route(nav, 2.5)
+
+    def answer(stamp: float, nav: Navigator) -> None:
+        planner.tick()
+
+    run = drive(nav, (data > 0) | blocker, (2.0, 5.0), (8.0, 5.0), on_step=answer)
+    assert run.outcome is Outcome.REACHED and nav.replans >= 1
+    asked = next(i for i, step in enumerate(run.steps) if Event.REPLAN_PENDING in step.events)
+    came = next(i for i, step in enumerate(run.steps) if Event.REPLAN in step.events)
+    assert came > asked + 1  # the answer came cycles later
+    waiting = [step.command.direction for step in run.steps[asked:came]]
+    assert waiting == [(0.0, 0.0)] * (came - asked)  # its route blocked, the robot stood
+    assert run.steps[came].command.direction != (0.0, 0.0)  # then drove on the new route
 
 
 def test_the_first_plan_and_every_replan_go_through_the_route_planner() -> None:
@@ -852,16 +916,19 @@ def test_the_first_plan_and_every_replan_go_through_the_route_planner() -> None:
     planner = RecordingRoutePlanner()
     nav = Navigator(costmap, StraightPlanner(), quiet_params(), planner)
     assert nav.start(0.0, Pose2D(2.0, 5.0, 0.0), (8.0, 5.0)) is None
-    assert planner.requests == [(costmap, (2.0, 5.0), (8.0, 5.0))]
+    assert [(q.costmap, q.start, q.goal) for q in planner.requests] == [
+        (costmap, (2.0, 5.0), (8.0, 5.0))
+    ]
     blocker = _blocker_on_route(nav, 2.5)
     planner.requests.clear()
     run = drive(nav, (data > 0) | blocker, (2.0, 5.0), (8.0, 5.0))
     assert run.outcome is Outcome.REACHED and nav.replans >= 1
     first, *replans = planner.requests
-    assert first == (costmap, (2.0, 5.0), (8.0, 5.0))
+    assert (first.costmap, first.start, first.goal) == (costmap, (2.0, 5.0), (8.0, 5.0))
     tried = [e for e in run.events() if e in (Event.REPLAN, Event.REPLAN_REJECTED)]
-    assert tried and len(tried) <= len(replans) <= 2 * len(tried)  # twice: out of the band first
-    blocked_costmap, start, goal = replans[0]
+    assert tried and len(tried) == len(replans)  # one request each (a start in the band included)
+    blocked_costmap, start, goal = replans[0].costmap, replans[0].start, replans[0].goal
+    assert len(replans[0].blockers) > 0
     assert goal == (8.0, 5.0) and start != (2.0, 5.0)  # from where the robot was then
     added = (blocked_costmap.grid.data == OCCUPIED) & (data != OCCUPIED)
     assert added.any() and not (added & ~blocker).any()  # round the blocker, and it alone

@@ -62,6 +62,7 @@ from zenav.planning.global_planner import GlobalPlan
 
 FloatArray = npt.NDArray[np.float64]
 STOP = LocalCommand(Twist2D(0.0, 0.0), (0.0, 0.0))
+_NO_POINTS = np.empty((0, 2))
 _PROGRESS = (Event.SUBGOAL_REACHED, Event.SUBGOAL_PASSED, Event.SUBGOAL_LOOKAHEAD)
 T = TypeVar("T")
 
@@ -105,6 +106,7 @@ class Navigator:
         self._moving_memo = _Memo[tuple[TrackedObstacle, ...]]()  # by set of tracks
         self._standing_memo = _Memo[FloatArray]()  # by blockers and moving tracks
         self._reset_run(0.0, (0.0, 0.0))
+        self._started = False
 
     # ----------------------------------------------------------------- run lifecycle
 
@@ -131,18 +133,36 @@ class Navigator:
         baselines do not plan; they only refuse a goal outside the free map.
         """
         self._reset_run(stamp, (float(goal[0]), float(goal[1])))
+        self._started = True
         self.local_planner.reset()
         start = (pose.x, pose.y)
         if self.params.use_global_plan:
-            plan = self._replanner.plan_from(self.costmap, start)
-            if plan is None:
-                return self._end(Outcome.NO_PATH)
-            self._adopt(stamp, plan, self.costmap)
+            self._replanner.request(self.costmap, start, _NO_POINTS)
+            return self._first_route(stamp)
         else:
             if not self.costmap.free_at(np.array([self.goal]))[0]:
                 return self._end(Outcome.NO_PATH)
             self._queue = SubGoalQueue([start, self.goal], self.params.subgoals)
         return None
+
+    def _first_route(self, stamp: float) -> Outcome | None:
+        """Follow the first route once it has come; ``NO_PATH`` if it cannot be followed."""
+        plan = self._replanner.first()
+        if plan is not None:
+            self._adopt(stamp, plan, self.costmap)
+        elif not self._replanner.pending:
+            return self._end(Outcome.NO_PATH)
+        return None
+
+    @property
+    def planning(self) -> bool:
+        """Whether the run waits for its first route (a planner that answers later)."""
+        return self._outcome is None and self._queue is None
+
+    @property
+    def reason(self) -> str:
+        """Why the run's last plan could not be followed ("" if it could)."""
+        return self._replanner.reason
 
     @property
     def plan(self) -> GlobalPlan | None:
@@ -204,9 +224,11 @@ class Navigator:
         Until the next scan, callers pass the same ``scan_points`` and ``obstacles`` objects
         again (unchanged): what depends on them alone is computed once.
         """
-        if self._queue is None and self._outcome is None:
+        if not self._started:
             raise RuntimeError("Navigator.step() before start()")
-        if self._outcome is not None:
+        if self.planning:
+            self._first_route(stamp)
+        if self._outcome is not None or self._queue is None:
             return NavigatorStep(STOP, self._outcome, (), self.subgoal)
         position = (pose.x, pose.y)
         points, blockers = self._scan(scan_points)
@@ -229,6 +251,9 @@ class Navigator:
         if self._outcome is not None:
             return NavigatorStep(STOP, self._outcome, tuple(events), self.subgoal)
 
+        if self._replanner.pending and self._route is not None and self._route.blocked:
+            self._last_command = STOP  # the route is blocked: stand until the new one comes
+            return NavigatorStep(STOP, None, tuple(events), self.subgoal)
         goal, final = self._local_goal()
         obs = Observation(
             stamp=stamp,
@@ -304,8 +329,9 @@ class Navigator:
         """Track progress along the route; replan round ``blockers`` when it stays blocked, when
         the sub-goal has been out of sight for ``sight_lost_s`` (or periodically)."""
         assert self._route is not None and self._queue is not None
+        events = [] if (came := self._collect(stamp, position)) is None else [came]
         route = self._route
-        events = route.follow(stamp, position, blockers, self._queue.current)
+        events += route.follow(stamp, position, blockers, self._queue.current)
         lost = Event.SUBGOAL_HIDDEN in events
         if self._replanner.due(stamp, route.blocked or lost):
             events.append(self._replan(stamp, position, blockers, abandon=lost))
@@ -314,10 +340,19 @@ class Navigator:
     def _replan(
         self, stamp: float, position: Point, blockers: FloatArray, *, abandon: bool
     ) -> Event:
-        """Plan round ``blockers``; follow the new route if it replaces the current one (always
-        when the current one is to be ``abandon``-ed)."""
+        """Ask for a route round ``blockers``, to replace the current one if it is better (or
+        whatever it is, when the current one is to be ``abandon``-ed); what came of it at once,
+        or ``REPLAN_PENDING`` until the planner answers."""
+        self._replanner.replan(stamp, position, blockers, abandon=abandon)
+        came = self._collect(stamp, position)
+        return Event.REPLAN_PENDING if came is None else came
+
+    def _collect(self, stamp: float, position: Point) -> Event | None:
+        """Follow a replanned route that has come back, if it replaces the current one."""
         assert self._route is not None
-        replan = self._replanner.replan(stamp, position, blockers, self._route, abandon=abandon)
+        replan = self._replanner.collect(position, self._route)
+        if replan is None:
+            return None
         if replan.plan is not None:
             self._adopt(stamp, replan.plan, replan.costmap)
         return replan.event
@@ -385,6 +420,9 @@ class Navigator:
         """The ladder's third rung: replan round ``blockers`` and take whatever route comes."""
         if self._route is None:
             return []
+        if self._replanner.pending:  # the route asked for replaces the current one, whatever it is
+            self._replanner.abandon_current()
+            return [Event.ESCALATE_REPLAN, Event.REPLAN_PENDING]
         return [Event.ESCALATE_REPLAN, self._replan(stamp, position, blockers, abandon=True)]
 
 

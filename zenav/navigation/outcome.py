@@ -32,6 +32,7 @@ class Event(StrEnum):
     REPLAN = "replan"
     REPLAN_REJECTED = "replan_rejected"
     REPLAN_FAILED = "replan_failed"
+    REPLAN_PENDING = "replan_pending"
     NO_PROGRESS = "no_progress"
     OSCILLATION = "oscillation"
     ESCALATE_SKIP = "escalate_skip"

@@ -33,21 +33,74 @@ from zenav.planning.global_planner import GlobalPlan, GlobalPlannerParams, plan_
 FloatArray = npt.NDArray[np.float64]
 
 
-class RoutePlanner(Protocol):
-    """Plans a route from ``start`` to ``goal`` (map-frame metres) on ``costmap``; failures come
-    back typed in the plan's status, never raised."""
+@dataclass(frozen=True, eq=False)
+class RouteQuery:
+    """One route the navigator asks for: from ``start`` to ``goal`` round ``blockers``.
 
-    def plan(self, costmap: Costmap, start: Point, goal: Point) -> GlobalPlan: ...
+    ``costmap`` is the static costmap with the blockers' cells added (:func:`costmap_with`): a
+    planner in this process plans on it, a remote one is sent the blockers and rebuilds it from
+    its own copy of the static map. A start inside the inflated band is moved to the nearest
+    traversable cell within ``start_search`` (:func:`plan_route`).
+    """
+
+    start: Point
+    goal: Point
+    blockers: FloatArray
+    costmap: Costmap
+    start_search: float
+
+
+class PlanTicket(Protocol):
+    """A route asked for: :meth:`result` is None until the answer has come."""
+
+    def result(self) -> GlobalPlan | None: ...
+
+
+class RoutePlanner(Protocol):
+    """Plans the navigator's routes, at once (in process) or later (a planner service): a
+    failure comes back as a plan with a failed status and its message, never raised."""
+
+    def request(self, query: RouteQuery) -> PlanTicket: ...
+
+
+@dataclass(frozen=True, eq=False)
+class Answered:
+    """A ticket whose plan is already there."""
+
+    plan: GlobalPlan
+
+    def result(self) -> GlobalPlan:
+        return self.plan
 
 
 @dataclass(frozen=True)
 class InProcessPlanner:
-    """The :class:`RoutePlanner` that runs :func:`plan_path` in this process, with ``params``."""
+    """The :class:`RoutePlanner` that runs :func:`plan_route` in this process, with ``params``."""
 
     params: GlobalPlannerParams = field(default_factory=GlobalPlannerParams)
 
-    def plan(self, costmap: Costmap, start: Point, goal: Point) -> GlobalPlan:
-        return plan_path(costmap, start, goal, self.params)
+    def request(self, query: RouteQuery) -> Answered:
+        return Answered(
+            plan_route(query.costmap, query.start, query.goal, self.params, query.start_search)
+        )
+
+
+def plan_route(
+    costmap: Costmap,
+    start: Point,
+    goal: Point,
+    params: GlobalPlannerParams,
+    start_search: float,
+) -> GlobalPlan:
+    """The global planner's route from ``start`` to ``goal`` on ``costmap``; a start in the
+    inflated band (A*'s ``START_OCCUPIED``) plans from the nearest traversable cell within
+    ``start_search`` instead, the route starting with the step out to it."""
+    plan = plan_path(costmap, start, goal, params)
+    if plan.status is PlanStatus.START_OCCUPIED:
+        free = _nearest_free(costmap, start, start_search)
+        if free is not None:
+            plan = _prepend(plan_path(costmap, free, goal, params), start)
+    return plan
 
 
 class Replan(NamedTuple):
@@ -59,9 +112,17 @@ class Replan(NamedTuple):
     costmap: Costmap
 
 
+@dataclass(frozen=True, eq=False)
+class _Pending:
+    ticket: PlanTicket
+    costmap: Costmap
+    abandon: bool
+
+
 class Replanner:
     """One run's planning to ``goal`` on the static ``costmap``, through ``planner``; the first
-    plan counts from ``stamp``."""
+    plan counts from ``stamp``. One route is asked for at a time: while it is pending, no replan
+    is due."""
 
     def __init__(
         self,
@@ -76,47 +137,81 @@ class Replanner:
         self.goal = goal
         self.params = params
         self._last_replan = stamp
+        self._pending: _Pending | None = None
+        self.reason = ""
+        """Why the last plan that came back cannot be followed (its status and message)."""
 
-    def plan_from(self, costmap: Costmap, position: Point) -> GlobalPlan | None:
-        """A route on ``costmap`` from ``position`` that ends within ``goal_tolerance`` of the
-        goal, stepping out of the inflated band first; None if there is none."""
-        plan = self.planner.plan(costmap, position, self.goal)
-        if plan.status is PlanStatus.START_OCCUPIED:
-            free = _nearest_free(costmap, position, self.params.start_search)
-            if free is not None:
-                plan = _prepend(self.planner.plan(costmap, free, self.goal), position)
-        if not plan.ok or math.dist(plan.goal, self.goal) > self.params.goal_tolerance:
+    @property
+    def pending(self) -> bool:
+        """Whether a route has been asked for and has not come back yet."""
+        return self._pending is not None
+
+    def request(
+        self, costmap: Costmap, position: Point, blockers: FloatArray, *, abandon: bool = True
+    ) -> None:
+        """Ask for a route from ``position`` on ``costmap`` (the static one with ``blockers``)."""
+        query = RouteQuery(position, self.goal, blockers, costmap, self.params.start_search)
+        self._pending = _Pending(self.planner.request(query), costmap, abandon)
+
+    def usable(self, plan: GlobalPlan) -> bool:
+        """Whether ``plan`` is a route to the goal: planned, and ending within
+        ``goal_tolerance`` of it (A* may end elsewhere, ``GlobalPlannerParams.goal_tolerance``)."""
+        if not plan.ok:
+            self.reason = f"{plan.status.value}: {plan.grid_plan.message}".rstrip(": ")
+            return False
+        gap = math.dist(plan.goal, self.goal)
+        if gap > self.params.goal_tolerance:
+            self.reason = f"the route ends {gap:.2f} m from the goal"
+            return False
+        return True
+
+    def first(self) -> GlobalPlan | None:
+        """The first plan once it has come back and can be followed (None: pending, or
+        unusable: see :attr:`pending` and :attr:`reason`)."""
+        pending = self._pending
+        plan = None if pending is None else pending.ticket.result()
+        if plan is None:
             return None
-        return plan
+        self._pending = None
+        return plan if self.usable(plan) else None
 
     def due(self, stamp: float, needed: bool) -> bool:
         """Whether to replan now: ``needed`` (the route blocked, or its sub-goal hidden) or
         periodically (``replan_period_s``), and not within ``replan_min_interval_s`` of the
-        last plan."""
+        last plan, nor while one is pending."""
         p = self.params
         periodic = p.replan_period_s is not None and stamp - self._last_replan >= p.replan_period_s
-        return (needed or periodic) and stamp - self._last_replan >= p.replan_min_interval_s
+        recent = stamp - self._last_replan < p.replan_min_interval_s
+        return (needed or periodic) and not recent and self._pending is None
 
-    def replan(
-        self,
-        stamp: float,
-        position: Point,
-        blockers: FloatArray,
-        route: RouteFollower,
-        *,
-        abandon: bool,
-    ) -> Replan:
-        """Plan from ``position`` round ``blockers``; the new route is to replace ``route`` if
-        ``abandon`` (the current route leads nowhere), if blockers close the rest of ``route``
-        or if it is shorter than the rest by ``route_margin``."""
+    def replan(self, stamp: float, position: Point, blockers: FloatArray, *, abandon: bool) -> None:
+        """Ask for a route from ``position`` round ``blockers``; it is to replace the current
+        route if ``abandon`` (the current route leads nowhere), if blockers close the rest of the
+        current route or if it is shorter than that rest by ``route_margin`` (see
+        :meth:`collect`)."""
         self._last_replan = stamp
-        costmap = costmap_with(self.costmap, blockers, position)
-        plan = self.plan_from(costmap, position)
-        if plan is None:
+        self.request(
+            costmap_with(self.costmap, blockers, position), position, blockers, abandon=abandon
+        )
+
+    def abandon_current(self) -> None:
+        """The pending route, when it comes, replaces the current one whatever it is."""
+        if self._pending is not None:
+            self._pending = dataclasses.replace(self._pending, abandon=True)
+
+    def collect(self, position: Point, route: RouteFollower) -> Replan | None:
+        """The pending replan's result, once it has come (None: nothing pending, or not yet)."""
+        pending = self._pending
+        plan = None if pending is None else pending.ticket.result()
+        if pending is None or plan is None:
+            return None
+        self._pending = None
+        costmap = pending.costmap
+        if not self.usable(plan):
             return Replan(Event.REPLAN_FAILED, None, costmap)
         new_length = float(polyline_arc(plan.path)[-1])
         shorter = new_length < route.remaining_length(position) - self.params.route_margin
-        if not (abandon or shorter or self._closed(route.remaining, costmap)):
+        if not (pending.abandon or shorter or self._closed(route.remaining, costmap)):
             return Replan(Event.REPLAN_REJECTED, None, costmap)
         return Replan(Event.REPLAN, plan, costmap)
 
