@@ -5,22 +5,33 @@ Needs only Python >= 3.11 with pip and venv. Usage::
 
     python3 bootstrap.py demo     # install, then run the main job
     python3 bootstrap.py test     # install, then lint, type-check and run the whole test suite
-    python3 bootstrap.py bench    # install, then run the benchmarks and print the results tables
+    python3 bootstrap.py bench    # install, run the benchmarks and write docs/benchmarks.md
 """
 
 from __future__ import annotations
 
 import glob
 import hashlib
+import os
+import platform
 import subprocess
 import sys
+import time
 import venv
+from datetime import UTC, datetime
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parent
 VENV = REPO / ".venv"
 BIN = VENV / ("Scripts" if sys.platform == "win32" else "bin")
 STAMP = VENV / ".zenav-installed"
+BENCH_REPORT = Path("docs") / "benchmarks.md"
+"""Where the bench job writes what its commands print (relative to the repository)."""
+REPORT_INTRO = """# Benchmarks
+
+Written by `python3 bootstrap.py bench`, which runs each command below and copies what it prints;
+do not edit it by hand. Every figure comes from this one run, each baseline measured in the same
+run: read the medians and ratios, for absolute times drift with the machine's load."""
 
 DEMO = [
     [
@@ -92,9 +103,93 @@ def _install() -> None:
     STAMP.write_text(digest)
 
 
-def _expand(arg: str) -> list[str]:
-    """A glob pattern becomes the sorted files it matches (the jobs run without a shell)."""
-    return sorted(glob.glob(arg, root_dir=REPO)) if any(c in arg for c in "*?[") else [arg]
+def _expand(arg: str, repo: Path) -> list[str]:
+    """A glob pattern becomes the sorted files it matches, as in a shell (the jobs run without
+    one); one that matches nothing stays as it is, for the command to name the missing file."""
+    return sorted(glob.glob(arg, root_dir=repo)) or [arg]
+
+
+def _run(command: list[str], repo: Path, bin_dir: Path, capture: bool = False) -> tuple[int, str]:
+    """Run one job command from ``bin_dir`` in ``repo``: (exit code, its stdout if ``capture``).
+
+    A captured stdout is echoed line by line as it comes; stderr (progress bars) goes straight
+    to the terminal either way.
+    """
+    print("$", " ".join(command), flush=True)
+    argv = [str(bin_dir / command[0]), *(a for arg in command[1:] for a in _expand(arg, repo))]
+    if not capture:
+        return subprocess.run(argv, cwd=repo).returncode, ""
+    lines = []
+    with subprocess.Popen(argv, cwd=repo, stdout=subprocess.PIPE, text=True) as process:
+        assert process.stdout is not None
+        for line in process.stdout:
+            sys.stdout.write(line)
+            sys.stdout.flush()
+            lines.append(line)
+    return process.returncode, "".join(lines)
+
+
+def _git(repo: Path, *args: str) -> str | None:
+    """``git args`` in ``repo``, its stdout stripped; None outside a checkout or without git."""
+    try:
+        done = subprocess.run(["git", *args], cwd=repo, capture_output=True, text=True, check=True)
+    except (OSError, subprocess.CalledProcessError):
+        return None
+    return done.stdout.strip()
+
+
+def _provenance(repo: Path, bin_dir: Path) -> list[str]:
+    """The report's header lines: the commit (and whether the tree differs from it; the report
+    itself does not count), the date, the machine and the venv's Python."""
+    commit = _git(repo, "rev-parse", "--short", "HEAD")
+    changes = _git(repo, "status", "--porcelain", "--", ".", f":(exclude){BENCH_REPORT}")
+    if commit is None:
+        source = "not a git checkout"
+    else:
+        source = f"`{commit}`, " + ("with uncommitted changes" if changes else "working tree clean")
+    python = subprocess.run(
+        [str(bin_dir / "python"), "-c", "import platform; print(platform.python_version())"],
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout.strip()
+    return [
+        f"- commit: {source}",
+        f"- date: {datetime.now(UTC):%Y-%m-%d %H:%M} UTC",
+        f"- machine: {platform.system()} {platform.machine()}, {os.cpu_count()} CPUs, "
+        f"Python {python}",
+    ]
+
+
+def run_job(commands: list[list[str]], repo: Path = REPO, bin_dir: Path = BIN) -> int:
+    """Run ``commands`` in turn; the first that fails stops the job with its exit code."""
+    for command in commands:
+        code, _ = _run(command, repo, bin_dir)
+        if code != 0:
+            return code
+    return 0
+
+
+def run_bench(commands: list[list[str]], repo: Path = REPO, bin_dir: Path = BIN) -> int:
+    """Run ``commands`` as :func:`run_job` does and write what each printed, with the commit,
+    date and machine, to ``repo / BENCH_REPORT``; if one fails, the report is left as it was."""
+    header = _provenance(repo, bin_dir)  # the tree the benchmarks measure, before they run
+    sections = []
+    began = time.monotonic()
+    for command in commands:
+        t0 = time.monotonic()
+        code, output = _run(command, repo, bin_dir, capture=True)
+        if code != 0:
+            print(f"{BENCH_REPORT} not written: {' '.join(command)} exited {code}", file=sys.stderr)
+            return code
+        seconds = time.monotonic() - t0
+        sections.append(f"## `{' '.join(command)}`\n\n{output.strip()}\n\n({seconds:.0f} s)")
+    header.append(f"- duration: {(time.monotonic() - began) / 60.0:.0f} min")
+    report = repo / BENCH_REPORT
+    report.parent.mkdir(exist_ok=True)
+    report.write_text("\n\n".join([REPORT_INTRO, "\n".join(header), *sections]) + "\n")
+    print(f"wrote {report}", flush=True)
+    return 0
 
 
 def main(argv: list[str]) -> int:
@@ -103,14 +198,9 @@ def main(argv: list[str]) -> int:
         return 2
     _install()
     (REPO / "out").mkdir(exist_ok=True)
-    for command in JOBS[argv[0]]:
-        executable = str(BIN / command[0])
-        print("$", " ".join(command), flush=True)
-        args = [a for arg in command[1:] for a in _expand(arg)]
-        code = subprocess.run([executable, *args], cwd=REPO).returncode
-        if code != 0:
-            return code
-    return 0
+    if argv[0] == "bench":
+        return run_bench(BENCH)
+    return run_job(JOBS[argv[0]])
 
 
 if __name__ == "__main__":

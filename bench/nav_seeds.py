@@ -18,6 +18,7 @@ import tempfile
 from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 
+from bench.progress import progress_bar
 from zenav.choices import PlannerName, ScenarioKind
 from zenav.cli.scenarios import write_set
 from zenav.experiments.navbench import BatchRow, run_batch
@@ -79,7 +80,9 @@ def _failure(row: BatchRow) -> str:
 def run_set(name: str, folder: Path, jobs: int) -> SetResult:
     """The hybrid on every scenario of ``folder``."""
     paths = sorted(folder.glob("gen*.yaml"))
-    return SetResult.of(name, run_batch(paths, [PlannerName.HYBRID], jobs=jobs))
+    with progress_bar(name, len(paths)) as advance:
+        rows = run_batch(paths, [PlannerName.HYBRID], jobs=jobs, progress=advance)
+    return SetResult.of(name, rows)
 
 
 def generated_set(seed: int, root: Path) -> Path:

@@ -31,6 +31,7 @@ from pathlib import Path
 import numpy as np
 import numpy.typing as npt
 
+from bench.progress import progress_bar
 from zenav.choices import PlannerName, ScenarioKind
 from zenav.experiments.navbench import map_jobs, median
 from zenav.navigation.outcome import Outcome
@@ -91,7 +92,9 @@ def run_yield(
 ) -> list[YieldRun]:
     """Every planner on every ``kind`` scenario of ``folder``, with and without its obstacles."""
     paths = [str(p) for p in sorted(folder.glob("gen*.yaml")) if load_scenario(p).kind is kind]
-    return map_jobs(_run, [(p, planner.value) for planner in planners for p in paths], jobs=jobs)
+    work = [(p, planner.value) for planner in planners for p in paths]
+    with progress_bar(f"{kind} scenarios, with and without obstacles", len(work)) as advance:
+        return map_jobs(_run, work, jobs=jobs, progress=advance)
 
 
 def tabulate(runs: list[YieldRun], reference: str) -> list[dict[str, float | int | str]]:

@@ -64,6 +64,7 @@ def nav(
 ) -> None:
     """Run a batch of scenarios and tabulate outcome rates, median time, length and clearance;
     with several planners, the first against each other on the scenarios both reached."""
+    from rich.console import Console
     from rich.progress import Progress
 
     from zenav.experiments.navbench import paired, render, render_paired, run_batch, tabulate
@@ -73,7 +74,8 @@ def nav(
         if not path.is_file():
             fail(f"{path}: file: not found; give existing scenario YAML files")
     planners = planner or [PlannerName.HYBRID]
-    with Progress(transient=True, disable=as_json) as bar:
+    # The bar goes to stderr, so that stdout holds the tables alone (bootstrap.py bench copies it).
+    with Progress(console=Console(stderr=True), transient=True, disable=as_json) as bar:
         task = bar.add_task("simulating", total=len(scenarios) * len(planners))
         try:
             rows = run_batch(scenarios, planners, jobs=jobs, progress=lambda _: bar.advance(task))
