@@ -70,6 +70,7 @@ BENCH = [
     ["python", "-m", "bench.nav_speed"],
     ["python", "-m", "bench.nav_seeds"],
     ["python", "-m", "bench.nav_yield"],
+    ["python", "-m", "bench.nav_yield", "--kind", "standing"],
     [
         "zenav",
         "bench",
