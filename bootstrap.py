@@ -162,6 +162,11 @@ def _provenance(repo: Path, bin_dir: Path) -> list[str]:
     ]
 
 
+def _load() -> str:
+    """The machine's 1-minute load average: the times are only as steady as the machine was."""
+    return f"{os.getloadavg()[0]:.1f}" if hasattr(os, "getloadavg") else "unknown"
+
+
 def run_job(commands: list[list[str]], repo: Path = REPO, bin_dir: Path = BIN) -> int:
     """Run ``commands`` in turn; the first that fails stops the job with its exit code."""
     for command in commands:
@@ -175,6 +180,7 @@ def run_bench(commands: list[list[str]], repo: Path = REPO, bin_dir: Path = BIN)
     """Run ``commands`` as :func:`run_job` does and write what each printed, with the commit,
     date and machine, to ``repo / BENCH_REPORT``; if one fails, the report is left as it was."""
     header = _provenance(repo, bin_dir)  # the tree the benchmarks measure, before they run
+    load = _load()
     sections = []
     began = time.monotonic()
     for command in commands:
@@ -185,6 +191,7 @@ def run_bench(commands: list[list[str]], repo: Path = REPO, bin_dir: Path = BIN)
             return code
         seconds = time.monotonic() - t0
         sections.append(f"## `{' '.join(command)}`\n\n{output.strip()}\n\n({seconds:.0f} s)")
+    header.append(f"- load average (1 min): {load} at the start, {_load()} at the end")
     header.append(f"- duration: {(time.monotonic() - began) / 60.0:.0f} min")
     report = repo / BENCH_REPORT
     report.parent.mkdir(exist_ok=True)

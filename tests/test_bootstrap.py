@@ -51,6 +51,7 @@ def test_the_report_holds_each_command_and_its_stdout_under_the_commit(
     assert report.startswith("# Benchmarks\n")
     assert f"- commit: `{commit}`, working tree clean\n" in report
     assert f"CPUs, Python {sys.version_info.major}.{sys.version_info.minor}." in report
+    assert "- load average (1 min): " in report
     # Each command as written (the glob unexpanded), then its stdout as it printed it.
     assert f"## `{' '.join(JOBS[0])}`\n\n{TABLE}\n\n(" in report
     assert f"## `{' '.join(JOBS[1])}`\n\n['maps/a.yaml', 'maps/b.yaml']\n\n(" in report
