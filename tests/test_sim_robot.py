@@ -18,7 +18,6 @@ from zenav.sim.robot import (
     odometry_update,
     step_geometric,
     step_kinematic,
-    wrap_angle,
 )
 
 PARAMS = RobotParams()
@@ -100,12 +99,6 @@ def test_geometric_step_moves_exactly_step_along_the_direction() -> None:
     still = step_geometric(moved, (0.0, 0.0), 0.1, 0.05)
     assert still.pose == moved.pose
     assert still.twist == Twist2D()
-
-
-def test_wrap_angle() -> None:
-    assert wrap_angle(3.0 * math.pi / 2) == pytest.approx(-math.pi / 2)
-    assert wrap_angle(-math.pi) == pytest.approx(-math.pi)
-    assert wrap_angle(math.pi) == pytest.approx(-math.pi)
 
 
 def odometry_run(params: OdometryParams, seed: int, n: int = 20) -> tuple[Pose2D, Pose2D]:

@@ -82,6 +82,7 @@ import numpy as np
 import numpy.typing as npt
 
 from zenav.costmap import Costmap
+from zenav.geometry import wrap_angle
 from zenav.local import fields
 from zenav.local.fields import FloatArray
 from zenav.local.guard import GuardLimits, guard
@@ -997,10 +998,6 @@ _NO_MASK = np.zeros((1, 1), dtype=np.bool_)
 """An obstacle mask without obstacles, for :func:`_field` without a map."""
 
 
-def _wrap(angle: float) -> float:
-    return (angle + math.pi) % (2.0 * math.pi) - math.pi
-
-
 @dataclass(frozen=True, eq=False)
 class Scene:
     """The obstacle model of one observation, built once per control cycle.
@@ -1251,10 +1248,10 @@ class PotentialFieldPlanner:
         ``direction`` (as Nav2's rotation shim does): driving off while turning sweeps an arc.
         """
         prm = self.params
-        err = _wrap(math.atan2(direction[1], direction[0]) - obs.pose.yaw)
+        err = wrap_angle(math.atan2(direction[1], direction[0]) - obs.pose.yaw)
         backward = evading and prm.reverse_speed > 0.0 and math.cos(err) < 0.0
         if backward:
-            err = _wrap(err - math.pi)
+            err = wrap_angle(err - math.pi)
         self._aligning = self._aligning and not evading and abs(err) > prm.start_alignment
         speed = 0.0 if self._aligning else max(0.0, math.cos(err))
         speed *= prm.reverse_speed if backward else prm.max_speed

@@ -39,6 +39,7 @@ import numba
 import numpy as np
 import numpy.typing as npt
 
+from zenav.geometry import wrap_angle
 from zenav.local.apf import untracked_points, velocity_window
 from zenav.local.fields import FloatArray
 from zenav.local.types import LocalCommand, Observation, TrackedObstacle, Twist2D
@@ -278,7 +279,7 @@ class DwaPlanner:
         pose = (obs.pose.x, obs.pose.y, obs.pose.yaw)
         x, y, yaw = unicycle_states(pose, v, omega, np.array([prm.sim_time]))
         bearing = np.arctan2(obs.goal[1] - y[:, 0], obs.goal[0] - x[:, 0])
-        err = np.abs((bearing - yaw[:, 0] + np.pi) % (2.0 * np.pi) - np.pi)
+        err = np.abs(wrap_angle(bearing - yaw[:, 0]))
         reach = np.hypot(obs.goal[0] - x[:, 0], obs.goal[1] - y[:, 0])
         span = prm.max_speed * prm.sim_time
         score = (

@@ -19,6 +19,8 @@ import numba
 import numpy as np
 import numpy.typing as npt
 
+from zenav.geometry import wrap_angle
+
 FloatArray = npt.NDArray[np.float64]
 
 
@@ -145,7 +147,7 @@ def _seen_through(
         at, distance = math.atan2(my, mx), math.hypot(mx, my)
         right = np.searchsorted(bearings, at) % n
         for side in ((right - 1) % n, right):
-            gap = abs((bearings[side] - at + math.pi) % (2.0 * math.pi) - math.pi)
+            gap = abs(wrap_angle(bearings[side] - at))
             if gap <= bearing_tolerance and gap * distance <= lateral:
                 seen[i] = seen[i] or ranges[side] > distance + margin
     return seen

@@ -11,6 +11,7 @@ import math
 from collections import deque
 from dataclasses import dataclass
 
+from zenav.geometry import wrap_angle
 from zenav.params import require_non_negative, require_positive
 
 
@@ -174,6 +175,6 @@ class ProgressMonitor:
             return
         heading = math.atan2(dy, dx)
         if self._heading is not None:
-            change = (heading - self._heading + math.pi) % (2.0 * math.pi) - math.pi
+            change = wrap_angle(heading - self._heading)
             self._heading_flips.add(stamp, _sign(change, self.params.min_heading_change))
         self._heading = heading

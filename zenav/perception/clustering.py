@@ -18,6 +18,7 @@ import numba
 import numpy as np
 import numpy.typing as npt
 
+from zenav.geometry import wrap_angle
 from zenav.grid import OccupancyGrid
 from zenav.params import require_non_negative, require_positive
 
@@ -278,7 +279,7 @@ def _fit_circles(
     for i in range(labels.size):
         c = labels[i]
         rel = np.arctan2(points[i, 1] - sy, points[i, 0] - sx) - axis[c]
-        rel = (rel + np.pi) % (2.0 * np.pi) - np.pi
+        rel = wrap_angle(rel)
         lo[c], hi[c] = min(lo[c], rel), max(hi[c], rel)
     centres = np.empty((k, 2))
     radii = np.empty(k)

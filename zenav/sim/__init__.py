@@ -14,7 +14,6 @@ from zenav.sim.robot import (
     odometry_update,
     step_geometric,
     step_kinematic,
-    wrap_angle,
 )
 from zenav.sim.scenario import Scenario, ScenarioError, SimMode, load_scenario, parse_scenario
 from zenav.sim.world import Collision, CollisionKind, World, disc_hits_cells
@@ -45,5 +44,4 @@ __all__ = [
     "snapshot",
     "step_geometric",
     "step_kinematic",
-    "wrap_angle",
 ]

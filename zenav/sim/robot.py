@@ -8,6 +8,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from zenav.geometry import wrap_angle
 from zenav.local.types import Pose2D, Twist2D
 
 STRAIGHT_EPS = 1e-9
@@ -18,11 +19,6 @@ def check_param(ok: bool, name: str, requirement: str, value: object) -> None:
     """Raise ``ValueError("name: requirement, got value")`` unless ``ok``; shared by zenav.sim."""
     if not ok:
         raise ValueError(f"{name}: {requirement}, got {value!r}")
-
-
-def wrap_angle(angle: float) -> float:
-    """``angle`` wrapped to ``[-pi, pi)``."""
-    return (angle + math.pi) % (2.0 * math.pi) - math.pi
 
 
 @dataclass(frozen=True)
