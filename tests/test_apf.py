@@ -13,7 +13,6 @@ from zenav.costmap import Costmap, InflationParams, inflate
 from zenav.grid import OCCUPIED, OccupancyGrid
 from zenav.local import fields
 from zenav.local.apf import (
-    ApfParams,
     ApfPlanner,
     DynamicIapfPlanner,
     IapfPlanner,
@@ -23,11 +22,17 @@ from zenav.local.apf import (
     cluster_representatives,
     steering_direction,
     untracked_points,
-    velocity_window,
 )
+from zenav.local.apf_params import ApfParams
+from zenav.local.limits import velocity_window
 from zenav.local.types import LocalPlanner, Observation, TrackedObstacle, Twist2D
+from zenav.params import replace_fields
+from zenav.sim.scenario import Scenario
 
-POINT_ROBOT = ApfParams(robot_radius=0.0, safety_margin=0.0, d_star=math.inf)  # the paper's field
+POINT_ROBOT = replace_fields(ApfParams(), radius=0.0, safety_margin=0.0, d_star=math.inf)
+"""The paper's field: a point robot, no goal-distance saturation."""
+STEP = 0.1
+"""The paper's geometric mode moves this far per cycle (m)."""
 BIN = math.radians(1.0)
 
 
@@ -37,14 +42,15 @@ def wall(x: float, y0: float, y1: float, n: int = 41) -> np.ndarray:
 
 
 def test_params_carry_the_paper_defaults() -> None:
-    prm = ApfParams()
-    assert (prm.k_att, prm.k_rep, prm.k_v, prm.r, prm.p, prm.step) == (3.0, 5.0, 3.0, 3.0, 2.0, 0.1)
+    field = ApfParams().field
+    assert (field.k_att, field.k_rep, field.k_v, field.r, field.p) == (3.0, 5.0, 3.0, 3.0, 2.0)
+    assert Scenario.step == STEP  # the geometric mode's step is the scenario's
     with pytest.raises(ValueError, match="k_rep"):
-        ApfParams(k_rep=0.0)
+        replace_fields(ApfParams(), k_rep=0.0)
     with pytest.raises(ValueError, match="p must be >= 1"):
-        ApfParams(p=0.5)
-    with pytest.raises(ValueError, match="robot_radius"):
-        ApfParams(robot_radius=-0.1)
+        replace_fields(ApfParams(), p=0.5)
+    with pytest.raises(ValueError, match="radius"):
+        replace_fields(ApfParams(), radius=-0.1)
 
 
 def test_planners_are_local_planners() -> None:
@@ -113,7 +119,7 @@ def test_scan_points_of_a_tracked_obstacle_are_not_counted_twice() -> None:
 
 
 def test_robot_radius_and_safety_margin_are_subtracted_from_obstacle_distances() -> None:
-    planner = ApfPlanner(ApfParams(robot_radius=0.45, safety_margin=0.05))
+    planner = ApfPlanner(replace_fields(ApfParams(), radius=0.45, safety_margin=0.05))
     force = planner.forces(observe(scan=np.array([[1.0, 0.0]]))).repulsion
     # rho = 1 - 0.45 - 0.05 = 0.5: |F| = 5 * (2 - 1/3) / 0.25 = 100/3, pointing away (-x).
     np.testing.assert_allclose(force, [-100.0 / 3.0, 0.0])
@@ -128,7 +134,7 @@ def wall_map() -> tuple[OccupancyGrid, Costmap]:
 
 def test_costmap_obstacles_repel_and_merge_with_the_scan() -> None:
     grid, costmap = wall_map()
-    wide = dataclasses.replace(POINT_ROBOT, map_influence=3.0)  # mapped obstacles felt as far as r
+    wide = replace_fields(POINT_ROBOT, map_influence=3.0)  # mapped obstacles felt as far as r
     robot = observe(1.0, 2.05, goal=(1.0, 3.5))
     with_map = ApfPlanner(wide, costmap).forces(robot).repulsion
     # The nearest obstacle cell centre is (2.55, 2.05): rho = 1.55, one obstacle.
@@ -146,7 +152,7 @@ def test_costmap_obstacles_repel_and_merge_with_the_scan() -> None:
 
 def test_with_a_map_mapped_walls_are_a_safety_band_and_unmapped_obstacles_reach_further() -> None:
     grid, costmap = wall_map()
-    prm = dataclasses.replace(POINT_ROBOT, map_influence=0.2, obstacle_band=0.3, time_headway=1.0)
+    prm = replace_fields(POINT_ROBOT, map_influence=0.2, obstacle_band=0.3, time_headway=1.0)
     cells = grid.cells_to_world(np.argwhere(grid.data == OCCUPIED))
     box = np.array([[1.0, 1.0]])  # not on the map
     planner = IapfPlanner(prm, costmap)
@@ -157,7 +163,7 @@ def test_with_a_map_mapped_walls_are_a_safety_band_and_unmapped_obstacles_reach_
     # Closing in on the box at 1 m/s widens its influence to 0.3 + 1.0 = 1.3 m: it repels.
     closing = observe(1.0, 2.05, -math.pi / 2, goal=(1.0, 0.0), scan=box, twist=Twist2D(v=1.0))
     expected = fields.improved_repulsive_force(
-        (1.0, 2.05), box, (1.0, 0.0), 5.0, 1.3, 2.0, 0.0, prm.rho_min
+        (1.0, 2.05), box, (1.0, 0.0), 5.0, 1.3, 2.0, 0.0, prm.obstacles.rho_min
     )
     np.testing.assert_allclose(planner.forces(closing).repulsion, expected)
     assert planner.forces(closing).repulsion[1] > 0.0
@@ -180,7 +186,7 @@ def run_point_robot(
         direction = planner.compute(obs).direction
         if direction == (0.0, 0.0):  # within goal_tolerance (or no force at all)
             return True, cycle, np.array(trail)
-        position = position + planner.params.step * np.asarray(direction)
+        position = position + STEP * np.asarray(direction)
         trail.append(position)
     return False, 300, np.array(trail)
 
@@ -202,7 +208,7 @@ def test_goal_beside_an_obstacle_is_unreachable_for_apf_but_not_for_iapf() -> No
     # With rho_g^p in the repulsion both F_rep1 and F_rep2 vanish at the goal: IAPF arrives.
     reached, cycles, trail = run_point_robot(IapfPlanner(POINT_ROBOT), goal, obstacle)
     assert reached
-    assert np.linalg.norm(trail[-1] - np.asarray(goal)) <= POINT_ROBOT.goal_tolerance
+    assert np.linalg.norm(trail[-1] - np.asarray(goal)) <= POINT_ROBOT.drive.goal_tolerance
     assert cycles < 60  # a 5 m straight approach at 0.1 m per cycle
 
 
@@ -280,12 +286,14 @@ def test_dynamic_planner_reports_the_field_and_steers_on_the_bisector() -> None:
     assert field < heading < 0.0
     command = planner.compute(obs)
     assert command.direction == pytest.approx(tuple(forces.total / np.linalg.norm(forces.total)))
-    assert command.cmd_vel.omega == pytest.approx(POINT_ROBOT.k_heading * heading)
+    assert command.cmd_vel.omega == pytest.approx(POINT_ROBOT.drive.k_heading * heading)
     # With an obstacle tracked (here far behind, standing), it steers on the field itself.
     far = TrackedObstacle(position=(-20.0, 0.0), velocity=(0.0, 0.0), radius=0.3)
     tracked = dataclasses.replace(obs, obstacles=(far,))
     assert planner.forces(tracked).total == pytest.approx(forces.total)
-    assert planner.compute(tracked).cmd_vel.omega == pytest.approx(POINT_ROBOT.k_heading * field)
+    assert planner.compute(tracked).cmd_vel.omega == pytest.approx(
+        POINT_ROBOT.drive.k_heading * field
+    )
 
 
 # --- control mode --------------------------------------------------------------------------------
@@ -360,12 +368,13 @@ def test_commands_never_exceed_the_limits() -> None:
             scan=scan,
             twist=twist,
         )
-        v_lo, v_hi = velocity_window(twist.v, -prm.reverse_speed, prm.max_speed, prm.max_accel, 0.1)
-        w_lo, w_hi = velocity_window(twist.omega, -1.5, 1.5, prm.max_yaw_accel, 0.1)
+        reverse, robot = prm.drive.reverse_speed, prm.robot
+        v_lo, v_hi = velocity_window(twist.v, -reverse, robot.max_speed, robot.max_accel, 0.1)
+        w_lo, w_hi = velocity_window(twist.omega, -1.5, 1.5, prm.robot.max_yaw_accel, 0.1)
         for planner in planners:
             command = planner.compute(obs)
-            assert -prm.reverse_speed <= command.cmd_vel.v <= prm.max_speed
-            assert abs(command.cmd_vel.omega) <= prm.max_yaw_rate
+            assert -prm.drive.reverse_speed <= command.cmd_vel.v <= prm.robot.max_speed
+            assert abs(command.cmd_vel.omega) <= prm.robot.max_yaw_rate
             assert v_lo <= command.cmd_vel.v <= v_hi or command.cmd_vel == Twist2D(0.0, 0.0)
             assert w_lo <= command.cmd_vel.omega <= w_hi or command.cmd_vel == Twist2D(0.0, 0.0)
             norm = math.hypot(*command.direction)
@@ -391,11 +400,11 @@ def test_control_mode_reaches_a_goal_beside_an_obstacle() -> None:
         twist = command.cmd_vel
         if twist == Twist2D(0.0, 0.0):
             break
-        yaw += twist.omega * prm.control_period
-        x += twist.v * math.cos(yaw) * prm.control_period
-        y += twist.v * math.sin(yaw) * prm.control_period
-        assert np.min(np.hypot(obstacle[:, 0] - x, obstacle[:, 1] - y)) > prm.robot_radius
-    assert math.hypot(goal[0] - x, goal[1] - y) <= prm.goal_tolerance
+        yaw += twist.omega * prm.drive.control_period
+        x += twist.v * math.cos(yaw) * prm.drive.control_period
+        y += twist.v * math.sin(yaw) * prm.drive.control_period
+        assert np.min(np.hypot(obstacle[:, 0] - x, obstacle[:, 1] - y)) > prm.robot.radius
+    assert math.hypot(goal[0] - x, goal[1] - y) <= prm.drive.goal_tolerance
 
 
 # --- production behaviour: saturation, braking, lanes, evasion ---------------------------------
@@ -406,7 +415,7 @@ def test_a_far_subgoal_does_not_blow_up_the_repulsion() -> None:
     # field the repulsion (x rho_g^2 = 144) turns the robot back; with d* = 2 it drives past.
     scan = np.array([[1.5, 0.8]])
     goal = (12.0, 0.0)
-    paper = IapfPlanner(dataclasses.replace(ApfParams(), d_star=math.inf))
+    paper = IapfPlanner(replace_fields(ApfParams(), d_star=math.inf))
     saturated = IapfPlanner(ApfParams())
     assert paper.compute(observe(goal=goal, scan=scan, final_goal=False)).direction[0] < 0.0
     assert saturated.compute(observe(goal=goal, scan=scan, final_goal=False)).direction[0] > 0.5
@@ -424,7 +433,7 @@ def test_speed_is_capped_by_the_free_distance_ahead() -> None:
 
 
 def test_subgoals_are_reached_at_corner_speed() -> None:
-    prm = ApfParams(max_speed=0.8)
+    prm = replace_fields(ApfParams(), max_speed=0.8)
     planner = IapfPlanner(prm)
     # 0.25 m before a key node at full speed: v <= sqrt(0.3^2 + 2 * 1 * 0.25) = 0.768.
     obs = observe(goal=(0.25, 0.0), twist=Twist2D(v=0.8), final_goal=False)
@@ -447,7 +456,7 @@ def test_lane_points_push_a_robot_out_of_an_oncoming_obstacles_way() -> None:
 
 def test_the_evasion_check_leaves_a_safe_command_alone_and_replaces_an_unsafe_one() -> None:
     _, costmap = wall_map()
-    planner = DynamicIapfPlanner(ApfParams(max_speed=0.5), costmap)
+    planner = DynamicIapfPlanner(replace_fields(ApfParams(), max_speed=0.5), costmap)
     far = TrackedObstacle(position=(3.5, 2.05), velocity=(0.0, 0.0), radius=0.25)
     obs = observe(1.0, 2.05, goal=(3.0, 3.5), obstacles=(far,))
     command = Twist2D(0.3, 0.0)
@@ -464,7 +473,7 @@ def test_a_command_into_a_wall_is_no_reason_to_skip_the_evasion_check() -> None:
     # the field's command both hits the wall and loses the gap, so a primitive clear of the wall
     # (turning or backing away) must replace it, not the command be kept for the wall's sake.
     _, costmap = wall_map()
-    planner = DynamicIapfPlanner(ApfParams(max_speed=0.5), costmap)
+    planner = DynamicIapfPlanner(replace_fields(ApfParams(), max_speed=0.5), costmap)
     person = TrackedObstacle(position=(2.0, 3.0), velocity=(0.0, -0.6), radius=0.25)
     obs = observe(2.0, 2.05, twist=Twist2D(v=0.5), goal=(3.0, 2.05), obstacles=(person,))
     command = Twist2D(0.5, 0.0)
@@ -559,7 +568,7 @@ def test_a_robot_wedged_in_a_passage_still_turns_on_the_spot() -> None:
     scan = np.concatenate(
         (np.column_stack((xs, np.full(401, -0.31))), np.column_stack((xs, np.full(401, 0.34))))
     )
-    planner = DynamicIapfPlanner(ApfParams(robot_radius=0.25))
+    planner = DynamicIapfPlanner(replace_fields(ApfParams(), radius=0.25))
     planner.compute(observe(0.0, 0.0, math.pi / 2, scan=scan, goal=(1.2, 0.0)))  # aligned: driving
     command = planner.compute(observe(0.0, 0.0, math.radians(153.5), scan=scan, goal=(1.2, 0.0)))
     assert command.cmd_vel.omega != 0.0
@@ -588,7 +597,7 @@ def test_gives_way_to_an_obstacle_crossing_its_course() -> None:
     # brakes within the acceleration limit. The paper's dynamic field steers round instead.
     giving_way = DynamicIapfPlanner(ApfParams(), open_floor()).compute(on_course(CROSSING))
     assert giving_way.cmd_vel == Twist2D(v=0.4, omega=0.0)
-    steering = DynamicIapfPlanner(ApfParams(yield_shares=()), open_floor())
+    steering = DynamicIapfPlanner(replace_fields(ApfParams(), yield_shares=()), open_floor())
     assert steering.compute(on_course(CROSSING)).cmd_vel.omega < -0.1
 
 
@@ -596,7 +605,7 @@ def test_does_not_give_way_to_an_obstacle_on_its_line() -> None:
     # One coming up from behind faster than the robot: slowing down would let it catch up.
     chaser = TrackedObstacle(position=(-0.5, 3.0), velocity=(0.7, 0.0), radius=0.25)
     planner = DynamicIapfPlanner(ApfParams(), open_floor())
-    steering = DynamicIapfPlanner(ApfParams(yield_shares=()), open_floor())
+    steering = DynamicIapfPlanner(replace_fields(ApfParams(), yield_shares=()), open_floor())
     assert planner.compute(on_course(chaser)) == steering.compute(on_course(chaser))
 
 
@@ -606,7 +615,7 @@ def test_once_giving_way_fails_the_field_steers_for_a_doubling_hold() -> None:
     # twice that when giving way fails again at once.
     close = TrackedObstacle(position=(1.6, 3.6), velocity=(0.0, -0.5), radius=0.25)
     planner = DynamicIapfPlanner(ApfParams(), open_floor())
-    steering = DynamicIapfPlanner(ApfParams(yield_shares=()), open_floor())
+    steering = DynamicIapfPlanner(replace_fields(ApfParams(), yield_shares=()), open_floor())
     assert planner.compute(on_course(close)) == steering.compute(on_course(close))
     assert planner.compute(on_course(CROSSING, 1.9)).cmd_vel.omega < -0.1  # held: steering
     assert planner.compute(on_course(CROSSING, 2.1)).cmd_vel.omega == 0.0  # giving way again
@@ -618,4 +627,4 @@ def test_once_giving_way_fails_the_field_steers_for_a_doubling_hold() -> None:
 @pytest.mark.parametrize("shares", [(0.5, 1.0), (1.0, 0.0), (1.5,)])
 def test_yield_shares_must_fall_within_zero_to_one(shares: tuple[float, ...]) -> None:
     with pytest.raises(ValueError, match="yield_shares"):
-        ApfParams(yield_shares=shares)
+        replace_fields(ApfParams(), yield_shares=shares)

@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 from observations import observe
 
-from zenav.local.apf import velocity_window
 from zenav.local.dwa import DwaParams, DwaPlanner, contact_distance, thin_points, unicycle_states
+from zenav.local.limits import velocity_window
 from zenav.local.types import LocalPlanner, TrackedObstacle, Twist2D
 
 
@@ -137,7 +137,7 @@ def test_wall_ahead_picks_a_command_that_can_still_stop_before_it() -> None:
     # Fox et al.'s admissibility: braking at max_accel along the chosen arc stops the robot
     # (with its safety margin) before the wall.
     v = command.cmd_vel.v
-    braking_time = v / prm.max_accel
+    braking_time = v / prm.robot.max_accel
     path = dense_path((0.0, 0.0, 0.0), command.cmd_vel, braking_time)
     assert min_distance(path, scan) >= prm.body_radius - 1e-3
     # Heading into the wall is admissible (its contact, 0.38 m ahead, is beyond the 0.08 m
@@ -153,7 +153,7 @@ def test_never_collides_with_a_wall_in_closed_loop() -> None:
         command = planner.compute(observe(*pose, goal=(3.0, 0.0), scan=scan, twist=twist))
         twist = command.cmd_vel
         pose = step(pose, twist, prm.dt)
-        assert np.min(np.hypot(scan[:, 0] - pose[0], scan[:, 1] - pose[1])) >= prm.robot_radius
+        assert np.min(np.hypot(scan[:, 0] - pose[0], scan[:, 1] - pose[1])) >= prm.robot.radius
 
 
 def test_avoids_the_predicted_position_of_a_moving_obstacle() -> None:
@@ -172,14 +172,14 @@ def test_avoids_the_predicted_position_of_a_moving_obstacle() -> None:
     command = DwaPlanner(prm).compute(
         observe(goal=(4.0, 0.0), twist=Twist2D(0.5), obstacles=(moving,))
     )
-    assert gap(command.cmd_vel) >= prm.robot_radius - 1e-3
+    assert gap(command.cmd_vel) >= prm.robot.radius - 1e-3
 
     # Taken for a static obstacle, the person would be driven into.
     frozen = TrackedObstacle(position=(1.0, -1.0), velocity=(0.0, 0.0), radius=0.25)
     naive = DwaPlanner(prm).compute(
         observe(goal=(4.0, 0.0), twist=Twist2D(0.5), obstacles=(frozen,))
     )
-    assert gap(naive.cmd_vel) < prm.robot_radius
+    assert gap(naive.cmd_vel) < prm.robot.radius
 
 
 def test_brakes_when_nothing_is_admissible() -> None:
@@ -206,13 +206,19 @@ def test_commands_never_exceed_the_limits() -> None:
         gx, gy = rng.uniform(-3.0, 3.0, size=2)
         obs = observe(goal=(float(gx), float(gy)), scan=scan, twist=twist)
         command = planner.compute(obs).cmd_vel
-        assert prm.min_speed <= command.v <= prm.max_speed
-        assert abs(command.omega) <= prm.max_yaw_rate
+        assert prm.min_speed <= command.v <= prm.robot.max_speed
+        assert abs(command.omega) <= prm.robot.max_yaw_rate
         if command == Twist2D(0.0, 0.0):
             continue  # the goal was reached
-        v_lo, v_hi = velocity_window(twist.v, prm.min_speed, prm.max_speed, prm.max_accel, prm.dt)
+        v_lo, v_hi = velocity_window(
+            twist.v, prm.min_speed, prm.robot.max_speed, prm.robot.max_accel, prm.dt
+        )
         w_lo, w_hi = velocity_window(
-            twist.omega, -prm.max_yaw_rate, prm.max_yaw_rate, prm.max_yaw_accel, prm.dt
+            twist.omega,
+            -prm.robot.max_yaw_rate,
+            prm.robot.max_yaw_rate,
+            prm.robot.max_yaw_accel,
+            prm.dt,
         )
         assert v_lo - 1e-12 <= command.v <= v_hi + 1e-12
         assert w_lo - 1e-12 <= command.omega <= w_hi + 1e-12

@@ -8,10 +8,12 @@ import numpy as np
 import pytest
 
 from zenav.local.guard import GuardLimits, braking_travel, guard, sweep_gap
+from zenav.local.limits import RobotLimits
 from zenav.local.types import Twist2D
 
 RADIUS, MARGIN, TRACK_MARGIN, ACCEL, YAW_ACCEL, PERIOD = 0.2, 0.02, 0.05, 1.0, 3.0, 0.1
-LIMITS = GuardLimits(RADIUS, MARGIN, TRACK_MARGIN, ACCEL, YAW_ACCEL, PERIOD)
+ROBOT = RobotLimits(radius=RADIUS, max_accel=ACCEL, max_yaw_accel=YAW_ACCEL)
+LIMITS = GuardLimits(ROBOT, MARGIN, TRACK_MARGIN, PERIOD)
 ORIGIN = (0.0, 0.0, 0.0)
 NO_TRACKS = (np.empty((0, 2)), np.empty(0))
 

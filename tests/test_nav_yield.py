@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from bench.nav_yield import YieldRun, _run, render, tabulate, trajectory_gap
-from zenav.local.apf import ApfParams
+from zenav.local.apf_params import ApfParams
 from zenav.sim.obstacles import Motion, MovingObstacle
 
 PAPER = Path(__file__).resolve().parents[1] / "scenarios" / "paper"
@@ -56,5 +56,5 @@ def test_a_dynamic_scenario_run_with_and_without_its_obstacles() -> None:
     assert result.reached and result.free_reached
     # Fig. 10(a)'s obstacle crosses the route: replayed against it, the obstacle-free run
     # passes it closer than the evasion gap the hybrid keeps, and keeping it costs length.
-    assert math.isfinite(result.free_gap_m) and result.free_gap_m < ApfParams().evasion_gap
+    assert math.isfinite(result.free_gap_m) and result.free_gap_m < ApfParams().evasion.evasion_gap
     assert result.length_m > result.free_length_m

@@ -17,8 +17,10 @@ import pytest
 
 from zenav.costmap import Costmap, InflationParams, inflate
 from zenav.grid import OCCUPIED, OccupancyGrid
-from zenav.local.apf import ApfParams, ApfPlanner, DynamicIapfPlanner, IapfPlanner
+from zenav.local.apf import ApfPlanner, DynamicIapfPlanner, IapfPlanner
+from zenav.local.apf_params import ApfParams
 from zenav.local.dwa import DwaParams, DwaPlanner
+from zenav.local.limits import RobotLimits
 from zenav.local.types import (
     LocalCommand,
     LocalPlanner,
@@ -40,6 +42,7 @@ from zenav.navigation import (
     SubGoalQueue,
 )
 from zenav.navigation.navigator import polyline_gap
+from zenav.params import replace_fields
 from zenav.planning.global_planner import GlobalPlannerParams
 from zenav.sim.lidar import cast_rays, chessboard_clearance
 
@@ -868,12 +871,12 @@ def test_global_params_reach_the_planner() -> None:
 
 
 def real_planner(name: str, costmap: Costmap) -> LocalPlanner:
-    apf = ApfParams(r=1.0, robot_radius=0.1)
+    apf = replace_fields(ApfParams(), r=1.0, radius=0.1)
     planners: dict[str, LocalPlanner] = {
         "apf": ApfPlanner(apf, costmap),
         "iapf": IapfPlanner(apf, costmap),
         "dynamic-iapf": DynamicIapfPlanner(apf, costmap),
-        "dwa": DwaPlanner(DwaParams(robot_radius=0.1)),
+        "dwa": DwaPlanner(DwaParams(robot=RobotLimits(radius=0.1))),
     }
     return planners[name]
 

@@ -300,3 +300,23 @@ def test_planner_keys_of_another_planner_are_ignored_unknown_ones_rejected(
     shared.write_text(yaml.safe_dump(doc), encoding="utf-8")
     with pytest.raises(ScenarioError, match=r"planner\.no_such_gain"):
         simulate(shared)
+
+
+@pytest.mark.parametrize(
+    ("planner", "message"),
+    [
+        ({"k_rep": 0.0}, r": planner\.k_rep: must be > 0, got 0\.0; fix the value$"),
+        ({"max_speed": 0.3}, r": planner\.max_speed: a limit of the robot; set robot\.max_speed$"),
+        ({"step": 0.1}, r": planner\.step: not a parameter of any local planner; use one of"),
+    ],
+)
+def test_planner_errors_name_the_field_and_the_fix(
+    office_room: Path, tmp_path: Path, planner: dict[str, float], message: str
+) -> None:
+    doc = yaml.safe_load(office_room.read_text(encoding="utf-8"))
+    doc["planner"] = planner
+    path = tmp_path / "bad.yaml"
+    path.write_text(yaml.safe_dump(doc), encoding="utf-8")
+    with pytest.raises(ScenarioError, match=message) as err:
+        simulate(path)
+    assert err.value.source == str(path)

@@ -40,7 +40,8 @@ GENERATED = REPO / "scenarios" / "generated"
 PAPER_FILES = sorted(PAPER.glob("*.yaml"))
 PLANNING_MARGIN = ScenarioParams().planning_margin
 Point = tuple[float, float]
-PAPER_GAINS = {"k_att": 3.0, "k_v": 3.0, "r": 3.0, "k_rep": 5.0, "step": 0.1}
+PAPER_GAINS = {"k_att": 3.0, "k_v": 3.0, "r": 3.0, "k_rep": 5.0}
+"""The dynamic test's gains; its step, 0.1, is the scenario's own (asserted beside them)."""
 
 
 @cache

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -11,7 +12,7 @@ from zenav.grid import OCCUPIED, OccupancyGrid
 from zenav.local.types import Pose2D, Twist2D
 from zenav.sim.lidar import LidarParams
 from zenav.sim.obstacles import Motion, MovingObstacle, snapshot
-from zenav.sim.robot import OdometryParams, RobotParams
+from zenav.sim.robot import SIMULATED_ROBOT, OdometryParams
 from zenav.sim.world import CollisionKind, World, disc_hits_cells
 
 RES = 0.1
@@ -29,7 +30,7 @@ def make_world(obstacles: tuple[MovingObstacle, ...] = (), **kwargs: object) -> 
     options: dict = {"seed": 1, "start_pose": Pose2D(1.0, 1.5, 0.0)} | kwargs
     return World(
         room(),
-        RobotParams(),
+        SIMULATED_ROBOT,
         LidarParams(),
         obstacles,
         options.pop("start_pose"),
@@ -127,7 +128,7 @@ def test_geometric_drive_into_a_wall_records_the_right_cycle() -> None:
 
 
 def test_kinematic_drive_into_a_wall_records_the_right_time() -> None:
-    fast = RobotParams(max_accel=100.0)
+    fast = dataclasses.replace(SIMULATED_ROBOT, max_accel=100.0)
     world = World(room(), fast, LidarParams(), (), Pose2D(1.0, 1.5, 0.0), seed=0)
     while not world.collisions and world.time < 10.0:
         world.step(Twist2D(0.5, 0.0), 0.1)
@@ -207,7 +208,7 @@ def noisy_world(seed: int) -> World:
     ob = MovingObstacle(0.3, ((3.0, 1.0), (3.0, 2.5)), speed=0.4, motion=Motion.PINGPONG)
     return World(
         room(),
-        RobotParams(),
+        SIMULATED_ROBOT,
         LidarParams(noise_std=0.02),
         (ob,),
         Pose2D(0.8, 0.8, 0.0),

@@ -31,4 +31,3 @@ planner:
   k_v: 3.0
   r: 3.0
   k_rep: 5.0
-  step: 0.1

@@ -84,93 +84,11 @@ import numpy.typing as npt
 from zenav.costmap import Costmap
 from zenav.geometry import wrap_angle
 from zenav.local import fields
+from zenav.local.apf_params import ApfParams
 from zenav.local.fields import FloatArray
 from zenav.local.guard import GuardLimits, guard
+from zenav.local.limits import velocity_window
 from zenav.local.types import LocalCommand, Observation, TrackedObstacle, Twist2D
-from zenav.params import require_non_negative, require_positive
-
-
-@dataclass(frozen=True)
-class ApfParams:
-    """Potential-field parameters: the paper's names and dynamic-test defaults, plus control gains.
-
-    Force units are arbitrary (only directions and ratios matter); lengths in m, angles in rad.
-    """
-
-    # The field (paper Section II).
-    k_att: float = 3.0  # attraction gain
-    k_rep: float = 5.0  # repulsive gain
-    k_v: float = 3.0  # velocity gain of the dynamic attraction (Eq. 17)
-    r: float = 3.0  # influence ("detection") radius, m
-    p: float = 2.0  # goal-distance exponent (Eq. 13, 17); >= 1 keeps forces finite at the goal
-    step: float = 0.1  # geometric mode: distance moved along ``direction`` per cycle, m
-    d_star: float = 2.0  # goal-distance saturation (Choset): conic attraction beyond it, m
-    # The obstacle model.
-    robot_radius: float = 0.22  # subtracted from every obstacle distance, m
-    safety_margin: float = 0.05  # also subtracted: the clearance the field keeps, m
-    rho_min: float = 0.01  # clamp on the surface distance rho, m
-    cluster_gap: float = 0.3  # consecutive points farther apart start a new obstacle, m
-    bearing_bin: float = math.radians(1.0)  # nearest point kept per bearing bin, rad
-    local_min_window: float = math.radians(30.0)  # bearing window of a local range minimum, rad
-    obstacle_margin: float = 0.1  # scan points this close to a tracked obstacle belong to it, m
-    map_match: float = 0.05  # with a costmap: range noise allowed to a mapped return, m
-    map_influence: float = 0.05  # with a costmap: influence radius of mapped obstacles, m
-    obstacle_band: float = 0.3  # with a costmap: influence radius of other obstacles at rest, m
-    time_headway: float = 1.0  # with a costmap: influence grows by closing speed times this, s
-    prediction_horizon: float = 4.0  # with a costmap: tracked obstacles' lanes reach this far, s
-    # The control mode (differential drive).
-    goal_tolerance: float = 0.1  # zero command within this distance of the goal, m
-    k_heading: float = 1.5  # yaw-rate gain on the heading error, 1/s
-    max_speed: float = 0.5  # m/s
-    max_yaw_rate: float = 1.5  # rad/s
-    max_accel: float = 1.0  # m/s^2
-    max_yaw_accel: float = 3.0  # rad/s^2
-    control_period: float = 0.1  # the acceleration limits apply over this period, s
-    slowdown_radius: float = 1.0  # full speed beyond this distance from the final goal, m
-    corner_speed: float = 0.3  # speed the robot brakes to as it reaches a sub-goal (a turn), m/s
-    reverse_speed: float = 0.5  # top backward speed when the repulsion pushes it back, m/s
-    evasion_gap: float = 0.25  # with tracked obstacles: smallest predicted gap kept, m
-    evasion_horizon: float = 3.0  # how far ahead that gap is predicted, s
-    evasion_turn: float = 1.0  # an evasion primitive turns this long, then drives straight, s
-    evasion_lead: float = 0.5  # when no primitive keeps the gap: first step of a two-step one, s
-    near_horizon: float = 1.5  # primitives must not meet static obstacles this soon, s
-    evasion_slack: float = 0.02  # but may dip this far into the conservative static band, m
-    guard_margin: float = 0.01  # the collision guard keeps this gap to every scan point, m
-    guard_track_margin: float = 0.05  # and this one to every tracked obstacle, m
-    start_alignment: float = 0.3  # at the start, turn on the spot until heading error below, rad
-    # Giving way (with a costmap; see PotentialFieldPlanner._give_way).
-    yield_shares: tuple[float, ...] = (1.0, 0.75, 0.5, 0.25)  # of the course's speed; (): never
-    yield_gap: float = 0.5  # the predicted gap to tracked obstacles that giving way keeps, m
-    yield_angle: float = math.radians(45.0)  # only to ones crossing the heading at least this, rad
-    yield_hold: float = 2.0  # once the field steers round, it does so this long (doubling), s
-
-    def __post_init__(self) -> None:
-        require_positive(
-            self,
-            "k_att", "k_rep", "r", "step", "d_star", "rho_min", "cluster_gap", "bearing_bin",
-            "local_min_window", "goal_tolerance", "k_heading", "max_speed", "max_yaw_rate",
-            "max_accel", "max_yaw_accel", "control_period", "slowdown_radius", "corner_speed",
-            "evasion_gap", "evasion_horizon", "evasion_turn", "evasion_lead", "near_horizon",
-            "yield_gap", "yield_hold",
-        )  # fmt: skip
-        require_non_negative(
-            self,
-            "k_v", "reverse_speed", "robot_radius", "safety_margin", "obstacle_margin",
-            "map_match", "map_influence", "obstacle_band", "time_headway", "prediction_horizon",
-            "start_alignment", "guard_margin", "guard_track_margin", "evasion_slack", "yield_angle",
-        )  # fmt: skip
-        if self.p < 1.0:
-            raise ValueError(f"ApfParams.p must be >= 1 (finite forces at the goal), got {self.p}")
-        shares = self.yield_shares
-        if any(not 0.0 < x <= 1.0 for x in shares) or list(shares) != sorted(shares, reverse=True):
-            raise ValueError(
-                f"ApfParams.yield_shares must fall from at most 1 to above 0, got {shares}"
-            )
-
-    @property
-    def body_radius(self) -> float:
-        """The radius subtracted from obstacle distances: robot radius plus safety margin."""
-        return self.robot_radius + self.safety_margin
 
 
 @dataclass(frozen=True, eq=False)
@@ -972,20 +890,6 @@ def steering_direction(
     return (hx / h, hy / h) if h > 0.0 else own
 
 
-def velocity_window(
-    current: float, low: float, high: float, accel: float, dt: float
-) -> tuple[float, float]:
-    """The reachable range ``[current -+ accel dt]`` within ``[low, high]`` (Fox et al.'s window).
-
-    A current value outside the limits yields the single nearest limit, so a command drawn from the
-    window never exceeds them.
-    """
-    lo, hi = max(low, current - accel * dt), min(high, current + accel * dt)
-    if lo > hi:
-        lo = hi = min(max(current, low), high)
-    return lo, hi
-
-
 def _velocity(obs: Observation) -> tuple[float, float]:
     """The robot's map-frame velocity (forward speed along the heading)."""
     return obs.twist.v * math.cos(obs.pose.yaw), obs.twist.v * math.sin(obs.pose.yaw)
@@ -1054,55 +958,59 @@ class PotentialFieldPlanner:
         self.dynamic_field = dynamic_field
         self._obstacle_mask = _NO_MASK if costmap is None else costmap.clearance <= 0.0
         prm = self.params
-        speeds = [s * (prm.max_speed if s >= 0.0 else prm.reverse_speed) for s in _EVASION_SPEEDS]
-        rates = [w * prm.max_yaw_rate for w in _EVASION_RATES]
+        robot, fld, model, evasion = prm.robot, prm.field, prm.obstacles, prm.evasion
+        reverse = prm.drive.reverse_speed
+        speeds = [s * (robot.max_speed if s >= 0.0 else reverse) for s in _EVASION_SPEEDS]
+        rates = [w * robot.max_yaw_rate for w in _EVASION_RATES]
         self._fan = np.array(  # row 0 is a placeholder for the field's own command
             [(0.0, 0.0, 0.0)]
             + [(v, w, v) for v in speeds for w in rates]
-            + [(0.0, w, prm.max_speed) for w in rates if w != 0.0]  # pivots
+            + [(0.0, w, robot.max_speed) for w in rates if w != 0.0]  # pivots
         )
         self._evasion_limits = np.array(
-            [prm.max_accel, prm.max_yaw_accel, prm.evasion_horizon, _EVASION_STEP,
-             prm.robot_radius, prm.evasion_turn, prm.near_horizon, prm.evasion_gap,
-             prm.evasion_lead]
+            [robot.max_accel, robot.max_yaw_accel, evasion.evasion_horizon, _EVASION_STEP,
+             robot.radius, evasion.evasion_turn, evasion.near_horizon, evasion.evasion_gap,
+             evasion.evasion_lead]
         )  # fmt: skip
-        self._yield_shares = np.array(prm.yield_shares, dtype=np.float64)
+        self._yield_shares = np.array(prm.give_way.yield_shares, dtype=np.float64)
         self._yield_limits = self._evasion_limits.copy()
-        self._yield_limits[7] = prm.yield_gap
+        self._yield_limits[7] = prm.give_way.yield_gap
         self._evasion_scales = (
-            prm.evasion_horizon, prm.evasion_gap, prm.safety_margin, prm.max_speed,
-            prm.max_yaw_rate, prm.evasion_slack,
+            evasion.evasion_horizon, evasion.evasion_gap, model.safety_margin, robot.max_speed,
+            robot.max_yaw_rate, evasion.evasion_slack,
         )  # fmt: skip
-        self._reach = max(prm.r, prm.max_speed * prm.evasion_horizon) + prm.body_radius
+        self._reach = max(fld.r, robot.max_speed * evasion.evasion_horizon) + prm.body_radius
         self._explained, self._origin = _NO_MASK, (0.0, 0.0, 1.0)
         if costmap is not None:
             res = costmap.grid.resolution
-            self._explained = explained_cells(costmap, prm.map_match + math.sqrt(2.0) * res)
+            self._explained = explained_cells(costmap, model.map_match + math.sqrt(2.0) * res)
             self._origin = (costmap.grid.origin[0], costmap.grid.origin[1], res)
         self._static_model = (
-            prm.cluster_gap, prm.bearing_bin, prm.local_min_window, prm.r + prm.body_radius,
-            prm.map_influence + prm.body_radius, prm.map_influence, prm.obstacle_band,
-            prm.time_headway, prm.r,
+            model.cluster_gap, model.bearing_bin, model.local_min_window, fld.r + prm.body_radius,
+            model.map_influence + prm.body_radius, model.map_influence, model.obstacle_band,
+            model.time_headway, fld.r,
         )  # fmt: skip
         self._lane_model = (
             prm.body_radius,
-            prm.obstacle_band,
-            prm.time_headway,
-            prm.r,
-            prm.prediction_horizon,
+            model.obstacle_band,
+            model.time_headway,
+            fld.r,
+            model.prediction_horizon,
         )
         self._gains = (
-            prm.k_att, prm.p if dynamic_field else 2.0, prm.k_rep, prm.k_v, prm.p, prm.d_star,
-            prm.rho_min,
+            fld.k_att, fld.p if dynamic_field else 2.0, fld.k_rep, fld.k_v, fld.p, fld.d_star,
+            model.rho_min,
         )  # fmt: skip
         self._flags = (costmap is not None, improved_repulsion, dynamic_field)
         self._tracked_key: tuple[TrackedObstacle, ...] | None = None
         self._scan_key: object = None
         self._per_scan = ((_NO_POINTS, 0), _tracked_arrays(()))
         self._guard_limits = GuardLimits(
-            prm.robot_radius, prm.guard_margin, prm.guard_track_margin, prm.max_accel,
-            prm.max_yaw_accel, prm.control_period,
-        )  # fmt: skip
+            robot=prm.robot,
+            margin=prm.drive.guard_margin,
+            track_margin=prm.drive.guard_track_margin,
+            period=prm.drive.control_period,
+        )
         self._aligning = True
         self._steer_until, self._steer_count = -math.inf, 0
 
@@ -1117,7 +1025,7 @@ class PotentialFieldPlanner:
         if obs.obstacles is not self._tracked_key or obs.scan_points is not self._scan_key:
             centres, velocities, radii = _tracked_arrays(obs.obstacles)
             xy = np.ascontiguousarray(obs.scan_points, dtype=np.float64).reshape(-1, 2)
-            covers = radii + self.params.obstacle_margin
+            covers = radii + self.params.obstacles.obstacle_margin
             split = _split_scan(xy, centres, covers, self._explained, self._origin)
             self._per_scan = split, (centres, velocities, radii)
             self._tracked_key, self._scan_key = obs.obstacles, obs.scan_points
@@ -1156,16 +1064,16 @@ class PotentialFieldPlanner:
         rho_g = math.hypot(dx, dy)
         if rho_g == 0.0:
             return 0.0, 0.0
-        speed = prm.max_speed
+        speed = prm.robot.max_speed
         if obs.final_goal:
-            speed = min(speed, math.sqrt(2.0 * prm.max_accel * rho_g))
+            speed = min(speed, math.sqrt(2.0 * prm.robot.max_accel * rho_g))
         return speed * dx / rho_g, speed * dy / rho_g
 
     def compute(self, obs: Observation) -> LocalCommand:
         """Unit force direction and the differential-drive command that follows it."""
         prm = self.params
         rho_g = math.hypot(obs.goal[0] - obs.pose.x, obs.goal[1] - obs.pose.y)
-        if rho_g <= prm.goal_tolerance:
+        if rho_g <= prm.drive.goal_tolerance:
             return LocalCommand(cmd_vel=Twist2D(0.0, 0.0), direction=(0.0, 0.0))
         scene = self.scene(obs)
         ax, ay, rx, ry, mx, my, bx, by = self._field(obs, scene)
@@ -1209,12 +1117,13 @@ class PotentialFieldPlanner:
         otherwise hold it in a loop of creeping up and backing off.
         """
         prm = self.params
-        if self.costmap is None or not scene.centres.shape[0] or not prm.yield_shares:
+        if self.costmap is None or not scene.centres.shape[0] or not prm.give_way.yield_shares:
             return None
         speeds = np.hypot(scene.velocities[:, 0], scene.velocities[:, 1])
         c, s = math.cos(obs.pose.yaw), math.sin(obs.pose.yaw)
         along = np.abs(scene.velocities[:, 0] * c + scene.velocities[:, 1] * s)
-        if obs.stamp < self._steer_until or np.any(along > math.cos(prm.yield_angle) * speeds):
+        crossing = math.cos(prm.give_way.yield_angle) * speeds
+        if obs.stamp < self._steer_until or np.any(along > crossing):
             return None
         if not math.hypot(*static_field) > 0.0:
             return None
@@ -1226,9 +1135,9 @@ class PotentialFieldPlanner:
         )  # fmt: skip
         if share >= 0.0:
             return self._limit(course.v * share, course.omega, obs.twist)
-        again = obs.stamp - self._steer_until < prm.yield_hold
+        again = obs.stamp - self._steer_until < prm.give_way.yield_hold
         self._steer_count = self._steer_count + 1 if again else 0
-        self._steer_until = obs.stamp + prm.yield_hold * 2.0 ** min(self._steer_count, 3)
+        self._steer_until = obs.stamp + prm.give_way.yield_hold * 2.0 ** min(self._steer_count, 3)
         return None
 
     def _follow(
@@ -1249,22 +1158,23 @@ class PotentialFieldPlanner:
         """
         prm = self.params
         err = wrap_angle(math.atan2(direction[1], direction[0]) - obs.pose.yaw)
-        backward = evading and prm.reverse_speed > 0.0 and math.cos(err) < 0.0
+        backward = evading and prm.drive.reverse_speed > 0.0 and math.cos(err) < 0.0
         if backward:
             err = wrap_angle(err - math.pi)
-        self._aligning = self._aligning and not evading and abs(err) > prm.start_alignment
+        self._aligning = self._aligning and not evading and abs(err) > prm.drive.start_alignment
         speed = 0.0 if self._aligning else max(0.0, math.cos(err))
-        speed *= prm.reverse_speed if backward else prm.max_speed
+        speed *= prm.drive.reverse_speed if backward else prm.robot.max_speed
         if obs.final_goal:
-            speed *= min(1.0, rho_g / prm.slowdown_radius)
+            speed *= min(1.0, rho_g / prm.drive.slowdown_radius)
         else:  # a sub-goal is a turning point: arrive slowly enough to turn there
-            speed = min(speed, math.sqrt(prm.corner_speed**2 + 2.0 * prm.max_accel * rho_g))
+            corner = prm.drive.corner_speed
+            speed = min(speed, math.sqrt(corner**2 + 2.0 * prm.robot.max_accel * rho_g))
         heading = obs.pose.yaw + (math.pi if backward else 0.0)
         x, y = obs.pose.x, obs.pose.y
         body, centres, radii = prm.body_radius, scene.centres, scene.radii
         free = free_distance_ahead(scene.points, x, y, heading, body, centres, radii, 0.0, math.inf)
-        omega = min(max(prm.k_heading * err, -prm.max_yaw_rate), prm.max_yaw_rate)
-        stopping = obs.twist.v**2 / (2.0 * prm.max_accel) + ARC_STEP
+        omega = min(max(prm.drive.k_heading * err, -prm.robot.max_yaw_rate), prm.robot.max_yaw_rate)
+        stopping = obs.twist.v**2 / (2.0 * prm.robot.max_accel) + ARC_STEP
         if omega != 0.0 and obs.twist.v != 0.0 and free >= stopping:  # does its braking arc hit?
             curvature = omega / max(abs(obs.twist.v), ARC_STEP)  # either way round
             swept = free_distance_ahead(
@@ -1272,7 +1182,7 @@ class PotentialFieldPlanner:
             )
             if swept < stopping:
                 omega = 0.0  # brake straight, where it can stop in time
-        speed = min(speed, math.sqrt(2.0 * prm.max_accel * free))
+        speed = min(speed, math.sqrt(2.0 * prm.robot.max_accel * free))
         return self._limit(-speed if backward else speed, omega, obs.twist)
 
     def evade(self, command: Twist2D, scene: Scene, obs: Observation) -> Twist2D:
@@ -1308,11 +1218,11 @@ class PotentialFieldPlanner:
         return scene.unmapped, self.costmap.clearance, origin
 
     def _limit(self, v: float, omega: float, twist: Twist2D) -> Twist2D:
-        prm = self.params
-        dt = prm.control_period
-        v_lo, v_hi = velocity_window(twist.v, -prm.reverse_speed, prm.max_speed, prm.max_accel, dt)
+        robot, dt = self.params.robot, self.params.drive.control_period
+        reverse = self.params.drive.reverse_speed
+        v_lo, v_hi = velocity_window(twist.v, -reverse, robot.max_speed, robot.max_accel, dt)
         w_lo, w_hi = velocity_window(
-            twist.omega, -prm.max_yaw_rate, prm.max_yaw_rate, prm.max_yaw_accel, dt
+            twist.omega, -robot.max_yaw_rate, robot.max_yaw_rate, robot.max_yaw_accel, dt
         )
         return Twist2D(v=min(max(v, v_lo), v_hi), omega=min(max(omega, w_lo), w_hi))
 

@@ -33,17 +33,18 @@ most clearance, and ``direction`` is zero. The planner is stateless and determin
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numba
 import numpy as np
 import numpy.typing as npt
 
 from zenav.geometry import wrap_angle
-from zenav.local.apf import untracked_points, velocity_window
+from zenav.local.apf import untracked_points
 from zenav.local.fields import FloatArray
+from zenav.local.limits import RobotLimits, velocity_window
 from zenav.local.types import LocalCommand, Observation, TrackedObstacle, Twist2D
-from zenav.params import require_non_negative, require_positive
+from zenav.params import ParamError, require_non_negative, require_positive
 
 _MIN_YAW_RATE = 1e-6
 """Yaw rates below this (rad/s) are predicted as this one: a huge-radius arc, i.e. a line."""
@@ -54,51 +55,73 @@ _LINE_RADIUS = 1e3
 
 @dataclass(frozen=True)
 class DwaParams:
-    """DWA parameters; the weights are Fox et al.'s (alpha 2, beta 0.2, gamma 0.2)."""
+    """DWA parameters (lengths in m, times in s); the weights are Fox et al.'s (alpha 2, beta 0.2,
+    gamma 0.2).
 
-    max_speed: float = 0.5  # m/s
-    min_speed: float = 0.0  # m/s; negative allows reversing
-    max_yaw_rate: float = 1.5  # rad/s
-    max_accel: float = 1.0  # m/s^2
-    max_yaw_accel: float = 3.0  # rad/s^2
-    dt: float = 0.1  # control period: the window is what is reachable within it, s
-    sim_time: float = 1.0  # prediction horizon, s
-    sim_step: float = 0.1  # time step of the tracked-obstacle check, s
-    v_samples: int = 11  # samples across the window's speed range
-    omega_samples: int = 21  # samples across the window's yaw-rate range
-    alpha: float = 2.0  # heading weight
-    beta: float = 0.2  # clearance weight
-    gamma: float = 0.2  # velocity weight
-    delta: float = 1.0  # goal-distance weight (Nav2 DWB's GoalDist; not in Fox et al.)
-    clearance_cap: float = 1.0  # clearance beyond this scores the same, m
-    point_resolution: float = 0.05  # scan thinned to one point per cell this size (costmap-like), m
-    robot_radius: float = 0.22  # m
-    safety_margin: float = 0.1  # band around the robot disc the clearance term scores (soft), m
-    contact_margin: float = 0.03  # padding of the disc admissibility keeps off obstacles (hard), m
-    obstacle_margin: float = 0.1  # scan points this close to a tracked obstacle belong to it, m
-    goal_tolerance: float = 0.1  # zero command within this distance of the goal, m
+    - ``robot``: the robot's radius and limits.
+    - ``min_speed``: the slowest speed sampled (m/s); negative allows reversing.
+    - ``dt``: the control period: the window is what is reachable within it.
+    - ``sim_time``: the prediction horizon.
+    - ``sim_step``: the time step of the tracked-obstacle check.
+    - ``v_samples``: samples across the window's speed range.
+    - ``omega_samples``: samples across the window's yaw-rate range.
+    - ``alpha``: heading weight.
+    - ``beta``: clearance weight.
+    - ``gamma``: velocity weight.
+    - ``delta``: goal-distance weight (Nav2 DWB's GoalDist; not in Fox et al.).
+    - ``clearance_cap``: clearance beyond this scores the same.
+    - ``point_resolution``: the scan is thinned to one point per cell this size (costmap-like).
+    - ``safety_margin``: the band around the robot disc the clearance term scores (soft).
+    - ``contact_margin``: the padding of the disc admissibility keeps off obstacles (hard).
+    - ``obstacle_margin``: scan points this close to a tracked obstacle belong to it.
+    - ``goal_tolerance``: the command is zero within this distance of the goal.
+    """
+
+    robot: RobotLimits = field(default_factory=RobotLimits)
+    min_speed: float = 0.0
+    dt: float = 0.1
+    sim_time: float = 1.0
+    sim_step: float = 0.1
+    v_samples: int = 11
+    omega_samples: int = 21
+    alpha: float = 2.0
+    beta: float = 0.2
+    gamma: float = 0.2
+    delta: float = 1.0
+    clearance_cap: float = 1.0
+    point_resolution: float = 0.05
+    safety_margin: float = 0.1
+    contact_margin: float = 0.03
+    obstacle_margin: float = 0.1
+    goal_tolerance: float = 0.1
 
     def __post_init__(self) -> None:
-        require_positive(
-            self,
-            "max_speed", "max_yaw_rate", "max_accel", "max_yaw_accel", "dt", "sim_time",
-            "sim_step", "clearance_cap", "point_resolution",
-        )  # fmt: skip
+        require_positive(self, "dt", "sim_time", "sim_step", "clearance_cap", "point_resolution")
         require_non_negative(
             self,
-            "alpha", "beta", "gamma", "delta", "robot_radius", "safety_margin", "contact_margin",
+            "alpha",
+            "beta",
+            "gamma",
+            "delta",
+            "safety_margin",
+            "contact_margin",
             "obstacle_margin",
             "goal_tolerance",
-        )  # fmt: skip
-        if self.min_speed >= self.max_speed:
-            raise ValueError(f"DwaParams.min_speed must be < max_speed, got {self.min_speed}")
+        )
+        if self.min_speed >= self.robot.max_speed:
+            raise ParamError(
+                type(self).__name__,
+                "min_speed",
+                f"must be < max_speed ({self.robot.max_speed}), got {self.min_speed}",
+            )
         if self.v_samples < 1 or self.omega_samples < 1:
-            raise ValueError("DwaParams.v_samples and omega_samples must be >= 1")
+            name = "v_samples" if self.v_samples < 1 else "omega_samples"
+            raise ParamError(type(self).__name__, name, f"must be >= 1, got {getattr(self, name)}")
 
     @property
     def body_radius(self) -> float:
         """The radius collision checks use: robot radius plus safety margin."""
-        return self.robot_radius + self.safety_margin
+        return self.robot.radius + self.safety_margin
 
 
 @numba.njit(cache=True)
@@ -208,13 +231,14 @@ class DwaPlanner:
     def samples(self, obs: Observation) -> tuple[FloatArray, FloatArray]:
         """The ``(v, omega)`` grid (S,) over the dynamic window, goal-speed cap applied."""
         prm = self.params
-        top = prm.max_speed
+        top = prm.robot.max_speed
         if obs.final_goal:  # slow enough to stop at the goal
             distance = math.hypot(obs.goal[0] - obs.pose.x, obs.goal[1] - obs.pose.y)
-            top = max(min(top, math.sqrt(2.0 * prm.max_accel * distance)), prm.min_speed)
-        v_lo, v_hi = velocity_window(obs.twist.v, prm.min_speed, top, prm.max_accel, prm.dt)
+            top = max(min(top, math.sqrt(2.0 * prm.robot.max_accel * distance)), prm.min_speed)
+        v_lo, v_hi = velocity_window(obs.twist.v, prm.min_speed, top, prm.robot.max_accel, prm.dt)
+        robot = prm.robot
         w_lo, w_hi = velocity_window(
-            obs.twist.omega, -prm.max_yaw_rate, prm.max_yaw_rate, prm.max_yaw_accel, prm.dt
+            obs.twist.omega, -robot.max_yaw_rate, robot.max_yaw_rate, robot.max_yaw_accel, prm.dt
         )
         v, w = np.meshgrid(
             np.linspace(v_lo, v_hi, prm.v_samples), np.linspace(w_lo, w_hi, prm.omega_samples)
@@ -229,7 +253,7 @@ class DwaPlanner:
         horizon); 0 when the path runs into a tracked obstacle's prediction (with that padding)."""
         prm = self.params
         margin, contact = np.full(v.shape, np.inf), np.full(v.shape, np.inf)
-        length = prm.max_speed * prm.sim_time
+        length = prm.robot.max_speed * prm.sim_time
         points = untracked_points(
             obs.scan_points, obs.obstacles, prm.obstacle_margin, (obs.pose.x, obs.pose.y),
             length + prm.body_radius,
@@ -241,12 +265,12 @@ class DwaPlanner:
             local = (points - position) @ np.array([[c, -s], [s, c]])  # into the robot frame
             margin = contact_distance(v, omega, length, local, prm.body_radius)
             contact = contact_distance(
-                v, omega, length, local, prm.robot_radius + prm.contact_margin
+                v, omega, length, local, prm.robot.radius + prm.contact_margin
             )
         if obs.obstacles:
             gap = self._tracked_clearance(obs, v, omega)
             margin[gap < prm.body_radius] = 0.0
-            contact[gap < prm.robot_radius + prm.contact_margin] = 0.0
+            contact[gap < prm.robot.radius + prm.contact_margin] = 0.0
         return margin, contact
 
     def _tracked_clearance(self, obs: Observation, v: FloatArray, omega: FloatArray) -> FloatArray:
@@ -281,14 +305,14 @@ class DwaPlanner:
         bearing = np.arctan2(obs.goal[1] - y[:, 0], obs.goal[0] - x[:, 0])
         err = np.abs(wrap_angle(bearing - yaw[:, 0]))
         reach = np.hypot(obs.goal[0] - x[:, 0], obs.goal[1] - y[:, 0])
-        span = prm.max_speed * prm.sim_time
+        span = prm.robot.max_speed * prm.sim_time
         score = (
             prm.alpha * (1.0 - err / np.pi)
             + prm.delta * (1.0 - np.minimum(reach, span) / span)
             + prm.beta * np.minimum(margin, prm.clearance_cap) / prm.clearance_cap
-            + prm.gamma * (v - prm.min_speed) / (prm.max_speed - prm.min_speed)
+            + prm.gamma * (v - prm.min_speed) / (prm.robot.max_speed - prm.min_speed)
         )
-        admissible = (v * v <= 2.0 * prm.max_accel * contact) & ((v == 0.0) | (contact > 0.0))
+        admissible = (v * v <= 2.0 * prm.robot.max_accel * contact) & ((v == 0.0) | (contact > 0.0))
         return np.where(admissible, score, -np.inf)
 
     def compute(self, obs: Observation) -> LocalCommand:

@@ -22,6 +22,7 @@ import numba
 import numpy as np
 
 from zenav.local.fields import FloatArray
+from zenav.local.limits import RobotLimits
 from zenav.local.types import Twist2D
 
 SWEEP_STEP = 0.02
@@ -29,14 +30,17 @@ SWEEP_STEP = 0.02
 
 
 class GuardLimits(NamedTuple):
-    """What the guard needs of the robot: radius (m), the gaps it keeps to scan points and to
-    tracked obstacles (m), the acceleration limits (m/s^2, rad/s^2) and the control period (s)."""
+    """What the guard holds a command to (lengths in m, times in s).
 
-    radius: float
+    - ``robot``: the robot's radius and acceleration limits.
+    - ``margin``: the gap it keeps to every scan point.
+    - ``track_margin``: the gap it keeps to every tracked obstacle.
+    - ``period``: the control period, over which the acceleration limits apply.
+    """
+
+    robot: RobotLimits
     margin: float
     track_margin: float
-    max_accel: float
-    max_yaw_accel: float
     period: float
 
 
@@ -108,8 +112,8 @@ def _shortfall(
     limits: GuardLimits,
 ) -> float:
     """How far ``command`` falls short of the guard's gaps (<= 0: it passes)."""
-    radius, margin, track_margin, accel, _, period = limits
-    travel = braking_travel(command[0], period, accel)
+    radius, margin, track_margin = limits.robot.radius, limits.margin, limits.track_margin
+    travel = braking_travel(command[0], limits.period, limits.robot.max_accel)
     now, smallest = sweep_gap(
         points, np.zeros(points.shape[0]), pose, command, travel, radius, margin
     )
@@ -135,7 +139,7 @@ def guard(
     short = _shortfall((command.v, command.omega), points, tracked, pose, limits)
     if short <= 1e-9:
         return command  # the common case: nothing to slow for
-    accel, yaw_accel, period = limits.max_accel, limits.max_yaw_accel, limits.period
+    accel, yaw_accel, period = limits.robot.max_accel, limits.robot.max_yaw_accel, limits.period
     brake = max(abs(twist.v) - accel * period, 0.0) * math.copysign(1.0, command.v)
     if abs(brake) > abs(command.v):
         brake = command.v

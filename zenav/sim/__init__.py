@@ -6,8 +6,8 @@ Pure modules on simulated time; only :func:`load_scenario` touches the file syst
 from zenav.sim.lidar import Lidar, LidarParams, cast_rays, chessboard_clearance
 from zenav.sim.obstacles import Motion, MovingObstacle, ObstacleSnapshot, snapshot
 from zenav.sim.robot import (
+    SIMULATED_ROBOT,
     OdometryParams,
-    RobotParams,
     RobotState,
     integrate_unicycle,
     limit_command,
@@ -19,6 +19,7 @@ from zenav.sim.scenario import Scenario, ScenarioError, SimMode, load_scenario, 
 from zenav.sim.world import Collision, CollisionKind, World, disc_hits_cells
 
 __all__ = [
+    "SIMULATED_ROBOT",
     "Collision",
     "CollisionKind",
     "Lidar",
@@ -27,7 +28,6 @@ __all__ = [
     "MovingObstacle",
     "ObstacleSnapshot",
     "OdometryParams",
-    "RobotParams",
     "RobotState",
     "Scenario",
     "ScenarioError",

@@ -24,7 +24,7 @@ from zenav.costmap import Costmap, InflationParams, inflate
 from zenav.grid import FREE, OCCUPIED, OccupancyGrid
 from zenav.planning.global_planner import GlobalPlannerParams, plan_path
 from zenav.sim.obstacles import Motion, MovingObstacle
-from zenav.sim.robot import RobotParams
+from zenav.sim.robot import SIMULATED_ROBOT
 
 ROUTE_PLANNER = GlobalPlannerParams(algorithm="astar")
 """Plain A* pins the routes obstacles are placed across, so the set never changes with defaults."""
@@ -40,7 +40,7 @@ DECIMALS = 3
 GAP_STEP = 0.05
 """Sampling period (s) of the obstacle-gap check: at 2 x 0.6 m/s closing, 0.06 m per sample."""
 
-ROBOT_SPEED = RobotParams().max_speed
+ROBOT_SPEED = SIMULATED_ROBOT.max_speed
 """The generated robots' top speed (the default): an appearing obstacle appears before the
 robot can be near it."""
 

@@ -9,6 +9,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from zenav.geometry import wrap_angle
+from zenav.local.limits import RobotLimits
 from zenav.local.types import Pose2D, Twist2D
 
 STRAIGHT_EPS = 1e-9
@@ -21,24 +22,10 @@ def check_param(ok: bool, name: str, requirement: str, value: object) -> None:
         raise ValueError(f"{name}: {requirement}, got {value!r}")
 
 
-@dataclass(frozen=True)
-class RobotParams:
-    """A circular differential-drive robot: footprint radius (m) and velocity/acceleration limits.
-
-    Speeds are symmetric: ``|v| <= max_speed`` (reverse allowed), ``|omega| <= max_yaw_rate``.
-    """
-
-    radius: float = 0.22
-    max_speed: float = 0.8
-    max_yaw_rate: float = 2.0
-    max_accel: float = 1.0
-    max_yaw_accel: float = 3.0
-
-    def __post_init__(self) -> None:
-        check_param(self.radius >= 0.0, "radius", "must be >= 0", self.radius)
-        for name in ("max_speed", "max_yaw_rate", "max_accel", "max_yaw_accel"):
-            value = getattr(self, name)
-            check_param(value > 0.0, name, "must be > 0", value)
+SIMULATED_ROBOT = RobotLimits(max_speed=0.8, max_yaw_rate=2.0)
+"""The robot of a scenario whose ``robot:`` leaves a limit out: faster than
+:class:`RobotLimits`' defaults. Speeds are symmetric in the simulator: ``|v| <= max_speed``
+(reverse allowed), ``|omega| <= max_yaw_rate``."""
 
 
 @dataclass(frozen=True)
@@ -49,7 +36,7 @@ class RobotState:
     twist: Twist2D = field(default_factory=Twist2D)
 
 
-def limit_command(command: Twist2D, current: Twist2D, params: RobotParams, dt: float) -> Twist2D:
+def limit_command(command: Twist2D, current: Twist2D, params: RobotLimits, dt: float) -> Twist2D:
     """``command`` clamped to the speed limits, then to the change the accelerations allow in dt."""
     v = min(max(command.v, -params.max_speed), params.max_speed)
     w = min(max(command.omega, -params.max_yaw_rate), params.max_yaw_rate)
@@ -75,7 +62,7 @@ def integrate_unicycle(pose: Pose2D, twist: Twist2D, dt: float) -> Pose2D:
 
 
 def step_kinematic(
-    state: RobotState, command: Twist2D, params: RobotParams, dt: float
+    state: RobotState, command: Twist2D, params: RobotLimits, dt: float
 ) -> RobotState:
     """One control period: the limited command is held constant (zero-order hold) for ``dt``."""
     twist = limit_command(command, state.twist, params, dt)

@@ -29,11 +29,14 @@ from zenav.choices import Heuristic, SimMode
 from zenav.choices import PlannerName as PlannerName
 from zenav.costmap import Costmap, InflationParams, inflate
 from zenav.grid import OccupancyGrid
-from zenav.local.apf import ApfParams, ApfPlanner, DynamicIapfPlanner
+from zenav.local.apf import ApfPlanner, DynamicIapfPlanner
+from zenav.local.apf_params import ApfParams
 from zenav.local.dwa import DwaParams, DwaPlanner
+from zenav.local.limits import RobotLimits
 from zenav.local.types import LocalPlanner, TrackedObstacle
 from zenav.navigation.navigator import Navigator, NavigatorParams
 from zenav.navigation.outcome import Outcome
+from zenav.params import ParamError, field_names, replace_fields
 from zenav.perception.tracking import ObstacleTracker, truth_errors
 from zenav.planning.global_planner import TRADITIONAL, GlobalPlan, GlobalPlannerParams, plan_path
 from zenav.sim.scenario import Scenario, ScenarioError
@@ -123,8 +126,13 @@ class RunResult:
         return out
 
 
-def _fields(cls: type) -> set[str]:
-    return {f.name for f in dataclasses.fields(cls)}
+ROBOT_KEYS = field_names(RobotLimits())
+"""The robot's own limits: a scenario states them under ``robot:``, never under ``planner:``."""
+
+
+def planner_keys(params_cls: type[ApfParams] | type[DwaParams]) -> set[str]:
+    """The ``planner:`` keys of one local planner family: its parameters, less the robot's."""
+    return field_names(params_cls()) - ROBOT_KEYS
 
 
 def local_planner(
@@ -134,42 +142,41 @@ def local_planner(
     costmap: Costmap,
     mode: SimMode = SimMode.KINEMATIC,
 ) -> LocalPlanner:
-    """The local planner for ``name``, with the robot's limits and the scenario's overrides.
+    """The local planner for ``name``, with the scenario's robot and its overrides.
 
     Overrides may name parameters of any local planner (a scenario serves them all); those of
-    the other planner family are ignored, names of no planner are rejected. In geometric mode
-    the planner's ``max_speed`` is the point robot's ``step / dt``, the speed its velocity terms
-    then see.
+    the other planner family are ignored, names of no planner are rejected, and so are the
+    robot's limits (they belong under ``robot:``). In geometric mode the planner's
+    ``max_speed`` is the point robot's ``step / dt``, the speed its velocity terms then see.
     """
+    source = str(scenario.source)
     robot = scenario.robot
-    limits = {
-        "max_speed": robot.max_speed,
-        "max_yaw_rate": robot.max_yaw_rate,
-        "max_accel": robot.max_accel,
-        "max_yaw_accel": robot.max_yaw_accel,
-        "robot_radius": robot.radius,
-    }
-    is_dwa = name in DWA_PLANNERS
-    params_cls: type[ApfParams] | type[DwaParams] = DwaParams if is_dwa else ApfParams
-    period = (
-        {"dt": scenario.dt} if is_dwa else {"control_period": scenario.dt, "step": scenario.step}
-    )
     if mode is SimMode.GEOMETRIC:
-        limits["max_speed"] = scenario.step / scenario.dt
-    known = _fields(ApfParams) | _fields(DwaParams)
+        robot = dataclasses.replace(robot, max_speed=scenario.step / scenario.dt)
+    misplaced = sorted(set(overrides) & ROBOT_KEYS)
+    if misplaced:
+        raise ScenarioError(
+            source, f"planner.{misplaced[0]}", "a limit of the robot", f"set robot.{misplaced[0]}"
+        )
+    known = planner_keys(ApfParams) | planner_keys(DwaParams)
     unknown = set(overrides) - known
     if unknown:
         raise ScenarioError(
-            str(scenario.source),
+            source,
             f"planner.{sorted(unknown)[0]}",
             "not a parameter of any local planner",
             f"use one of {sorted(known | GLOBAL_KEYS)}",
         )
-    own = {key: value for key, value in overrides.items() if key in _fields(params_cls)}
+    is_dwa = name in DWA_PLANNERS
+    params_cls: type[ApfParams] | type[DwaParams] = DwaParams if is_dwa else ApfParams
+    period = {"dt": scenario.dt} if is_dwa else {"control_period": scenario.dt}
+    own = {key: value for key, value in overrides.items() if key in planner_keys(params_cls)}
     try:
-        params = params_cls(**{**limits, **period, **own})
+        params = replace_fields(params_cls(robot=robot), **{**period, **own})
+    except ParamError as error:
+        raise ScenarioError(source, f"planner.{error.field}", error.problem) from None
     except (TypeError, ValueError) as error:
-        raise ScenarioError(str(scenario.source), "planner", str(error)) from None
+        raise ScenarioError(source, "planner", str(error)) from None
     if isinstance(params, DwaParams):
         return DwaPlanner(params)
     if name is PlannerName.APF:

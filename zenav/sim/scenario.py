@@ -2,8 +2,9 @@
 
 Required keys: ``map`` (a map file, relative to the scenario file), ``start`` ([x, y] or
 [x, y, yaw]) and ``goal`` ([x, y]). Optional keys and defaults: ``name`` (file stem),
-``goal_tolerance`` 0.25 m, ``robot`` / ``lidar`` / ``odometry`` (fields of :class:`RobotParams`,
-:class:`LidarParams`, :class:`OdometryParams`), ``obstacles`` [], ``timeout`` 120 s, ``seed`` 0,
+``goal_tolerance`` 0.25 m, ``robot`` / ``lidar`` / ``odometry`` (fields of :class:`RobotLimits`,
+:class:`LidarParams`, :class:`OdometryParams`; the robot's default to
+:data:`SIMULATED_ROBOT`'s), ``obstacles`` [], ``timeout`` 120 s, ``seed`` 0,
 ``dt`` 0.05 s, ``mode`` kinematic | geometric, ``step`` 0.1 m, ``planner`` {} (kept raw).
 Every error is a :class:`ScenarioError` naming the file, the field and the fix.
 """
@@ -20,10 +21,12 @@ import yaml
 from zenav.choices import ScenarioKind
 from zenav.choices import SimMode as SimMode
 from zenav.grid import OccupancyGrid
+from zenav.local.limits import RobotLimits
 from zenav.local.types import Pose2D
+from zenav.params import ParamError
 from zenav.sim.lidar import LidarParams
 from zenav.sim.obstacles import Motion, MovingObstacle
-from zenav.sim.robot import OdometryParams, RobotParams
+from zenav.sim.robot import SIMULATED_ROBOT, OdometryParams
 from zenav.sim.world import World, disc_hits_cells
 
 FIX_VALUE = "fix the value"
@@ -48,7 +51,7 @@ class Scenario:
     start: Pose2D
     goal: tuple[float, float]
     goal_tolerance: float = 0.25
-    robot: RobotParams = field(default_factory=RobotParams)
+    robot: RobotLimits = SIMULATED_ROBOT
     lidar: LidarParams = field(default_factory=LidarParams)
     obstacles: tuple[MovingObstacle, ...] = ()
     timeout: float = 120.0
@@ -166,8 +169,9 @@ class _Reader:
             raise self.error(key, f"must be a list {shape}, got {value!r}")
         return tuple(float(self.number(v, f"{key}[{i}]")) for i, v in enumerate(value))
 
-    def params(self, cls: type[Any], value: object, key: str) -> Any:
-        """A parameter dataclass built from a mapping; its own range checks become errors here."""
+    def params(self, cls: type[Any], value: object, key: str, defaults: Any = None) -> Any:
+        """A parameter dataclass built from a mapping (on ``defaults``, an instance, if given);
+        its own range checks become errors here."""
         data = self.mapping(value, key)
         names = tuple(f.name for f in fields(cls))
         self.known_keys(data, key, names)
@@ -175,12 +179,17 @@ class _Reader:
         for name, v in data.items():
             read = self.integer if name == "beams" else self.number
             kwargs[name] = read(v, f"{key}.{name}")
+        if defaults is not None:
+            kwargs = {f.name: getattr(defaults, f.name) for f in fields(cls)} | kwargs
         return self.build(cls, kwargs, key)
 
     def build(self, cls: type[Any], kwargs: dict[str, Any], key: str) -> Any:
-        """``cls(**kwargs)``, its ``"name: problem"`` ValueError reported as field ``key.name``."""
+        """``cls(**kwargs)``, its range errors (a :class:`ParamError`, or a ``"name: problem"``
+        ValueError) reported as field ``key.name``."""
         try:
             return cls(**kwargs)
+        except ParamError as exc:
+            raise self.error(f"{key}.{exc.field}", exc.problem) from None
         except ValueError as exc:
             name, _, problem = str(exc).partition(": ")
             raise self.error(f"{key}.{name}", problem) from None
@@ -251,7 +260,7 @@ def parse_scenario(data: object, source: str | Path, base_dir: str | Path) -> Sc
         start=Pose2D(start[0], start[1], start[2] if len(start) == 3 else 0.0),
         goal=(goal[0], goal[1]),
         goal_tolerance=r.positive(doc.get("goal_tolerance", 0.25), "goal_tolerance"),
-        robot=r.params(RobotParams, doc.get("robot") or {}, "robot"),
+        robot=r.params(RobotLimits, doc.get("robot") or {}, "robot", SIMULATED_ROBOT),
         lidar=r.params(LidarParams, doc.get("lidar") or {}, "lidar"),
         obstacles=tuple(r.obstacle(o, f"obstacles[{i}]") for i, o in enumerate(raw_obstacles)),
         timeout=r.positive(doc.get("timeout", 120.0), "timeout"),

@@ -17,13 +17,13 @@ import numpy as np
 import numpy.typing as npt
 
 from zenav.grid import OccupancyGrid
+from zenav.local.limits import RobotLimits
 from zenav.local.types import Pose2D, TrackedObstacle, Twist2D
 from zenav.perception.scan import LaserScan
 from zenav.sim.lidar import Lidar, LidarParams
 from zenav.sim.obstacles import MovingObstacle, ObstacleSnapshot, snapshot
 from zenav.sim.robot import (
     OdometryParams,
-    RobotParams,
     RobotState,
     check_param,
     odometry_update,
@@ -111,7 +111,7 @@ class World:
     def __init__(
         self,
         grid: OccupancyGrid,
-        robot_params: RobotParams,
+        robot_params: RobotLimits,
         lidar_params: LidarParams,
         obstacles: tuple[MovingObstacle, ...] | list[MovingObstacle],
         start_pose: Pose2D,
