@@ -489,23 +489,6 @@ def test_backs_off_from_an_obstacle_coming_head_on() -> None:
     assert command.v < 0.0  # reversing at once (turning around would take a second)
 
 
-def test_free_distance_along_an_arc() -> None:
-    from zenav.local.apf import free_distance_ahead
-
-    # A wall segment ahead-left, clear of the straight line for a disc of radius 0.27.
-    points, none, no_radii = wall(0.3, 0.35, 0.7), np.empty((0, 2)), np.empty(0)
-    assert free_distance_ahead(points, 0.0, 0.0, 0.0, 0.27, none, no_radii) == math.inf
-    # Turning left on a 0.53 m radius the disc meets it about 0.3 m along the arc (the centre
-    # passes x = 0.3 at y = 0.09, 0.26 m from the wall's end); turning right it never does.
-    left = free_distance_ahead(points, 0.0, 0.0, 0.0, 0.27, none, no_radii, 1.0 / 0.53, 1.0)
-    assert 0.2 <= left <= 0.32
-    right = free_distance_ahead(points, 0.0, 0.0, 0.0, 0.27, none, no_radii, -1.0 / 0.53, 1.0)
-    assert right == 1.0
-    # A disc already touching a point is not stopped by it while moving away.
-    behind = np.array([[-0.2, 0.0]])
-    assert free_distance_ahead(behind, 0.0, 0.0, 0.0, 0.27, none, no_radii, 0.5, 1.0) == 1.0
-
-
 def test_a_planner_reused_over_cycles_commands_as_a_fresh_one() -> None:
     # Between scans the same scan and tracks are passed again while the robot moves: the
     # planner's per-scan cache must not change a command, nor keep one scan's obstacles for

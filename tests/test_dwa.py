@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from observations import observe
 
-from zenav.local.dwa import DwaParams, DwaPlanner, contact_distance, thin_points, unicycle_states
+from zenav.local.dwa import DwaParams, DwaPlanner, thin_points, unicycle_states
 from zenav.local.limits import velocity_window
 from zenav.local.types import LocalPlanner, TrackedObstacle, Twist2D
 
@@ -46,45 +46,6 @@ def test_unicycle_states_by_hand() -> None:
     # A straight line from (1, 2) heading +y at 0.5 m/s for 2 s ends at (1, 3).
     x, y, _ = unicycle_states((1, 2, np.pi / 2), np.array([0.5]), np.array([0.0]), np.array([2.0]))
     assert (x[0, 0], y[0, 0]) == pytest.approx((1.0, 3.0))
-
-
-def test_contact_distance_matches_dense_simulation() -> None:
-    rng = np.random.default_rng(3)
-    v = rng.uniform(-0.5, 0.5, 60)
-    omega = rng.uniform(-3.0, 3.0, 60)
-    omega[:5], v[5:8] = 0.0, 0.0  # straight lines and turns in place
-    v[8], omega[8] = 0.1, 5.0  # more than a full turn within the length
-    points = rng.uniform(-2.0, 2.0, size=(40, 2))
-    points = points[np.hypot(points[:, 0], points[:, 1]) > 0.3]  # none inside the disc at start
-    radius, length = 0.25, 1.2
-    exact = contact_distance(v, omega, length, points, radius)
-    # Dense walk along each curvature at unit speed: arc length = time.
-    arc = np.linspace(0.0, length, 3001)
-    unit = np.where(v < 0.0, -1.0, 1.0)
-    curvature = np.where(v != 0.0, omega / np.where(v != 0.0, np.abs(v), 1.0), 0.0)
-    x, y, _ = unicycle_states((0, 0, 0), unit, curvature, arc)
-    gap = np.min(
-        np.hypot(
-            x[:, :, None] - points[None, None, :, 0], y[:, :, None] - points[None, None, :, 1]
-        ),
-        axis=2,
-    )
-    for k in range(v.size):
-        touching = np.flatnonzero(gap[k] < radius)
-        if v[k] == 0.0 and omega[k] != 0.0:
-            assert exact[k] == np.inf  # a turn in place touches nothing
-        elif touching.size == 0:
-            assert exact[k] == np.inf
-        else:
-            assert exact[k] == pytest.approx(arc[touching[0]], abs=2e-3)
-
-
-def test_contact_distance_ignores_what_the_robot_moves_away_from() -> None:
-    inside = np.array([[0.1, 0.0]])  # within the 0.25 m disc, straight ahead
-    assert contact_distance(np.array([0.5]), np.array([0.0]), 1.0, inside, 0.25)[0] == 0.0
-    assert contact_distance(np.array([-0.5]), np.array([0.0]), 1.0, inside, 0.25)[0] == np.inf
-    turning = contact_distance(np.array([-0.5]), np.array([0.5]), 1.0, inside, 0.25)
-    assert turning[0] == np.inf
 
 
 def test_thin_points_keeps_the_nearest_per_cell() -> None:

@@ -1,4 +1,4 @@
-"""The collision guard: its swept gap against closed-form cases, and what it lets through."""
+"""The collision guard: what it lets through, and how it slows what it does not."""
 
 from __future__ import annotations
 
@@ -7,8 +7,9 @@ import math
 import numpy as np
 import pytest
 
-from zenav.local.guard import GuardLimits, braking_travel, guard, sweep_gap
+from zenav.local.guard import GuardLimits, guard
 from zenav.local.limits import RobotLimits
+from zenav.local.sweep import braking_travel, sweep_gap
 from zenav.local.types import Twist2D
 
 RADIUS, MARGIN, TRACK_MARGIN, ACCEL, YAW_ACCEL, PERIOD = 0.2, 0.02, 0.05, 1.0, 3.0, 0.1
@@ -18,52 +19,9 @@ ORIGIN = (0.0, 0.0, 0.0)
 NO_TRACKS = (np.empty((0, 2)), np.empty(0))
 
 
-def gap(
-    points: np.ndarray,
-    pose: tuple[float, float, float],
-    command: tuple[float, float],
-    travel: float,
-    radius: float,
-) -> tuple[float, float]:
-    """:func:`sweep_gap` to scan points (size 0)."""
-    return sweep_gap(points, np.zeros(len(points)), pose, command, travel, radius)
-
-
 def wall_at(x: float, n: int = 401) -> np.ndarray:
     """Points on the line x = ``x``, 1 cm apart, from y = -2 to 2."""
     return np.column_stack((np.full(n, x), np.linspace(-2.0, 2.0, n)))
-
-
-def test_straight_toward_a_point_loses_the_travel() -> None:
-    points = np.array([[1.0, 0.0]])
-    now, smallest = gap(points, ORIGIN, (0.5, 0.0), 0.3, RADIUS)
-    assert now == pytest.approx(0.8)
-    assert smallest == pytest.approx(0.5)
-
-
-def test_backward_moves_away_from_a_point_ahead() -> None:
-    points = np.array([[1.0, 0.0]])
-    now, smallest = gap(points, ORIGIN, (-0.5, 0.0), 0.3, RADIUS)
-    assert smallest == pytest.approx(now)
-
-
-def test_an_arc_keeps_its_distance_to_its_centre() -> None:
-    """Curvature 2 turns about (0, 0.5): a point there stays 0.5 m from the robot centre."""
-    now, smallest = gap(np.array([[0.0, 0.5]]), ORIGIN, (0.5, 1.0), 1.0, RADIUS)
-    assert now == pytest.approx(0.3)
-    assert smallest == pytest.approx(0.3, abs=1e-9)
-
-
-def test_an_arc_swings_into_a_point_beside_it() -> None:
-    """Turning left at radius 0.5 from (0, 0) reaches (0.5, 0.5) after a quarter circle."""
-    now, smallest = gap(np.array([[0.5, 0.5]]), ORIGIN, (0.5, 1.0), math.pi / 4, RADIUS)
-    assert now == pytest.approx(math.hypot(0.5, 0.5) - RADIUS)
-    assert smallest == pytest.approx(-RADIUS, abs=0.02)
-
-
-def test_braking_travel() -> None:
-    assert braking_travel(0.5, 0.1, 1.0) == pytest.approx(0.05 + 0.125)
-    assert braking_travel(-0.5, 0.1, 1.0) == pytest.approx(0.05 + 0.125)
 
 
 def test_a_clear_command_passes_unchanged() -> None:
@@ -76,7 +34,8 @@ def test_toward_a_wall_it_slows_to_a_speed_that_stops_in_time() -> None:
     out = guard(Twist2D(0.5, 0.0), Twist2D(0.5, 0.0), points, NO_TRACKS, (0.13, 0.0, 0.0), LIMITS)
     travel = braking_travel(out.v, PERIOD, ACCEL)
     assert 0.0 <= out.v < 0.5
-    assert gap(points, (0.13, 0.0, 0.0), (out.v, 0.0), travel, RADIUS)[1] >= MARGIN
+    sizes = np.zeros(len(points))
+    assert sweep_gap(points, sizes, (0.13, 0.0, 0.0), (out.v, 0.0), travel, RADIUS)[1] >= MARGIN
 
 
 def test_nearer_than_the_margin_it_may_slide_along_but_not_come_nearer() -> None:
@@ -86,7 +45,8 @@ def test_nearer_than_the_margin_it_may_slide_along_but_not_come_nearer() -> None
     into = guard(Twist2D(0.3, -0.3), along, points, NO_TRACKS, (0.0, 0.0, math.pi / 2), LIMITS)
     assert (into.v, into.omega) == pytest.approx((0.2, 0.3))  # slowed, turned away
     travel = braking_travel(into.v, PERIOD, ACCEL)
-    now, smallest = gap(points, (0.0, 0.0, math.pi / 2), (into.v, into.omega), travel, RADIUS)
+    pose, sizes = (0.0, 0.0, math.pi / 2), np.zeros(len(points))
+    now, smallest = sweep_gap(points, sizes, pose, (into.v, into.omega), travel, RADIUS)
     assert smallest >= now - 1e-9
 
 

@@ -88,6 +88,7 @@ from zenav.local.apf_params import ApfParams
 from zenav.local.fields import FloatArray
 from zenav.local.guard import GuardLimits, guard
 from zenav.local.limits import velocity_window
+from zenav.local.sweep import ARC_STEP, free_distance_ahead
 from zenav.local.types import LocalCommand, Observation, TrackedObstacle, Twist2D
 
 
@@ -533,76 +534,6 @@ def _field(
     else:
         bx = by = 0.0
     return ax, ay, sx + mx, sy + my, mx, my, bx, by
-
-
-ARC_STEP = 0.05
-"""Sampling step (m) of :func:`free_distance_ahead` along an arc."""
-
-
-@numba.njit(cache=True)
-def _source(
-    points: FloatArray, centres: FloatArray, radii: FloatArray, radius: float, i: int
-) -> tuple[float, float, float]:
-    """Obstacle ``i`` of the points followed by the discs: its centre and the contact distance
-    for a disc of ``radius``."""
-    n = points.shape[0]
-    if i < n:
-        return points[i, 0], points[i, 1], radius
-    return centres[i - n, 0], centres[i - n, 1], radius + radii[i - n]
-
-
-@numba.njit(cache=True)
-def free_distance_ahead(
-    points: FloatArray,
-    x: float,
-    y: float,
-    yaw: float,
-    radius: float,
-    centres: FloatArray,
-    radii: FloatArray,
-    curvature: float = 0.0,
-    limit: float = np.inf,
-) -> float:
-    """How far a disc of ``radius`` at ``(x, y)`` can move along ``yaw`` before touching a point
-    or a disc ``(centres, radii)``: 0 when one is already inside it ahead, ``inf`` when none.
-
-    With a ``curvature`` (1/m, counter-clockwise positive) the disc follows that arc instead,
-    sampled every ``ARC_STEP`` up to ``limit``: a point it already touches blocks it only while
-    it comes nearer. The result is then at most ``limit``.
-    """
-    c, s = math.cos(yaw), math.sin(yaw)
-    n_points = points.shape[0]
-    if curvature == 0.0:
-        best = np.inf
-        for i in range(n_points + centres.shape[0]):
-            px, py, reach = _source(points, centres, radii, radius, i)
-            ahead = (px - x) * c + (py - y) * s
-            side = -(px - x) * s + (py - y) * c
-            if ahead <= 0.0 or abs(side) >= reach:
-                continue
-            best = min(best, max(ahead - math.sqrt(reach * reach - side * side), 0.0))
-        return best
-    near = np.empty(n_points + centres.shape[0], dtype=np.int64)
-    start = np.empty(near.shape[0])
-    m = 0
-    for i in range(near.shape[0]):  # the arc stays within ``limit`` of its start: skip the rest
-        px, py, reach = _source(points, centres, radii, radius, i)
-        bound = limit + reach + 1e-6
-        if (px - x) ** 2 + (py - y) ** 2 <= bound * bound:
-            near[m], start[m] = i, math.hypot(px - x, py - y)
-            m += 1
-    arc = 0.0
-    while arc < limit:
-        arc = min(arc + ARC_STEP, limit)
-        heading = yaw + curvature * arc
-        qx = x + (math.sin(heading) - s) / curvature
-        qy = y - (math.cos(heading) - c) / curvature
-        for j in range(m):
-            px, py, reach = _source(points, centres, radii, radius, near[j])
-            d = math.hypot(px - qx, py - qy)
-            if d < reach and d < start[j]:
-                return max(arc - ARC_STEP, 0.0)
-    return limit
 
 
 @numba.njit(cache=True)

@@ -35,7 +35,6 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-import numba
 import numpy as np
 import numpy.typing as npt
 
@@ -43,14 +42,9 @@ from zenav.geometry import wrap_angle
 from zenav.local.apf import untracked_points
 from zenav.local.fields import FloatArray
 from zenav.local.limits import RobotLimits, velocity_window
+from zenav.local.sweep import MIN_YAW_RATE, contact_distance
 from zenav.local.types import LocalCommand, Observation, TrackedObstacle, Twist2D
 from zenav.params import ParamError, require_non_negative, require_positive
-
-_MIN_YAW_RATE = 1e-6
-"""Yaw rates below this (rad/s) are predicted as this one: a huge-radius arc, i.e. a line."""
-
-_LINE_RADIUS = 1e3
-"""Arcs of a larger turning radius (m) are treated as straight lines in contact tests."""
 
 
 @dataclass(frozen=True)
@@ -124,74 +118,6 @@ class DwaParams:
         return self.robot.radius + self.safety_margin
 
 
-@numba.njit(cache=True)
-def _line_contact(qx: float, qy: float, sign: float, radius: float) -> float:
-    """Distance a disc moving from the origin along ``sign * x`` travels before touching q."""
-    if abs(qy) >= radius:
-        return np.inf
-    half = math.sqrt(radius * radius - qy * qy)
-    ahead = sign * qx
-    if ahead - half >= 0.0:
-        return ahead - half
-    return 0.0 if ahead > 0.0 else np.inf  # inside: only a contact if moving toward q
-
-
-@numba.njit(cache=True)
-def _arc_contact(qx: float, qy: float, turn: float, sweep: float, radius: float) -> float:
-    """Arc length a disc on the circle of signed radius ``turn`` about ``(0, turn)``, starting at
-    the origin and turning through ``sweep`` (signed, rad), travels before touching q."""
-    cx, cy = 0.0, turn
-    big = abs(turn)
-    d = math.hypot(qx - cx, qy - cy)
-    if d == 0.0:
-        return np.inf if big > radius else 0.0
-    cos_half = (big * big + d * d - radius * radius) / (2.0 * big * d)
-    if cos_half >= 1.0:
-        return np.inf
-    if cos_half <= -1.0:
-        return 0.0  # the whole circle is within reach of q
-    half = math.acos(cos_half)
-    start = -0.5 * math.pi if turn > 0.0 else 0.5 * math.pi  # the robot's angle about the centre
-    direction = 1.0 if sweep > 0.0 else -1.0
-    offset = (direction * (math.atan2(qy - cy, qx - cx) - start)) % (2.0 * math.pi)
-    if offset <= half or offset >= 2.0 * math.pi - half:  # inside at the start
-        return 0.0 if offset <= half else np.inf  # a contact only if turning toward q
-    angle = offset - half
-    return angle * big if angle <= abs(sweep) else np.inf
-
-
-@numba.njit(cache=True)
-def contact_distance(
-    v: FloatArray, omega: FloatArray, length: float, points: FloatArray, radius: float
-) -> FloatArray:
-    """Fox et al.'s ``dist`` (S,): the arc length the robot disc of ``radius`` travels along the
-    curvature ``omega / v`` of each sample, from the origin (heading +x, backward for ``v < 0``),
-    before it touches a robot-frame point; inf when it touches none within ``length``.
-
-    ``dist`` belongs to the curvature, not to the speed: a creeping sample toward a wall scores
-    as little as a fast one. A turn in place (``v = 0``, ``omega != 0``) touches nothing, and a
-    standstill counts as the straight line ahead. A point already inside the disc counts (at
-    distance 0) only if the motion approaches it.
-    """
-    out = np.full(v.shape[0], np.inf)
-    for k in range(v.shape[0]):
-        if v[k] == 0.0 and omega[k] != 0.0:
-            continue
-        straight = abs(omega[k]) < _MIN_YAW_RATE or abs(v[k] / omega[k]) > _LINE_RADIUS
-        sign = -1.0 if v[k] < 0.0 else 1.0
-        best = np.inf
-        for i in range(points.shape[0]):
-            if straight:
-                d = _line_contact(points[i, 0], points[i, 1], sign, radius)
-            else:
-                turn = v[k] / omega[k]
-                sweep = math.copysign(length / abs(turn), omega[k])
-                d = _arc_contact(points[i, 0], points[i, 1], turn, sweep, radius)
-            best = min(best, d)
-        out[k] = best if best <= length else np.inf
-    return out
-
-
 def thin_points(points: FloatArray, centre: FloatArray, resolution: float) -> FloatArray:
     """Keep the point nearest to ``centre`` in each ``resolution`` square cell around it."""
     if points.shape[0] == 0:
@@ -211,7 +137,7 @@ def unicycle_states(
 ) -> tuple[FloatArray, FloatArray, FloatArray]:
     """Map-frame ``x, y, yaw`` (S, K) of each constant command at ``times`` (closed form)."""
     x0, y0, yaw0 = pose
-    w = np.where(np.abs(omega) < _MIN_YAW_RATE, _MIN_YAW_RATE, omega)[:, None]
+    w = np.where(np.abs(omega) < MIN_YAW_RATE, MIN_YAW_RATE, omega)[:, None]
     yaw = yaw0 + w * times[None, :]
     radius = v[:, None] / w
     x = x0 + radius * (np.sin(yaw) - math.sin(yaw0))

@@ -18,15 +18,12 @@ from __future__ import annotations
 import math
 from typing import NamedTuple
 
-import numba
 import numpy as np
 
 from zenav.local.fields import FloatArray
 from zenav.local.limits import RobotLimits
+from zenav.local.sweep import braking_travel, sweep_gap
 from zenav.local.types import Twist2D
-
-SWEEP_STEP = 0.02
-"""Sampling step (m) along the guarded arc."""
 
 
 class GuardLimits(NamedTuple):
@@ -42,66 +39,6 @@ class GuardLimits(NamedTuple):
     margin: float
     track_margin: float
     period: float
-
-
-@numba.njit(cache=True)
-def _arc_point(
-    pose: tuple[float, float, float], sign: float, curvature: float, s: float
-) -> tuple[float, float]:
-    """Where the robot centre is after driving ``s`` metres (backward when ``sign < 0``) on the
-    arc of ``curvature`` from ``pose``."""
-    x, y, yaw = pose
-    if abs(curvature) * s < 1e-9:
-        return x + sign * s * math.cos(yaw), y + sign * s * math.sin(yaw)
-    heading = yaw + curvature * s  # the yaw turns by curvature per metre driven, either way
-    qx = x + sign * (math.sin(heading) - math.sin(yaw)) / curvature
-    qy = y - sign * (math.cos(heading) - math.cos(yaw)) / curvature
-    return qx, qy
-
-
-@numba.njit(cache=True)
-def sweep_gap(
-    points: FloatArray,
-    sizes: FloatArray,
-    pose: tuple[float, float, float],
-    command: tuple[float, float],
-    travel: float,
-    radius: float,
-    bound: float = 1.0,
-) -> tuple[float, float]:
-    """The disc's gap (surface to surface) now, and its smallest over the arc of
-    ``command = (v, omega)`` (its curvature; backward when ``v < 0``) for ``travel`` metres, to
-    the discs ``(points, sizes)`` (scan points: size 0) that can come within ``bound`` of it (the
-    others' gap stays above that)."""
-    x, y, _ = pose
-    reach = travel + radius + bound
-    near = np.empty(points.shape[0], dtype=np.int64)
-    m = 0
-    now = np.inf
-    for i in range(points.shape[0]):
-        d = math.hypot(points[i, 0] - x, points[i, 1] - y) - sizes[i]
-        now = min(now, d - radius)
-        if d <= reach:
-            near[m] = i
-            m += 1
-    if travel <= 0.0 or m == 0:
-        return now, now
-    sign = 1.0 if command[0] >= 0.0 else -1.0
-    curvature = command[1] / abs(command[0])
-    smallest = now
-    n = max(1, math.ceil(travel / SWEEP_STEP))
-    for k in range(1, n + 1):
-        qx, qy = _arc_point(pose, sign, curvature, travel * k / n)
-        for j in range(m):
-            i = near[j]
-            d = math.hypot(points[i, 0] - qx, points[i, 1] - qy) - sizes[i]
-            smallest = min(smallest, d - radius)
-    return now, smallest
-
-
-def braking_travel(speed: float, period: float, accel: float) -> float:
-    """How far the robot drives holding ``speed`` for ``period`` and then braking at ``accel``."""
-    return abs(speed) * period + speed * speed / (2.0 * accel)
 
 
 def _shortfall(

@@ -1,0 +1,231 @@
+"""Disc sweeps: how far the robot disc drives before it touches an obstacle, or how near one it
+comes, straight on or along an arc.
+
+Each user asks its own question:
+
+- :func:`free_distance_ahead`, the APF drive's admissible speed: the distance to the first
+  contact with points or discs (map frame); closed form straight on, sampled every ``ARC_STEP``
+  on an arc (the result then one step short of the contact).
+- :func:`contact_distance`, DWA's ``dist``: the arc length to the first contact with points
+  (robot frame) for each sampled ``(v, omega)``, in closed form on the arc too.
+- :func:`sweep_gap`, the collision guard: not where contact happens but the smallest gap over an
+  arc of a given length, sampled every ``SWEEP_STEP``.
+
+Straight on, the first two are one computation, :func:`line_contact`. A point the disc already
+overlaps counts in both only while the motion approaches it.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+
+from zenav.local.fields import FloatArray
+
+
+@numba.njit(cache=True)
+def line_contact(ahead: float, side: float, radius: float) -> float:
+    """How far a disc of ``radius`` drives straight on before it touches a point ``ahead`` of its
+    centre along its heading and ``side`` off it: 0 when the disc already overlaps a point ahead
+    of its centre, ``inf`` when the point is off its track or not ahead."""
+    if ahead <= 0.0 or abs(side) >= radius:
+        return np.inf
+    return max(ahead - math.sqrt(radius * radius - side * side), 0.0)
+
+
+ARC_STEP = 0.05
+"""Sampling step (m) of :func:`free_distance_ahead` along an arc."""
+
+
+@numba.njit(cache=True)
+def _source(
+    points: FloatArray, centres: FloatArray, radii: FloatArray, radius: float, i: int
+) -> tuple[float, float, float]:
+    """Obstacle ``i`` of the points followed by the discs: its centre and the contact distance
+    for a disc of ``radius``."""
+    n = points.shape[0]
+    if i < n:
+        return points[i, 0], points[i, 1], radius
+    return centres[i - n, 0], centres[i - n, 1], radius + radii[i - n]
+
+
+@numba.njit(cache=True)
+def free_distance_ahead(
+    points: FloatArray,
+    x: float,
+    y: float,
+    yaw: float,
+    radius: float,
+    centres: FloatArray,
+    radii: FloatArray,
+    curvature: float = 0.0,
+    limit: float = np.inf,
+) -> float:
+    """How far a disc of ``radius`` at ``(x, y)`` can move along ``yaw`` before touching a point
+    or a disc ``(centres, radii)``: 0 when one is already inside it ahead, ``inf`` when none.
+
+    With a ``curvature`` (1/m, counter-clockwise positive) the disc follows that arc instead,
+    sampled every ``ARC_STEP`` up to ``limit``: a point it already touches blocks it only while
+    it comes nearer. The result is then at most ``limit``.
+    """
+    c, s = math.cos(yaw), math.sin(yaw)
+    n_points = points.shape[0]
+    if curvature == 0.0:
+        best = np.inf
+        for i in range(n_points + centres.shape[0]):
+            px, py, reach = _source(points, centres, radii, radius, i)
+            ahead = (px - x) * c + (py - y) * s
+            side = -(px - x) * s + (py - y) * c
+            best = min(best, line_contact(ahead, side, reach))
+        return best
+    near = np.empty(n_points + centres.shape[0], dtype=np.int64)
+    start = np.empty(near.shape[0])
+    m = 0
+    for i in range(near.shape[0]):  # the arc stays within ``limit`` of its start: skip the rest
+        px, py, reach = _source(points, centres, radii, radius, i)
+        bound = limit + reach + 1e-6
+        if (px - x) ** 2 + (py - y) ** 2 <= bound * bound:
+            near[m], start[m] = i, math.hypot(px - x, py - y)
+            m += 1
+    arc = 0.0
+    while arc < limit:
+        arc = min(arc + ARC_STEP, limit)
+        heading = yaw + curvature * arc
+        qx = x + (math.sin(heading) - s) / curvature
+        qy = y - (math.cos(heading) - c) / curvature
+        for j in range(m):
+            px, py, reach = _source(points, centres, radii, radius, near[j])
+            d = math.hypot(px - qx, py - qy)
+            if d < reach and d < start[j]:
+                return max(arc - ARC_STEP, 0.0)
+    return limit
+
+
+MIN_YAW_RATE = 1e-6
+"""Yaw rates below this (rad/s) are predicted as this one: a huge-radius arc, i.e. a line."""
+
+
+LINE_RADIUS = 1e3
+"""Arcs of a larger turning radius (m) are treated as straight lines in contact tests."""
+
+
+@numba.njit(cache=True)
+def _arc_contact(qx: float, qy: float, turn: float, sweep: float, radius: float) -> float:
+    """Arc length a disc on the circle of signed radius ``turn`` about ``(0, turn)``, starting at
+    the origin and turning through ``sweep`` (signed, rad), travels before touching q."""
+    cx, cy = 0.0, turn
+    big = abs(turn)
+    d = math.hypot(qx - cx, qy - cy)
+    if d == 0.0:
+        return np.inf if big > radius else 0.0
+    cos_half = (big * big + d * d - radius * radius) / (2.0 * big * d)
+    if cos_half >= 1.0:
+        return np.inf
+    if cos_half <= -1.0:
+        return 0.0  # the whole circle is within reach of q
+    half = math.acos(cos_half)
+    start = -0.5 * math.pi if turn > 0.0 else 0.5 * math.pi  # the robot's angle about the centre
+    direction = 1.0 if sweep > 0.0 else -1.0
+    offset = (direction * (math.atan2(qy - cy, qx - cx) - start)) % (2.0 * math.pi)
+    if offset <= half or offset >= 2.0 * math.pi - half:  # inside at the start
+        return 0.0 if offset <= half else np.inf  # a contact only if turning toward q
+    angle = offset - half
+    return angle * big if angle <= abs(sweep) else np.inf
+
+
+@numba.njit(cache=True)
+def contact_distance(
+    v: FloatArray, omega: FloatArray, length: float, points: FloatArray, radius: float
+) -> FloatArray:
+    """Fox et al.'s ``dist`` (S,): the arc length the robot disc of ``radius`` travels along the
+    curvature ``omega / v`` of each sample, from the origin (heading +x, backward for ``v < 0``),
+    before it touches a robot-frame point; inf when it touches none within ``length``.
+
+    ``dist`` belongs to the curvature, not to the speed: a creeping sample toward a wall scores
+    as little as a fast one. A turn in place (``v = 0``, ``omega != 0``) touches nothing, and a
+    standstill counts as the straight line ahead. A point already inside the disc counts (at
+    distance 0) only if the motion approaches it.
+    """
+    out = np.full(v.shape[0], np.inf)
+    for k in range(v.shape[0]):
+        if v[k] == 0.0 and omega[k] != 0.0:
+            continue
+        straight = abs(omega[k]) < MIN_YAW_RATE or abs(v[k] / omega[k]) > LINE_RADIUS
+        sign = -1.0 if v[k] < 0.0 else 1.0
+        best = np.inf
+        for i in range(points.shape[0]):
+            if straight:
+                d = line_contact(sign * points[i, 0], points[i, 1], radius)
+            else:
+                turn = v[k] / omega[k]
+                sweep = math.copysign(length / abs(turn), omega[k])
+                d = _arc_contact(points[i, 0], points[i, 1], turn, sweep, radius)
+            best = min(best, d)
+        out[k] = best if best <= length else np.inf
+    return out
+
+
+SWEEP_STEP = 0.02
+"""Sampling step (m) along the guarded arc."""
+
+
+@numba.njit(cache=True)
+def arc_point(
+    pose: tuple[float, float, float], sign: float, curvature: float, s: float
+) -> tuple[float, float]:
+    """Where the robot centre is after driving ``s`` metres (backward when ``sign < 0``) on the
+    arc of ``curvature`` from ``pose``."""
+    x, y, yaw = pose
+    if abs(curvature) * s < 1e-9:
+        return x + sign * s * math.cos(yaw), y + sign * s * math.sin(yaw)
+    heading = yaw + curvature * s  # the yaw turns by curvature per metre driven, either way
+    qx = x + sign * (math.sin(heading) - math.sin(yaw)) / curvature
+    qy = y - sign * (math.cos(heading) - math.cos(yaw)) / curvature
+    return qx, qy
+
+
+@numba.njit(cache=True)
+def sweep_gap(
+    points: FloatArray,
+    sizes: FloatArray,
+    pose: tuple[float, float, float],
+    command: tuple[float, float],
+    travel: float,
+    radius: float,
+    bound: float = 1.0,
+) -> tuple[float, float]:
+    """The disc's gap (surface to surface) now, and its smallest over the arc of
+    ``command = (v, omega)`` (its curvature; backward when ``v < 0``) for ``travel`` metres, to
+    the discs ``(points, sizes)`` (scan points: size 0) that can come within ``bound`` of it (the
+    others' gap stays above that)."""
+    x, y, _ = pose
+    reach = travel + radius + bound
+    near = np.empty(points.shape[0], dtype=np.int64)
+    m = 0
+    now = np.inf
+    for i in range(points.shape[0]):
+        d = math.hypot(points[i, 0] - x, points[i, 1] - y) - sizes[i]
+        now = min(now, d - radius)
+        if d <= reach:
+            near[m] = i
+            m += 1
+    if travel <= 0.0 or m == 0:
+        return now, now
+    sign = 1.0 if command[0] >= 0.0 else -1.0
+    curvature = command[1] / abs(command[0])
+    smallest = now
+    n = max(1, math.ceil(travel / SWEEP_STEP))
+    for k in range(1, n + 1):
+        qx, qy = arc_point(pose, sign, curvature, travel * k / n)
+        for j in range(m):
+            i = near[j]
+            d = math.hypot(points[i, 0] - qx, points[i, 1] - qy) - sizes[i]
+            smallest = min(smallest, d - radius)
+    return now, smallest
+
+
+def braking_travel(speed: float, period: float, accel: float) -> float:
+    """How far the robot drives holding ``speed`` for ``period`` and then braking at ``accel``."""
+    return abs(speed) * period + speed * speed / (2.0 * accel)
