@@ -19,12 +19,11 @@ from zenav.local.apf import (
     PotentialFieldPlanner,
     best_primitive,
     choose_primitive,
-    cluster_representatives,
     steering_direction,
-    untracked_points,
 )
 from zenav.local.apf_params import ApfParams
 from zenav.local.limits import velocity_window
+from zenav.local.obstacle_model import untracked_points
 from zenav.local.types import LocalPlanner, Observation, TrackedObstacle, Twist2D
 from zenav.params import replace_fields
 from zenav.sim.scenario import Scenario
@@ -33,7 +32,6 @@ POINT_ROBOT = replace_fields(ApfParams(), radius=0.0, safety_margin=0.0, d_star=
 """The paper's field: a point robot, no goal-distance saturation."""
 STEP = 0.1
 """The paper's geometric mode moves this far per cycle (m)."""
-BIN = math.radians(1.0)
 
 
 def wall(x: float, y0: float, y1: float, n: int = 41) -> np.ndarray:
@@ -64,41 +62,12 @@ def test_planners_are_local_planners() -> None:
 # --- obstacle model ----------------------------------------------------------------------------
 
 
-def test_a_wall_is_one_obstacle_at_its_nearest_point() -> None:
+def test_a_wall_repels_as_one_obstacle_at_its_nearest_point() -> None:
     points = wall(2.0, -1.0, 1.0)  # 41 points, nearest to the origin is (2, 0)
-    reps = cluster_representatives(points, (0, 0), 0.3, BIN, math.radians(30))
-    np.testing.assert_allclose(reps, [[2.0, 0.0]])
     # The planner's repulsion equals one point obstacle at (2, 0), not 41 of them.
     planner = ApfPlanner(POINT_ROBOT)
     force = planner.forces(observe(scan=points)).repulsion
     np.testing.assert_allclose(force, fields.khatib_repulsive_force((0, 0), [[2, 0]], 5.0, 3.0))
-
-
-def test_separate_clusters_are_separate_obstacles() -> None:
-    points = np.vstack((wall(2.0, -1.0, -0.2), wall(2.0, 0.6, 1.4)))  # a 0.8 m gap
-    reps = cluster_representatives(points, (0, 0), 0.3, BIN, math.radians(30))
-    np.testing.assert_allclose(sorted(map(tuple, reps)), [(2.0, -0.2), (2.0, 0.6)])
-
-
-def test_a_cluster_across_the_rear_bearing_is_one_obstacle() -> None:
-    points = wall(-2.0, -1.0, 1.0)  # behind the robot: bearings wrap through +-pi
-    reps = cluster_representatives(points, (0, 0), 0.3, BIN, math.radians(30))
-    np.testing.assert_allclose(reps, [[-2.0, 0.0]])
-
-
-def test_each_wall_of_a_closed_room_repels() -> None:
-    # Square room [-2, 2]^2 seen from (0.5, 0.3): one closed cluster, four walls facing the robot.
-    centre = np.array([0.5, 0.3])
-    angles = np.linspace(-np.pi, np.pi, 720, endpoint=False) + np.radians(0.25)  # off the axes
-    d = np.column_stack((np.cos(angles), np.sin(angles)))
-    t = np.minimum(
-        np.where(d[:, 0] > 0, 2 - centre[0], -2 - centre[0]) / d[:, 0],
-        np.where(d[:, 1] > 0, 2 - centre[1], -2 - centre[1]) / d[:, 1],
-    )
-    points = centre + t[:, None] * d
-    reps = cluster_representatives(points, centre, 0.3, BIN, math.radians(30))
-    expected = [(-2.0, 0.3), (0.5, -2.0), (0.5, 2.0), (2.0, 0.3)]  # the walls' feet
-    np.testing.assert_allclose(sorted(map(tuple, reps)), expected, atol=0.02)
 
 
 def test_scan_points_of_a_tracked_obstacle_are_not_counted_twice() -> None:
@@ -438,20 +407,6 @@ def test_subgoals_are_reached_at_corner_speed() -> None:
     # 0.25 m before a key node at full speed: v <= sqrt(0.3^2 + 2 * 1 * 0.25) = 0.768.
     obs = observe(goal=(0.25, 0.0), twist=Twist2D(v=0.8), final_goal=False)
     assert planner.compute(obs).cmd_vel.v == pytest.approx(math.sqrt(0.59))
-
-
-def test_lane_points_push_a_robot_out_of_an_oncoming_obstacles_way() -> None:
-    from zenav.local.apf import sweep_points
-
-    # An obstacle 2 m ahead comes at the robot along the robot's own line (robot on its lane).
-    centres, velocities = np.array([[2.0, 0.0]]), np.array([[-0.5, 0.0]])
-    lane = sweep_points(0.0, 0.0, 5.0, 1.0, centres, velocities, 4.0)
-    # The lane reaches 2 m toward the robot: the source is just across the line from it, on the
-    # side away from the goal (which is up, +y), so the push out of the lane is sideways, up.
-    assert lane[0, 0] == pytest.approx(0.0) and lane[0, 1] < 0.0
-    # Beside the lane (0.8 m up), the source is the lane's nearest point, straight below.
-    lane = sweep_points(1.0, 0.8, 5.0, 1.0, centres, velocities, 4.0)
-    np.testing.assert_allclose(lane, [[1.0, 0.0]])
 
 
 def test_the_evasion_check_leaves_a_safe_command_alone_and_replaces_an_unsafe_one() -> None:

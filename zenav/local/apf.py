@@ -76,6 +76,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numba
 import numpy as np
@@ -85,11 +86,14 @@ from zenav.costmap import Costmap
 from zenav.geometry import wrap_angle
 from zenav.local import fields
 from zenav.local.apf_params import ApfParams
+from zenav.local.clusters import cluster_representatives
 from zenav.local.fields import FloatArray
 from zenav.local.guard import GuardLimits, guard
 from zenav.local.limits import velocity_window
+from zenav.local.obstacle_model import Scene, SceneBuilder
+from zenav.local.repulsion_sources import LaneModel, StaticModel, lane_sources, static_sources
 from zenav.local.sweep import ARC_STEP, free_distance_ahead
-from zenav.local.types import LocalCommand, Observation, TrackedObstacle, Twist2D
+from zenav.local.types import LocalCommand, Observation, Twist2D
 
 
 @dataclass(frozen=True, eq=False)
@@ -109,427 +113,105 @@ class FieldForces:
         return self.attraction + self.repulsion
 
 
-def _tracked_arrays(
-    obstacles: tuple[TrackedObstacle, ...],
-) -> tuple[FloatArray, FloatArray, FloatArray]:
-    """Centres (k, 2), velocities (k, 2) and radii (k,) of tracked obstacles."""
-    k = len(obstacles)
-    centres, velocities, radii = np.empty((k, 2)), np.empty((k, 2)), np.empty(k)
-    for i, o in enumerate(obstacles):
-        centres[i], velocities[i], radii[i] = o.position, o.velocity, o.radius
-    return centres, velocities, radii
+class FieldGains(NamedTuple):
+    """The gains of :func:`total_field`.
 
-
-@numba.njit(cache=True)
-def _covered(px: float, py: float, centres: FloatArray, covers: FloatArray) -> bool:
-    """Whether ``(px, py)`` lies in one of the discs ``(centres, covers)``."""
-    for k in range(centres.shape[0]):
-        if (px - centres[k, 0]) ** 2 + (py - centres[k, 1]) ** 2 <= covers[k] * covers[k]:
-            return True
-    return False
-
-
-@numba.njit(cache=True)
-def _untracked_near(
-    points: FloatArray, x: float, y: float, reach: float, centres: FloatArray, covers: FloatArray
-) -> FloatArray:
-    """Points within ``reach`` of ``(x, y)`` and outside every disc ``(centres, covers)``."""
-    out = np.empty_like(points)
-    n = 0
-    for i in range(points.shape[0]):
-        px, py = points[i, 0], points[i, 1]
-        if (px - x) ** 2 + (py - y) ** 2 > reach * reach or _covered(px, py, centres, covers):
-            continue
-        out[n, 0], out[n, 1] = px, py
-        n += 1
-    return out[:n]
-
-
-@numba.njit(cache=True)
-def _split_scan(
-    points: FloatArray,
-    centres: FloatArray,
-    covers: FloatArray,
-    explained: npt.NDArray[np.bool_],
-    origin: tuple[float, float, float],
-) -> tuple[FloatArray, int]:
-    """The points outside every disc ``(centres, covers)``, those the map explains (in an
-    ``explained`` cell of the grid at ``origin = (x0, y0, resolution)``) first, each part in scan
-    order: ``(points, n_mapped)``."""
-    out, rest = np.empty_like(points), np.empty_like(points)
-    n = m = 0
-    for i in range(points.shape[0]):
-        px, py = points[i, 0], points[i, 1]
-        if _covered(px, py, centres, covers):
-            continue
-        if _in_cell(px, py, explained, origin):
-            out[n, 0], out[n, 1] = px, py
-            n += 1
-        else:
-            rest[m, 0], rest[m, 1] = px, py
-            m += 1
-    for j in range(m):
-        out[n + j, 0], out[n + j, 1] = rest[j, 0], rest[j, 1]
-    return out[: n + m], n
-
-
-@numba.njit(cache=True)
-def _within(
-    points: FloatArray, n_mapped: int, x: float, y: float, reach: float
-) -> tuple[FloatArray, int]:
-    """The points within ``reach`` of ``(x, y)``, in order, and how many of them are among the
-    first ``n_mapped``."""
-    out = np.empty_like(points)
-    n = mapped = 0
-    for i in range(points.shape[0]):
-        if (points[i, 0] - x) ** 2 + (points[i, 1] - y) ** 2 > reach * reach:
-            continue
-        out[n, 0], out[n, 1] = points[i, 0], points[i, 1]
-        n += 1
-        mapped += i < n_mapped
-    return out[:n], mapped
-
-
-def untracked_points(
-    points: npt.ArrayLike,
-    obstacles: tuple[TrackedObstacle, ...],
-    margin: float,
-    centre: tuple[float, float] = (0.0, 0.0),
-    reach: float = math.inf,
-) -> FloatArray:
-    """Scan points within ``reach`` of ``centre``, not within ``radius + margin`` of any tracked
-    obstacle's centre."""
-    xy = np.ascontiguousarray(points, dtype=np.float64).reshape(-1, 2)
-    centres, _, radii = _tracked_arrays(obstacles)
-    return _untracked_near(xy, centre[0], centre[1], reach, centres, radii + margin)
-
-
-@numba.njit(cache=True)
-def _in_cell(
-    px: float, py: float, cells: npt.NDArray[np.bool_], origin: tuple[float, float, float]
-) -> bool:
-    """Whether ``(px, py)`` lies in a true cell of ``cells`` (grid at ``origin = (x0, y0,
-    resolution)``)."""
-    x0, y0, res = origin
-    row = math.floor((py - y0) / res)
-    col = math.floor((px - x0) / res)
-    return 0 <= row < cells.shape[0] and 0 <= col < cells.shape[1] and bool(cells[row, col])
-
-
-@numba.njit(cache=True)
-def _unexplained(
-    points: FloatArray, explained: npt.NDArray[np.bool_], origin: tuple[float, float, float]
-) -> FloatArray:
-    out = np.empty_like(points)
-    n = 0
-    for i in range(points.shape[0]):
-        if not _in_cell(points[i, 0], points[i, 1], explained, origin):
-            out[n, 0], out[n, 1] = points[i, 0], points[i, 1]
-            n += 1
-    return out[:n]
-
-
-def explained_cells(costmap: Costmap, match: float) -> npt.NDArray[np.bool_]:
-    """The cells within ``match`` (m) of an obstacle cell of the map: a scan point in one is
-    the map's."""
-    return np.asarray(costmap.clearance <= match)
-
-
-def unexplained_points(
-    points: FloatArray, explained: npt.NDArray[np.bool_], costmap: Costmap
-) -> FloatArray:
-    """The points (n, 2) in no ``explained`` cell (:func:`explained_cells`) of the costmap's
-    grid: what the static map does not explain, in order."""
-    grid = costmap.grid
-    origin = (grid.origin[0], grid.origin[1], grid.resolution)
-    xy = np.ascontiguousarray(points, dtype=np.float64).reshape(-1, 2)
-    return _unexplained(xy, explained, origin)
-
-
-@numba.njit(cache=True)
-def _map_cells(
-    mask: npt.NDArray[np.bool_], x0: float, y0: float, res: float, x: float, y: float, reach: float
-) -> FloatArray:
-    """Centres (n, 2) of the ``mask`` cells within ``reach`` of ``(x, y)``."""
-    r0 = max(math.floor((y - reach - y0) / res), 0)
-    r1 = min(math.floor((y + reach - y0) / res) + 1, mask.shape[0])
-    c0 = max(math.floor((x - reach - x0) / res), 0)
-    c1 = min(math.floor((x + reach - x0) / res) + 1, mask.shape[1])
-    out = np.empty((max(r1 - r0, 0) * max(c1 - c0, 0), 2))
-    n = 0
-    for r in range(r0, r1):
-        cy = y0 + (r + 0.5) * res
-        for c in range(c0, c1):
-            if not mask[r, c]:
-                continue
-            cx = x0 + (c + 0.5) * res
-            if (cx - x) ** 2 + (cy - y) ** 2 <= reach * reach:
-                out[n, 0], out[n, 1] = cx, cy
-                n += 1
-    return out[:n]
-
-
-@numba.njit(cache=True)
-def closing_influence(
-    x: float,
-    y: float,
-    vx: float,
-    vy: float,
-    points: FloatArray,
-    velocities: FloatArray,
-    band: float,
-    headway: float,
-    cap: float,
-) -> FloatArray:
-    """Per-obstacle influence radius ``min(cap, band + headway * c)`` (n,), ``c`` the closing
-    speed: the relative velocity ``v - v_obs`` along robot -> obstacle, or 0 when receding."""
-    out = np.empty(points.shape[0])
-    for i in range(points.shape[0]):
-        dx, dy = points[i, 0] - x, points[i, 1] - y
-        d = math.sqrt(dx * dx + dy * dy)
-        closing = 0.0
-        if d > 0.0:
-            closing = ((vx - velocities[i, 0]) * dx + (vy - velocities[i, 1]) * dy) / d
-        out[i] = min(cap, band + headway * max(closing, 0.0))
-    return out
-
-
-@numba.njit(cache=True)
-def sweep_points(
-    x: float,
-    y: float,
-    gx: float,
-    gy: float,
-    centres: FloatArray,
-    velocities: FloatArray,
-    horizon: float,
-) -> FloatArray:
-    """For each obstacle, the point of its lane nearest to the robot (k, 2): the segment from
-    where it is to where it will be after ``horizon`` at constant velocity, as the source of a
-    repulsion out of the lane.
-
-    A robot (nearly) on the lane's centre line gets a source just across the line from it, on
-    the side away from the goal, so that the push out of the lane is sideways, toward the goal's
-    side, rather than along the lane.
+    - ``k_att``, ``k_rep``, ``k_v``, ``p``, ``d_star``: as in
+      :class:`~zenav.local.apf_params.FieldParams`.
+    - ``attraction_exponent``: Eq. 17's ``p`` with the dynamic field, Khatib's 2 without.
+    - ``rho_min``: the clamp on the surface distance rho.
     """
-    out = centres.copy()
-    for i in range(centres.shape[0]):
-        px, py = centres[i, 0], centres[i, 1]
-        speed = math.hypot(velocities[i, 0], velocities[i, 1])
-        if speed == 0.0:
-            continue
-        ux, uy = velocities[i, 0] / speed, velocities[i, 1] / speed
-        s = min(max((x - px) * ux + (y - py) * uy, 0.0), speed * horizon)
-        qx, qy = px + s * ux, py + s * uy
-        if math.hypot(x - qx, y - qy) < 1e-3:
-            nx, ny = -uy, ux  # a normal of the lane, toward the goal's side
-            if nx * (gx - x) + ny * (gy - y) < 0.0:
-                nx, ny = -nx, -ny
-            qx, qy = x - 1e-3 * nx, y - 1e-3 * ny
-        out[i, 0], out[i, 1] = qx, qy
-    return out
+
+    k_att: float
+    attraction_exponent: float
+    k_rep: float
+    k_v: float
+    p: float
+    d_star: float
+    rho_min: float
 
 
-@numba.njit(cache=True)
-def _representatives(
-    points: FloatArray,
-    cx: float,
-    cy: float,
-    gap: float,
-    bearing_bin: float,
-    window: float,
-    reach: float,
-) -> FloatArray:
-    """Steps 2-4 of the obstacle model (see :func:`cluster_representatives`), for the points
-    within ``reach`` of ``(cx, cy)``."""
-    if points.shape[0] == 0:
-        return np.empty((0, 2))
-    n_bins = math.ceil(2.0 * math.pi / bearing_bin)
-    best = np.full(n_bins, np.inf)
-    index = np.full(n_bins, -1)
-    for i in range(points.shape[0]):
-        dx, dy = points[i, 0] - cx, points[i, 1] - cy
-        d = math.sqrt(dx * dx + dy * dy)
-        if d > reach:
-            continue
-        b = math.floor((math.atan2(dy, dx) + math.pi) / bearing_bin) % n_bins
-        if d < best[b]:
-            best[b], index[b] = d, i
-    bins = np.flatnonzero(index >= 0)
-    m = bins.size
-    if m == 0:
-        return np.empty((0, 2))
-    kept = np.empty((m, 2))
-    for j in range(m):
-        kept[j, 0], kept[j, 1] = points[index[bins[j]], 0], points[index[bins[j]], 1]
-    label = np.zeros(m, dtype=np.int64)
-    for j in range(1, m):
-        step = math.hypot(kept[j, 0] - kept[j - 1, 0], kept[j, 1] - kept[j - 1, 1])
-        label[j] = label[j - 1] + (1 if step > gap else 0)
-    if math.hypot(kept[0, 0] - kept[m - 1, 0], kept[0, 1] - kept[m - 1, 1]) <= gap:
-        last = label[m - 1]
-        for j in range(m):
-            if label[j] == last:
-                label[j] = 0  # the last and first points are one obstacle
-    label_of = np.full(n_bins, -1)
-    for j in range(m):
-        label_of[bins[j]] = label[j]
-    half = min(max(1, round(0.5 * window / bearing_bin)), (n_bins - 1) // 2)
-    winner = np.ones(m, dtype=np.bool_)
-    for j in range(m):
-        b, mine = bins[j], best[bins[j]]
-        for offset in range(-half, half + 1):
-            rival = (b + offset) % n_bins
-            if offset == 0 or label_of[rival] != label[j]:
-                continue
-            if best[rival] < mine or (best[rival] == mine and rival < b):
-                winner[j] = False
-                break
-    out = np.empty((int(winner.sum()), 2))
-    n = 0
-    for j in range(m):
-        if winner[j]:
-            out[n, 0], out[n, 1] = kept[j, 0], kept[j, 1]
-            n += 1
-    return out
+class FieldSwitches(NamedTuple):
+    """Which sources and terms :func:`total_field` sums.
 
-
-def cluster_representatives(
-    points: npt.ArrayLike,
-    centre: npt.ArrayLike,
-    gap: float,
-    bearing_bin: float,
-    window: float,
-) -> FloatArray:
-    """One point per obstacle (steps 2-4 above): the nearest point of each cluster.
-
-    A point represents its cluster's obstacle when no point of the same cluster within
-    ``window / 2`` of bearing is nearer (ties go to the lower bin). A cluster narrower than half
-    the window thus keeps exactly its nearest point; a wider one (a room, a corridor) keeps one
-    per local range minimum, i.e. one per wall facing the robot. Bearing order is kept.
+    - ``map_aware``: the sources of :mod:`zenav.local.repulsion_sources`, each obstacle with its
+      own influence radius; without, every obstacle repels within ``r`` (the paper's).
+    - ``improved_repulsion``: Eq. 13-16 in place of Khatib's repulsion.
+    - ``dynamic_field``: the velocity terms of Eq. 17-25.
     """
-    xy = np.ascontiguousarray(points, dtype=np.float64).reshape(-1, 2)
-    cx, cy = np.asarray(centre, dtype=np.float64)
-    return _representatives(xy, float(cx), float(cy), gap, bearing_bin, window, math.inf)
+
+    map_aware: bool
+    improved_repulsion: bool
+    dynamic_field: bool
 
 
 @numba.njit(cache=True)
-def _static_sources(
-    points: FloatArray,
-    n_mapped: int,
-    mask: npt.NDArray[np.bool_],
-    origin: tuple[float, float, float],
-    x: float,
-    y: float,
-    vx: float,
-    vy: float,
-    model: tuple[float, float, float, float, float, float, float, float, float],
-) -> tuple[FloatArray, FloatArray]:
-    """With a costmap: the representative static obstacle points and their influence radii,
-    walls (the ``n_mapped`` points the map explains and the ``mask`` cells within ``band``) first.
-
-    ``origin = (x0, y0, resolution)`` of ``mask``; ``model = (cluster_gap, bearing_bin,
-    local_min_window, reach, band, map_influence, obstacle_band, time_headway, r)``.
-    """
-    gap, bearing_bin, window, reach, band, map_influence, obstacle_band, headway, r = model
-    cells = _map_cells(mask, origin[0], origin[1], origin[2], x, y, band)
-    seen = np.concatenate((points[:n_mapped], cells))
-    walls = _representatives(seen, x, y, gap, bearing_bin, window, band)
-    others = _representatives(points[n_mapped:], x, y, gap, bearing_bin, window, reach)
-    influence = closing_influence(
-        x, y, vx, vy, others, np.zeros_like(others), obstacle_band, headway, r
-    )
-    radii = np.concatenate((np.full(walls.shape[0], map_influence), influence))
-    return np.concatenate((walls, others)), radii
-
-
-@numba.njit(cache=True)
-def _lane_sources(
-    x: float,
-    y: float,
-    vx: float,
-    vy: float,
-    gx: float,
-    gy: float,
-    centres: FloatArray,
-    velocities: FloatArray,
-    radii: FloatArray,
-    model: tuple[float, float, float, float, float],
-) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
-    """With a costmap: the tracked obstacles' repulsion sources (centres, then their lanes'
-    nearest points), their radii plus ``body``, field influence radii, and the closing-speed
-    influence radii of their velocity term. ``model = (body, obstacle_band, time_headway, r,
-    prediction_horizon)``."""
-    body, band, headway, r, horizon = model
-    radius = radii + body
-    closing = closing_influence(x, y, vx, vy, centres, velocities, band, headway, r)
-    lanes = sweep_points(x, y, gx, gy, centres, velocities, horizon)
-    lane_influence = np.full(radii.shape[0], min(r, band))
-    points = np.concatenate((centres, lanes))
-    influence = np.concatenate((closing, lane_influence))
-    return points, np.concatenate((radius, radius)), influence, closing
-
-
-@numba.njit(cache=True)
-def _field(
+def total_field(
     state: tuple[float, float, float, float, float, float, float, float],
     points: FloatArray,
     n_mapped: int,
     tracked: tuple[FloatArray, FloatArray, FloatArray],
     mask: npt.NDArray[np.bool_],
     origin: tuple[float, float, float],
-    static_model: tuple[float, float, float, float, float, float, float, float, float],
-    lane_model: tuple[float, float, float, float, float],
-    gains: tuple[float, float, float, float, float, float, float],
-    flags: tuple[bool, bool, bool],
+    static_model: tuple[float, ...],
+    lane_model: tuple[float, ...],
+    gains: tuple[float, ...],
+    switches: tuple[bool, ...],
 ) -> tuple[float, float, float, float, float, float, float, float]:
-    """The field at the robot: ``(attraction, repulsion, moving, velocity)`` as four ``(x, y)``
-    pairs, ``velocity`` being Eq. 17's velocity term (part of the attraction; 0 without it).
+    """The field at the robot, ``F_total = F_att + sum F_rep`` (Eq. 12) in its parts:
+    ``(attraction, repulsion, moving, velocity)`` as four ``(x, y)`` pairs, ``moving`` being the
+    part of the repulsion that tracked obstacles exert and ``velocity`` Eq. 17's velocity term
+    (part of the attraction; 0 without the dynamic field).
+
+    The terms are :mod:`zenav.local.fields`': the attraction of Eq. 9 (or 17's position term),
+    the repulsion of Eq. 10-11 (or 13-16) from each static and each tracked source, and with the
+    dynamic field Eq. 17-18's velocity attraction and Eq. 19-25's velocity repulsion.
 
     ``state = (x, y, vx, vy, gx, gy, wx, wy)``: the robot, its velocity, the goal and Eq. 17's
-    goal velocity; ``tracked = (centres, velocities, radii)``; ``gains = (k_att, attraction
-    exponent, k_rep, k_v, p, d_star, rho_min)``; ``flags = (with a costmap, improved
-    repulsion, dynamic field)``; the models as for :func:`_static_sources` (or, without a
-    costmap, its first four entries) and :func:`_lane_sources`.
+    goal velocity; ``tracked = (centres, velocities, radii)``; ``mask`` the map's obstacle cells
+    at ``origin = (x0, y0, resolution)``. ``static_model``, ``lane_model``, ``gains`` and
+    ``switches`` hold a :class:`~zenav.local.repulsion_sources.StaticModel`, a
+    :class:`~zenav.local.repulsion_sources.LaneModel`, :class:`FieldGains` and
+    :class:`FieldSwitches` as plain tuples: numba types a named tuple anew on every call from
+    Python (some microseconds), a plain one from its cache.
     """
     x, y, vx, vy, gx, gy, wx, wy = state
     centres, velocities, radii = tracked
-    k_att, exponent, k_rep, k_v, p, d_star, rho_min = gains
-    with_map, improved, dynamic = flags
-    body, r = lane_model[0], lane_model[3]
-    if with_map:
-        static, influence = _static_sources(
-            points, n_mapped, mask, origin, x, y, vx, vy, static_model
-        )
+    model, lanes, g = StaticModel(*static_model), LaneModel(*lane_model), FieldGains(*gains)
+    terms = FieldSwitches(*switches)
+    k_rep, p, d_star, rho_min = g.k_rep, g.p, g.d_star, g.rho_min
+    improved = terms.improved_repulsion
+    body, r = lanes.body, lanes.r
+    if terms.map_aware:
+        static, influence = static_sources(points, n_mapped, mask, origin, x, y, vx, vy, model)
     else:
-        gap, bearing_bin, window, reach = static_model[:4]
-        static = _representatives(points, x, y, gap, bearing_bin, window, reach)
+        gap, bearing_bin, window = model.cluster_gap, model.bearing_bin, model.local_min_window
+        static = cluster_representatives(points, x, y, gap, bearing_bin, window, model.reach)
         influence = np.full(static.shape[0], r)
     radius = np.full(static.shape[0], body)
     sx, sy = fields.repulsion_total(
         x, y, static, radius, influence, gx, gy, k_rep, p, d_star, rho_min, improved
     )
     mx = my = 0.0
+    bodies = radii + body
     velocity_influence = np.full(radii.shape[0], r)
     if centres.shape[0] > 0:
-        sources, source_radius, source_influence = centres, radii + body, velocity_influence
-        if with_map:
-            sources, source_radius, source_influence, velocity_influence = _lane_sources(
-                x, y, vx, vy, gx, gy, centres, velocities, radii, lane_model
+        moving, moving_radius, influence = centres, bodies, velocity_influence
+        if terms.map_aware:
+            moving, moving_radius, influence, velocity_influence = lane_sources(
+                x, y, vx, vy, gx, gy, centres, velocities, radii, lanes
             )
         mx, my = fields.repulsion_total(
-            x, y, sources, source_radius, source_influence, gx, gy, k_rep, p, d_star, rho_min,
-            improved,
-        )  # fmt: skip
-    ax, ay = fields.attraction(x, y, gx, gy, k_att, exponent, d_star)
-    if dynamic:  # Eq. 18's velocity term: the same form, in velocity space
-        bx, by = fields.attraction(vx, vy, wx, wy, k_v, p, np.inf)
+            x, y, moving, moving_radius, influence, gx, gy, k_rep, p, d_star, rho_min, improved
+        )
+    ax, ay = fields.attraction(x, y, gx, gy, g.k_att, g.attraction_exponent, d_star)
+    if terms.dynamic_field:  # Eq. 18's velocity term: the same form, in velocity space
+        bx, by = fields.attraction(vx, vy, wx, wy, g.k_v, p, np.inf)
         ax, ay = ax + bx, ay + by
         if centres.shape[0] > 0:
             ex, ey, _ = fields.velocity_repulsion(
-                x, y, vx, vy, centres, velocities, radii + body, k_rep, velocity_influence,
-                rho_min,
-            )  # fmt: skip
+                x, y, vx, vy, centres, velocities, bodies, k_rep, velocity_influence, rho_min
+            )
             mx, my = mx + ex, my + ey
     else:
         bx = by = 0.0
@@ -821,45 +503,6 @@ def steering_direction(
     return (hx / h, hy / h) if h > 0.0 else own
 
 
-def _velocity(obs: Observation) -> tuple[float, float]:
-    """The robot's map-frame velocity (forward speed along the heading)."""
-    return obs.twist.v * math.cos(obs.pose.yaw), obs.twist.v * math.sin(obs.pose.yaw)
-
-
-_NO_FIELD = np.full((1, 1), np.inf)
-"""A clearance field without obstacles, for :func:`choose_primitive` without a map."""
-_NO_POINTS = np.empty((0, 2))
-_NO_MASK = np.zeros((1, 1), dtype=np.bool_)
-"""An obstacle mask without obstacles, for :func:`_field` without a map."""
-
-
-@dataclass(frozen=True, eq=False)
-class Scene:
-    """The obstacle model of one observation, built once per control cycle.
-
-    ``points``: scan points within the field's reach that no tracked obstacle explains, the
-    ``n_mapped`` ones the static map explains first (none without a costmap); ``centres``,
-    ``velocities``, ``radii``: the tracked obstacles; ``velocity``: the robot's.
-    """
-
-    points: FloatArray
-    n_mapped: int
-    centres: FloatArray
-    velocities: FloatArray
-    radii: FloatArray
-    velocity: tuple[float, float]
-
-    @property
-    def mapped(self) -> FloatArray:
-        """The points the static map explains."""
-        return self.points[: self.n_mapped]
-
-    @property
-    def unmapped(self) -> FloatArray:
-        """The points it does not: unexpected obstacles."""
-        return self.points[self.n_mapped :]
-
-
 _EVASION_SPEEDS = (1.0, 0.5, 0.0, -1.0)  # of max_speed (reverse: of reverse_speed)
 _EVASION_RATES = (-1.0, -0.5, 0.0, 0.5, 1.0)  # of max_yaw_rate
 _EVASION_STEP = 0.1  # s, the evasion check's time step
@@ -887,7 +530,6 @@ class PotentialFieldPlanner:
         self.costmap = costmap
         self.improved_repulsion = improved_repulsion
         self.dynamic_field = dynamic_field
-        self._obstacle_mask = _NO_MASK if costmap is None else costmap.clearance <= 0.0
         prm = self.params
         robot, fld, model, evasion = prm.robot, prm.field, prm.obstacles, prm.evasion
         reverse = prm.drive.reverse_speed
@@ -911,31 +553,47 @@ class PotentialFieldPlanner:
             robot.max_yaw_rate, evasion.evasion_slack,
         )  # fmt: skip
         self._reach = max(fld.r, robot.max_speed * evasion.evasion_horizon) + prm.body_radius
-        self._explained, self._origin = _NO_MASK, (0.0, 0.0, 1.0)
-        if costmap is not None:
-            res = costmap.grid.resolution
-            self._explained = explained_cells(costmap, model.map_match + math.sqrt(2.0) * res)
-            self._origin = (costmap.grid.origin[0], costmap.grid.origin[1], res)
-        self._static_model = (
-            model.cluster_gap, model.bearing_bin, model.local_min_window, fld.r + prm.body_radius,
-            model.map_influence + prm.body_radius, model.map_influence, model.obstacle_band,
-            model.time_headway, fld.r,
-        )  # fmt: skip
-        self._lane_model = (
-            prm.body_radius,
-            model.obstacle_band,
-            model.time_headway,
-            fld.r,
-            model.prediction_horizon,
+        self._static_model = tuple(
+            StaticModel(
+                cluster_gap=model.cluster_gap,
+                bearing_bin=model.bearing_bin,
+                local_min_window=model.local_min_window,
+                reach=fld.r + prm.body_radius,
+                wall_reach=model.map_influence + prm.body_radius,
+                map_influence=model.map_influence,
+                obstacle_band=model.obstacle_band,
+                time_headway=model.time_headway,
+                r=fld.r,
+            )
         )
-        self._gains = (
-            fld.k_att, fld.p if dynamic_field else 2.0, fld.k_rep, fld.k_v, fld.p, fld.d_star,
-            model.rho_min,
-        )  # fmt: skip
-        self._flags = (costmap is not None, improved_repulsion, dynamic_field)
-        self._tracked_key: tuple[TrackedObstacle, ...] | None = None
-        self._scan_key: object = None
-        self._per_scan = ((_NO_POINTS, 0), _tracked_arrays(()))
+        self._lane_model = tuple(
+            LaneModel(
+                body=prm.body_radius,
+                obstacle_band=model.obstacle_band,
+                time_headway=model.time_headway,
+                r=fld.r,
+                prediction_horizon=model.prediction_horizon,
+            )
+        )
+        self._gains = tuple(
+            FieldGains(
+                k_att=fld.k_att,
+                attraction_exponent=fld.p if dynamic_field else 2.0,
+                k_rep=fld.k_rep,
+                k_v=fld.k_v,
+                p=fld.p,
+                d_star=fld.d_star,
+                rho_min=model.rho_min,
+            )
+        )
+        self._switches = tuple(
+            FieldSwitches(
+                map_aware=costmap is not None,
+                improved_repulsion=improved_repulsion,
+                dynamic_field=dynamic_field,
+            )
+        )
+        self._scenes = SceneBuilder(costmap, model, self._reach)
         self._guard_limits = GuardLimits(
             robot=prm.robot,
             margin=prm.drive.guard_margin,
@@ -952,17 +610,8 @@ class PotentialFieldPlanner:
         self._steer_until, self._steer_count = -math.inf, 0
 
     def scene(self, obs: Observation) -> Scene:
-        """The obstacle model of ``obs`` (see :class:`Scene`)."""
-        if obs.obstacles is not self._tracked_key or obs.scan_points is not self._scan_key:
-            centres, velocities, radii = _tracked_arrays(obs.obstacles)
-            xy = np.ascontiguousarray(obs.scan_points, dtype=np.float64).reshape(-1, 2)
-            covers = radii + self.params.obstacles.obstacle_margin
-            split = _split_scan(xy, centres, covers, self._explained, self._origin)
-            self._per_scan = split, (centres, velocities, radii)
-            self._tracked_key, self._scan_key = obs.obstacles, obs.scan_points
-        (candidates, n_candidates), (centres, velocities, radii) = self._per_scan
-        points, n_mapped = _within(candidates, n_candidates, obs.pose.x, obs.pose.y, self._reach)
-        return Scene(points, n_mapped, centres, velocities, radii, _velocity(obs))
+        """The obstacle model of ``obs`` (:mod:`zenav.local.obstacle_model`)."""
+        return self._scenes.scene(obs)
 
     def forces(self, obs: Observation, scene: Scene | None = None) -> FieldForces:
         """Attraction and summed repulsion at the robot (Eq. 12)."""
@@ -976,10 +625,11 @@ class PotentialFieldPlanner:
         vx, vy = scene.velocity
         wx, wy = self.goal_velocity(obs) if self.dynamic_field else (0.0, 0.0)
         state = (obs.pose.x, obs.pose.y, vx, vy, float(obs.goal[0]), float(obs.goal[1]), wx, wy)
-        return _field(
-            state, scene.points, scene.n_mapped, (scene.centres, scene.velocities, scene.radii),
-            self._obstacle_mask, self._origin, self._static_model, self._lane_model, self._gains,
-            self._flags,
+        tracked = (scene.centres, scene.velocities, scene.radii)
+        cells, origin = self._scenes.obstacle_cells, self._scenes.origin
+        return total_field(
+            state, scene.points, scene.n_mapped, tracked, cells, origin, self._static_model,
+            self._lane_model, self._gains, self._switches,
         )  # fmt: skip
 
     def goal_velocity(self, obs: Observation) -> tuple[float, float]:
@@ -1062,7 +712,7 @@ class PotentialFieldPlanner:
         pose = (obs.pose.x, obs.pose.y, obs.pose.yaw, obs.twist.v, obs.twist.omega)
         share = yield_share(
             pose, (course.v, course.omega), self._yield_shares, self._yield_limits,
-            (scene.centres, scene.velocities, scene.radii), self._evasion_statics(scene),
+            (scene.centres, scene.velocities, scene.radii), self._scenes.statics(scene),
         )  # fmt: skip
         if share >= 0.0:
             return self._limit(course.v * share, course.omega, obs.twist)
@@ -1127,7 +777,7 @@ class PotentialFieldPlanner:
         when none keeps the gap, the first ``evasion_lead`` seconds of a two-step one may do
         better) is taken instead, its first step within the acceleration limits.
         """
-        statics, clearance, grid = self._evasion_statics(scene)
+        statics, clearance, grid = self._scenes.statics(scene)
         pose = (obs.pose.x, obs.pose.y, obs.pose.yaw, obs.twist.v, obs.twist.omega)
         best = choose_primitive(
             pose, (command.v, command.omega), self._fan, self._evasion_limits, scene.centres,
@@ -1136,17 +786,6 @@ class PotentialFieldPlanner:
         if best == 0:
             return command
         return self._limit(float(self._fan[best, 0]), float(self._fan[best, 1]), obs.twist)
-
-    def _evasion_statics(
-        self, scene: Scene
-    ) -> tuple[FloatArray, FloatArray, tuple[float, float, float]]:
-        """Static obstacles for :func:`choose_primitive`: with a costmap, the unmapped scan points
-        and the map's clearance field; without, all scan points."""
-        if self.costmap is None:
-            return scene.points, _NO_FIELD, (0.0, 0.0, 1.0)
-        grid = self.costmap.grid
-        origin = (grid.origin[0], grid.origin[1], grid.resolution)
-        return scene.unmapped, self.costmap.clearance, origin
 
     def _limit(self, v: float, omega: float, twist: Twist2D) -> Twist2D:
         robot, dt = self.params.robot, self.params.drive.control_period

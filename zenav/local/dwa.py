@@ -20,14 +20,15 @@ measured along the curvature whatever the speed, and an obstacle the disc alread
 moves away from does not count.
 
 Obstacles: the scan points not covered by a tracked obstacle (see
-:func:`zenav.local.apf.untracked_points`), thinned to one per ``point_resolution`` cell (the
-nearest to the robot, as a 0.05 m costmap would hold them), and the tracked obstacles at their
-predicted positions (constant velocity). A constant command traces a circular arc, so the
-contact distance to every scan point is computed in closed form; tracked obstacles are checked at
-``sim_step`` intervals. Toward the final goal the speed is capped at ``sqrt(2 max_accel d)``
-(Fox et al.'s admissible velocity, applied to the goal distance d) so the robot can stop there.
-When no sample is admissible the command brakes as hard as the window allows, turning toward the
-most clearance, and ``direction`` is zero. The planner is stateless and deterministic.
+:func:`zenav.local.obstacle_model.untracked_points`), thinned to one per ``point_resolution``
+cell (the nearest to the robot, as a 0.05 m costmap would hold them), and the tracked obstacles
+at their predicted positions (constant velocity). A constant command traces a circular arc, so
+the contact distance to every scan point is computed in closed form
+(:func:`zenav.local.sweep.contact_distance`); tracked obstacles are checked at ``sim_step``
+intervals. Toward the final goal the speed is capped at ``sqrt(2 max_accel d)`` (Fox et al.'s
+admissible velocity, applied to the goal distance d) so the robot can stop there. When no sample
+is admissible the command brakes as hard as the window allows, turning toward the most
+clearance, and ``direction`` is zero. The planner is stateless and deterministic.
 """
 
 from __future__ import annotations
@@ -36,14 +37,13 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
-import numpy.typing as npt
 
 from zenav.geometry import wrap_angle
-from zenav.local.apf import untracked_points
 from zenav.local.fields import FloatArray
 from zenav.local.limits import RobotLimits, velocity_window
+from zenav.local.obstacle_model import tracked_arrays, untracked_points
 from zenav.local.sweep import MIN_YAW_RATE, contact_distance
-from zenav.local.types import LocalCommand, Observation, TrackedObstacle, Twist2D
+from zenav.local.types import LocalCommand, Observation, Twist2D
 from zenav.params import ParamError, require_non_negative, require_positive
 
 
@@ -205,7 +205,7 @@ class DwaPlanner:
         steps = max(1, math.ceil(prm.sim_time / prm.sim_step))
         times = np.linspace(0.0, prm.sim_time, steps + 1)
         x, y, _ = unicycle_states((obs.pose.x, obs.pose.y, obs.pose.yaw), v, omega, times)
-        centres, velocities, radii = _tracked_arrays(obs.obstacles)
+        centres, velocities, radii = tracked_arrays(obs.obstacles)
         ox = centres[None, None, :, 0] + velocities[None, None, :, 0] * times[None, :, None]
         oy = centres[None, None, :, 1] + velocities[None, None, :, 1] * times[None, :, None]
         gap = np.hypot(x[:, :, None] - ox, y[:, :, None] - oy) - radii[None, None, :]
@@ -259,12 +259,3 @@ class DwaPlanner:
             direction = (0.0, 0.0)
         command = Twist2D(float(v[best]), float(omega[best]))
         return LocalCommand(cmd_vel=command, direction=direction)
-
-
-def _tracked_arrays(
-    obstacles: tuple[TrackedObstacle, ...],
-) -> tuple[FloatArray, FloatArray, npt.NDArray[np.float64]]:
-    centres = np.array([o.position for o in obstacles], dtype=np.float64).reshape(-1, 2)
-    velocities = np.array([o.velocity for o in obstacles], dtype=np.float64).reshape(-1, 2)
-    radii = np.array([o.radius for o in obstacles], dtype=np.float64)
-    return centres, velocities, radii

@@ -51,7 +51,7 @@ import numpy as np
 import numpy.typing as npt
 
 from zenav.costmap import Costmap, with_obstacles
-from zenav.local.apf import explained_cells, unexplained_points
+from zenav.local.obstacle_model import explained_cells, unexplained_points
 from zenav.local.types import (
     LocalCommand,
     LocalPlanner,
