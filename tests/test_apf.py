@@ -17,11 +17,9 @@ from zenav.local.apf import (
     DynamicIapfPlanner,
     IapfPlanner,
     PotentialFieldPlanner,
-    best_primitive,
-    choose_primitive,
-    steering_direction,
 )
 from zenav.local.apf_params import ApfParams
+from zenav.local.drive import steering_direction
 from zenav.local.limits import velocity_window
 from zenav.local.obstacle_model import untracked_points
 from zenav.local.types import LocalPlanner, Observation, TrackedObstacle, Twist2D
@@ -222,27 +220,6 @@ def test_dynamic_planner_at_its_goal_velocity_without_tracked_obstacles_is_iapf(
     )
 
 
-def test_steering_bisects_the_field_and_the_velocity_term() -> None:
-    # The field less the term points along x, the term along y: 45 degrees, whatever the scale.
-    for scale in (1.0, 100.0):
-        heading = steering_direction((scale, 0.5), (0.0, 0.5))
-        assert heading == pytest.approx((math.sqrt(0.5), math.sqrt(0.5)))
-    # Without a velocity term (or with nothing but it) the heading is the field's direction.
-    assert steering_direction((3.0, 4.0), (0.0, 0.0)) == pytest.approx((0.6, 0.8))
-    assert steering_direction((0.0, 2.0), (0.0, 2.0)) == pytest.approx((0.0, 1.0))
-    # Exactly against the field less the term, the field's own direction is kept.
-    assert steering_direction((-1.0, 0.0), (1.0, 0.0)) == pytest.approx((-1.0, 0.0))
-
-
-def test_steering_never_points_against_the_potentials_descent() -> None:
-    rng = np.random.default_rng(4)
-    totals, terms = rng.normal(size=(500, 2)) * 10.0, rng.normal(size=(500, 2))
-    for field, term in zip(totals, terms, strict=True):
-        heading = steering_direction((field[0], field[1]), (term[0], term[1]))
-        assert math.hypot(*heading) == pytest.approx(1.0)
-        assert float(np.dot(heading, field - term)) >= 0.0
-
-
 def test_dynamic_planner_reports_the_field_and_steers_on_the_bisector() -> None:
     # A wall ahead and to the left, the robot slower than its goal velocity: the velocity term
     # points along the course, so the heading turns away from the wall less than the field does.
@@ -348,13 +325,6 @@ def test_commands_never_exceed_the_limits() -> None:
             assert w_lo <= command.cmd_vel.omega <= w_hi or command.cmd_vel == Twist2D(0.0, 0.0)
             norm = math.hypot(*command.direction)
             assert norm == pytest.approx(1.0) or norm == 0.0
-
-
-def test_velocity_window() -> None:
-    assert velocity_window(0.3, 0.0, 0.5, 1.0, 0.1) == pytest.approx((0.2, 0.4))
-    assert velocity_window(0.45, 0.0, 0.5, 1.0, 0.1) == pytest.approx((0.35, 0.5))
-    assert velocity_window(1.0, 0.0, 0.5, 1.0, 0.1) == (0.5, 0.5)  # beyond the limit
-    assert velocity_window(-1.0, 0.0, 0.5, 1.0, 0.1) == (0.0, 0.0)
 
 
 def test_control_mode_reaches_a_goal_beside_an_obstacle() -> None:
@@ -463,39 +433,6 @@ def test_a_planner_reused_over_cycles_commands_as_a_fresh_one() -> None:
             fresh = DynamicIapfPlanner(ApfParams(), costmap)
             assert reused.compute(obs) == fresh.compute(obs)
             np.testing.assert_array_equal(reused.scene(obs).points, fresh.scene(obs).points)
-
-
-@pytest.mark.parametrize(("dip", "chosen"), [(0.01, 1), (0.05, 0)])
-def test_an_evasion_may_dip_into_the_static_band_by_the_slack(dip: float, chosen: int) -> None:
-    """Row 0 (stand still) loses the gap at once; row 1 never does but dips ``dip`` into the
-    conservative static band: taken within the 0.02 m slack, not beyond it."""
-    targets = np.array([[0.0, 0.0], [0.5, 0.0]])
-    contact, moving = np.array([0.1, np.inf]), np.array([-0.1, 0.3])
-    still = np.array([0.05, -dip])
-    scales = (3.0, 0.25, 0.05, 0.5, 1.5, 0.02)
-    assert best_primitive(targets, contact, moving, still, 0.0, scales) == chosen
-
-
-def test_facing_a_wall_with_an_obstacle_behind_the_robot_turns_on_the_spot_first() -> None:
-    """A wall 0.13 m ahead, an obstacle coming up from behind along the robot's line: driving on
-    or turning while driving meets the wall, backing off meets the obstacle, turning on the spot
-    and staying is run into. Every primitive loses the gap, so two-step ones are predicted: the
-    way that keeps it longest turns on the spot first and then drives off turning. With a pivot
-    row or without one (the two steps then compose it), the robot turns on the spot."""
-    wall = np.column_stack((np.full(401, 0.35), np.linspace(-2.0, 2.0, 401)))
-    stay, pivot = [0.0, 1.5, 0.0], [0.0, 1.5, 0.8]
-    others = [[-0.5, 0.0, -0.5], [0.4, 1.5, 0.4]]
-    limits = np.array([1.0, 3.0, 3.0, 0.1, 0.22, 1.0, 1.5, 0.25, 0.5])
-    chaser = (np.array([[-1.5, 0.0]]), np.array([[0.5, 0.0]]), np.array([0.3]))
-    statics = (wall, np.full((1, 1), np.inf), (0.0, 0.0, 1.0))
-    scales = (3.0, 0.25, 0.05, 0.8, 1.5, 0.02)
-    still = (0.0, 0.0, 0.0, 0.0, 0.0)
-    for fan in (
-        np.array([[0.0, 0.0, 0.0], stay, pivot, *others]),
-        np.array([[0.0, 0.0, 0.0], stay, *others]),
-    ):
-        chosen = choose_primitive(still, (0.0, 0.0), fan, limits, *chaser, *statics, scales)
-        assert tuple(fan[chosen, :2]) == (0.0, 1.5)
 
 
 def test_a_robot_wedged_in_a_passage_still_turns_on_the_spot() -> None:

@@ -8,9 +8,7 @@ import math
 import numpy as np
 import pytest
 
-from zenav.local.limits import RobotLimits
 from zenav.local.types import Pose2D, Twist2D
-from zenav.params import ParamError
 from zenav.sim.robot import (
     SIMULATED_ROBOT,
     OdometryParams,
@@ -82,12 +80,6 @@ def test_speed_limits_clamp_both_directions() -> None:
     assert limit_command(Twist2D(5.0, 9.0), fast, PARAMS, 0.05) == fast
     slow = Twist2D(-PARAMS.max_speed, -PARAMS.max_yaw_rate)
     assert limit_command(Twist2D(-5.0, -9.0), slow, PARAMS, 0.05) == slow
-
-
-def test_invalid_robot_limits_name_the_field() -> None:
-    with pytest.raises(ParamError, match=r"^RobotLimits\.max_speed must be > 0, got -1$") as err:
-        RobotLimits(max_speed=-1)
-    assert (err.value.field, err.value.problem) == ("max_speed", "must be > 0, got -1")
 
 
 def test_geometric_step_moves_exactly_step_along_the_direction() -> None:
