@@ -13,19 +13,19 @@ from zenav.costmap import Costmap, InflationParams, inflate
 from zenav.grid import OCCUPIED, OccupancyGrid
 from zenav.local import fields
 from zenav.local.apf import (
-    ApfPlanner,
-    DynamicIapfPlanner,
-    IapfPlanner,
+    FieldTerms,
     PotentialFieldPlanner,
 )
 from zenav.local.apf_params import ApfParams
 from zenav.local.drive import steering_direction
 from zenav.local.limits import velocity_window
-from zenav.local.obstacle_model import untracked_points
+from zenav.local.obstacle_model import ObstacleModel, untracked_points
 from zenav.local.types import LocalPlanner, Observation, TrackedObstacle, Twist2D
 from zenav.params import replace_fields
 from zenav.sim.scenario import Scenario
 
+KHATIB, GOAL_DISTANCE, IAPF = FieldTerms.KHATIB, FieldTerms.GOAL_DISTANCE, FieldTerms.IAPF
+MAP_AWARE = ObstacleModel.MAP_AWARE
 POINT_ROBOT = replace_fields(ApfParams(), radius=0.0, safety_margin=0.0, d_star=math.inf)
 """The paper's field: a point robot, no goal-distance saturation."""
 STEP = 0.1
@@ -50,11 +50,30 @@ def test_params_carry_the_paper_defaults() -> None:
 
 
 def test_planners_are_local_planners() -> None:
-    planners: list[LocalPlanner] = [ApfPlanner(), IapfPlanner(), DynamicIapfPlanner()]
+    planners: list[LocalPlanner] = [
+        PotentialFieldPlanner(KHATIB),
+        PotentialFieldPlanner(GOAL_DISTANCE),
+        PotentialFieldPlanner(IAPF),
+    ]
     for planner in planners:
         planner.reset()
         assert isinstance(planner, PotentialFieldPlanner)
         assert isinstance(planner.compute(observe()), object)
+
+
+def test_the_obstacle_model_is_chosen_not_implied_by_a_costmap() -> None:
+    _, costmap = wall_map()
+    with pytest.raises(ValueError, match="map-aware obstacle model needs the costmap"):
+        PotentialFieldPlanner(IAPF, model=MAP_AWARE)
+    with pytest.raises(ValueError, match="paper's obstacle model takes no costmap"):
+        PotentialFieldPlanner(IAPF, costmap=costmap)
+    assert PotentialFieldPlanner(IAPF, None, MAP_AWARE, costmap).model is MAP_AWARE
+
+
+def test_the_terms_name_what_the_field_holds() -> None:
+    assert not KHATIB.improved_repulsion and not KHATIB.dynamic_field
+    assert GOAL_DISTANCE.improved_repulsion and not GOAL_DISTANCE.dynamic_field
+    assert IAPF.improved_repulsion and IAPF.dynamic_field  # the paper's IAPF: Eq. 13-25
 
 
 # --- obstacle model ----------------------------------------------------------------------------
@@ -63,7 +82,7 @@ def test_planners_are_local_planners() -> None:
 def test_a_wall_repels_as_one_obstacle_at_its_nearest_point() -> None:
     points = wall(2.0, -1.0, 1.0)  # 41 points, nearest to the origin is (2, 0)
     # The planner's repulsion equals one point obstacle at (2, 0), not 41 of them.
-    planner = ApfPlanner(POINT_ROBOT)
+    planner = PotentialFieldPlanner(KHATIB, POINT_ROBOT)
     force = planner.forces(observe(scan=points)).repulsion
     np.testing.assert_allclose(force, fields.khatib_repulsive_force((0, 0), [[2, 0]], 5.0, 3.0))
 
@@ -77,7 +96,7 @@ def test_scan_points_of_a_tracked_obstacle_are_not_counted_twice() -> None:
     kept = untracked_points(scan, (person,), margin=0.1)
     np.testing.assert_allclose(kept, far_wall)
 
-    planner = IapfPlanner(POINT_ROBOT)
+    planner = PotentialFieldPlanner(GOAL_DISTANCE, POINT_ROBOT)
     obs = observe(scan=scan, obstacles=(person,), goal=(1.0, 3.0))
     expected = fields.improved_repulsive_force(
         (0, 0), [[-2.0, 0.0], [2.0, 0.0]], (1.0, 3.0), 5.0, 3.0, 2.0, [0.0, 0.25], 0.01
@@ -86,7 +105,9 @@ def test_scan_points_of_a_tracked_obstacle_are_not_counted_twice() -> None:
 
 
 def test_robot_radius_and_safety_margin_are_subtracted_from_obstacle_distances() -> None:
-    planner = ApfPlanner(replace_fields(ApfParams(), radius=0.45, safety_margin=0.05))
+    planner = PotentialFieldPlanner(
+        KHATIB, replace_fields(ApfParams(), radius=0.45, safety_margin=0.05)
+    )
     force = planner.forces(observe(scan=np.array([[1.0, 0.0]]))).repulsion
     # rho = 1 - 0.45 - 0.05 = 0.5: |F| = 5 * (2 - 1/3) / 0.25 = 100/3, pointing away (-x).
     np.testing.assert_allclose(force, [-100.0 / 3.0, 0.0])
@@ -103,7 +124,7 @@ def test_costmap_obstacles_repel_and_merge_with_the_scan() -> None:
     grid, costmap = wall_map()
     wide = replace_fields(POINT_ROBOT, map_influence=3.0)  # mapped obstacles felt as far as r
     robot = observe(1.0, 2.05, goal=(1.0, 3.5))
-    with_map = ApfPlanner(wide, costmap).forces(robot).repulsion
+    with_map = PotentialFieldPlanner(KHATIB, wide, MAP_AWARE, costmap).forces(robot).repulsion
     # The nearest obstacle cell centre is (2.55, 2.05): rho = 1.55, one obstacle.
     expected = fields.khatib_repulsive_force((1.0, 2.05), [[2.55, 2.05]], 5.0, 3.0)
     np.testing.assert_allclose(with_map, expected, atol=1e-9)
@@ -112,9 +133,11 @@ def test_costmap_obstacles_repel_and_merge_with_the_scan() -> None:
     # The same wall also seen by the lidar still counts once.
     cells = grid.cells_to_world(np.argwhere(grid.data == OCCUPIED))
     seen = observe(1.0, 2.05, goal=(1.0, 3.5), scan=cells)
-    both = ApfPlanner(wide, costmap).forces(seen).repulsion
+    both = PotentialFieldPlanner(KHATIB, wide, MAP_AWARE, costmap).forces(seen).repulsion
     np.testing.assert_allclose(both, expected, atol=1e-9)
-    np.testing.assert_allclose(ApfPlanner(POINT_ROBOT).forces(seen).repulsion, expected, atol=1e-9)
+    np.testing.assert_allclose(
+        PotentialFieldPlanner(KHATIB, POINT_ROBOT).forces(seen).repulsion, expected, atol=1e-9
+    )
 
 
 def test_with_a_map_mapped_walls_are_a_safety_band_and_unmapped_obstacles_reach_further() -> None:
@@ -122,7 +145,7 @@ def test_with_a_map_mapped_walls_are_a_safety_band_and_unmapped_obstacles_reach_
     prm = replace_fields(POINT_ROBOT, map_influence=0.2, obstacle_band=0.3, time_headway=1.0)
     cells = grid.cells_to_world(np.argwhere(grid.data == OCCUPIED))
     box = np.array([[1.0, 1.0]])  # not on the map
-    planner = IapfPlanner(prm, costmap)
+    planner = PotentialFieldPlanner(GOAL_DISTANCE, prm, MAP_AWARE, costmap)
     # The mapped wall 1.55 m away is beyond the 0.2 m band; the box 1.05 m away is beyond the
     # 0.3 m band of a robot at rest: no repulsion at all.
     still = observe(1.0, 2.05, goal=(1.0, 3.5), scan=np.vstack((cells, box)))
@@ -165,7 +188,9 @@ def test_goal_beside_an_obstacle_is_unreachable_for_apf_but_not_for_iapf() -> No
     goal = (5.0, 0.3)
     obstacle = wall(5.5, -0.5, 0.5, n=11)
 
-    reached, cycles, trail = run_point_robot(ApfPlanner(POINT_ROBOT), goal, obstacle)
+    reached, cycles, trail = run_point_robot(
+        PotentialFieldPlanner(KHATIB, POINT_ROBOT), goal, obstacle
+    )
     assert not reached
     last = trail[-50:]
     distance = np.linalg.norm(last - np.asarray(goal), axis=1)
@@ -173,7 +198,9 @@ def test_goal_beside_an_obstacle_is_unreachable_for_apf_but_not_for_iapf() -> No
     assert np.ptp(last[:, 0]) <= 0.11  # ...oscillating within one step
 
     # With rho_g^p in the repulsion both F_rep1 and F_rep2 vanish at the goal: IAPF arrives.
-    reached, cycles, trail = run_point_robot(IapfPlanner(POINT_ROBOT), goal, obstacle)
+    reached, cycles, trail = run_point_robot(
+        PotentialFieldPlanner(GOAL_DISTANCE, POINT_ROBOT), goal, obstacle
+    )
     assert reached
     assert np.linalg.norm(trail[-1] - np.asarray(goal)) <= POINT_ROBOT.drive.goal_tolerance
     assert cycles < 60  # a 5 m straight approach at 0.1 m per cycle
@@ -186,7 +213,10 @@ def test_dynamic_field_adds_the_velocity_terms() -> None:
     goal = (6.0, 0.0)
     coming = TrackedObstacle(position=(2.0, 0.0), velocity=(-0.5, 0.0), radius=0.3)
     leaving = TrackedObstacle(position=(2.0, 0.0), velocity=(1.0, 0.0), radius=0.3)
-    iapf, dynamic = IapfPlanner(POINT_ROBOT), DynamicIapfPlanner(POINT_ROBOT)
+    iapf, dynamic = (
+        PotentialFieldPlanner(GOAL_DISTANCE, POINT_ROBOT),
+        PotentialFieldPlanner(IAPF, POINT_ROBOT),
+    )
     twist = Twist2D(v=0.2)  # heading +x: robot velocity (0.2, 0)
 
     approach = observe(goal=goal, twist=twist, obstacles=(coming,))
@@ -203,7 +233,7 @@ def test_dynamic_field_adds_the_velocity_terms() -> None:
 
 
 def test_goal_velocity_passes_subgoals_and_brakes_to_rest_at_the_final_goal() -> None:
-    dynamic = DynamicIapfPlanner(POINT_ROBOT)  # max_speed 0.5, max_accel 1
+    dynamic = PotentialFieldPlanner(IAPF, POINT_ROBOT)  # max_speed 0.5, max_accel 1
     assert dynamic.goal_velocity(observe(goal=(0.0, 3.0))) == pytest.approx((0.0, 0.5))
     # sqrt(2 * 1 * 0.02) = 0.2 m/s, 2 cm before the final goal...
     assert dynamic.goal_velocity(observe(goal=(0.02, 0.0))) == pytest.approx((0.2, 0.0))
@@ -216,7 +246,8 @@ def test_dynamic_planner_at_its_goal_velocity_without_tracked_obstacles_is_iapf(
     scan = wall(2.0, -1.0, 1.0)
     obs = observe(goal=(4.0, 0.0), scan=scan, twist=Twist2D(v=0.5))
     np.testing.assert_allclose(
-        DynamicIapfPlanner().forces(obs).total, IapfPlanner().forces(obs).total
+        PotentialFieldPlanner(IAPF).forces(obs).total,
+        PotentialFieldPlanner(GOAL_DISTANCE).forces(obs).total,
     )
 
 
@@ -224,7 +255,7 @@ def test_dynamic_planner_reports_the_field_and_steers_on_the_bisector() -> None:
     # A wall ahead and to the left, the robot slower than its goal velocity: the velocity term
     # points along the course, so the heading turns away from the wall less than the field does.
     obs = observe(goal=(4.0, 0.0), scan=wall(2.0, 0.3, 1.0), twist=Twist2D(v=0.4))
-    planner = DynamicIapfPlanner(POINT_ROBOT)
+    planner = PotentialFieldPlanner(IAPF, POINT_ROBOT)
     forces = planner.forces(obs)
     assert forces.velocity[0] > 0.0 and forces.velocity[1] == 0.0
     hx, hy = steering_direction((forces.total[0], forces.total[1]), (forces.velocity[0], 0.0))
@@ -246,30 +277,34 @@ def test_dynamic_planner_reports_the_field_and_steers_on_the_bisector() -> None:
 
 
 def test_straight_ahead_drives_at_full_speed() -> None:
-    command = IapfPlanner().compute(observe(goal=(10.0, 0.0), twist=Twist2D(v=0.5)))
+    command = PotentialFieldPlanner(GOAL_DISTANCE).compute(
+        observe(goal=(10.0, 0.0), twist=Twist2D(v=0.5))
+    )
     assert command.direction == pytest.approx((1.0, 0.0))
     assert command.cmd_vel == Twist2D(v=0.5, omega=0.0)
 
 
 def test_goal_to_the_side_turns_in_place_within_the_acceleration_limit() -> None:
     prm = ApfParams()
-    command = IapfPlanner(prm).compute(observe(goal=(0.0, 5.0)))
+    command = PotentialFieldPlanner(GOAL_DISTANCE, prm).compute(observe(goal=(0.0, 5.0)))
     assert command.direction == pytest.approx((0.0, 1.0))
     # err = pi/2: v = 0.5 * max(0, cos(pi/2)) = 0; omega = 1.5 * pi/2 = 2.36, but from rest the
     # yaw rate can only reach max_yaw_accel * control_period = 3 * 0.1 = 0.3 rad/s.
     assert command.cmd_vel.v == pytest.approx(0.0, abs=1e-12)
     assert command.cmd_vel.omega == pytest.approx(0.3)
     # Already turning at 1.4 rad/s: the window is [1.1, 1.5], clipped at max_yaw_rate 1.5.
-    turning = IapfPlanner(prm).compute(observe(goal=(0.0, 5.0), twist=Twist2D(omega=1.4)))
+    turning = PotentialFieldPlanner(GOAL_DISTANCE, prm).compute(
+        observe(goal=(0.0, 5.0), twist=Twist2D(omega=1.4))
+    )
     assert turning.cmd_vel.omega == pytest.approx(1.5)
-    behind = IapfPlanner(prm).compute(observe(goal=(-5.0, -0.1)))
+    behind = PotentialFieldPlanner(GOAL_DISTANCE, prm).compute(observe(goal=(-5.0, -0.1)))
     assert behind.cmd_vel.v == 0.0 and behind.cmd_vel.omega < 0.0
 
 
 def test_at_the_start_it_turns_on_the_spot_until_aligned() -> None:
     # Goal 45 deg to the left: past start_alignment (0.3 rad) a started planner would drive off
     # at 0.5 * cos(45 deg); a new run first turns on the spot.
-    planner = IapfPlanner(ApfParams())
+    planner = PotentialFieldPlanner(GOAL_DISTANCE, ApfParams())
     turning = Twist2D(omega=1.2)
     aside = observe(goal=(5.0, 5.0), twist=turning)
     first = planner.compute(aside).cmd_vel
@@ -284,15 +319,19 @@ def test_at_the_start_it_turns_on_the_spot_until_aligned() -> None:
 def test_slows_down_near_the_final_goal_only() -> None:
     # Goal 0.5 m ahead, moving at 0.3 m/s: |F| = 3 * 0.5 = 1.5 against 3 * 1.0 at the slow-down
     # radius, so v = 0.5 * 1.5 / 3 = 0.25 (within the window [0.2, 0.4]).
-    final = IapfPlanner().compute(observe(goal=(0.5, 0.0), twist=Twist2D(v=0.3)))
+    final = PotentialFieldPlanner(GOAL_DISTANCE).compute(
+        observe(goal=(0.5, 0.0), twist=Twist2D(v=0.3))
+    )
     assert final.cmd_vel.v == pytest.approx(0.25)
     # A sub-goal is passed at speed: 0.5, limited by the window to 0.4.
-    sub = IapfPlanner().compute(observe(goal=(0.5, 0.0), twist=Twist2D(v=0.3), final_goal=False))
+    sub = PotentialFieldPlanner(GOAL_DISTANCE).compute(
+        observe(goal=(0.5, 0.0), twist=Twist2D(v=0.3), final_goal=False)
+    )
     assert sub.cmd_vel.v == pytest.approx(0.4)
 
 
 def test_zero_command_at_the_goal() -> None:
-    command = DynamicIapfPlanner().compute(observe(goal=(0.05, 0.05), twist=Twist2D(v=0.2)))
+    command = PotentialFieldPlanner(IAPF).compute(observe(goal=(0.05, 0.05), twist=Twist2D(v=0.2)))
     assert command.cmd_vel == Twist2D(0.0, 0.0)
     assert command.direction == (0.0, 0.0)
 
@@ -300,7 +339,11 @@ def test_zero_command_at_the_goal() -> None:
 def test_commands_never_exceed_the_limits() -> None:
     prm = ApfParams()
     rng = np.random.default_rng(7)
-    planners = [ApfPlanner(prm), IapfPlanner(prm), DynamicIapfPlanner(prm)]
+    planners = [
+        PotentialFieldPlanner(KHATIB, prm),
+        PotentialFieldPlanner(GOAL_DISTANCE, prm),
+        PotentialFieldPlanner(IAPF, prm),
+    ]
     for _ in range(100):
         scan = rng.uniform(-3.0, 3.0, size=(rng.integers(0, 60), 2))
         twist = Twist2D(v=float(rng.uniform(-0.2, 0.8)), omega=float(rng.uniform(-2.0, 2.0)))
@@ -331,7 +374,7 @@ def test_control_mode_reaches_a_goal_beside_an_obstacle() -> None:
     # A differential-drive robot (unicycle, 0.1 s steps) follows the IAPF to a goal 0.6 m in front
     # of a wall, never touching it.
     prm = ApfParams()
-    planner = IapfPlanner(prm)
+    planner = PotentialFieldPlanner(GOAL_DISTANCE, prm)
     goal, obstacle = (4.0, 1.0), wall(4.6, 0.0, 2.0)
     x, y, yaw, twist = 0.0, 0.0, 0.0, Twist2D()
     for _ in range(400):
@@ -354,14 +397,14 @@ def test_a_far_subgoal_does_not_blow_up_the_repulsion() -> None:
     # field the repulsion (x rho_g^2 = 144) turns the robot back; with d* = 2 it drives past.
     scan = np.array([[1.5, 0.8]])
     goal = (12.0, 0.0)
-    paper = IapfPlanner(replace_fields(ApfParams(), d_star=math.inf))
-    saturated = IapfPlanner(ApfParams())
+    paper = PotentialFieldPlanner(GOAL_DISTANCE, replace_fields(ApfParams(), d_star=math.inf))
+    saturated = PotentialFieldPlanner(GOAL_DISTANCE, ApfParams())
     assert paper.compute(observe(goal=goal, scan=scan, final_goal=False)).direction[0] < 0.0
     assert saturated.compute(observe(goal=goal, scan=scan, final_goal=False)).direction[0] > 0.5
 
 
 def test_speed_is_capped_by_the_free_distance_ahead() -> None:
-    planner = IapfPlanner(ApfParams())  # body radius 0.22 + 0.05
+    planner = PotentialFieldPlanner(GOAL_DISTANCE, ApfParams())  # body radius 0.22 + 0.05
     goal = (3.0, 0.0)  # straight on, behind the wall: the direction stays +x
     far = observe(goal=goal, scan=wall(2.0, -1.0, 1.0), twist=Twist2D(v=0.5), final_goal=False)
     assert planner.compute(far).cmd_vel.v == pytest.approx(0.5)
@@ -373,7 +416,7 @@ def test_speed_is_capped_by_the_free_distance_ahead() -> None:
 
 def test_subgoals_are_reached_at_corner_speed() -> None:
     prm = replace_fields(ApfParams(), max_speed=0.8)
-    planner = IapfPlanner(prm)
+    planner = PotentialFieldPlanner(GOAL_DISTANCE, prm)
     # 0.25 m before a key node at full speed: v <= sqrt(0.3^2 + 2 * 1 * 0.25) = 0.768.
     obs = observe(goal=(0.25, 0.0), twist=Twist2D(v=0.8), final_goal=False)
     assert planner.compute(obs).cmd_vel.v == pytest.approx(math.sqrt(0.59))
@@ -381,7 +424,9 @@ def test_subgoals_are_reached_at_corner_speed() -> None:
 
 def test_the_evasion_check_leaves_a_safe_command_alone_and_replaces_an_unsafe_one() -> None:
     _, costmap = wall_map()
-    planner = DynamicIapfPlanner(replace_fields(ApfParams(), max_speed=0.5), costmap)
+    planner = PotentialFieldPlanner(
+        IAPF, replace_fields(ApfParams(), max_speed=0.5), MAP_AWARE, costmap
+    )
     far = TrackedObstacle(position=(3.5, 2.05), velocity=(0.0, 0.0), radius=0.25)
     obs = observe(1.0, 2.05, goal=(3.0, 3.5), obstacles=(far,))
     command = Twist2D(0.3, 0.0)
@@ -398,7 +443,9 @@ def test_a_command_into_a_wall_is_no_reason_to_skip_the_evasion_check() -> None:
     # the field's command both hits the wall and loses the gap, so a primitive clear of the wall
     # (turning or backing away) must replace it, not the command be kept for the wall's sake.
     _, costmap = wall_map()
-    planner = DynamicIapfPlanner(replace_fields(ApfParams(), max_speed=0.5), costmap)
+    planner = PotentialFieldPlanner(
+        IAPF, replace_fields(ApfParams(), max_speed=0.5), MAP_AWARE, costmap
+    )
     person = TrackedObstacle(position=(2.0, 3.0), velocity=(0.0, -0.6), radius=0.25)
     obs = observe(2.0, 2.05, twist=Twist2D(v=0.5), goal=(3.0, 2.05), obstacles=(person,))
     command = Twist2D(0.5, 0.0)
@@ -407,7 +454,7 @@ def test_a_command_into_a_wall_is_no_reason_to_skip_the_evasion_check() -> None:
 
 def test_backs_off_from_an_obstacle_coming_head_on() -> None:
     _, costmap = wall_map()
-    planner = DynamicIapfPlanner(ApfParams(), costmap)
+    planner = PotentialFieldPlanner(IAPF, ApfParams(), MAP_AWARE, costmap)
     person = TrackedObstacle(position=(1.6, 2.05), velocity=(-0.5, 0.0), radius=0.25)
     obs = observe(1.0, 2.05, goal=(3.0, 2.05), obstacles=(person,), final_goal=False)
     command = planner.compute(obs).cmd_vel
@@ -420,7 +467,7 @@ def test_a_planner_reused_over_cycles_commands_as_a_fresh_one() -> None:
     # the next.
     _, costmap = wall_map()
     rng = np.random.default_rng(3)
-    reused = DynamicIapfPlanner(ApfParams(), costmap)
+    reused = PotentialFieldPlanner(IAPF, ApfParams(), MAP_AWARE, costmap)
     person = TrackedObstacle(position=(2.0, 1.2), velocity=(-0.4, 0.1), radius=0.25)
     scans = [
         (np.vstack((wall(2.45, 1.0, 3.0), rng.uniform(0.5, 3.5, (30, 2)))), (person,)),
@@ -430,7 +477,7 @@ def test_a_planner_reused_over_cycles_commands_as_a_fresh_one() -> None:
         for x, y, yaw in [(1.0, 2.0, 0.0), (1.1, 2.1, 0.3), (1.3, 1.8, -0.4)]:
             obs = observe(x, y, yaw, goal=(3.2, 2.5), scan=scan, obstacles=tracks,
                           twist=Twist2D(0.3, 0.1))  # fmt: skip
-            fresh = DynamicIapfPlanner(ApfParams(), costmap)
+            fresh = PotentialFieldPlanner(IAPF, ApfParams(), MAP_AWARE, costmap)
             assert reused.compute(obs) == fresh.compute(obs)
             np.testing.assert_array_equal(reused.scene(obs).points, fresh.scene(obs).points)
 
@@ -443,7 +490,7 @@ def test_a_robot_wedged_in_a_passage_still_turns_on_the_spot() -> None:
     scan = np.concatenate(
         (np.column_stack((xs, np.full(401, -0.31))), np.column_stack((xs, np.full(401, 0.34))))
     )
-    planner = DynamicIapfPlanner(replace_fields(ApfParams(), radius=0.25))
+    planner = PotentialFieldPlanner(IAPF, replace_fields(ApfParams(), radius=0.25))
     planner.compute(observe(0.0, 0.0, math.pi / 2, scan=scan, goal=(1.2, 0.0)))  # aligned: driving
     command = planner.compute(observe(0.0, 0.0, math.radians(153.5), scan=scan, goal=(1.2, 0.0)))
     assert command.cmd_vel.omega != 0.0
@@ -470,17 +517,23 @@ def test_gives_way_to_an_obstacle_crossing_its_course() -> None:
     # Holding 0.5 m/s meets the walker where it crosses; slowed to half (the first share that
     # keeps 0.5 m off it), the robot passes behind it, so it stays on its course (no turn) and
     # brakes within the acceleration limit. The paper's dynamic field steers round instead.
-    giving_way = DynamicIapfPlanner(ApfParams(), open_floor()).compute(on_course(CROSSING))
+    giving_way = PotentialFieldPlanner(IAPF, ApfParams(), MAP_AWARE, open_floor()).compute(
+        on_course(CROSSING)
+    )
     assert giving_way.cmd_vel == Twist2D(v=0.4, omega=0.0)
-    steering = DynamicIapfPlanner(replace_fields(ApfParams(), yield_shares=()), open_floor())
+    steering = PotentialFieldPlanner(
+        IAPF, replace_fields(ApfParams(), yield_shares=()), MAP_AWARE, open_floor()
+    )
     assert steering.compute(on_course(CROSSING)).cmd_vel.omega < -0.1
 
 
 def test_does_not_give_way_to_an_obstacle_on_its_line() -> None:
     # One coming up from behind faster than the robot: slowing down would let it catch up.
     chaser = TrackedObstacle(position=(-0.5, 3.0), velocity=(0.7, 0.0), radius=0.25)
-    planner = DynamicIapfPlanner(ApfParams(), open_floor())
-    steering = DynamicIapfPlanner(replace_fields(ApfParams(), yield_shares=()), open_floor())
+    planner = PotentialFieldPlanner(IAPF, ApfParams(), MAP_AWARE, open_floor())
+    steering = PotentialFieldPlanner(
+        IAPF, replace_fields(ApfParams(), yield_shares=()), MAP_AWARE, open_floor()
+    )
     assert planner.compute(on_course(chaser)) == steering.compute(on_course(chaser))
 
 
@@ -489,8 +542,10 @@ def test_once_giving_way_fails_the_field_steers_for_a_doubling_hold() -> None:
     # field steers, and goes on steering round the far walker for yield_hold (2 s), then for
     # twice that when giving way fails again at once.
     close = TrackedObstacle(position=(1.6, 3.6), velocity=(0.0, -0.5), radius=0.25)
-    planner = DynamicIapfPlanner(ApfParams(), open_floor())
-    steering = DynamicIapfPlanner(replace_fields(ApfParams(), yield_shares=()), open_floor())
+    planner = PotentialFieldPlanner(IAPF, ApfParams(), MAP_AWARE, open_floor())
+    steering = PotentialFieldPlanner(
+        IAPF, replace_fields(ApfParams(), yield_shares=()), MAP_AWARE, open_floor()
+    )
     assert planner.compute(on_course(close)) == steering.compute(on_course(close))
     assert planner.compute(on_course(CROSSING, 1.9)).cmd_vel.omega < -0.1  # held: steering
     assert planner.compute(on_course(CROSSING, 2.1)).cmd_vel.omega == 0.0  # giving way again

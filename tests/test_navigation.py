@@ -17,10 +17,11 @@ import pytest
 
 from zenav.costmap import Costmap, InflationParams, inflate
 from zenav.grid import OCCUPIED, OccupancyGrid
-from zenav.local.apf import ApfPlanner, DynamicIapfPlanner, IapfPlanner
+from zenav.local.apf import FieldTerms, PotentialFieldPlanner
 from zenav.local.apf_params import ApfParams
 from zenav.local.dwa import DwaParams, DwaPlanner
 from zenav.local.limits import RobotLimits
+from zenav.local.obstacle_model import ObstacleModel
 from zenav.local.types import (
     LocalCommand,
     LocalPlanner,
@@ -871,17 +872,14 @@ def test_global_params_reach_the_planner() -> None:
 
 
 def real_planner(name: str, costmap: Costmap) -> LocalPlanner:
+    """``dwa``, or the potential field of the terms ``name`` on the map-aware obstacle model."""
+    if name == "dwa":
+        return DwaPlanner(DwaParams(robot=RobotLimits(radius=0.1)))
     apf = replace_fields(ApfParams(), r=1.0, radius=0.1)
-    planners: dict[str, LocalPlanner] = {
-        "apf": ApfPlanner(apf, costmap),
-        "iapf": IapfPlanner(apf, costmap),
-        "dynamic-iapf": DynamicIapfPlanner(apf, costmap),
-        "dwa": DwaPlanner(DwaParams(robot=RobotLimits(radius=0.1))),
-    }
-    return planners[name]
+    return PotentialFieldPlanner(FieldTerms(name), apf, ObstacleModel.MAP_AWARE, costmap)
 
 
-@pytest.mark.parametrize("name", ["apf", "iapf", "dynamic-iapf", "dwa"])
+@pytest.mark.parametrize("name", [*FieldTerms, "dwa"])
 def test_hybrid_with_each_real_local_planner_reaches_the_goal(name: str) -> None:
     data = pillar_room()
     costmap = costmap_of(data)
@@ -892,10 +890,11 @@ def test_hybrid_with_each_real_local_planner_reaches_the_goal(name: str) -> None
     assert math.dist((last.x, last.y), (8.0, 5.0)) <= nav.params.goal_tolerance
 
 
-def test_standalone_iapf_escapes_the_pillar_minimum_with_a_virtual_subgoal() -> None:
+def test_standalone_goal_distance_field_escapes_the_pillar_minimum_with_a_virtual_subgoal() -> None:
     data = pillar_room()  # symmetric: straight at the pillar is a local minimum of the field
     costmap = costmap_of(data)
-    nav = Navigator(costmap, real_planner("iapf", costmap), quiet_params(use_global_plan=False))
+    planner = real_planner(FieldTerms.GOAL_DISTANCE, costmap)
+    nav = Navigator(costmap, planner, quiet_params(use_global_plan=False))
     run = drive(nav, data > 0, (2.0, 5.0), (8.0, 5.0))
     assert Event.ESCALATE_VIRTUAL in run.events() and nav.virtual_subgoals == 1
     assert run.outcome is Outcome.REACHED

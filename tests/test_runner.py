@@ -15,10 +15,22 @@ import numpy.typing as npt
 import pytest
 import yaml
 
+from zenav.costmap import InflationParams, inflate
 from zenav.grid import FREE, OCCUPIED, OccupancyGrid
+from zenav.local.apf import FieldTerms, PotentialFieldPlanner
+from zenav.local.dwa import DwaPlanner
+from zenav.local.obstacle_model import ObstacleModel
 from zenav.mapio import save_map
 from zenav.navigation.outcome import Outcome
-from zenav.sim.runner import PlannerName, RunResult, RunSettings, run
+from zenav.sim.runner import (
+    APF_PLANNERS,
+    DWA_PLANNERS,
+    PlannerName,
+    RunResult,
+    RunSettings,
+    local_planner,
+    run,
+)
 from zenav.sim.scenario import ScenarioError, SimMode, load_scenario
 from zenav.sim.world import CollisionKind
 
@@ -300,6 +312,20 @@ def test_planner_keys_of_another_planner_are_ignored_unknown_ones_rejected(
     shared.write_text(yaml.safe_dump(doc), encoding="utf-8")
     with pytest.raises(ScenarioError, match=r"planner\.no_such_gain"):
         simulate(shared)
+
+
+def test_each_planner_name_builds_the_planner_it_names(office_room: Path) -> None:
+    scenario = load_scenario(office_room)
+    costmap = inflate(scenario.load_map(), InflationParams(robot_radius=scenario.robot.radius))
+    assert APF_PLANNERS[PlannerName.IAPF] == (FieldTerms.IAPF, ObstacleModel.PAPER)
+    assert APF_PLANNERS[PlannerName.HYBRID] == (FieldTerms.IAPF, ObstacleModel.MAP_AWARE)
+    for name, (terms, model) in APF_PLANNERS.items():
+        planner = local_planner(name, scenario, {}, costmap)
+        assert isinstance(planner, PotentialFieldPlanner)
+        assert (planner.terms, planner.model) == (terms, model)
+        assert planner.params.robot == scenario.robot
+    for name in DWA_PLANNERS:
+        assert isinstance(local_planner(name, scenario, {}, costmap), DwaPlanner)
 
 
 @pytest.mark.parametrize(

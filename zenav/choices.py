@@ -32,11 +32,11 @@ class Heuristic(StrEnum):
 class PlannerName(StrEnum):
     """The planners ``zenav sim`` can run: the paper's hybrid and its baselines."""
 
-    HYBRID = "hybrid"  # A* key nodes as sub-goals of the improved APF with the dynamic field
+    HYBRID = "hybrid"  # A* key nodes as sub-goals of the IAPF, on the map-aware obstacle model
     ASTAR_DWA = "astar-dwa"  # Table IV's "traditional hybrid": traditional A*'s cells, DWA
     IASTAR_DWA = "iastar-dwa"  # the hybrid's own route (improved A*) tracked by DWA
     APF = "apf"  # Khatib's APF straight to the goal
-    IAPF = "iapf"  # improved APF (Eq. 13-25) straight to the goal
+    IAPF = "iapf"  # the paper's improved APF (Eq. 13-16 and the dynamic field, 17-25) to the goal
     DWA = "dwa"  # the dynamic window approach straight to the goal
 
 

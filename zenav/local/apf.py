@@ -1,29 +1,22 @@
-"""Artificial-potential-field local planners: traditional APF, improved APF (IAPF) and dynamic IAPF.
+"""The artificial-potential-field local planner (paper Section II): traditional APF, the
+improved APF (IAPF) and the terms between, as one :class:`PotentialFieldPlanner`.
 
-One implementation, :class:`PotentialFieldPlanner`, whose flags select the terms (paper Section II):
+Two choices, both made where the planner is built:
 
-- :class:`ApfPlanner`: Khatib's attraction and repulsion ``1/2 k_rep (1/rho - 1/r)^2``;
-- :class:`IapfPlanner`: the goal-distance repulsion of Eq. 13-16;
-- :class:`DynamicIapfPlanner`: Eq. 13-16 plus the dynamic field of Eq. 17-25.
+- :class:`FieldTerms`, which field: Khatib's (Section II.A), the goal-distance repulsion of
+  Eq. 13-16 alone, or the paper's IAPF, Eq. 13-16 with the dynamic field of Eq. 17-25.
+- :class:`~zenav.local.obstacle_model.ObstacleModel`, what the field sees: the paper's obstacles,
+  or the hybrid's map-aware model on its costmap.
 
-Obstacle model. The robot is a disc of ``robot_radius``; ``rho`` is the distance from the robot
-centre to an obstacle minus the robot radius and ``safety_margin`` (minus the obstacle's radius for
-a tracked obstacle), clamped to ``rho_min``. Summing the repulsion of every lidar point (Eq. 11-12)
-would make a wall as strong as its number of returns, so each *obstacle* contributes once:
-
-1. Scan points within ``radius + obstacle_margin`` of a tracked obstacle belong to it and are
-   dropped; the tracked obstacle repels from its centre (and, in the dynamic field, by velocity).
-2. The remaining scan points, plus (when a :class:`~zenav.costmap.Costmap` is given) the centres
-   of the map's obstacle cells within reach, are binned by bearing around the robot, keeping the
-   nearest point per ``bearing_bin`` (what an ideal lidar sees, so a wall seen both by the scan and
-   in the map counts once). With a costmap, the points the map explains (in a cell within
-   ``map_match`` plus a cell diagonal of an obstacle cell: a return lands on the wall's face, in
-   the neighbouring cell) and the others (unexpected obstacles) are handled apart from here on.
-3. In bearing order, consecutive points farther apart than ``cluster_gap`` start a new cluster
-   (an obstacle).
-4. Each cluster's point nearest to the robot is its representative. A cluster wider than
-   ``local_min_window`` of bearing (a room, a closed corridor) keeps one point per local range
-   minimum instead, so that both walls of a corridor repel.
+Each control cycle: the :class:`~zenav.local.obstacle_model.Scene` of the observation, the field
+at the robot (:func:`total_field`, Eq. 12's total of :mod:`zenav.local.fields`' terms),
+``direction`` the unit force (the paper's geometric mode moves its fixed step along it), and a
+cmd_vel that follows it (:mod:`zenav.local.drive`; with the dynamic field and no tracked
+obstacle toward :func:`~zenav.local.drive.steering_direction`, which keeps Eq. 17's damping near
+walls). With tracked obstacles near, the command is given way (:mod:`zenav.local.give_way`,
+map-aware model) or passes the evasion check (:mod:`zenav.local.evasion`); last, the collision
+guard (:mod:`zenav.local.guard`) holds its braking arc off every obstacle. Within
+``goal_tolerance`` of the goal the command is zero.
 
 Deviations from the paper, all for a differential-drive robot on metre-scale indoor maps (the
 paper's gains were tuned on a 30 x 30 grid of 1 m cells and stay the defaults):
@@ -34,48 +27,21 @@ paper's gains were tuned on a 30 x 30 grid of 1 m cells and stay the defaults):
 - ``safety_margin`` is added to the robot radius in ``rho`` (Eq. 10-16), so the field keeps the
   robot that much off obstacles and the clamp ``rho_min`` acts before contact.
 - Eq. 17's goal velocity is a reference velocity, see :meth:`PotentialFieldPlanner.goal_velocity`.
-- With a costmap (the hybrid) each obstacle has its own influence radius in place of ``r``
-  (Eq. 10-16, 19): with the paper's gains anything within about 1 m of the robot out-pushes the
-  attraction (Khatib's repulsion grows as 1/rho^2), so with ``r = 3`` a 1 m door turns the robot
-  back, an aisle between desks makes it zig-zag and a person walking 1 m beside it blocks a 3 m
-  corridor. Obstacles the static map explains repel within ``map_influence`` only: the global
-  route already keeps clear of them, so they are a safety band. Any other obstacle (unmapped scan
-  points, tracked obstacles) repels within ``min(r, obstacle_band + time_headway * c)``, ``c``
-  the speed at which the robot closes in on it (relative velocity toward it, >= 0): what the
-  robot is about to run into is felt early, what it passes or leaves behind only up close.
-  A tracked obstacle also repels (Eq. 14-16, within ``obstacle_band``) from the nearest point
-  of the lane it sweeps within ``prediction_horizon`` at constant velocity: a robot ahead of it
-  in its lane is pushed sideways out of the lane (toward the goal's side) instead of fleeing
-  along it, and one about to cross the lane waits for it to pass. Its velocity repulsion (Eq. 25)
-  keeps the current position and the closing-speed radius.
-  Without a costmap (the standalone baselines) every obstacle has the paper's ``r``.
-- The control mode (below) caps the speed by the free distance ahead, backs off from moving
-  obstacles, and checks every command against their predicted motion.
+- The map-aware model gives each obstacle its own influence radius in place of ``r``
+  (:mod:`zenav.local.repulsion_sources` says why).
+- The control mode caps the speed by the free distance ahead, backs off from moving obstacles,
+  and checks every command against their predicted motion.
 
-Output. ``direction`` is the unit total force (the paper's geometric mode moves ``step`` along it
-per cycle). ``cmd_vel`` steers a differential-drive robot toward it (with the dynamic field and no
-tracked obstacle, toward :func:`steering_direction`, which keeps Eq. 17's damping near walls):
-``omega = k_heading * err`` and ``v = max_speed * max(0, cos err)``, scaled by
-``rho_g / slowdown_radius`` near the final goal, capped at
-``sqrt(corner_speed^2 + 2 max_accel rho_g)`` toward a sub-goal (a key node is a turn) and at
-``sqrt(2 max_accel d)``, where ``d`` is how far the robot disc (radius plus ``safety_margin``) can
-drive straight ahead before it touches a scan point or a tracked obstacle (Fox et al.'s admissible
-velocity: it can always stop in time). When tracked obstacles out-push the attraction and the force
-points behind the robot, it backs off at up to ``reverse_speed`` instead of turning around (too slow
-to clear a moving obstacle's way). With tracked obstacles near, the command then passes the evasion
-check of :meth:`PotentialFieldPlanner.evade`. Last, the collision guard (:mod:`zenav.local.guard`)
-holds the command's braking arc ``guard_margin`` off the scan points and ``guard_track_margin``
-off the tracked obstacles. Commands are clamped to the speed limits and to the acceleration
-limits over one ``control_period``. Within ``goal_tolerance`` of the goal the command is zero.
-The planners are deterministic and keep no state between cycles but whether the start alignment
-is done and a cache of what depends on the scan and the tracked obstacles alone (callers pass the
-same objects again until the next scan, as the navigator does).
+The planner is deterministic and keeps no state between cycles but whether the start alignment
+is done, how long giving way holds off, and a cache of what depends on the scan and the tracked
+obstacles alone (callers pass the same objects again until the next scan, as the navigator does).
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from enum import StrEnum
 from typing import NamedTuple
 
 import numba
@@ -91,9 +57,37 @@ from zenav.local.evasion import EvasionCheck
 from zenav.local.fields import FloatArray
 from zenav.local.give_way import GiveWay
 from zenav.local.guard import GuardLimits, guard
-from zenav.local.obstacle_model import Scene, SceneBuilder
+from zenav.local.obstacle_model import ObstacleModel, Scene, SceneBuilder
 from zenav.local.repulsion_sources import LaneModel, StaticModel, lane_sources, static_sources
 from zenav.local.types import LocalCommand, Observation, Twist2D
+
+
+class FieldTerms(StrEnum):
+    """Which field the planner follows (paper Section II).
+
+    - ``khatib``: traditional APF, Khatib's attraction ``1/2 k_att rho_g^2`` and repulsion
+      ``1/2 k_rep (1/rho - 1/r)^2`` (Section II.A; ``zenav sim --planner apf``).
+    - ``goal-distance``: Khatib's attraction and Ge and Cui's goal-distance repulsion of Eq. 13-16
+      alone, the paper's fix of the unreachable goal (Section II.B.1).
+    - ``iapf``: the paper's improved APF: Eq. 13-16 and the dynamic field of Eq. 17-25, attraction
+      ``1/2 k_att rho_g^p + 1/2 k_v |v - v_goal|^p`` (see
+      :meth:`PotentialFieldPlanner.goal_velocity`) and ``-k_rep e`` from each tracked obstacle
+      being approached (Section II.B; ``--planner iapf`` and the hybrid).
+    """
+
+    KHATIB = "khatib"
+    GOAL_DISTANCE = "goal-distance"
+    IAPF = "iapf"
+
+    @property
+    def improved_repulsion(self) -> bool:
+        """Whether the repulsion is Eq. 13-16's (else Khatib's)."""
+        return self is not FieldTerms.KHATIB
+
+    @property
+    def dynamic_field(self) -> bool:
+        """Whether Eq. 17-25's velocity terms join the field."""
+        return self is FieldTerms.IAPF
 
 
 @dataclass(frozen=True, eq=False)
@@ -219,76 +213,71 @@ def total_field(
 
 
 class PotentialFieldPlanner:
-    """The APF family as one :class:`~zenav.local.types.LocalPlanner`; flags select the terms.
-
-    ``improved_repulsion`` uses Eq. 13-16 instead of Khatib's repulsion; ``dynamic_field`` adds
-    Eq. 17-25 (attraction ``1/2 k_att rho_g^p + 1/2 k_v |v - v_goal|^p``, see
-    :meth:`goal_velocity`, and ``-k_rep e`` from each tracked obstacle being approached). Without
-    the dynamic field the attraction is Khatib's quadratic one. ``costmap`` is the static map (the
-    hybrid's): its obstacle cells join the scan, and obstacles get their own influence radii.
+    """The APF family as one :class:`~zenav.local.types.LocalPlanner`: the field ``terms``
+    (:class:`FieldTerms`) under the obstacle ``model``
+    (:class:`~zenav.local.obstacle_model.ObstacleModel`; the map-aware one on ``costmap``, the
+    static map the route is planned on).
     """
 
     def __init__(
         self,
+        terms: FieldTerms,
         params: ApfParams | None = None,
+        model: ObstacleModel = ObstacleModel.PAPER,
         costmap: Costmap | None = None,
-        *,
-        improved_repulsion: bool,
-        dynamic_field: bool,
     ) -> None:
+        self.terms = terms
         self.params = params or ApfParams()
-        self.costmap = costmap
-        self.improved_repulsion = improved_repulsion
-        self.dynamic_field = dynamic_field
+        self.model = model
         prm = self.params
-        robot, fld, model = prm.robot, prm.field, prm.obstacles
+        robot, fld, obstacles = prm.robot, prm.field, prm.obstacles
         self._drive = Drive(prm.drive, robot, prm.body_radius)
         self._evasion = EvasionCheck(
-            prm.evasion, robot, prm.drive.reverse_speed, model.safety_margin
+            prm.evasion, robot, prm.drive.reverse_speed, obstacles.safety_margin
         )
         self._give_way = GiveWay(prm.give_way, self._evasion.limits)
         reach = max(fld.r, robot.max_speed * prm.evasion.evasion_horizon) + prm.body_radius
         self._static_model = tuple(
             StaticModel(
-                cluster_gap=model.cluster_gap,
-                bearing_bin=model.bearing_bin,
-                local_min_window=model.local_min_window,
+                cluster_gap=obstacles.cluster_gap,
+                bearing_bin=obstacles.bearing_bin,
+                local_min_window=obstacles.local_min_window,
                 reach=fld.r + prm.body_radius,
-                wall_reach=model.map_influence + prm.body_radius,
-                map_influence=model.map_influence,
-                obstacle_band=model.obstacle_band,
-                time_headway=model.time_headway,
+                wall_reach=obstacles.map_influence + prm.body_radius,
+                map_influence=obstacles.map_influence,
+                obstacle_band=obstacles.obstacle_band,
+                time_headway=obstacles.time_headway,
                 r=fld.r,
             )
         )
         self._lane_model = tuple(
             LaneModel(
                 body=prm.body_radius,
-                obstacle_band=model.obstacle_band,
-                time_headway=model.time_headway,
+                obstacle_band=obstacles.obstacle_band,
+                time_headway=obstacles.time_headway,
                 r=fld.r,
-                prediction_horizon=model.prediction_horizon,
+                prediction_horizon=obstacles.prediction_horizon,
             )
         )
         self._gains = tuple(
             FieldGains(
                 k_att=fld.k_att,
-                attraction_exponent=fld.p if dynamic_field else 2.0,
+                attraction_exponent=fld.p if terms.dynamic_field else 2.0,
                 k_rep=fld.k_rep,
                 k_v=fld.k_v,
                 p=fld.p,
                 d_star=fld.d_star,
-                rho_min=model.rho_min,
+                rho_min=obstacles.rho_min,
             )
         )
         self._switches = tuple(
             FieldSwitches(
-                map_aware=costmap is not None,
-                improved_repulsion=improved_repulsion,
-                dynamic_field=dynamic_field,
+                map_aware=model is ObstacleModel.MAP_AWARE,
+                improved_repulsion=terms.improved_repulsion,
+                dynamic_field=terms.dynamic_field,
             )
         )
-        self._scenes = SceneBuilder(costmap, model, reach)
+        self._scenes = SceneBuilder(model, costmap, obstacles, reach)
         self._guard_limits = GuardLimits(
             robot=prm.robot,
             margin=prm.drive.guard_margin,
@@ -316,7 +305,7 @@ class PotentialFieldPlanner:
     def _field(self, obs: Observation, scene: Scene) -> tuple[float, ...]:
         """The kernel of :meth:`forces`: attraction, repulsion, moving part and velocity term."""
         vx, vy = scene.velocity
-        wx, wy = self.goal_velocity(obs) if self.dynamic_field else (0.0, 0.0)
+        wx, wy = self.goal_velocity(obs) if self.terms.dynamic_field else (0.0, 0.0)
         state = (obs.pose.x, obs.pose.y, vx, vy, float(obs.goal[0]), float(obs.goal[1]), wx, wy)
         tracked = (scene.centres, scene.velocities, scene.radii)
         cells, origin = self._scenes.obstacle_cells, self._scenes.origin
@@ -362,7 +351,7 @@ class PotentialFieldPlanner:
         if not scene.centres.shape[0]:  # yielding to tracked obstacles leaves the course on purpose
             heading = steering_direction((fx, fy), (bx, by))
         command = None
-        if self.costmap is not None:  # the tracked obstacles' part left out: the robot's course
+        if self.model is ObstacleModel.MAP_AWARE:  # the robot's course: the field less tracks'
             static_field, statics = (ax + rx - mx, ay + ry - my), self._scenes.statics(scene)
             command = self._give_way.command(
                 obs, scene, rho_g, static_field, (bx, by), self._drive, statics
@@ -391,24 +380,3 @@ class PotentialFieldPlanner:
         """
         target = self._evasion.target(command, scene, obs, self._scenes.statics(scene))
         return command if target is None else self._drive.limit(*target, obs.twist)
-
-
-class ApfPlanner(PotentialFieldPlanner):
-    """Traditional APF: Khatib's attraction and repulsion (Section II.A)."""
-
-    def __init__(self, params: ApfParams | None = None, costmap: Costmap | None = None) -> None:
-        super().__init__(params, costmap, improved_repulsion=False, dynamic_field=False)
-
-
-class IapfPlanner(PotentialFieldPlanner):
-    """Improved APF: the goal-distance repulsion of Eq. 13-16 (Section II.B.1)."""
-
-    def __init__(self, params: ApfParams | None = None, costmap: Costmap | None = None) -> None:
-        super().__init__(params, costmap, improved_repulsion=True, dynamic_field=False)
-
-
-class DynamicIapfPlanner(PotentialFieldPlanner):
-    """Improved APF plus the dynamic field of Eq. 17-25 (Section II.B.2)."""
-
-    def __init__(self, params: ApfParams | None = None, costmap: Costmap | None = None) -> None:
-        super().__init__(params, costmap, improved_repulsion=True, dynamic_field=True)

@@ -1,5 +1,5 @@
 """What the potential field sees of the world: the scan points and tracked obstacles near the
-robot, with the points the static map explains told apart from the rest.
+robot, and, in the map-aware model, the static map (:class:`ObstacleModel`).
 
 The robot is a disc; ``rho`` is the distance from its centre to an obstacle less its radius and
 the ``safety_margin`` (less the obstacle's radius for a tracked obstacle), clamped to
@@ -8,9 +8,9 @@ its number of returns, so each *obstacle* contributes once:
 
 1. Scan points within ``radius + obstacle_margin`` of a tracked obstacle belong to it and are
    dropped; the tracked obstacle repels from its centre (and, in the dynamic field, by velocity).
-2. With a :class:`~zenav.costmap.Costmap`, the points the map explains (in a cell within
-   ``map_match`` plus a cell diagonal of an obstacle cell: a return lands on the wall's face, in
-   the neighbouring cell) and the others (unexpected obstacles) are handled apart from here on.
+2. In the map-aware model, the points the map explains (in a cell within ``map_match`` plus a
+   cell diagonal of an obstacle cell: a return lands on the wall's face, in the neighbouring
+   cell) and the others (unexpected obstacles) are handled apart from here on.
 3. Each part is reduced to one point per obstacle (:mod:`zenav.local.clusters`), the map's
    obstacle cells within reach joining the points it explains
    (:mod:`zenav.local.repulsion_sources`).
@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from enum import StrEnum
 
 import numba
 import numpy as np
@@ -42,12 +43,30 @@ NO_ORIGIN = (0.0, 0.0, 1.0)
 _NO_POINTS = np.empty((0, 2))
 
 
+class ObstacleModel(StrEnum):
+    """How the field sees obstacles: chosen where the planner is built, never by what it is given.
+
+    - ``paper``: the paper's (Section II): every obstacle, a scan cluster's representative or a
+      tracked obstacle's centre, repels within the one influence radius ``r``; the standalone
+      APF baselines.
+    - ``map-aware``: the hybrid's, on the costmap its route is planned on. The map's obstacle
+      cells join the scan; what the map explains repels within ``map_influence`` (a safety band)
+      and anything else within a radius that grows with the speed the robot closes in on it;
+      tracked obstacles also repel from their lanes (:mod:`zenav.local.repulsion_sources`); the
+      evasion check counts the map's clearance field as static obstacles; and the robot gives way
+      to obstacles crossing its course (:mod:`zenav.local.give_way`).
+    """
+
+    PAPER = "paper"
+    MAP_AWARE = "map-aware"
+
+
 @dataclass(frozen=True, eq=False)
 class Scene:
     """The obstacle model of one observation, built once per control cycle.
 
     ``points``: scan points within the field's reach that no tracked obstacle explains, the
-    ``n_mapped`` ones the static map explains first (none without a costmap); ``centres``,
+    ``n_mapped`` ones the static map explains first (none in the paper's model); ``centres``,
     ``velocities``, ``radii``: the tracked obstacles; ``velocity``: the robot's.
     """
 
@@ -71,14 +90,26 @@ def grid_origin(costmap: Costmap) -> tuple[float, float, float]:
 
 
 class SceneBuilder:
-    """Builds the :class:`Scene` of each observation.
+    """Builds the :class:`Scene` of each observation under ``model``.
 
     What depends on the scan and the tracks alone (steps 1-2) is kept until either changes:
-    callers pass the same objects again until the next scan, as the navigator does. Without a
-    ``costmap`` no point is the map's. ``reach`` is how far from the robot points matter.
+    callers pass the same objects again until the next scan, as the navigator does. The
+    map-aware model needs the ``costmap``; the paper's takes none, and no point is the map's.
+    ``reach`` is how far from the robot points matter.
     """
 
-    def __init__(self, costmap: Costmap | None, params: ObstacleModelParams, reach: float) -> None:
+    def __init__(
+        self,
+        model: ObstacleModel,
+        costmap: Costmap | None,
+        params: ObstacleModelParams,
+        reach: float,
+    ) -> None:
+        if model is ObstacleModel.MAP_AWARE and costmap is None:
+            raise ValueError("the map-aware obstacle model needs the costmap")
+        if model is ObstacleModel.PAPER and costmap is not None:
+            raise ValueError("the paper's obstacle model takes no costmap: use the map-aware one")
+        self.model = model
         self.costmap = costmap
         self._margin = params.obstacle_margin
         self._reach = reach
@@ -109,8 +140,8 @@ class SceneBuilder:
 
     def statics(self, scene: Scene) -> tuple[FloatArray, FloatArray, tuple[float, float, float]]:
         """The static obstacles of ``scene`` as the evasion check takes them, ``(points, clearance,
-        origin)``: with a costmap, the points it does not explain and its clearance field (it
-        stands for the rest); without, all the points."""
+        origin)``: in the map-aware model, the points the map does not explain and its clearance
+        field (it stands for the rest); in the paper's, all the points."""
         if self.costmap is None:
             return scene.points, NO_CLEARANCE, NO_ORIGIN
         return scene.unmapped, self.costmap.clearance, self.origin

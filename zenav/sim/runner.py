@@ -7,11 +7,12 @@ reads are the control-step timings, which are reported and never decide anything
 Each scan is projected into the map frame once, from the odometry pose it was taken at, and that
 array is what the tracker, the navigator and the local planner see until the next scan (as a
 robot transforms a scan at its stamp); the navigator computes what depends on the scan alone once
-per scan. The hybrid's local planner gets the costmap its route is planned on. The two DWA
-hybrids track their route through a carrot ``DWA_CARROT`` ahead: A* + DWA (the paper's
-"traditional hybrid", Table IV) the cells of a traditional A* path, improved A* + DWA the
-hybrid's own route, so that it differs from the hybrid in the local planner alone. SPL's
-reference length is the improved route for every planner.
+per scan. The hybrid's local planner sees the costmap its route is planned on (the map-aware
+obstacle model, :data:`APF_PLANNERS`). The two DWA hybrids track their route through a carrot
+``DWA_CARROT`` ahead: A* + DWA (the paper's "traditional hybrid", Table IV) the cells of a
+traditional A* path, improved A* + DWA the hybrid's own route, so that it differs from the
+hybrid in the local planner alone. SPL's reference length is the improved route for every
+planner.
 """
 
 from __future__ import annotations
@@ -29,10 +30,11 @@ from zenav.choices import Heuristic, SimMode
 from zenav.choices import PlannerName as PlannerName
 from zenav.costmap import Costmap, InflationParams, inflate
 from zenav.grid import OccupancyGrid
-from zenav.local.apf import ApfPlanner, DynamicIapfPlanner
+from zenav.local.apf import FieldTerms, PotentialFieldPlanner
 from zenav.local.apf_params import ApfParams
 from zenav.local.dwa import DwaParams, DwaPlanner
 from zenav.local.limits import RobotLimits
+from zenav.local.obstacle_model import ObstacleModel
 from zenav.local.types import LocalPlanner, TrackedObstacle
 from zenav.navigation.navigator import Navigator, NavigatorParams
 from zenav.navigation.outcome import Outcome
@@ -50,6 +52,14 @@ DWA_PLANNERS = (PlannerName.DWA, PlannerName.ASTAR_DWA, PlannerName.IASTAR_DWA)
 """The planners whose local planner is DWA."""
 ROUTED = (PlannerName.HYBRID, PlannerName.ASTAR_DWA, PlannerName.IASTAR_DWA)
 """The planners that follow a global route (the rest aim straight at the goal)."""
+
+APF_PLANNERS = {
+    PlannerName.APF: (FieldTerms.KHATIB, ObstacleModel.PAPER),
+    PlannerName.IAPF: (FieldTerms.IAPF, ObstacleModel.PAPER),
+    PlannerName.HYBRID: (FieldTerms.IAPF, ObstacleModel.MAP_AWARE),
+}
+"""What each potential-field planner drives: the field's terms and the obstacle model. The
+hybrid's local planner sees the costmap its route is planned on; the baselines see the scan."""
 
 GLOBAL_KEYS = {"heuristic", "cost_weight", "footprint_padding"}
 """Scenario ``planner:`` keys for the global planner; the rest go to the local planner."""
@@ -179,11 +189,9 @@ def local_planner(
         raise ScenarioError(source, "planner", str(error)) from None
     if isinstance(params, DwaParams):
         return DwaPlanner(params)
-    if name is PlannerName.APF:
-        return ApfPlanner(params)
-    if name is PlannerName.IAPF:
-        return DynamicIapfPlanner(params)
-    return DynamicIapfPlanner(params, costmap)  # the hybrid knows the map its route was planned on
+    terms, model = APF_PLANNERS[name]
+    on_map = costmap if model is ObstacleModel.MAP_AWARE else None
+    return PotentialFieldPlanner(terms, params, model, on_map)
 
 
 def _true_clearance_field(costmap: Costmap) -> npt.NDArray[np.float64]:
