@@ -310,9 +310,17 @@ class PotentialFieldPlanner:
         tracked = (scene.centres, scene.velocities, scene.radii)
         cells, origin = self._scenes.obstacle_cells, self._scenes.origin
         return total_field(
-            state, scene.points, scene.n_mapped, tracked, cells, origin, self._static_model,
-            self._lane_model, self._gains, self._switches,
-        )  # fmt: skip
+            state,
+            scene.points,
+            scene.n_mapped,
+            tracked,
+            cells,
+            origin,
+            self._static_model,
+            self._lane_model,
+            self._gains,
+            self._switches,
+        )
 
     def goal_velocity(self, obs: Observation) -> tuple[float, float]:
         """Eq. 17's ``v_goal``: the velocity the robot should have, toward the (sub-)goal.

@@ -180,10 +180,10 @@ class DwaPlanner:
         prm = self.params
         margin, contact = np.full(v.shape, np.inf), np.full(v.shape, np.inf)
         length = prm.robot.max_speed * prm.sim_time
+        reach = length + prm.body_radius
         points = untracked_points(
-            obs.scan_points, obs.obstacles, prm.obstacle_margin, (obs.pose.x, obs.pose.y),
-            length + prm.body_radius,
-        )  # fmt: skip
+            obs.scan_points, obs.obstacles, prm.obstacle_margin, (obs.pose.x, obs.pose.y), reach
+        )
         position = np.array([obs.pose.x, obs.pose.y])
         points = thin_points(points, position, prm.point_resolution)
         if points.shape[0]:

@@ -41,13 +41,6 @@ def _radii(radius: ArrayLike, n: int) -> FloatArray:
     return np.ascontiguousarray(np.broadcast_to(np.asarray(radius, dtype=np.float64), (n,)))
 
 
-def unit_vectors(vectors: ArrayLike) -> FloatArray:
-    """Row-normalise ``(n, 2)`` (or ``(2,)``) vectors; zero vectors stay zero."""
-    v = np.asarray(vectors, dtype=np.float64)
-    norm = np.sqrt(np.sum(v * v, axis=-1, keepdims=True))
-    return np.divide(v, norm, out=np.zeros_like(v), where=norm > 0.0)
-
-
 @numba.njit(cache=True)
 def goal_factor(rho_g: float, p: float, d_star: float) -> tuple[float, float]:
     """Ge & Cui's goal-distance factor ``g = rho^p`` and ``g' = p rho^(p-1)`` at
@@ -260,10 +253,21 @@ def khatib_repulsive_force(
     x, y = np.asarray(position, dtype=np.float64)
     xy = _rows(points)
     n = xy.shape[0]
+    radii, influence = _radii(radius, n), np.full(n, r)
     rep, _ = repulsion_components(
-        float(x), float(y), xy, _radii(radius, n), np.full(n, r), 0.0, 0.0, k_rep, 1.0, math.inf,
-        rho_min, False,
-    )  # fmt: skip
+        float(x),
+        float(y),
+        xy,
+        radii,
+        influence,
+        gx=0.0,
+        gy=0.0,
+        k_rep=k_rep,
+        p=1.0,
+        d_star=math.inf,
+        rho_min=rho_min,
+        improved=False,
+    )
     return np.asarray(rep.sum(axis=0))
 
 
@@ -307,10 +311,21 @@ def improved_repulsive_components(
     gx, gy = np.asarray(goal, dtype=np.float64)
     xy = _rows(points)
     n = xy.shape[0]
+    radii, influence = _radii(radius, n), np.full(n, r)
     return repulsion_components(
-        float(x), float(y), xy, _radii(radius, n), np.full(n, r), float(gx), float(gy), k_rep, p,
-        d_star, rho_min, True,
-    )  # fmt: skip
+        float(x),
+        float(y),
+        xy,
+        radii,
+        influence,
+        float(gx),
+        float(gy),
+        k_rep=k_rep,
+        p=p,
+        d_star=d_star,
+        rho_min=rho_min,
+        improved=True,
+    )
 
 
 def improved_repulsive_force(
@@ -381,18 +396,6 @@ def velocity_repulsion(
     return fx, fy, potential
 
 
-def approaching(
-    position: ArrayLike,
-    velocity: ArrayLike,
-    obstacle_positions: ArrayLike,
-    obstacle_velocities: ArrayLike,
-) -> npt.NDArray[np.bool_]:
-    """Whether the relative velocity ``v - v_obs`` points toward each obstacle (Eq. 19, case 1)."""
-    toward = _rows(obstacle_positions) - np.asarray(position, dtype=np.float64)
-    relative = np.asarray(velocity, dtype=np.float64) - _rows(obstacle_velocities)
-    return np.asarray(np.sum(relative * toward, axis=1) > 0.0)
-
-
 def _velocity_terms(
     position: ArrayLike,
     velocity: ArrayLike,
@@ -407,10 +410,19 @@ def _velocity_terms(
     vx, vy = np.asarray(velocity, dtype=np.float64)
     centres = _rows(obstacle_positions)
     n = centres.shape[0]
+    velocities, radii, influence = _rows(obstacle_velocities), _radii(radius, n), _radii(r, n)
     return velocity_repulsion(
-        float(x), float(y), float(vx), float(vy), centres, _rows(obstacle_velocities),
-        _radii(radius, n), k_rep, _radii(r, n), rho_min,
-    )  # fmt: skip
+        float(x),
+        float(y),
+        float(vx),
+        float(vy),
+        centres,
+        velocities,
+        radii,
+        k_rep=k_rep,
+        influence=influence,
+        rho_min=rho_min,
+    )
 
 
 def velocity_repulsive_potential(
