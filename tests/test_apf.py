@@ -1,4 +1,4 @@
-"""APF, IAPF and dynamic IAPF planners: obstacle model, field, the unreachable-goal fix, control."""
+"""The potential-field planner: its terms and obstacle models, the unreachable-goal fix, control."""
 
 from __future__ import annotations
 

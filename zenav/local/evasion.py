@@ -178,13 +178,9 @@ def predict_primitive(
     driven first (a two-step escape), the primitive after it."""
     centres, velocities, radii = tracked
     points, clearance, grid = statics
-    accel, yaw_accel, horizon, step = (
-        limits.max_accel,
-        limits.max_yaw_accel,
-        limits.horizon,
-        limits.step,
-    )
-    robot_radius, turn, near, keep = limits.robot_radius, limits.turn, limits.near, limits.keep
+    accel, yaw_accel, robot_radius = limits.max_accel, limits.max_yaw_accel, limits.robot_radius
+    horizon, step, turn = limits.horizon, limits.step, limits.turn
+    near, keep = limits.near, limits.keep
     contact = moving = still = np.inf
     px, py, th, v, w = pose
     halted = False

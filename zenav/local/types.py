@@ -68,7 +68,7 @@ class LocalCommand:
 
 
 class LocalPlanner(Protocol):
-    """Every local planner (APF, IAPF, dynamic IAPF, DWA) implements this."""
+    """Every local planner (the potential-field planners, DWA) implements this."""
 
     def reset(self) -> None:
         """Forget all state from a previous run."""
