@@ -359,10 +359,11 @@ class PotentialFieldPlanner:
         if not scene.centres.shape[0]:  # yielding to tracked obstacles leaves the course on purpose
             heading = steering_direction((fx, fy), (bx, by))
         command = None
-        if self.model is ObstacleModel.MAP_AWARE:  # the robot's course: the field less tracks'
-            static_field, statics = (ax + rx - mx, ay + ry - my), self._scenes.statics(scene)
+        if self.model is ObstacleModel.MAP_AWARE and scene.centres.shape[0]:
+            course_field = (ax + rx - mx, ay + ry - my)  # the field less the tracked obstacles'
+            statics = self._scenes.statics(scene)
             command = self._give_way.command(
-                obs, scene, rho_g, static_field, (bx, by), self._drive, statics
+                obs, scene, rho_g, course_field, (bx, by), self._drive, statics
             )
         if command is None:
             command = self._drive.follow(heading, rho_g, scene, obs, evading)
