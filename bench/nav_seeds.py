@@ -18,8 +18,8 @@ import tempfile
 from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 
-from bench.progress import progress_bar
 from zenav.choices import PlannerName, ScenarioKind
+from zenav.cli.common import progress_bar
 from zenav.cli.scenarios import write_set
 from zenav.experiments.navbench import BatchRow, run_batch
 from zenav.mapio import load_map

@@ -31,8 +31,8 @@ from pathlib import Path
 import numpy as np
 import numpy.typing as npt
 
-from bench.progress import progress_bar
 from zenav.choices import PlannerName, ScenarioKind
+from zenav.cli.common import progress_bar
 from zenav.experiments.navbench import map_jobs, median
 from zenav.navigation.outcome import Outcome
 from zenav.sim.obstacles import MovingObstacle, snapshot

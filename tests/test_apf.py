@@ -1,4 +1,4 @@
-"""APF, IAPF and dynamic IAPF planners: obstacle model, field, the unreachable-goal fix, control."""
+"""The potential-field planner: its terms and obstacle models, the unreachable-goal fix, control."""
 
 from __future__ import annotations
 
@@ -15,40 +15,46 @@ from zenav.costmap import Costmap
 from zenav.grid import OCCUPIED, OccupancyGrid
 from zenav.local import fields
 from zenav.local.apf import (
-    ApfParams,
-    ApfPlanner,
-    DynamicIapfPlanner,
-    IapfPlanner,
+    FieldTerms,
     PotentialFieldPlanner,
-    best_primitive,
-    choose_primitive,
-    cluster_representatives,
-    steering_direction,
-    untracked_points,
-    velocity_window,
 )
+from zenav.local.apf_params import ApfParams
+from zenav.local.drive import steering_direction
+from zenav.local.limits import velocity_window
+from zenav.local.obstacle_model import ObstacleModel, untracked_points
 from zenav.local.types import LocalPlanner, Observation, Pose2D, TrackedObstacle, Twist2D
+from zenav.params import replace_fields
 from zenav.sim.robot import integrate_unicycle
+from zenav.sim.scenario import Scenario
 
-POINT_ROBOT = ApfParams(robot_radius=0.0, safety_margin=0.0, d_star=math.inf)  # the paper's field
-BIN = math.radians(1.0)
+KHATIB, GOAL_DISTANCE, IAPF = FieldTerms.KHATIB, FieldTerms.GOAL_DISTANCE, FieldTerms.IAPF
+MAP_AWARE = ObstacleModel.MAP_AWARE
+POINT_ROBOT = replace_fields(ApfParams(), radius=0.0, safety_margin=0.0, d_star=math.inf)
+"""The paper's field: a point robot, no goal-distance saturation."""
+STEP = 0.1
+"""The paper's geometric mode moves this far per cycle (m)."""
 
 
 def test_params_carry_the_paper_defaults() -> None:
-    prm = ApfParams()
-    assert (prm.k_att, prm.k_rep, prm.k_v, prm.r, prm.p, prm.step) == (3.0, 5.0, 3.0, 3.0, 2.0, 0.1)
+    field = ApfParams().field
+    assert (field.k_att, field.k_rep, field.k_v, field.r, field.p) == (3.0, 5.0, 3.0, 3.0, 2.0)
+    assert Scenario.step == STEP  # the geometric mode's step is the scenario's
     with pytest.raises(ValueError, match="k_rep"):
-        ApfParams(k_rep=0.0)
+        replace_fields(ApfParams(), k_rep=0.0)
     with pytest.raises(ValueError, match="p must be >= 1"):
-        ApfParams(p=0.5)
-    with pytest.raises(ValueError, match="robot_radius"):
-        ApfParams(robot_radius=-0.1)
+        replace_fields(ApfParams(), p=0.5)
+    with pytest.raises(ValueError, match="radius"):
+        replace_fields(ApfParams(), radius=-0.1)
 
 
 def test_planners_are_local_planners() -> None:
     # At rest facing a goal 10 m straight ahead with nothing in the way, each sets off toward
     # it at the speed one control period of acceleration reaches (1.0 m/s^2 * 0.1 s).
-    planners: list[LocalPlanner] = [ApfPlanner(), IapfPlanner(), DynamicIapfPlanner()]
+    planners: list[LocalPlanner] = [
+        PotentialFieldPlanner(KHATIB),
+        PotentialFieldPlanner(GOAL_DISTANCE),
+        PotentialFieldPlanner(IAPF),
+    ]
     for planner in planners:
         planner.reset()
         assert isinstance(planner, PotentialFieldPlanner)
@@ -56,44 +62,30 @@ def test_planners_are_local_planners() -> None:
         assert (command.cmd_vel, command.direction) == (Twist2D(v=0.1, omega=0.0), (1.0, 0.0))
 
 
+def test_the_obstacle_model_is_chosen_not_implied_by_a_costmap() -> None:
+    _, costmap = wall_map()
+    with pytest.raises(ValueError, match="map-aware obstacle model needs the costmap"):
+        PotentialFieldPlanner(IAPF, model=MAP_AWARE)
+    with pytest.raises(ValueError, match="paper's obstacle model takes no costmap"):
+        PotentialFieldPlanner(IAPF, costmap=costmap)
+    assert PotentialFieldPlanner(IAPF, None, MAP_AWARE, costmap).model is MAP_AWARE
+
+
+def test_the_terms_name_what_the_field_holds() -> None:
+    assert not KHATIB.improved_repulsion and not KHATIB.dynamic_field
+    assert GOAL_DISTANCE.improved_repulsion and not GOAL_DISTANCE.dynamic_field
+    assert IAPF.improved_repulsion and IAPF.dynamic_field  # the paper's IAPF: Eq. 13-25
+
+
 # --- obstacle model ----------------------------------------------------------------------------
 
 
-def test_a_wall_is_one_obstacle_at_its_nearest_point() -> None:
+def test_a_wall_repels_as_one_obstacle_at_its_nearest_point() -> None:
     points = wall(2.0, -1.0, 1.0)  # 41 points, nearest to the origin is (2, 0)
-    reps = cluster_representatives(points, (0, 0), 0.3, BIN, math.radians(30))
-    np.testing.assert_allclose(reps, [[2.0, 0.0]])
     # The planner's repulsion equals one point obstacle at (2, 0), not 41 of them.
-    planner = ApfPlanner(POINT_ROBOT)
+    planner = PotentialFieldPlanner(KHATIB, POINT_ROBOT)
     force = planner.forces(observe(scan=points)).repulsion
     np.testing.assert_allclose(force, fields.khatib_repulsive_force((0, 0), [[2, 0]], 5.0, 3.0))
-
-
-def test_separate_clusters_are_separate_obstacles() -> None:
-    points = np.vstack((wall(2.0, -1.0, -0.2), wall(2.0, 0.6, 1.4)))  # a 0.8 m gap
-    reps = cluster_representatives(points, (0, 0), 0.3, BIN, math.radians(30))
-    np.testing.assert_allclose(sorted(map(tuple, reps)), [(2.0, -0.2), (2.0, 0.6)])
-
-
-def test_a_cluster_across_the_rear_bearing_is_one_obstacle() -> None:
-    points = wall(-2.0, -1.0, 1.0)  # behind the robot: bearings wrap through +-pi
-    reps = cluster_representatives(points, (0, 0), 0.3, BIN, math.radians(30))
-    np.testing.assert_allclose(reps, [[-2.0, 0.0]])
-
-
-def test_each_wall_of_a_closed_room_repels() -> None:
-    # Square room [-2, 2]^2 seen from (0.5, 0.3): one closed cluster, four walls facing the robot.
-    centre = np.array([0.5, 0.3])
-    angles = np.linspace(-np.pi, np.pi, 720, endpoint=False) + np.radians(0.25)  # off the axes
-    d = np.column_stack((np.cos(angles), np.sin(angles)))
-    t = np.minimum(
-        np.where(d[:, 0] > 0, 2 - centre[0], -2 - centre[0]) / d[:, 0],
-        np.where(d[:, 1] > 0, 2 - centre[1], -2 - centre[1]) / d[:, 1],
-    )
-    points = centre + t[:, None] * d
-    reps = cluster_representatives(points, centre, 0.3, BIN, math.radians(30))
-    expected = [(-2.0, 0.3), (0.5, -2.0), (0.5, 2.0), (2.0, 0.3)]  # the walls' feet
-    np.testing.assert_allclose(sorted(map(tuple, reps)), expected, atol=0.02)
 
 
 def test_scan_points_of_a_tracked_obstacle_are_not_counted_twice() -> None:
@@ -105,7 +97,7 @@ def test_scan_points_of_a_tracked_obstacle_are_not_counted_twice() -> None:
     kept = untracked_points(scan, (person,), margin=0.1)
     np.testing.assert_allclose(kept, far_wall)
 
-    planner = IapfPlanner(POINT_ROBOT)
+    planner = PotentialFieldPlanner(GOAL_DISTANCE, POINT_ROBOT)
     obs = observe(scan=scan, obstacles=(person,), goal=(1.0, 3.0))
     expected = fields.improved_repulsive_force(
         (0, 0), [[-2.0, 0.0], [2.0, 0.0]], (1.0, 3.0), 5.0, 3.0, 2.0, [0.0, 0.25], 0.01
@@ -114,7 +106,9 @@ def test_scan_points_of_a_tracked_obstacle_are_not_counted_twice() -> None:
 
 
 def test_robot_radius_and_safety_margin_are_subtracted_from_obstacle_distances() -> None:
-    planner = ApfPlanner(ApfParams(robot_radius=0.45, safety_margin=0.05))
+    planner = PotentialFieldPlanner(
+        KHATIB, replace_fields(ApfParams(), radius=0.45, safety_margin=0.05)
+    )
     force = planner.forces(observe(scan=np.array([[1.0, 0.0]]))).repulsion
     # rho = 1 - 0.45 - 0.05 = 0.5: |F| = 5 * (2 - 1/3) / 0.25 = 100/3, pointing away (-x).
     np.testing.assert_allclose(force, [-100.0 / 3.0, 0.0])
@@ -129,9 +123,9 @@ def wall_map() -> tuple[OccupancyGrid, Costmap]:
 
 def test_costmap_obstacles_repel_and_merge_with_the_scan() -> None:
     grid, costmap = wall_map()
-    wide = dataclasses.replace(POINT_ROBOT, map_influence=3.0)  # mapped obstacles felt as far as r
+    wide = replace_fields(POINT_ROBOT, map_influence=3.0)  # mapped obstacles felt as far as r
     robot = observe(1.0, 2.05, goal=(1.0, 3.5))
-    with_map = ApfPlanner(wide, costmap).forces(robot).repulsion
+    with_map = PotentialFieldPlanner(KHATIB, wide, MAP_AWARE, costmap).forces(robot).repulsion
     # The nearest obstacle cell centre is (2.55, 2.05): rho = 1.55, one obstacle.
     expected = fields.khatib_repulsive_force((1.0, 2.05), [[2.55, 2.05]], 5.0, 3.0)
     np.testing.assert_allclose(with_map, expected, atol=1e-9)
@@ -140,17 +134,19 @@ def test_costmap_obstacles_repel_and_merge_with_the_scan() -> None:
     # The same wall also seen by the lidar still counts once.
     cells = grid.cells_to_world(np.argwhere(grid.data == OCCUPIED))
     seen = observe(1.0, 2.05, goal=(1.0, 3.5), scan=cells)
-    both = ApfPlanner(wide, costmap).forces(seen).repulsion
+    both = PotentialFieldPlanner(KHATIB, wide, MAP_AWARE, costmap).forces(seen).repulsion
     np.testing.assert_allclose(both, expected, atol=1e-9)
-    np.testing.assert_allclose(ApfPlanner(POINT_ROBOT).forces(seen).repulsion, expected, atol=1e-9)
+    np.testing.assert_allclose(
+        PotentialFieldPlanner(KHATIB, POINT_ROBOT).forces(seen).repulsion, expected, atol=1e-9
+    )
 
 
 def test_with_a_map_mapped_walls_are_a_safety_band_and_unmapped_obstacles_reach_further() -> None:
     grid, costmap = wall_map()
-    prm = dataclasses.replace(POINT_ROBOT, map_influence=0.2, obstacle_band=0.3, time_headway=1.0)
+    prm = replace_fields(POINT_ROBOT, map_influence=0.2, obstacle_band=0.3, time_headway=1.0)
     cells = grid.cells_to_world(np.argwhere(grid.data == OCCUPIED))
     box = np.array([[1.0, 1.0]])  # not on the map
-    planner = IapfPlanner(prm, costmap)
+    planner = PotentialFieldPlanner(GOAL_DISTANCE, prm, MAP_AWARE, costmap)
     # The mapped wall 1.55 m away is beyond the 0.2 m band; the box 1.05 m away is beyond the
     # 0.3 m band of a robot at rest: no repulsion at all.
     still = observe(1.0, 2.05, goal=(1.0, 3.5), scan=np.vstack((cells, box)))
@@ -158,7 +154,7 @@ def test_with_a_map_mapped_walls_are_a_safety_band_and_unmapped_obstacles_reach_
     # Closing in on the box at 1 m/s widens its influence to 0.3 + 1.0 = 1.3 m: it repels.
     closing = observe(1.0, 2.05, -math.pi / 2, goal=(1.0, 0.0), scan=box, twist=Twist2D(v=1.0))
     expected = fields.improved_repulsive_force(
-        (1.0, 2.05), box, (1.0, 0.0), 5.0, 1.3, 2.0, 0.0, prm.rho_min
+        (1.0, 2.05), box, (1.0, 0.0), 5.0, 1.3, 2.0, 0.0, prm.obstacles.rho_min
     )
     np.testing.assert_allclose(planner.forces(closing).repulsion, expected)
     assert planner.forces(closing).repulsion[1] > 0.0
@@ -181,7 +177,7 @@ def run_point_robot(
         direction = planner.compute(obs).direction
         if direction == (0.0, 0.0):  # within goal_tolerance (or no force at all)
             return True, cycle, np.array(trail)
-        position = position + planner.params.step * np.asarray(direction)
+        position = position + STEP * np.asarray(direction)
         trail.append(position)
     return False, 300, np.array(trail)
 
@@ -193,23 +189,27 @@ def test_goal_beside_an_obstacle_is_unreachable_for_apf_but_not_for_iapf() -> No
     goal = (5.0, 0.3)
     obstacle = wall(5.5, -0.5, 0.5, spacing=0.1)
 
-    reached, cycles, trail = run_point_robot(ApfPlanner(POINT_ROBOT), goal, obstacle)
+    reached, cycles, trail = run_point_robot(
+        PotentialFieldPlanner(KHATIB, POINT_ROBOT), goal, obstacle
+    )
     assert not reached
     last = trail[-50:]
     distance = np.linalg.norm(last - np.asarray(goal), axis=1)
     stall = brentq(lambda d: 3 * d - 5 * (1 / (0.5 + d) - 1 / 3) / (0.5 + d) ** 2, 0.1, 2.0)
-    assert distance.min() == pytest.approx(stall, abs=POINT_ROBOT.step)  # stops short...
+    assert distance.min() == pytest.approx(stall, abs=STEP)  # stops short...
     assert np.ptp(last[:, 0]) <= 0.11  # ...oscillating within one step
 
     # With rho_g^p in the repulsion both F_rep1 and F_rep2 vanish at the goal: IAPF arrives.
-    reached, cycles, trail = run_point_robot(IapfPlanner(POINT_ROBOT), goal, obstacle)
+    reached, cycles, trail = run_point_robot(
+        PotentialFieldPlanner(GOAL_DISTANCE, POINT_ROBOT), goal, obstacle
+    )
     assert reached
-    assert np.linalg.norm(trail[-1] - np.asarray(goal)) <= POINT_ROBOT.goal_tolerance
+    assert np.linalg.norm(trail[-1] - np.asarray(goal)) <= POINT_ROBOT.drive.goal_tolerance
     # Straight there at 0.1 m per cycle: within 2 cm of the line, in the fewest cycles.
     along = math.hypot(*goal)
     off_line = np.abs(trail[:, 0] * goal[1] - trail[:, 1] * goal[0]) / along
     assert off_line.max() < 0.02
-    assert cycles == math.ceil((along - POINT_ROBOT.goal_tolerance) / POINT_ROBOT.step)
+    assert cycles == math.ceil((along - POINT_ROBOT.drive.goal_tolerance) / STEP)
 
 
 # --- the dynamic field (Eq. 17-25) ---------------------------------------------------------------
@@ -219,7 +219,10 @@ def test_dynamic_field_adds_the_velocity_terms() -> None:
     goal = (6.0, 0.0)
     coming = TrackedObstacle(position=(2.0, 0.0), velocity=(-0.5, 0.0), radius=0.3)
     leaving = TrackedObstacle(position=(2.0, 0.0), velocity=(1.0, 0.0), radius=0.3)
-    iapf, dynamic = IapfPlanner(POINT_ROBOT), DynamicIapfPlanner(POINT_ROBOT)
+    iapf, dynamic = (
+        PotentialFieldPlanner(GOAL_DISTANCE, POINT_ROBOT),
+        PotentialFieldPlanner(IAPF, POINT_ROBOT),
+    )
     twist = Twist2D(v=0.2)  # heading +x: robot velocity (0.2, 0)
 
     approach = observe(goal=goal, twist=twist, obstacles=(coming,))
@@ -236,7 +239,7 @@ def test_dynamic_field_adds_the_velocity_terms() -> None:
 
 
 def test_goal_velocity_passes_subgoals_and_brakes_to_rest_at_the_final_goal() -> None:
-    dynamic = DynamicIapfPlanner(POINT_ROBOT)  # max_speed 0.5, max_accel 1
+    dynamic = PotentialFieldPlanner(IAPF, POINT_ROBOT)  # max_speed 0.5, max_accel 1
     assert dynamic.goal_velocity(observe(goal=(0.0, 3.0))) == pytest.approx((0.0, 0.5))
     # sqrt(2 * 1 * 0.02) = 0.2 m/s, 2 cm before the final goal...
     assert dynamic.goal_velocity(observe(goal=(0.02, 0.0))) == pytest.approx((0.2, 0.0))
@@ -249,36 +252,16 @@ def test_dynamic_planner_at_its_goal_velocity_without_tracked_obstacles_is_iapf(
     scan = wall(2.0, -1.0, 1.0)
     obs = observe(goal=(4.0, 0.0), scan=scan, twist=Twist2D(v=0.5))
     np.testing.assert_allclose(
-        DynamicIapfPlanner().forces(obs).total, IapfPlanner().forces(obs).total
+        PotentialFieldPlanner(IAPF).forces(obs).total,
+        PotentialFieldPlanner(GOAL_DISTANCE).forces(obs).total,
     )
-
-
-def test_steering_bisects_the_field_and_the_velocity_term() -> None:
-    # The field less the term points along x, the term along y: 45 degrees, whatever the scale.
-    for scale in (1.0, 100.0):
-        heading = steering_direction((scale, 0.5), (0.0, 0.5))
-        assert heading == pytest.approx((math.sqrt(0.5), math.sqrt(0.5)))
-    # Without a velocity term (or with nothing but it) the heading is the field's direction.
-    assert steering_direction((3.0, 4.0), (0.0, 0.0)) == pytest.approx((0.6, 0.8))
-    assert steering_direction((0.0, 2.0), (0.0, 2.0)) == pytest.approx((0.0, 1.0))
-    # Exactly against the field less the term, the field's own direction is kept.
-    assert steering_direction((-1.0, 0.0), (1.0, 0.0)) == pytest.approx((-1.0, 0.0))
-
-
-def test_steering_never_points_against_the_potentials_descent() -> None:
-    rng = np.random.default_rng(4)
-    totals, terms = rng.normal(size=(500, 2)) * 10.0, rng.normal(size=(500, 2))
-    for field, term in zip(totals, terms, strict=True):
-        heading = steering_direction((field[0], field[1]), (term[0], term[1]))
-        assert math.hypot(*heading) == pytest.approx(1.0)
-        assert float(np.dot(heading, field - term)) >= 0.0
 
 
 def test_dynamic_planner_reports_the_field_and_steers_on_the_bisector() -> None:
     # A wall ahead and to the left, the robot slower than its goal velocity: the velocity term
     # points along the course, so the heading turns away from the wall less than the field does.
     obs = observe(goal=(4.0, 0.0), scan=wall(2.0, 0.3, 1.0), twist=Twist2D(v=0.4))
-    planner = DynamicIapfPlanner(POINT_ROBOT)
+    planner = PotentialFieldPlanner(IAPF, POINT_ROBOT)
     forces = planner.forces(obs)
     # 4 m from the goal v_goal is max_speed along x: k_v (0.5 - 0.4) = 0.3 (Eq. 18).
     np.testing.assert_allclose(forces.velocity, [0.3, 0.0])
@@ -287,42 +270,48 @@ def test_dynamic_planner_reports_the_field_and_steers_on_the_bisector() -> None:
     assert field < heading < 0.0
     command = planner.compute(obs)
     assert command.direction == pytest.approx(tuple(forces.total / np.linalg.norm(forces.total)))
-    assert command.cmd_vel.omega == pytest.approx(POINT_ROBOT.k_heading * heading)
+    assert command.cmd_vel.omega == pytest.approx(POINT_ROBOT.drive.k_heading * heading)
     # With an obstacle tracked (here far behind, standing), it steers on the field itself.
     far = TrackedObstacle(position=(-20.0, 0.0), velocity=(0.0, 0.0), radius=0.3)
     tracked = dataclasses.replace(obs, obstacles=(far,))
     assert planner.forces(tracked).total == pytest.approx(forces.total)
-    assert planner.compute(tracked).cmd_vel.omega == pytest.approx(POINT_ROBOT.k_heading * field)
+    assert planner.compute(tracked).cmd_vel.omega == pytest.approx(
+        POINT_ROBOT.drive.k_heading * field
+    )
 
 
 # --- control mode --------------------------------------------------------------------------------
 
 
 def test_straight_ahead_drives_at_full_speed() -> None:
-    command = IapfPlanner().compute(observe(goal=(10.0, 0.0), twist=Twist2D(v=0.5)))
+    command = PotentialFieldPlanner(GOAL_DISTANCE).compute(
+        observe(goal=(10.0, 0.0), twist=Twist2D(v=0.5))
+    )
     assert command.direction == pytest.approx((1.0, 0.0))
     assert command.cmd_vel == Twist2D(v=0.5, omega=0.0)
 
 
 def test_goal_to_the_side_turns_in_place_within_the_acceleration_limit() -> None:
     prm = ApfParams()
-    command = IapfPlanner(prm).compute(observe(goal=(0.0, 5.0)))
+    command = PotentialFieldPlanner(GOAL_DISTANCE, prm).compute(observe(goal=(0.0, 5.0)))
     assert command.direction == pytest.approx((0.0, 1.0))
     # err = pi/2: v = 0.5 * max(0, cos(pi/2)) = 0; omega = 1.5 * pi/2 = 2.36, but from rest the
     # yaw rate can only reach max_yaw_accel * control_period = 3 * 0.1 = 0.3 rad/s.
     assert command.cmd_vel.v == pytest.approx(0.0, abs=1e-12)
     assert command.cmd_vel.omega == pytest.approx(0.3)
     # Already turning at 1.4 rad/s: the window is [1.1, 1.5], clipped at max_yaw_rate 1.5.
-    turning = IapfPlanner(prm).compute(observe(goal=(0.0, 5.0), twist=Twist2D(omega=1.4)))
+    turning = PotentialFieldPlanner(GOAL_DISTANCE, prm).compute(
+        observe(goal=(0.0, 5.0), twist=Twist2D(omega=1.4))
+    )
     assert turning.cmd_vel.omega == pytest.approx(1.5)
-    behind = IapfPlanner(prm).compute(observe(goal=(-5.0, -0.1)))
+    behind = PotentialFieldPlanner(GOAL_DISTANCE, prm).compute(observe(goal=(-5.0, -0.1)))
     assert behind.cmd_vel.v == 0.0 and behind.cmd_vel.omega < 0.0
 
 
 def test_at_the_start_it_turns_on_the_spot_until_aligned() -> None:
     # Goal 45 deg to the left: past start_alignment (0.3 rad) a started planner would drive off
     # at 0.5 * cos(45 deg); a new run first turns on the spot.
-    planner = IapfPlanner(ApfParams())
+    planner = PotentialFieldPlanner(GOAL_DISTANCE, ApfParams())
     turning = Twist2D(omega=1.2)
     aside = observe(goal=(5.0, 5.0), twist=turning)
     first = planner.compute(aside).cmd_vel
@@ -337,15 +326,19 @@ def test_at_the_start_it_turns_on_the_spot_until_aligned() -> None:
 def test_slows_down_near_the_final_goal_only() -> None:
     # Goal 0.5 m ahead, moving at 0.3 m/s: |F| = 3 * 0.5 = 1.5 against 3 * 1.0 at the slow-down
     # radius, so v = 0.5 * 1.5 / 3 = 0.25 (within the window [0.2, 0.4]).
-    final = IapfPlanner().compute(observe(goal=(0.5, 0.0), twist=Twist2D(v=0.3)))
+    final = PotentialFieldPlanner(GOAL_DISTANCE).compute(
+        observe(goal=(0.5, 0.0), twist=Twist2D(v=0.3))
+    )
     assert final.cmd_vel.v == pytest.approx(0.25)
     # A sub-goal is passed at speed: 0.5, limited by the window to 0.4.
-    sub = IapfPlanner().compute(observe(goal=(0.5, 0.0), twist=Twist2D(v=0.3), final_goal=False))
+    sub = PotentialFieldPlanner(GOAL_DISTANCE).compute(
+        observe(goal=(0.5, 0.0), twist=Twist2D(v=0.3), final_goal=False)
+    )
     assert sub.cmd_vel.v == pytest.approx(0.4)
 
 
 def test_zero_command_at_the_goal() -> None:
-    command = DynamicIapfPlanner().compute(observe(goal=(0.05, 0.05), twist=Twist2D(v=0.2)))
+    command = PotentialFieldPlanner(IAPF).compute(observe(goal=(0.05, 0.05), twist=Twist2D(v=0.2)))
     assert command.cmd_vel == Twist2D(0.0, 0.0)
     assert command.direction == (0.0, 0.0)
 
@@ -353,7 +346,11 @@ def test_zero_command_at_the_goal() -> None:
 def test_commands_never_exceed_the_limits() -> None:
     prm = ApfParams()
     rng = np.random.default_rng(7)
-    planners = [ApfPlanner(prm), IapfPlanner(prm), DynamicIapfPlanner(prm)]
+    planners = [
+        PotentialFieldPlanner(KHATIB, prm),
+        PotentialFieldPlanner(GOAL_DISTANCE, prm),
+        PotentialFieldPlanner(IAPF, prm),
+    ]
     for _ in range(100):
         scan = rng.uniform(-3.0, 3.0, size=(rng.integers(0, 60), 2))
         twist = Twist2D(v=float(rng.uniform(-0.2, 0.8)), omega=float(rng.uniform(-2.0, 2.0)))
@@ -367,14 +364,15 @@ def test_commands_never_exceed_the_limits() -> None:
             scan=scan,
             twist=twist,
         )
-        v_lo, v_hi = velocity_window(twist.v, -prm.reverse_speed, prm.max_speed, prm.max_accel, 0.1)
-        w_lo, w_hi = velocity_window(twist.omega, -1.5, 1.5, prm.max_yaw_accel, 0.1)
+        reverse, robot = prm.drive.reverse_speed, prm.robot
+        v_lo, v_hi = velocity_window(twist.v, -reverse, robot.max_speed, robot.max_accel, 0.1)
+        w_lo, w_hi = velocity_window(twist.omega, -1.5, 1.5, robot.max_yaw_accel, 0.1)
         # Only at the goal may a command stop at once, outside the window, with no direction.
-        at_goal = math.hypot(gx - x, gy - y) <= prm.goal_tolerance
+        at_goal = math.hypot(gx - x, gy - y) <= prm.drive.goal_tolerance
         for planner in planners:
             command = planner.compute(obs)
-            assert -prm.reverse_speed <= command.cmd_vel.v <= prm.max_speed
-            assert abs(command.cmd_vel.omega) <= prm.max_yaw_rate
+            assert -reverse <= command.cmd_vel.v <= robot.max_speed
+            assert abs(command.cmd_vel.omega) <= robot.max_yaw_rate
             if at_goal:
                 assert (command.cmd_vel, command.direction) == (Twist2D(0.0, 0.0), (0.0, 0.0))
             else:
@@ -382,18 +380,11 @@ def test_commands_never_exceed_the_limits() -> None:
                 assert math.hypot(*command.direction) == pytest.approx(1.0)
 
 
-def test_velocity_window() -> None:
-    assert velocity_window(0.3, 0.0, 0.5, 1.0, 0.1) == pytest.approx((0.2, 0.4))
-    assert velocity_window(0.45, 0.0, 0.5, 1.0, 0.1) == pytest.approx((0.35, 0.5))
-    assert velocity_window(1.0, 0.0, 0.5, 1.0, 0.1) == (0.5, 0.5)  # beyond the limit
-    assert velocity_window(-1.0, 0.0, 0.5, 1.0, 0.1) == (0.0, 0.0)
-
-
 def test_control_mode_reaches_a_goal_beside_an_obstacle() -> None:
     # A differential-drive robot (unicycle, 0.1 s steps) follows the IAPF to a goal 0.6 m in front
     # of a wall, never touching it.
     prm = ApfParams()
-    planner = IapfPlanner(prm)
+    planner = PotentialFieldPlanner(GOAL_DISTANCE, prm)
     goal, obstacle = (4.0, 1.0), wall(4.6, 0.0, 2.0)
     pose, twist = Pose2D(0.0, 0.0, 0.0), Twist2D()
     for _ in range(400):
@@ -401,9 +392,9 @@ def test_control_mode_reaches_a_goal_beside_an_obstacle() -> None:
         twist = planner.compute(obs).cmd_vel
         if twist == Twist2D(0.0, 0.0):
             break
-        pose = integrate_unicycle(pose, twist, prm.control_period)
-        assert np.min(np.hypot(obstacle[:, 0] - pose.x, obstacle[:, 1] - pose.y)) > prm.robot_radius
-    assert math.hypot(goal[0] - pose.x, goal[1] - pose.y) <= prm.goal_tolerance
+        pose = integrate_unicycle(pose, twist, prm.drive.control_period)
+        assert np.min(np.hypot(obstacle[:, 0] - pose.x, obstacle[:, 1] - pose.y)) > prm.robot.radius
+    assert math.hypot(goal[0] - pose.x, goal[1] - pose.y) <= prm.drive.goal_tolerance
 
 
 # --- production behaviour: saturation, braking, lanes, evasion ---------------------------------
@@ -414,14 +405,14 @@ def test_a_far_subgoal_does_not_blow_up_the_repulsion() -> None:
     # field the repulsion (x rho_g^2 = 144) turns the robot back; with d* = 2 it drives past.
     scan = np.array([[1.5, 0.8]])
     goal = (12.0, 0.0)
-    paper = IapfPlanner(dataclasses.replace(ApfParams(), d_star=math.inf))
-    saturated = IapfPlanner(ApfParams())
+    paper = PotentialFieldPlanner(GOAL_DISTANCE, replace_fields(ApfParams(), d_star=math.inf))
+    saturated = PotentialFieldPlanner(GOAL_DISTANCE, ApfParams())
     assert paper.compute(observe(goal=goal, scan=scan, final_goal=False)).direction[0] < 0.0
     assert saturated.compute(observe(goal=goal, scan=scan, final_goal=False)).direction[0] > 0.5
 
 
 def test_speed_is_capped_by_the_free_distance_ahead() -> None:
-    planner = IapfPlanner(ApfParams())  # body radius 0.22 + 0.05
+    planner = PotentialFieldPlanner(GOAL_DISTANCE, ApfParams())  # body radius 0.22 + 0.05
     goal = (3.0, 0.0)  # straight on, behind the wall: the direction stays +x
     far = observe(goal=goal, scan=wall(2.0, -1.0, 1.0), twist=Twist2D(v=0.5), final_goal=False)
     assert planner.compute(far).cmd_vel.v == pytest.approx(0.5)
@@ -432,30 +423,18 @@ def test_speed_is_capped_by_the_free_distance_ahead() -> None:
 
 
 def test_subgoals_are_reached_at_corner_speed() -> None:
-    prm = ApfParams(max_speed=0.8)
-    planner = IapfPlanner(prm)
+    prm = replace_fields(ApfParams(), max_speed=0.8)
+    planner = PotentialFieldPlanner(GOAL_DISTANCE, prm)
     # 0.25 m before a key node at full speed: v <= sqrt(0.3^2 + 2 * 1 * 0.25) = 0.768.
     obs = observe(goal=(0.25, 0.0), twist=Twist2D(v=0.8), final_goal=False)
     assert planner.compute(obs).cmd_vel.v == pytest.approx(math.sqrt(0.59))
 
 
-def test_lane_points_push_a_robot_out_of_an_oncoming_obstacles_way() -> None:
-    from zenav.local.apf import sweep_points
-
-    # An obstacle 2 m ahead comes at the robot along the robot's own line (robot on its lane).
-    centres, velocities = np.array([[2.0, 0.0]]), np.array([[-0.5, 0.0]])
-    lane = sweep_points(0.0, 0.0, 5.0, 1.0, centres, velocities, 4.0)
-    # The lane reaches 2 m toward the robot: the source is just across the line from it, on the
-    # side away from the goal (which is up, +y), so the push out of the lane is sideways, up.
-    assert lane[0, 0] == pytest.approx(0.0) and lane[0, 1] < 0.0
-    # Beside the lane (0.8 m up), the source is the lane's nearest point, straight below.
-    lane = sweep_points(1.0, 0.8, 5.0, 1.0, centres, velocities, 4.0)
-    np.testing.assert_allclose(lane, [[1.0, 0.0]])
-
-
 def test_the_evasion_check_leaves_a_safe_command_alone_and_replaces_an_unsafe_one() -> None:
     _, costmap = wall_map()
-    planner = DynamicIapfPlanner(ApfParams(max_speed=0.5), costmap)
+    planner = PotentialFieldPlanner(
+        IAPF, replace_fields(ApfParams(), max_speed=0.5), MAP_AWARE, costmap
+    )
     far = TrackedObstacle(position=(3.5, 2.05), velocity=(0.0, 0.0), radius=0.25)
     obs = observe(1.0, 2.05, goal=(3.0, 3.5), obstacles=(far,))
     command = Twist2D(0.3, 0.0)
@@ -472,7 +451,9 @@ def test_a_command_into_a_wall_is_no_reason_to_skip_the_evasion_check() -> None:
     # the field's command both hits the wall and loses the gap, so a primitive clear of the wall
     # (turning or backing away) must replace it, not the command be kept for the wall's sake.
     _, costmap = wall_map()
-    planner = DynamicIapfPlanner(ApfParams(max_speed=0.5), costmap)
+    planner = PotentialFieldPlanner(
+        IAPF, replace_fields(ApfParams(), max_speed=0.5), MAP_AWARE, costmap
+    )
     person = TrackedObstacle(position=(2.0, 3.0), velocity=(0.0, -0.6), radius=0.25)
     obs = observe(2.0, 2.05, twist=Twist2D(v=0.5), goal=(3.0, 2.05), obstacles=(person,))
     command = Twist2D(0.5, 0.0)
@@ -484,28 +465,11 @@ def test_a_command_into_a_wall_is_no_reason_to_skip_the_evasion_check() -> None:
 
 def test_backs_off_from_an_obstacle_coming_head_on() -> None:
     _, costmap = wall_map()
-    planner = DynamicIapfPlanner(ApfParams(), costmap)
+    planner = PotentialFieldPlanner(IAPF, ApfParams(), MAP_AWARE, costmap)
     person = TrackedObstacle(position=(1.6, 2.05), velocity=(-0.5, 0.0), radius=0.25)
     obs = observe(1.0, 2.05, goal=(3.0, 2.05), obstacles=(person,), final_goal=False)
     command = planner.compute(obs).cmd_vel
     assert command.v < 0.0  # reversing at once (turning around would take a second)
-
-
-def test_free_distance_along_an_arc() -> None:
-    from zenav.local.apf import free_distance_ahead
-
-    # A wall segment ahead-left, clear of the straight line for a disc of radius 0.27.
-    points, none, no_radii = wall(0.3, 0.35, 0.7), np.empty((0, 2)), np.empty(0)
-    assert free_distance_ahead(points, 0.0, 0.0, 0.0, 0.27, none, no_radii) == math.inf
-    # Turning left on a 0.53 m radius the disc meets it about 0.3 m along the arc (the centre
-    # passes x = 0.3 at y = 0.09, 0.26 m from the wall's end); turning right it never does.
-    left = free_distance_ahead(points, 0.0, 0.0, 0.0, 0.27, none, no_radii, 1.0 / 0.53, 1.0)
-    assert 0.2 <= left <= 0.32
-    right = free_distance_ahead(points, 0.0, 0.0, 0.0, 0.27, none, no_radii, -1.0 / 0.53, 1.0)
-    assert right == 1.0
-    # A disc already touching a point is not stopped by it while moving away.
-    behind = np.array([[-0.2, 0.0]])
-    assert free_distance_ahead(behind, 0.0, 0.0, 0.0, 0.27, none, no_radii, 0.5, 1.0) == 1.0
 
 
 def test_a_planner_reused_over_cycles_commands_as_a_fresh_one() -> None:
@@ -514,7 +478,7 @@ def test_a_planner_reused_over_cycles_commands_as_a_fresh_one() -> None:
     # the next.
     _, costmap = wall_map()
     rng = np.random.default_rng(3)
-    reused = DynamicIapfPlanner(ApfParams(), costmap)
+    reused = PotentialFieldPlanner(IAPF, ApfParams(), MAP_AWARE, costmap)
     person = TrackedObstacle(position=(2.0, 1.2), velocity=(-0.4, 0.1), radius=0.25)
     scans = [
         (np.vstack((wall(2.45, 1.0, 3.0), rng.uniform(0.5, 3.5, (30, 2)))), (person,)),
@@ -524,42 +488,9 @@ def test_a_planner_reused_over_cycles_commands_as_a_fresh_one() -> None:
         for x, y, yaw in [(1.0, 2.0, 0.0), (1.1, 2.1, 0.3), (1.3, 1.8, -0.4)]:
             obs = observe(x, y, yaw, goal=(3.2, 2.5), scan=scan, obstacles=tracks,
                           twist=Twist2D(0.3, 0.1))  # fmt: skip
-            fresh = DynamicIapfPlanner(ApfParams(), costmap)
+            fresh = PotentialFieldPlanner(IAPF, ApfParams(), MAP_AWARE, costmap)
             assert reused.compute(obs) == fresh.compute(obs)
             np.testing.assert_array_equal(reused.scene(obs).points, fresh.scene(obs).points)
-
-
-@pytest.mark.parametrize(("dip", "chosen"), [(0.01, 1), (0.05, 0)])
-def test_an_evasion_may_dip_into_the_static_band_by_the_slack(dip: float, chosen: int) -> None:
-    """Row 0 (stand still) loses the gap at once; row 1 never does but dips ``dip`` into the
-    conservative static band: taken within the 0.02 m slack, not beyond it."""
-    targets = np.array([[0.0, 0.0], [0.5, 0.0]])
-    contact, moving = np.array([0.1, np.inf]), np.array([-0.1, 0.3])
-    still = np.array([0.05, -dip])
-    scales = (3.0, 0.25, 0.05, 0.5, 1.5, 0.02)
-    assert best_primitive(targets, contact, moving, still, 0.0, scales) == chosen
-
-
-def test_facing_a_wall_with_an_obstacle_behind_the_robot_turns_on_the_spot_first() -> None:
-    """A wall 0.13 m ahead, an obstacle coming up from behind along the robot's line: driving on
-    or turning while driving meets the wall, backing off meets the obstacle, turning on the spot
-    and staying is run into. Every primitive loses the gap, so two-step ones are predicted: the
-    way that keeps it longest turns on the spot first and then drives off turning. With a pivot
-    row or without one (the two steps then compose it), the robot turns on the spot."""
-    ahead = wall(0.35, -2.0, 2.0, spacing=0.01)
-    stay, pivot = [0.0, 1.5, 0.0], [0.0, 1.5, 0.8]
-    others = [[-0.5, 0.0, -0.5], [0.4, 1.5, 0.4]]
-    limits = np.array([1.0, 3.0, 3.0, 0.1, 0.22, 1.0, 1.5, 0.25, 0.5])
-    chaser = (np.array([[-1.5, 0.0]]), np.array([[0.5, 0.0]]), np.array([0.3]))
-    statics = (ahead, np.full((1, 1), np.inf), (0.0, 0.0, 1.0))
-    scales = (3.0, 0.25, 0.05, 0.8, 1.5, 0.02)
-    still = (0.0, 0.0, 0.0, 0.0, 0.0)
-    for fan in (
-        np.array([[0.0, 0.0, 0.0], stay, pivot, *others]),
-        np.array([[0.0, 0.0, 0.0], stay, *others]),
-    ):
-        chosen = choose_primitive(still, (0.0, 0.0), fan, limits, *chaser, *statics, scales)
-        assert tuple(fan[chosen, :2]) == (0.0, 1.5)
 
 
 def test_a_robot_wedged_in_a_passage_still_turns_on_the_spot() -> None:
@@ -570,7 +501,7 @@ def test_a_robot_wedged_in_a_passage_still_turns_on_the_spot() -> None:
     scan = np.concatenate(
         (np.column_stack((xs, np.full(401, -0.31))), np.column_stack((xs, np.full(401, 0.34))))
     )
-    planner = DynamicIapfPlanner(ApfParams(robot_radius=0.25))
+    planner = PotentialFieldPlanner(IAPF, replace_fields(ApfParams(), radius=0.25))
     planner.compute(observe(0.0, 0.0, math.pi / 2, scan=scan, goal=(1.2, 0.0)))  # aligned: driving
     command = planner.compute(observe(0.0, 0.0, math.radians(153.5), scan=scan, goal=(1.2, 0.0)))
     # Clockwise, the short way round to the goal, as fast as one period from rest allows.
@@ -597,17 +528,23 @@ def test_gives_way_to_an_obstacle_crossing_its_course() -> None:
     # Holding 0.5 m/s meets the walker where it crosses; slowed to half (the first share that
     # keeps 0.5 m off it), the robot passes behind it, so it stays on its course (no turn) and
     # brakes within the acceleration limit. The paper's dynamic field steers round instead.
-    giving_way = DynamicIapfPlanner(ApfParams(), open_floor()).compute(on_course(CROSSING))
+    giving_way = PotentialFieldPlanner(IAPF, ApfParams(), MAP_AWARE, open_floor()).compute(
+        on_course(CROSSING)
+    )
     assert giving_way.cmd_vel == Twist2D(v=0.4, omega=0.0)
-    steering = DynamicIapfPlanner(ApfParams(yield_shares=()), open_floor())
+    steering = PotentialFieldPlanner(
+        IAPF, replace_fields(ApfParams(), yield_shares=()), MAP_AWARE, open_floor()
+    )
     assert steering.compute(on_course(CROSSING)).cmd_vel.omega < -0.1
 
 
 def test_does_not_give_way_to_an_obstacle_on_its_line() -> None:
     # One coming up from behind faster than the robot: slowing down would let it catch up.
     chaser = TrackedObstacle(position=(-0.5, 3.0), velocity=(0.7, 0.0), radius=0.25)
-    planner = DynamicIapfPlanner(ApfParams(), open_floor())
-    steering = DynamicIapfPlanner(ApfParams(yield_shares=()), open_floor())
+    planner = PotentialFieldPlanner(IAPF, ApfParams(), MAP_AWARE, open_floor())
+    steering = PotentialFieldPlanner(
+        IAPF, replace_fields(ApfParams(), yield_shares=()), MAP_AWARE, open_floor()
+    )
     assert planner.compute(on_course(chaser)) == steering.compute(on_course(chaser))
 
 
@@ -616,8 +553,10 @@ def test_once_giving_way_fails_the_field_steers_for_a_doubling_hold() -> None:
     # field steers, and goes on steering round the far walker for yield_hold (2 s), then for
     # twice that when giving way fails again at once.
     close = TrackedObstacle(position=(1.6, 3.6), velocity=(0.0, -0.5), radius=0.25)
-    planner = DynamicIapfPlanner(ApfParams(), open_floor())
-    steering = DynamicIapfPlanner(ApfParams(yield_shares=()), open_floor())
+    planner = PotentialFieldPlanner(IAPF, ApfParams(), MAP_AWARE, open_floor())
+    steering = PotentialFieldPlanner(
+        IAPF, replace_fields(ApfParams(), yield_shares=()), MAP_AWARE, open_floor()
+    )
     assert planner.compute(on_course(close)) == steering.compute(on_course(close))
     assert planner.compute(on_course(CROSSING, 1.9)).cmd_vel.omega < -0.1  # held: steering
     assert planner.compute(on_course(CROSSING, 2.1)).cmd_vel.omega == 0.0  # giving way again
@@ -629,4 +568,4 @@ def test_once_giving_way_fails_the_field_steers_for_a_doubling_hold() -> None:
 @pytest.mark.parametrize("shares", [(0.5, 1.0), (1.0, 0.0), (1.5,)])
 def test_yield_shares_must_fall_within_zero_to_one(shares: tuple[float, ...]) -> None:
     with pytest.raises(ValueError, match="yield_shares"):
-        ApfParams(yield_shares=shares)
+        replace_fields(ApfParams(), yield_shares=shares)

@@ -9,8 +9,8 @@ import pytest
 from helpers.observations import observe
 from helpers.worlds import wall
 
-from zenav.local.apf import velocity_window
-from zenav.local.dwa import DwaParams, DwaPlanner, contact_distance, thin_points, unicycle_states
+from zenav.local.dwa import DwaParams, DwaPlanner, thin_points, unicycle_states
+from zenav.local.limits import velocity_window
 from zenav.local.types import LocalPlanner, Pose2D, TrackedObstacle, Twist2D
 from zenav.sim.robot import integrate_unicycle
 
@@ -37,45 +37,6 @@ def test_unicycle_states_by_hand() -> None:
     # A straight line from (1, 2) heading +y at 0.5 m/s for 2 s ends at (1, 3).
     x, y, _ = unicycle_states((1, 2, np.pi / 2), np.array([0.5]), np.array([0.0]), np.array([2.0]))
     assert (x[0, 0], y[0, 0]) == pytest.approx((1.0, 3.0))
-
-
-def test_contact_distance_matches_dense_simulation() -> None:
-    rng = np.random.default_rng(3)
-    v = rng.uniform(-0.5, 0.5, 60)
-    omega = rng.uniform(-3.0, 3.0, 60)
-    omega[:5], v[5:8] = 0.0, 0.0  # straight lines and turns in place
-    v[8], omega[8] = 0.1, 5.0  # more than a full turn within the length
-    points = rng.uniform(-2.0, 2.0, size=(40, 2))
-    points = points[np.hypot(points[:, 0], points[:, 1]) > 0.3]  # none inside the disc at start
-    radius, length = 0.25, 1.2
-    exact = contact_distance(v, omega, length, points, radius)
-    # Dense walk along each curvature at unit speed: arc length = time.
-    arc = np.linspace(0.0, length, 3001)
-    unit = np.where(v < 0.0, -1.0, 1.0)
-    curvature = np.where(v != 0.0, omega / np.where(v != 0.0, np.abs(v), 1.0), 0.0)
-    x, y, _ = unicycle_states((0, 0, 0), unit, curvature, arc)
-    gap = np.min(
-        np.hypot(
-            x[:, :, None] - points[None, None, :, 0], y[:, :, None] - points[None, None, :, 1]
-        ),
-        axis=2,
-    )
-    for k in range(v.size):
-        touching = np.flatnonzero(gap[k] < radius)
-        if v[k] == 0.0 and omega[k] != 0.0:
-            assert exact[k] == np.inf  # a turn in place touches nothing
-        elif touching.size == 0:
-            assert exact[k] == np.inf
-        else:
-            assert exact[k] == pytest.approx(arc[touching[0]], abs=2e-3)
-
-
-def test_contact_distance_ignores_what_the_robot_moves_away_from() -> None:
-    inside = np.array([[0.1, 0.0]])  # within the 0.25 m disc, straight ahead
-    assert contact_distance(np.array([0.5]), np.array([0.0]), 1.0, inside, 0.25)[0] == 0.0
-    assert contact_distance(np.array([-0.5]), np.array([0.0]), 1.0, inside, 0.25)[0] == np.inf
-    turning = contact_distance(np.array([-0.5]), np.array([0.5]), 1.0, inside, 0.25)
-    assert turning[0] == np.inf
 
 
 def test_thin_points_keeps_the_nearest_per_cell() -> None:
@@ -129,7 +90,7 @@ def test_wall_ahead_picks_a_command_that_can_still_stop_before_it() -> None:
     # Fox et al.'s admissibility: braking at max_accel along the chosen arc stops the robot
     # (with its safety margin) before the wall.
     v = command.cmd_vel.v
-    braking_time = v / prm.max_accel
+    braking_time = v / prm.robot.max_accel
     path = dense_path((0.0, 0.0, 0.0), command.cmd_vel, braking_time)
     assert min_distance(path, scan) >= prm.body_radius - 1e-3
     # Heading into the wall is admissible (its contact, 0.38 m ahead, is beyond the 0.08 m
@@ -146,7 +107,7 @@ def test_never_collides_with_a_wall_in_closed_loop() -> None:
         command = planner.compute(obs)
         twist = command.cmd_vel
         pose = integrate_unicycle(pose, twist, prm.dt)
-        assert np.min(np.hypot(scan[:, 0] - pose.x, scan[:, 1] - pose.y)) >= prm.robot_radius
+        assert np.min(np.hypot(scan[:, 0] - pose.x, scan[:, 1] - pose.y)) >= prm.robot.radius
 
 
 def test_avoids_the_predicted_position_of_a_moving_obstacle() -> None:
@@ -165,14 +126,14 @@ def test_avoids_the_predicted_position_of_a_moving_obstacle() -> None:
     command = DwaPlanner(prm).compute(
         observe(goal=(4.0, 0.0), twist=Twist2D(0.5), obstacles=(moving,))
     )
-    assert gap(command.cmd_vel) >= prm.robot_radius - 1e-3
+    assert gap(command.cmd_vel) >= prm.robot.radius - 1e-3
 
     # Taken for a static obstacle, the person would be driven into.
     frozen = TrackedObstacle(position=(1.0, -1.0), velocity=(0.0, 0.0), radius=0.25)
     naive = DwaPlanner(prm).compute(
         observe(goal=(4.0, 0.0), twist=Twist2D(0.5), obstacles=(frozen,))
     )
-    assert gap(naive.cmd_vel) < prm.robot_radius
+    assert gap(naive.cmd_vel) < prm.robot.radius
 
 
 def test_brakes_when_nothing_is_admissible() -> None:
@@ -199,14 +160,20 @@ def test_commands_never_exceed_the_limits() -> None:
         gx, gy = rng.uniform(-3.0, 3.0, size=2)
         obs = observe(goal=(float(gx), float(gy)), scan=scan, twist=twist)
         command = planner.compute(obs).cmd_vel
-        assert prm.min_speed <= command.v <= prm.max_speed
-        assert abs(command.omega) <= prm.max_yaw_rate
+        assert prm.min_speed <= command.v <= prm.robot.max_speed
+        assert abs(command.omega) <= prm.robot.max_yaw_rate
         if math.hypot(gx, gy) <= prm.goal_tolerance:  # only at the goal may it stop at once
             assert command == Twist2D(0.0, 0.0)
             continue
-        v_lo, v_hi = velocity_window(twist.v, prm.min_speed, prm.max_speed, prm.max_accel, prm.dt)
+        v_lo, v_hi = velocity_window(
+            twist.v, prm.min_speed, prm.robot.max_speed, prm.robot.max_accel, prm.dt
+        )
         w_lo, w_hi = velocity_window(
-            twist.omega, -prm.max_yaw_rate, prm.max_yaw_rate, prm.max_yaw_accel, prm.dt
+            twist.omega,
+            -prm.robot.max_yaw_rate,
+            prm.robot.max_yaw_rate,
+            prm.robot.max_yaw_accel,
+            prm.dt,
         )
         assert v_lo - 1e-12 <= command.v <= v_hi + 1e-12
         assert w_lo - 1e-12 <= command.omega <= w_hi + 1e-12

@@ -16,10 +16,22 @@ import pytest
 import yaml
 from helpers.worlds import walled_room
 
+from zenav.costmap import InflationParams, inflate
 from zenav.grid import FREE, OCCUPIED, OccupancyGrid
+from zenav.local.apf import FieldTerms, PotentialFieldPlanner
+from zenav.local.dwa import DwaPlanner
+from zenav.local.obstacle_model import ObstacleModel
 from zenav.mapio import save_map
 from zenav.navigation.outcome import Outcome
-from zenav.sim.runner import PlannerName, RunResult, RunSettings, run
+from zenav.sim.runner import (
+    APF_PLANNERS,
+    DWA_PLANNERS,
+    PlannerName,
+    RunResult,
+    RunSettings,
+    local_planner,
+    run,
+)
 from zenav.sim.scenario import ScenarioError, SimMode, load_scenario
 from zenav.sim.world import CollisionKind
 
@@ -308,3 +320,37 @@ def test_planner_keys_of_another_planner_are_ignored_unknown_ones_rejected(
         shared.write_text(yaml.safe_dump(doc), encoding="utf-8")
         with pytest.raises(ScenarioError, match=rf"^{shared}: planner\.{key}: .*{value}"):
             simulate(shared)
+
+
+def test_each_planner_name_builds_the_planner_it_names(office_room: Path) -> None:
+    scenario = load_scenario(office_room)
+    costmap = inflate(scenario.load_map(), InflationParams(robot_radius=scenario.robot.radius))
+    assert APF_PLANNERS[PlannerName.IAPF] == (FieldTerms.IAPF, ObstacleModel.PAPER)
+    assert APF_PLANNERS[PlannerName.HYBRID] == (FieldTerms.IAPF, ObstacleModel.MAP_AWARE)
+    for name, (terms, model) in APF_PLANNERS.items():
+        planner = local_planner(name, scenario, {}, costmap)
+        assert isinstance(planner, PotentialFieldPlanner)
+        assert (planner.terms, planner.model) == (terms, model)
+        assert planner.params.robot == scenario.robot
+    for name in DWA_PLANNERS:
+        assert isinstance(local_planner(name, scenario, {}, costmap), DwaPlanner)
+
+
+@pytest.mark.parametrize(
+    ("planner", "message"),
+    [
+        ({"k_rep": 0.0}, r": planner\.k_rep: must be > 0, got 0\.0; fix the value$"),
+        ({"max_speed": 0.3}, r": planner\.max_speed: a limit of the robot; set robot\.max_speed$"),
+        ({"step": 0.1}, r": planner\.step: not a parameter of any local planner; use one of"),
+    ],
+)
+def test_planner_errors_name_the_field_and_the_fix(
+    office_room: Path, tmp_path: Path, planner: dict[str, float], message: str
+) -> None:
+    doc = yaml.safe_load(office_room.read_text(encoding="utf-8"))
+    doc["planner"] = planner
+    path = tmp_path / "bad.yaml"
+    path.write_text(yaml.safe_dump(doc), encoding="utf-8")
+    with pytest.raises(ScenarioError, match=message) as err:
+        simulate(path)
+    assert err.value.source == str(path)

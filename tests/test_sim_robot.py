@@ -10,18 +10,17 @@ import pytest
 
 from zenav.local.types import Pose2D, Twist2D
 from zenav.sim.robot import (
+    SIMULATED_ROBOT,
     OdometryParams,
-    RobotParams,
     RobotState,
     integrate_unicycle,
     limit_command,
     odometry_update,
     step_geometric,
     step_kinematic,
-    wrap_angle,
 )
 
-PARAMS = RobotParams()
+PARAMS = SIMULATED_ROBOT
 
 
 def drive(state: RobotState, command: Twist2D, dt: float, n: int) -> list[RobotState]:
@@ -83,11 +82,6 @@ def test_speed_limits_clamp_both_directions() -> None:
     assert limit_command(Twist2D(-5.0, -9.0), slow, PARAMS, 0.05) == slow
 
 
-def test_invalid_robot_params_name_the_field() -> None:
-    with pytest.raises(ValueError, match=r"max_speed: must be > 0, got -1"):
-        RobotParams(max_speed=-1)
-
-
 def test_geometric_step_moves_exactly_step_along_the_direction() -> None:
     state = RobotState(Pose2D(1.0, 1.0, 0.0))
     moved = step_geometric(state, (3.0, 4.0), 0.1, 0.05)
@@ -100,12 +94,6 @@ def test_geometric_step_moves_exactly_step_along_the_direction() -> None:
     still = step_geometric(moved, (0.0, 0.0), 0.1, 0.05)
     assert still.pose == moved.pose
     assert still.twist == Twist2D()
-
-
-def test_wrap_angle() -> None:
-    assert wrap_angle(3.0 * math.pi / 2) == pytest.approx(-math.pi / 2)
-    assert wrap_angle(-math.pi) == pytest.approx(-math.pi)
-    assert wrap_angle(math.pi) == pytest.approx(-math.pi)
 
 
 def odometry_run(params: OdometryParams, seed: int, n: int = 20) -> tuple[Pose2D, Pose2D]:

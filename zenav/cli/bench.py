@@ -9,7 +9,7 @@ from typing import Annotated
 import typer
 
 from zenav.choices import PlannerName
-from zenav.cli.common import EXIT_NO_PATH, fail
+from zenav.cli.common import EXIT_NO_PATH, fail, progress_bar
 
 app = typer.Typer(help="Benchmarks on third-party data.", no_args_is_help=True)
 
@@ -64,9 +64,6 @@ def nav(
 ) -> None:
     """Run a batch of scenarios and tabulate outcome rates, median time, length and clearance;
     with several planners, the first against each other on the scenarios both reached."""
-    from rich.console import Console
-    from rich.progress import Progress
-
     from zenav.experiments.navbench import paired, render, render_paired, run_batch, tabulate
     from zenav.mapio import MapError
     from zenav.sim.scenario import ScenarioError
@@ -75,13 +72,11 @@ def nav(
         if not path.is_file():
             fail(f"{path}: file: not found; give existing scenario YAML files")
     planners = planner or [PlannerName.HYBRID]
-    # The bar goes to stderr, so that stdout holds the tables alone (bootstrap.py bench copies it).
-    with Progress(console=Console(stderr=True), transient=True, disable=as_json) as bar:
-        task = bar.add_task("simulating", total=len(scenarios) * len(planners))
-        try:
-            rows = run_batch(scenarios, planners, jobs=jobs, progress=lambda _: bar.advance(task))
-        except (ScenarioError, MapError) as error:  # a scenario file, or the map it names
-            fail(str(error))
+    try:
+        with progress_bar("simulating", len(scenarios) * len(planners), disable=as_json) as tick:
+            rows = run_batch(scenarios, planners, jobs=jobs, progress=tick)
+    except (ScenarioError, MapError) as error:  # a scenario file, or the map it names
+        fail(str(error))
     table = tabulate(rows)
     pairs = paired(rows, planners[0].value) if len(set(planners)) > 1 else []
     if as_json:

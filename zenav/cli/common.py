@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import TYPE_CHECKING, NoReturn
 
@@ -28,3 +30,21 @@ def open_map(path: Path) -> OccupancyGrid:
         return load_map(path)
     except MapError as error:
         fail(str(error))
+
+
+@contextmanager
+def progress_bar(
+    description: str, total: int, *, disable: bool = False
+) -> Iterator[Callable[[object], None]]:
+    """A transient bar of ``total`` steps on stderr, so that stdout holds a command's tables
+    alone (none when stderr is no terminal); yields the callback that advances it by one (it
+    takes and ignores a batch's result)."""
+    from rich.console import Console
+    from rich.progress import Progress
+
+    console = Console(stderr=True)
+    with Progress(
+        console=console, transient=True, disable=disable or not console.is_terminal
+    ) as bar:
+        task = bar.add_task(description, total=total)
+        yield lambda _: bar.advance(task)

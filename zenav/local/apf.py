@@ -1,29 +1,22 @@
-"""Artificial-potential-field local planners: traditional APF, improved APF (IAPF) and dynamic IAPF.
+"""The artificial-potential-field local planner (paper Section II): traditional APF, the
+improved APF (IAPF) and the terms between, as one :class:`PotentialFieldPlanner`.
 
-One implementation, :class:`PotentialFieldPlanner`, whose flags select the terms (paper Section II):
+Two choices, both made where the planner is built:
 
-- :class:`ApfPlanner`: Khatib's attraction and repulsion ``1/2 k_rep (1/rho - 1/r)^2``;
-- :class:`IapfPlanner`: the goal-distance repulsion of Eq. 13-16;
-- :class:`DynamicIapfPlanner`: Eq. 13-16 plus the dynamic field of Eq. 17-25.
+- :class:`FieldTerms`, which field: Khatib's (Section II.A), the goal-distance repulsion of
+  Eq. 13-16 alone, or the paper's IAPF, Eq. 13-16 with the dynamic field of Eq. 17-25.
+- :class:`~zenav.local.obstacle_model.ObstacleModel`, what the field sees: the paper's obstacles,
+  or the hybrid's map-aware model on its costmap.
 
-Obstacle model. The robot is a disc of ``robot_radius``; ``rho`` is the distance from the robot
-centre to an obstacle minus the robot radius and ``safety_margin`` (minus the obstacle's radius for
-a tracked obstacle), clamped to ``rho_min``. Summing the repulsion of every lidar point (Eq. 11-12)
-would make a wall as strong as its number of returns, so each *obstacle* contributes once:
-
-1. Scan points within ``radius + obstacle_margin`` of a tracked obstacle belong to it and are
-   dropped; the tracked obstacle repels from its centre (and, in the dynamic field, by velocity).
-2. The remaining scan points, plus (when a :class:`~zenav.costmap.Costmap` is given) the centres
-   of the map's obstacle cells within reach, are binned by bearing around the robot, keeping the
-   nearest point per ``bearing_bin`` (what an ideal lidar sees, so a wall seen both by the scan and
-   in the map counts once). With a costmap, the points the map explains (in a cell within
-   ``map_match`` plus a cell diagonal of an obstacle cell: a return lands on the wall's face, in
-   the neighbouring cell) and the others (unexpected obstacles) are handled apart from here on.
-3. In bearing order, consecutive points farther apart than ``cluster_gap`` start a new cluster
-   (an obstacle).
-4. Each cluster's point nearest to the robot is its representative. A cluster wider than
-   ``local_min_window`` of bearing (a room, a closed corridor) keeps one point per local range
-   minimum instead, so that both walls of a corridor repel.
+Each control cycle: the :class:`~zenav.local.obstacle_model.Scene` of the observation, the field
+at the robot (:func:`total_field`, Eq. 12's total of :mod:`zenav.local.fields`' terms),
+``direction`` the unit force (the paper's geometric mode moves its fixed step along it), and a
+cmd_vel that follows it (:mod:`zenav.local.drive`; with the dynamic field and no tracked
+obstacle toward :func:`~zenav.local.drive.steering_direction`, which keeps Eq. 17's damping near
+walls). With tracked obstacles near, the command is given way (:mod:`zenav.local.give_way`,
+map-aware model) or passes the evasion check (:mod:`zenav.local.evasion`); last, the collision
+guard (:mod:`zenav.local.guard`) holds its braking arc off every obstacle. Within
+``goal_tolerance`` of the goal the command is zero.
 
 Deviations from the paper, all for a differential-drive robot on metre-scale indoor maps (the
 paper's gains were tuned on a 30 x 30 grid of 1 m cells and stay the defaults):
@@ -34,48 +27,22 @@ paper's gains were tuned on a 30 x 30 grid of 1 m cells and stay the defaults):
 - ``safety_margin`` is added to the robot radius in ``rho`` (Eq. 10-16), so the field keeps the
   robot that much off obstacles and the clamp ``rho_min`` acts before contact.
 - Eq. 17's goal velocity is a reference velocity, see :meth:`PotentialFieldPlanner.goal_velocity`.
-- With a costmap (the hybrid) each obstacle has its own influence radius in place of ``r``
-  (Eq. 10-16, 19): with the paper's gains anything within about 1 m of the robot out-pushes the
-  attraction (Khatib's repulsion grows as 1/rho^2), so with ``r = 3`` a 1 m door turns the robot
-  back, an aisle between desks makes it zig-zag and a person walking 1 m beside it blocks a 3 m
-  corridor. Obstacles the static map explains repel within ``map_influence`` only: the global
-  route already keeps clear of them, so they are a safety band. Any other obstacle (unmapped scan
-  points, tracked obstacles) repels within ``min(r, obstacle_band + time_headway * c)``, ``c``
-  the speed at which the robot closes in on it (relative velocity toward it, >= 0): what the
-  robot is about to run into is felt early, what it passes or leaves behind only up close.
-  A tracked obstacle also repels (Eq. 14-16, within ``obstacle_band``) from the nearest point
-  of the lane it sweeps within ``prediction_horizon`` at constant velocity: a robot ahead of it
-  in its lane is pushed sideways out of the lane (toward the goal's side) instead of fleeing
-  along it, and one about to cross the lane waits for it to pass. Its velocity repulsion (Eq. 25)
-  keeps the current position and the closing-speed radius.
-  Without a costmap (the standalone baselines) every obstacle has the paper's ``r``.
-- The control mode (below) caps the speed by the free distance ahead, backs off from moving
-  obstacles, and checks every command against their predicted motion.
+- The map-aware model gives each obstacle its own influence radius in place of ``r``
+  (:mod:`zenav.local.repulsion_sources` says why).
+- The control mode caps the speed by the free distance ahead, backs off from moving obstacles,
+  and checks every command against their predicted motion.
 
-Output. ``direction`` is the unit total force (the paper's geometric mode moves ``step`` along it
-per cycle). ``cmd_vel`` steers a differential-drive robot toward it (with the dynamic field and no
-tracked obstacle, toward :func:`steering_direction`, which keeps Eq. 17's damping near walls):
-``omega = k_heading * err`` and ``v = max_speed * max(0, cos err)``, scaled by
-``rho_g / slowdown_radius`` near the final goal, capped at
-``sqrt(corner_speed^2 + 2 max_accel rho_g)`` toward a sub-goal (a key node is a turn) and at
-``sqrt(2 max_accel d)``, where ``d`` is how far the robot disc (radius plus ``safety_margin``) can
-drive straight ahead before it touches a scan point or a tracked obstacle (Fox et al.'s admissible
-velocity: it can always stop in time). When tracked obstacles out-push the attraction and the force
-points behind the robot, it backs off at up to ``reverse_speed`` instead of turning around (too slow
-to clear a moving obstacle's way). With tracked obstacles near, the command then passes the evasion
-check of :meth:`PotentialFieldPlanner.evade`. Last, the collision guard (:mod:`zenav.local.guard`)
-holds the command's braking arc ``guard_margin`` off the scan points and ``guard_track_margin``
-off the tracked obstacles. Commands are clamped to the speed limits and to the acceleration
-limits over one ``control_period``. Within ``goal_tolerance`` of the goal the command is zero.
-The planners are deterministic and keep no state between cycles but whether the start alignment
-is done and a cache of what depends on the scan and the tracked obstacles alone (callers pass the
-same objects again until the next scan, as the navigator does).
+The planner is deterministic and keeps no state between cycles but whether the start alignment
+is done, how long giving way holds off, and a cache of what depends on the scan and the tracked
+obstacles alone (callers pass the same objects again until the next scan, as the navigator does).
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from enum import StrEnum
+from typing import NamedTuple
 
 import numba
 import numpy as np
@@ -83,93 +50,44 @@ import numpy.typing as npt
 
 from zenav.costmap import Costmap
 from zenav.local import fields
+from zenav.local.apf_params import ApfParams
+from zenav.local.clusters import cluster_representatives
+from zenav.local.drive import Drive, steering_direction
+from zenav.local.evasion import EvasionCheck
 from zenav.local.fields import FloatArray
+from zenav.local.give_way import GiveWay
 from zenav.local.guard import GuardLimits, guard
-from zenav.local.types import LocalCommand, Observation, TrackedObstacle, Twist2D
-from zenav.params import require_non_negative, require_positive
+from zenav.local.obstacle_model import ObstacleModel, Scene, SceneBuilder
+from zenav.local.repulsion_sources import LaneModel, StaticModel, lane_sources, static_sources
+from zenav.local.types import LocalCommand, Observation, Twist2D
 
 
-@dataclass(frozen=True)
-class ApfParams:
-    """Potential-field parameters: the paper's names and dynamic-test defaults, plus control gains.
+class FieldTerms(StrEnum):
+    """Which field the planner follows (paper Section II).
 
-    Force units are arbitrary (only directions and ratios matter); lengths in m, angles in rad.
+    - ``khatib``: traditional APF, Khatib's attraction ``1/2 k_att rho_g^2`` and repulsion
+      ``1/2 k_rep (1/rho - 1/r)^2`` (Section II.A; ``zenav sim --planner apf``).
+    - ``goal-distance``: Khatib's attraction and Ge and Cui's goal-distance repulsion of Eq. 13-16
+      alone, the paper's fix of the unreachable goal (Section II.B.1).
+    - ``iapf``: the paper's improved APF: Eq. 13-16 and the dynamic field of Eq. 17-25, attraction
+      ``1/2 k_att rho_g^p + 1/2 k_v |v - v_goal|^p`` (see
+      :meth:`PotentialFieldPlanner.goal_velocity`) and ``-k_rep e`` from each tracked obstacle
+      being approached (Section II.B; ``--planner iapf`` and the hybrid).
     """
 
-    # The field (paper Section II).
-    k_att: float = 3.0  # attraction gain
-    k_rep: float = 5.0  # repulsive gain
-    k_v: float = 3.0  # velocity gain of the dynamic attraction (Eq. 17)
-    r: float = 3.0  # influence ("detection") radius, m
-    p: float = 2.0  # goal-distance exponent (Eq. 13, 17); >= 1 keeps forces finite at the goal
-    step: float = 0.1  # geometric mode: distance moved along ``direction`` per cycle, m
-    d_star: float = 2.0  # goal-distance saturation (Choset): conic attraction beyond it, m
-    # The obstacle model.
-    robot_radius: float = 0.22  # subtracted from every obstacle distance, m
-    safety_margin: float = 0.05  # also subtracted: the clearance the field keeps, m
-    rho_min: float = 0.01  # clamp on the surface distance rho, m
-    cluster_gap: float = 0.3  # consecutive points farther apart start a new obstacle, m
-    bearing_bin: float = math.radians(1.0)  # nearest point kept per bearing bin, rad
-    local_min_window: float = math.radians(30.0)  # bearing window of a local range minimum, rad
-    obstacle_margin: float = 0.1  # scan points this close to a tracked obstacle belong to it, m
-    map_match: float = 0.05  # with a costmap: range noise allowed to a mapped return, m
-    map_influence: float = 0.05  # with a costmap: influence radius of mapped obstacles, m
-    obstacle_band: float = 0.3  # with a costmap: influence radius of other obstacles at rest, m
-    time_headway: float = 1.0  # with a costmap: influence grows by closing speed times this, s
-    prediction_horizon: float = 4.0  # with a costmap: tracked obstacles' lanes reach this far, s
-    # The control mode (differential drive).
-    goal_tolerance: float = 0.1  # zero command within this distance of the goal, m
-    k_heading: float = 1.5  # yaw-rate gain on the heading error, 1/s
-    max_speed: float = 0.5  # m/s
-    max_yaw_rate: float = 1.5  # rad/s
-    max_accel: float = 1.0  # m/s^2
-    max_yaw_accel: float = 3.0  # rad/s^2
-    control_period: float = 0.1  # the acceleration limits apply over this period, s
-    slowdown_radius: float = 1.0  # full speed beyond this distance from the final goal, m
-    corner_speed: float = 0.3  # speed the robot brakes to as it reaches a sub-goal (a turn), m/s
-    reverse_speed: float = 0.5  # top backward speed when the repulsion pushes it back, m/s
-    evasion_gap: float = 0.25  # with tracked obstacles: smallest predicted gap kept, m
-    evasion_horizon: float = 3.0  # how far ahead that gap is predicted, s
-    evasion_turn: float = 1.0  # an evasion primitive turns this long, then drives straight, s
-    evasion_lead: float = 0.5  # when no primitive keeps the gap: first step of a two-step one, s
-    near_horizon: float = 1.5  # primitives must not meet static obstacles this soon, s
-    evasion_slack: float = 0.02  # but may dip this far into the conservative static band, m
-    guard_margin: float = 0.01  # the collision guard keeps this gap to every scan point, m
-    guard_track_margin: float = 0.05  # and this one to every tracked obstacle, m
-    start_alignment: float = 0.3  # at the start, turn on the spot until heading error below, rad
-    # Giving way (with a costmap; see PotentialFieldPlanner._give_way).
-    yield_shares: tuple[float, ...] = (1.0, 0.75, 0.5, 0.25)  # of the course's speed; (): never
-    yield_gap: float = 0.5  # the predicted gap to tracked obstacles that giving way keeps, m
-    yield_angle: float = math.radians(45.0)  # only to ones crossing the heading at least this, rad
-    yield_hold: float = 2.0  # once the field steers round, it does so this long (doubling), s
-
-    def __post_init__(self) -> None:
-        require_positive(
-            self,
-            "k_att", "k_rep", "r", "step", "d_star", "rho_min", "cluster_gap", "bearing_bin",
-            "local_min_window", "goal_tolerance", "k_heading", "max_speed", "max_yaw_rate",
-            "max_accel", "max_yaw_accel", "control_period", "slowdown_radius", "corner_speed",
-            "evasion_gap", "evasion_horizon", "evasion_turn", "evasion_lead", "near_horizon",
-            "yield_gap", "yield_hold",
-        )  # fmt: skip
-        require_non_negative(
-            self,
-            "k_v", "reverse_speed", "robot_radius", "safety_margin", "obstacle_margin",
-            "map_match", "map_influence", "obstacle_band", "time_headway", "prediction_horizon",
-            "start_alignment", "guard_margin", "guard_track_margin", "evasion_slack", "yield_angle",
-        )  # fmt: skip
-        if self.p < 1.0:
-            raise ValueError(f"ApfParams.p must be >= 1 (finite forces at the goal), got {self.p}")
-        shares = self.yield_shares
-        if any(not 0.0 < x <= 1.0 for x in shares) or list(shares) != sorted(shares, reverse=True):
-            raise ValueError(
-                f"ApfParams.yield_shares must fall from at most 1 to above 0, got {shares}"
-            )
+    KHATIB = "khatib"
+    GOAL_DISTANCE = "goal-distance"
+    IAPF = "iapf"
 
     @property
-    def body_radius(self) -> float:
-        """The radius subtracted from obstacle distances: robot radius plus safety margin."""
-        return self.robot_radius + self.safety_margin
+    def improved_repulsion(self) -> bool:
+        """Whether the repulsion is Eq. 13-16's (else Khatib's)."""
+        return self is not FieldTerms.KHATIB
+
+    @property
+    def dynamic_field(self) -> bool:
+        """Whether Eq. 17-25's velocity terms join the field."""
+        return self is FieldTerms.IAPF
 
 
 @dataclass(frozen=True, eq=False)
@@ -189,944 +107,193 @@ class FieldForces:
         return self.attraction + self.repulsion
 
 
-def _tracked_arrays(
-    obstacles: tuple[TrackedObstacle, ...],
-) -> tuple[FloatArray, FloatArray, FloatArray]:
-    """Centres (k, 2), velocities (k, 2) and radii (k,) of tracked obstacles."""
-    k = len(obstacles)
-    centres, velocities, radii = np.empty((k, 2)), np.empty((k, 2)), np.empty(k)
-    for i, o in enumerate(obstacles):
-        centres[i], velocities[i], radii[i] = o.position, o.velocity, o.radius
-    return centres, velocities, radii
+class FieldGains(NamedTuple):
+    """The gains of :func:`total_field`.
 
-
-@numba.njit(cache=True)
-def _covered(px: float, py: float, centres: FloatArray, covers: FloatArray) -> bool:
-    """Whether ``(px, py)`` lies in one of the discs ``(centres, covers)``."""
-    for k in range(centres.shape[0]):
-        if (px - centres[k, 0]) ** 2 + (py - centres[k, 1]) ** 2 <= covers[k] * covers[k]:
-            return True
-    return False
-
-
-@numba.njit(cache=True)
-def _untracked_near(
-    points: FloatArray, x: float, y: float, reach: float, centres: FloatArray, covers: FloatArray
-) -> FloatArray:
-    """Points within ``reach`` of ``(x, y)`` and outside every disc ``(centres, covers)``."""
-    out = np.empty_like(points)
-    n = 0
-    for i in range(points.shape[0]):
-        px, py = points[i, 0], points[i, 1]
-        if (px - x) ** 2 + (py - y) ** 2 > reach * reach or _covered(px, py, centres, covers):
-            continue
-        out[n, 0], out[n, 1] = px, py
-        n += 1
-    return out[:n]
-
-
-@numba.njit(cache=True)
-def _split_scan(
-    points: FloatArray,
-    centres: FloatArray,
-    covers: FloatArray,
-    explained: npt.NDArray[np.bool_],
-    origin: tuple[float, float, float],
-) -> tuple[FloatArray, int]:
-    """The points outside every disc ``(centres, covers)``, those the map explains (in an
-    ``explained`` cell of the grid at ``origin = (x0, y0, resolution)``) first, each part in scan
-    order: ``(points, n_mapped)``."""
-    out, rest = np.empty_like(points), np.empty_like(points)
-    n = m = 0
-    for i in range(points.shape[0]):
-        px, py = points[i, 0], points[i, 1]
-        if _covered(px, py, centres, covers):
-            continue
-        if _in_cell(px, py, explained, origin):
-            out[n, 0], out[n, 1] = px, py
-            n += 1
-        else:
-            rest[m, 0], rest[m, 1] = px, py
-            m += 1
-    for j in range(m):
-        out[n + j, 0], out[n + j, 1] = rest[j, 0], rest[j, 1]
-    return out[: n + m], n
-
-
-@numba.njit(cache=True)
-def _within(
-    points: FloatArray, n_mapped: int, x: float, y: float, reach: float
-) -> tuple[FloatArray, int]:
-    """The points within ``reach`` of ``(x, y)``, in order, and how many of them are among the
-    first ``n_mapped``."""
-    out = np.empty_like(points)
-    n = mapped = 0
-    for i in range(points.shape[0]):
-        if (points[i, 0] - x) ** 2 + (points[i, 1] - y) ** 2 > reach * reach:
-            continue
-        out[n, 0], out[n, 1] = points[i, 0], points[i, 1]
-        n += 1
-        mapped += i < n_mapped
-    return out[:n], mapped
-
-
-def untracked_points(
-    points: npt.ArrayLike,
-    obstacles: tuple[TrackedObstacle, ...],
-    margin: float,
-    centre: tuple[float, float] = (0.0, 0.0),
-    reach: float = math.inf,
-) -> FloatArray:
-    """Scan points within ``reach`` of ``centre``, not within ``radius + margin`` of any tracked
-    obstacle's centre."""
-    xy = np.ascontiguousarray(points, dtype=np.float64).reshape(-1, 2)
-    centres, _, radii = _tracked_arrays(obstacles)
-    return _untracked_near(xy, centre[0], centre[1], reach, centres, radii + margin)
-
-
-@numba.njit(cache=True)
-def _in_cell(
-    px: float, py: float, cells: npt.NDArray[np.bool_], origin: tuple[float, float, float]
-) -> bool:
-    """Whether ``(px, py)`` lies in a true cell of ``cells`` (grid at ``origin = (x0, y0,
-    resolution)``)."""
-    x0, y0, res = origin
-    row = math.floor((py - y0) / res)
-    col = math.floor((px - x0) / res)
-    return 0 <= row < cells.shape[0] and 0 <= col < cells.shape[1] and bool(cells[row, col])
-
-
-@numba.njit(cache=True)
-def _unexplained(
-    points: FloatArray, explained: npt.NDArray[np.bool_], origin: tuple[float, float, float]
-) -> FloatArray:
-    out = np.empty_like(points)
-    n = 0
-    for i in range(points.shape[0]):
-        if not _in_cell(points[i, 0], points[i, 1], explained, origin):
-            out[n, 0], out[n, 1] = points[i, 0], points[i, 1]
-            n += 1
-    return out[:n]
-
-
-def explained_cells(costmap: Costmap, match: float) -> npt.NDArray[np.bool_]:
-    """The cells within ``match`` (m) of an obstacle cell of the map: a scan point in one is
-    the map's."""
-    return np.asarray(costmap.clearance <= match)
-
-
-def unexplained_points(
-    points: FloatArray, explained: npt.NDArray[np.bool_], costmap: Costmap
-) -> FloatArray:
-    """The points (n, 2) in no ``explained`` cell (:func:`explained_cells`) of the costmap's
-    grid: what the static map does not explain, in order."""
-    grid = costmap.grid
-    origin = (grid.origin[0], grid.origin[1], grid.resolution)
-    xy = np.ascontiguousarray(points, dtype=np.float64).reshape(-1, 2)
-    return _unexplained(xy, explained, origin)
-
-
-@numba.njit(cache=True)
-def _map_cells(
-    mask: npt.NDArray[np.bool_], x0: float, y0: float, res: float, x: float, y: float, reach: float
-) -> FloatArray:
-    """Centres (n, 2) of the ``mask`` cells within ``reach`` of ``(x, y)``."""
-    r0 = max(math.floor((y - reach - y0) / res), 0)
-    r1 = min(math.floor((y + reach - y0) / res) + 1, mask.shape[0])
-    c0 = max(math.floor((x - reach - x0) / res), 0)
-    c1 = min(math.floor((x + reach - x0) / res) + 1, mask.shape[1])
-    out = np.empty((max(r1 - r0, 0) * max(c1 - c0, 0), 2))
-    n = 0
-    for r in range(r0, r1):
-        cy = y0 + (r + 0.5) * res
-        for c in range(c0, c1):
-            if not mask[r, c]:
-                continue
-            cx = x0 + (c + 0.5) * res
-            if (cx - x) ** 2 + (cy - y) ** 2 <= reach * reach:
-                out[n, 0], out[n, 1] = cx, cy
-                n += 1
-    return out[:n]
-
-
-@numba.njit(cache=True)
-def closing_influence(
-    x: float,
-    y: float,
-    vx: float,
-    vy: float,
-    points: FloatArray,
-    velocities: FloatArray,
-    band: float,
-    headway: float,
-    cap: float,
-) -> FloatArray:
-    """Per-obstacle influence radius ``min(cap, band + headway * c)`` (n,), ``c`` the closing
-    speed: the relative velocity ``v - v_obs`` along robot -> obstacle, or 0 when receding."""
-    out = np.empty(points.shape[0])
-    for i in range(points.shape[0]):
-        dx, dy = points[i, 0] - x, points[i, 1] - y
-        d = math.sqrt(dx * dx + dy * dy)
-        closing = 0.0
-        if d > 0.0:
-            closing = ((vx - velocities[i, 0]) * dx + (vy - velocities[i, 1]) * dy) / d
-        out[i] = min(cap, band + headway * max(closing, 0.0))
-    return out
-
-
-@numba.njit(cache=True)
-def sweep_points(
-    x: float,
-    y: float,
-    gx: float,
-    gy: float,
-    centres: FloatArray,
-    velocities: FloatArray,
-    horizon: float,
-) -> FloatArray:
-    """For each obstacle, the point of its lane nearest to the robot (k, 2): the segment from
-    where it is to where it will be after ``horizon`` at constant velocity, as the source of a
-    repulsion out of the lane.
-
-    A robot (nearly) on the lane's centre line gets a source just across the line from it, on
-    the side away from the goal, so that the push out of the lane is sideways, toward the goal's
-    side, rather than along the lane.
+    - ``k_att``, ``k_rep``, ``k_v``, ``p``, ``d_star``: as in
+      :class:`~zenav.local.apf_params.FieldParams`.
+    - ``attraction_exponent``: Eq. 17's ``p`` with the dynamic field, Khatib's 2 without.
+    - ``rho_min``: the clamp on the surface distance rho.
     """
-    out = centres.copy()
-    for i in range(centres.shape[0]):
-        px, py = centres[i, 0], centres[i, 1]
-        speed = math.hypot(velocities[i, 0], velocities[i, 1])
-        if speed == 0.0:
-            continue
-        ux, uy = velocities[i, 0] / speed, velocities[i, 1] / speed
-        s = min(max((x - px) * ux + (y - py) * uy, 0.0), speed * horizon)
-        qx, qy = px + s * ux, py + s * uy
-        if math.hypot(x - qx, y - qy) < 1e-3:
-            nx, ny = -uy, ux  # a normal of the lane, toward the goal's side
-            if nx * (gx - x) + ny * (gy - y) < 0.0:
-                nx, ny = -nx, -ny
-            qx, qy = x - 1e-3 * nx, y - 1e-3 * ny
-        out[i, 0], out[i, 1] = qx, qy
-    return out
+
+    k_att: float
+    attraction_exponent: float
+    k_rep: float
+    k_v: float
+    p: float
+    d_star: float
+    rho_min: float
 
 
-@numba.njit(cache=True)
-def _representatives(
-    points: FloatArray,
-    cx: float,
-    cy: float,
-    gap: float,
-    bearing_bin: float,
-    window: float,
-    reach: float,
-) -> FloatArray:
-    """Steps 2-4 of the obstacle model (see :func:`cluster_representatives`), for the points
-    within ``reach`` of ``(cx, cy)``."""
-    if points.shape[0] == 0:
-        return np.empty((0, 2))
-    n_bins = math.ceil(2.0 * math.pi / bearing_bin)
-    best = np.full(n_bins, np.inf)
-    index = np.full(n_bins, -1)
-    for i in range(points.shape[0]):
-        dx, dy = points[i, 0] - cx, points[i, 1] - cy
-        d = math.sqrt(dx * dx + dy * dy)
-        if d > reach:
-            continue
-        b = math.floor((math.atan2(dy, dx) + math.pi) / bearing_bin) % n_bins
-        if d < best[b]:
-            best[b], index[b] = d, i
-    bins = np.flatnonzero(index >= 0)
-    m = bins.size
-    if m == 0:
-        return np.empty((0, 2))
-    kept = np.empty((m, 2))
-    for j in range(m):
-        kept[j, 0], kept[j, 1] = points[index[bins[j]], 0], points[index[bins[j]], 1]
-    label = np.zeros(m, dtype=np.int64)
-    for j in range(1, m):
-        step = math.hypot(kept[j, 0] - kept[j - 1, 0], kept[j, 1] - kept[j - 1, 1])
-        label[j] = label[j - 1] + (1 if step > gap else 0)
-    if math.hypot(kept[0, 0] - kept[m - 1, 0], kept[0, 1] - kept[m - 1, 1]) <= gap:
-        last = label[m - 1]
-        for j in range(m):
-            if label[j] == last:
-                label[j] = 0  # the last and first points are one obstacle
-    label_of = np.full(n_bins, -1)
-    for j in range(m):
-        label_of[bins[j]] = label[j]
-    half = min(max(1, round(0.5 * window / bearing_bin)), (n_bins - 1) // 2)
-    winner = np.ones(m, dtype=np.bool_)
-    for j in range(m):
-        b, mine = bins[j], best[bins[j]]
-        for offset in range(-half, half + 1):
-            rival = (b + offset) % n_bins
-            if offset == 0 or label_of[rival] != label[j]:
-                continue
-            if best[rival] < mine or (best[rival] == mine and rival < b):
-                winner[j] = False
-                break
-    out = np.empty((int(winner.sum()), 2))
-    n = 0
-    for j in range(m):
-        if winner[j]:
-            out[n, 0], out[n, 1] = kept[j, 0], kept[j, 1]
-            n += 1
-    return out
+class FieldSwitches(NamedTuple):
+    """Which sources and terms :func:`total_field` sums.
 
-
-def cluster_representatives(
-    points: npt.ArrayLike,
-    centre: npt.ArrayLike,
-    gap: float,
-    bearing_bin: float,
-    window: float,
-) -> FloatArray:
-    """One point per obstacle (steps 2-4 above): the nearest point of each cluster.
-
-    A point represents its cluster's obstacle when no point of the same cluster within
-    ``window / 2`` of bearing is nearer (ties go to the lower bin). A cluster narrower than half
-    the window thus keeps exactly its nearest point; a wider one (a room, a corridor) keeps one
-    per local range minimum, i.e. one per wall facing the robot. Bearing order is kept.
+    - ``map_aware``: the sources of :mod:`zenav.local.repulsion_sources`, each obstacle with its
+      own influence radius; without, every obstacle repels within ``r`` (the paper's).
+    - ``improved_repulsion``: Eq. 13-16 in place of Khatib's repulsion.
+    - ``dynamic_field``: the velocity terms of Eq. 17-25.
     """
-    xy = np.ascontiguousarray(points, dtype=np.float64).reshape(-1, 2)
-    cx, cy = np.asarray(centre, dtype=np.float64)
-    return _representatives(xy, float(cx), float(cy), gap, bearing_bin, window, math.inf)
+
+    map_aware: bool
+    improved_repulsion: bool
+    dynamic_field: bool
 
 
 @numba.njit(cache=True)
-def _static_sources(
-    points: FloatArray,
-    n_mapped: int,
-    mask: npt.NDArray[np.bool_],
-    origin: tuple[float, float, float],
-    x: float,
-    y: float,
-    vx: float,
-    vy: float,
-    model: tuple[float, float, float, float, float, float, float, float, float],
-) -> tuple[FloatArray, FloatArray]:
-    """With a costmap: the representative static obstacle points and their influence radii,
-    walls (the ``n_mapped`` points the map explains and the ``mask`` cells within ``band``) first.
-
-    ``origin = (x0, y0, resolution)`` of ``mask``; ``model = (cluster_gap, bearing_bin,
-    local_min_window, reach, band, map_influence, obstacle_band, time_headway, r)``.
-    """
-    gap, bearing_bin, window, reach, band, map_influence, obstacle_band, headway, r = model
-    cells = _map_cells(mask, origin[0], origin[1], origin[2], x, y, band)
-    seen = np.concatenate((points[:n_mapped], cells))
-    walls = _representatives(seen, x, y, gap, bearing_bin, window, band)
-    others = _representatives(points[n_mapped:], x, y, gap, bearing_bin, window, reach)
-    influence = closing_influence(
-        x, y, vx, vy, others, np.zeros_like(others), obstacle_band, headway, r
-    )
-    radii = np.concatenate((np.full(walls.shape[0], map_influence), influence))
-    return np.concatenate((walls, others)), radii
-
-
-@numba.njit(cache=True)
-def _lane_sources(
-    x: float,
-    y: float,
-    vx: float,
-    vy: float,
-    gx: float,
-    gy: float,
-    centres: FloatArray,
-    velocities: FloatArray,
-    radii: FloatArray,
-    model: tuple[float, float, float, float, float],
-) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
-    """With a costmap: the tracked obstacles' repulsion sources (centres, then their lanes'
-    nearest points), their radii plus ``body``, field influence radii, and the closing-speed
-    influence radii of their velocity term. ``model = (body, obstacle_band, time_headway, r,
-    prediction_horizon)``."""
-    body, band, headway, r, horizon = model
-    radius = radii + body
-    closing = closing_influence(x, y, vx, vy, centres, velocities, band, headway, r)
-    lanes = sweep_points(x, y, gx, gy, centres, velocities, horizon)
-    lane_influence = np.full(radii.shape[0], min(r, band))
-    points = np.concatenate((centres, lanes))
-    influence = np.concatenate((closing, lane_influence))
-    return points, np.concatenate((radius, radius)), influence, closing
-
-
-@numba.njit(cache=True)
-def _field(
+def total_field(
     state: tuple[float, float, float, float, float, float, float, float],
     points: FloatArray,
     n_mapped: int,
     tracked: tuple[FloatArray, FloatArray, FloatArray],
     mask: npt.NDArray[np.bool_],
     origin: tuple[float, float, float],
-    static_model: tuple[float, float, float, float, float, float, float, float, float],
-    lane_model: tuple[float, float, float, float, float],
-    gains: tuple[float, float, float, float, float, float, float],
-    flags: tuple[bool, bool, bool],
+    static_model: tuple[float, ...],
+    lane_model: tuple[float, ...],
+    gains: tuple[float, ...],
+    switches: tuple[bool, ...],
 ) -> tuple[float, float, float, float, float, float, float, float]:
-    """The field at the robot: ``(attraction, repulsion, moving, velocity)`` as four ``(x, y)``
-    pairs, ``velocity`` being Eq. 17's velocity term (part of the attraction; 0 without it).
+    """The field at the robot, ``F_total = F_att + sum F_rep`` (Eq. 12) in its parts:
+    ``(attraction, repulsion, moving, velocity)`` as four ``(x, y)`` pairs, ``moving`` being the
+    part of the repulsion that tracked obstacles exert and ``velocity`` Eq. 17's velocity term
+    (part of the attraction; 0 without the dynamic field).
+
+    The terms are :mod:`zenav.local.fields`': the attraction of Eq. 9 (or 17's position term),
+    the repulsion of Eq. 10-11 (or 13-16) from each static and each tracked source, and with the
+    dynamic field Eq. 17-18's velocity attraction and Eq. 19-25's velocity repulsion.
 
     ``state = (x, y, vx, vy, gx, gy, wx, wy)``: the robot, its velocity, the goal and Eq. 17's
-    goal velocity; ``tracked = (centres, velocities, radii)``; ``gains = (k_att, attraction
-    exponent, k_rep, k_v, p, d_star, rho_min)``; ``flags = (with a costmap, improved
-    repulsion, dynamic field)``; the models as for :func:`_static_sources` (or, without a
-    costmap, its first four entries) and :func:`_lane_sources`.
+    goal velocity; ``tracked = (centres, velocities, radii)``; ``mask`` the map's obstacle cells
+    at ``origin = (x0, y0, resolution)``. ``static_model``, ``lane_model``, ``gains`` and
+    ``switches`` hold a :class:`~zenav.local.repulsion_sources.StaticModel`, a
+    :class:`~zenav.local.repulsion_sources.LaneModel`, :class:`FieldGains` and
+    :class:`FieldSwitches` as plain tuples: numba types a named tuple anew on every call from
+    Python (some microseconds), a plain one from its cache.
     """
     x, y, vx, vy, gx, gy, wx, wy = state
     centres, velocities, radii = tracked
-    k_att, exponent, k_rep, k_v, p, d_star, rho_min = gains
-    with_map, improved, dynamic = flags
-    body, r = lane_model[0], lane_model[3]
-    if with_map:
-        static, influence = _static_sources(
-            points, n_mapped, mask, origin, x, y, vx, vy, static_model
-        )
+    model, lanes, g = StaticModel(*static_model), LaneModel(*lane_model), FieldGains(*gains)
+    terms = FieldSwitches(*switches)
+    k_rep, p, d_star, rho_min = g.k_rep, g.p, g.d_star, g.rho_min
+    improved = terms.improved_repulsion
+    body, r = lanes.body, lanes.r
+    if terms.map_aware:
+        static, influence = static_sources(points, n_mapped, mask, origin, x, y, vx, vy, model)
     else:
-        gap, bearing_bin, window, reach = static_model[:4]
-        static = _representatives(points, x, y, gap, bearing_bin, window, reach)
+        gap, bearing_bin, window = model.cluster_gap, model.bearing_bin, model.local_min_window
+        static = cluster_representatives(points, x, y, gap, bearing_bin, window, model.reach)
         influence = np.full(static.shape[0], r)
     radius = np.full(static.shape[0], body)
     sx, sy = fields.repulsion_total(
         x, y, static, radius, influence, gx, gy, k_rep, p, d_star, rho_min, improved
     )
     mx = my = 0.0
+    bodies = radii + body
     velocity_influence = np.full(radii.shape[0], r)
     if centres.shape[0] > 0:
-        sources, source_radius, source_influence = centres, radii + body, velocity_influence
-        if with_map:
-            sources, source_radius, source_influence, velocity_influence = _lane_sources(
-                x, y, vx, vy, gx, gy, centres, velocities, radii, lane_model
+        moving, moving_radius, influence = centres, bodies, velocity_influence
+        if terms.map_aware:
+            moving, moving_radius, influence, velocity_influence = lane_sources(
+                x, y, vx, vy, gx, gy, centres, velocities, radii, lanes
             )
         mx, my = fields.repulsion_total(
-            x, y, sources, source_radius, source_influence, gx, gy, k_rep, p, d_star, rho_min,
-            improved,
-        )  # fmt: skip
-    ax, ay = fields.attraction(x, y, gx, gy, k_att, exponent, d_star)
-    if dynamic:  # Eq. 18's velocity term: the same form, in velocity space
-        bx, by = fields.attraction(vx, vy, wx, wy, k_v, p, np.inf)
+            x, y, moving, moving_radius, influence, gx, gy, k_rep, p, d_star, rho_min, improved
+        )
+    ax, ay = fields.attraction(x, y, gx, gy, g.k_att, g.attraction_exponent, d_star)
+    if terms.dynamic_field:  # Eq. 18's velocity term: the same form, in velocity space
+        bx, by = fields.attraction(vx, vy, wx, wy, g.k_v, p, np.inf)
         ax, ay = ax + bx, ay + by
         if centres.shape[0] > 0:
             ex, ey, _ = fields.velocity_repulsion(
-                x, y, vx, vy, centres, velocities, radii + body, k_rep, velocity_influence,
-                rho_min,
-            )  # fmt: skip
+                x, y, vx, vy, centres, velocities, bodies, k_rep, velocity_influence, rho_min
+            )
             mx, my = mx + ex, my + ey
     else:
         bx = by = 0.0
     return ax, ay, sx + mx, sy + my, mx, my, bx, by
 
 
-ARC_STEP = 0.05
-"""Sampling step (m) of :func:`free_distance_ahead` along an arc."""
-
-
-@numba.njit(cache=True)
-def _source(
-    points: FloatArray, centres: FloatArray, radii: FloatArray, radius: float, i: int
-) -> tuple[float, float, float]:
-    """Obstacle ``i`` of the points followed by the discs: its centre and the contact distance
-    for a disc of ``radius``."""
-    n = points.shape[0]
-    if i < n:
-        return points[i, 0], points[i, 1], radius
-    return centres[i - n, 0], centres[i - n, 1], radius + radii[i - n]
-
-
-@numba.njit(cache=True)
-def free_distance_ahead(
-    points: FloatArray,
-    x: float,
-    y: float,
-    yaw: float,
-    radius: float,
-    centres: FloatArray,
-    radii: FloatArray,
-    curvature: float = 0.0,
-    limit: float = np.inf,
-) -> float:
-    """How far a disc of ``radius`` at ``(x, y)`` can move along ``yaw`` before touching a point
-    or a disc ``(centres, radii)``: 0 when one is already inside it ahead, ``inf`` when none.
-
-    With a ``curvature`` (1/m, counter-clockwise positive) the disc follows that arc instead,
-    sampled every ``ARC_STEP`` up to ``limit``: a point it already touches blocks it only while
-    it comes nearer. The result is then at most ``limit``.
-    """
-    c, s = math.cos(yaw), math.sin(yaw)
-    n_points = points.shape[0]
-    if curvature == 0.0:
-        best = np.inf
-        for i in range(n_points + centres.shape[0]):
-            px, py, reach = _source(points, centres, radii, radius, i)
-            ahead = (px - x) * c + (py - y) * s
-            side = -(px - x) * s + (py - y) * c
-            if ahead <= 0.0 or abs(side) >= reach:
-                continue
-            best = min(best, max(ahead - math.sqrt(reach * reach - side * side), 0.0))
-        return best
-    near = np.empty(n_points + centres.shape[0], dtype=np.int64)
-    start = np.empty(near.shape[0])
-    m = 0
-    for i in range(near.shape[0]):  # the arc stays within ``limit`` of its start: skip the rest
-        px, py, reach = _source(points, centres, radii, radius, i)
-        bound = limit + reach + 1e-6
-        if (px - x) ** 2 + (py - y) ** 2 <= bound * bound:
-            near[m], start[m] = i, math.hypot(px - x, py - y)
-            m += 1
-    arc = 0.0
-    while arc < limit:
-        arc = min(arc + ARC_STEP, limit)
-        heading = yaw + curvature * arc
-        qx = x + (math.sin(heading) - s) / curvature
-        qy = y - (math.cos(heading) - c) / curvature
-        for j in range(m):
-            px, py, reach = _source(points, centres, radii, radius, near[j])
-            d = math.hypot(px - qx, py - qy)
-            if d < reach and d < start[j]:
-                return max(arc - ARC_STEP, 0.0)
-    return limit
-
-
-@numba.njit(cache=True)
-def _static_gap(
-    x: float,
-    y: float,
-    points: FloatArray,
-    clearance: FloatArray,
-    grid: tuple[float, float, float],
-    robot_radius: float,
-) -> float:
-    """The robot disc's gap to the points and (conservatively) to the map's obstacle cells."""
-    nearest = np.inf
-    for j in range(points.shape[0]):
-        dx, dy = x - points[j, 0], y - points[j, 1]
-        nearest = min(nearest, dx * dx + dy * dy)
-    bound = nearest * (1.0 + 1e-9)  # only points this near can hold the smallest gap
-    gap = np.inf
-    for j in range(points.shape[0]):
-        dx, dy = x - points[j, 0], y - points[j, 1]
-        if dx * dx + dy * dy <= bound:
-            gap = min(gap, math.hypot(dx, dy) - robot_radius)
-    x0, y0, res = grid
-    row, col = math.floor((y - y0) / res), math.floor((x - x0) / res)
-    if 0 <= row < clearance.shape[0] and 0 <= col < clearance.shape[1]:
-        gap = min(gap, clearance[row, col] - math.sqrt(2.0) * res - robot_radius)
-    return gap
-
-
-@numba.njit(cache=True)
-def _primitive(
-    pose: tuple[float, float, float, float, float],
-    target: tuple[float, float, float],
-    limits: FloatArray,
-    tracked: tuple[FloatArray, FloatArray, FloatArray],
-    statics: tuple[FloatArray, FloatArray, tuple[float, float, float]],
-    floor: float,
-    lead: tuple[float, float, float] = (0.0, 0.0, 0.0),
-) -> tuple[float, float, float]:
-    """One primitive of :func:`choose_primitive`: its contact time, its smallest gap to the
-    tracked obstacles ``(centres, velocities, radii)`` and its smallest gap to the static ones
-    ``(points, clearance, grid)`` within ``near`` seconds. ``lead = (v, omega, duration)`` is
-    driven first (a two-step escape), the primitive after it."""
-    centres, velocities, radii = tracked
-    points, clearance, grid = statics
-    accel, yaw_accel, horizon, step = limits[0], limits[1], limits[2], limits[3]
-    robot_radius, turn, near, keep = limits[4], limits[5], limits[6], limits[7]
-    contact = moving = still = np.inf
-    px, py, th, v, w = pose
-    halted = False
-    t = 0.0
-    while t < horizon:
-        t += step
-        if not halted:
-            if t <= lead[2]:
-                rate, speed = lead[1], lead[0]
-            elif t - lead[2] <= turn:
-                rate, speed = target[1], target[0]
-            else:
-                rate, speed = 0.0, target[2]
-            v += min(max(speed - v, -accel * step), accel * step)
-            w += min(max(rate - w, -yaw_accel * step), yaw_accel * step)
-            qx = px + v * step * math.cos(th + w * step)
-            qy = py + v * step * math.sin(th + w * step)
-            gap = _static_gap(qx, qy, points, clearance, grid, robot_radius)
-            if t <= near:
-                still = min(still, gap)
-            if gap < floor and t > near:
-                halted = True
-            else:
-                th += w * step
-                px, py = qx, qy
-        for i in range(centres.shape[0]):
-            for sign in (1.0, -1.0):
-                if sign < 0.0 and t > near:
-                    break
-                ox = centres[i, 0] + sign * velocities[i, 0] * t
-                oy = centres[i, 1] + sign * velocities[i, 1] * t
-                gap = math.hypot(px - ox, py - oy) - radii[i] - robot_radius
-                moving = min(moving, gap)
-                if gap < keep:
-                    contact = min(contact, t)
-    return contact, moving, still
-
-
-@numba.njit(cache=True)
-def _within_reach(
-    x: float,
-    y: float,
-    speed: float,
-    tracked: tuple[FloatArray, FloatArray, FloatArray],
-    limits: FloatArray,
-) -> bool:
-    """Whether a tracked obstacle ``(centres, velocities, radii)`` could come within ``keep`` of
-    the robot at ``(x, y)`` within ``horizon``, the robot no faster than ``speed`` (``limits`` as
-    for :func:`choose_primitive`): the others need no prediction."""
-    centres, velocities, radii = tracked
-    horizon, robot_radius, keep = limits[2], limits[4], limits[7]
-    for i in range(centres.shape[0]):
-        closing = (speed + math.hypot(velocities[i, 0], velocities[i, 1])) * horizon + keep
-        if math.hypot(centres[i, 0] - x, centres[i, 1] - y) - radii[i] - robot_radius <= closing:
-            return True
-    return False
-
-
-@numba.njit(cache=True)
-def yield_share(
-    pose: tuple[float, float, float, float, float],
-    command: tuple[float, float],
-    shares: FloatArray,
-    limits: FloatArray,
-    tracked: tuple[FloatArray, FloatArray, FloatArray],
-    statics: tuple[FloatArray, FloatArray, tuple[float, float, float]],
-) -> float:
-    """The largest of ``shares`` of ``command``'s speed whose hold keeps every tracked obstacle
-    beyond ``keep`` over ``horizon``, as :func:`_primitive` predicts them (turning back within
-    ``near`` included); -1 when none does, or when braking to a stop would not keep it: the
-    robot slows down only where it may also stand and wait. ``limits`` as for
-    :func:`choose_primitive`."""
-    fastest = max(abs(pose[3]), abs(command[0]))  # the robot's speed stays within these
-    if not _within_reach(pose[0], pose[1], fastest, tracked, limits):
-        return shares[0]  # none can come within keep: every share keeps it
-    points, clearance, grid = statics
-    floor = min(_static_gap(pose[0], pose[1], points, clearance, grid, limits[4]), 0.0)
-    stop = (0.0, 0.0, 0.0)
-    if _primitive(pose, stop, limits, tracked, statics, floor)[0] != np.inf:
-        return -1.0
-    for share in shares:
-        v = command[0] * share
-        if _primitive(pose, (v, command[1], v), limits, tracked, statics, floor)[0] == np.inf:
-            return share
-    return -1.0
-
-
-@numba.njit(cache=True)
-def choose_primitive(
-    pose: tuple[float, float, float, float, float],
-    command: tuple[float, float],
-    fan: FloatArray,
-    limits: FloatArray,
-    centres: FloatArray,
-    velocities: FloatArray,
-    radii: FloatArray,
-    points: FloatArray,
-    clearance: FloatArray,
-    grid: tuple[float, float, float],
-    scales: tuple[float, float, float, float, float, float],
-) -> int:
-    """The evasion check: the row of ``fan`` (primitives ``(v, omega, v after the turn)``, row 0
-    a placeholder) to drive, 0 (keep ``command``, the field's own) unless holding it brings a
-    tracked obstacle within ``keep``. Obstacles that cannot come that close within ``horizon``
-    at the robot's speed plus theirs are not looked at.
-
-    Each target is predicted approached from the current twist at the limits: when a tracked
-    obstacle first comes within ``keep`` (``inf``: not within ``horizon``), the smallest gap to
-    them and to static obstacles within ``near`` seconds. The others are predicted only when
-    row 0 loses the gap, and :func:`best_primitive` picks among them; that row 0 also meets a
-    static obstacle is then one more reason to replace it, never a reason to keep it. When every
-    row loses the gap too, two-step primitives are predicted (each row for ``lead`` seconds, then
-    each row from there: back off and then turn away, turn on the spot and then drive round),
-    and the first step of one that scores higher (:func:`_score`) is driven instead: a robot
-    boxed in by a wall and an obstacle often has only such a way out. The search is quadratic in
-    the rows (576 predictions for the planner's 24), so it is run only then.
-
-    ``pose = (x, y, yaw, v, omega)``; ``limits = (max_accel, max_yaw_accel, horizon, step,
-    robot_radius, turn, near, keep, lead)``; ``scales`` as for :func:`best_primitive`. A
-    primitive turns at ``omega`` for ``turn`` seconds at ``v``, then drives straight on at its
-    last speed (a side-step needs both; a pivot turns on the spot first, the way out for a robot
-    facing a wall). After ``near`` seconds it halts where it would go deeper into static
-    obstacles than it starts (later cycles brake for them). Obstacles keep their velocity;
-    within ``near`` seconds they may also turn back at once (an obstacle pacing a corridor may
-    reverse at any time). Static obstacles are the ``points`` plus the map's obstacle cells
-    through its ``clearance`` field (m, to cell centres, less a cell diagonal; ``grid = (x0, y0,
-    resolution)``; a 1 x 1 ``inf`` field: none). Gaps are surface to surface (negative:
-    overlap); a robot already inside the (conservative) static band may not go deeper.
-    """
-    if not _within_reach(pose[0], pose[1], abs(pose[3]), (centres, velocities, radii), limits):
-        return 0
-    targets = fan.copy()
-    targets[0, 0], targets[0, 1], targets[0, 2] = command[0], command[1], command[0]
-    now = _static_gap(pose[0], pose[1], points, clearance, grid, limits[4])
-    floor = min(now, 0.0)
-    n = targets.shape[0]
-    contact, moving, still = np.full(n, np.inf), np.full(n, np.inf), np.full(n, np.inf)
-    for k in range(n):
-        target = (targets[k, 0], targets[k, 1], targets[k, 2])
-        contact[k], moving[k], still[k] = _primitive(
-            pose, target, limits, (centres, velocities, radii), (points, clearance, grid), floor
-        )
-        if k == 0 and contact[0] == np.inf:
-            return 0
-    best = best_primitive(targets, contact, moving, still, floor, scales)
-    if contact[best] == np.inf:
-        return best
-    # No primitive keeps the gap: two steps, each row for ``lead`` seconds, then each row.
-    best_score = _score(targets, best, contact[best], moving[best], still[best], scales)
-    lead_best = best
-    for k in range(1, n):
-        lead = (targets[k, 0], targets[k, 1], limits[8])
-        for j in range(1, n):
-            target = (targets[j, 0], targets[j, 1], targets[j, 2])
-            c, m, s = _primitive(
-                pose, target, limits, (centres, velocities, radii), (points, clearance, grid),
-                floor, lead,
-            )  # fmt: skip
-            if s < floor - scales[5]:
-                continue
-            score = _score(targets, k, c, m, s, scales)
-            if score > best_score:
-                lead_best, best_score = k, score
-    return lead_best
-
-
-@numba.njit(cache=True)
-def _score(
-    targets: FloatArray,
-    k: int,
-    contact: float,
-    moving: float,
-    still: float,
-    scales: tuple[float, float, float, float, float, float],
-) -> float:
-    """The score :func:`best_primitive` ranks row ``k`` of ``targets`` by (higher: better)."""
-    horizon, gap, margin, max_speed, max_yaw_rate, _ = scales
-    dv = (targets[k, 0] - targets[0, 0]) / max_speed
-    dw = (targets[k, 1] - targets[0, 1]) / max_yaw_rate
-    return (
-        min(contact, horizon)
-        + min(moving, gap)
-        + min(still, margin)
-        - 1e-3 * math.sqrt(dv * dv + dw * dw)
-    )
-
-
-@numba.njit(cache=True)
-def best_primitive(
-    targets: FloatArray,
-    contact: FloatArray,
-    moving: FloatArray,
-    still: FloatArray,
-    floor: float,
-    scales: tuple[float, float, float, float, float, float],
-) -> int:
-    """The primitive that loses the gap to tracked obstacles latest (``contact``, capped at the
-    horizon), then keeps the largest gaps, to them up to ``gap`` and to static ones up to
-    ``margin``, among those whose static gap stays at or above ``floor - slack``; ties go to the
-    one nearest to ``targets[0]`` (row 0: the field's own command, returned when no other is
-    strictly better). ``scales = (horizon, gap, margin, max_speed, max_yaw_rate, slack)``: the
-    static band takes a whole cell diagonal off the clearance to cell centres, the worst case,
-    and a robot held off it by a millimetre would stand in an oncoming obstacle's way."""
-    best, best_score = 0, -np.inf
-    for k in range(targets.shape[0]):
-        if still[k] < floor - scales[5]:
-            continue
-        score = _score(targets, k, contact[k], moving[k], still[k], scales)
-        if score > best_score:
-            best, best_score = k, score
-    return best
-
-
-def steering_direction(
-    field: tuple[float, float], velocity_term: tuple[float, float]
-) -> tuple[float, float]:
-    """The unit heading the drive steers to: the bisector of the field less Eq. 17's velocity term
-    ``k_v (v_goal - v)`` and that term's direction; ``field`` (not zero) includes the term.
-
-    Summed as in Eq. 17, the velocity term (a few units) vanishes beside the repulsion near a wall
-    (growing as 1/rho^2), so the damping it brings is lost where it is needed: in a passage
-    between two safety bands the robot bounces from one to the other. Taking its direction with
-    the field's weight keeps that damping at any field strength. The bisector stays within 90
-    degrees of the field less the term (the potential's negative gradient), so the robot still
-    descends the potential; exactly against it, the field's direction is kept. Not used while an
-    obstacle is tracked: yielding leaves the course on purpose, and the term would pull the robot
-    back into the obstacle's way.
-    """
-    total = math.hypot(*field)
-    own = (field[0] / total, field[1] / total)
-    bx, by = velocity_term
-    fx, fy = field[0] - bx, field[1] - by
-    f, b = math.hypot(fx, fy), math.hypot(bx, by)
-    if f == 0.0 or b == 0.0:  # the field is the velocity term alone, or has none
-        return own
-    hx, hy = fx / f + bx / b, fy / f + by / b
-    h = math.hypot(hx, hy)
-    return (hx / h, hy / h) if h > 0.0 else own
-
-
-def velocity_window(
-    current: float, low: float, high: float, accel: float, dt: float
-) -> tuple[float, float]:
-    """The reachable range ``[current -+ accel dt]`` within ``[low, high]`` (Fox et al.'s window).
-
-    A current value outside the limits yields the single nearest limit, so a command drawn from the
-    window never exceeds them.
-    """
-    lo, hi = max(low, current - accel * dt), min(high, current + accel * dt)
-    if lo > hi:
-        lo = hi = min(max(current, low), high)
-    return lo, hi
-
-
-def _velocity(obs: Observation) -> tuple[float, float]:
-    """The robot's map-frame velocity (forward speed along the heading)."""
-    return obs.twist.v * math.cos(obs.pose.yaw), obs.twist.v * math.sin(obs.pose.yaw)
-
-
-_NO_FIELD = np.full((1, 1), np.inf)
-"""A clearance field without obstacles, for :func:`choose_primitive` without a map."""
-_NO_POINTS = np.empty((0, 2))
-_NO_MASK = np.zeros((1, 1), dtype=np.bool_)
-"""An obstacle mask without obstacles, for :func:`_field` without a map."""
-
-
-def _wrap(angle: float) -> float:
-    return (angle + math.pi) % (2.0 * math.pi) - math.pi
-
-
-@dataclass(frozen=True, eq=False)
-class Scene:
-    """The obstacle model of one observation, built once per control cycle.
-
-    ``points``: scan points within the field's reach that no tracked obstacle explains, the
-    ``n_mapped`` ones the static map explains first (none without a costmap); ``centres``,
-    ``velocities``, ``radii``: the tracked obstacles; ``velocity``: the robot's.
-    """
-
-    points: FloatArray
-    n_mapped: int
-    centres: FloatArray
-    velocities: FloatArray
-    radii: FloatArray
-    velocity: tuple[float, float]
-
-    @property
-    def mapped(self) -> FloatArray:
-        """The points the static map explains."""
-        return self.points[: self.n_mapped]
-
-    @property
-    def unmapped(self) -> FloatArray:
-        """The points it does not: unexpected obstacles."""
-        return self.points[self.n_mapped :]
-
-
-_EVASION_SPEEDS = (1.0, 0.5, 0.0, -1.0)  # of max_speed (reverse: of reverse_speed)
-_EVASION_RATES = (-1.0, -0.5, 0.0, 0.5, 1.0)  # of max_yaw_rate
-_EVASION_STEP = 0.1  # s, the evasion check's time step
-
-
 class PotentialFieldPlanner:
-    """The APF family as one :class:`~zenav.local.types.LocalPlanner`; flags select the terms.
-
-    ``improved_repulsion`` uses Eq. 13-16 instead of Khatib's repulsion; ``dynamic_field`` adds
-    Eq. 17-25 (attraction ``1/2 k_att rho_g^p + 1/2 k_v |v - v_goal|^p``, see
-    :meth:`goal_velocity`, and ``-k_rep e`` from each tracked obstacle being approached). Without
-    the dynamic field the attraction is Khatib's quadratic one. ``costmap`` is the static map (the
-    hybrid's): its obstacle cells join the scan, and obstacles get their own influence radii.
+    """The APF family as one :class:`~zenav.local.types.LocalPlanner`: the field ``terms``
+    (:class:`FieldTerms`) under the obstacle ``model``
+    (:class:`~zenav.local.obstacle_model.ObstacleModel`; the map-aware one on ``costmap``, the
+    static map the route is planned on).
     """
 
     def __init__(
         self,
+        terms: FieldTerms,
         params: ApfParams | None = None,
+        model: ObstacleModel = ObstacleModel.PAPER,
         costmap: Costmap | None = None,
-        *,
-        improved_repulsion: bool,
-        dynamic_field: bool,
     ) -> None:
+        self.terms = terms
         self.params = params or ApfParams()
-        self.costmap = costmap
-        self.improved_repulsion = improved_repulsion
-        self.dynamic_field = dynamic_field
-        self._obstacle_mask = _NO_MASK if costmap is None else costmap.clearance <= 0.0
+        self.model = model
         prm = self.params
-        speeds = [s * (prm.max_speed if s >= 0.0 else prm.reverse_speed) for s in _EVASION_SPEEDS]
-        rates = [w * prm.max_yaw_rate for w in _EVASION_RATES]
-        self._fan = np.array(  # row 0 is a placeholder for the field's own command
-            [(0.0, 0.0, 0.0)]
-            + [(v, w, v) for v in speeds for w in rates]
-            + [(0.0, w, prm.max_speed) for w in rates if w != 0.0]  # pivots
+        robot, fld, obstacles = prm.robot, prm.field, prm.obstacles
+        self._drive = Drive(prm.drive, robot, prm.body_radius)
+        self._evasion = EvasionCheck(
+            prm.evasion, robot, prm.drive.reverse_speed, obstacles.safety_margin
         )
-        self._evasion_limits = np.array(
-            [prm.max_accel, prm.max_yaw_accel, prm.evasion_horizon, _EVASION_STEP,
-             prm.robot_radius, prm.evasion_turn, prm.near_horizon, prm.evasion_gap,
-             prm.evasion_lead]
-        )  # fmt: skip
-        self._yield_shares = np.array(prm.yield_shares, dtype=np.float64)
-        self._yield_limits = self._evasion_limits.copy()
-        self._yield_limits[7] = prm.yield_gap
-        self._evasion_scales = (
-            prm.evasion_horizon, prm.evasion_gap, prm.safety_margin, prm.max_speed,
-            prm.max_yaw_rate, prm.evasion_slack,
-        )  # fmt: skip
-        self._reach = max(prm.r, prm.max_speed * prm.evasion_horizon) + prm.body_radius
-        self._explained, self._origin = _NO_MASK, (0.0, 0.0, 1.0)
-        if costmap is not None:
-            res = costmap.grid.resolution
-            self._explained = explained_cells(costmap, prm.map_match + math.sqrt(2.0) * res)
-            self._origin = (costmap.grid.origin[0], costmap.grid.origin[1], res)
-        self._static_model = (
-            prm.cluster_gap, prm.bearing_bin, prm.local_min_window, prm.r + prm.body_radius,
-            prm.map_influence + prm.body_radius, prm.map_influence, prm.obstacle_band,
-            prm.time_headway, prm.r,
-        )  # fmt: skip
-        self._lane_model = (
-            prm.body_radius,
-            prm.obstacle_band,
-            prm.time_headway,
-            prm.r,
-            prm.prediction_horizon,
+        self._give_way = GiveWay(prm.give_way, self._evasion.limits)
+        reach = max(fld.r, robot.max_speed * prm.evasion.evasion_horizon) + prm.body_radius
+        self._static_model = tuple(
+            StaticModel(
+                cluster_gap=obstacles.cluster_gap,
+                bearing_bin=obstacles.bearing_bin,
+                local_min_window=obstacles.local_min_window,
+                reach=fld.r + prm.body_radius,
+                wall_reach=obstacles.map_influence + prm.body_radius,
+                map_influence=obstacles.map_influence,
+                obstacle_band=obstacles.obstacle_band,
+                time_headway=obstacles.time_headway,
+                r=fld.r,
+            )
         )
-        self._gains = (
-            prm.k_att, prm.p if dynamic_field else 2.0, prm.k_rep, prm.k_v, prm.p, prm.d_star,
-            prm.rho_min,
-        )  # fmt: skip
-        self._flags = (costmap is not None, improved_repulsion, dynamic_field)
-        self._tracked_key: tuple[TrackedObstacle, ...] | None = None
-        self._scan_key: object = None
-        self._per_scan = ((_NO_POINTS, 0), _tracked_arrays(()))
+        self._lane_model = tuple(
+            LaneModel(
+                body=prm.body_radius,
+                obstacle_band=obstacles.obstacle_band,
+                time_headway=obstacles.time_headway,
+                r=fld.r,
+                prediction_horizon=obstacles.prediction_horizon,
+            )
+        )
+        self._gains = tuple(
+            FieldGains(
+                k_att=fld.k_att,
+                attraction_exponent=fld.p if terms.dynamic_field else 2.0,
+                k_rep=fld.k_rep,
+                k_v=fld.k_v,
+                p=fld.p,
+                d_star=fld.d_star,
+                rho_min=obstacles.rho_min,
+            )
+        )
+        self._switches = tuple(
+            FieldSwitches(
+                map_aware=model is ObstacleModel.MAP_AWARE,
+                improved_repulsion=terms.improved_repulsion,
+                dynamic_field=terms.dynamic_field,
+            )
+        )
+        self._scenes = SceneBuilder(model, costmap, obstacles, reach)
         self._guard_limits = GuardLimits(
-            prm.robot_radius, prm.guard_margin, prm.guard_track_margin, prm.max_accel,
-            prm.max_yaw_accel, prm.control_period,
-        )  # fmt: skip
-        self._aligning = True
-        self._steer_until, self._steer_count = -math.inf, 0
+            robot=prm.robot,
+            margin=prm.drive.guard_margin,
+            track_margin=prm.drive.guard_track_margin,
+            period=prm.drive.control_period,
+        )
 
     def reset(self) -> None:
-        """A new run: align with the field before driving (the per-scan cache is keyed on the scan
-        and the tracks, so it needs no reset)."""
-        self._aligning = True
-        self._steer_until, self._steer_count = -math.inf, 0
+        """A new run: align with the field before driving, forget giving way (the per-scan cache
+        is keyed on the scan and the tracks, so it needs no reset)."""
+        self._drive.reset()
+        self._give_way.reset()
 
     def scene(self, obs: Observation) -> Scene:
-        """The obstacle model of ``obs`` (see :class:`Scene`)."""
-        if obs.obstacles is not self._tracked_key or obs.scan_points is not self._scan_key:
-            centres, velocities, radii = _tracked_arrays(obs.obstacles)
-            xy = np.ascontiguousarray(obs.scan_points, dtype=np.float64).reshape(-1, 2)
-            covers = radii + self.params.obstacle_margin
-            split = _split_scan(xy, centres, covers, self._explained, self._origin)
-            self._per_scan = split, (centres, velocities, radii)
-            self._tracked_key, self._scan_key = obs.obstacles, obs.scan_points
-        (candidates, n_candidates), (centres, velocities, radii) = self._per_scan
-        points, n_mapped = _within(candidates, n_candidates, obs.pose.x, obs.pose.y, self._reach)
-        return Scene(points, n_mapped, centres, velocities, radii, _velocity(obs))
+        """The obstacle model of ``obs`` (:mod:`zenav.local.obstacle_model`)."""
+        return self._scenes.scene(obs)
 
     def forces(self, obs: Observation, scene: Scene | None = None) -> FieldForces:
         """Attraction and summed repulsion at the robot (Eq. 12)."""
@@ -1138,13 +305,22 @@ class PotentialFieldPlanner:
     def _field(self, obs: Observation, scene: Scene) -> tuple[float, ...]:
         """The kernel of :meth:`forces`: attraction, repulsion, moving part and velocity term."""
         vx, vy = scene.velocity
-        wx, wy = self.goal_velocity(obs) if self.dynamic_field else (0.0, 0.0)
+        wx, wy = self.goal_velocity(obs) if self.terms.dynamic_field else (0.0, 0.0)
         state = (obs.pose.x, obs.pose.y, vx, vy, float(obs.goal[0]), float(obs.goal[1]), wx, wy)
-        return _field(
-            state, scene.points, scene.n_mapped, (scene.centres, scene.velocities, scene.radii),
-            self._obstacle_mask, self._origin, self._static_model, self._lane_model, self._gains,
-            self._flags,
-        )  # fmt: skip
+        tracked = (scene.centres, scene.velocities, scene.radii)
+        cells, origin = self._scenes.obstacle_cells, self._scenes.origin
+        return total_field(
+            state,
+            scene.points,
+            scene.n_mapped,
+            tracked,
+            cells,
+            origin,
+            self._static_model,
+            self._lane_model,
+            self._gains,
+            self._switches,
+        )
 
     def goal_velocity(self, obs: Observation) -> tuple[float, float]:
         """Eq. 17's ``v_goal``: the velocity the robot should have, toward the (sub-)goal.
@@ -1159,124 +335,46 @@ class PotentialFieldPlanner:
         rho_g = math.hypot(dx, dy)
         if rho_g == 0.0:
             return 0.0, 0.0
-        speed = prm.max_speed
+        speed = prm.robot.max_speed
         if obs.final_goal:
-            speed = min(speed, math.sqrt(2.0 * prm.max_accel * rho_g))
+            speed = min(speed, math.sqrt(2.0 * prm.robot.max_accel * rho_g))
         return speed * dx / rho_g, speed * dy / rho_g
 
     def compute(self, obs: Observation) -> LocalCommand:
         """Unit force direction and the differential-drive command that follows it."""
         prm = self.params
         rho_g = math.hypot(obs.goal[0] - obs.pose.x, obs.goal[1] - obs.pose.y)
-        if rho_g <= prm.goal_tolerance:
+        if rho_g <= prm.drive.goal_tolerance:
             return LocalCommand(cmd_vel=Twist2D(0.0, 0.0), direction=(0.0, 0.0))
         scene = self.scene(obs)
         ax, ay, rx, ry, mx, my, bx, by = self._field(obs, scene)
         fx, fy = ax + rx, ay + ry
         magnitude = math.hypot(fx, fy)
         if not magnitude > 0.0:
-            return LocalCommand(cmd_vel=self._limit(0.0, 0.0, obs.twist), direction=(0.0, 0.0))
+            stop = self._drive.limit(0.0, 0.0, obs.twist)
+            return LocalCommand(cmd_vel=stop, direction=(0.0, 0.0))
         direction = (fx / magnitude, fy / magnitude)
         evading = math.hypot(mx, my) > math.hypot(ax, ay)
         heading = direction
         if not scene.centres.shape[0]:  # yielding to tracked obstacles leaves the course on purpose
             heading = steering_direction((fx, fy), (bx, by))
-        command = self._give_way(obs, scene, rho_g, (ax + rx - mx, ay + ry - my), (bx, by))
+        command = None
+        if self.model is ObstacleModel.MAP_AWARE and scene.centres.shape[0]:
+            course_field = (ax + rx - mx, ay + ry - my)  # the field less the tracked obstacles'
+            statics = self._scenes.statics(scene)
+            command = self._give_way.command(
+                obs, scene, rho_g, course_field, (bx, by), self._drive, statics
+            )
         if command is None:
-            command = self._follow(heading, rho_g, scene, obs, evading)
+            command = self._drive.follow(heading, rho_g, scene, obs, evading)
             if scene.centres.shape[0]:
                 command = self.evade(command, scene, obs)
         pose = (obs.pose.x, obs.pose.y, obs.pose.yaw)
         tracked = (scene.centres, scene.radii)
         guarded = guard(command, obs.twist, scene.points, tracked, pose, self._guard_limits)
         return LocalCommand(
-            cmd_vel=self._limit(guarded.v, guarded.omega, obs.twist), direction=direction
+            cmd_vel=self._drive.limit(guarded.v, guarded.omega, obs.twist), direction=direction
         )
-
-    def _give_way(
-        self,
-        obs: Observation,
-        scene: Scene,
-        rho_g: float,
-        static_field: tuple[float, float],
-        velocity_term: tuple[float, float],
-    ) -> Twist2D | None:
-        """With a costmap, to tracked obstacles crossing the robot's heading: its course (the
-        command of the field without them), slowed to the first of ``yield_shares`` that keeps
-        them ``yield_gap`` away (:func:`yield_share`), as a driver gives way at a crossing.
-
-        None, and the dynamic field steers round them as the paper's does, when no share keeps
-        the gap, when one moves along the robot's line (slowing down lets one from behind catch
-        up) or within ``yield_hold`` (doubling, up to 8 times, while giving way keeps failing
-        again at once) of the last time no share did: a short pacing lane beside the robot would
-        otherwise hold it in a loop of creeping up and backing off.
-        """
-        prm = self.params
-        if self.costmap is None or not scene.centres.shape[0] or not prm.yield_shares:
-            return None
-        speeds = np.hypot(scene.velocities[:, 0], scene.velocities[:, 1])
-        c, s = math.cos(obs.pose.yaw), math.sin(obs.pose.yaw)
-        along = np.abs(scene.velocities[:, 0] * c + scene.velocities[:, 1] * s)
-        if obs.stamp < self._steer_until or np.any(along > math.cos(prm.yield_angle) * speeds):
-            return None
-        if not math.hypot(*static_field) > 0.0:
-            return None
-        course = self._follow(steering_direction(static_field, velocity_term), rho_g, scene, obs)
-        pose = (obs.pose.x, obs.pose.y, obs.pose.yaw, obs.twist.v, obs.twist.omega)
-        share = yield_share(
-            pose, (course.v, course.omega), self._yield_shares, self._yield_limits,
-            (scene.centres, scene.velocities, scene.radii), self._evasion_statics(scene),
-        )  # fmt: skip
-        if share >= 0.0:
-            return self._limit(course.v * share, course.omega, obs.twist)
-        again = obs.stamp - self._steer_until < prm.yield_hold
-        self._steer_count = self._steer_count + 1 if again else 0
-        self._steer_until = obs.stamp + prm.yield_hold * 2.0 ** min(self._steer_count, 3)
-        return None
-
-    def _follow(
-        self,
-        direction: tuple[float, float],
-        rho_g: float,
-        scene: Scene,
-        obs: Observation,
-        evading: bool = False,
-    ) -> Twist2D:
-        """Turn toward ``direction``; drive forward as far as aligned and as the way ahead is free.
-
-        When tracked obstacles out-push the attraction (``evading``) and the force points behind
-        the robot, back off instead (at most ``reverse_speed``), steering the rear toward
-        ``direction``: turning around first is too slow to get out of a moving obstacle's way.
-        At the start of a run it turns on the spot until within ``start_alignment`` of
-        ``direction`` (as Nav2's rotation shim does): driving off while turning sweeps an arc.
-        """
-        prm = self.params
-        err = _wrap(math.atan2(direction[1], direction[0]) - obs.pose.yaw)
-        backward = evading and prm.reverse_speed > 0.0 and math.cos(err) < 0.0
-        if backward:
-            err = _wrap(err - math.pi)
-        self._aligning = self._aligning and not evading and abs(err) > prm.start_alignment
-        speed = 0.0 if self._aligning else max(0.0, math.cos(err))
-        speed *= prm.reverse_speed if backward else prm.max_speed
-        if obs.final_goal:
-            speed *= min(1.0, rho_g / prm.slowdown_radius)
-        else:  # a sub-goal is a turning point: arrive slowly enough to turn there
-            speed = min(speed, math.sqrt(prm.corner_speed**2 + 2.0 * prm.max_accel * rho_g))
-        heading = obs.pose.yaw + (math.pi if backward else 0.0)
-        x, y = obs.pose.x, obs.pose.y
-        body, centres, radii = prm.body_radius, scene.centres, scene.radii
-        free = free_distance_ahead(scene.points, x, y, heading, body, centres, radii, 0.0, math.inf)
-        omega = min(max(prm.k_heading * err, -prm.max_yaw_rate), prm.max_yaw_rate)
-        stopping = obs.twist.v**2 / (2.0 * prm.max_accel) + ARC_STEP
-        if omega != 0.0 and obs.twist.v != 0.0 and free >= stopping:  # does its braking arc hit?
-            curvature = omega / max(abs(obs.twist.v), ARC_STEP)  # either way round
-            swept = free_distance_ahead(
-                scene.points, x, y, heading, body, centres, radii, curvature, stopping
-            )
-            if swept < stopping:
-                omega = 0.0  # brake straight, where it can stop in time
-        speed = min(speed, math.sqrt(2.0 * prm.max_accel * free))
-        return self._limit(-speed if backward else speed, omega, obs.twist)
 
     def evade(self, command: Twist2D, scene: Scene, obs: Observation) -> Twist2D:
         """The safety check on the field's command against tracked obstacles.
@@ -1285,57 +383,9 @@ class PotentialFieldPlanner:
         back) within ``evasion_gap`` over ``evasion_horizon``, the target command among a fan
         of primitives (forward, stop, reverse, pivot; turning both ways) that touches no static
         obstacle (or, already touching the conservative static band, goes no deeper;
-        ``evasion_slack`` allowed either way) and keeps the largest gaps (:func:`best_primitive`;
-        when none keeps the gap, the first ``evasion_lead`` seconds of a two-step one may do
-        better) is taken instead, its first step within the acceleration limits.
+        ``evasion_slack`` allowed either way) and keeps the largest gaps
+        (:func:`~zenav.local.evasion.choose_primitive`) is taken instead, its first step within
+        the acceleration limits.
         """
-        statics, clearance, grid = self._evasion_statics(scene)
-        pose = (obs.pose.x, obs.pose.y, obs.pose.yaw, obs.twist.v, obs.twist.omega)
-        best = choose_primitive(
-            pose, (command.v, command.omega), self._fan, self._evasion_limits, scene.centres,
-            scene.velocities, scene.radii, statics, clearance, grid, self._evasion_scales,
-        )  # fmt: skip
-        if best == 0:
-            return command
-        return self._limit(float(self._fan[best, 0]), float(self._fan[best, 1]), obs.twist)
-
-    def _evasion_statics(
-        self, scene: Scene
-    ) -> tuple[FloatArray, FloatArray, tuple[float, float, float]]:
-        """Static obstacles for :func:`choose_primitive`: with a costmap, the unmapped scan points
-        and the map's clearance field; without, all scan points."""
-        if self.costmap is None:
-            return scene.points, _NO_FIELD, (0.0, 0.0, 1.0)
-        grid = self.costmap.grid
-        origin = (grid.origin[0], grid.origin[1], grid.resolution)
-        return scene.unmapped, self.costmap.clearance, origin
-
-    def _limit(self, v: float, omega: float, twist: Twist2D) -> Twist2D:
-        prm = self.params
-        dt = prm.control_period
-        v_lo, v_hi = velocity_window(twist.v, -prm.reverse_speed, prm.max_speed, prm.max_accel, dt)
-        w_lo, w_hi = velocity_window(
-            twist.omega, -prm.max_yaw_rate, prm.max_yaw_rate, prm.max_yaw_accel, dt
-        )
-        return Twist2D(v=min(max(v, v_lo), v_hi), omega=min(max(omega, w_lo), w_hi))
-
-
-class ApfPlanner(PotentialFieldPlanner):
-    """Traditional APF: Khatib's attraction and repulsion (Section II.A)."""
-
-    def __init__(self, params: ApfParams | None = None, costmap: Costmap | None = None) -> None:
-        super().__init__(params, costmap, improved_repulsion=False, dynamic_field=False)
-
-
-class IapfPlanner(PotentialFieldPlanner):
-    """Improved APF: the goal-distance repulsion of Eq. 13-16 (Section II.B.1)."""
-
-    def __init__(self, params: ApfParams | None = None, costmap: Costmap | None = None) -> None:
-        super().__init__(params, costmap, improved_repulsion=True, dynamic_field=False)
-
-
-class DynamicIapfPlanner(PotentialFieldPlanner):
-    """Improved APF plus the dynamic field of Eq. 17-25 (Section II.B.2)."""
-
-    def __init__(self, params: ApfParams | None = None, costmap: Costmap | None = None) -> None:
-        super().__init__(params, costmap, improved_repulsion=True, dynamic_field=True)
+        target = self._evasion.target(command, scene, obs, self._scenes.statics(scene))
+        return command if target is None else self._drive.limit(*target, obs.twist)

@@ -20,152 +20,102 @@ measured along the curvature whatever the speed, and an obstacle the disc alread
 moves away from does not count.
 
 Obstacles: the scan points not covered by a tracked obstacle (see
-:func:`zenav.local.apf.untracked_points`), thinned to one per ``point_resolution`` cell (the
-nearest to the robot, as a 0.05 m costmap would hold them), and the tracked obstacles at their
-predicted positions (constant velocity). A constant command traces a circular arc, so the
-contact distance to every scan point is computed in closed form; tracked obstacles are checked at
-``sim_step`` intervals. Toward the final goal the speed is capped at ``sqrt(2 max_accel d)``
-(Fox et al.'s admissible velocity, applied to the goal distance d) so the robot can stop there.
-When no sample is admissible the command brakes as hard as the window allows, turning toward the
-most clearance, and ``direction`` is zero. The planner is stateless and deterministic.
+:func:`zenav.local.obstacle_model.untracked_points`), thinned to one per ``point_resolution``
+cell (the nearest to the robot, as a 0.05 m costmap would hold them), and the tracked obstacles
+at their predicted positions (constant velocity). A constant command traces a circular arc, so
+the contact distance to every scan point is computed in closed form
+(:func:`zenav.local.sweep.contact_distance`); tracked obstacles are checked at ``sim_step``
+intervals. Toward the final goal the speed is capped at ``sqrt(2 max_accel d)`` (Fox et al.'s
+admissible velocity, applied to the goal distance d) so the robot can stop there. When no sample
+is admissible the command brakes as hard as the window allows, turning toward the most
+clearance, and ``direction`` is zero. The planner is stateless and deterministic.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
-import numba
 import numpy as np
-import numpy.typing as npt
 
-from zenav.local.apf import untracked_points, velocity_window
+from zenav.geometry import wrap_angle
 from zenav.local.fields import FloatArray
-from zenav.local.types import LocalCommand, Observation, TrackedObstacle, Twist2D
-from zenav.params import require_non_negative, require_positive
-
-_MIN_YAW_RATE = 1e-6
-"""Yaw rates below this (rad/s) are predicted as this one: a huge-radius arc, i.e. a line."""
-
-_LINE_RADIUS = 1e3
-"""Arcs of a larger turning radius (m) are treated as straight lines in contact tests."""
+from zenav.local.limits import RobotLimits, velocity_window
+from zenav.local.obstacle_model import tracked_arrays, untracked_points
+from zenav.local.sweep import MIN_YAW_RATE, contact_distance
+from zenav.local.types import LocalCommand, Observation, Twist2D
+from zenav.params import ParamError, require_non_negative, require_positive
 
 
 @dataclass(frozen=True)
 class DwaParams:
-    """DWA parameters; the weights are Fox et al.'s (alpha 2, beta 0.2, gamma 0.2)."""
+    """DWA parameters (lengths in m, times in s); the weights are Fox et al.'s (alpha 2, beta 0.2,
+    gamma 0.2).
 
-    max_speed: float = 0.5  # m/s
-    min_speed: float = 0.0  # m/s; negative allows reversing
-    max_yaw_rate: float = 1.5  # rad/s
-    max_accel: float = 1.0  # m/s^2
-    max_yaw_accel: float = 3.0  # rad/s^2
-    dt: float = 0.1  # control period: the window is what is reachable within it, s
-    sim_time: float = 1.0  # prediction horizon, s
-    sim_step: float = 0.1  # time step of the tracked-obstacle check, s
-    v_samples: int = 11  # samples across the window's speed range
-    omega_samples: int = 21  # samples across the window's yaw-rate range
-    alpha: float = 2.0  # heading weight
-    beta: float = 0.2  # clearance weight
-    gamma: float = 0.2  # velocity weight
-    delta: float = 1.0  # goal-distance weight (Nav2 DWB's GoalDist; not in Fox et al.)
-    clearance_cap: float = 1.0  # clearance beyond this scores the same, m
-    point_resolution: float = 0.05  # scan thinned to one point per cell this size (costmap-like), m
-    robot_radius: float = 0.22  # m
-    safety_margin: float = 0.1  # band around the robot disc the clearance term scores (soft), m
-    contact_margin: float = 0.03  # padding of the disc admissibility keeps off obstacles (hard), m
-    obstacle_margin: float = 0.1  # scan points this close to a tracked obstacle belong to it, m
-    goal_tolerance: float = 0.1  # zero command within this distance of the goal, m
+    - ``robot``: the robot's radius and limits.
+    - ``min_speed``: the slowest speed sampled (m/s); negative allows reversing.
+    - ``dt``: the control period: the window is what is reachable within it.
+    - ``sim_time``: the prediction horizon.
+    - ``sim_step``: the time step of the tracked-obstacle check.
+    - ``v_samples``: samples across the window's speed range.
+    - ``omega_samples``: samples across the window's yaw-rate range.
+    - ``alpha``: heading weight.
+    - ``beta``: clearance weight.
+    - ``gamma``: velocity weight.
+    - ``delta``: goal-distance weight (Nav2 DWB's GoalDist; not in Fox et al.).
+    - ``clearance_cap``: clearance beyond this scores the same.
+    - ``point_resolution``: the scan is thinned to one point per cell this size (costmap-like).
+    - ``safety_margin``: the band around the robot disc the clearance term scores (soft).
+    - ``contact_margin``: the padding of the disc admissibility keeps off obstacles (hard).
+    - ``obstacle_margin``: scan points this close to a tracked obstacle belong to it.
+    - ``goal_tolerance``: the command is zero within this distance of the goal.
+    """
+
+    robot: RobotLimits = field(default_factory=RobotLimits)
+    min_speed: float = 0.0
+    dt: float = 0.1
+    sim_time: float = 1.0
+    sim_step: float = 0.1
+    v_samples: int = 11
+    omega_samples: int = 21
+    alpha: float = 2.0
+    beta: float = 0.2
+    gamma: float = 0.2
+    delta: float = 1.0
+    clearance_cap: float = 1.0
+    point_resolution: float = 0.05
+    safety_margin: float = 0.1
+    contact_margin: float = 0.03
+    obstacle_margin: float = 0.1
+    goal_tolerance: float = 0.1
 
     def __post_init__(self) -> None:
-        require_positive(
-            self,
-            "max_speed", "max_yaw_rate", "max_accel", "max_yaw_accel", "dt", "sim_time",
-            "sim_step", "clearance_cap", "point_resolution",
-        )  # fmt: skip
+        require_positive(self, "dt", "sim_time", "sim_step", "clearance_cap", "point_resolution")
         require_non_negative(
             self,
-            "alpha", "beta", "gamma", "delta", "robot_radius", "safety_margin", "contact_margin",
+            "alpha",
+            "beta",
+            "gamma",
+            "delta",
+            "safety_margin",
+            "contact_margin",
             "obstacle_margin",
             "goal_tolerance",
-        )  # fmt: skip
-        if self.min_speed >= self.max_speed:
-            raise ValueError(f"DwaParams.min_speed must be < max_speed, got {self.min_speed}")
+        )
+        if self.min_speed >= self.robot.max_speed:
+            raise ParamError(
+                type(self).__name__,
+                "min_speed",
+                f"must be < max_speed ({self.robot.max_speed}), got {self.min_speed}",
+            )
         if self.v_samples < 1 or self.omega_samples < 1:
-            raise ValueError("DwaParams.v_samples and omega_samples must be >= 1")
+            name = "v_samples" if self.v_samples < 1 else "omega_samples"
+            raise ParamError(type(self).__name__, name, f"must be >= 1, got {getattr(self, name)}")
 
     @property
     def body_radius(self) -> float:
         """The radius collision checks use: robot radius plus safety margin."""
-        return self.robot_radius + self.safety_margin
-
-
-@numba.njit(cache=True)
-def _line_contact(qx: float, qy: float, sign: float, radius: float) -> float:
-    """Distance a disc moving from the origin along ``sign * x`` travels before touching q."""
-    if abs(qy) >= radius:
-        return np.inf
-    half = math.sqrt(radius * radius - qy * qy)
-    ahead = sign * qx
-    if ahead - half >= 0.0:
-        return ahead - half
-    return 0.0 if ahead > 0.0 else np.inf  # inside: only a contact if moving toward q
-
-
-@numba.njit(cache=True)
-def _arc_contact(qx: float, qy: float, turn: float, sweep: float, radius: float) -> float:
-    """Arc length a disc on the circle of signed radius ``turn`` about ``(0, turn)``, starting at
-    the origin and turning through ``sweep`` (signed, rad), travels before touching q."""
-    cx, cy = 0.0, turn
-    big = abs(turn)
-    d = math.hypot(qx - cx, qy - cy)
-    if d == 0.0:
-        return np.inf if big > radius else 0.0
-    cos_half = (big * big + d * d - radius * radius) / (2.0 * big * d)
-    if cos_half >= 1.0:
-        return np.inf
-    if cos_half <= -1.0:
-        return 0.0  # the whole circle is within reach of q
-    half = math.acos(cos_half)
-    start = -0.5 * math.pi if turn > 0.0 else 0.5 * math.pi  # the robot's angle about the centre
-    direction = 1.0 if sweep > 0.0 else -1.0
-    offset = (direction * (math.atan2(qy - cy, qx - cx) - start)) % (2.0 * math.pi)
-    if offset <= half or offset >= 2.0 * math.pi - half:  # inside at the start
-        return 0.0 if offset <= half else np.inf  # a contact only if turning toward q
-    angle = offset - half
-    return angle * big if angle <= abs(sweep) else np.inf
-
-
-@numba.njit(cache=True)
-def contact_distance(
-    v: FloatArray, omega: FloatArray, length: float, points: FloatArray, radius: float
-) -> FloatArray:
-    """Fox et al.'s ``dist`` (S,): the arc length the robot disc of ``radius`` travels along the
-    curvature ``omega / v`` of each sample, from the origin (heading +x, backward for ``v < 0``),
-    before it touches a robot-frame point; inf when it touches none within ``length``.
-
-    ``dist`` belongs to the curvature, not to the speed: a creeping sample toward a wall scores
-    as little as a fast one. A turn in place (``v = 0``, ``omega != 0``) touches nothing, and a
-    standstill counts as the straight line ahead. A point already inside the disc counts (at
-    distance 0) only if the motion approaches it.
-    """
-    out = np.full(v.shape[0], np.inf)
-    for k in range(v.shape[0]):
-        if v[k] == 0.0 and omega[k] != 0.0:
-            continue
-        straight = abs(omega[k]) < _MIN_YAW_RATE or abs(v[k] / omega[k]) > _LINE_RADIUS
-        sign = -1.0 if v[k] < 0.0 else 1.0
-        best = np.inf
-        for i in range(points.shape[0]):
-            if straight:
-                d = _line_contact(points[i, 0], points[i, 1], sign, radius)
-            else:
-                turn = v[k] / omega[k]
-                sweep = math.copysign(length / abs(turn), omega[k])
-                d = _arc_contact(points[i, 0], points[i, 1], turn, sweep, radius)
-            best = min(best, d)
-        out[k] = best if best <= length else np.inf
-    return out
+        return self.robot.radius + self.safety_margin
 
 
 def thin_points(points: FloatArray, centre: FloatArray, resolution: float) -> FloatArray:
@@ -187,7 +137,7 @@ def unicycle_states(
 ) -> tuple[FloatArray, FloatArray, FloatArray]:
     """Map-frame ``x, y, yaw`` (S, K) of each constant command at ``times`` (closed form)."""
     x0, y0, yaw0 = pose
-    w = np.where(np.abs(omega) < _MIN_YAW_RATE, _MIN_YAW_RATE, omega)[:, None]
+    w = np.where(np.abs(omega) < MIN_YAW_RATE, MIN_YAW_RATE, omega)[:, None]
     yaw = yaw0 + w * times[None, :]
     radius = v[:, None] / w
     x = x0 + radius * (np.sin(yaw) - math.sin(yaw0))
@@ -207,13 +157,14 @@ class DwaPlanner:
     def samples(self, obs: Observation) -> tuple[FloatArray, FloatArray]:
         """The ``(v, omega)`` grid (S,) over the dynamic window, goal-speed cap applied."""
         prm = self.params
-        top = prm.max_speed
+        top = prm.robot.max_speed
         if obs.final_goal:  # slow enough to stop at the goal
             distance = math.hypot(obs.goal[0] - obs.pose.x, obs.goal[1] - obs.pose.y)
-            top = max(min(top, math.sqrt(2.0 * prm.max_accel * distance)), prm.min_speed)
-        v_lo, v_hi = velocity_window(obs.twist.v, prm.min_speed, top, prm.max_accel, prm.dt)
+            top = max(min(top, math.sqrt(2.0 * prm.robot.max_accel * distance)), prm.min_speed)
+        v_lo, v_hi = velocity_window(obs.twist.v, prm.min_speed, top, prm.robot.max_accel, prm.dt)
+        robot = prm.robot
         w_lo, w_hi = velocity_window(
-            obs.twist.omega, -prm.max_yaw_rate, prm.max_yaw_rate, prm.max_yaw_accel, prm.dt
+            obs.twist.omega, -robot.max_yaw_rate, robot.max_yaw_rate, robot.max_yaw_accel, prm.dt
         )
         v, w = np.meshgrid(
             np.linspace(v_lo, v_hi, prm.v_samples), np.linspace(w_lo, w_hi, prm.omega_samples)
@@ -228,11 +179,11 @@ class DwaPlanner:
         horizon); 0 when the path runs into a tracked obstacle's prediction (with that padding)."""
         prm = self.params
         margin, contact = np.full(v.shape, np.inf), np.full(v.shape, np.inf)
-        length = prm.max_speed * prm.sim_time
+        length = prm.robot.max_speed * prm.sim_time
+        reach = length + prm.body_radius
         points = untracked_points(
-            obs.scan_points, obs.obstacles, prm.obstacle_margin, (obs.pose.x, obs.pose.y),
-            length + prm.body_radius,
-        )  # fmt: skip
+            obs.scan_points, obs.obstacles, prm.obstacle_margin, (obs.pose.x, obs.pose.y), reach
+        )
         position = np.array([obs.pose.x, obs.pose.y])
         points = thin_points(points, position, prm.point_resolution)
         if points.shape[0]:
@@ -240,12 +191,12 @@ class DwaPlanner:
             local = (points - position) @ np.array([[c, -s], [s, c]])  # into the robot frame
             margin = contact_distance(v, omega, length, local, prm.body_radius)
             contact = contact_distance(
-                v, omega, length, local, prm.robot_radius + prm.contact_margin
+                v, omega, length, local, prm.robot.radius + prm.contact_margin
             )
         if obs.obstacles:
             gap = self._tracked_clearance(obs, v, omega)
             margin[gap < prm.body_radius] = 0.0
-            contact[gap < prm.robot_radius + prm.contact_margin] = 0.0
+            contact[gap < prm.robot.radius + prm.contact_margin] = 0.0
         return margin, contact
 
     def _tracked_clearance(self, obs: Observation, v: FloatArray, omega: FloatArray) -> FloatArray:
@@ -254,7 +205,7 @@ class DwaPlanner:
         steps = max(1, math.ceil(prm.sim_time / prm.sim_step))
         times = np.linspace(0.0, prm.sim_time, steps + 1)
         x, y, _ = unicycle_states((obs.pose.x, obs.pose.y, obs.pose.yaw), v, omega, times)
-        centres, velocities, radii = _tracked_arrays(obs.obstacles)
+        centres, velocities, radii = tracked_arrays(obs.obstacles)
         ox = centres[None, None, :, 0] + velocities[None, None, :, 0] * times[None, :, None]
         oy = centres[None, None, :, 1] + velocities[None, None, :, 1] * times[None, :, None]
         gap = np.hypot(x[:, :, None] - ox, y[:, :, None] - oy) - radii[None, None, :]
@@ -278,16 +229,16 @@ class DwaPlanner:
         pose = (obs.pose.x, obs.pose.y, obs.pose.yaw)
         x, y, yaw = unicycle_states(pose, v, omega, np.array([prm.sim_time]))
         bearing = np.arctan2(obs.goal[1] - y[:, 0], obs.goal[0] - x[:, 0])
-        err = np.abs((bearing - yaw[:, 0] + np.pi) % (2.0 * np.pi) - np.pi)
+        err = np.abs(wrap_angle(bearing - yaw[:, 0]))
         reach = np.hypot(obs.goal[0] - x[:, 0], obs.goal[1] - y[:, 0])
-        span = prm.max_speed * prm.sim_time
+        span = prm.robot.max_speed * prm.sim_time
         score = (
             prm.alpha * (1.0 - err / np.pi)
             + prm.delta * (1.0 - np.minimum(reach, span) / span)
             + prm.beta * np.minimum(margin, prm.clearance_cap) / prm.clearance_cap
-            + prm.gamma * (v - prm.min_speed) / (prm.max_speed - prm.min_speed)
+            + prm.gamma * (v - prm.min_speed) / (prm.robot.max_speed - prm.min_speed)
         )
-        admissible = (v * v <= 2.0 * prm.max_accel * contact) & ((v == 0.0) | (contact > 0.0))
+        admissible = (v * v <= 2.0 * prm.robot.max_accel * contact) & ((v == 0.0) | (contact > 0.0))
         return np.where(admissible, score, -np.inf)
 
     def compute(self, obs: Observation) -> LocalCommand:
@@ -308,12 +259,3 @@ class DwaPlanner:
             direction = (0.0, 0.0)
         command = Twist2D(float(v[best]), float(omega[best]))
         return LocalCommand(cmd_vel=command, direction=direction)
-
-
-def _tracked_arrays(
-    obstacles: tuple[TrackedObstacle, ...],
-) -> tuple[FloatArray, FloatArray, npt.NDArray[np.float64]]:
-    centres = np.array([o.position for o in obstacles], dtype=np.float64).reshape(-1, 2)
-    velocities = np.array([o.velocity for o in obstacles], dtype=np.float64).reshape(-1, 2)
-    radii = np.array([o.radius for o in obstacles], dtype=np.float64)
-    return centres, velocities, radii

@@ -6,20 +6,20 @@ Pure modules on simulated time; only :func:`load_scenario` touches the file syst
 from zenav.sim.lidar import Lidar, LidarParams, cast_rays, chessboard_clearance
 from zenav.sim.obstacles import Motion, MovingObstacle, ObstacleSnapshot, snapshot
 from zenav.sim.robot import (
+    SIMULATED_ROBOT,
     OdometryParams,
-    RobotParams,
     RobotState,
     integrate_unicycle,
     limit_command,
     odometry_update,
     step_geometric,
     step_kinematic,
-    wrap_angle,
 )
 from zenav.sim.scenario import Scenario, ScenarioError, SimMode, load_scenario, parse_scenario
 from zenav.sim.world import Collision, CollisionKind, World, disc_hits_cells
 
 __all__ = [
+    "SIMULATED_ROBOT",
     "Collision",
     "CollisionKind",
     "Lidar",
@@ -28,7 +28,6 @@ __all__ = [
     "MovingObstacle",
     "ObstacleSnapshot",
     "OdometryParams",
-    "RobotParams",
     "RobotState",
     "Scenario",
     "ScenarioError",
@@ -45,5 +44,4 @@ __all__ = [
     "snapshot",
     "step_geometric",
     "step_kinematic",
-    "wrap_angle",
 ]
