@@ -32,7 +32,7 @@ from zenav.sim.robot import (
 )
 
 TICK_EPS = 1e-9
-"""Slack (in scan periods) so accumulated float time still lands on the lidar tick it reached."""
+"""Slack (in scan periods) so a time on a lidar tick lands on it despite the float product."""
 
 Direction = tuple[float, float] | npt.NDArray[np.float64]
 """A map-frame direction for the geometric point robot (normalised on use; zero = stay)."""
@@ -132,7 +132,7 @@ class World:
         self._odom_rng = np.random.default_rng(odom_seed)
         self._walls = grid.occupied()
         self._lidar = Lidar(grid, lidar_params)
-        self._time = 0.0
+        self._time_ns = 0
         self._steps = 0
         self._distance = 0.0
         self._state = RobotState(start_pose)
@@ -140,15 +140,22 @@ class World:
         self._scan: LaserScan | None = None
         self._scan_tick = -1
         self._snapshot: ObstacleSnapshot | None = None
-        self._snapshot_time = 0.0
+        self._snapshot_time = 0
         self._collisions: list[Collision] = []
         self._contacts: frozenset[tuple[CollisionKind, int]] = frozenset()
         self._update_contacts()
 
     @property
     def time(self) -> float:
-        """Simulated time (s) since the start."""
-        return self._time
+        """Simulated time (s) since the start: :attr:`time_ns` in seconds, so that a stamp sent
+        as integer nanoseconds and read back as ``ns / 1e9`` is this very float."""
+        return self._time_ns / 1e9
+
+    @property
+    def time_ns(self) -> int:
+        """Simulated time (integer ns) since the start: steps add whole nanoseconds, so the
+        clock never accumulates rounding."""
+        return self._time_ns
 
     @property
     def steps(self) -> int:
@@ -203,7 +210,7 @@ class World:
             self._odom, before, after, self.odometry_params, self._odom_rng
         )
         self._distance += math.hypot(after.x - before.x, after.y - before.y)
-        self._time += dt
+        self._time_ns += round(dt * 1e9)
         self._steps += 1
         count = len(self._collisions)
         self._update_contacts()
@@ -215,9 +222,9 @@ class World:
         Computed once per simulated instant: the lidar, the contact check and the caller's ground
         truth all read the same snapshot.
         """
-        if self._snapshot is None or self._snapshot_time != self._time:
-            self._snapshot = snapshot(self.obstacles, self._time)
-            self._snapshot_time = self._time
+        if self._snapshot is None or self._snapshot_time != self._time_ns:
+            self._snapshot = snapshot(self.obstacles, self.time)
+            self._snapshot_time = self._time_ns
         return self._snapshot
 
     def obstacle_truth(self) -> tuple[TrackedObstacle, ...]:
@@ -236,12 +243,12 @@ class World:
         """The latest scan and whether it is new: a scan is taken on the first lidar tick
         (multiples of ``1 / rate_hz``) reached since the previous one, stamped with the current
         time and the true pose."""
-        tick = math.floor(self._time * self.lidar_params.rate_hz + TICK_EPS)
+        tick = math.floor(self.time * self.lidar_params.rate_hz + TICK_EPS)
         if self._scan is not None and tick <= self._scan_tick:
             return self._scan, False
         snap = self.obstacle_snapshot()
         self._scan = self._lidar.scan(
-            self.pose, self._time, snap.centres, snap.radii, self._lidar_rng
+            self.pose, self.time, snap.centres, snap.radii, self._lidar_rng
         )
         self._scan_tick = tick
         return self._scan, True
@@ -263,5 +270,5 @@ class World:
         if contacts == self._contacts:
             return
         for kind, index in sorted(contacts - self._contacts):
-            self._collisions.append(Collision(self._time, kind, index, (pose.x, pose.y)))
+            self._collisions.append(Collision(self.time, kind, index, (pose.x, pose.y)))
         self._contacts = frozenset(contacts)
