@@ -21,9 +21,10 @@ from zenav.local.apf import (
 from zenav.local.apf_params import ApfParams
 from zenav.local.drive import steering_direction
 from zenav.local.limits import velocity_window
-from zenav.local.obstacle_model import ObstacleModel, untracked_points
+from zenav.local.obstacle_model import ObstacleModel
 from zenav.local.types import LocalPlanner, Observation, Pose2D, TrackedObstacle, Twist2D
 from zenav.params import replace_fields
+from zenav.perception.scan_frame import ScanFrame
 from zenav.sim.robot import integrate_unicycle
 from zenav.sim.scenario import Scenario
 
@@ -94,8 +95,8 @@ def test_scan_points_of_a_tracked_obstacle_are_not_counted_twice() -> None:
     outline = np.column_stack((2.0 + 0.25 * np.cos(angles), 0.25 * np.sin(angles)))
     far_wall = wall(-2.0, -1.0, 1.0)
     scan = np.vstack((outline, far_wall))
-    kept = untracked_points(scan, (person,), margin=0.1)
-    np.testing.assert_allclose(kept, far_wall)
+    frame = ScanFrame.of_points(0.0, (0.0, 0.0), scan).with_tracks((person,), margin=0.1)
+    np.testing.assert_allclose(frame.off_tracks({person.track_id}), far_wall)
 
     planner = PotentialFieldPlanner(GOAL_DISTANCE, POINT_ROBOT)
     obs = observe(scan=scan, obstacles=(person,), goal=(1.0, 3.0))

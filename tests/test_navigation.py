@@ -47,8 +47,8 @@ from zenav.navigation import (
 )
 from zenav.navigation.replanner import PlanTicket, Replanner, RouteQuery
 from zenav.navigation.route import RouteFollower
-from zenav.navigation.track_motion import standing_blockers
 from zenav.params import replace_fields
+from zenav.perception.scan_frame import MapMatch, ScanFrame
 from zenav.planning.geometry import polyline_gap
 from zenav.planning.global_planner import GlobalPlan, GlobalPlannerParams, plan_path
 from zenav.sim.lidar import cast_rays, chessboard_clearance
@@ -142,6 +142,22 @@ def fake_scan(world: npt.NDArray[np.bool_], pose: Pose2D) -> npt.NDArray[np.floa
     return points[near]
 
 
+def see(
+    nav: Navigator,
+    stamp: float,
+    pose: Pose2D,
+    points: npt.ArrayLike,
+    tracks: tuple[TrackedObstacle, ...] = (),
+    clear: npt.ArrayLike | None = None,
+) -> None:
+    """Hand ``nav`` the frame of a scan at ``pose`` (returns ``points``, beams that met nothing
+    ending at ``clear``), split by its static map and with ``tracks`` attached, as the local
+    stack does."""
+    match = MapMatch.from_costmap(nav.costmap)
+    frame = ScanFrame.of_points(stamp, (pose.x, pose.y), points, clear, match)
+    nav.observe(frame.with_tracks(tracks))
+
+
 def quiet_params(**overrides: object) -> NavigatorParams:
     """Test defaults: a point-sized collision check (the scan returns cell centres)."""
     values: dict[str, object] = {"collision_radius": 0.05}
@@ -190,7 +206,8 @@ def drive(
         if nav.check_timeout(stamp, limit_s) is not None:
             run.outcome = nav.outcome
             break
-        out = nav.step(stamp, pose, twist, fake_scan(current, pose))
+        see(nav, stamp, pose, fake_scan(current, pose))
+        out = nav.step(stamp, pose, twist)
         run.steps.append(out)
         run.stamps.append(stamp)
         run.poses.append(pose)
@@ -392,14 +409,6 @@ def test_replanning_is_due_when_needed_or_periodic_never_within_the_minimum_inte
     assert not replanner.due(14.9, needed=False) and replanner.due(15.0, needed=False)
 
 
-def test_blockers_on_a_moving_track_pass_the_rest_stand() -> None:
-    walker = TrackedObstacle((5.0, 5.0), (0.5, 0.0), 0.3, track_id=1)
-    blockers = np.array([[5.2, 5.0], [5.0, 5.55], [5.0, 5.65], [2.0, 2.0]])
-    standing = standing_blockers(blockers, (walker,), clearance=0.3)
-    np.testing.assert_array_equal(standing, [[5.0, 5.65], [2.0, 2.0]])
-    assert standing_blockers(blockers, (), clearance=0.3) is blockers
-
-
 # ----------------------------------------------------------------------------- navigator
 
 
@@ -451,7 +460,8 @@ def watch(
     for t in stamps:
         points, ends = disc_beams(here, world(t), range_max)
         free = ends if clear else None
-        steps.append(nav.step(t, here, scan_points=points, obstacles=tracks(t), scan_clear=free))
+        see(nav, t, here, points, tracks(t), free)
+        steps.append(nav.step(t, here))
     return steps
 
 
@@ -573,10 +583,12 @@ def test_a_blocker_out_of_view_keeps_the_route_round_it_while_remembered(memory_
     nav.start(0.0, here, (8.0, 2.0))
     box = np.array([[4.0 + dx, 2.0 + dy] for dx in (-0.1, 0.0, 0.1) for dy in (-0.1, 0.0, 0.1)])
     for k in range(1, 31):
-        nav.step(0.1 * k, here, scan_points=box.copy())
+        see(nav, 0.1 * k, here, box)
+        nav.step(0.1 * k, here)
     assert nav.plan is not None and polyline_gap(box, nav.plan.path) > 0.3  # replanned round it
     for k in range(31, 81):
-        nav.step(0.1 * k, here, scan_points=np.empty((0, 2)))
+        see(nav, 0.1 * k, here, np.empty((0, 2)))
+        nav.step(0.1 * k, here)
     gap = polyline_gap(box, nav.plan.path)
     assert gap > 0.3 if memory_s else gap < 0.1
 
@@ -723,11 +735,14 @@ def test_collision_is_reported_not_reached() -> None:
 
     nav = Navigator(costmap, StraightPlanner(), NavigatorParams(collision_radius=0.2))
     assert nav.start(0.0, Pose2D(2.0, 5.0, 0.0), (8.0, 5.0)) is None
-    assert nav.step(0.1, Pose2D(2.0, 5.0, 0.0), scan_points=[[3.0, 5.0]]).outcome is None
-    stray = nav.step(0.2, Pose2D(2.0, 5.0, 0.0), scan_points=[[2.15, 5.0], [3.0, 5.0]])
+    here = Pose2D(2.0, 5.0, 0.0)
+    see(nav, 0.1, here, [[3.0, 5.0]])
+    assert nav.step(0.1, here).outcome is None
+    see(nav, 0.2, here, [[2.15, 5.0], [3.0, 5.0]])
+    stray = nav.step(0.2, here)
     assert stray.outcome is None  # one return inside the footprint is range noise
-    wall = [[2.15, 4.98], [2.15, 5.0], [2.15, 5.02]]
-    touching = nav.step(0.3, Pose2D(2.0, 5.0, 0.0), scan_points=wall)
+    see(nav, 0.3, here, [[2.15, 4.98], [2.15, 5.0], [2.15, 5.02]])
+    touching = nav.step(0.3, here)
     assert touching.outcome is Outcome.COLLISION and Event.COLLISION in touching.events
 
 
@@ -1115,8 +1130,9 @@ def test_a_stall_beside_a_moving_obstacle_waits_instead_of_giving_up() -> None:
     events = [e for step in steps for e in step.events]
     assert all(step.outcome is None for step in steps)  # never STUCK while the way may clear
     assert Event.WAITING in events and Event.ESCALATE_STUCK not in events
-    # Once the person has gone, the same stall gives up honestly.
+    # Once the person has gone (the scans show nothing), the same stall gives up honestly.
     for k in range(200, 400):
+        see(nav, k * DT, pose, np.empty((0, 2)))
         if nav.step(k * DT, pose).outcome is not None:
             break
     assert nav.outcome is Outcome.STUCK

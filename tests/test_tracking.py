@@ -15,19 +15,19 @@ from dataclasses import dataclass
 import numpy as np
 import numpy.typing as npt
 import pytest
-from helpers.worlds import wall
+from helpers.worlds import point_costmap, wall
 from scipy.optimize import linear_sum_assignment
 
 from zenav.grid import FREE, OCCUPIED, UNKNOWN, OccupancyGrid
 from zenav.local.types import Pose2D, TrackedObstacle
 from zenav.perception.clustering import (
     ClusterParams,
-    StaticMapFilter,
     arc_centroid_offset,
     cluster_points,
     single_linkage_labels,
 )
 from zenav.perception.scan import LaserScan
+from zenav.perception.scan_frame import FrameParams, MapMatch, ScanFrame
 from zenav.perception.tracking import (
     ObstacleTracker,
     StampError,
@@ -58,6 +58,15 @@ BOXES = (
     (SIZE - RES, 0.0, SIZE, SIZE),
     (4.0, 4.0, 5.0, 5.0),
 )
+
+
+def frame_at(
+    stamp: float, pose: Pose2D, points: npt.ArrayLike, grid: OccupancyGrid | None = None
+) -> ScanFrame:
+    """The frame of map-frame ``points`` seen from ``pose``, split by ``grid`` (none: no point
+    is the map's)."""
+    match = None if grid is None else MapMatch.from_costmap(point_costmap(grid))
+    return ScanFrame.of_points(stamp, (pose.x, pose.y), points, match=match)
 
 
 def room_grid() -> OccupancyGrid:
@@ -166,7 +175,7 @@ def run(
 ) -> Run:
     """Track ``movers`` for ``duration`` seconds of 10 Hz scans taken from ``pose_at(t)``."""
     rng = np.random.default_rng(seed)
-    tracker = ObstacleTracker(room_grid(), params)
+    tracker, grid = ObstacleTracker(params), room_grid()
     steps = round(duration / DT)
     tracks: list[tuple[Track, ...]] = []
     pos_err = np.full((steps, len(movers)), np.nan)
@@ -174,7 +183,8 @@ def run(
     for k in range(steps):
         t = k * DT
         pose = pose_at(t)
-        confirmed = tracker.update_tracks(t, make_scan(t, pose, movers, rng).points(pose), pose)
+        points = make_scan(t, pose, movers, rng).points(pose)
+        confirmed = tracker.update_tracks(frame_at(t, pose, points, grid))
         tracks.append(confirmed)
         live = [i for i, m in enumerate(movers) if t < m.until]
         truth = [movers[i].motion(t) for i in live]
@@ -260,12 +270,12 @@ def test_tracker_is_deterministic() -> None:
 
 
 def test_stamps_must_increase() -> None:
-    tracker = ObstacleTracker(room_grid())
+    tracker = ObstacleTracker()
     pose = fixed_pose(0.0)
-    tracker.update(1.0, np.zeros((0, 2)), pose)
+    tracker.update(frame_at(1.0, pose, np.zeros((0, 2))))
     for stamp in (1.0, 0.5, float("nan")):
         with pytest.raises(StampError):
-            tracker.update(stamp, np.zeros((0, 2)), pose)
+            tracker.update(frame_at(stamp, pose, np.zeros((0, 2))))
 
 
 @pytest.mark.parametrize(
@@ -287,17 +297,17 @@ def test_bad_cluster_params_are_rejected(bad: dict[str, float]) -> None:
 
 def test_reset_restarts_ids() -> None:
     rng = np.random.default_rng(0)
-    tracker = ObstacleTracker(room_grid(), TrackerParams(confirm_hits=1))
+    tracker = ObstacleTracker(TrackerParams(confirm_hits=1))
     pose = fixed_pose(0.0)
-    points = make_scan(0.0, pose, PAPER_MOVERS, rng).points(pose)
-    ids = [t.id for t in tracker.update_tracks(0.0, points, pose)]
+    frame = frame_at(0.0, pose, make_scan(0.0, pose, PAPER_MOVERS, rng).points(pose), room_grid())
+    ids = [t.id for t in tracker.update_tracks(frame)]
     tracker.reset()
-    assert [t.id for t in tracker.update_tracks(0.0, points, pose)] == ids == [0, 1]
+    assert [t.id for t in tracker.update_tracks(frame)] == ids == [0, 1]
 
 
 def test_update_returns_tracked_obstacles() -> None:
     result = run(PAPER_MOVERS[:1], fixed_pose, duration=1.0)
-    obstacles = result.tracker.update(1.0, np.zeros((0, 2)), fixed_pose(1.0))
+    obstacles = result.tracker.update(frame_at(1.0, fixed_pose(1.0), np.zeros((0, 2))))
     # The one mover, 1 s along (12, 17) -> (16, 17) at 0.5 m/s, radius 0.3: where it is.
     (obstacle,) = obstacles
     assert isinstance(obstacle, TrackedObstacle)
@@ -405,17 +415,18 @@ def test_a_group_walking_at_the_robot_stays_tracked() -> None:
     assert all(len(tracks) == 0 for tracks in whole.tracks[near])
 
 
-@pytest.mark.parametrize("tolerance", [0.0, 1.0, 1.5, 2.0, 2.3])
-def test_static_filter_marks_cells_within_the_euclidean_tolerance(tolerance: float) -> None:
+@pytest.mark.parametrize("map_match", [0.0, 0.05, 0.1, 0.2])
+def test_the_map_explains_the_cells_within_its_tolerance(map_match: float) -> None:
     rng = np.random.default_rng(7)
     data = np.where(rng.random((30, 40)) < 0.03, OCCUPIED, FREE).astype(np.int8)
     grid = OccupancyGrid(data, 0.1)
     centres = np.stack(np.meshgrid((np.arange(40) + 0.5) * 0.1, (np.arange(30) + 0.5) * 0.1), -1)
-    dynamic = StaticMapFilter(grid, tolerance).dynamic_mask(centres.reshape(-1, 2))
+    match = MapMatch.from_costmap(point_costmap(grid), map_match)
+    explained = match.explains(centres.reshape(-1, 2))
     occupied = np.argwhere(data == OCCUPIED)
     cells = np.argwhere(np.ones(data.shape, dtype=bool))  # row-major, as the centres
-    gaps = np.sqrt(((cells[:, None, :] - occupied[None, :, :]) ** 2).sum(-1)).min(axis=1)
-    assert dynamic.tolist() == (gaps > tolerance).tolist()
+    gaps = 0.1 * np.sqrt(((cells[:, None, :] - occupied[None, :, :]) ** 2).sum(-1)).min(axis=1)
+    assert explained.tolist() == (gaps <= match.tolerance).tolist()
 
 
 def best_matching(dist: FloatArray, gate: float) -> list[tuple[int, int]]:
@@ -455,23 +466,20 @@ def test_gated_matches_without_the_solver_are_the_solvers() -> None:
 def test_many_tracks_outgrow_the_initial_table() -> None:
     blob = np.array([[0.0, 0.0], [0.05, 0.0], [0.1, 0.0]])
     points = np.concatenate([blob + np.array([2.0 + k, 5.0]) for k in range(40)])
-    tracker = ObstacleTracker(params=TrackerParams(confirm_hits=2))
+    tracker = ObstacleTracker(TrackerParams(confirm_hits=2))
     pose = Pose2D(20.0, 0.0, 0.0)
-    assert tracker.update(0.0, points, pose) == ()
-    tracks = tracker.update_tracks(0.1, points, pose)
+    assert tracker.update(frame_at(0.0, pose, points)) == ()
+    tracks = tracker.update_tracks(frame_at(0.1, pose, points))
     assert [t.id for t in tracks] == list(range(40))
     assert all(t.hits == 2 and t.misses == 0 for t in tracks)
-    tracks = tracker.update_tracks(0.2, points[: 3 * 30], pose)  # 30 fed, 10 coast
+    tracks = tracker.update_tracks(frame_at(0.2, pose, points[: 3 * 30]))  # 30 fed, 10 coast
     assert [(t.hits, t.misses) for t in tracks] == [(3, 0)] * 30 + [(2, 1)] * 10
 
 
-def test_static_filter_tolerance_unknown_and_outside() -> None:
+def test_unknown_space_and_what_lies_off_the_map_are_never_the_maps() -> None:
     data = np.full((20, 20), FREE, dtype=np.int8)
     data[:, 0] = OCCUPIED
     data[:, 10:] = UNKNOWN
-    grid = OccupancyGrid(data, 0.1)
-    static = StaticMapFilter(grid, tolerance_cells=2.0)
-    points = np.array([[0.25, 1.0], [0.35, 1.0], [1.5, 1.0], [5.0, 1.0]])
-    assert static.dynamic_mask(points).tolist() == [False, True, True, True]
-    empty = StaticMapFilter(OccupancyGrid(np.zeros((4, 4), dtype=np.int8), 0.1))
-    assert empty.dynamic_mask(np.array([[0.1, 0.1]])).tolist() == [True]
+    match = MapMatch.from_costmap(point_costmap(OccupancyGrid(data, 0.1)), FrameParams.map_match)
+    points = np.array([[0.15, 1.0], [0.25, 1.0], [1.5, 1.0], [5.0, 1.0]])
+    assert match.explains(points).tolist() == [True, False, False, False]

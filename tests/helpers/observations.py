@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from zenav.local.types import Observation, Pose2D, TrackedObstacle, Twist2D
+from zenav.perception.scan_frame import MapMatch, ScanFrame
 
 
 def observe(
@@ -17,13 +18,18 @@ def observe(
     twist: Twist2D | None = None,
     obstacles: tuple[TrackedObstacle, ...] = (),
     final_goal: bool = True,
+    match: MapMatch | None = None,
 ) -> Observation:
-    """The robot at ``(x, y, yaw)`` seeing map-frame ``scan`` points (none by default)."""
+    """The robot at ``(x, y, yaw)`` seeing map-frame ``scan`` points (none by default), the
+    ``obstacles`` tracked (and moving); ``match`` is the static map's rule (none: no point is the
+    map's)."""
+    points = np.empty((0, 2)) if scan is None else scan
+    frame = ScanFrame.of_points(0.0, (x, y), points, match=match).with_tracks(obstacles)
     return Observation(
         stamp=0.0,
         pose=Pose2D(x, y, yaw),
         twist=twist or Twist2D(),
-        scan_points=np.empty((0, 2)) if scan is None else scan,
+        scan=frame,
         goal=goal,
         final_goal=final_goal,
         obstacles=obstacles,

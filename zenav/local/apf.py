@@ -277,7 +277,7 @@ class PotentialFieldPlanner:
                 dynamic_field=terms.dynamic_field,
             )
         )
-        self._scenes = SceneBuilder(model, costmap, obstacles, reach)
+        self._scenes = SceneBuilder(model, costmap, reach)
         self._guard_limits = GuardLimits(
             robot=prm.robot,
             margin=prm.drive.guard_margin,

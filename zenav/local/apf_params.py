@@ -56,8 +56,6 @@ class ObstacleModelParams:
     - ``cluster_gap``: consecutive points (by bearing) farther apart start a new obstacle.
     - ``bearing_bin``: the nearest point is kept per bin of this bearing width.
     - ``local_min_window``: bearing window of a local range minimum (one per wall facing the robot).
-    - ``obstacle_margin``: scan points this close to a tracked obstacle belong to it.
-    - ``map_match``: map-aware model: range noise allowed to a return the map explains.
     - ``map_influence``: map-aware model: influence radius of the obstacles the map explains.
     - ``obstacle_band``: map-aware model: influence radius of other obstacles at rest.
     - ``time_headway``: map-aware model: that influence grows by the closing speed times this.
@@ -69,8 +67,6 @@ class ObstacleModelParams:
     cluster_gap: float = 0.3
     bearing_bin: float = math.radians(1.0)
     local_min_window: float = math.radians(30.0)
-    obstacle_margin: float = 0.1
-    map_match: float = 0.05
     map_influence: float = 0.05
     obstacle_band: float = 0.3
     time_headway: float = 1.0
@@ -81,8 +77,6 @@ class ObstacleModelParams:
         require_non_negative(
             self,
             "safety_margin",
-            "obstacle_margin",
-            "map_match",
             "map_influence",
             "obstacle_band",
             "time_headway",

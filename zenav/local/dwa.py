@@ -19,8 +19,8 @@ soft band, as Nav2's inflation: admissibility keeps a thinner ``contact_margin``
 measured along the curvature whatever the speed, and an obstacle the disc already overlaps but
 moves away from does not count.
 
-Obstacles: the scan points not covered by a tracked obstacle (see
-:func:`zenav.local.obstacle_model.untracked_points`), thinned to one per ``point_resolution``
+Obstacles: the scan points that belong to no tracked obstacle (the scan frame decides which,
+:mod:`zenav.perception.scan_frame`), thinned to one per ``point_resolution``
 cell (the nearest to the robot, as a 0.05 m costmap would hold them), and the tracked obstacles
 at their predicted positions (constant velocity). A constant command traces a circular arc, so
 the contact distance to every scan point is computed in closed form
@@ -41,7 +41,7 @@ import numpy as np
 from zenav.geometry import wrap_angle
 from zenav.local.fields import FloatArray
 from zenav.local.limits import RobotLimits, velocity_window
-from zenav.local.obstacle_model import tracked_arrays, untracked_points
+from zenav.local.obstacle_model import points_within, tracked_arrays
 from zenav.local.sweep import MIN_YAW_RATE, contact_distance
 from zenav.local.types import LocalCommand, Observation, Twist2D
 from zenav.params import ParamError, require_non_negative, require_positive
@@ -67,7 +67,6 @@ class DwaParams:
     - ``point_resolution``: the scan is thinned to one point per cell this size (costmap-like).
     - ``safety_margin``: the band around the robot disc the clearance term scores (soft).
     - ``contact_margin``: the padding of the disc admissibility keeps off obstacles (hard).
-    - ``obstacle_margin``: scan points this close to a tracked obstacle belong to it.
     - ``goal_tolerance``: the command is zero within this distance of the goal.
     """
 
@@ -86,7 +85,6 @@ class DwaParams:
     point_resolution: float = 0.05
     safety_margin: float = 0.1
     contact_margin: float = 0.03
-    obstacle_margin: float = 0.1
     goal_tolerance: float = 0.1
 
     def __post_init__(self) -> None:
@@ -99,7 +97,6 @@ class DwaParams:
             "delta",
             "safety_margin",
             "contact_margin",
-            "obstacle_margin",
             "goal_tolerance",
         )
         if self.min_speed >= self.robot.max_speed:
@@ -181,9 +178,8 @@ class DwaPlanner:
         margin, contact = np.full(v.shape, np.inf), np.full(v.shape, np.inf)
         length = prm.robot.max_speed * prm.sim_time
         reach = length + prm.body_radius
-        points = untracked_points(
-            obs.scan_points, obs.obstacles, prm.obstacle_margin, (obs.pose.x, obs.pose.y), reach
-        )
+        candidates, _ = obs.scan.obstacle_points(obs.obstacle_ids, mapped_first=False)
+        points, _ = points_within(candidates, 0, obs.pose.x, obs.pose.y, reach)
         position = np.array([obs.pose.x, obs.pose.y])
         points = thin_points(points, position, prm.point_resolution)
         if points.shape[0]:

@@ -3,10 +3,10 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Protocol
+from typing import TYPE_CHECKING, Protocol
 
-import numpy as np
-import numpy.typing as npt
+if TYPE_CHECKING:
+    from zenav.perception.scan_frame import ScanFrame
 
 
 @dataclass(frozen=True)
@@ -41,18 +41,25 @@ class TrackedObstacle:
 class Observation:
     """What a local planner sees at one control cycle.
 
-    ``stamp`` is the message (or simulated) time in seconds, never the wall clock.
-    ``scan_points`` holds the map-frame hit points of the current lidar scan (valid returns only).
+    ``stamp`` is the message (or simulated) time in seconds, never the wall clock. ``scan`` is
+    the latest scan's frame (:mod:`zenav.perception.scan_frame`): its returns, which of them
+    the static map explains and which belong to tracked obstacles. ``obstacles`` are the tracked
+    obstacles the planner avoids as moving ones (their returns are theirs, not the scan's).
     ``goal`` is the current target: a sub-goal, or the final goal when ``final_goal`` is true.
     """
 
     stamp: float
     pose: Pose2D
     twist: Twist2D
-    scan_points: npt.NDArray[np.float64]
+    scan: ScanFrame
     goal: tuple[float, float]
     final_goal: bool = True
     obstacles: tuple[TrackedObstacle, ...] = field(default_factory=tuple)
+
+    @property
+    def obstacle_ids(self) -> frozenset[int | None]:
+        """The ids of ``obstacles``."""
+        return frozenset(o.track_id for o in self.obstacles)
 
 
 @dataclass(frozen=True)

@@ -23,25 +23,24 @@ Per control cycle the navigator decides, from the observation alone (time from s
    (or, with ``carrot_distance``, the route point that far ahead of the robot).
 
 ``use_global_plan=False`` runs the standalone baselines (APF, IAPF, DWA) through the same code:
-the final goal is the only sub-goal and there is nothing to replan. What depends on one scan or one
-set of tracks alone is computed once: until the next scan, callers pass the same objects again,
-and each result is kept for as long as they come (:class:`_Memo`).
+the final goal is the only sub-goal and there is nothing to replan. What depends on one scan
+alone (which tracks move, the standing blockers, the obstacle memory) is computed once, when the
+scan's frame is handed over (:meth:`Navigator.observe`); every cycle until the next one uses it.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections import Counter
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Generic, TypeVar
 
 import numba
 import numpy as np
 import numpy.typing as npt
 
 from zenav.costmap import Costmap
-from zenav.local.obstacle_model import explained_cells, unexplained_points
 from zenav.local.types import (
     LocalCommand,
     LocalPlanner,
@@ -57,14 +56,14 @@ from zenav.navigation.params import NavigatorParams
 from zenav.navigation.replanner import InProcessPlanner, Replanner, RoutePlanner
 from zenav.navigation.route import RouteFollower
 from zenav.navigation.subgoals import Point, SubGoalKind, SubGoalQueue
-from zenav.navigation.track_motion import TrackMotion, standing_blockers
+from zenav.navigation.track_motion import TrackMotion
+from zenav.perception.scan_frame import ScanFrame
 from zenav.planning.global_planner import GlobalPlan
 
 FloatArray = npt.NDArray[np.float64]
 STOP = LocalCommand(Twist2D(0.0, 0.0), (0.0, 0.0))
 _NO_POINTS = np.empty((0, 2))
 _PROGRESS = (Event.SUBGOAL_REACHED, Event.SUBGOAL_PASSED, Event.SUBGOAL_LOOKAHEAD)
-T = TypeVar("T")
 
 
 @dataclass(frozen=True, eq=False)
@@ -100,11 +99,6 @@ class Navigator:
         self.route_planner = route_planner if route_planner is not None else InProcessPlanner()
         radius = self.params.collision_radius
         self.collision_radius = costmap.params.robot_radius if radius is None else radius
-        tolerance = self.params.static_match_cells * costmap.grid.resolution
-        self._explained = explained_cells(costmap, tolerance)
-        self._scan_memo = _Memo[tuple[FloatArray, FloatArray]]()  # by scan
-        self._moving_memo = _Memo[tuple[TrackedObstacle, ...]]()  # by set of tracks
-        self._standing_memo = _Memo[FloatArray]()  # by blockers and moving tracks
         self._reset_run(0.0, (0.0, 0.0))
         self._started = False
 
@@ -121,23 +115,29 @@ class Navigator:
         self._route: RouteFollower | None = None
         self._replanner = Replanner(self.route_planner, self.costmap, goal, self.params, stamp)
         self._memory = ObstacleMemory(resolution, self.params.blocker_memory_s)
-        self._remembered_memo = _Memo[FloatArray]()  # by standing blockers
         self._motion = TrackMotion(self.params, resolution, self._memory.seen_through)
+        self._frame = ScanFrame.empty()
+        self._moving: tuple[TrackedObstacle, ...] = ()
         self._ladder = EscapeLadder(self.params, self.costmap, self.collision_radius)
 
-    def start(self, stamp: float, pose: Pose2D, goal: Point) -> Outcome | None:
-        """Begin a run to ``goal``: plan globally (hybrid); ``NO_PATH`` when no route exists.
+    def start(
+        self, stamp: float, pose: Pose2D, goal: Point, tolerance: float | None = None
+    ) -> Outcome | None:
+        """Begin a run to ``goal`` (reached within ``tolerance``; None: ``goal_tolerance``): plan
+        globally (hybrid); ``NO_PATH`` when no route exists.
 
         A route that A* had to end elsewhere (``GlobalPlannerParams.goal_tolerance``) farther than
         ``goal_tolerance`` from the goal cannot reach it either: also ``NO_PATH``. The standalone
         baselines do not plan; they only refuse a goal outside the free map.
         """
+        if tolerance is not None:
+            self.params = dataclasses.replace(self.params, goal_tolerance=tolerance)
         self._reset_run(stamp, (float(goal[0]), float(goal[1])))
         self._started = True
         self.local_planner.reset()
         start = (pose.x, pose.y)
         if self.params.use_global_plan:
-            self._replanner.request(self.costmap, start, _NO_POINTS)
+            self._replanner.request(stamp, self.costmap, start, _NO_POINTS)
             return self._first_route(stamp)
         else:
             if not self.costmap.free_at(np.array([self.goal]))[0]:
@@ -154,6 +154,12 @@ class Navigator:
             return self._end(Outcome.NO_PATH)
         return None
 
+    def poll(self, stamp: float) -> None:
+        """Follow the first route if it has come meanwhile (between cycles, e.g. while the
+        robot's clock holds)."""
+        if self.planning:
+            self._first_route(stamp)
+
     @property
     def planning(self) -> bool:
         """Whether the run waits for its first route (a planner that answers later)."""
@@ -163,6 +169,16 @@ class Navigator:
     def reason(self) -> str:
         """Why the run's last plan could not be followed ("" if it could)."""
         return self._replanner.reason
+
+    def remaining_m(self, pose: Pose2D) -> float | None:
+        """How far the goal is from ``pose``: along the route, or straight without one (None
+        before a run)."""
+        if not self._started:
+            return None
+        position = (pose.x, pose.y)
+        if self._route is not None:
+            return self._route.remaining_length(position)
+        return math.dist(position, self.goal)
 
     @property
     def plan(self) -> GlobalPlan | None:
@@ -208,22 +224,19 @@ class Navigator:
 
     # ----------------------------------------------------------------- the control cycle
 
-    def step(
-        self,
-        stamp: float,
-        pose: Pose2D,
-        twist: Twist2D | None = None,
-        scan_points: npt.ArrayLike | None = None,
-        obstacles: Sequence[TrackedObstacle] = (),
-        scan_clear: npt.ArrayLike | None = None,
-    ) -> NavigatorStep:
-        """One cycle: ``scan_points`` are the map-frame lidar hits, ``obstacles`` tracked and
-        ``scan_clear`` the ends of the scan's beams that met nothing (at the range limit, see
-        :meth:`LaserScan.clear_points`; None: none), space seen free.
+    def observe(self, frame: ScanFrame) -> None:
+        """Take a new scan's frame (tracks attached, :meth:`ScanFrame.with_tracks`), once per
+        scan: which tracks move, what stands and what the obstacle memory keeps are decided
+        here, and every cycle until the next frame uses them."""
+        self._frame = frame
+        self._motion.record_scan(frame)
+        self._moving = self._motion.moving(frame)
+        standing = frame.off_tracks({o.track_id for o in self._moving})
+        motion = self._motion
+        self._memory.update(frame.stamp, motion.latest, standing, motion.trails(self._moving))
 
-        Until the next scan, callers pass the same ``scan_points`` and ``obstacles`` objects
-        again (unchanged): what depends on them alone is computed once.
-        """
+    def step(self, stamp: float, pose: Pose2D, twist: Twist2D | None = None) -> NavigatorStep:
+        """One control cycle at ``pose``, moving at ``twist``, on the latest frame."""
         if not self._started:
             raise RuntimeError("Navigator.step() before start()")
         if self.planning:
@@ -231,22 +244,18 @@ class Navigator:
         if self._outcome is not None or self._queue is None:
             return NavigatorStep(STOP, self._outcome, (), self.subgoal)
         position = (pose.x, pose.y)
-        points, blockers = self._scan(scan_points)
+        frame, moving = self._frame, self._moving
+        points, blockers = frame.points, frame.unmapped
         if self._collided(position, points):
             return self._finish(Outcome.COLLISION, [Event.COLLISION])
         if math.dist(position, self.goal) <= self.params.goal_tolerance:
             return self._finish(Outcome.REACHED, [Event.REACHED])
 
         events: list[Event] = []
-        self._motion.record_scan(stamp, position, points, scan_clear)
-        moving = self._moving_memo.get(
-            (obstacles,), lambda: self._motion.moving(obstacles, stamp, blockers)
-        )
         if self._route is not None:
-            route_blockers = self._route_blockers(stamp, blockers, moving)
-            events += self._follow_route(stamp, position, route_blockers)
-        events += self._update_subgoals(stamp, position, obstacles, blockers)
-        events += self._watch_progress(stamp, position, points, blockers, obstacles, moving)
+            events += self._follow_route(stamp, position, self._memory.points)
+        events += self._update_subgoals(stamp, position, frame.tracks, blockers)
+        events += self._watch_progress(stamp, position, points, blockers, frame.tracks, moving)
         self._events.update(events)
         if self._outcome is not None:
             return NavigatorStep(STOP, self._outcome, tuple(events), self.subgoal)
@@ -259,7 +268,7 @@ class Navigator:
             stamp=stamp,
             pose=pose,
             twist=twist or Twist2D(),
-            scan_points=points,
+            scan=frame,
             goal=goal,
             final_goal=final,
             obstacles=moving,
@@ -283,34 +292,6 @@ class Navigator:
                 self.collision_radius, self.params.collision_points,
             )
         )  # fmt: skip
-
-    def _scan(self, scan_points: npt.ArrayLike | None) -> tuple[FloatArray, FloatArray]:
-        """The scan as an (n, 2) array and its points the static map does not explain (new
-        obstacles, "blockers"), once per scan."""
-        if scan_points is None:
-            return np.empty((0, 2)), np.empty((0, 2))
-
-        def split() -> tuple[FloatArray, FloatArray]:
-            points = np.asarray(scan_points, dtype=np.float64).reshape(-1, 2)
-            return points, unexplained_points(points, self._explained, self.costmap)
-
-        return self._scan_memo.get((scan_points,), split)
-
-    def _route_blockers(
-        self, stamp: float, blockers: FloatArray, moving: tuple[TrackedObstacle, ...]
-    ) -> FloatArray:
-        """What the route is checked and replanned against: the blockers that stand (off every
-        ``moving`` track) and those the obstacle memory keeps out of view, as the latest scan
-        sees them, with nothing kept along a moving track's trail. Once per scan."""
-        standing = self._standing_memo.get(
-            (blockers, moving),
-            lambda: standing_blockers(blockers, moving, self.params.block_clearance),
-        )
-        motion = self._motion
-        return self._remembered_memo.get(
-            (standing,),
-            lambda: self._memory.update(stamp, motion.latest, standing, motion.trails(moving)),
-        )
 
     def _local_goal(self) -> tuple[Point, bool]:
         """The local planner's target and whether it is the final goal: the sub-goal, or with
@@ -424,20 +405,6 @@ class Navigator:
             self._replanner.abandon_current()
             return [Event.ESCALATE_REPLAN, Event.REPLAN_PENDING]
         return [Event.ESCALATE_REPLAN, self._replan(stamp, position, blockers, abandon=True)]
-
-
-class _Memo(Generic[T]):
-    """The value computed for the last key, kept while the same objects (by identity) come again:
-    one scan's arrays and tracks, until the next scan."""
-
-    def __init__(self) -> None:
-        self._last: tuple[tuple[object, ...], T] | None = None
-
-    def get(self, key: tuple[object, ...], compute: Callable[[], T]) -> T:
-        last = self._last
-        if last is None or any(a is not b for a, b in zip(key, last[0], strict=True)):
-            last = self._last = (key, compute())
-        return last[1]
 
 
 @numba.njit(cache=True)

@@ -5,21 +5,20 @@ and the route flips back through it. As Nav2's obstacle layer does, a cell where
 seen stays marked until a later scan sees through it (a return from farther along the same
 bearing) or ``memory_s`` passes without it being seen again. What lies along a moving
 obstacle's trail is cleared too: its points were marked while it was not yet known to move, and
-they trail behind it. :class:`Beams` answers "which points did this scan see through", for the
-memory and the free-space test of :mod:`~zenav.navigation.track_motion` alike, by one rule
-(:meth:`ObstacleMemory.seen_through`). Numpy and one numba kernel; time comes from scan stamps.
+they trail behind it. Which points a scan saw through is one rule
+(:meth:`ObstacleMemory.seen_through`, on a frame's :class:`~zenav.perception.scan_frame.Beams`),
+for the memory and the free-space test of :mod:`~zenav.navigation.track_motion` alike. Time
+comes from scan stamps.
 """
 
 from __future__ import annotations
 
 import math
-from functools import cached_property
 
-import numba
 import numpy as np
 import numpy.typing as npt
 
-from zenav.geometry import wrap_angle
+from zenav.perception.scan_frame import Beams
 
 FloatArray = npt.NDArray[np.float64]
 
@@ -90,69 +89,6 @@ class ObstacleMemory:
         """One integer per cell of side ``resolution`` (row and column packed in 64 bits)."""
         cells = np.floor(points / self.resolution).astype(np.int64)
         return (cells[:, 1] << np.int64(32)) + cells[:, 0]
-
-
-class Beams:
-    """A scan's beams from ``origin``, where it was taken, for :meth:`seen_through`: its returns
-    ``scan`` and the ends of its beams that met nothing (``clear``, at the range limit). Their
-    bearings are sorted on the first question (once per scan, and not at all for a scan nobody
-    asks about)."""
-
-    def __init__(
-        self, origin: tuple[float, float], scan: FloatArray, clear: FloatArray | None = None
-    ) -> None:
-        self.origin = origin
-        self.scan = scan
-        self.clear = np.empty((0, 2)) if clear is None else clear
-
-    @cached_property
-    def _sorted(self) -> tuple[FloatArray, FloatArray]:
-        """Bearings (rad, ascending) and ranges (m) of every beam."""
-        ends = np.concatenate((self.scan, self.clear)) if len(self.clear) else self.scan
-        dx, dy = ends[:, 0] - self.origin[0], ends[:, 1] - self.origin[1]
-        bearings = np.arctan2(dy, dx)
-        order = np.argsort(bearings)
-        return bearings[order], np.hypot(dx, dy)[order]
-
-    def seen_through(
-        self, points: FloatArray, bearing_tolerance: float, margin: float, lateral: float = math.inf
-    ) -> npt.NDArray[np.bool_]:
-        """Which ``points`` a beam ends beyond, on the same bearing (within
-        ``bearing_tolerance``, and passing within ``lateral`` of the point) and more than
-        ``margin`` farther: the beam passed through them, so they were free when it was cast."""
-        (ox, oy), (bearings, ranges) = self.origin, self._sorted
-        return _seen_through(
-            bearings, ranges, ox, oy, np.ascontiguousarray(points, dtype=np.float64),
-            bearing_tolerance, margin, lateral,
-        )  # fmt: skip
-
-
-@numba.njit(cache=True)
-def _seen_through(
-    bearings: FloatArray,
-    ranges: FloatArray,
-    ox: float,
-    oy: float,
-    points: FloatArray,
-    bearing_tolerance: float,
-    margin: float,
-    lateral: float,
-) -> npt.NDArray[np.bool_]:
-    """The kernel of :meth:`Beams.seen_through`: the nearest beam by bearing on either side of
-    each point (wrapping round at +-pi)."""
-    n = bearings.shape[0]
-    seen = np.zeros(points.shape[0], dtype=np.bool_)
-    if n == 0:
-        return seen
-    for i in range(points.shape[0]):
-        mx, my = points[i, 0] - ox, points[i, 1] - oy
-        at, distance = math.atan2(my, mx), math.hypot(mx, my)
-        right = np.searchsorted(bearings, at) % n
-        for side in ((right - 1) % n, right):
-            gap = abs(wrap_angle(bearings[side] - at))
-            if gap <= bearing_tolerance and gap * distance <= lateral:
-                seen[i] = seen[i] or ranges[side] > distance + margin
-    return seen
 
 
 def segment_distance(

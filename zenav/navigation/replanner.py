@@ -35,7 +35,8 @@ FloatArray = npt.NDArray[np.float64]
 
 @dataclass(frozen=True, eq=False)
 class RouteQuery:
-    """One route the navigator asks for: from ``start`` to ``goal`` round ``blockers``.
+    """One route the navigator asks for at ``stamp``: from ``start`` to ``goal`` round
+    ``blockers``.
 
     ``costmap`` is the static costmap with the blockers' cells added (:func:`costmap_with`): a
     planner in this process plans on it, a remote one is sent the blockers and rebuilds it from
@@ -43,6 +44,7 @@ class RouteQuery:
     traversable cell within ``start_search`` (:func:`plan_route`).
     """
 
+    stamp: float
     start: Point
     goal: Point
     blockers: FloatArray
@@ -147,10 +149,17 @@ class Replanner:
         return self._pending is not None
 
     def request(
-        self, costmap: Costmap, position: Point, blockers: FloatArray, *, abandon: bool = True
+        self,
+        stamp: float,
+        costmap: Costmap,
+        position: Point,
+        blockers: FloatArray,
+        *,
+        abandon: bool = True,
     ) -> None:
         """Ask for a route from ``position`` on ``costmap`` (the static one with ``blockers``)."""
-        query = RouteQuery(position, self.goal, blockers, costmap, self.params.start_search)
+        start_search = self.params.start_search
+        query = RouteQuery(stamp, position, self.goal, blockers, costmap, start_search)
         self._pending = _Pending(self.planner.request(query), costmap, abandon)
 
     def usable(self, plan: GlobalPlan) -> bool:
@@ -190,9 +199,8 @@ class Replanner:
         current route or if it is shorter than that rest by ``route_margin`` (see
         :meth:`collect`)."""
         self._last_replan = stamp
-        self.request(
-            costmap_with(self.costmap, blockers, position), position, blockers, abandon=abandon
-        )
+        costmap = costmap_with(self.costmap, blockers, position)
+        self.request(stamp, costmap, position, blockers, abandon=abandon)
 
     def abandon_current(self) -> None:
         """The pending route, when it comes, replaces the current one whatever it is."""

@@ -6,24 +6,22 @@ A track moves when it is faster than ``moving_speed`` now, displaced that fast o
 view, and its filtered speed with it) and entering space seen free: its returns lie where a scan of
 the last ``moving_window`` saw through. A track seen moving stays so, by id, for ``moving_memory``
 (an obstacle turning back slows down through 0). A standing one is a static obstacle: its scan
-points stay blockers (:func:`standing_blockers` drops those on moving tracks), which the route is
-replanned round. Parameters: :class:`~zenav.navigation.params.NavigatorParams`.
+points stay blockers, which the route is replanned round; a moving one's (the frame's returns
+that belong to it) pass. Parameters: :class:`~zenav.navigation.params.NavigatorParams`.
 """
 
 from __future__ import annotations
 
 import math
 from collections import deque
-from collections.abc import Callable, Sequence
+from collections.abc import Callable
 
-import numba
 import numpy as np
 import numpy.typing as npt
 
 from zenav.local.types import TrackedObstacle
-from zenav.navigation.obstacle_memory import Beams
 from zenav.navigation.params import NavigatorParams
-from zenav.navigation.subgoals import Point
+from zenav.perception.scan_frame import Beams, ScanFrame
 
 FloatArray = npt.NDArray[np.float64]
 SeeThrough = Callable[[Beams, FloatArray], npt.NDArray[np.bool_]]
@@ -49,39 +47,30 @@ class TrackMotion:
         self.latest = Beams((0.0, 0.0), np.empty((0, 2)))
         """The latest scan's returns as beams, for the obstacle memory."""
 
-    def record_scan(
-        self, stamp: float, position: Point, points: FloatArray, clear: npt.ArrayLike | None
-    ) -> None:
-        """Take a new scan's beams (from the position it was taken at): its returns for the
-        obstacle memory, which only a return from beyond clears (as Nav2's obstacle layer by
-        default: a beam that met nothing may have grazed past a box), and, kept for
-        ``moving_window``, its returns and beams that met nothing for the free-space test. The
-        scan is new when ``points`` is another array than the latest scan's."""
+    def record_scan(self, frame: ScanFrame) -> None:
+        """Take a new scan: its returns for the obstacle memory, which only a return from beyond
+        clears (as Nav2's obstacle layer by default: a beam that met nothing may have grazed past
+        a box), and, kept for ``moving_window``, all its beams for the free-space test."""
         scans = self._recent_scans
-        if points is not self.latest.scan:
-            self.latest = Beams(position, points)
-            ends = np.empty((0, 2)) if clear is None else np.asarray(clear, dtype=np.float64)
-            every = Beams(position, points, ends.reshape(-1, 2)) if len(ends) else self.latest
-            if len(points) or len(ends):
-                scans.append((stamp, every))
-        while scans and stamp - scans[0][0] > self.params.moving_window:
+        self.latest = frame.returns
+        if len(frame.points) or len(frame.clear):
+            scans.append((frame.stamp, frame.beams))
+        while scans and frame.stamp - scans[0][0] > self.params.moving_window:
             scans.popleft()
 
-    def moving(
-        self, obstacles: Sequence[TrackedObstacle], stamp: float, blockers: FloatArray
-    ) -> tuple[TrackedObstacle, ...]:
-        """The moving ones of ``obstacles`` (``blockers``: the scan points the static map does not
-        explain): faster than ``moving_speed`` now, displaced that fast over ``moving_window``
-        (:meth:`_displaced`) and entering space seen free (:meth:`_entering_free_space`), or, by
-        track id, so within the last ``moving_memory`` seconds. Call once per set of tracks: each
-        call records a sighting of every track."""
-        p, last = self.params, self._last_fast
+    def moving(self, frame: ScanFrame) -> tuple[TrackedObstacle, ...]:
+        """The moving ones of the frame's tracks: faster than ``moving_speed`` now, displaced
+        that fast over ``moving_window`` (:meth:`_displaced`) and entering space seen free
+        (:meth:`_entering_free_space`), or, by track id, so within the last ``moving_memory``
+        seconds. Call once per frame, after :meth:`record_scan`: each call records a sighting
+        of every track."""
+        p, last, obstacles, stamp = self.params, self._last_fast, frame.tracks, frame.stamp
         displaced = [self._displaced(o, stamp) for o in obstacles]  # every sighting recorded
         fast = [
             math.hypot(*o.velocity) > p.moving_speed
             and shifted
-            and self._entering_free_space(o, stamp, blockers)
-            for o, shifted in zip(obstacles, displaced, strict=True)
+            and self._entering_free_space(o, stamp, frame.track_points(i))
+            for i, (o, shifted) in enumerate(zip(obstacles, displaced, strict=True))
         ]
         for o, now in zip(obstacles, fast, strict=True):
             if now and o.track_id is not None:
@@ -111,28 +100,26 @@ class TrackMotion:
         return starts, ends, reach
 
     def _entering_free_space(
-        self, obstacle: TrackedObstacle, stamp: float, blockers: FloatArray
+        self, obstacle: TrackedObstacle, stamp: float, returns: FloatArray
     ) -> bool:
-        """Whether ``free_space_share`` (and at least two) of the track's returns (the blockers
-        within its radius plus ``block_clearance``), each taken a cell deeper toward the track's
-        centre, lie where an earlier scan of the last ``moving_window`` saw through (a beam passed
-        beyond): the inside of a moving obstacle is space seen free a moment ago, while no beam
-        has passed through a standing one, however its fitted centre wanders as the robot moves
-        round it or another hides part of it. Without returns (a track coasting out of view) there
-        is no evidence: no (one seen moving stays so for ``moving_memory``). A beam sees through
-        by returning from beyond, or by meeting nothing within range. One going straight away is
-        not seen to move (its face recedes into its own inside): to the route it stands, the
-        local planner sees its returns, and the obstacle memory forgets its trail as scans see
-        through it."""
-        x, y = obstacle.position
-        res = self._resolution
-        offset = blockers - (x, y)
-        distance = np.hypot(offset[:, 0], offset[:, 1])
-        own = distance <= obstacle.radius + self.params.block_clearance
-        if not own.any():
+        """Whether ``free_space_share`` (and at least two) of the track's ``returns``, each taken a
+        cell deeper toward the track's centre, lie where an earlier scan of the last
+        ``moving_window`` saw through (a beam passed beyond): the inside of a moving
+        obstacle is space seen free a moment ago, while no beam has passed through a
+        standing one, however its fitted centre wanders as the robot moves round it or
+        another hides part of it. Without returns (a track coasting out of view) there is no
+        evidence: no (one seen moving stays so for ``moving_memory``). A beam sees through
+        by returning from beyond, or by meeting nothing within range. One going straight
+        away is not seen to move (its face recedes into its own inside): to the route it
+        stands, the local planner sees its returns, and the obstacle memory forgets its
+        trail as scans see through it."""
+        if not len(returns):
             return False
-        depth = np.minimum(res, 0.5 * distance[own])[:, None]  # toward the centre
-        inside = blockers[own] - depth * offset[own] / np.maximum(distance[own], 1e-9)[:, None]
+        x, y = obstacle.position
+        offset = returns - (x, y)
+        distance = np.hypot(offset[:, 0], offset[:, 1])
+        depth = np.minimum(self._resolution, 0.5 * distance)[:, None]  # toward the centre
+        inside = returns - depth * offset / np.maximum(distance, 1e-9)[:, None]
         free = np.zeros(len(inside), dtype=np.bool_)
         need = max(2, math.ceil(self.params.free_space_share * len(inside)))
         for when, beams in self._recent_scans:  # oldest first: the farthest it has moved
@@ -156,33 +143,3 @@ class TrackMotion:
             return True  # first seen now: the filtered speed is all there is
         distance = math.hypot(obstacle.position[0] - x0, obstacle.position[1] - y0)
         return distance > self.params.moving_speed * (stamp - t0)
-
-
-def standing_blockers(
-    blockers: FloatArray, moving: tuple[TrackedObstacle, ...], clearance: float
-) -> FloatArray:
-    """The ``blockers`` farther than ``clearance`` from every ``moving`` track's edge: those on a
-    moving track pass, and the local planner avoids them; the route is replanned only round what
-    stands."""
-    if len(blockers) == 0 or not moving:
-        return blockers
-    centres = np.array([o.position for o in moving], dtype=np.float64)
-    reach = np.array([o.radius for o in moving]) + clearance
-    return _off_discs(blockers, centres, reach)
-
-
-@numba.njit(cache=True)
-def _off_discs(points: FloatArray, centres: FloatArray, reach: FloatArray) -> FloatArray:
-    """The points (n, 2) farther than ``reach[k]`` from every centre ``k``, in order."""
-    keep = np.ones(points.shape[0], dtype=np.bool_)
-    for k in range(centres.shape[0]):
-        for i in range(points.shape[0]):
-            gap = math.hypot(points[i, 0] - centres[k, 0], points[i, 1] - centres[k, 1])
-            keep[i] = keep[i] and gap > reach[k]
-    out = np.empty((int(keep.sum()), 2))
-    n = 0
-    for i in range(points.shape[0]):
-        if keep[i]:
-            out[n, 0], out[n, 1] = points[i, 0], points[i, 1]
-            n += 1
-    return out

@@ -1,8 +1,9 @@
-"""Moving-obstacle detection in a lidar scan: drop what the static map explains, cluster the rest.
+"""Moving-obstacle detection in a lidar scan: cluster what the static map does not explain.
 
 The dynamic potential field of Section II needs obstacle positions and velocities, which a real
-robot must estimate from successive scans. This module is the per-scan half: it selects the scan
-points that no occupied cell of the static map explains, groups them by Euclidean single linkage
+robot must estimate from successive scans. This module is the per-scan half: it takes the scan
+points that the static map does not explain (a frame's unmapped returns,
+:mod:`zenav.perception.scan_frame`), groups them by Euclidean single linkage
 and fits each group a circle as seen from the sensor (centre, radius); a cluster too wide for
 one obstacle but small enough to be a group of them is cut into one circle per member. The tracker
 (:mod:`zenav.perception.tracking`) associates those circles over time. The per-point loops are
@@ -19,7 +20,6 @@ import numpy as np
 import numpy.typing as npt
 
 from zenav.geometry import wrap_angle
-from zenav.grid import OccupancyGrid
 from zenav.params import require_non_negative, require_positive
 
 FloatArray = npt.NDArray[np.float64]
@@ -30,67 +30,6 @@ radius, group extent, piece length."""
 
 MAX_HALF_ANGLE = float(np.deg2rad(80.0))
 """Cap on a cluster's angular half-width: beyond it the sensor is (nearly) inside the circle."""
-
-
-class StaticMapFilter:
-    """Tells scan points explained by the static map from unexplained (possibly moving) ones.
-
-    A point is *static* when its cell lies within ``tolerance_cells`` (centre to centre) of an
-    occupied cell of the map. That neighbourhood is marked once, in the constructor, so each scan
-    costs one lookup per point. Unknown cells count as not occupied (a person standing in
-    unexplored space is not explained by the map), and points outside the map are unexplained.
-    """
-
-    def __init__(
-        self, grid: OccupancyGrid, tolerance_cells: float = 2.0, occupied_threshold: int = 65
-    ) -> None:
-        if tolerance_cells < 0.0:
-            raise ValueError(f"tolerance_cells must be >= 0, got {tolerance_cells}")
-        reach = int(min(np.floor(tolerance_cells), grid.height + grid.width))
-        dr, dc = np.mgrid[-reach : reach + 1, -reach : reach + 1]
-        inside = np.sqrt(dr * dr + dc * dc) <= tolerance_cells
-        self.grid = grid
-        self.tolerance_cells = tolerance_cells
-        self.near_static = _dilate(
-            np.ascontiguousarray(grid.occupied(occupied_threshold)),
-            np.column_stack((dr[inside], dc[inside])).astype(np.int64),
-        )
-        """``True`` for the cells within ``tolerance_cells`` of an occupied cell."""
-
-    def dynamic_mask(self, points: npt.ArrayLike) -> npt.NDArray[np.bool_]:
-        """``True`` for the points ``(n, 2)`` that the static map does not explain."""
-        xy = np.ascontiguousarray(points, dtype=np.float64).reshape(-1, 2)
-        x0, y0, _ = self.grid.origin
-        return _unexplained(xy, self.near_static, x0, y0, self.grid.resolution)
-
-
-@numba.njit(cache=True)
-def _dilate(occupied: npt.NDArray[np.bool_], offsets: IntArray) -> npt.NDArray[np.bool_]:
-    """Cells that some occupied cell reaches by one of the ``(d_row, d_col)`` ``offsets``."""
-    h, w = occupied.shape
-    out = np.zeros((h, w), dtype=np.bool_)
-    for r in range(h):
-        for c in range(w):
-            if occupied[r, c]:
-                for k in range(offsets.shape[0]):
-                    rr, cc = r + offsets[k, 0], c + offsets[k, 1]
-                    if 0 <= rr < h and 0 <= cc < w:
-                        out[rr, cc] = True
-    return out
-
-
-@numba.njit(cache=True)
-def _unexplained(
-    points: FloatArray, near_static: npt.NDArray[np.bool_], x0: float, y0: float, res: float
-) -> npt.NDArray[np.bool_]:
-    """Points outside the grid or in a cell that is not ``near_static``."""
-    out = np.ones(points.shape[0], dtype=np.bool_)
-    for i in range(points.shape[0]):
-        row = int(np.floor((points[i, 1] - y0) / res))
-        col = int(np.floor((points[i, 0] - x0) / res))
-        if 0 <= row < near_static.shape[0] and 0 <= col < near_static.shape[1]:
-            out[i] = not near_static[row, col]
-    return out
 
 
 @dataclass(frozen=True)
@@ -136,7 +75,7 @@ class ScanClusters:
     ``centroids`` is the plain mean of each cluster's points, biased toward the sensor;
     ``centres`` and ``radii`` describe the circle fitted from the sensor's point of view, which
     removes that bias (:func:`arc_centroid_offset`). ``labels`` gives each input point's cluster
-    index, ``-1`` for points that are static or in a dropped cluster.
+    index, ``-1`` for points in a dropped cluster.
     """
 
     centroids: FloatArray
@@ -476,57 +415,9 @@ def _clusters(
     return centroids[keep], centres[keep], radii[keep], counts[keep], labels
 
 
-@numba.njit(cache=True)
-def _unexplained_clusters(
-    points: FloatArray,
-    near_static: npt.NDArray[np.bool_],
-    x0: float,
-    y0: float,
-    res: float,
-    sx: float,
-    sy: float,
-    settings: ClusterSettings,
-) -> tuple[FloatArray, FloatArray, FloatArray, IntArray, IntArray]:
-    """:func:`_clusters` of the points not ``near_static`` (static points are labelled -1)."""
-    dynamic = _unexplained(points, near_static, x0, y0, res)
-    labels = np.full(points.shape[0], -1, dtype=np.int64)
-    index = np.flatnonzero(dynamic)
-    centroids, centres, radii, counts, sub = _clusters(points[index], sx, sy, settings)
-    labels[index] = sub
-    return centroids, centres, radii, counts, labels
-
-
 def cluster_points(
     points: npt.ArrayLike, sensor: tuple[float, float], params: ClusterParams
 ) -> ScanClusters:
     """Cluster map-frame scan points ``(n, 2)`` (beam order is fastest) seen from ``sensor``."""
     xy = np.ascontiguousarray(points, dtype=np.float64).reshape(-1, 2)
     return ScanClusters(*_clusters(xy, float(sensor[0]), float(sensor[1]), params.settings))
-
-
-def detect_obstacles(
-    points: npt.ArrayLike,
-    sensor: tuple[float, float],
-    params: ClusterParams,
-    static_filter: StaticMapFilter | None = None,
-) -> ScanClusters:
-    """Clusters of the scan points ``(n, 2)`` the static map does not explain (all if no map).
-
-    ``labels`` refers to the input points: static points are labelled ``-1``.
-    """
-    if static_filter is None:
-        return cluster_points(points, sensor, params)
-    xy = np.ascontiguousarray(points, dtype=np.float64).reshape(-1, 2)
-    x0, y0, _ = static_filter.grid.origin
-    return ScanClusters(
-        *_unexplained_clusters(
-            xy,
-            static_filter.near_static,
-            x0,
-            y0,
-            static_filter.grid.resolution,
-            float(sensor[0]),
-            float(sensor[1]),
-            params.settings,
-        )
-    )

@@ -27,15 +27,10 @@ import numpy as np
 import numpy.typing as npt
 from scipy.optimize import linear_sum_assignment
 
-from zenav.grid import OccupancyGrid
-from zenav.local.types import Pose2D, TrackedObstacle
+from zenav.local.types import TrackedObstacle
 from zenav.params import require_positive
-from zenav.perception.clustering import (
-    ClusterParams,
-    ScanClusters,
-    StaticMapFilter,
-    detect_obstacles,
-)
+from zenav.perception.clustering import ClusterParams, ScanClusters, cluster_points
+from zenav.perception.scan_frame import ScanFrame
 
 FloatArray = npt.NDArray[np.float64]
 IntArray = npt.NDArray[np.int64]
@@ -62,8 +57,6 @@ class TrackerParams:
 
     | field | default | meaning |
     |---|---|---|
-    | static_tolerance_cells | 2.0 | a point within this many cells of an occupied cell is static |
-    | occupied_threshold | 65 | occupancy (%) at which a map cell counts as occupied |
     | clustering | ClusterParams() | link distance 0.3 m, >= 3 points, radius <= 1 m, groups cut |
     | gate_distance | 0.5 m | largest predicted-to-measured centre distance for an association |
     | accel_std | 1.0 m/s^2 | process noise: std of the unmodelled acceleration |
@@ -77,8 +70,6 @@ class TrackerParams:
     keeps coasting on its prediction and is still reported until it is deleted.
     """
 
-    static_tolerance_cells: float = 2.0
-    occupied_threshold: int = 65
     clustering: ClusterParams = field(default_factory=ClusterParams)
     gate_distance: float = 0.5
     accel_std: float = 1.0
@@ -161,25 +152,16 @@ class _TrackTable:
 
 
 class ObstacleTracker:
-    """Multi-target tracker of moving obstacles in map-frame lidar points (Section II).
+    """Multi-target tracker of moving obstacles in scan frames (Section II).
 
-    ``grid`` is the static map whose explained points are ignored; without one every point is
-    clustered (clusters larger than ``clustering.max_radius`` that are not a group of obstacles
-    are still dropped). The sensor is assumed at the robot pose's position. Deterministic: same
+    Each frame's returns that the static map does not explain are clustered (all of them, for a
+    frame built without a map; clusters larger than ``clustering.max_radius`` that are not a
+    group of obstacles are dropped), seen from where the scan was taken. Deterministic: same
     inputs, same tracks and ids.
     """
 
-    def __init__(
-        self, grid: OccupancyGrid | None = None, params: TrackerParams | None = None
-    ) -> None:
+    def __init__(self, params: TrackerParams | None = None) -> None:
         self.params = params or TrackerParams()
-        self.static_filter = (
-            None
-            if grid is None
-            else StaticMapFilter(
-                grid, self.params.static_tolerance_cells, self.params.occupied_threshold
-            )
-        )
         self.reset()
 
     def reset(self) -> None:
@@ -207,14 +189,13 @@ class ObstacleTracker:
             for i in range(t.count)
         )
 
-    def update(
-        self, stamp: float, points: npt.ArrayLike, robot_pose: Pose2D
-    ) -> tuple[TrackedObstacle, ...]:
-        """Feed one scan's map-frame points ``(n, 2)``; the confirmed obstacles, in id order.
+    def update(self, frame: ScanFrame) -> tuple[TrackedObstacle, ...]:
+        """Feed one scan's frame; the confirmed obstacles, in id order.
 
-        Raises :class:`StampError` unless ``stamp`` is finite and later than the previous scan's.
+        Raises :class:`StampError` unless the frame's stamp is finite and later than the
+        previous one's.
         """
-        self._update(stamp, points, robot_pose)
+        self._update(frame)
         t = self._table
         n = t.count
         rows = zip(t.x[:n].tolist(), t.radius[:n].tolist(), t.ids[:n].tolist(), strict=True)
@@ -225,25 +206,22 @@ class ObstacleTracker:
             if kept
         )
 
-    def update_tracks(
-        self, stamp: float, points: npt.ArrayLike, robot_pose: Pose2D
-    ) -> tuple[Track, ...]:
+    def update_tracks(self, frame: ScanFrame) -> tuple[Track, ...]:
         """As :meth:`update`, returning the confirmed :class:`Track` records (with their ids)."""
-        self._update(stamp, points, robot_pose)
+        self._update(frame)
         return tuple(t for t in self.tracks if t.confirmed)
 
-    def _update(self, stamp: float, points: npt.ArrayLike, robot_pose: Pose2D) -> None:
+    def _update(self, frame: ScanFrame) -> None:
         """One scan: detect, then predict, associate, correct, prune and spawn in one kernel.
 
         The tracks change only once the scan has been clustered, so a failing scan leaves them
         (and the last stamp) as they were.
         """
+        stamp = frame.stamp
         if not math.isfinite(stamp) or (self._stamp is not None and not stamp > self._stamp):
             raise StampError(f"scan stamp {stamp} does not follow the previous one {self._stamp}")
         p = self.params
-        clusters = detect_obstacles(
-            points, (robot_pose.x, robot_pose.y), p.clustering, self.static_filter
-        )
+        clusters = cluster_points(frame.unmapped, frame.origin, p.clustering)
         self.last_clusters = clusters
         t = self._table
         t.reserve(t.count + len(clusters))

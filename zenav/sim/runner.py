@@ -1,15 +1,15 @@
 """One simulated navigation run: world, perception, navigator and local planner in one loop.
 
-This composes the same pure modules the live services wrap (tracker, navigator, local planner),
-on simulated time only, so a scenario and seed give the same run bit for bit. The only wall-clock
-reads are the control-step timings, which are reported and never decide anything.
+This composes the same pure modules the live services wrap (the local stack: scan frames,
+tracker, navigator and local planner, :mod:`zenav.navigation.local_stack`), on simulated time
+only, so a scenario and seed give the same run bit for bit. The only wall-clock reads are the
+control-step timings, which are reported and never decide anything.
 
-Each scan is projected into the map frame once, from the odometry pose it was taken at, and that
-array is what the tracker, the navigator and the local planner see until the next scan (as a
-robot transforms a scan at its stamp); the navigator computes what depends on the scan alone once
-per scan. The hybrid's local planner sees the costmap its route is planned on (the map-aware
-obstacle model, :data:`APF_PLANNERS`). The two DWA hybrids track their route through a carrot
-``DWA_CARROT`` ahead: A* + DWA (the paper's "traditional hybrid", Table IV) the cells of a
+Each scan becomes one frame, from the odometry pose it was taken at, and that frame is what the
+tracker, the navigator and the local planner see until the next scan (as a robot transforms a
+scan at its stamp). The hybrid's local planner sees the costmap its route is planned on (the
+map-aware obstacle model, :data:`APF_PLANNERS`). The two DWA hybrids track their route through a
+carrot ``DWA_CARROT`` ahead: A* + DWA (the paper's "traditional hybrid", Table IV) the cells of a
 traditional A* path, improved A* + DWA the hybrid's own route, so that it differs from the
 hybrid in the local planner alone. SPL's reference length is the improved route for every
 planner.
@@ -35,14 +35,15 @@ from zenav.local.apf_params import ApfParams
 from zenav.local.dwa import DwaParams, DwaPlanner
 from zenav.local.limits import RobotLimits
 from zenav.local.obstacle_model import ObstacleModel
-from zenav.local.types import LocalPlanner, TrackedObstacle
+from zenav.local.types import LocalPlanner
 from zenav.mapio.errors import brief
+from zenav.navigation.local_stack import LocalStack
 from zenav.navigation.navigator import Navigator
 from zenav.navigation.outcome import Outcome
 from zenav.navigation.params import NavigatorParams
-from zenav.navigation.replanner import InProcessPlanner
+from zenav.navigation.replanner import InProcessPlanner, RoutePlanner
 from zenav.params import ParamError, field_names, replace_fields
-from zenav.perception.tracking import ObstacleTracker, truth_errors
+from zenav.perception.tracking import truth_errors
 from zenav.planning.global_planner import TRADITIONAL, GlobalPlan, GlobalPlannerParams, plan_path
 from zenav.sim.scenario import Scenario, ScenarioError, is_finite_number
 from zenav.sim.world import CollisionKind
@@ -217,12 +218,22 @@ def _true_clearance_field(costmap: Costmap) -> npt.NDArray[np.float64]:
     return np.maximum(costmap.clearance - 0.5 * costmap.grid.resolution, 0.0)
 
 
-def run(scenario: Scenario, settings: RunSettings | None = None) -> RunResult:
-    """Run ``scenario`` to its outcome with the chosen planner."""
+@dataclass(frozen=True)
+class RouteSetup:
+    """A scenario's global planning: ``route`` is the improved A* route's parameters (SPL's
+    reference for every planner), ``planner`` those of the route the run follows (the
+    traditional A* for A* + DWA), ``padding`` the footprint padding (m) of the route's costmap
+    and ``local`` the scenario's ``planner:`` keys left for the local planner."""
+
+    route: GlobalPlannerParams
+    planner: GlobalPlannerParams
+    padding: float
+    local: dict[str, Any]
+
+
+def route_setup(scenario: Scenario, settings: RunSettings | None = None) -> RouteSetup:
+    """The global planning of ``scenario`` under ``settings`` (its ``planner:`` keys win)."""
     settings = settings or RunSettings()
-    if settings.seed is not None:
-        scenario = dataclasses.replace(scenario, seed=settings.seed)
-    mode = settings.mode or scenario.mode
     overrides = dict(scenario.planner)
     padding = _global_number(scenario, overrides, "footprint_padding", settings.footprint_padding)
     heuristic = overrides.pop("heuristic", settings.heuristic)
@@ -233,65 +244,86 @@ def run(scenario: Scenario, settings: RunSettings | None = None) -> RunResult:
             f"unknown heuristic {brief(heuristic)}",
             f"use one of {', '.join(Heuristic)}",
         )
-    route_params = GlobalPlannerParams(
+    route = GlobalPlannerParams(
         heuristic=Heuristic(heuristic),
         cost_weight=_global_number(scenario, overrides, "cost_weight", settings.cost_weight),
     )
-    traditional = settings.planner is PlannerName.ASTAR_DWA
-    global_params = (
-        dataclasses.replace(TRADITIONAL, cost_weight=route_params.cost_weight)
-        if traditional
-        else route_params
+    planner = (
+        dataclasses.replace(TRADITIONAL, cost_weight=route.cost_weight)
+        if settings.planner is PlannerName.ASTAR_DWA
+        else route
     )
+    return RouteSetup(route, planner, padding, overrides)
 
-    grid = scenario.load_map()
-    world = scenario.world(grid)
-    radius = scenario.robot.radius
-    costmap = inflate(
-        grid,
-        InflationParams(robot_radius=radius + padding, inflation_radius=radius + padding + 0.5),
-    )
-    planner = local_planner(settings.planner, scenario, overrides, costmap, mode)
-    routed = settings.planner in ROUTED
-    navigator = Navigator(
+
+def route_costmap(grid: OccupancyGrid, robot_radius: float, padding: float) -> Costmap:
+    """The costmap routes are planned on: the robot's radius plus ``padding`` inscribed, 0.5 m of
+    inflation beyond it."""
+    inscribed = robot_radius + padding
+    return inflate(grid, InflationParams(robot_radius=inscribed, inflation_radius=inscribed + 0.5))
+
+
+def navigator_for(
+    name: PlannerName,
+    scenario: Scenario,
+    overrides: dict[str, Any],
+    costmap: Costmap,
+    route_planner: RoutePlanner,
+    mode: SimMode = SimMode.KINEMATIC,
+) -> Navigator:
+    """The navigator of planner ``name`` on ``costmap`` for ``scenario``: its local planner
+    (:func:`local_planner`), a global route when ``name`` follows one, through
+    ``route_planner``."""
+    routed = name in ROUTED
+    return Navigator(
         costmap,
-        planner,
+        local_planner(name, scenario, overrides, costmap, mode),
         NavigatorParams(
             use_global_plan=routed,
             goal_tolerance=scenario.goal_tolerance,
-            collision_radius=radius,
-            carrot_distance=DWA_CARROT if settings.planner in DWA_PLANNERS and routed else None,
+            collision_radius=scenario.robot.radius,
+            carrot_distance=DWA_CARROT if name in DWA_PLANNERS and routed else None,
         ),
-        InProcessPlanner(global_params),
+        route_planner,
     )
-    tracker = ObstacleTracker(grid)
+
+
+def run(scenario: Scenario, settings: RunSettings | None = None) -> RunResult:
+    """Run ``scenario`` to its outcome with the chosen planner."""
+    settings = settings or RunSettings()
+    if settings.seed is not None:
+        scenario = dataclasses.replace(scenario, seed=settings.seed)
+    mode = settings.mode or scenario.mode
+    setup = route_setup(scenario, settings)
+    grid = scenario.load_map()
+    world = scenario.world(grid)
+    radius = scenario.robot.radius
+    costmap = route_costmap(grid, radius, setup.padding)
+    navigator = navigator_for(
+        settings.planner, scenario, setup.local, costmap, InProcessPlanner(setup.planner), mode
+    )
+    stack = LocalStack(navigator, costmap)
     clearance_field = _true_clearance_field(costmap)
 
-    outcome = navigator.start(world.time, world.pose, scenario.goal)
+    outcome = stack.start(world.time, world.pose, scenario.goal)
     first_plan = navigator.plan
     reference = (
         first_plan
-        if first_plan is not None and global_params == route_params
-        else plan_path(costmap, (world.pose.x, world.pose.y), scenario.goal, route_params)
+        if first_plan is not None and setup.planner == setup.route
+        else plan_path(costmap, (world.pose.x, world.pose.y), scenario.goal, setup.route)
     )
     step_ms: list[float] = []
     trajectory: list[tuple[float, float, float, float]] = []
     tracks: list[npt.NDArray[np.float64]] = []
     velocity_errors: list[npt.NDArray[np.float64]] = []
     min_clearance = np.inf
-    obstacles_tracked: tuple[TrackedObstacle, ...] = ()
-    points = clear = np.empty((0, 2))
     while outcome is None:
         pose = world.odom_pose
         scan, fresh = world.scan()
-        if fresh:  # projected once, from the pose the scan was taken at
-            points, clear = scan.points(pose), scan.clear_points(pose)
         tick = time.perf_counter()
-        if fresh:
-            obstacles_tracked = tracker.update(scan.stamp, points, pose)
-        decision = navigator.step(
-            world.time, pose, world.twist, points, obstacles_tracked, scan_clear=clear
-        )
+        if fresh:  # one frame, from the pose the scan was taken at
+            stack.perceive(scan, pose)
+        decision = stack.cycle(world.time, pose, world.twist)
         step_ms.append(1e3 * (time.perf_counter() - tick))
 
         truth = world.obstacle_snapshot()
@@ -300,9 +332,9 @@ def run(scenario: Scenario, settings: RunSettings | None = None) -> RunResult:
             centres = np.full((len(scenario.obstacles), 2), np.nan)  # nan: not there yet
             centres[truth.index] = truth.centres
             tracks.append(centres)
-        if fresh and len(truth.radii):
+        if fresh and len(truth.radii) and stack.frame is not None:
             velocity_errors.append(
-                truth_errors(obstacles_tracked, truth.centres, truth.velocities)[1]
+                truth_errors(stack.frame.tracks, truth.centres, truth.velocities)[1]
             )
         min_clearance = min(
             min_clearance, _clearance(world.pose, radius, grid, clearance_field, truth)
