@@ -2,13 +2,13 @@
 
 from __future__ import annotations
 
-import socket
 import threading
 import time
-from collections.abc import Callable, Iterator
+from collections.abc import Iterator
 
 import pytest
 import zenoh
+from helpers.zenoh_net import eventually
 
 from zenav.messages import (
     CmdVel,
@@ -23,27 +23,12 @@ from zenav.messages import (
 )
 from zenav.services.log import Log
 from zenav.services.node import Node
-from zenav.services.transport import Mode, ZenohSettings, open_session
-
-
-def free_endpoint() -> str:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return f"tcp/127.0.0.1:{s.getsockname()[1]}"
-
-
-def eventually(check: Callable[[], bool], timeout_s: float = 5.0) -> bool:
-    deadline = time.monotonic() + timeout_s
-    while time.monotonic() < deadline:
-        if check():
-            return True
-        time.sleep(0.02)
-    return check()
+from zenav.services.transport import Mode, ZenohSettings, free_loopback_endpoint, open_session
 
 
 @pytest.fixture
 def endpoint() -> str:
-    return free_endpoint()
+    return free_loopback_endpoint()
 
 
 @pytest.fixture

@@ -7,7 +7,6 @@ with a message instead of hanging, and leaves no process behind.
 from __future__ import annotations
 
 import signal
-import socket
 import subprocess
 import sys
 import tempfile
@@ -18,13 +17,6 @@ from pathlib import Path
 from typing import IO
 
 REPO = Path(__file__).resolve().parents[2]
-
-
-def free_endpoint() -> str:
-    """A loopback TCP endpoint on a port nobody listens on now."""
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return f"tcp/127.0.0.1:{s.getsockname()[1]}"
 
 
 def eventually(check: Callable[[], bool], timeout_s: float = 10.0, poll_s: float = 0.05) -> bool:
@@ -53,11 +45,18 @@ class Running:
     def __init__(self, process: subprocess.Popen[bytes], log: IO[bytes]) -> None:
         self.process = process
         self._log = log
+        self._final: str | None = None
 
     def output(self) -> str:
+        """Everything printed so far (after the ``with`` block: all of it, to the end)."""
+        if self._final is not None:
+            return self._final
         self._log.flush()
         self._log.seek(0)
         return self._log.read().decode(errors="replace")
+
+    def finish(self) -> None:
+        self._final = self.output()
 
     def alive(self) -> bool:
         return self.process.poll() is None
@@ -70,10 +69,12 @@ def zenav_process(args: Sequence[str], *, stop_timeout_s: float = 15.0) -> Itera
     reads would fill and stall it)."""
     with tempfile.TemporaryFile() as log:
         process = subprocess.Popen(zenav(*args), stdout=log, stderr=subprocess.STDOUT, cwd=REPO)
+        running = Running(process, log)
         try:
-            yield Running(process, log)
+            yield running
         finally:
             stop(process, stop_timeout_s)
+            running.finish()
 
 
 def stop(process: subprocess.Popen[bytes], timeout_s: float = 15.0) -> int:

@@ -258,7 +258,8 @@ class PlanRequest(Message, frozen=True, kw_only=True):
 
     ``blockers`` are packed float64 ``(x, y)`` obstacle points the robot has seen that the map
     does not show; the planner adds them to its costmap. ``replan`` marks a request for a goal
-    already being driven to. ``goal_id`` (if any) is copied into the route.
+    already being driven to. ``goal_id`` (if any) is copied into the route. A start inside the
+    inflated band plans from the nearest traversable cell within ``start_search`` (m).
     """
 
     header: Header
@@ -269,10 +270,11 @@ class PlanRequest(Message, frozen=True, kw_only=True):
     tolerance: NonNegFloat = 0.0
     blockers: bytes = b""
     replan: bool = False
+    start_search: NonNegFloat = 0.5
 
     def __post_init__(self) -> None:
         require_finite_xy("goal", self.goal)
-        require_finite(self, "tolerance")
+        require_finite(self, "tolerance", "start_search")
         check_points("blockers", self.blockers)
 
     def blockers_array(self) -> npt.NDArray[np.float64]:

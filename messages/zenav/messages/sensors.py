@@ -149,9 +149,15 @@ class CmdVel(Message, frozen=True, kw_only=True):
 
 
 class Clock(Message, frozen=True, kw_only=True):
-    """The simulation clock (int ns), which every service reads time from when it runs."""
+    """The simulation clock (int ns), which every service reads time from when it runs.
+
+    ``scan`` is the stamp of the newest scan published at or before this instant (None: none
+    yet): a lockstep controller waits for it before it answers the instant, since messages on
+    different keys may arrive in any order.
+    """
 
     stamp: NonNegInt
+    scan: NonNegInt | None = None
 
 
 class GroundTruth(Message, frozen=True, kw_only=True):

@@ -6,6 +6,7 @@ reason even when no service answers.
 
 from __future__ import annotations
 
+import math
 import queue
 import time
 import uuid
@@ -23,6 +24,8 @@ from zenav.messages import (
     NavigationStatus,
     Odometry,
     Pose2D,
+    Route,
+    TrackedObstacles,
     decode,
     encode,
 )
@@ -33,20 +36,31 @@ LOCAL = "local-apf"
 """The service that takes goals (its navigator owns the mission)."""
 
 
+XY = tuple[float, float]
+
+
 @dataclass
 class Progress:
-    """What a goal's follower has seen: the newest status, and the distance driven according to
-    the ground truth (simulator) or, without one, the odometry."""
+    """What a goal's follower has seen: the newest status, the distance driven and the trail
+    according to the ground truth (simulator) or, without one, the odometry, the goal's routes
+    and the obstacles tracked on the way."""
 
     status: NavigationStatus | None = None
     truth_m: float | None = None
     odom_m: float = 0.0
     truth_stamp: int = -1
-    _last_odom: tuple[float, float] | None = field(default=None, repr=False)
+    truth_trail: list[XY] = field(default_factory=list)
+    odom_trail: list[XY] = field(default_factory=list)
+    routes: list[Route] = field(default_factory=list)
+    tracks: dict[int, list[XY]] = field(default_factory=dict)
 
     @property
     def path_length_m(self) -> float:
         return self.truth_m if self.truth_m is not None else self.odom_m
+
+    @property
+    def trail(self) -> list[XY]:
+        return self.truth_trail or self.odom_trail
 
 
 class Client:
@@ -73,6 +87,24 @@ class Client:
             if reply.ok is not None
         )
 
+    def discover(
+        self, key: str = ANY_HEALTH, timeout_s: float = 3.0, settle_s: float = 0.3
+    ) -> list[str]:
+        """The live services under ``key`` once this new session has found them: their list
+        once it has stopped growing for ``settle_s`` (a fresh session learns its peers over a
+        few hundred milliseconds), or whatever is known after ``timeout_s``."""
+        deadline = time.monotonic() + timeout_s
+        found = self.live_services(key)
+        steady_since = time.monotonic()
+        while time.monotonic() < deadline:
+            time.sleep(0.1)
+            now = self.live_services(key)
+            if now != found:
+                found, steady_since = now, time.monotonic()
+            elif found and time.monotonic() - steady_since >= settle_s:
+                break
+        return found
+
     def wait_for(self, service: str, timeout_s: float) -> bool:
         """Whether ``service`` of this robot is alive within ``timeout_s``."""
         key = self.keys.health(service)
@@ -87,7 +119,10 @@ class Client:
     def health(self, key: str = ANY_HEALTH, timeout_s: float = 2.0) -> list[Health]:
         """Every live service's health, asked for directly."""
         found: list[Health] = []
-        for reply in self.session.get(key, timeout=timeout_s):
+        replies = self.session.get(
+            key, timeout=timeout_s, consolidation=zenoh.ConsolidationMode.NONE
+        )
+        for reply in replies:
             if reply.ok is None:
                 continue
             try:
@@ -133,9 +168,10 @@ class Client:
         def queue_on(key: str) -> Callable[[zenoh.Sample], None]:
             return lambda sample: inbox.put((key, sample.payload.to_bytes()))
 
+        keys = self.keys
         subscribers = [
             self.session.declare_subscriber(key, queue_on(key))
-            for key in (self.keys.status, self.keys.truth, self.keys.odom)
+            for key in (keys.status, keys.truth, keys.odom, keys.route, keys.obstacles)
         ]
         progress = Progress()
         try:
@@ -158,6 +194,7 @@ class Client:
         return progress
 
     def _update(self, progress: Progress, key: str, payload: bytes, goal_id: str) -> bool:
+        """Fold one message into ``progress``; whether it was this goal's new status."""
         try:
             if key == self.keys.status:
                 status = decode(payload, NavigationStatus)
@@ -167,17 +204,24 @@ class Client:
                 return True
             if key == self.keys.truth:
                 truth = decode(payload, GroundTruth)
-                if truth.header.stamp >= progress.truth_stamp:
+                if truth.header.stamp > progress.truth_stamp:
                     progress.truth_m, progress.truth_stamp = truth.distance_m, truth.header.stamp
-                return False
-            odom = decode(payload, Odometry)
+                    progress.truth_trail.append((truth.pose.x, truth.pose.y))
+            elif key == self.keys.route:
+                route = decode(payload, Route)
+                if route.goal_id == goal_id:
+                    progress.routes.append(route)
+            elif key == self.keys.obstacles:
+                for seen in decode(payload, TrackedObstacles).obstacles:
+                    progress.tracks.setdefault(seen.id, []).append((seen.x, seen.y))
+            else:
+                odom = decode(payload, Odometry)
+                if progress.odom_trail:
+                    x, y = progress.odom_trail[-1]
+                    progress.odom_m += math.hypot(odom.pose.x - x, odom.pose.y - y)
+                progress.odom_trail.append((odom.pose.x, odom.pose.y))
         except MessageError:
-            return False
-        here = (odom.pose.x, odom.pose.y)
-        if progress._last_odom is not None:
-            dx, dy = here[0] - progress._last_odom[0], here[1] - progress._last_odom[1]
-            progress.odom_m += (dx * dx + dy * dy) ** 0.5
-        progress._last_odom = here
+            pass
         return False
 
     def _settle(self, progress: Progress, inbox: queue.SimpleQueue[tuple[str, bytes]]) -> None:

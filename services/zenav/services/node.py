@@ -5,9 +5,10 @@ there, and decodes and handles them in order on the thread that calls :meth:`Nod
 service's state is never touched by two threads and its handlers see inputs in arrival order.
 Every input is decoded with the message types' validation: a payload that fails is dropped,
 counted against its key in the service's health and logged (rate-limited); it never reaches a
-handler and never stops the service. A service declares a liveliness token and publishes its
-:class:`~zenav.messages.Health` on ``zenav/<robot>/health/<service>`` every ``health_period_s``
-(and answers a query there at once), and stops cleanly on SIGINT or SIGTERM.
+handler and never stops the service. A service declares a liveliness token once it runs (every
+input declared), publishes its :class:`~zenav.messages.Health` on
+``zenav/<robot>/health/<service>`` every ``health_period_s`` (and answers a query there at once),
+and stops cleanly on SIGINT or SIGTERM.
 """
 
 from __future__ import annotations
@@ -123,9 +124,8 @@ class Node:
         self.state = "ok"
         self.stamp_ns = 0
         """The newest message stamp the service has acted on (health reports carry it)."""
-        health_key = self.keys.health(service)
+        self._health_key = health_key = self.keys.health(service)
         self._health = Publisher[Health](self, health_key)
-        self._declared.append(self.session.liveliness().declare_token(health_key))
         self.serve(health_key, None, lambda _: self.health())
         self.every(health_period_s, lambda: self._health.put(self.health()))
 
@@ -168,6 +168,25 @@ class Node:
         del message_type  # the type parameter documents what the key carries
         return Publisher[T](self, key, express=express)
 
+    def querier(
+        self, key: str, reply_type: type[T], handler: Callable[[T], Any], *, timeout_s: float = 2.0
+    ) -> Callable[[Message | None], None]:
+        """A function that queries ``key`` (with a message as payload, or none) without waiting;
+        each valid reply of ``reply_type`` reaches ``handler`` on the service's thread, counted
+        and validated as a subscription's samples are."""
+        index = self._add(key, reply_type, handler, False, None)
+        enqueue = self._enqueue(index)
+
+        def on_reply(reply: zenoh.Reply) -> None:
+            if reply.ok is not None:
+                enqueue(reply.ok)
+
+        def ask(payload: Message | None = None) -> None:
+            data = None if payload is None else encode(payload)
+            self.session.get(key, on_reply, payload=data, timeout=timeout_s)
+
+        return ask
+
     def every(self, period_s: float, action: Callable[[], None]) -> None:
         """Run ``action`` on the service's thread every ``period_s`` of wall-clock time (health,
         staleness checks: never a planning decision)."""
@@ -204,6 +223,8 @@ class Node:
         if threading.current_thread() is threading.main_thread():
             for signum in (signal.SIGINT, signal.SIGTERM):
                 signal.signal(signum, lambda *_: self.stop())
+        # Alive only now: every input is declared, so what a peer sends on seeing it arrives.
+        self._declared.append(self.session.liveliness().declare_token(self._health_key))
         self.log.info("started", pid=os.getpid())
         try:
             while not self._stop.is_set():
@@ -291,7 +312,7 @@ class Node:
             if answer is None:
                 query.reply_err(b"the service failed to answer; see its log")
             else:
-                query.reply(key, encode(answer))
+                query.reply(spec.key, encode(answer))  # its own key: replies stay apart
                 counters.published += 1
         elapsed = time.perf_counter() - tick
         self._timings.append(elapsed)

@@ -46,7 +46,7 @@ class RobotBridge:
         self._clock = node.publisher(keys.clock, Clock)
         self._truth = node.publisher(keys.truth, GroundTruth)
         self._scan = node.publisher(keys.scan, LaserScan)
-        self._odom = node.publisher(keys.odom, Odometry, express=True)
+        self._odom = node.publisher(keys.odom, Odometry)
         self._command: CmdVel | None = None
         self._active = False
         self._sensing = robot.sense()
@@ -86,9 +86,12 @@ class RobotBridge:
         self._publish(self._sensing)
 
     def _tick(self) -> None:
-        """Real time or scaled: one step with the newest cmd_vel, none if it is stale."""
+        """Real time or scaled: one step with the newest cmd_vel, none if it is stale. Until
+        the first goal is active the clock holds, and the same instant goes out at the same
+        rate (the robot's sensors keep coming, as a robot's would)."""
         if not self._active and self.robot.time_ns == 0:
-            return  # the clock holds until the first goal
+            self._publish(self._sensing)
+            return
         command = self._command
         deadman = round(self.settings.deadman_s * 1e9)
         if command is not None and self.robot.time_ns - command.header.stamp > deadman:

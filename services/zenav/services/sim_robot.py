@@ -68,6 +68,7 @@ class SimRobot:
         self.collisions = 0
         self._seq = 0
         self._scans = 0
+        self._last_scan: int | None = None
 
     @property
     def time_ns(self) -> int:
@@ -85,8 +86,9 @@ class SimRobot:
         if fresh:
             message = scan_message(scan, self._scans)
             self._scans += 1
+            self._last_scan = message.header.stamp
         return Sensing(
-            clock=Clock(stamp=stamp),
+            clock=Clock(stamp=stamp, scan=self._last_scan),
             truth=GroundTruth(
                 header=Header(stamp=stamp, frame_id="map", seq=seq),
                 pose=Pose2D(true.x, true.y, true.yaw),

@@ -16,6 +16,7 @@ import threading
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from typing import IO
 
 BACKOFF_S = 0.5
 BACKOFF_MAX_S = 10.0
@@ -36,15 +37,18 @@ class _Child:
 
 
 class Supervisor:
-    """Start, watch and stop services; ``say`` prints a status line."""
+    """Start, watch and stop services; ``say`` prints a status line. The services' own output
+    goes to ``output`` (None: this process's)."""
 
     def __init__(
         self,
         commands: dict[str, list[str]],
         say: Callable[[str], None],
+        output: IO[bytes] | None = None,
     ) -> None:
         self._children = [_Child(name, argv) for name, argv in commands.items()]
         self._say = say
+        self._output = output
         self._stop = threading.Event()
 
     @property
@@ -79,7 +83,13 @@ class Supervisor:
         self._stop.set()
 
     def _start(self, child: _Child) -> None:
-        child.process = subprocess.Popen([sys.executable, "-m", "zenav.cli", *child.argv])
+        # Their own process group: a terminal's Ctrl-C reaches the supervisor, which stops them.
+        child.process = subprocess.Popen(
+            [sys.executable, "-m", "zenav.cli", *child.argv],
+            stdout=self._output,
+            stderr=subprocess.STDOUT if self._output is not None else None,
+            start_new_session=True,
+        )
         child.started = time.monotonic()
         child.restart_at = None
         self._say(f"{child.name}: started (pid {child.process.pid})")

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import json
 import os
+import socket
 from enum import StrEnum
 
 import msgspec
@@ -93,6 +94,13 @@ def zenoh_config(settings: ZenohSettings) -> zenoh.Config:
     for key, value in values.items():
         config.insert_json5(key, json.dumps(value))
     return config
+
+
+def free_loopback_endpoint() -> str:
+    """A loopback TCP endpoint on a port nobody listens on now (for a private ``zenav up``)."""
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        return f"tcp/127.0.0.1:{probe.getsockname()[1]}"
 
 
 def open_session(settings: ZenohSettings) -> zenoh.Session:

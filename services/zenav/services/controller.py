@@ -1,0 +1,472 @@
+"""The local-apf service: the tracker and the navigator with the hybrid's potential field.
+
+It runs the :class:`~zenav.navigation.local_stack.LocalStack` that ``zenav sim`` runs, on
+messages: each scan becomes one frame, from the odometry pose at its stamp (interpolated between
+the odometry on either side, exact when a sample has the scan's stamp), and each odometry message
+of a goal is one control cycle, answered by a cmd_vel stamped with the odometry's stamp. In
+lockstep an instant is answered once all of it has come (its clock, ground truth, odometry and
+the scan the clock names), whatever order the keys' messages arrive in, and the last instant of a
+goal gets no command: the simulator then holds, as ``zenav sim`` ends its loop. Routes
+come from the global-planner service (:class:`~zenav.services.remote_planner.RemotePlanner`).
+It publishes the goal's :class:`~zenav.messages.NavigationStatus` (and answers it on query),
+the adopted routes and the tracked obstacles. A contact reported by the robot (the ground
+truth's count, the simulator's bumper) ends the goal as a collision, as in ``zenav sim``. When
+the scan or the odometry is older than its timeout (by the simulation clock in lockstep, else
+the wall clock), it commands zero and reports ``sensor_timeout`` until they come back.
+"""
+
+from __future__ import annotations
+
+import bisect
+import math
+import time
+from dataclasses import dataclass
+
+from zenav.choices import PlannerName
+from zenav.local.types import Pose2D, Twist2D
+from zenav.messages import (
+    CancelGoal,
+    Clock,
+    CmdVel,
+    Goal,
+    GroundTruth,
+    Header,
+    LaserScan,
+    NavigationStatus,
+    NavOutcome,
+    NavState,
+    OccupancyGrid,
+    Odometry,
+    Route,
+    TrackedObstacle,
+    TrackedObstacles,
+    Twist,
+    to_seconds,
+)
+from zenav.navigation.local_stack import LocalStack
+from zenav.navigation.outcome import Outcome
+from zenav.perception.scan import LaserScan as Scan
+from zenav.planning.global_planner import GlobalPlan
+from zenav.services.config import ConfigError, ServicesConfig
+from zenav.services.node import Node
+from zenav.services.remote_planner import RemotePlanner
+from zenav.sim.runner import route_costmap, route_setup
+from zenav.sim.scenario import Scenario
+
+MAP_RETRY_S = 1.0
+STATUS_PERIOD_S = 0.2
+"""A goal's status is published at least this often in stamp time, and at every change."""
+STALE_CHECK_S = 0.05
+ODOM_HISTORY = 200
+"""Odometry samples kept to find the pose a scan was taken at."""
+STOP = Twist(0.0, 0.0)
+PENDING = 100
+"""Messages of this many instants at most wait to be used (scans, and lockstep's clocks and
+ground truths)."""
+
+
+@dataclass
+class _Mission:
+    """One goal being driven to."""
+
+    goal: Goal
+    start_stamp: float
+    start_collisions: int
+    state: NavState = NavState.PLANNING
+    route_id: int = -1
+    plan: GlobalPlan | None = None
+    path_length_m: float = 0.0
+    last_cycle: int = -1  # the stamp (ns) of the last odometry answered
+    last_command: Twist = STOP
+    stale: str = ""
+    last_status: float = -math.inf
+
+
+class Controller:
+    """The local-apf service; see the module docstring."""
+
+    def __init__(self, node: Node, config: ServicesConfig, scenario: Scenario | None) -> None:
+        if scenario is None:
+            raise ConfigError("config: scenario: local-apf needs a scenario (its robot, planner)")
+        self.node = node
+        self.config = config.local_apf
+        self.scenario = scenario
+        self.setup = route_setup(scenario)
+        self.goal_timeout_s = self.config.goal_timeout_s or scenario.timeout
+        self._lockstep = config.robot_bridge.lockstep
+        self._speed = config.robot_bridge.speed
+        self.goal_tolerance = self.config.goal_tolerance or scenario.goal_tolerance
+        self.planner = RemotePlanner(
+            node.session,
+            node.keys.plan,
+            wait=config.robot_bridge.lockstep,
+            timeout_s=self.config.plan_timeout_s,
+            goal_id=lambda: self.mission.goal.goal_id if self.mission else "",
+        )
+        self.stack: LocalStack | None = None
+        self.map_id = ""
+        self.mission: _Mission | None = None
+        self.status = NavigationStatus(header=Header(stamp=0), state=NavState.IDLE)
+        self._scans: dict[int, LaserScan] = {}  # not yet perceived, by stamp
+        self._perceived = -1  # stamp (ns) of the newest scan perceived
+        self._clocks: dict[int, Clock] = {}  # lockstep: the instants not yet answered
+        self._truths: dict[int, GroundTruth] = {}
+        self._answered = -1  # lockstep: the newest instant answered
+        self._odom: list[tuple[int, Odometry]] = []
+        self._clock: int | None = None
+        self._collisions = 0
+        self._seen_wall = {"scan": -math.inf, "odom": -math.inf}
+        self._waiting: float | None = None  # the wall deadline of a goal waiting to start
+        keys = node.keys
+        self._cmd = node.publisher(keys.cmd_vel, CmdVel)
+        self._status = node.publisher(keys.status, NavigationStatus)
+        self._routes = node.publisher(keys.route, Route)
+        self._obstacles = node.publisher(keys.obstacles, TrackedObstacles)
+        node.subscribe(keys.map, OccupancyGrid, self._on_map)
+        node.subscribe(keys.clock, Clock, self._on_clock)
+        node.subscribe(keys.truth, GroundTruth, self._on_truth)
+        node.subscribe(keys.scan, LaserScan, self._on_scan)
+        node.subscribe(keys.odom, Odometry, self._on_odom, deadline_s=scenario.dt)
+        node.subscribe(keys.goal, Goal, self._on_goal)
+        node.subscribe(keys.cancel, CancelGoal, self._on_cancel)
+        node.serve(keys.status, None, lambda _: self.status)
+        self._ask_map = node.querier(keys.map, OccupancyGrid, self._on_map)
+        self._ask_map(None)
+        node.every(MAP_RETRY_S, lambda: self._ask_map(None) if self.stack is None else None)
+        node.every(STALE_CHECK_S, self._check_stale)
+        node.every(STALE_CHECK_S, self._begin)
+
+    # ----------------------------------------------------------------- inputs
+
+    def _on_map(self, message: OccupancyGrid) -> None:
+        if message.map_id == self.map_id:
+            return
+        costmap = route_costmap(message.to_grid(), self.scenario.robot.radius, self.setup.padding)
+        from zenav.sim.runner import navigator_for
+
+        navigator = navigator_for(
+            PlannerName.HYBRID, self.scenario, self.setup.local, costmap, self.planner
+        )
+        self.stack = LocalStack(navigator, costmap)
+        self.map_id = message.map_id
+        self._perceived = -1
+        self.node.log.info("map", map_id=message.map_id)
+        self._begin()
+
+    def _on_clock(self, clock: Clock) -> None:
+        self._clock = clock.stamp
+        if self._lockstep and clock.stamp > self._answered:
+            self._clocks[clock.stamp] = clock
+            self._clocks = dict(sorted(self._clocks.items())[-PENDING:])
+            self._advance()
+
+    def _on_truth(self, truth: GroundTruth) -> None:
+        if self._lockstep:
+            if truth.header.stamp > self._answered:
+                self._truths[truth.header.stamp] = truth
+                self._truths = dict(sorted(self._truths.items())[-PENDING:])
+                self._advance()
+            return
+        self._contact(truth)
+
+    def _contact(self, truth: GroundTruth) -> None:
+        """A new contact the robot reports ends the goal as a collision."""
+        self._collisions = truth.collisions
+        mission = self.mission
+        if mission is None or mission.state.terminal:
+            return
+        if truth.collisions > mission.start_collisions:
+            stamp = to_seconds(truth.header.stamp)
+            self._end(stamp, NavOutcome.COLLISION, "the robot touched an obstacle")
+
+    def _on_scan(self, scan: LaserScan) -> None:
+        self._seen_wall["scan"] = time.monotonic()
+        if scan.header.stamp > self._perceived:
+            self._scans[scan.header.stamp] = scan
+            self._scans = dict(sorted(self._scans.items())[-PENDING:])
+            if self._lockstep:
+                self._advance()
+
+    def _on_odom(self, odom: Odometry) -> None:
+        self._seen_wall["odom"] = time.monotonic()
+        stamp = odom.header.stamp
+        mission = self.mission
+        if mission is not None and not mission.state.terminal and stamp == mission.last_cycle:
+            if self.stack is not None and mission.state is NavState.PLANNING:
+                self.stack.navigator.poll(to_seconds(stamp))  # the clock holds: has it come?
+                self._progress(to_seconds(stamp))
+            self._command(stamp, mission.last_command)  # asked again: the same answer
+            return
+        if self._odom and stamp <= self._odom[-1][0]:
+            return
+        self._odom.append((stamp, odom))
+        del self._odom[:-ODOM_HISTORY]
+        if self._lockstep:
+            self._advance()
+        else:
+            self._instant(odom)
+
+    def _advance(self) -> None:
+        """Lockstep: answer the instants whose clock, ground truth, odometry and scan (the one
+        the clock names) have all come, in stamp order."""
+        for stamp, odom in list(self._odom):
+            if stamp <= self._answered:
+                continue
+            clock, truth = self._clocks.get(stamp), self._truths.get(stamp)
+            if clock is None or truth is None:
+                return
+            if (
+                clock.scan is not None
+                and clock.scan > self._perceived
+                and clock.scan not in self._scans
+            ):
+                return
+            self._answered = stamp
+            self._clocks = {t: c for t, c in self._clocks.items() if t > stamp}
+            self._truths = {t: g for t, g in self._truths.items() if t > stamp}
+            self._contact(truth)
+            self._instant(odom)
+
+    def _instant(self, odom: Odometry) -> None:
+        """One instant's odometry: perceive the scans it reaches, start a waiting goal, run the
+        goal's cycle."""
+        stamp = odom.header.stamp
+        self._perceive(stamp)
+        self._begin()
+        mission = self.mission
+        if mission is None or mission.state.terminal or self._waiting is not None:
+            return
+        if stamp > mission.last_cycle:
+            self._cycle(odom)
+
+    def _on_goal(self, goal: Goal) -> None:
+        if self.mission is not None and not self.mission.state.terminal:
+            self._end(self._now(), NavOutcome.CANCELED, f"preempted by goal {goal.goal_id}")
+        self.mission = _Mission(goal, self._now(), self._collisions)
+        self._waiting = time.monotonic() + self.config.plan_timeout_s
+        self._publish_status(self._now(), None, "waiting for the map and odometry")
+        self._begin()
+
+    def _begin(self) -> None:
+        """Start the goal that waits for the map and odometry, once both have come; after
+        ``plan_timeout_s`` of waiting it fails, saying what is missing."""
+        mission = self.mission
+        if self._waiting is None or mission is None:
+            return
+        if self.stack is None or not self._odom:
+            if time.monotonic() >= self._waiting:
+                self._waiting = None
+                missing = "map" if self.stack is None else "odometry"
+                self._end(self._now(), NavOutcome.NO_PATH, f"no {missing} came")
+            return
+        self._waiting = None
+        goal = mission.goal
+        stamp, odom = self._odom[-1]
+        start = to_seconds(stamp)
+        self.mission = _Mission(goal, start, self._collisions)
+        pose = _pose(odom)
+        outcome = self.stack.start(start, pose, (goal.pose.x, goal.pose.y), goal.tolerance)
+        self.node.log.info("goal", goal_id=goal.goal_id, x=goal.pose.x, y=goal.pose.y)
+        if outcome is not None:
+            self._end(start, NavOutcome(outcome.value), self.stack.navigator.reason)
+            return
+        self._progress(start)
+        self._cycle(odom)  # the goal's first cycle is on the instant it started at
+
+    def _on_cancel(self, cancel: CancelGoal) -> None:
+        mission = self.mission
+        if mission is None or mission.state.terminal:
+            return
+        if cancel.goal_id and cancel.goal_id != mission.goal.goal_id:
+            return
+        self._end(self._now(), NavOutcome.CANCELED, "canceled")
+        self._command(mission.last_cycle if mission.last_cycle >= 0 else 0, STOP)
+
+    # ----------------------------------------------------------------- the cycle
+
+    def _perceive(self, until: int) -> None:
+        """Take the newest scan that odometry has reached (older ones it passed are dropped)."""
+        stack = self.stack
+        due = [t for t in self._scans if t <= until]
+        if stack is None or not due:
+            return
+        scan = self._scans[max(due)]
+        self._scans = {t: m for t, m in self._scans.items() if t > max(due)}
+        self._perceived = scan.header.stamp
+        pose = self._pose_at(scan.header.stamp)
+        if pose is None:
+            return
+        frame = stack.perceive(_scan(scan), pose)
+        self._obstacles.put(
+            TrackedObstacles(
+                header=Header(stamp=scan.header.stamp, frame_id="map"),
+                obstacles=tuple(
+                    TrackedObstacle(
+                        id=t.track_id or 0, x=t.position[0], y=t.position[1],
+                        vx=t.velocity[0], vy=t.velocity[1], radius=t.radius,
+                    )
+                    for t in frame.tracks
+                ),
+            )
+        )  # fmt: skip
+
+    def _cycle(self, odom: Odometry) -> None:
+        mission, stack = self.mission, self.stack
+        assert mission is not None and stack is not None
+        stamp_ns = odom.header.stamp
+        stamp = to_seconds(stamp_ns)
+        mission.last_cycle = stamp_ns
+        if len(self._odom) > 1:
+            (_, before), (_, now) = self._odom[-2], self._odom[-1]
+            mission.path_length_m += math.hypot(
+                now.pose.x - before.pose.x, now.pose.y - before.pose.y
+            )
+        if mission.stale:
+            mission.last_command = STOP
+            self._progress(stamp)
+            self._command(stamp_ns, STOP)
+            return
+        navigator = stack.navigator
+        decision = stack.cycle(stamp, _pose(odom), Twist2D(odom.twist.v, odom.twist.omega))
+        outcome = decision.outcome or navigator.check_timeout(stamp, self.goal_timeout_s)
+        if outcome is not None:
+            reason = navigator.reason if outcome is Outcome.NO_PATH else outcome.value
+            self._end(stamp, NavOutcome(outcome.value), reason)
+            mission.last_command = STOP
+            if not self._lockstep:  # in lockstep the simulator holds: no step follows the end
+                self._command(stamp_ns, STOP)
+            return
+        command = decision.command.cmd_vel
+        mission.last_command = Twist(command.v, command.omega)
+        self._progress(stamp)
+        self._command(stamp_ns, mission.last_command)
+
+    def _command(self, stamp_ns: int, twist: Twist) -> None:
+        self._cmd.put(CmdVel(header=Header(stamp=stamp_ns, frame_id="base_link"), twist=twist))
+
+    # ----------------------------------------------------------------- status
+
+    def _progress(self, stamp: float) -> None:
+        """Publish the goal's status if it changed, or every ``STATUS_PERIOD_S``; the route
+        if a new one was adopted."""
+        mission, stack = self.mission, self.stack
+        assert mission is not None and stack is not None
+        navigator = stack.navigator
+        state = NavState.PLANNING if navigator.planning else NavState.ACTIVE
+        plan = navigator.plan
+        if plan is not None and plan is not mission.plan:
+            mission.plan, mission.route_id = plan, mission.route_id + 1
+            self._routes.put(
+                Route.from_plan(
+                    plan,
+                    header=Header(stamp=round(stamp * 1e9), frame_id="map"),
+                    goal_id=mission.goal.goal_id,
+                    route_id=mission.route_id,
+                    map_id=self.map_id,
+                )
+            )
+        changed = state is not mission.state
+        mission.state = state
+        if changed or stamp - mission.last_status >= STATUS_PERIOD_S:
+            self._publish_status(stamp, None, mission.stale)
+
+    def _end(self, stamp: float, outcome: NavOutcome, message: str) -> None:
+        mission = self.mission
+        assert mission is not None
+        mission.state = outcome.state
+        self._publish_status(stamp, outcome, message)
+        self.node.log.info("goal_ended", goal_id=mission.goal.goal_id, outcome=outcome.value,
+                           message=message)  # fmt: skip
+
+    def _publish_status(self, stamp: float, outcome: NavOutcome | None, message: str) -> None:
+        mission, stack = self.mission, self.stack
+        assert mission is not None
+        remaining = None
+        if stack is not None and self._odom:
+            remaining = stack.navigator.remaining_m(_pose(self._odom[-1][1]))
+        replans = stack.navigator.replans if stack is not None else 0
+        self.status = NavigationStatus(
+            header=Header(stamp=round(stamp * 1e9), frame_id="map"),
+            goal_id=mission.goal.goal_id,
+            state=mission.state,
+            outcome=outcome,
+            distance_remaining_m=remaining,
+            time_s=max(stamp - mission.start_stamp, 0.0),
+            path_length_m=mission.path_length_m,
+            replans=replans,
+            route_id=max(mission.route_id, 0),
+            message=message,
+        )
+        mission.last_status = stamp
+        self._status.put(self.status)
+
+    # ----------------------------------------------------------------- time and staleness
+
+    def _now(self) -> float:
+        """The newest stamp (s): the simulation clock's, else the newest odometry's."""
+        if self._clock is not None:
+            return to_seconds(self._clock)
+        return to_seconds(self._odom[-1][0]) if self._odom else 0.0
+
+    def _check_stale(self) -> None:
+        """Zero and ``sensor_timeout`` while the scan or the odometry is too old; back to the
+        goal when both are fresh again."""
+        mission = self.mission
+        if mission is None or mission.state.terminal or mission.last_cycle < 0:
+            return  # a goal not yet driven is waiting for its inputs, which its status says
+        if self._lockstep and self._clock is None:
+            return  # lockstep has no wall-clock deadlines: time is the clock's alone
+        limits = {"scan": self.config.scan_timeout_s, "odom": self.config.odom_timeout_s}
+        ages = self._ages()
+        stale = [f"{name} is {age:.2f} s old" for name, age in ages.items() if age > limits[name]]
+        reason = "sensor_timeout: " + ", ".join(stale) if stale else ""
+        if reason == mission.stale:
+            return
+        mission.stale = reason
+        if reason:
+            self._command(mission.last_cycle if mission.last_cycle >= 0 else 0, STOP)
+            self.node.log.limited("warning", "sensor_timeout", reason=reason)
+        self._publish_status(self._now(), None, reason)
+
+    def _ages(self) -> dict[str, float]:
+        """How old the newest scan and odometry are (s of stamp time): in lockstep by the
+        simulation clock, else by the wall time since they came, times the simulation's speed
+        (1 on a robot)."""
+        if self._lockstep:
+            now = self._clock or 0
+            odom = self._odom[-1][0] if self._odom else 0
+            scan = max(self._perceived, *self._scans)
+            return {"scan": (now - scan) / 1e9, "odom": (now - odom) / 1e9}
+        wall = time.monotonic()
+        return {name: (wall - seen) * self._speed for name, seen in self._seen_wall.items()}
+
+    def _pose_at(self, stamp: int) -> Pose2D | None:
+        """The odometry pose at ``stamp``: the sample's own, or interpolated between the two
+        either side (None when no odometry brackets it)."""
+        stamps = [s for s, _ in self._odom]
+        i = bisect.bisect_left(stamps, stamp)
+        if i < len(stamps) and stamps[i] == stamp:
+            return _pose(self._odom[i][1])
+        if i == 0 or i == len(stamps):
+            return None
+        (t0, a), (t1, b) = self._odom[i - 1], self._odom[i]
+        w = (stamp - t0) / (t1 - t0)
+        yaw = a.pose.yaw + w * math.remainder(b.pose.yaw - a.pose.yaw, 2.0 * math.pi)
+        x, y = a.pose.x + w * (b.pose.x - a.pose.x), a.pose.y + w * (b.pose.y - a.pose.y)
+        return Pose2D(x, y, yaw)
+
+
+def _pose(odom: Odometry) -> Pose2D:
+    return Pose2D(odom.pose.x, odom.pose.y, odom.pose.yaw)
+
+
+def _scan(message: LaserScan) -> Scan:
+    """The wire scan as the perception modules take it (its ranges not copied)."""
+    return Scan(
+        stamp=to_seconds(message.header.stamp),
+        angle_min=message.angle_min,
+        angle_increment=message.angle_increment,
+        range_min=message.range_min,
+        range_max=message.range_max,
+        ranges=message.ranges_array(),
+    )

@@ -1,0 +1,220 @@
+"""The services end to end, as a user runs them: ``zenav up`` and ``zenav goal`` as processes.
+
+Each test starts its own ``zenav up`` on a free loopback endpoint (multicast off), talks to it
+only through the CLI or a Zenoh session of its own, and stops it with SIGINT.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+from collections.abc import Iterator
+from contextlib import contextmanager
+from pathlib import Path
+
+import numpy as np
+import pytest
+from helpers.zenoh_net import (
+    REPO,
+    Running,
+    eventually,
+    run_zenav,
+    zenav,
+    zenav_process,
+)
+
+from zenav.messages import (
+    CmdVel,
+    GroundTruth,
+    Header,
+    NavigationStatus,
+    NavState,
+    PlanRequest,
+    PlanResult,
+    PlanStatus,
+    Pose2D,
+    Twist,
+    decode,
+    encode,
+)
+from zenav.messages.keys import RobotKeys
+from zenav.services.client import Client
+from zenav.services.transport import ZenohSettings, free_loopback_endpoint, open_session
+from zenav.sim.scenario import load_scenario
+
+SERVICES = ("global-planner", "local-apf", "map", "robot-bridge")
+KEYS = RobotKeys()
+DEMO = REPO / "scenarios" / "demo" / "office_doorway.yaml"
+STATIC = REPO / "scenarios" / "generated" / "gen002_room_00_static.yaml"
+STANDING = REPO / "tests" / "fixtures" / "box_hidden_behind_a_box.yaml"  # replans, remotely
+DYNAMIC = REPO / "scenarios" / "generated" / "gen003_room_00_dynamic.yaml"
+
+
+@contextmanager
+def services(scenario: Path, *flags: str) -> Iterator[tuple[str, Running]]:
+    """``zenav up`` on ``scenario`` until every service is alive: its endpoint and process."""
+    endpoint = free_loopback_endpoint()
+    with zenav_process(["up", "--scenario", str(scenario), "--listen", endpoint, *flags]) as up:
+        with Client(ZenohSettings(connect=[endpoint]), "robot") as client:
+            alive = eventually(
+                lambda: len(client.live_services(KEYS.any_health)) == len(SERVICES), 60.0
+            )
+        assert alive, up.output()
+        yield endpoint, up
+
+
+def goal(endpoint: str, scenario: Path, *extra: str) -> subprocess.CompletedProcess[str]:
+    """``zenav goal --wait --json`` to the scenario's goal, at its tolerance."""
+    spec = load_scenario(scenario)
+    x, y = spec.goal
+    args = [str(x), str(y), "--tolerance", str(spec.goal_tolerance), "--wait", "--json"]
+    return run_zenav("goal", *args, "--connect", endpoint, *extra)
+
+
+@pytest.mark.parametrize("scenario", [STATIC, STANDING, DYNAMIC], ids=lambda p: p.stem)
+def test_lockstep_drives_the_simulators_trajectory_bit_for_bit(scenario: Path) -> None:
+    """Four processes, stamps as integer nanoseconds, routes over the wire: the same run."""
+    sim = json.loads(run_zenav("sim", str(scenario), "--json").stdout)
+    truths: dict[int, GroundTruth] = {}
+    with services(scenario, "--lockstep") as (endpoint, _):
+        session = open_session(ZenohSettings(connect=[endpoint]))
+        session.declare_subscriber(
+            KEYS.truth,
+            lambda s: truths.setdefault(*_stamped(decode(s.payload.to_bytes(), GroundTruth))),
+        )
+        done = goal(endpoint, scenario)
+        session.close()
+    result = json.loads(done.stdout)
+    assert result["outcome"] == sim["outcome"] == "reached" and done.returncode == 0
+    assert (result["time_s"], result["path_length_m"]) == (sim["time_s"], sim["path_length_m"])
+    assert result["replans"] == sim["replans"]
+    for t, x, y, yaw in sim["trajectory"]:
+        truth = truths[round(t * 1e9)]
+        assert (truth.pose.x, truth.pose.y, truth.pose.yaw) == (x, y, yaw), t
+
+
+def _stamped(truth: GroundTruth) -> tuple[int, GroundTruth]:
+    return truth.header.stamp, truth
+
+
+def test_a_goal_in_a_wall_fails_with_no_path_and_says_why() -> None:
+    with services(STATIC, "--lockstep") as (endpoint, _):
+        done = run_zenav("goal", "0.02", "0.02", "--wait", "--json", "--connect", endpoint)
+    assert done.returncode == 3, done.stdout + done.stderr
+    result = json.loads(done.stdout)
+    assert result["outcome"] == "no_path"
+    assert "goal" in result["message"]
+
+
+def test_a_plan_request_outside_the_map_gets_goal_outside_map() -> None:
+    with services(STATIC) as (endpoint, _), Client(ZenohSettings(connect=[endpoint]), "robot") as c:
+        assert c.wait_for("global-planner", 10.0)  # this new session has its route to it
+        request = PlanRequest(
+            header=Header(stamp=0), request_id=7, start=Pose2D(1.0, 1.0), goal=(500.0, 3.0)
+        )
+        replies = list(c.session.get(KEYS.plan, payload=encode(request), timeout=10.0))
+    results = [decode(r.ok.payload.to_bytes(), PlanResult) for r in replies if r.ok]
+    assert [(r.request_id, r.status) for r in results] == [(7, PlanStatus.GOAL_OUTSIDE_MAP)]
+    assert results[0].route is None and results[0].message
+
+
+def test_cancel_stops_the_robot_and_the_goal_says_canceled() -> None:
+    with services(DEMO) as (endpoint, _):
+        spec = load_scenario(DEMO)
+        commands: list[CmdVel] = []
+        session = open_session(ZenohSettings(connect=[endpoint]))
+        session.declare_subscriber(
+            KEYS.cmd_vel, lambda s: commands.append(decode(s.payload.to_bytes(), CmdVel))
+        )
+        statuses: list[NavigationStatus] = []
+        session.declare_subscriber(
+            KEYS.status,
+            lambda s: statuses.append(decode(s.payload.to_bytes(), NavigationStatus)),
+        )
+        waiting = subprocess.Popen(
+            zenav("goal", str(spec.goal[0]), str(spec.goal[1]), "--wait", "--json", "--connect",
+                  endpoint),
+            stdout=subprocess.PIPE, text=True, cwd=REPO,
+        )  # fmt: skip
+        assert eventually(lambda: any(s.state is NavState.ACTIVE for s in statuses), 30.0)
+        assert eventually(lambda: any(c.twist.v > 0.1 for c in commands), 10.0)
+        assert run_zenav("cancel", "--connect", endpoint).returncode == 0
+        out, _ = waiting.communicate(timeout=30)
+        session.close()
+    assert waiting.returncode == 8, out
+    assert json.loads(out)["outcome"] == "canceled"
+    assert commands[-1].twist.v == 0.0 and commands[-1].twist.omega == 0.0
+
+
+def test_status_lists_every_live_service_and_the_goal() -> None:
+    with services(STATIC) as (endpoint, _):
+        shown = run_zenav("status", "--json", "--connect", endpoint)
+    assert shown.returncode == 0, shown.stderr
+    report = json.loads(shown.stdout)
+    assert sorted(s["service"] for s in report["services"]) == list(SERVICES)
+    assert not report["versions_differ"]
+
+
+def test_malformed_payloads_are_dropped_counted_and_the_mission_still_arrives() -> None:
+    rng = np.random.default_rng(18)
+    junk = [rng.bytes(int(n)) for n in rng.integers(0, 400, 1000)]
+    junk.append(encode(CmdVel(header=Header(stamp=1), twist=Twist())))  # valid, the wrong type
+    topics = [c.key.replace("/*", "/x") for c in KEYS.channels() if c.kind == "topic"]
+    with services(STATIC, "--lockstep") as (endpoint, up):
+        client = Client(ZenohSettings(connect=[endpoint]), "robot")
+        assert eventually(lambda: len(client.live_services()) == len(SERVICES), 30.0)
+        waiting = subprocess.Popen(
+            zenav(*_goal_args(STATIC), "--connect", endpoint), stdout=subprocess.PIPE,
+            text=True, cwd=REPO,
+        )  # fmt: skip
+        for payload in junk:
+            for key in topics:
+                if key not in (KEYS.goal, KEYS.cancel):  # a valid goal would replace the mission
+                    client.session.put(key, payload)
+        for payload in junk[::20]:
+            list(client.session.get(KEYS.plan, payload=payload, timeout=1.0))
+        out, _ = waiting.communicate(timeout=120)
+        healths = client.health()
+        client.close()
+        assert up.alive()
+    assert waiting.returncode == 0 and json.loads(out)["outcome"] == "reached", out
+    assert sorted(h.service for h in healths) == list(SERVICES)
+    rejected = {h.service: sum(k.rejected for k in h.keys.values()) for h in healths}
+    # the map's queryable reads no payload, so nothing sent to it is malformed; it stays up
+    assert all(rejected[name] > 0 for name in SERVICES if name != "map"), rejected
+
+
+def _goal_args(scenario: Path) -> list[str]:
+    spec = load_scenario(scenario)
+    return ["goal", str(spec.goal[0]), str(spec.goal[1]), "--wait", "--json"]
+
+
+def test_a_killed_service_is_started_again() -> None:
+    with (
+        services(STATIC) as (endpoint, up),
+        Client(ZenohSettings(connect=[endpoint]), "robot") as client,
+    ):
+        assert client.discover() == sorted(KEYS.health(name) for name in SERVICES)
+        (before,) = client.health(KEYS.health("map"))
+        os.kill(before.pid, signal.SIGKILL)
+
+        def restarted() -> bool:
+            return [h.pid for h in client.health(KEYS.health("map"))] not in ([], [before.pid])
+
+        assert eventually(restarted, 30.0), up.output()
+    assert "map: exited with code -9; restarting" in up.output()
+
+
+def test_up_stops_every_service_on_sigint() -> None:
+    endpoint = free_loopback_endpoint()
+    with (
+        zenav_process(["up", "--scenario", str(STATIC), "--listen", endpoint]) as up,
+        Client(ZenohSettings(connect=[endpoint]), "robot") as client,
+    ):
+        assert eventually(lambda: len(client.live_services()) == len(SERVICES), 60.0)
+        up.process.send_signal(signal.SIGINT)
+        assert up.process.wait(20) == 0
+        assert eventually(lambda: client.live_services() == [], 15.0)
+    assert all(f"{name}: stopped" in up.output() for name in SERVICES)

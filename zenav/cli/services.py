@@ -1,0 +1,366 @@
+"""``zenav run|up|router|goal|cancel|status``: the services and the commands that talk to them.
+
+Every command here opens a Zenoh session (peers on loopback, multicast off); the services code
+is imported only when a command runs, so ``zenav --help`` stays free of Zenoh and numba.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from enum import IntEnum
+from pathlib import Path
+from typing import IO, TYPE_CHECKING, Annotated
+
+import typer
+
+from zenav.cli.common import EXIT_BAD_INPUT, EXIT_NO_PATH, fail
+
+if TYPE_CHECKING:
+    from zenav.messages import Pose2D
+    from zenav.services.client import Client, Progress
+    from zenav.services.config import ServicesConfig
+    from zenav.services.launch import Profile
+    from zenav.services.supervisor import Supervisor
+    from zenav.services.transport import ZenohSettings
+
+DEFAULT_ENDPOINT = "tcp/127.0.0.1:7448"
+"""Where ``zenav up`` listens and the other commands connect (zenav.services.transport's)."""
+
+
+class GoalExit(IntEnum):
+    """``zenav goal --wait``'s exit codes, one per typed reason."""
+
+    REACHED = 0
+    BAD_INPUT = EXIT_BAD_INPUT
+    NO_PATH = EXIT_NO_PATH
+    STUCK = 4
+    COLLISION = 5
+    TIMEOUT = 6
+    SENSOR_TIMEOUT = 7
+    CANCELED = 8
+    UNAVAILABLE = 9
+
+
+ConfigOption = Annotated[
+    Path | None, typer.Option("--config", help="services config YAML (sections per service)")
+]
+ScenarioOption = Annotated[
+    Path | None, typer.Option("--scenario", help="a scenario: the simulated world, map and robot")
+]
+RobotOption = Annotated[
+    str | None, typer.Option("--robot", help="robot namespace [default: robot]")
+]
+ConnectOption = Annotated[
+    str, typer.Option("--connect", help="Zenoh endpoint to connect to", show_default=True)
+]
+
+
+def services_config(path: Path | None, **overrides: object) -> ServicesConfig:
+    """The config at ``path`` with the command line's overrides; a bad one is a one-line error."""
+    from zenav.services.config import ConfigError, load_config
+    from zenav.services.launch import with_overrides
+    from zenav.sim.scenario import ScenarioError, load_scenario
+
+    try:
+        config = with_overrides(load_config(path), **overrides)
+        if config.scenario:
+            load_scenario(config.scenario)  # a bad scenario is a one-line error, here
+    except (ConfigError, ScenarioError) as error:
+        fail(str(error))
+    except ValueError as error:
+        fail(f"{path or 'config'}: {error}; fix the value")
+    return config
+
+
+def client_settings(connect: str) -> ZenohSettings:
+    """A CLI command's session: a peer connecting to ``connect``."""
+    from zenav.services.transport import Mode, ZenohSettings
+
+    return ZenohSettings(mode=Mode.PEER, connect=[connect])
+
+
+def run(
+    service: Annotated[str, typer.Argument(help="map | global-planner | local-apf | robot-bridge")],
+    config_path: ConfigOption = None,
+    scenario: ScenarioOption = None,
+    robot: RobotOption = None,
+    connect: Annotated[str | None, typer.Option(help="Zenoh endpoint to connect to")] = None,
+    listen: Annotated[str | None, typer.Option(help="Zenoh endpoint to listen on")] = None,
+    speed: Annotated[float | None, typer.Option(help="simulated s per wall s (sim bridge)")] = None,
+    lockstep: Annotated[bool, typer.Option(help="step the simulator on each cmd_vel")] = False,
+) -> None:
+    """Run one service in this process until Ctrl-C or SIGTERM."""
+    from zenav.services.config import ConfigError
+    from zenav.services.launch import Service, run_service
+    from zenav.sim.scenario import ScenarioError
+
+    try:
+        chosen = Service(service)
+    except ValueError:
+        fail(f"service: unknown service {service!r}; use one of {', '.join(Service)}")
+    config = services_config(
+        config_path,
+        scenario=scenario,
+        robot_name=robot,
+        connect=[connect] if connect else None,
+        listen=[listen] if listen else None,
+        speed=speed,
+        lockstep=lockstep or None,
+    )
+    try:
+        code = run_service(chosen, config)
+    except (ConfigError, ScenarioError) as error:
+        fail(str(error))
+    raise typer.Exit(code)
+
+
+def up(
+    profile: Annotated[str, typer.Option(help="all | laptop | robot")] = "all",
+    scenario: ScenarioOption = None,
+    config_path: ConfigOption = None,
+    robot: RobotOption = None,
+    speed: Annotated[float | None, typer.Option(help="simulated s per wall s")] = None,
+    lockstep: Annotated[bool, typer.Option(help="step the simulator on each cmd_vel")] = False,
+    listen: Annotated[
+        str, typer.Option(help="Zenoh endpoint the services are reached at", show_default=True)
+    ] = DEFAULT_ENDPOINT,
+) -> None:
+    """Start a profile's services as supervised processes; Ctrl-C stops them all."""
+    from zenav.services.launch import Profile
+
+    try:
+        chosen = Profile(profile)
+    except ValueError:
+        fail(f"profile: unknown profile {profile!r}; use one of {', '.join(Profile)}")
+    config = services_config(config_path, scenario=scenario, robot_name=robot)
+
+    def say(line: str) -> None:
+        typer.echo(f"zenav up: {line}")
+
+    with launched(
+        chosen, config, config_path, listen, speed=speed, lockstep=lockstep, say=say
+    ) as sup:
+        typer.echo(f"zenav up: {chosen.value} profile, robot {config.robot_name!r}, at {listen}")
+        sup.run()
+
+
+@contextmanager
+def launched(
+    profile: Profile,
+    config: ServicesConfig,
+    config_path: Path | None,
+    listen: str,
+    *,
+    speed: float | None,
+    lockstep: bool,
+    say: Callable[[str], None],
+    output: IO[bytes] | None = None,
+) -> Iterator[Supervisor]:
+    """A supervisor of ``profile``'s services (each a ``zenav run`` process, connecting to
+    ``listen``), not yet started, with the session that listens there open for the block;
+    ``say`` prints its status lines, ``output`` takes the services' own (None: the terminal)."""
+    from zenav.services.launch import PROFILES
+    from zenav.services.supervisor import Supervisor
+    from zenav.services.transport import ZenohSettings, open_session
+
+    if speed is not None and lockstep:
+        fail("speed: --speed and --lockstep exclude each other; pick one")
+    if speed is not None and not speed > 0.0:
+        fail(f"speed: must be > 0, got {speed}; fix the value")
+    common = ["--connect", listen]
+    for flag, value in (("--config", config_path), ("--scenario", config.scenario)):
+        if value is not None:
+            common += [flag, str(value)]
+    common += ["--robot", config.robot_name]
+    if speed is not None:
+        common += ["--speed", repr(speed)]
+    if lockstep:
+        common += ["--lockstep"]
+    commands = {s.value: ["run", s.value, *common] for s in PROFILES[profile]}
+    rendezvous = open_session(ZenohSettings(connect=[], listen=[listen]))
+    try:
+        yield Supervisor(commands, say, output)
+    finally:
+        rendezvous.close()
+
+
+def router(
+    listen: Annotated[str, typer.Option(help="endpoint to listen on")] = "tcp/0.0.0.0:7447",
+) -> None:
+    """Run a Zenoh router (for a robot and a laptop on one network) until Ctrl-C."""
+    import signal
+    import threading
+
+    from zenav.services.transport import Mode, ZenohSettings, open_session
+
+    stop = threading.Event()
+    for signum in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(signum, lambda *_: stop.set())
+    session = open_session(ZenohSettings(mode=Mode.ROUTER, connect=[], listen=[listen]))
+    typer.echo(f"zenav router: listening at {listen}")
+    try:
+        stop.wait()
+    finally:
+        session.close()
+
+
+def goal(
+    x: Annotated[float, typer.Argument(help="goal x (m, map frame)")],
+    y: Annotated[float, typer.Argument(help="goal y (m, map frame)")],
+    yaw: Annotated[float, typer.Option(help="goal heading (rad)")] = 0.0,
+    robot: Annotated[str, typer.Option(help="robot namespace")] = "robot",
+    tolerance: Annotated[float, typer.Option(help="reached within this distance (m)")] = 0.25,
+    wait: Annotated[bool, typer.Option(help="follow the goal to its end")] = False,
+    timeout: Annotated[float, typer.Option(help="give up waiting after this long (s)")] = 300.0,
+    as_json: Annotated[bool, typer.Option("--json", help="print the final status as JSON")] = False,
+    connect: ConnectOption = DEFAULT_ENDPOINT,
+) -> None:
+    """Send a goal; with --wait, follow it and exit with its typed reason (0: reached)."""
+    from zenav.messages import Pose2D
+    from zenav.services.client import LOCAL, Client
+
+    for name, value in (("x", x), ("y", y), ("yaw", yaw)):
+        if not math.isfinite(value):
+            fail(f"{name}: must be a finite number, got {value}; fix the value")
+    if not tolerance > 0.0:
+        fail(f"tolerance: must be > 0, got {tolerance}; fix the value")
+    with Client(client_settings(connect), robot) as client:
+        if not client.wait_for(LOCAL, min(timeout, 10.0)):
+            fail(f"no {LOCAL} service for robot {robot!r} at {connect}; start one with zenav up",
+                 GoalExit.UNAVAILABLE)  # fmt: skip
+        target = Pose2D(x, y, yaw)
+        if not wait:
+            goal_id = client.send_goal(target, tolerance)
+            typer.echo(goal_id)
+            return
+        progress = follow_goal(client, target, tolerance, timeout, quiet=as_json)
+    finish_goal(goal_summary(progress), as_json)
+
+
+def follow_goal(
+    client: Client, target: Pose2D, tolerance: float, timeout: float, *, quiet: bool
+) -> Progress:
+    """Send the goal and follow it to its end, with a progress bar of the distance remaining."""
+    from rich.progress import BarColumn, TextColumn
+    from rich.progress import Progress as Bar
+
+    from zenav.messages import NavState
+
+    bar = Bar(TextColumn("{task.description}"), BarColumn(), TextColumn("{task.fields[left]}"),
+              disable=quiet, transient=False)  # fmt: skip
+    task = bar.add_task("planning", total=1.0, left="")
+
+    def show(progress: Progress) -> None:
+        status = progress.status
+        if status is None:
+            return
+        left = 0.0 if status.state is NavState.SUCCEEDED else status.distance_remaining_m
+        total = max(bar.tasks[0].total or 1.0, left or 0.0, 1e-9)
+        done = total - left if left is not None else 0.0
+        bar.update(task, total=total, completed=done, description=status.state.value,
+                   left=f"{left:.2f} m to go" if left is not None else "")  # fmt: skip
+
+    with bar:
+        return client.follow(lambda: client.send_goal(target, tolerance), show, timeout)
+
+
+def goal_summary(progress: Progress) -> dict[str, object]:
+    """The goal's end as ``zenav goal --wait --json`` prints it: ``outcome`` (a wait that timed
+    out without a final status is ``timeout``, or ``sensor_timeout`` if the last status said so),
+    ``time_s``, ``path_length_m``, ``replans``, ``message`` and ``goal_id``."""
+    status = progress.status
+    ended = status is not None and status.state.terminal and status.outcome is not None
+    message = status.message if status is not None else ""
+    outcome = status.outcome.value if ended and status and status.outcome else "timeout"
+    if not ended:
+        if message.startswith("sensor_timeout"):
+            outcome = "sensor_timeout"
+        message = "no final status before the wait timed out" + (
+            f" (last: {message})" if message else ""
+        )
+    return {
+        "outcome": outcome,
+        "time_s": status.time_s if status is not None else None,
+        "path_length_m": progress.path_length_m,
+        "replans": status.replans if status is not None else 0,
+        "message": message,
+        "goal_id": status.goal_id if status is not None else None,
+    }
+
+
+def finish_goal(summary: dict[str, object], as_json: bool) -> None:
+    """Print the goal's end and exit with its typed reason."""
+    outcome, message = str(summary["outcome"]), summary["message"]
+    if as_json:
+        typer.echo(json.dumps(summary))
+    else:
+        typer.echo(
+            f"{outcome}: {summary['time_s'] or 0.0:.2f} s, {summary['path_length_m']:.2f} m, "
+            f"{summary['replans']} replans" + (f" ({message})" if message else "")
+        )
+    raise typer.Exit(int(GoalExit[outcome.upper()]))
+
+
+def cancel(
+    robot: Annotated[str, typer.Option(help="robot namespace")] = "robot",
+    connect: ConnectOption = DEFAULT_ENDPOINT,
+) -> None:
+    """Cancel the robot's goal: it stops, and the goal's status says canceled."""
+    from zenav.services.client import LOCAL, Client
+
+    with Client(client_settings(connect), robot) as client:
+        if not client.wait_for(LOCAL, 10.0):
+            fail(f"no {LOCAL} service for robot {robot!r} at {connect}; start one with zenav up",
+                 GoalExit.UNAVAILABLE)  # fmt: skip
+        client.cancel()
+    typer.echo(f"zenav: cancel sent to robot {robot!r}")
+
+
+def status(
+    robot: Annotated[str | None, typer.Option(help="only this robot")] = None,
+    as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
+    connect: ConnectOption = DEFAULT_ENDPOINT,
+) -> None:
+    """List the live services and robots, their health and each robot's current goal."""
+    import msgspec
+
+    from zenav.messages.keys import ANY_HEALTH, RobotKeys
+    from zenav.services.client import Client
+
+    with Client(client_settings(connect), robot or "robot") as client:
+        key = RobotKeys(robot).any_health if robot else ANY_HEALTH
+        client.discover(key)
+        healths = client.health(key)
+        robots = sorted({h.robot for h in healths})
+        goals = {}
+        for name in robots:
+            client.keys = RobotKeys(name)
+            goals[name] = client.status()
+    versions = {(h.zenav_version, h.zenoh_version) for h in healths}
+    if as_json:
+        typer.echo(json.dumps({
+            "services": [msgspec.to_builtins(h) for h in healths],
+            "goals": {r: msgspec.to_builtins(g) if g else None for r, g in goals.items()},
+            "versions_differ": len(versions) > 1,
+        }))  # fmt: skip
+        return
+    if not healths:
+        typer.echo(f"zenav status: no services at {connect}")
+        raise typer.Exit(1)
+    for h in healths:
+        rejected = sum(k.rejected for k in h.keys.values())
+        typer.echo(
+            f"{h.robot}/{h.service}: {h.state}, pid {h.pid}, up {h.uptime_s:.0f} s, "
+            f"step p50 {h.loop.p50_ms:.3f} ms p99 {h.loop.p99_ms:.3f} ms, {rejected} rejected, "
+            f"zenav {h.zenav_version} zenoh {h.zenoh_version}"
+        )
+    for name, current in goals.items():
+        if current is not None and current.goal_id:
+            typer.echo(f"{name}: goal {current.goal_id} {current.state.value}"
+                       + (f" ({current.outcome.value})" if current.outcome else ""))  # fmt: skip
+    if len(versions) > 1:
+        typer.echo("zenav status: warning: the services run different zenav or zenoh versions",
+                   err=True)  # fmt: skip
