@@ -34,28 +34,7 @@ do not edit it by hand. Every figure comes from this one run, each baseline meas
 run: read the medians and ratios, for absolute times drift with the machine's load."""
 
 DEMO = [
-    [
-        "zenav",
-        "plan",
-        "maps/office.yaml",
-        "--start",
-        "3.0",
-        "1.2",
-        "--goal",
-        "38.5",
-        "28.5",
-        "--plot",
-        "out/plan.png",
-    ],
-    [
-        "zenav",
-        "sim",
-        "scenarios/paper/table4_room.yaml",
-        "--planner",
-        "hybrid",
-        "--plot",
-        "out/room_run.png",
-    ],
+    ["zenav", "demo"],
 ]
 TEST = [
     ["ruff", "check", "."],

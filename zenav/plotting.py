@@ -10,6 +10,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
+import numpy.typing as npt
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 from matplotlib.patches import Circle
@@ -84,20 +85,23 @@ def plot_global_plan(costmap: Costmap, plan: GlobalPlan, path: Path, *, title: s
     _save(fig, ax, path, title)
 
 
+def _draw_drive(
+    ax: Axes, route: npt.NDArray[np.float64], trail: npt.NDArray[np.float64], label: str
+) -> None:
+    """The planned route dashed, the driven trail solid, its start and end marked."""
+    if len(route):
+        ax.plot(*route.T, "--", color="tab:blue", lw=1.0, label="global path")
+    ax.plot(*trail.T, "-", color="tab:red", lw=2.0, label=label)
+    if len(trail):
+        ax.plot(*trail[0], "s", color="tab:green", ms=8, label="start")
+        ax.plot(*trail[-1], "o", color="tab:red", ms=6)
+
+
 def plot_run(grid: OccupancyGrid, result: RunResult, path: Path, *, title: str = "") -> None:
     """Figs. 6, 7, 9 and 10: the map, the global path, the driven trajectory, obstacle tracks."""
     fig, ax = _map_figure(grid)
-    if len(result.global_path):
-        ax.plot(*result.global_path.T, "--", color="tab:blue", lw=1.0, label="global path")
-    trajectory = result.trajectory
-    ax.plot(
-        trajectory[:, 1],
-        trajectory[:, 2],
-        "-",
-        color="tab:red",
-        lw=2.0,
-        label=f"{result.planner.value}: {result.outcome.value}, {result.path_length_m:.2f} m",
-    )
+    label = f"{result.planner.value}: {result.outcome.value}, {result.path_length_m:.2f} m"
+    _draw_drive(ax, result.global_path, result.trajectory[:, 1:3], label)
     labels = {"moving": "moving obstacles", "standing": "standing obstacles"}
     for k, radius in enumerate(result.obstacle_radii):
         track = result.obstacle_tracks[:, k][~np.isnan(result.obstacle_tracks[:, k, 0])]
@@ -109,7 +113,26 @@ def plot_run(grid: OccupancyGrid, result: RunResult, path: Path, *, title: str =
             disc = Circle(tuple(track[0]), radius, color="tab:olive", alpha=0.8)
             disc.set_label(labels.pop("standing", None))
             ax.add_patch(disc)
-    if len(trajectory):
-        ax.plot(trajectory[0, 1], trajectory[0, 2], "s", color="tab:green", ms=8, label="start")
-        ax.plot(trajectory[-1, 1], trajectory[-1, 2], "o", color="tab:red", ms=6)
     _save(fig, ax, path, title or result.scenario)
+
+
+def plot_mission(
+    grid: OccupancyGrid,
+    route: npt.NDArray[np.float64],
+    key_nodes: npt.NDArray[np.float64],
+    trail: npt.NDArray[np.float64],
+    tracks: list[npt.NDArray[np.float64]],
+    path: Path,
+    *,
+    label: str,
+    title: str,
+) -> None:
+    """A mission as the services saw it: the first route and its key nodes, the trail driven
+    and each tracked obstacle's estimated path."""
+    fig, ax = _map_figure(grid)
+    _draw_drive(ax, route, trail, label)
+    if len(key_nodes):
+        ax.plot(*key_nodes.T, "o", color="tab:blue", ms=4, label="key nodes")
+    for k, track in enumerate(tracks):
+        ax.plot(*track.T, ":", color="tab:green", lw=1.5, label=None if k else "tracked obstacles")
+    _save(fig, ax, path, title)

@@ -2,7 +2,7 @@
 
 import typer
 
-from zenav.cli import bench, experiment, plan, scenarios, sim
+from zenav.cli import bench, demo, experiment, plan, scenarios, services, sim
 
 app = typer.Typer(
     name="zenav",
@@ -11,8 +11,15 @@ app = typer.Typer(
     add_completion=False,
     pretty_exceptions_enable=False,
 )
+app.command(name="demo")(demo.demo)
 app.command(name="plan")(plan.plan)
 app.command(name="sim")(sim.sim)
+app.command(name="run")(services.run)
+app.command(name="up")(services.up)
+app.command(name="router")(services.router)
+app.command(name="goal")(services.goal)
+app.command(name="cancel")(services.cancel)
+app.command(name="status")(services.status)
 app.add_typer(bench.app, name="bench")
 app.add_typer(experiment.app, name="experiment")
 app.add_typer(scenarios.app, name="scenarios")

@@ -1,0 +1,24 @@
+"""``zenav demo``, the README's main job, run as a user runs it: through the four services."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from helpers.zenoh_net import REPO, run_zenav
+
+DEMO = REPO / "scenarios" / "demo" / "office_doorway.yaml"
+
+
+def test_the_demo_reaches_its_goal_through_the_services_as_zenav_sim_does(tmp_path: Path) -> None:
+    plot, log = tmp_path / "demo.png", tmp_path / "services.log"
+    done = run_zenav("demo", "--lockstep", "--json", "--plot", str(plot), "--log", str(log))
+    assert done.returncode == 0, done.stdout + done.stderr
+    summary = json.loads(done.stdout)
+    sim = json.loads(run_zenav("sim", str(DEMO), "--json").stdout)
+    assert summary["outcome"] == sim["outcome"] == "reached"
+    assert (summary["time_s"], summary["path_length_m"]) == (sim["time_s"], sim["path_length_m"])
+    assert plot.read_bytes().startswith(b"\x89PNG")
+    lines = log.read_text().splitlines()
+    services = {json.loads(line)["service"] for line in lines if line.startswith("{")}
+    assert services == {"map", "global-planner", "local-apf", "robot-bridge"}
