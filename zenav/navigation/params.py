@@ -19,8 +19,6 @@ class NavigatorParams:
     - ``collision_radius``: footprint radius for the collision check; None: the costmap's
       ``robot_radius``.
     - ``collision_points``: scan returns inside the footprint that make a collision.
-    - ``static_match_cells``: a scan point within this many cells of an occupied map cell is the
-      map's; farther ones are new obstacles (blockers).
     - ``block_lookahead``: how far ahead along the remaining route blockers are looked for.
     - ``block_clearance``: a new scan point this close to the route blocks it.
     - ``block_cycles``: consecutive blocked cycles before a replan is asked for.
@@ -65,7 +63,6 @@ class NavigatorParams:
     progress: ProgressParams = field(default_factory=ProgressParams)
     collision_radius: float | None = None
     collision_points: int = 3
-    static_match_cells: float = 1.5
     block_lookahead: float = 2.0
     block_clearance: float = 0.3
     block_cycles: int = 3
@@ -88,9 +85,7 @@ class NavigatorParams:
     yield_radius: float = 1.0
 
     def __post_init__(self) -> None:
-        require_positive(
-            self, "goal_tolerance", "static_match_cells", "block_lookahead", "virtual_offset"
-        )
+        require_positive(self, "goal_tolerance", "block_lookahead", "virtual_offset")
         require_non_negative(
             self, "block_clearance", "replan_min_interval_s", "route_margin", "escalation_reset",
             "moving_speed", "moving_memory", "moving_window", "blocker_memory_s", "start_search",

@@ -63,16 +63,15 @@ class LocalSection(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
       the mission as ``sensor_timeout`` (stamp time in simulation, wall time on a robot).
     - ``plan_timeout_s`` 5.0: wall time to wait for the global planner's answer.
     - ``goal_timeout_s``: a mission not ended after this long (stamp time) is a ``timeout``;
-      default: the scenario's ``timeout``, or 300.
-    - ``goal_tolerance`` (m): default the scenario's, or 0.25.
-    - ``planner``: local-planner parameters, as a scenario's ``planner:`` mapping.
+      default: the scenario's ``timeout``, or 300. (Each goal carries its own tolerance.)
+    - ``planner``: local-planner parameters, as a scenario's ``planner:`` mapping; a scenario's
+      keys of the same names take precedence, as in ``global_planner``.
     """
 
     scan_timeout_s: float = 0.5
     odom_timeout_s: float = 0.25
     plan_timeout_s: float = 5.0
     goal_timeout_s: float | None = None
-    goal_tolerance: float | None = None
     planner: dict[str, object] = msgspec.field(default_factory=dict)
 
 

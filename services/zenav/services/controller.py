@@ -95,7 +95,6 @@ class Controller:
         self.goal_timeout_s = self.config.goal_timeout_s or scenario.timeout
         self._lockstep = config.robot_bridge.lockstep
         self._speed = config.robot_bridge.speed
-        self.goal_tolerance = self.config.goal_tolerance or scenario.goal_tolerance
         self.planner = RemotePlanner(
             node.session,
             node.keys.plan,
@@ -144,8 +143,9 @@ class Controller:
         costmap = route_costmap(message.to_grid(), self.scenario.robot.radius, self.setup.padding)
         from zenav.sim.runner import navigator_for
 
+        overrides = {**self.config.planner, **self.setup.local}  # the scenario's keys win
         navigator = navigator_for(
-            PlannerName.HYBRID, self.scenario, self.setup.local, costmap, self.planner
+            PlannerName.HYBRID, self.scenario, overrides, costmap, self.planner
         )
         self.stack = LocalStack(navigator, costmap)
         self.map_id = message.map_id
@@ -435,7 +435,7 @@ class Controller:
         if self._lockstep:
             now = self._clock or 0
             odom = self._odom[-1][0] if self._odom else 0
-            scan = max(self._perceived, *self._scans)
+            scan = max([self._perceived, *self._scans])
             return {"scan": (now - scan) / 1e9, "odom": (now - odom) / 1e9}
         wall = time.monotonic()
         return {name: (wall - seen) * self._speed for name, seen in self._seen_wall.items()}

@@ -15,6 +15,7 @@ import msgspec
 from zenav.services.config import ConfigError, ServicesConfig
 from zenav.services.node import Node
 from zenav.sim.scenario import Scenario, load_scenario
+from zenav.sim.warmup import warm_up
 
 
 class Service(StrEnum):
@@ -91,12 +92,19 @@ BUILDERS: dict[Service, Callable[[Node, ServicesConfig, Scenario | None], object
 }
 
 
+WARMED = (Service.GLOBAL_PLANNER, Service.LOCAL_APF, Service.ROBOT_BRIDGE)
+"""The services whose numba kernels are compiled before they go live (:func:`warm_up`)."""
+
+
 def run_service(service: Service, config: ServicesConfig) -> int:
     """Run ``service`` until SIGINT or SIGTERM; its exit code. Bad config raises
     :class:`ConfigError` (or the scenario's :class:`~zenav.sim.scenario.ScenarioError`) before
-    any session is opened."""
+    any session is opened, and a warmed service compiles its kernels first."""
     scenario = scenario_of(config)
+    warm = warm_up() if service in WARMED else None
     node = Node(service.value, config.robot_name, config.zenoh)
+    if warm is not None:
+        node.log.info("warmed_up", seconds=round(warm, 3))
     try:
         BUILDERS[service](node, config, scenario)
     except BaseException:

@@ -41,6 +41,8 @@ from zenav.planning.global_planner import GlobalPlan
 _EMPTY = np.empty((0, 2))
 RETRY_S = 0.05
 """Wall time between the queries of a request no planner has answered yet."""
+DEADLINE_SLACK_S = 0.05
+"""An error reply this close to a request's deadline is the query's own timeout."""
 
 
 def failed_plan(query: RouteQuery, status: PlanStatus, message: str) -> GlobalPlan:
@@ -98,7 +100,10 @@ class RemoteTicket:
         return self._deadline - time.monotonic()
 
     def refuse(self, reason: str) -> None:
-        """An error reply: the request itself was refused."""
+        """An error reply: the request itself was refused. Zenoh's own error at the query's
+        deadline is no refusal but the planner's silence, which :meth:`result` reports."""
+        if self.remaining_s <= DEADLINE_SLACK_S:
+            return
         with self._lock:
             if self._plan is None:
                 self._plan = failed_plan(self.query, PlanStatus.INVALID_REQUEST, reason)
@@ -154,7 +159,8 @@ class RemotePlanner:
         payload = encode(message)
         if self.wait:
             while not ticket.answered and ticket.remaining_s > 0.0:
-                for reply in self.session.get(self.key, payload=payload, timeout=self.timeout_s):
+                budget = ticket.remaining_s
+                for reply in self.session.get(self.key, payload=payload, timeout=budget):
                     on_reply(reply)
                 if not ticket.answered:
                     time.sleep(RETRY_S)

@@ -1,0 +1,30 @@
+"""Compile zenav's numba kernels before a service goes live: a short run of a shipped scenario.
+
+numba compiles each kernel at its first call, or loads it from its on-disk cache. On a fresh
+machine that takes seconds per process, and a live service whose first plan or control cycle
+takes seconds misses its deadlines (the planner's answer times out, the robot's deadman stops
+it). So each service runs :func:`warm_up` before it declares itself alive.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+from pathlib import Path
+
+from zenav.shipped import scenarios_folder
+from zenav.sim.runner import RunSettings, run
+from zenav.sim.scenario import load_scenario
+
+WARM_UP_SCENARIO = Path("generated") / "gen003_room_00_dynamic.yaml"
+"""A small room with a person walking in view: planning, lidar, tracking and the APF all run."""
+WARM_UP_S = 3.0
+"""Simulated seconds of it."""
+
+
+def warm_up() -> float:
+    """Run the hybrid on the warm-up scenario for ``WARM_UP_S``; the wall seconds it took."""
+    scenario = load_scenario(scenarios_folder() / WARM_UP_SCENARIO)
+    tick = time.perf_counter()
+    run(dataclasses.replace(scenario, timeout=WARM_UP_S), RunSettings(record_trajectory=False))
+    return time.perf_counter() - tick
