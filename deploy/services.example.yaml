@@ -1,0 +1,71 @@
+# zenav services config: one YAML document, one section per service. Every section and key is
+# optional; the values below are the defaults (a key set to null takes its default as described).
+# Unknown keys and bad values are errors naming this file, the field and the fix.
+#
+#   zenav up --config deploy/services.example.yaml --scenario scenarios/demo/office_doorway.yaml
+#   zenav run local-apf --config deploy/services.example.yaml --scenario ...
+#
+# Relative paths in this file resolve against this file's folder, not the working directory.
+# Command-line options (--scenario, --robot, --speed, --lockstep, --connect, --listen) override
+# the matching keys. See docs/services.md.
+
+# The robot's namespace on the Zenoh network: every key is zenav/<robot_name>/...
+robot_name: robot
+
+# A scenario file for a simulated setup: its map, robot, planner parameters and world. Null here;
+# --scenario on the command line sets it.
+scenario: null
+
+# How each service's Zenoh session is opened (zenav.services.transport.ZenohSettings).
+zenoh:
+  mode: peer            # peer | client (through a router only) | router
+  connect: null         # endpoints to connect to; null: [tcp/127.0.0.1:7448], where zenav up listens
+  listen: null          # endpoints to listen on; null: [tcp/127.0.0.1:0] (loopback, an OS-picked port)
+  multicast: false      # multicast scouting; off, peers find each other through connect and gossip
+  shared_memory: false  # Zenoh's shared-memory transport; off
+  config_file: null     # a full Zenoh json5 config to start from (TLS, access control, ...);
+                        # the keys above are applied on top of it
+# ZENAV_CONNECT and ZENAV_LISTEN (comma-separated endpoints) override connect and listen.
+
+# The map service.
+map:
+  file: null            # a map_server YAML; null: the scenario's map
+
+# The robot's footprint and limits. Null (the default): the scenario's robot. Without a scenario,
+# the values shown are used.
+robot: null
+# robot:
+#   radius: 0.22          # m
+#   max_speed: 0.8        # m/s
+#   max_yaw_rate: 2.0     # rad/s
+#   max_accel: 1.0        # m/s^2
+#   max_yaw_accel: 3.0    # rad/s^2
+
+# The global-planner service: improved A*, key nodes and tangent arcs on the inflated map.
+# Null: the default named. A scenario's planner: keys of the same names take precedence, as in
+# zenav sim.
+global_planner:
+  footprint_padding: null  # m, 0.1: added to the robot radius for global planning only
+  heuristic: null          # octile (or euclidean, paper-eq3, manhattan, zero)
+  cost_weight: null        # 0: the paper's binary-grid A*
+
+# The local-apf service: the tracker, the navigator (it owns the mission) and the hybrid's
+# potential-field planner.
+local_apf:
+  scan_timeout_s: 0.5     # an older scan stops the robot: status sensor_timeout
+  odom_timeout_s: 0.25    # an older odometry does the same (stamp time in lockstep, else wall
+                          # time times the simulation's speed; 1 on a robot)
+  plan_timeout_s: 5.0     # wall time to wait for the global planner's answer (and, for a new
+                          # goal, for the map and odometry)
+  goal_timeout_s: null    # s of stamp time before a goal ends as timeout; null: the
+                          # scenario's timeout, or 300
+  goal_tolerance: null    # m; null: the scenario's, or 0.25
+  planner: {}             # local-planner parameters, as a scenario's planner: mapping
+
+# The robot's side: the built-in simulator.
+robot_bridge:
+  backend: sim            # the only backend so far
+  deadman_s: 0.25         # the robot stops when the newest cmd_vel is older than this
+                          # (simulated time)
+  speed: 1.0              # simulated seconds per wall second; ignored in lockstep
+  lockstep: false         # step the simulator only once local-apf has answered each step
