@@ -39,6 +39,7 @@ from zenav.grid import OCCUPIED, Cell, OccupancyGrid
 from zenav.mapio import load_map
 from zenav.planning.astar import Algorithm, GridPlan, plan_cells
 from zenav.planning.movingai_bench import MovingAiReport, run_movingai
+from zenav.tables import markdown_table
 
 BINARY = InflationParams(robot_radius=0.0, inflation_radius=0.0)
 MOVINGAI_SETS = ["arena", "den312d", "Berlin_1_256", "random512-10-0", "maze512-1-0"]
@@ -197,17 +198,30 @@ def fmt(value: float | None, spec: str) -> str:
 def print_map(result: MapResult) -> None:
     height, width = result.shape
     print(f"\n### {result.name} ({height} x {width} cells)\n")
-    print(
-        "| planner | queries | median ms | median expansions | expansions/s "
-        "| x vs reference | x vs pyastar2d | note |"
+    columns = (
+        "planner",
+        "queries",
+        "median ms",
+        "median expansions",
+        "expansions/s",
+        "x vs reference",
+        "x vs pyastar2d",
+        "note",
     )
-    print("|---|---:|---:|---:|---:|---:|---:|---|")
-    for p in result.planners:
-        print(
-            f"| {p.planner} | {p.queries} | {p.median_ms:.2f} | {fmt(p.median_expansions, '.0f')} "
-            f"| {fmt(p.expansions_per_s, '.3g')} | {fmt(p.speedup_vs_reference, '.1f')} "
-            f"| {fmt(p.speedup_vs_pyastar2d, '.2f')} | {p.note} |"
+    rows = [
+        (
+            p.planner,
+            str(p.queries),
+            f"{p.median_ms:.2f}",
+            fmt(p.median_expansions, ".0f"),
+            fmt(p.expansions_per_s, ".3g"),
+            fmt(p.speedup_vs_reference, ".1f"),
+            fmt(p.speedup_vs_pyastar2d, ".2f"),
+            p.note,
         )
+        for p in result.planners
+    ]
+    print(markdown_table(columns, rows, "lrrrrrrl"))
     memory = ", ".join(f"{k} {v:.1f}" for k, v in result.bytes_per_cell.items())
     print(f"\nCost mismatches between zenav A*, JPS and the reference: {result.cost_mismatches}.")
     print(f"Peak memory, bytes per cell (longest query): {memory}: the tracemalloc peak of one")
@@ -239,13 +253,28 @@ def run_movingai_sets(data: Path) -> list[MovingAiReport]:
 
 
 def print_movingai(reports: list[MovingAiReport]) -> None:
-    print("| set | algorithm | scenarios | mismatches | max error | median ms | expansions/s |")
-    print("|---|---|---:|---:|---:|---:|---:|")
-    for r in reports:
-        print(
-            f"| {r.map_name} | {r.algorithm} | {r.checked} | {len(r.mismatches)} | "
-            f"{r.max_error:.1e} | {r.median_ms:.3f} | {r.expansions_per_s:.3g} |"
+    columns = (
+        "set",
+        "algorithm",
+        "scenarios",
+        "mismatches",
+        "max error",
+        "median ms",
+        "expansions/s",
+    )
+    rows = [
+        (
+            r.map_name,
+            r.algorithm,
+            str(r.checked),
+            str(len(r.mismatches)),
+            f"{r.max_error:.1e}",
+            f"{r.median_ms:.3f}",
+            f"{r.expansions_per_s:.3g}",
         )
+        for r in reports
+    ]
+    print(markdown_table(columns, rows, "llrrrrr"))
     for r in reports:
         for m in r.mismatches[:5]:
             print(
@@ -285,10 +314,12 @@ def first_plan_latency(runs: int = 5) -> list[tuple[float, float]]:
 
 def print_latency(times: list[tuple[float, float]]) -> None:
     totals = sorted(a + b for a, b in times)
-    print("| run | import zenav.planning.astar (s) | first plan (s) | total (s) |")
-    print("|---:|---:|---:|---:|")
-    for i, (imported, planned) in enumerate(times, start=1):
-        print(f"| {i} | {imported:.3f} | {planned:.3f} | {imported + planned:.3f} |")
+    columns = ("run", "import zenav.planning.astar (s)", "first plan (s)", "total (s)")
+    rows = [
+        (str(i), f"{imported:.3f}", f"{planned:.3f}", f"{imported + planned:.3f}")
+        for i, (imported, planned) in enumerate(times, start=1)
+    ]
+    print(markdown_table(columns, rows, "rrrr"))
     print(f"\nmedian total {statistics.median(totals):.3f} s (numba cache warm, fresh processes)")
 
 

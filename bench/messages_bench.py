@@ -42,6 +42,7 @@ from zenav.messages import (
     encode,
 )
 from zenav.planning.global_planner import GlobalPlannerParams, plan_path
+from zenav.tables import markdown_table
 
 REPO = Path(__file__).resolve().parents[1]
 DEMO_ROUTE = ((3.0, 1.2), (38.5, 28.5))
@@ -145,18 +146,30 @@ def measure(name: str, msg: Message, repeats: int) -> Row:
 
 
 def table(rows: list[Row]) -> str:
-    lines = [
-        "| message | bytes | encode µs | pickle.dumps µs | ratio | decode µs | pickle.loads µs "
-        "| ratio |",
-        "|---|---:|---:|---:|---:|---:|---:|---:|",
-    ]
-    for r in rows:
-        lines.append(
-            f"| {r.message} | {r.bytes} | {r.encode_us:.2f} | {r.pickle_dumps_us:.2f} "
-            f"| {r.encode_ratio:.2f} | {r.decode_us:.2f} | {r.pickle_loads_us:.2f} "
-            f"| {r.decode_ratio:.2f} |"
+    columns = (
+        "message",
+        "bytes",
+        "encode µs",
+        "pickle.dumps µs",
+        "ratio",
+        "decode µs",
+        "pickle.loads µs",
+        "ratio",
+    )
+    cells = [
+        (
+            r.message,
+            str(r.bytes),
+            f"{r.encode_us:.2f}",
+            f"{r.pickle_dumps_us:.2f}",
+            f"{r.encode_ratio:.2f}",
+            f"{r.decode_us:.2f}",
+            f"{r.pickle_loads_us:.2f}",
+            f"{r.decode_ratio:.2f}",
         )
-    return "\n".join(lines)
+        for r in rows
+    ]
+    return markdown_table(columns, cells, "lrrrrrrr")
 
 
 def main() -> None:

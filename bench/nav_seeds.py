@@ -25,6 +25,7 @@ from zenav.experiments.navbench import BatchRow, run_batch
 from zenav.mapio import load_map
 from zenav.navigation.outcome import Outcome
 from zenav.sim.generate import generate_scenarios
+from zenav.tables import markdown_table
 
 REPO = Path(__file__).resolve().parents[1]
 COMMITTED = REPO / "scenarios" / "generated"
@@ -108,21 +109,30 @@ def _rate(count: int, runs: int) -> str:
 
 def render(results: list[SetResult]) -> str:
     """The results as a markdown table."""
-    lines = [
-        "| set | static reached | standing reached | dynamic reached | dynamic collisions "
-        "| dynamic timeout or stuck | failed runs |",
-        "|---|---:|---:|---:|---:|---:|---|",
-    ]
+    columns = (
+        "set",
+        "static reached",
+        "standing reached",
+        "dynamic reached",
+        "dynamic collisions",
+        "dynamic timeout or stuck",
+        "failed runs",
+    )
+    rows = []
     for r in results:
         other = r.dynamic_runs - r.dynamic_reached - r.dynamic_collisions
-        lines.append(
-            f"| {r.name} | {_rate(r.static_reached, r.static_runs)} "
-            f"| {_rate(r.standing_reached, r.standing_runs)} "
-            f"| {_rate(r.dynamic_reached, r.dynamic_runs)} "
-            f"| {_rate(r.dynamic_collisions, r.dynamic_runs)} | {_rate(other, r.dynamic_runs)} "
-            f"| {', '.join(r.failures)} |"
+        rows.append(
+            (
+                r.name,
+                _rate(r.static_reached, r.static_runs),
+                _rate(r.standing_reached, r.standing_runs),
+                _rate(r.dynamic_reached, r.dynamic_runs),
+                _rate(r.dynamic_collisions, r.dynamic_runs),
+                _rate(other, r.dynamic_runs),
+                ", ".join(r.failures),
+            )
         )
-    return "\n".join(lines)
+    return markdown_table(columns, rows, "lrrrrrl")
 
 
 def main(argv: list[str] | None = None) -> int:

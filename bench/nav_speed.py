@@ -31,6 +31,7 @@ from zenav.choices import PlannerName
 from zenav.local.types import Twist2D
 from zenav.sim.runner import RunSettings, run
 from zenav.sim.scenario import Scenario, load_scenario
+from zenav.tables import markdown_table
 
 REPO = Path(__file__).resolve().parents[1]
 STEP_SCENARIOS = (
@@ -145,24 +146,49 @@ def bench_wall(beams: int, repeats: int) -> WallResult:
 
 def print_tables(steps: list[StepResult], walls: list[WallResult], repeats: int) -> None:
     print(f"\n### Control step (medians of {repeats} runs each)\n")
-    print(
-        "| scenario | beams | hybrid p50 / ms | hybrid p99 / ms | apf p50 / ms | apf p99 / ms "
-        "| hybrid / apf (p50) |"
+    step_columns = (
+        "scenario",
+        "beams",
+        "hybrid p50 / ms",
+        "hybrid p99 / ms",
+        "apf p50 / ms",
+        "apf p99 / ms",
+        "hybrid / apf (p50)",
     )
-    print("|---|---:|---:|---:|---:|---:|---:|")
-    for s in steps:
-        print(
-            f"| {Path(s.scenario).stem} | {s.beams} | {s.hybrid_p50:.3f} | {s.hybrid_p99:.3f} "
-            f"| {s.apf_p50:.3f} | {s.apf_p99:.3f} | {s.ratio:.2f} |"
+    step_rows = [
+        (
+            Path(s.scenario).stem,
+            str(s.beams),
+            f"{s.hybrid_p50:.3f}",
+            f"{s.hybrid_p99:.3f}",
+            f"{s.apf_p50:.3f}",
+            f"{s.apf_p99:.3f}",
+            f"{s.ratio:.2f}",
         )
+        for s in steps
+    ]
+    print(markdown_table(step_columns, step_rows, "lrrrrrr"))
     print(f"\n### {SIM_SECONDS:g} s simulated at 20 Hz (medians of {repeats} runs)\n")
-    print("| scenario | beams | cycles | hybrid run / s | simulator alone / s | run / simulator |")
-    print("|---|---:|---:|---:|---:|---:|")
-    for w in walls:
-        print(
-            f"| {Path(w.scenario).stem} | {w.beams} | {w.cycles} | {w.hybrid_s:.3f} "
-            f"| {w.simulator_s:.3f} | {w.ratio:.2f} |"
+    wall_columns = (
+        "scenario",
+        "beams",
+        "cycles",
+        "hybrid run / s",
+        "simulator alone / s",
+        "run / simulator",
+    )
+    wall_rows = [
+        (
+            Path(w.scenario).stem,
+            str(w.beams),
+            str(w.cycles),
+            f"{w.hybrid_s:.3f}",
+            f"{w.simulator_s:.3f}",
+            f"{w.ratio:.2f}",
         )
+        for w in walls
+    ]
+    print(markdown_table(wall_columns, wall_rows, "lrrrrr"))
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -38,6 +38,7 @@ from zenav.navigation.outcome import Outcome
 from zenav.sim.obstacles import MovingObstacle, snapshot
 from zenav.sim.runner import RunSettings, run
 from zenav.sim.scenario import load_scenario
+from zenav.tables import markdown_table
 
 REPO = Path(__file__).resolve().parents[1]
 COMMITTED = REPO / "scenarios" / "generated"
@@ -127,18 +128,26 @@ def tabulate(runs: list[YieldRun], reference: str) -> list[dict[str, float | int
 
 def render(table: list[dict[str, float | int | str]], reference: str) -> str:
     """The :func:`tabulate` rows as markdown."""
-    lines = [
-        f"| planner | both reached | {reference} / it, length | {reference} / it, obstacle-free "
-        "| length / its obstacle-free length | its obstacle-free run meets an obstacle |",
-        "|---|---:|---:|---:|---:|---:|",
-    ]
-    for r in table:
-        lines.append(
-            f"| {r['planner']} | {r['both_reached']} | {r['length_ratio']:.3f} "
-            f"| {r['free_length_ratio']:.3f} | {r['yield_cost']:.3f} "
-            f"| {100 * float(r['met_share']):.0f} % |"
+    columns = (
+        "planner",
+        "both reached",
+        f"{reference} / it, length",
+        f"{reference} / it, obstacle-free",
+        "length / its obstacle-free length",
+        "its obstacle-free run meets an obstacle",
+    )
+    rows = [
+        (
+            str(r["planner"]),
+            str(r["both_reached"]),
+            f"{r['length_ratio']:.3f}",
+            f"{r['free_length_ratio']:.3f}",
+            f"{r['yield_cost']:.3f}",
+            f"{100 * float(r['met_share']):.0f} %",
         )
-    return "\n".join(lines)
+        for r in table
+    ]
+    return markdown_table(columns, rows, "lrrrrr")
 
 
 def main(argv: list[str] | None = None) -> int:

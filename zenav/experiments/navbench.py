@@ -13,6 +13,7 @@ from zenav.choices import ScenarioKind
 from zenav.navigation.outcome import Outcome
 from zenav.sim.runner import PlannerName, RunSettings, run
 from zenav.sim.scenario import load_scenario
+from zenav.tables import markdown_table
 
 J = TypeVar("J")
 R = TypeVar("R")
@@ -168,34 +169,66 @@ def paired(rows: Sequence[BatchRow], reference: str) -> list[dict[str, Any]]:
 
 def render_paired(table: Sequence[dict[str, Any]]) -> str:
     """The :func:`paired` table as markdown."""
-    lines = [
-        "| planner | against | set | both reached | length / m | its length / m | length ratio "
-        "| time / s | its time / s | time ratio |",
-        "|---|---|---|---:|---:|---:|---:|---:|---:|---:|",
-    ]
-    for r in table:
-        lines.append(
-            f"| {r['reference']} | {r['other']} | {r['set']} | {r['both_reached']} "
-            f"| {r['reference_length_m_median']:.2f} | {r['other_length_m_median']:.2f} "
-            f"| {r['length_ratio_median']:.3f} | {r['reference_time_s_median']:.2f} "
-            f"| {r['other_time_s_median']:.2f} | {r['time_ratio_median']:.3f} |"
+    columns = (
+        "planner",
+        "against",
+        "set",
+        "both reached",
+        "length / m",
+        "its length / m",
+        "length ratio",
+        "time / s",
+        "its time / s",
+        "time ratio",
+    )
+    rows = [
+        (
+            str(r["reference"]),
+            str(r["other"]),
+            str(r["set"]),
+            str(r["both_reached"]),
+            f"{r['reference_length_m_median']:.2f}",
+            f"{r['other_length_m_median']:.2f}",
+            f"{r['length_ratio_median']:.3f}",
+            f"{r['reference_time_s_median']:.2f}",
+            f"{r['other_time_s_median']:.2f}",
+            f"{r['time_ratio_median']:.3f}",
         )
-    return "\n".join(lines)
+        for r in table
+    ]
+    return markdown_table(columns, rows, "lllrrrrrrr")
 
 
 def render(table: Sequence[dict[str, Any]]) -> str:
     """The batch table as markdown (rates in %, medians over reached runs)."""
-    lines = [
-        "| planner | set | runs | reached | collision | timeout | stuck | no_path | SPL "
-        "| time / s | length / m | min clearance / m | step p50 / ms |",
-        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
-    ]
-    for r in table:
-        lines.append(
-            f"| {r['planner']} | {r['set']} | {r['runs']} | {100 * r['reached_rate']:.1f} % "
-            f"| {100 * r['collision_rate']:.1f} % | {100 * r['timeout_rate']:.1f} % "
-            f"| {100 * r['stuck_rate']:.1f} % | {100 * r['no_path_rate']:.1f} % "
-            f"| {r['spl']:.3f} | {r['time_s_median']:.2f} | {r['path_length_m_median']:.2f} "
-            f"| {r['min_clearance_m_median']:.3f} | {r['control_step_ms_p50']:.3f} |"
+    columns = (
+        "planner",
+        "set",
+        "runs",
+        "reached",
+        "collision",
+        "timeout",
+        "stuck",
+        "no_path",
+        "SPL",
+        "time / s",
+        "length / m",
+        "min clearance / m",
+        "step p50 / ms",
+    )
+    rates = ("reached_rate", "collision_rate", "timeout_rate", "stuck_rate", "no_path_rate")
+    rows = [
+        (
+            str(r["planner"]),
+            str(r["set"]),
+            str(r["runs"]),
+            *(f"{100 * r[rate]:.1f} %" for rate in rates),
+            f"{r['spl']:.3f}",
+            f"{r['time_s_median']:.2f}",
+            f"{r['path_length_m_median']:.2f}",
+            f"{r['min_clearance_m_median']:.3f}",
+            f"{r['control_step_ms_p50']:.3f}",
         )
-    return "\n".join(lines)
+        for r in table
+    ]
+    return markdown_table(columns, rows, "llrrrrrrrrrrr")

@@ -21,6 +21,7 @@ from zenav.planning.global_planner import TRADITIONAL, plan_path
 from zenav.shipped import maps_folder, scenarios_folder
 from zenav.sim.runner import PlannerName, RunResult, RunSettings, run
 from zenav.sim.scenario import SimMode, load_scenario
+from zenav.tables import markdown_table
 
 SCENARIOS = scenarios_folder() / "paper"
 GRID30 = maps_folder() / "grid30.yaml"
@@ -54,9 +55,13 @@ def _time(result: RunResult) -> str:
     return f"{result.time_s:.2f}" if result.outcome is Outcome.REACHED else "∞"
 
 
-def _row(label: str, result: RunResult, *extra: str) -> str:
-    cells = " | ".join(extra)
-    return f"| {label} | {result.outcome.value} | {_length(result)} | {_time(result)} | {cells} |"
+RUN_COLUMNS = ("outcome", "path length / m", "time / s")
+"""The columns of :func:`_row` after the label."""
+
+
+def _row(label: str, result: RunResult, *extra: str) -> tuple[str, ...]:
+    """A table row of one run: ``label``, the :data:`RUN_COLUMNS`, then the ``extra`` cells."""
+    return (label, result.outcome.value, _length(result), _time(result), *extra)
 
 
 def _change(new: float, old: float) -> str:
@@ -92,11 +97,7 @@ def table_i(repeats: int = 25) -> str:
 
 def table_ii() -> str:
     """Table II: APF against IAPF in the paper's fixed-step mode (cycles), static and complex."""
-    lines = [
-        "### Table II: APF against improved APF (fixed-step point robot, step 0.1 m)\n",
-        "| experiment / algorithm | outcome | path length / m | time / s | cycles |",
-        "|---|---|---:|---:|---:|",
-    ]
+    rows = []
     runs = {}
     for experiment, name in (
         ("path planning", "table2_static.yaml"),
@@ -106,7 +107,7 @@ def table_ii() -> str:
             result = _run(name, planner, SimMode.GEOMETRIC)
             runs[experiment, planner] = result
             cycles = str(result.cycles) if result.outcome is Outcome.REACHED else "∞"
-            lines.append(_row(f"{experiment}: {planner.value}", result, cycles))
+            rows.append(_row(f"{experiment}: {planner.value}", result, cycles))
     apf, iapf = runs["path planning", PlannerName.APF], runs["path planning", PlannerName.IAPF]
     c_apf = runs["complex obstacles", PlannerName.APF]
     c_iapf = runs["complex obstacles", PlannerName.IAPF]
@@ -128,16 +129,13 @@ def table_ii() -> str:
             "APF ∞, IAPF 51.52 m",
         ),
     ]
-    return "\n".join([*lines, "", *(c.render() for c in claims)])
+    table = markdown_table(("experiment / algorithm", *RUN_COLUMNS, "cycles"), rows, "llrrr")
+    title = "### Table II: APF against improved APF (fixed-step point robot, step 0.1 m)\n"
+    return "\n".join([title, table, "", *(c.render() for c in claims)])
 
 
 def table_iii() -> str:
     """Table III: A*, IAPF, DWA and the hybrid in the static environment."""
-    lines = [
-        "### Table III: static environment\n",
-        "| algorithm | outcome | path length / m | time / s | handles moving obstacles |",
-        "|---|---|---:|---:|---|",
-    ]
     runs = {
         p: _run("table3_static.yaml", p)
         for p in (PlannerName.IAPF, PlannerName.DWA, PlannerName.HYBRID)
@@ -148,12 +146,11 @@ def table_iii() -> str:
     astar_length = float(
         sum(math.dist(a, b) for a, b in zip(astar.global_path, astar.global_path[1:], strict=False))
     )
-    lines.append(
-        f"| A* (global path only) | planned | {astar_length:.2f} | "
-        f"{astar.plan_time_ms / 1e3:.4f} (planning) | no |"
-    )
-    for planner, result in runs.items():
-        lines.append(_row(planner.value, result, "yes"))
+    planning = f"{astar.plan_time_ms / 1e3:.4f} (planning)"
+    rows: list[tuple[str, ...]] = [
+        ("A* (global path only)", "planned", f"{astar_length:.2f}", planning, "no")
+    ]
+    rows += [_row(planner.value, result, "yes") for planner, result in runs.items()]
     hybrid, iapf, dwa = runs[PlannerName.HYBRID], runs[PlannerName.IAPF], runs[PlannerName.DWA]
     reached = [r for r in runs.values() if r.outcome is Outcome.REACHED]
     claims = [
@@ -177,17 +174,16 @@ def table_iii() -> str:
             "A* 45.36 m",
         ),
     ]
-    return "\n".join([*lines, "", *(c.render() for c in claims)])
+    columns = ("algorithm", *RUN_COLUMNS, "handles moving obstacles")
+    table = markdown_table(columns, rows, "llrrl")
+    return "\n".join(
+        ["### Table III: static environment\n", table, "", *(c.render() for c in claims)]
+    )
 
 
 def dynamic() -> str:
     """Fig. 10: the dynamic tests; reached without collision is the paper's claim."""
-    lines = [
-        "### Fig. 10: moving obstacles\n",
-        "| scenario / algorithm | outcome | path length / m | time / s | min clearance / m "
-        "| tracker velocity error / m/s |",
-        "|---|---|---:|---:|---:|---:|",
-    ]
+    rows = []
     results = []
     for name in ("fig10a_dynamic.yaml", "fig10b_dynamic.yaml"):
         for planner in (
@@ -199,7 +195,7 @@ def dynamic() -> str:
             result = _run(name, planner)
             results.append((planner, result))
             error = result.velocity_error_median
-            lines.append(
+            rows.append(
                 _row(
                     f"{Path(name).stem}: {planner.value}",
                     result,
@@ -214,7 +210,14 @@ def dynamic() -> str:
         ", ".join(f"{r.scenario} {r.outcome.value}" for r in hybrids),
         "reached without collision",
     )
-    return "\n".join([*lines, "", claim.render()])
+    columns = (
+        "scenario / algorithm",
+        *RUN_COLUMNS,
+        "min clearance / m",
+        "tracker velocity error / m/s",
+    )
+    table = markdown_table(columns, rows, "llrrrr")
+    return "\n".join(["### Fig. 10: moving obstacles\n", table, "", claim.render()])
 
 
 def table_iv() -> str:
@@ -235,10 +238,7 @@ def table_iv() -> str:
     start = (scenario.start.x, scenario.start.y)
     cells = len(plan_path(costmap, start, scenario.goal, TRADITIONAL).grid_plan.cells)
     keys = len(plan_path(costmap, start, scenario.goal).key_nodes)
-    lines = [
-        "### Table IV: the 4.5 m room\n",
-        "| algorithm | outcome | path length / m | time / s | global path nodes |",
-        "|---|---|---:|---:|---:|",
+    rows = [
         _row("A* + DWA", old, f"{cells} (A* cells)"),
         _row("improved A* + DWA", routed, f"{keys} (key nodes)"),
         _row("hybrid", new, f"{keys} (key nodes)"),
@@ -269,7 +269,8 @@ def table_iv() -> str:
             "126 -> 92 (34 removed)",
         ),
     ]
-    return "\n".join([*lines, "", *(c.render() for c in claims)])
+    table = markdown_table(("algorithm", *RUN_COLUMNS, "global path nodes"), rows, "llrrr")
+    return "\n".join(["### Table IV: the 4.5 m room\n", table, "", *(c.render() for c in claims)])
 
 
 TABLES: dict[str, Callable[[], str]] = {

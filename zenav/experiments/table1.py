@@ -15,6 +15,7 @@ from dataclasses import dataclass
 from zenav.costmap import Costmap
 from zenav.planning.astar import Heuristic
 from zenav.planning.global_planner import TRADITIONAL, GlobalPlan, GlobalPlannerParams, plan_path
+from zenav.tables import markdown_table
 
 PAPER: dict[str, dict[str, float]] = {
     "traditional": {"length_m": 22.42, "time_s": 5.9, "expansions": 166},
@@ -96,17 +97,26 @@ def render(rows: list[Row]) -> str:
     """The markdown table in the style of Table I, then one sentence per claim of the paper."""
     by_name = {row.name: row for row in rows}
     old, new, eq3 = by_name["traditional"], by_name["improved"], by_name["paper-eq3"]
-    lines = [
-        "| algorithm | path length / m | A* search / ms | whole plan / ms | expanded nodes "
-        "| turning points |",
-        "|---|---:|---:|---:|---:|---:|",
-    ]
-    for row in rows:
-        lines.append(
-            f"| {LABELS[row.name]} | {row.length_m:.2f} | {row.search_ms:.3f} "
-            f"| {row.total_ms:.3f} | {row.expansions} "
-            f"| {row.turning_points} |"
+    columns = (
+        "algorithm",
+        "path length / m",
+        "A* search / ms",
+        "whole plan / ms",
+        "expanded nodes",
+        "turning points",
+    )
+    cells = [
+        (
+            LABELS[row.name],
+            f"{row.length_m:.2f}",
+            f"{row.search_ms:.3f}",
+            f"{row.total_ms:.3f}",
+            str(row.expansions),
+            str(row.turning_points),
         )
+        for row in rows
+    ]
+    lines = [markdown_table(columns, cells, "lrrrrr")]
     paper_old, paper_new = PAPER["traditional"], PAPER["improved"]
     shorter = 100.0 * (1.0 - new.length_m / old.length_m)
     fewer = 100.0 * (1.0 - new.expansions / old.expansions)
