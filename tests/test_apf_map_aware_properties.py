@@ -1,0 +1,247 @@
+"""Randomized properties of the hybrid's local planner: the IAPF on the map-aware obstacle model,
+with a costmap, scan points and 0-3 tracked obstacles.
+
+Each test draws its cases from its own seeded generator, so a failure names a reproducible case.
+The oracles are the planner's own building blocks: :mod:`zenav.local.sweep` for the collision
+guard's braking arc, :func:`zenav.local.evasion.predict_primitive` for the evasion check.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from helpers.observations import observe
+from helpers.worlds import point_costmap
+
+from zenav.costmap import Costmap
+from zenav.grid import OCCUPIED, OccupancyGrid
+from zenav.local.apf import FieldTerms, PotentialFieldPlanner
+from zenav.local.apf_params import ApfParams
+from zenav.local.drive import Drive
+from zenav.local.evasion import EvasionCheck, predict_primitive, static_gap
+from zenav.local.fields import FloatArray
+from zenav.local.limits import velocity_window
+from zenav.local.obstacle_model import ObstacleModel, grid_origin
+from zenav.local.sweep import braking_travel, sweep_gap
+from zenav.local.types import LocalCommand, Observation, TrackedObstacle, Twist2D
+from zenav.perception.scan_frame import MapMatch
+
+PRM = ApfParams()
+ROBOT, PERIOD = PRM.robot, PRM.drive.control_period
+CASES = 200
+"""Cases per property: each costs a few planner cycles (tens of ms)."""
+
+
+def room() -> tuple[OccupancyGrid, Costmap]:
+    """A 4 m x 4 m room of 0.1 m cells with an inner wall at x = 2.5 m, y = 1 .. 3 m."""
+    data = np.zeros((40, 40), dtype=np.int8)
+    data[0, :] = data[-1, :] = data[:, 0] = data[:, -1] = OCCUPIED
+    data[10:30, 25] = OCCUPIED
+    grid = OccupancyGrid(data=data, resolution=0.1, origin=(0.0, 0.0, 0.0))
+    return grid, point_costmap(grid)
+
+
+GRID, COSTMAP = room()
+MATCH = MapMatch.from_costmap(COSTMAP)
+WALLS = GRID.cells_to_world(np.argwhere(GRID.data == OCCUPIED))
+
+
+def planner() -> PotentialFieldPlanner:
+    return PotentialFieldPlanner(FieldTerms.IAPF, ApfParams(), ObstacleModel.MAP_AWARE, COSTMAP)
+
+
+def random_observation(
+    rng: np.random.Generator, speed: tuple[float, float] = (-0.5, 0.5)
+) -> Observation:
+    """The robot somewhere in the room at a twist with ``speed`` in range, a random goal, the
+    walls and up to 20 unmapped points in its scan, and 0-3 tracked obstacles within 2.5 m of it
+    moving at up to 1 m/s each way (track ids 1, 2, 3)."""
+    x, y = (float(c) for c in rng.uniform(0.5, 3.5, 2))
+    twist = Twist2D(float(rng.uniform(*speed)), float(rng.uniform(-1.5, 1.5)))
+    clutter = np.array([x, y]) + rng.uniform(-2.0, 2.0, (int(rng.integers(0, 21)), 2))
+    tracks = []
+    for track_id in range(1, int(rng.integers(0, 4)) + 1):
+        distance, bearing = rng.uniform(0.3, 2.5), rng.uniform(-math.pi, math.pi)
+        vx, vy = (float(u) for u in rng.uniform(-1.0, 1.0, 2))
+        centre = (x + distance * math.cos(bearing), y + distance * math.sin(bearing))
+        tracks.append(TrackedObstacle(centre, (vx, vy), float(rng.uniform(0.15, 0.35)), track_id))
+    gx, gy = (float(c) for c in rng.uniform(0.0, 4.0, 2))
+    return observe(
+        x,
+        y,
+        float(rng.uniform(-math.pi, math.pi)),
+        goal=(gx, gy),
+        scan=np.vstack((WALLS, clutter)),
+        twist=twist,
+        obstacles=tuple(tracks),
+        final_goal=bool(rng.random() < 0.5),
+        match=MATCH,
+    )
+
+
+def shortfall(
+    command: Twist2D,
+    pose: tuple[float, float, float],
+    discs: FloatArray,
+    sizes: FloatArray,
+    keep: float,
+) -> float:
+    """How far the disc swept while holding ``command`` for one control period and braking to
+    rest at ``max_accel`` on its arc falls short of keeping ``min(keep, gap now)`` to ``discs``
+    of ``sizes`` (<= 0: it keeps it); the guard's own rule."""
+    travel = braking_travel(command.v, PERIOD, ROBOT.max_accel)
+    now, smallest = sweep_gap(
+        discs, sizes, pose, (command.v, command.omega), travel, ROBOT.radius, keep
+    )
+    return min(keep, now) - smallest
+
+
+def test_map_aware_commands_never_exceed_the_limits() -> None:
+    # As for the paper's model: within the speed limits and one period's acceleration of the
+    # twist (the twist drawn beyond the limits too), zero only at the goal.
+    rng = np.random.default_rng(11)
+    reverse = PRM.drive.reverse_speed
+    for _ in range(CASES):
+        obs = random_observation(rng, speed=(-0.7, 0.8))
+        command = planner().compute(obs)
+        twist = obs.twist
+        v_lo, v_hi = velocity_window(twist.v, -reverse, ROBOT.max_speed, ROBOT.max_accel, PERIOD)
+        w_lo, w_hi = velocity_window(
+            twist.omega, -ROBOT.max_yaw_rate, ROBOT.max_yaw_rate, ROBOT.max_yaw_accel, PERIOD
+        )
+        assert -reverse <= command.cmd_vel.v <= ROBOT.max_speed
+        assert abs(command.cmd_vel.omega) <= ROBOT.max_yaw_rate
+        rho_g = math.hypot(obs.goal[0] - obs.pose.x, obs.goal[1] - obs.pose.y)
+        if rho_g <= PRM.drive.goal_tolerance:
+            assert command == LocalCommand(Twist2D(0.0, 0.0), (0.0, 0.0))
+        else:
+            assert v_lo <= command.cmd_vel.v <= v_hi and w_lo <= command.cmd_vel.omega <= w_hi
+
+
+def test_a_robot_that_can_stop_at_once_is_never_driven_into_a_track_or_the_scan() -> None:
+    # The guard's promise (zenav.local.guard): a driving command's braking arc keeps
+    # min(guard_track_margin, gap now) to every tracked disc at its current place and
+    # min(guard_margin, gap now) to every scan point the planner keeps; a command that fails is
+    # slowed down to the slowest speed in reach. Within max_accel * period of rest that speed is
+    # 0, a turn on the spot that sweeps nothing, so every command either stands or keeps the
+    # gaps. (Faster, the slowest speed in reach may fail too and the guard drives the one
+    # falling least short; tracks are held at their current place, not their predicted one:
+    # evading a moving obstacle is the evasion check's job, see the next test.)
+    rng = np.random.default_rng(12)
+    stoppable = ROBOT.max_accel * PERIOD
+    checked = 0
+    for _ in range(CASES):
+        obs = random_observation(rng, speed=(-stoppable, stoppable))
+        fresh = planner()
+        command = fresh.compute(obs).cmd_vel
+        if command.v == 0.0:
+            continue
+        scene = fresh.scene(obs)
+        pose = (obs.pose.x, obs.pose.y, obs.pose.yaw)
+        track_margin, margin = PRM.drive.guard_track_margin, PRM.drive.guard_margin
+        assert shortfall(command, pose, scene.centres, scene.radii, track_margin) <= 1e-9
+        points = scene.points
+        assert shortfall(command, pose, points, np.zeros(points.shape[0]), margin) <= 1e-9
+        checked += scene.centres.shape[0] > 0
+    assert checked  # driving commands with tracks near do occur
+
+
+def test_the_evasion_check_replaces_a_command_only_when_holding_it_loses_the_gap() -> None:
+    # PotentialFieldPlanner.evade: a command is replaced only if holding it brings a tracked
+    # obstacle (keeping its velocity, or turning back within near_horizon) within evasion_gap
+    # over evasion_horizon, as predict_primitive predicts it from the current twist.
+    rng = np.random.default_rng(13)
+    limits = EvasionCheck(
+        PRM.evasion, ROBOT, PRM.drive.reverse_speed, PRM.obstacles.safety_margin
+    ).limits
+    drive = Drive(PRM.drive, ROBOT, PRM.body_radius)
+    statics_of = (COSTMAP.clearance, grid_origin(COSTMAP))
+    replaced = 0
+    for _ in range(CASES):
+        obs = random_observation(rng)
+        fresh = planner()
+        scene = fresh.scene(obs)
+        v, omega = (float(u) for u in rng.uniform((-0.5, -1.5), (0.5, 1.5)))
+        command = drive.limit(v, omega, obs.twist)
+        chosen = fresh.evade(command, scene, obs)
+        if chosen == command:
+            continue
+        replaced += 1
+        statics = (scene.unmapped, *statics_of)
+        floor = min(static_gap(obs.pose.x, obs.pose.y, *statics, ROBOT.radius), 0.0)
+        pose = (obs.pose.x, obs.pose.y, obs.pose.yaw, obs.twist.v, obs.twist.omega)
+        tracked = (scene.centres, scene.velocities, scene.radii)
+        held = (command.v, command.omega, command.v)
+        contact, _, _ = predict_primitive(pose, held, limits, tracked, statics, floor)
+        assert contact < math.inf
+    assert replaced  # the cases do reach the check
+
+
+def bits(command: LocalCommand) -> tuple[str, ...]:
+    """The command's floats as their exact bits (``-0.0`` is not ``0.0`` here)."""
+    return tuple(float(f).hex() for f in (*vars(command.cmd_vel).values(), *command.direction))
+
+
+def test_the_same_observation_gives_the_same_command_bit_for_bit() -> None:
+    # Two fresh planners, and one planner reset and given a rebuilt copy of the observation (a
+    # new scan frame, so nothing comes from its per-scan cache), command the same.
+    rng = np.random.default_rng(14)
+    reused = planner()
+    for _ in range(CASES):
+        state = rng.bit_generator.state
+        obs = random_observation(rng)
+        rng_copy = np.random.default_rng()
+        rng_copy.bit_generator.state = state
+        copy = random_observation(rng_copy)
+        assert copy is not obs and copy.scan is not obs.scan
+        first = bits(planner().compute(obs))
+        assert bits(planner().compute(obs)) == first
+        reused.reset()
+        assert bits(reused.compute(copy)) == first
+
+
+def test_a_driving_turn_at_the_yaw_rate_limit_that_would_pass_the_guard_exists() -> None:
+    # The case of the next test: at 0.356 m/s turning at -1.466 rad/s past a walker, the
+    # slowest speed in reach, 0.256 m/s, turned at -1.766 rad/s (one period's yaw acceleration
+    # more) keeps the guard's gap to the walker.
+    obs = YAW_LIMIT_CASE
+    pose = (obs.pose.x, obs.pose.y, obs.pose.yaw)
+    centres, radii = np.array([WALKER.position]), np.array([WALKER.radius])
+    v = obs.twist.v - ROBOT.max_accel * PERIOD
+    turned = Twist2D(v, obs.twist.omega - ROBOT.max_yaw_accel * PERIOD)
+    assert shortfall(turned, pose, centres, radii, PRM.drive.guard_track_margin) <= 1e-9
+
+
+WALKER = TrackedObstacle(
+    (5.493688693268799, 3.2309168534570074), (0.11990395407739374, 0.48743031205478526),
+    0.22883333197347222, 1,
+)  # fmt: skip
+YAW_LIMIT_CASE = observe(
+    5.0, 3.0, 0.0, goal=(2.5415633783476164, 1.2694304099337792), final_goal=False,
+    twist=Twist2D(0.3556846542104445, -1.4659638061312865), obstacles=(WALKER,),
+)  # fmt: skip
+"""Found by a random search: a robot turning near the yaw-rate limit past a walker."""
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="the guard's turn candidates (twist.omega -+ max_yaw_accel * period) are not clamped "
+    "to max_yaw_rate: it accepts (0.256, -1.766), which keeps the gap, and the final "
+    "Drive.limit clamps it to (0.256, -1.5), whose braking arc comes 0.3 mm closer to the walker "
+    "than the guard allows, though a passing command was found",
+)
+def test_the_guard_holds_the_command_the_planner_finally_drives() -> None:
+    open_floor = PotentialFieldPlanner(
+        FieldTerms.IAPF,
+        ApfParams(),
+        ObstacleModel.MAP_AWARE,
+        point_costmap(OccupancyGrid(np.zeros((60, 100), dtype=np.int8), 0.1)),
+    )
+    obs = YAW_LIMIT_CASE
+    command = open_floor.compute(obs).cmd_vel
+    assert command.v != 0.0
+    pose = (obs.pose.x, obs.pose.y, obs.pose.yaw)
+    centres, radii = np.array([WALKER.position]), np.array([WALKER.radius])
+    assert shortfall(command, pose, centres, radii, PRM.drive.guard_track_margin) <= 1e-9
