@@ -59,8 +59,8 @@ local_apf:
                           # goal, for the map and odometry)
   goal_timeout_s: null    # s of stamp time before a goal ends as timeout; null: the
                           # scenario's timeout, or 300
-  goal_tolerance: null    # m; null: the scenario's, or 0.25
-  planner: {}             # local-planner parameters, as a scenario's planner: mapping
+  planner: {}             # local-planner parameters, as a scenario's planner: mapping (the
+                          # scenario's keys of the same names win)
 
 # The robot's side: the built-in simulator.
 robot_bridge:

@@ -132,7 +132,8 @@ def load_config(path: str | Path | None) -> ServicesConfig:
     except msgspec.ValidationError as error:
         raise ConfigError(f"{source}: {_field(str(error))}; fix the value") from None
     except msgspec.DecodeError as error:
-        raise ConfigError(f"{source}: yaml: not valid YAML ({error}); fix the syntax") from None
+        reason = " ".join(str(error).split())  # the parser's lines, as one
+        raise ConfigError(f"{source}: yaml: not valid YAML ({reason}); fix the syntax") from None
     base = source.parent
     scenario = str((base / config.scenario).resolve()) if config.scenario else None
     map_file = str((base / config.map.file).resolve()) if config.map.file else None

@@ -1,0 +1,50 @@
+"""The services' config file: the shipped example, defaults, and errors that name file and field."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from helpers.zenoh_net import REPO, run_zenav
+
+from zenav.services.config import ConfigError, ServicesConfig, load_config
+
+EXAMPLE = REPO / "deploy" / "services.example.yaml"
+
+
+def test_the_example_config_states_every_default() -> None:
+    assert load_config(EXAMPLE) == ServicesConfig()
+
+
+def test_relative_paths_resolve_against_the_config_file(tmp_path: Path) -> None:
+    (tmp_path / "setup.yaml").write_text("scenario: sc/demo.yaml\nmap: {file: m/office.yaml}\n")
+    config = load_config(tmp_path / "setup.yaml")
+    assert config.scenario == str(tmp_path / "sc" / "demo.yaml")
+    assert config.map.file == str(tmp_path / "m" / "office.yaml")
+
+
+@pytest.mark.parametrize(
+    ("text", "field"),
+    [
+        ("local_apf: {scan_timeout: 0.5}\n", "local_apf"),  # a misspelt key
+        ("robot_bridge: {deadman_s: soon}\n", "robot_bridge.deadman_s"),
+        ("zenoh: {mode: mesh}\n", "zenoh.mode"),
+        ("robot_name: [1, 2]\n", "robot_name"),
+    ],
+)
+def test_a_bad_value_names_the_file_and_the_field(tmp_path: Path, text: str, field: str) -> None:
+    path = tmp_path / "bad.yaml"
+    path.write_text(text)
+    with pytest.raises(ConfigError) as caught:
+        load_config(path)
+    assert str(caught.value).startswith(f"{path}: {field}")
+    assert "fix" in str(caught.value)
+
+
+def test_the_cli_reports_a_bad_config_in_one_line(tmp_path: Path) -> None:
+    path = tmp_path / "bad.yaml"
+    path.write_bytes(b"local_apf: {plan_timeout_s: [}\n")
+    done = run_zenav("run", "map", "--config", str(path))
+    assert done.returncode == 2
+    assert done.stderr.strip().count("\n") == 0 and str(path) in done.stderr
+    assert "Traceback" not in done.stderr + done.stdout
