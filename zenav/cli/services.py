@@ -161,10 +161,13 @@ def launched(
 ) -> Iterator[Supervisor]:
     """A supervisor of ``profile``'s services (each a ``zenav run`` process, connecting to
     ``listen``), not yet started, with the session that listens there open for the block;
-    ``say`` prints its status lines, ``output`` takes the services' own (None: the terminal)."""
-    from zenav.services.launch import PROFILES
+    ``say`` prints its status lines, ``output`` takes the services' own (None: the terminal).
+    The kernels are compiled here first, once, into numba's cache: services compiling them side
+    by side on a fresh machine take minutes to come up."""
+    from zenav.services.launch import PROFILES, WARMED
     from zenav.services.supervisor import Supervisor
     from zenav.services.transport import ZenohSettings, open_session
+    from zenav.sim.warmup import warm_up
 
     if speed is not None and lockstep:
         fail("speed: --speed and --lockstep exclude each other; pick one")
@@ -180,6 +183,9 @@ def launched(
     if lockstep:
         common += ["--lockstep"]
     commands = {s.value: ["run", s.value, *common] for s in PROFILES[profile]}
+    if any(s in WARMED for s in PROFILES[profile]):
+        say("compiling the kernels once for all services (a minute on a first run)")
+        say(f"kernels ready in {warm_up():.1f} s")
     rendezvous = open_session(ZenohSettings(connect=[], listen=[listen]))
     try:
         yield Supervisor(commands, say, output)
