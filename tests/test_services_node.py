@@ -102,6 +102,30 @@ def test_a_malformed_payload_is_dropped_counted_and_survived(
     assert counters.last_reject_reason
 
 
+def test_health_times_each_keys_handler_apart(node: Node, peer: zenoh.Session) -> None:
+    got: list[int] = []
+
+    def slow(message: Odometry) -> None:
+        time.sleep(0.02)
+        got.append(1)
+
+    node.subscribe(node.keys.odom, Odometry, slow)
+    node.subscribe(node.keys.cmd_vel, CmdVel, lambda m: got.append(2))
+    published = node.publisher(node.keys.status, CmdVel)  # published on, never handled
+    spin(node)
+    time.sleep(0.3)
+    for stamp in range(1, 6):
+        peer.put(node.keys.odom, encode(odometry(stamp)))
+        peer.put(node.keys.cmd_vel, encode(CmdVel(header=Header(stamp=stamp), twist=Twist())))
+    assert eventually(lambda: len(got) == 10)
+    del published
+    keys = node.health().keys
+    odom, status = keys[node.keys.odom], keys[node.keys.status]
+    assert 20.0 <= odom.p50_ms <= odom.p99_ms  # the handler sleeps 20 ms
+    assert keys[node.keys.cmd_vel].p50_ms <= keys[node.keys.cmd_vel].p99_ms
+    assert (status.p50_ms, status.p99_ms) == (0.0, 0.0)
+
+
 def test_health_is_published_answered_and_alive(node: Node, peer: zenoh.Session) -> None:
     published: list[Health] = []
     peer.declare_subscriber(

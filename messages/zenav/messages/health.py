@@ -10,12 +10,19 @@ from zenav.messages.common import Header, Message, NonNegFloat, NonNegInt, requi
 
 class KeyCounters(msgspec.Struct, frozen=True, kw_only=True):
     """Messages on one key: received, rejected (failed decoding or validation, with the last
-    reason) and published."""
+    reason) and published, and the time its handler took per message (median and 99th
+    percentile, ms, over the latest ones; 0 for a key nothing is handled on), so that one input's
+    work, e.g. a controller's cycle on odometry, reads apart from the service's other inputs."""
 
     received: NonNegInt = 0
     rejected: NonNegInt = 0
     published: NonNegInt = 0
     last_reject_reason: str = ""
+    p50_ms: NonNegFloat = 0.0
+    p99_ms: NonNegFloat = 0.0
+
+    def __post_init__(self) -> None:
+        require_finite(self, "p50_ms", "p99_ms")
 
 
 class LoopTiming(msgspec.Struct, frozen=True, kw_only=True):

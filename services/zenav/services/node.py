@@ -45,8 +45,8 @@ from zenav.services.transport import ZenohSettings, open_session
 
 T = TypeVar("T", bound=Message)
 
-_TIMINGS = 1000
-"""Handler durations kept for the health's percentiles."""
+TIMINGS = 1000
+"""Handler durations kept for the health's percentiles (of the loop, and of each key)."""
 _VERSIONS = (version("zenav"), version("eclipse-zenoh"))
 
 
@@ -56,6 +56,18 @@ class _Counters:
     rejected: int = 0
     published: int = 0
     last_reject: str = ""
+    timings: deque[float] = field(default_factory=lambda: deque(maxlen=TIMINGS))
+    """The handler's durations (s) on this key, the newest ``TIMINGS``."""
+
+
+def _percentiles(timings: deque[float]) -> tuple[float, float]:
+    """(median, 99th percentile) of ``timings`` (s) in ms; zeros when there are none."""
+    ordered = sorted(timings)
+
+    def percentile(q: float) -> float:
+        return 1e3 * ordered[min(int(q * len(ordered)), len(ordered) - 1)] if ordered else 0.0
+
+    return percentile(0.5), percentile(0.99)
 
 
 @dataclass
@@ -115,7 +127,7 @@ class Node:
         self._counters: dict[str, _Counters] = {}
         self._timers: list[_Timer] = []
         self._order = itertools.count()
-        self._timings: deque[float] = deque(maxlen=_TIMINGS)
+        self._timings: deque[float] = deque(maxlen=TIMINGS)
         self._missed = 0
         self._errors = 0
         self._started = time.monotonic()
@@ -316,6 +328,7 @@ class Node:
                 counters.published += 1
         elapsed = time.perf_counter() - tick
         self._timings.append(elapsed)
+        counters.timings.append(elapsed)
         if spec.deadline_s is not None and elapsed > spec.deadline_s:
             self._missed += 1
 
@@ -336,11 +349,18 @@ class Node:
 
     def health(self) -> Health:
         """The service's health now."""
-        timings = sorted(self._timings)
-
-        def percentile(q: float) -> float:
-            return 1e3 * timings[min(int(q * len(timings)), len(timings) - 1)] if timings else 0.0
-
+        p50, p99 = _percentiles(self._timings)
+        keys = {}
+        for key, c in sorted(self._counters.items()):
+            key_p50, key_p99 = _percentiles(c.timings)
+            keys[key] = KeyCounters(
+                received=c.received,
+                rejected=c.rejected,
+                published=c.published,
+                last_reject_reason=c.last_reject,
+                p50_ms=key_p50,
+                p99_ms=key_p99,
+            )
         return Health(
             header=Header(stamp=self.stamp_ns),
             service=self.service,
@@ -350,16 +370,6 @@ class Node:
             zenoh_version=_VERSIONS[1],
             uptime_s=time.monotonic() - self._started,
             state=self.state if not self._errors else "degraded",
-            keys={
-                key: KeyCounters(
-                    received=c.received,
-                    rejected=c.rejected,
-                    published=c.published,
-                    last_reject_reason=c.last_reject,
-                )
-                for key, c in sorted(self._counters.items())
-            },
-            loop=LoopTiming(
-                p50_ms=percentile(0.5), p99_ms=percentile(0.99), missed_deadlines=self._missed
-            ),
+            keys=keys,
+            loop=LoopTiming(p50_ms=p50, p99_ms=p99, missed_deadlines=self._missed),
         )
