@@ -42,6 +42,7 @@ TEST = [
     ["pytest", "-q"],
 ]
 BENCH = [
+    ["python", "-m", "bench.messages_bench"],
     ["python", "-m", "bench.astar_bench", "grid"],
     ["python", "-m", "bench.astar_bench", "latency"],
     ["python", "-m", "bench.astar_bench", "movingai"],
@@ -64,6 +65,9 @@ BENCH = [
         "--planner",
         "apf",
     ],
+    ["zenav", "bench", "latency"],
+    ["python", "-m", "bench.services_bench", "plan"],
+    ["python", "-m", "bench.services_bench", "lockstep"],
 ]
 JOBS = {"demo": DEMO, "test": TEST, "bench": BENCH}
 

@@ -86,3 +86,29 @@ def nav(
         typer.echo(render(table))
         if pairs:
             typer.echo("\n" + render_paired(pairs))
+
+
+@app.command()
+def latency(
+    beams: Annotated[int, typer.Option(min=1, help="lidar beams per scan")] = 720,
+    rate: Annotated[float, typer.Option(min=1.0, help="scans and odometry per second (Hz)")] = 20.0,
+    seconds: Annotated[
+        float, typer.Option(min=0.5, help="measured wall seconds (>= 1000 frames: a clean step)")
+    ] = 50.0,
+    scenario: Annotated[
+        Path | None, typer.Option(help="scenario [default: the demo, office_doorway]")
+    ] = None,
+    as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
+) -> None:
+    """scan -> cmd_vel across processes over loopback (map, global-planner and local-apf as
+    ``zenav run`` processes, this one the robot), against the same frames in-process."""
+    from zenav.services.latency import as_builtins, measure, render
+    from zenav.services.local_net import NetworkError
+
+    if scenario is not None and not scenario.is_file():
+        fail(f"{scenario}: file: not found; give an existing scenario YAML file")
+    try:
+        report = measure(scenario, beams=beams, rate_hz=rate, seconds=seconds)
+    except NetworkError as error:
+        fail(f"services: {error}")
+    typer.echo(json.dumps(as_builtins(report)) if as_json else render(report))

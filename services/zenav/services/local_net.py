@@ -1,0 +1,141 @@
+"""A private zenav network for benchmarks: a rendezvous on a free loopback port, services as
+``zenav run`` processes, all of it gone when the block ends.
+
+A benchmark measures services as they run for real: each in its own process, over Zenoh on
+loopback, multicast off. :func:`local_network` listens on a free loopback endpoint (as ``zenav
+up`` does), starts the services under a :class:`~zenav.services.supervisor.Supervisor` on a
+thread of its own, waits (bounded) for every one's liveliness token and yields a
+:class:`LocalNetwork`. On leaving the block, normally, on an error or on SIGINT/SIGTERM, every
+service gets SIGTERM and, if still there after the supervisor's stop timeout, SIGKILL; nothing is
+left behind. A service that exits during the block is an error (a benchmark of a crashed service
+measures nothing), reported with the services' output.
+"""
+
+from __future__ import annotations
+
+import signal
+import tempfile
+import threading
+import time
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+from types import FrameType
+from typing import IO
+
+import zenoh
+
+from zenav.messages import Health, MessageError, decode
+from zenav.messages.keys import RobotKeys
+from zenav.services.supervisor import Supervisor
+from zenav.services.transport import ZenohSettings, free_loopback_endpoint, open_session
+
+START_TIMEOUT_S = 60.0
+"""How long the services may take to come up (imports, numba's cache, the map)."""
+
+
+class NetworkError(RuntimeError):
+    """The services did not come up, or one exited; the message holds their output."""
+
+
+@dataclass
+class LocalNetwork:
+    """Running services: the ``endpoint`` they connect to, the bench's own ``session`` (it
+    listens there) and the robot's ``keys``."""
+
+    endpoint: str
+    session: zenoh.Session
+    keys: RobotKeys
+    _log: IO[bytes]
+    _events: list[str] = field(default_factory=list)
+
+    def output(self) -> str:
+        """What the services and their supervisor printed so far."""
+        self._log.flush()
+        self._log.seek(0)
+        return self._log.read().decode(errors="replace") + "\n".join(self._events)
+
+    def check(self) -> None:
+        """Raise :class:`NetworkError` if a service has exited since it started."""
+        exited = [e for e in self._events if "exited" in e]
+        if exited:
+            raise NetworkError(f"{exited[0]}\n{self.output()}")
+
+    def alive(self) -> list[str]:
+        """The health keys of this robot's live services."""
+        replies = self.session.liveliness().get(self.keys.any_health, timeout=1.0)
+        return sorted(str(r.ok.key_expr) for r in replies if r.ok is not None)
+
+    def health(self, service: str, timeout_s: float = 2.0) -> Health | None:
+        """``service``'s health, asked for directly (None: no valid answer in time)."""
+        for reply in self.session.get(self.keys.health(service), timeout=timeout_s):
+            if reply.ok is not None:
+                try:
+                    return decode(reply.ok.payload.to_bytes(), Health)
+                except MessageError:
+                    return None
+        return None
+
+    def received(self, service: str, *keys: str) -> bool:
+        """Whether ``service``'s health shows a message received on each of ``keys`` (the map
+        it needs, the odometry...)."""
+        health = self.health(service)
+        return health is not None and all(
+            key in health.keys and health.keys[key].received > 0 for key in keys
+        )
+
+    def wait_until(self, what: str, check: Callable[[], bool], timeout_s: float) -> None:
+        """Poll ``check()`` until it holds; :class:`NetworkError` naming ``what`` after
+        ``timeout_s`` or when a service exits."""
+        deadline = time.monotonic() + timeout_s
+        while not check():
+            self.check()
+            if time.monotonic() >= deadline:
+                raise NetworkError(f"{what}: not within {timeout_s:g} s\n{self.output()}")
+            time.sleep(0.05)
+
+
+def _raise_interrupt(signum: int, frame: FrameType | None) -> None:
+    del frame
+    raise KeyboardInterrupt(f"signal {signum}")
+
+
+@contextmanager
+def local_network(
+    services: Sequence[str],
+    flags: Sequence[str],
+    *,
+    robot: str = "robot",
+    start_timeout_s: float = START_TIMEOUT_S,
+) -> Iterator[LocalNetwork]:
+    """``services`` (names of ``zenav run``) with ``flags`` (``--scenario F``, ``--config F``,
+    ``--lockstep``...) on a private endpoint, alive, for the block; see the module docstring."""
+    endpoint = free_loopback_endpoint()
+    common = ["--connect", endpoint, "--robot", robot, *flags]
+    commands = {name: ["run", name, *common] for name in services}
+    previous = None
+    if threading.current_thread() is threading.main_thread():
+        previous = signal.signal(signal.SIGTERM, _raise_interrupt)  # SIGTERM unwinds as Ctrl-C
+    session = open_session(ZenohSettings(connect=[], listen=[endpoint]))
+    try:
+        with tempfile.TemporaryFile() as log:
+            net = LocalNetwork(endpoint, session, RobotKeys(robot), log)
+            supervisor = Supervisor(commands, net._events.append, log)
+            thread = threading.Thread(target=supervisor.run, name="supervisor", daemon=True)
+            thread.start()
+            try:
+                wanted = sorted(net.keys.health(name) for name in services)
+                net.wait_until(
+                    f"services {', '.join(services)} alive",
+                    lambda: net.alive() == wanted,
+                    start_timeout_s,
+                )
+                yield net
+                net.check()
+            finally:
+                supervisor.stop()
+                thread.join()  # SIGTERM, then SIGKILL after the supervisor's stop timeout
+    finally:
+        session.close()
+        if previous is not None:
+            signal.signal(signal.SIGTERM, previous)
