@@ -14,10 +14,12 @@ shown apart.
 ``lockstep``: simulated seconds per wall second of a lockstep mission across the four services
 (map, global-planner, local-apf, robot-bridge as processes; the trajectory is ``zenav sim``'s
 bit for bit) against ``zenav sim F --planner hybrid``'s run in this process, on committed
-scenarios. Process start-up is not timed: the clock starts when the goal is sent, once every
-service is alive, the local-apf and global-planner hold the map and the local-apf has odometry,
-and stops at the goal's final status. The services' processes are fresh (their first calls of
-the compiled kernels are in the timed part); the in-process figure is the median of warm runs.
+scenarios. Process start-up is not timed: the goal is sent once every service is alive, the
+local-apf and global-planner hold the map and the local-apf has odometry. Nor are the services'
+first calls (fresh processes load their compiled kernels then, the route is first planned): the
+clock starts at the ground truth of the mission's first step and stops at its final status, the
+simulated time counted over the same span. The whole mission's wall time, from the goal's put,
+is shown too. The in-process figure is the median of warm runs (kernels loaded by a first one).
 """
 
 from __future__ import annotations
@@ -34,6 +36,7 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 
 import numpy as np
+import zenoh
 
 from bench.astar_bench import default_data_dir
 from zenav.choices import PlannerName
@@ -41,6 +44,7 @@ from zenav.costmap import Costmap
 from zenav.mapio import load_map
 from zenav.messages import (
     Goal,
+    GroundTruth,
     Header,
     NavigationStatus,
     PlanRequest,
@@ -209,8 +213,10 @@ def render_plan(report: PlanReport) -> str:
         f"| **median** | | | **{report.in_process_ms:.2f}** | **{report.service_ms:.2f}** "
         f"| **{report.ratio:.2f}** |"
     )
-    lines += ["", f"The service's own handler time per query (p50, its health): "
-              f"{report.handler_p50_ms:.2f} ms."]  # fmt: skip
+    rest = report.service_ms - report.handler_p50_ms
+    lines += ["", f"The service's own handler time per query (p50 from its health: decode, "
+              f"plan, PlanResult, reply) {report.handler_p50_ms:.2f} ms; the rest of the median "
+              f"round trip, {rest:.2f} ms, is Zenoh both ways and the thread hops."]  # fmt: skip
     return "\n".join(lines)
 
 
@@ -219,13 +225,19 @@ def render_plan(report: PlanReport) -> str:
 
 @dataclass
 class LockstepRow:
+    """One scenario: outcomes, simulated and wall seconds in-process (warm, median) and across
+    the services (the timed span: after the first step, see the module docstring; and the whole
+    mission from the goal's put, their first calls included)."""
+
     scenario: str
     sim_outcome: str
     services_outcome: str
     sim_time_s: float
     services_time_s: float
     in_process_wall_s: float
-    services_wall_s: float
+    services_timed_sim_s: float
+    services_timed_wall_s: float
+    services_mission_wall_s: float
 
     @property
     def in_process_speed(self) -> float:
@@ -233,11 +245,23 @@ class LockstepRow:
 
     @property
     def services_speed(self) -> float:
-        return self.services_time_s / self.services_wall_s
+        return self.services_timed_sim_s / self.services_timed_wall_s
 
     @property
     def ratio(self) -> float:
         return self.services_speed / self.in_process_speed
+
+
+@dataclass
+class Mission:
+    """One lockstep mission across the services: its outcome and simulated time, and the
+    timed span (simulated and wall s) from the end of its first step to its final status."""
+
+    outcome: str
+    time_s: float
+    timed_sim_s: float
+    timed_wall_s: float
+    wall_s: float
 
 
 def _in_process(path: Path, repeats: int) -> tuple[str, float, float]:
@@ -253,9 +277,8 @@ def _in_process(path: Path, repeats: int) -> tuple[str, float, float]:
     return result.outcome.value, result.time_s, statistics.median(walls)
 
 
-def _services_mission(path: Path) -> tuple[str, float, float]:
-    """(outcome, simulated s, wall s from the goal's put to its final status) of one lockstep
-    mission across the four services, started afresh."""
+def _services_mission(path: Path) -> Mission:
+    """One lockstep mission across the four services, started afresh."""
     scenario = load_scenario(path)
     services = ("map", "global-planner", "local-apf", "robot-bridge")
     flags = ["--scenario", str(path.resolve()), "--lockstep"]
@@ -270,14 +293,24 @@ def _services_mission(path: Path) -> tuple[str, float, float]:
             30.0,
         )
         statuses: queue.SimpleQueue[NavigationStatus] = queue.SimpleQueue()
-        subscriber = net.session.declare_subscriber(
-            net.keys.status,
-            lambda s: statuses.put(decode(s.payload.to_bytes(), NavigationStatus)),
-        )
+        first: list[tuple[float, int]] = []  # (perf_counter, stamp) of the first step's truth
+
+        def on_truth(sample: zenoh.Sample) -> None:
+            now = time.perf_counter()
+            stamp = decode(sample.payload.to_bytes(), GroundTruth).header.stamp
+            if stamp > 0 and not first:
+                first.append((now, stamp))
+
+        subscribers = [
+            net.session.declare_subscriber(
+                keys.status, lambda s: statuses.put(decode(s.payload.to_bytes(), NavigationStatus))
+            ),
+            net.session.declare_subscriber(keys.truth, on_truth),
+        ]
         goal = Goal(header=Header(stamp=0), goal_id="lockstep-bench",
                     pose=Pose2D(*scenario.goal), tolerance=scenario.goal_tolerance)  # fmt: skip
         tick = time.perf_counter()
-        net.session.put(net.keys.goal, encode(goal))
+        net.session.put(keys.goal, encode(goal))
         deadline = time.monotonic() + MISSION_TIMEOUT_S
         try:
             while True:
@@ -289,41 +322,53 @@ def _services_mission(path: Path) -> tuple[str, float, float]:
                 except queue.Empty:
                     continue
                 if status.goal_id == goal.goal_id and status.state.terminal:
-                    wall = time.perf_counter() - tick
+                    end = time.perf_counter()
                     break
         finally:
-            subscriber.undeclare()
+            for subscriber in subscribers:
+                subscriber.undeclare()
+    if not first:
+        raise RuntimeError(f"{path}: the mission ended before its first step")
+    began, stamp = first[0]
     outcome = status.outcome.value if status.outcome is not None else "none"
-    return outcome, status.time_s, wall
+    return Mission(outcome, status.time_s, status.time_s - stamp / 1e9, end - began, end - tick)
 
 
-def lockstep_bench(paths: list[Path], repeats: int) -> list[LockstepRow]:
+def lockstep_bench(paths: list[Path], repeats: int, local_repeats: int) -> list[LockstepRow]:
+    """Each scenario in-process (``local_repeats`` warm runs) and across the services
+    (``repeats`` missions, each on fresh processes); medians."""
     rows = []
     for path in paths:
-        outcome, sim_time, in_process = _in_process(path, repeats)
+        outcome, sim_time, in_process = _in_process(path, local_repeats)
         runs = [_services_mission(path) for _ in range(repeats)]
-        walls = [w for _, _, w in runs]
+        median = statistics.median
         rows.append(LockstepRow(
             str(path.relative_to(REPO)) if path.is_relative_to(REPO) else str(path),
-            outcome, runs[0][0], sim_time, runs[0][1], in_process, statistics.median(walls),
+            outcome, runs[0].outcome, sim_time, runs[0].time_s, in_process,
+            median(r.timed_sim_s for r in runs), median(r.timed_wall_s for r in runs),
+            median(r.wall_s for r in runs),
         ))  # fmt: skip
     return rows
 
 
-def render_lockstep(rows: list[LockstepRow], repeats: int) -> str:
+def render_lockstep(rows: list[LockstepRow], repeats: int, local_repeats: int) -> str:
     lines = [
-        f"Lockstep missions, simulated s per wall s (medians of {repeats}; start-up not timed)",
+        f"Lockstep missions, simulated s per wall s: in-process the median of {local_repeats} "
+        f"warm runs, the services the median of {repeats} mission(s) on fresh processes, timed "
+        "from the end of the first step (start-up and first calls not timed)",
         "",
         "| scenario | outcome (sim / services) | simulated / s | in-process / wall s "
-        "| services / wall s | in-process speed | services speed | services / in-process |",
-        "|---|---|---:|---:|---:|---:|---:|---:|",
+        "| services / wall s (timed) | services, whole mission / wall s | in-process speed "
+        "| services speed | services / in-process |",
+        "|---|---|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for r in rows:
         same = "" if r.sim_time_s == r.services_time_s else f" (services {r.services_time_s:g})"
         lines.append(
             f"| {Path(r.scenario).stem} | {r.sim_outcome} / {r.services_outcome} "
-            f"| {r.sim_time_s:.2f}{same} | {r.in_process_wall_s:.2f} | {r.services_wall_s:.2f} "
-            f"| {r.in_process_speed:.1f} | {r.services_speed:.1f} | {r.ratio:.2f} |"
+            f"| {r.sim_time_s:.2f}{same} | {r.in_process_wall_s:.3f} "
+            f"| {r.services_timed_wall_s:.2f} | {r.services_mission_wall_s:.2f} "
+            f"| {r.in_process_speed:.1f} | {r.services_speed:.1f} | {r.ratio:.3f} |"
         )
     return "\n".join(lines)
 
@@ -344,6 +389,9 @@ def main(argv: list[str] | None = None) -> int:
     lockstep = sub.add_parser("lockstep", help="lockstep missions against zenav sim")
     lockstep.add_argument("scenarios", nargs="*", type=Path, help="scenario files")
     lockstep.add_argument("--repeats", type=int, default=1, help="missions per scenario (median)")
+    lockstep.add_argument(
+        "--local-repeats", type=int, default=5, help="in-process runs per scenario (median)"
+    )
     lockstep.add_argument("--json", action="store_true", help="print JSON instead of markdown")
     args = parser.parse_args(argv)
     if args.command == "plan":
@@ -356,13 +404,13 @@ def main(argv: list[str] | None = None) -> int:
             print(render_plan(report))
         return 0
     paths = [p.resolve() for p in args.scenarios] or [REPO / p for p in LOCKSTEP_SCENARIOS]
-    rows = lockstep_bench(paths, args.repeats)
+    rows = lockstep_bench(paths, args.repeats, args.local_repeats)
     if args.json:
         print(json.dumps([dataclasses.asdict(r) | {
             "in_process_speed": r.in_process_speed, "services_speed": r.services_speed,
             "ratio": r.ratio} for r in rows], indent=2))  # fmt: skip
     else:
-        print(render_lockstep(rows, args.repeats))
+        print(render_lockstep(rows, args.repeats, args.local_repeats))
     return 0
 
 

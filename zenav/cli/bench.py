@@ -1,4 +1,4 @@
-"""``zenav bench``: planner benchmarks on third-party data."""
+"""``zenav bench``: planner benchmarks on third-party data, and the services' latency."""
 
 import dataclasses
 import json
@@ -11,7 +11,10 @@ import typer
 from zenav.choices import PlannerName
 from zenav.cli.common import EXIT_NO_PATH, fail, progress_bar
 
-app = typer.Typer(help="Benchmarks on third-party data.", no_args_is_help=True)
+app = typer.Typer(
+    help="Benchmarks on third-party data, and the services' latency over Zenoh.",
+    no_args_is_help=True,
+)
 
 
 @app.command()

@@ -24,6 +24,7 @@ times its step), with routes planned in-process.
 from __future__ import annotations
 
 import dataclasses
+import os
 import queue
 import time
 from dataclasses import dataclass
@@ -107,6 +108,9 @@ class LatencyReport:
     """Cycles the service's step percentiles cover: its latest ones, at most ``TIMINGS``."""
     step_measured_only: bool
     """Whether that window holds measured cycles only (no warm-up)."""
+    load_1min: float = 0.0
+    """The machine's 1-minute load average as the services started (the times are only as
+    steady as the machine was)."""
     motion: str = "closed loop: the simulated robot follows the cmd_vel it gets"
 
 
@@ -304,6 +308,7 @@ def measure(
     services do not come up or one exits."""
     path = scenario_file or scenarios_folder() / "demo" / "office_doorway.yaml"
     scenario = bench_scenario(path, beams, rate_hz)
+    load = os.getloadavg()[0] if hasattr(os, "getloadavg") else 0.0
     with local_network(SERVICES, ["--scenario", str(path.resolve())]) as net:
         robot = drive(net, scenario, seconds, warmup_s)
         health = net.health("local-apf")
@@ -346,6 +351,7 @@ def measure(
         ratio_p99=p99 / local99 if local99 > 0.0 else 0.0,
         step_window=min(step.received, TIMINGS),
         step_measured_only=len(measured) >= TIMINGS,
+        load_1min=load,
     )
 
 
@@ -356,7 +362,7 @@ def render(report: LatencyReport) -> str:
     rows = [
         f"scan -> cmd_vel over loopback: {r.scenario}, {r.beams} beams at {r.rate_hz:g} Hz, "
         f"{r.seconds:g} s measured ({r.frames} frames, {r.answered} answered, {r.late} "
-        f"unanswered, {r.goals} goals); {r.motion}",
+        f"unanswered, {r.goals} goals, load average {r.load_1min:.1f}); {r.motion}",
         "",
         "| | p50 / ms | p99 / ms |",
         "|---|---:|---:|",

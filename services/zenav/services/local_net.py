@@ -134,7 +134,11 @@ def local_network(
                 net.check()
             finally:
                 supervisor.stop()
-                thread.join()  # SIGTERM, then SIGKILL after the supervisor's stop timeout
+                while thread.is_alive():  # SIGTERM, then SIGKILL after the stop timeout
+                    try:
+                        thread.join()
+                    except KeyboardInterrupt:
+                        continue  # interrupted again: the services are being stopped already
     finally:
         session.close()
         if previous is not None:
