@@ -12,11 +12,15 @@ newest if it is late), between the scenario's goal and its start, a new goal whe
 
 The control step apart from the transport comes from the service's own health: the handler time
 on its odometry key (the cycle: perceive the scan, step the navigator, put cmd_vel, status and
-tracks) and on its scan key (keep the scan), so ``transport`` = end to end - step - scan handler:
-Zenoh both ways, the thread hop into the service's queue and decoding. The service's window is
-its latest :data:`~zenav.services.node.TIMINGS` (1000) cycles: only a run of at least that many
-measured frames (50 s at 20 Hz, the default) keeps the start's first calls out of its p99.
-The baseline, measured in the same run: the very frames sent, through an in-process
+tracks) and on its scan key (keep the scan), so the transport's median is end to end's less the
+step's and the scan handler's: Zenoh both ways, the thread hops and decoding. Each message
+crosses Python threads (Zenoh's callback thread takes the GIL to queue its bytes, the service's
+thread wakes to handle them, each put releases and retakes the GIL), and on a loaded machine
+each hop may wait for the scheduler. The service's window is its latest
+:data:`~zenav.services.node.TIMINGS` (1000) cycles: only a run of at least that many measured
+frames (50 s at 20 Hz, the default) keeps the start's first calls out of its p99.
+The baseline, measured in the same run once the services have stopped: the very frames sent,
+through an in-process
 :class:`~zenav.navigation.local_stack.LocalStack` (``perceive`` + ``cycle``, as ``zenav sim``
 times its step), with routes planned in-process.
 """
