@@ -57,7 +57,7 @@ def services(scenario: Path, *flags: str) -> Iterator[tuple[str, Running]]:
     """``zenav up`` on ``scenario`` until every service is alive: its endpoint and process."""
     endpoint = free_loopback_endpoint()
     with zenav_process(["up", "--scenario", str(scenario), "--listen", endpoint, *flags]) as up:
-        with Client(ZenohSettings(connect=[endpoint]), "robot") as client:
+        with Client.connect(ZenohSettings(connect=[endpoint]), "robot") as client:
             alive = eventually(
                 lambda: len(client.live_services(KEYS.any_health)) == len(SERVICES), 60.0
             )
@@ -109,7 +109,10 @@ def test_a_goal_in_a_wall_fails_with_no_path_and_says_why() -> None:
 
 
 def test_a_plan_request_outside_the_map_gets_goal_outside_map() -> None:
-    with services(STATIC) as (endpoint, _), Client(ZenohSettings(connect=[endpoint]), "robot") as c:
+    with (
+        services(STATIC) as (endpoint, _),
+        Client.connect(ZenohSettings(connect=[endpoint]), "robot") as c,
+    ):
         assert c.wait_for("global-planner", 10.0)  # this new session has its route to it
         request = PlanRequest(
             header=Header(stamp=0), request_id=7, start=Pose2D(1.0, 1.0), goal=(500.0, 3.0)
@@ -163,7 +166,7 @@ def test_malformed_payloads_are_dropped_counted_and_the_mission_still_arrives() 
     junk.append(encode(CmdVel(header=Header(stamp=1), twist=Twist())))  # valid, the wrong type
     topics = [c.key.replace("/*", "/x") for c in KEYS.channels() if c.kind == "topic"]
     with services(STATIC, "--lockstep") as (endpoint, up):
-        client = Client(ZenohSettings(connect=[endpoint]), "robot")
+        client = Client.connect(ZenohSettings(connect=[endpoint]), "robot")
         assert eventually(lambda: len(client.live_services()) == len(SERVICES), 30.0)
         waiting = subprocess.Popen(
             zenav(*_goal_args(STATIC), "--connect", endpoint), stdout=subprocess.PIPE,
@@ -194,7 +197,7 @@ def _goal_args(scenario: Path) -> list[str]:
 def test_a_killed_service_is_started_again() -> None:
     with (
         services(STATIC) as (endpoint, up),
-        Client(ZenohSettings(connect=[endpoint]), "robot") as client,
+        Client.connect(ZenohSettings(connect=[endpoint]), "robot") as client,
     ):
         assert client.discover() == sorted(KEYS.health(name) for name in SERVICES)
         (before,) = client.health(KEYS.health("map"))
@@ -211,7 +214,7 @@ def test_up_stops_every_service_on_sigint() -> None:
     endpoint = free_loopback_endpoint()
     with (
         zenav_process(["up", "--scenario", str(STATIC), "--listen", endpoint]) as up,
-        Client(ZenohSettings(connect=[endpoint]), "robot") as client,
+        Client.connect(ZenohSettings(connect=[endpoint]), "robot") as client,
     ):
         assert eventually(lambda: len(client.live_services()) == len(SERVICES), 60.0)
         up.process.send_signal(signal.SIGINT)

@@ -8,7 +8,6 @@ shows its progress, then prints a summary and plots what the services saw.
 
 from __future__ import annotations
 
-import threading
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated
 
@@ -16,12 +15,12 @@ import numpy as np
 import typer
 
 from zenav.cli.common import fail
-from zenav.cli.services import GoalExit, finish_goal, follow_goal, goal_summary, launched
+from zenav.cli.services import GoalExit, finish_goal, follow_goal, goal_summary
 from zenav.shipped import scenarios_folder
 
 if TYPE_CHECKING:
     from zenav.grid import OccupancyGrid
-    from zenav.services.client import Client, Progress
+    from zenav.services.client import Progress
 
 DEMO_SCENARIO = Path("demo") / "office_doorway.yaml"
 """The demo's scenario, in the shipped scenarios folder."""
@@ -45,18 +44,16 @@ def demo(
     as_json: Annotated[bool, typer.Option("--json", help="print the summary as JSON")] = False,
 ) -> None:
     """Run the demo mission through the four services; exit with the goal's typed reason."""
-    from zenav.cli.services import client_settings, services_config
     from zenav.messages import Pose2D
-    from zenav.services.client import Client
     from zenav.services.launch import PROFILES, Profile
-    from zenav.services.transport import free_loopback_endpoint
+    from zenav.services.local_net import NetworkError, local_network
     from zenav.sim.scenario import load_scenario
 
     scenario_path = scenarios_folder() / DEMO_SCENARIO
     scenario = load_scenario(scenario_path)
-    config = services_config(None, scenario=scenario_path)
-    endpoint = free_loopback_endpoint()
     names = [service.value for service in PROFILES[Profile.ALL]]
+    pace_flags = ["--lockstep"] if lockstep else ["--speed", repr(speed)]
+    flags = ["--scenario", str(scenario_path), *pace_flags]
     log.parent.mkdir(parents=True, exist_ok=True)
 
     def say(line: str) -> None:
@@ -64,37 +61,24 @@ def demo(
             typer.echo(f"zenav demo: {line}")
 
     pace = "lockstep" if lockstep else f"{speed:g}x real time"
-    say(f"{scenario.name}: {', '.join(names)} at {endpoint}, {pace}; their log: {log}")
-    with (
-        log.open("wb") as output,
-        launched(
-            Profile.ALL, config, None, endpoint,
-            speed=None if lockstep else speed, lockstep=lockstep, say=say, output=output,
-        ) as supervisor,
-    ):  # fmt: skip
-        running = threading.Thread(target=supervisor.run, name="zenav-up", daemon=True)
-        running.start()
-        try:
-            with Client(client_settings(endpoint), config.robot_name) as client:
-                if not _all_up(client, names):
-                    fail(f"the services did not all start within {START_TIMEOUT_S:g} s; "
-                         f"see {log}", GoalExit.UNAVAILABLE)  # fmt: skip
-                x, y = scenario.goal
-                say(f"goal ({x:g}, {y:g}) from ({scenario.start.x:g}, {scenario.start.y:g})")
-                wall_budget = scenario.timeout / (speed if not lockstep else 1.0) + 60.0
-                progress = follow_goal(client, Pose2D(x, y), scenario.goal_tolerance,
-                                       wall_budget, quiet=as_json)  # fmt: skip
-        finally:
-            supervisor.stop()
-            running.join()
+    say(f"{scenario.name}: {', '.join(names)}, {pace}; their log: {log}")
+    x, y = scenario.goal
+    wall_budget = scenario.timeout / (1.0 if lockstep else speed) + 60.0
+    try:
+        with (
+            log.open("w+b") as output,
+            local_network(names, flags, start_timeout_s=START_TIMEOUT_S, output=output, say=say)
+            as net,
+        ):  # fmt: skip
+            say(f"goal ({x:g}, {y:g}) from ({scenario.start.x:g}, {scenario.start.y:g})")
+            progress = follow_goal(net.client, Pose2D(x, y), scenario.goal_tolerance,
+                                   wall_budget, quiet=as_json)  # fmt: skip
+    except NetworkError as error:
+        fail(f"{str(error).splitlines()[0]}; see {log}", GoalExit.UNAVAILABLE)
     summary = goal_summary(progress)
     _plot(scenario.load_map(), progress, summary, plot, scenario.name)
     say(f"plot: {plot}")
     finish_goal(summary, as_json)
-
-
-def _all_up(client: Client, names: list[str]) -> bool:
-    return all(client.wait_for(name, START_TIMEOUT_S) for name in names)
 
 
 def _plot(

@@ -162,30 +162,26 @@ def launched(
     """A supervisor of ``profile``'s services (each a ``zenav run`` process, connecting to
     ``listen``), not yet started, with the session that listens there open for the block;
     ``say`` prints its status lines, ``output`` takes the services' own (None: the terminal).
-    The kernels are compiled here first, once, into numba's cache: services compiling them side
-    by side on a fresh machine take minutes to come up."""
-    from zenav.services.launch import PROFILES, WARMED
+    The kernels are compiled first (:func:`~zenav.services.launch.warm_once`)."""
+    from zenav.services.launch import PROFILES, service_commands, warm_once
     from zenav.services.supervisor import Supervisor
     from zenav.services.transport import ZenohSettings, open_session
-    from zenav.sim.warmup import warm_up
 
     if speed is not None and lockstep:
         fail("speed: --speed and --lockstep exclude each other; pick one")
     if speed is not None and not speed > 0.0:
         fail(f"speed: must be > 0, got {speed}; fix the value")
-    common = ["--connect", listen]
+    flags = ["--robot", config.robot_name]
     for flag, value in (("--config", config_path), ("--scenario", config.scenario)):
         if value is not None:
-            common += [flag, str(value)]
-    common += ["--robot", config.robot_name]
+            flags += [flag, str(value)]
     if speed is not None:
-        common += ["--speed", repr(speed)]
+        flags += ["--speed", repr(speed)]
     if lockstep:
-        common += ["--lockstep"]
-    commands = {s.value: ["run", s.value, *common] for s in PROFILES[profile]}
-    if any(s in WARMED for s in PROFILES[profile]):
-        say("compiling the kernels once for all services (a minute on a first run)")
-        say(f"kernels ready in {warm_up():.1f} s")
+        flags += ["--lockstep"]
+    names = [s.value for s in PROFILES[profile]]
+    warm_once(names, say)
+    commands = service_commands(names, listen, flags)
     rendezvous = open_session(ZenohSettings(connect=[], listen=[listen]))
     try:
         yield Supervisor(commands, say, output)
@@ -233,7 +229,7 @@ def goal(
             fail(f"{name}: must be a finite number, got {value}; fix the value")
     if not tolerance > 0.0:
         fail(f"tolerance: must be > 0, got {tolerance}; fix the value")
-    with Client(client_settings(connect), robot) as client:
+    with Client.connect(client_settings(connect), robot) as client:
         if not client.wait_for(LOCAL, min(timeout, 10.0)):
             fail(f"no {LOCAL} service for robot {robot!r} at {connect}; start one with zenav up",
                  GoalExit.UNAVAILABLE)  # fmt: skip
@@ -317,7 +313,7 @@ def cancel(
     """Cancel the robot's goal: it stops, and the goal's status says canceled."""
     from zenav.services.client import LOCAL, Client
 
-    with Client(client_settings(connect), robot) as client:
+    with Client.connect(client_settings(connect), robot) as client:
         if not client.wait_for(LOCAL, 10.0):
             fail(f"no {LOCAL} service for robot {robot!r} at {connect}; start one with zenav up",
                  GoalExit.UNAVAILABLE)  # fmt: skip
@@ -336,7 +332,7 @@ def status(
     from zenav.messages.keys import ANY_HEALTH, RobotKeys
     from zenav.services.client import Client
 
-    with Client(client_settings(connect), robot or "robot") as client:
+    with Client.connect(client_settings(connect), robot or "robot") as client:
         key = RobotKeys(robot).any_health if robot else ANY_HEALTH
         client.discover(key)
         healths = client.health(key)

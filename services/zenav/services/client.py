@@ -64,14 +64,22 @@ class Progress:
 
 
 class Client:
-    """A CLI session on robot ``robot``'s keys."""
+    """Robot ``robot``'s keys seen from a Zenoh ``session``: the CLI's, or a caller's own
+    (``owned``: closed with the client)."""
 
-    def __init__(self, settings: ZenohSettings, robot: str) -> None:
+    def __init__(self, session: zenoh.Session, robot: str, *, owned: bool = False) -> None:
         self.keys = RobotKeys(robot)
-        self.session = open_session(settings)
+        self.session = session
+        self._owned = owned
+
+    @classmethod
+    def connect(cls, settings: ZenohSettings, robot: str) -> Client:
+        """A client on a session of its own, opened with ``settings`` (closed with the client)."""
+        return cls(open_session(settings), robot, owned=True)
 
     def close(self) -> None:
-        self.session.close()
+        if self._owned:
+            self.session.close()
 
     def __enter__(self) -> Client:
         return self

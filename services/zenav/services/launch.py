@@ -6,7 +6,7 @@ through ``zenav run``, under a :class:`~zenav.services.supervisor.Supervisor`.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Iterable, Sequence
 from enum import StrEnum
 from pathlib import Path
 
@@ -111,6 +111,23 @@ def run_service(service: Service, config: ServicesConfig) -> int:
         node.close()
         raise
     return node.run()
+
+
+def service_commands(
+    services: Iterable[str], connect: str, flags: Sequence[str]
+) -> dict[str, list[str]]:
+    """Each service's ``zenav run`` arguments, connecting to ``connect``, with ``flags``
+    (``--scenario F``, ``--robot R``, ``--lockstep``...)."""
+    return {name: ["run", name, "--connect", connect, *flags] for name in services}
+
+
+def warm_once(services: Iterable[str], say: Callable[[str], None]) -> None:
+    """Compile the kernels here, once, into numba's cache, if any of ``services`` warms up: the
+    services then load them in well under a second, where compiling them side by side on a fresh
+    machine takes minutes."""
+    if any(Service(name) in WARMED for name in services):
+        say("compiling the kernels once for all services (a minute on a first run)")
+        say(f"kernels ready in {warm_up():.1f} s")
 
 
 def with_overrides(config: ServicesConfig, **changes: object) -> ServicesConfig:

@@ -25,8 +25,10 @@ from typing import IO
 
 import zenoh
 
-from zenav.messages import Health, MessageError, decode
+from zenav.messages import Health
 from zenav.messages.keys import RobotKeys
+from zenav.services.client import Client
+from zenav.services.launch import service_commands, warm_once
 from zenav.services.supervisor import Supervisor
 from zenav.services.transport import ZenohSettings, free_loopback_endpoint, open_session
 
@@ -40,14 +42,18 @@ class NetworkError(RuntimeError):
 
 @dataclass
 class LocalNetwork:
-    """Running services: the ``endpoint`` they connect to, the bench's own ``session`` (it
-    listens there) and the robot's ``keys``."""
+    """Running services: the ``endpoint`` they connect to, the caller's own ``session`` (it
+    listens there), a :class:`Client` on it and the robot's ``keys``."""
 
     endpoint: str
     session: zenoh.Session
     keys: RobotKeys
     _log: IO[bytes]
     _events: list[str] = field(default_factory=list)
+
+    @property
+    def client(self) -> Client:
+        return Client(self.session, self.keys.robot)
 
     def output(self) -> str:
         """What the services and their supervisor printed so far."""
@@ -63,18 +69,12 @@ class LocalNetwork:
 
     def alive(self) -> list[str]:
         """The health keys of this robot's live services."""
-        replies = self.session.liveliness().get(self.keys.any_health, timeout=1.0)
-        return sorted(str(r.ok.key_expr) for r in replies if r.ok is not None)
+        return self.client.live_services(self.keys.any_health)
 
     def health(self, service: str, timeout_s: float = 2.0) -> Health | None:
         """``service``'s health, asked for directly (None: no valid answer in time)."""
-        for reply in self.session.get(self.keys.health(service), timeout=timeout_s):
-            if reply.ok is not None:
-                try:
-                    return decode(reply.ok.payload.to_bytes(), Health)
-                except MessageError:
-                    return None
-        return None
+        found = self.client.health(self.keys.health(service), timeout_s)
+        return found[0] if found else None
 
     def received(self, service: str, *keys: str) -> bool:
         """Whether ``service``'s health shows a message received on each of ``keys`` (the map
@@ -107,20 +107,30 @@ def local_network(
     *,
     robot: str = "robot",
     start_timeout_s: float = START_TIMEOUT_S,
+    output: IO[bytes] | None = None,
+    say: Callable[[str], None] | None = None,
 ) -> Iterator[LocalNetwork]:
     """``services`` (names of ``zenav run``) with ``flags`` (``--scenario F``, ``--config F``,
-    ``--lockstep``...) on a private endpoint, alive, for the block; see the module docstring."""
+    ``--lockstep``...) on a private endpoint, alive, for the block; see the module docstring.
+    The services' output goes to ``output`` (a readable file; default a temporary one), the
+    supervisor's lines also to ``say``."""
     endpoint = free_loopback_endpoint()
-    common = ["--connect", endpoint, "--robot", robot, *flags]
-    commands = {name: ["run", name, *common] for name in services}
+    commands = service_commands(services, endpoint, ["--robot", robot, *flags])
+    warm_once(services, say or (lambda line: None))
     previous = None
     if threading.current_thread() is threading.main_thread():
         previous = signal.signal(signal.SIGTERM, _raise_interrupt)  # SIGTERM unwinds as Ctrl-C
     session = open_session(ZenohSettings(connect=[], listen=[endpoint]))
     try:
-        with tempfile.TemporaryFile() as log:
+        with output or tempfile.TemporaryFile() as log:
             net = LocalNetwork(endpoint, session, RobotKeys(robot), log)
-            supervisor = Supervisor(commands, net._events.append, log)
+
+            def event(line: str) -> None:
+                net._events.append(line)
+                if say is not None:
+                    say(line)
+
+            supervisor = Supervisor(commands, event, log)
             thread = threading.Thread(target=supervisor.run, name="supervisor", daemon=True)
             thread.start()
             try:
