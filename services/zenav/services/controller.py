@@ -116,6 +116,7 @@ class Controller:
         self._collisions = 0
         self._seen_wall = {"scan": -math.inf, "odom": -math.inf}
         self._waiting: float | None = None  # the wall deadline of a goal waiting to start
+        self._tracked: TrackedObstacles | None = None  # published once the cmd_vel is out
         keys = node.keys
         self._cmd = node.publisher(keys.cmd_vel, CmdVel)
         self._status = node.publisher(keys.status, NavigationStatus)
@@ -234,10 +235,12 @@ class Controller:
         self._perceive(stamp)
         self._begin()
         mission = self.mission
-        if mission is None or mission.state.terminal or self._waiting is not None:
-            return
-        if stamp > mission.last_cycle:
+        running = mission is not None and not mission.state.terminal and self._waiting is None
+        if running and mission is not None and stamp > mission.last_cycle:
             self._cycle(odom)
+        if self._tracked is not None:
+            self._obstacles.put(self._tracked)
+            self._tracked = None
 
     def _on_goal(self, goal: Goal) -> None:
         if self.mission is not None and not self.mission.state.terminal:
@@ -297,7 +300,7 @@ class Controller:
         if pose is None:
             return
         frame = stack.perceive(_scan(scan), pose)
-        self._obstacles.put(
+        self._tracked = (
             TrackedObstacles(
                 header=Header(stamp=scan.header.stamp, frame_id="map"),
                 obstacles=tuple(
@@ -338,8 +341,8 @@ class Controller:
             return
         command = decision.command.cmd_vel
         mission.last_command = Twist(command.v, command.omega)
+        self._command(stamp_ns, mission.last_command)  # first: the robot waits for nothing else
         self._progress(stamp)
-        self._command(stamp_ns, mission.last_command)
 
     def _command(self, stamp_ns: int, twist: Twist) -> None:
         self._cmd.put(CmdVel(header=Header(stamp=stamp_ns, frame_id="base_link"), twist=twist))
