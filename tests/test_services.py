@@ -11,7 +11,7 @@ import os
 import signal
 import subprocess
 from collections.abc import Iterator
-from contextlib import contextmanager
+from contextlib import ExitStack, contextmanager
 from pathlib import Path
 
 import numpy as np
@@ -53,16 +53,20 @@ DYNAMIC = REPO / "scenarios" / "generated" / "gen003_room_00_dynamic.yaml"
 
 
 @contextmanager
-def services(scenario: Path, *flags: str) -> Iterator[tuple[str, Running]]:
+def services(scenario: Path, *flags: str, robot: str = "robot") -> Iterator[tuple[str, Running]]:
     """``zenav up`` on ``scenario`` until every service is alive: its endpoint and process."""
     endpoint = free_loopback_endpoint()
-    with zenav_process(["up", "--scenario", str(scenario), "--listen", endpoint, *flags]) as up:
-        with Client.connect(ZenohSettings(connect=[endpoint]), "robot") as client:
-            alive = eventually(
-                lambda: len(client.live_services(KEYS.any_health)) == len(SERVICES), 60.0
-            )
-        assert alive, up.output()
+    argv = ["up", "--scenario", str(scenario), "--listen", endpoint, "--robot", robot, *flags]
+    with zenav_process(argv) as up:
+        assert all_alive(endpoint, robot), up.output()
         yield endpoint, up
+
+
+def all_alive(endpoint: str, robot: str, timeout_s: float = 60.0) -> bool:
+    """Whether robot ``robot``'s four services are alive at ``endpoint`` within ``timeout_s``."""
+    with Client.connect(ZenohSettings(connect=[endpoint]), robot) as client:
+        key = RobotKeys(robot).any_health
+        return eventually(lambda: len(client.live_services(key)) == len(SERVICES), timeout_s)
 
 
 def goal(endpoint: str, scenario: Path, *extra: str) -> subprocess.CompletedProcess[str]:
@@ -97,6 +101,29 @@ def test_lockstep_drives_the_simulators_trajectory_bit_for_bit(scenario: Path) -
 
 def _stamped(truth: GroundTruth) -> tuple[int, GroundTruth]:
     return truth.header.stamp, truth
+
+
+def test_two_robots_share_one_network_without_crosstalk() -> None:
+    """Robot a in one room through ``zenav up``, robot b in another through ``zenav run``
+    processes joining the same network: each drives its own ``zenav sim`` run, in lockstep."""
+    runs = {"a": STATIC, "b": DYNAMIC}
+    sims = {r: json.loads(run_zenav("sim", str(f), "--json").stdout) for r, f in runs.items()}
+    with services(STATIC, "--lockstep", robot="a") as (endpoint, _), ExitStack() as stack:
+        for name in SERVICES:
+            argv = ["run", name, "--robot", "b", "--scenario", str(DYNAMIC), "--lockstep"]
+            stack.enter_context(zenav_process([*argv, "--connect", endpoint]))
+        assert all_alive(endpoint, "b")
+        first = subprocess.Popen(
+            zenav(*_goal_args(STATIC), "--robot", "a", "--connect", endpoint),
+            stdout=subprocess.PIPE, text=True, cwd=REPO,
+        )  # fmt: skip
+        second = goal(endpoint, DYNAMIC, "--robot", "b")
+        out, _ = first.communicate(timeout=120)
+    for robot, done in (("a", json.loads(out)), ("b", json.loads(second.stdout))):
+        assert done["outcome"] == sims[robot]["outcome"] == "reached", robot
+        assert (done["time_s"], done["path_length_m"]) == (
+            sims[robot]["time_s"], sims[robot]["path_length_m"],
+        ), robot  # fmt: skip
 
 
 def test_a_goal_in_a_wall_fails_with_no_path_and_says_why() -> None:
