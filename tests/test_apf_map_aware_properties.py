@@ -11,7 +11,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import pytest
 from helpers.observations import observe
 from helpers.worlds import point_costmap
 
@@ -202,18 +201,6 @@ def test_the_same_observation_gives_the_same_command_bit_for_bit() -> None:
         assert bits(reused.compute(copy)) == first
 
 
-def test_a_driving_turn_at_the_yaw_rate_limit_that_would_pass_the_guard_exists() -> None:
-    # The case of the next test: at 0.356 m/s turning at -1.466 rad/s past a walker, the
-    # slowest speed in reach, 0.256 m/s, turned at -1.766 rad/s (one period's yaw acceleration
-    # more) keeps the guard's gap to the walker.
-    obs = YAW_LIMIT_CASE
-    pose = (obs.pose.x, obs.pose.y, obs.pose.yaw)
-    centres, radii = np.array([WALKER.position]), np.array([WALKER.radius])
-    v = obs.twist.v - ROBOT.max_accel * PERIOD
-    turned = Twist2D(v, obs.twist.omega - ROBOT.max_yaw_accel * PERIOD)
-    assert shortfall(turned, pose, centres, radii, PRM.drive.guard_track_margin) <= 1e-9
-
-
 WALKER = TrackedObstacle(
     (5.493688693268799, 3.2309168534570074), (0.11990395407739374, 0.48743031205478526),
     0.22883333197347222, 1,
@@ -225,14 +212,11 @@ YAW_LIMIT_CASE = observe(
 """Found by a random search: a robot turning near the yaw-rate limit past a walker."""
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="the guard's turn candidates (twist.omega -+ max_yaw_accel * period) are not clamped "
-    "to max_yaw_rate: it accepts (0.256, -1.766), which keeps the gap, and the final "
-    "Drive.limit clamps it to (0.256, -1.5), whose braking arc comes 0.3 mm closer to the walker "
-    "than the guard allows, though a passing command was found",
-)
-def test_the_guard_holds_the_command_the_planner_finally_drives() -> None:
+def test_the_guard_weighs_only_turns_the_drive_can_follow() -> None:
+    # At 0.356 m/s turning at -1.466 rad/s past a walker, too fast to stop within a period: one
+    # period's yaw acceleration more (-1.766 rad/s) would keep the guard's gap, but it is beyond
+    # the 1.5 rad/s limit, and the drive would clamp it to a turn that does not. The guard weighs
+    # the turns as driven, and keeps the one of them that falls least short.
     open_floor = PotentialFieldPlanner(
         FieldTerms.IAPF,
         ApfParams(),
@@ -240,8 +224,16 @@ def test_the_guard_holds_the_command_the_planner_finally_drives() -> None:
         point_costmap(OccupancyGrid(np.zeros((60, 100), dtype=np.int8), 0.1)),
     )
     obs = YAW_LIMIT_CASE
-    command = open_floor.compute(obs).cmd_vel
-    assert command.v != 0.0
     pose = (obs.pose.x, obs.pose.y, obs.pose.yaw)
     centres, radii = np.array([WALKER.position]), np.array([WALKER.radius])
-    assert shortfall(command, pose, centres, radii, PRM.drive.guard_track_margin) <= 1e-9
+    margin = PRM.drive.guard_track_margin
+    brake = obs.twist.v - ROBOT.max_accel * PERIOD
+    beyond = Twist2D(brake, obs.twist.omega - ROBOT.max_yaw_accel * PERIOD)
+    assert (
+        beyond.omega < -ROBOT.max_yaw_rate and shortfall(beyond, pose, centres, radii, margin) < 0
+    )
+    command = open_floor.compute(obs).cmd_vel
+    assert command == Twist2D(brake, -ROBOT.max_yaw_rate)
+    other = Twist2D(brake, obs.twist.omega + ROBOT.max_yaw_accel * PERIOD)
+    gap = shortfall(command, pose, centres, radii, margin)
+    assert gap <= shortfall(other, pose, centres, radii, margin)

@@ -81,7 +81,9 @@ def guard(
     if abs(brake) > abs(command.v):
         brake = command.v
     speeds = [command.v + (brake - command.v) * k / 4.0 for k in range(1, 5)]
-    turns = (twist.omega - yaw_accel * period, twist.omega + yaw_accel * period)
+    top = limits.robot.max_yaw_rate  # the drive clamps to it: the guard checks what is driven
+    turn = yaw_accel * period
+    turns = (max(twist.omega - turn, -top), min(twist.omega + turn, top))
     candidates = [(v, command.omega) for v in speeds] + [(brake, w) for w in turns]
     best, best_short = (command.v, command.omega), short
     for v, w in candidates:
