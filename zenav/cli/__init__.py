@@ -2,7 +2,7 @@
 
 import typer
 
-from zenav.cli import bench, demo, experiment, plan, scenarios, services, sim
+from zenav.cli import bench, demo, experiment, plan, recordings, scenarios, services, sim
 
 app = typer.Typer(
     name="zenav",
@@ -20,6 +20,8 @@ app.command(name="router")(services.router)
 app.command(name="goal")(services.goal)
 app.command(name="cancel")(services.cancel)
 app.command(name="status")(services.status)
+app.command(name="record")(recordings.record)
+app.command(name="info")(recordings.info)
 app.add_typer(bench.app, name="bench")
 app.add_typer(experiment.app, name="experiment")
 app.add_typer(scenarios.app, name="scenarios")

@@ -15,7 +15,14 @@ import numpy as np
 import typer
 
 from zenav.cli.common import fail
-from zenav.cli.services import GoalExit, finish_goal, follow_goal, goal_summary
+from zenav.cli.services import (
+    GoalExit,
+    RecordOption,
+    finish_goal,
+    follow_goal,
+    goal_summary,
+    recording,
+)
 from zenav.shipped import scenarios_folder
 
 if TYPE_CHECKING:
@@ -42,6 +49,7 @@ def demo(
         "out/demo-services.log"
     ),
     as_json: Annotated[bool, typer.Option("--json", help="print the summary as JSON")] = False,
+    record: RecordOption = None,
 ) -> None:
     """Run the demo mission through the four services; exit with the goal's typed reason."""
     from zenav.messages import Pose2D
@@ -69,6 +77,7 @@ def demo(
             log.open("w+b") as output,
             local_network(names, flags, start_timeout_s=START_TIMEOUT_S, output=output, say=say)
             as net,
+            recording(net.session, record, net.keys.robot),
         ):  # fmt: skip
             say(f"goal ({x:g}, {y:g}) from ({scenario.start.x:g}, {scenario.start.y:g})")
             progress = follow_goal(net.client, Pose2D(x, y), scenario.goal_tolerance,

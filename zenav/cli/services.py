@@ -19,6 +19,8 @@ import typer
 from zenav.cli.common import EXIT_BAD_INPUT, EXIT_NO_PATH, fail
 
 if TYPE_CHECKING:
+    import zenoh
+
     from zenav.messages import Pose2D
     from zenav.services.client import Client, Progress
     from zenav.services.config import ServicesConfig
@@ -52,6 +54,9 @@ ScenarioOption = Annotated[
 ]
 RobotOption = Annotated[
     str | None, typer.Option("--robot", help="robot namespace [default: robot]")
+]
+RecordOption = Annotated[
+    Path | None, typer.Option("--record", help="record the robot's keys to this MCAP file")
 ]
 ConnectOption = Annotated[
     str, typer.Option("--connect", help="Zenoh endpoint to connect to", show_default=True)
@@ -127,6 +132,7 @@ def up(
     listen: Annotated[
         str, typer.Option(help="Zenoh endpoint the services are reached at", show_default=True)
     ] = DEFAULT_ENDPOINT,
+    record: RecordOption = None,
 ) -> None:
     """Start a profile's services as supervised processes; Ctrl-C stops them all."""
     from zenav.services.launch import Profile
@@ -142,7 +148,7 @@ def up(
 
     with launched(
         chosen, config, config_path, listen, speed=speed, lockstep=lockstep, say=say
-    ) as sup:
+    ) as (sup, session), recording(session, record, config.robot_name):
         typer.echo(f"zenav up: {chosen.value} profile, robot {config.robot_name!r}, at {listen}")
         sup.run()
 
@@ -158,7 +164,7 @@ def launched(
     lockstep: bool,
     say: Callable[[str], None],
     output: IO[bytes] | None = None,
-) -> Iterator[Supervisor]:
+) -> Iterator[tuple[Supervisor, zenoh.Session]]:
     """A supervisor of ``profile``'s services (each a ``zenav run`` process, connecting to
     ``listen``), not yet started, with the session that listens there open for the block;
     ``say`` prints its status lines, ``output`` takes the services' own (None: the terminal).
@@ -184,9 +190,29 @@ def launched(
     commands = service_commands(names, listen, flags)
     rendezvous = open_session(ZenohSettings(connect=[], listen=[listen]))
     try:
-        yield Supervisor(commands, say, output)
+        yield Supervisor(commands, say, output), rendezvous
     finally:
         rendezvous.close()
+
+
+@contextmanager
+def recording(session: zenoh.Session, path: Path | None, robot: str) -> Iterator[None]:
+    """Record ``robot``'s keys from ``session`` to ``path`` for the block (None: nothing)."""
+    if path is None:
+        yield
+        return
+    from zenav.replay.recorder import Recorder
+    from zenav.replay.recording import RecordingWriter
+
+    try:
+        writer = RecordingWriter(path)
+    except OSError as error:
+        fail(f"{path}: file: cannot write it ({error.strerror}); fix the path")
+    recorder = Recorder(session, writer, robot)
+    try:
+        yield
+    finally:
+        recorder.close()
 
 
 def router(

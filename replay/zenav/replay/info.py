@@ -1,0 +1,211 @@
+"""What a recording holds: its channels, counts, rates and duration, and what is wrong with it.
+
+:func:`recording_info` reads any MCAP file: a zenav recording (:mod:`zenav.replay.recording`) or
+a ROS 2 bag. It streams the file record by record, so a file cut short (a recorder killed with
+SIGKILL, a copy interrupted) is read up to its last complete chunk and the rest is reported as a
+problem, not an error. It reports, per channel, stamps that go backwards, repeated messages
+(same publish time and bytes) and gaps longer than a sensor's timeout, and channels zenav cannot
+decode. A file that is not MCAP at all raises :class:`RecordingError`.
+"""
+
+from __future__ import annotations
+
+import struct
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from mcap.exceptions import McapError
+from mcap.records import Channel, Header, Message, Schema
+from mcap.stream_reader import StreamReader
+
+from zenav.replay.recording import MESSAGE_ENCODING, SCHEMA_PREFIX
+
+ROS2_TYPES = ("sensor_msgs/msg/LaserScan", "nav_msgs/msg/Odometry", "tf2_msgs/msg/TFMessage")
+"""The ROS 2 message types zenav replays."""
+GAP_S = {"scan": 0.5, "odom": 0.25}
+"""A channel whose topic ends in one of these is a sensor: a gap longer than this (s, the
+local-apf's default timeouts) is reported, for replay would then stop the robot."""
+MAX_LISTED = 5
+"""Problems of one kind listed per channel (the count says how many there were)."""
+
+
+READ_ERRORS = (McapError, ValueError, EOFError, OSError, struct.error)
+"""What the MCAP reader raises on a cut or corrupt file."""
+
+
+class RecordingError(ValueError):
+    """The file cannot be read as a recording; the message names it and why."""
+
+
+@dataclass
+class ChannelInfo:
+    """One channel: its topic, type (schema name), message encoding and messages."""
+
+    topic: str
+    type: str
+    encoding: str
+    count: int = 0
+    first_s: float | None = None
+    last_s: float | None = None
+    decodable: bool = True
+    backwards: int = 0
+    duplicates: int = 0
+    gaps: list[tuple[float, float]] = field(default_factory=list)
+    _last_stamp: int | None = field(default=None, repr=False)
+    _last_data: bytes | None = field(default=None, repr=False)
+
+    @property
+    def rate_hz(self) -> float | None:
+        if self.count < 2 or self.first_s is None or self.last_s is None:
+            return None
+        span = self.last_s - self.first_s
+        return (self.count - 1) / span if span > 0.0 else None
+
+    def add(self, message: Message) -> None:
+        stamp = message.publish_time or message.log_time
+        seconds = stamp / 1e9
+        if self._last_stamp is not None:
+            if stamp < self._last_stamp:
+                self.backwards += 1
+            elif stamp == self._last_stamp and message.data == self._last_data:
+                self.duplicates += 1
+            limit = _gap_limit(self.topic)
+            if limit is not None and (stamp - self._last_stamp) / 1e9 > limit:
+                self.gaps.append((self._last_stamp / 1e9, seconds))
+        self.first_s = seconds if self.first_s is None else min(self.first_s, seconds)
+        self.last_s = seconds if self.last_s is None else max(self.last_s, seconds)
+        self._last_stamp, self._last_data = stamp, message.data
+        self.count += 1
+
+    def problems(self, origin_s: float = 0.0) -> list[str]:
+        """What is wrong with this channel, times in s from ``origin_s`` (the file's start)."""
+        found = []
+        if not self.decodable:
+            found.append(f"{self.topic}: {self.type or 'no schema'} ({self.encoding}) is not a "
+                         "type zenav decodes; it is skipped")  # fmt: skip
+        if self.backwards:
+            found.append(f"{self.topic}: {self.backwards} stamps go backwards")
+        if self.duplicates:
+            found.append(f"{self.topic}: {self.duplicates} duplicate messages")
+        for start, end in self.gaps[:MAX_LISTED]:
+            found.append(
+                f"{self.topic}: gap of {end - start:.3f} s after t = {start - origin_s:.3f} s"
+            )
+        if len(self.gaps) > MAX_LISTED:
+            found.append(f"{self.topic}: {len(self.gaps) - MAX_LISTED} more gaps")
+        return found
+
+    def summary(self) -> dict[str, Any]:
+        return {
+            "topic": self.topic,
+            "type": self.type,
+            "encoding": self.encoding,
+            "count": self.count,
+            "rate_hz": self.rate_hz,
+            "first_s": self.first_s,
+            "last_s": self.last_s,
+            "decodable": self.decodable,
+            "backwards": self.backwards,
+            "duplicates": self.duplicates,
+            "gaps": len(self.gaps),
+        }
+
+
+@dataclass
+class RecordingInfo:
+    """A whole file: its profile (``zenav``, ``ros2``...), channels and problems."""
+
+    path: str
+    profile: str
+    channels: list[ChannelInfo]
+    truncated: str | None = None  # why reading stopped early (None: read to its end)
+
+    @property
+    def count(self) -> int:
+        return sum(c.count for c in self.channels)
+
+    @property
+    def start_s(self) -> float:
+        firsts = [c.first_s for c in self.channels if c.first_s is not None]
+        return min(firsts) if firsts else 0.0
+
+    @property
+    def duration_s(self) -> float:
+        lasts = [c.last_s for c in self.channels if c.last_s is not None]
+        return max(lasts) - self.start_s if lasts else 0.0
+
+    def problems(self) -> list[str]:
+        found = [p for c in self.channels for p in c.problems(self.start_s)]
+        if self.truncated is not None:
+            found.insert(0, f"truncated: read {self.count} messages, up to the last complete "
+                            f"chunk ({self.truncated})")  # fmt: skip
+        return found
+
+    def summary(self) -> dict[str, Any]:
+        return {
+            "path": self.path,
+            "profile": self.profile,
+            "messages": self.count,
+            "duration_s": self.duration_s,
+            "channels": [c.summary() for c in self.channels],
+            "problems": self.problems(),
+        }
+
+
+def _gap_limit(topic: str) -> float | None:
+    name = topic.rstrip("/").rsplit("/", 1)[-1]
+    return GAP_S.get(name)
+
+
+def _decodable(schema: Schema | None, channel: Channel) -> bool:
+    name = schema.name if schema is not None else ""
+    if channel.message_encoding == MESSAGE_ENCODING:
+        return name.startswith(SCHEMA_PREFIX)
+    return channel.message_encoding == "cdr" and name in ROS2_TYPES
+
+
+def recording_info(path: str | Path) -> RecordingInfo:
+    """Read ``path`` through (see the module docstring); :class:`RecordingError` if it is not
+    MCAP."""
+    source = Path(path)
+    try:
+        stream = source.open("rb")
+    except OSError as error:
+        raise RecordingError(
+            f"{source}: file: cannot read it ({error.strerror}); fix the path"
+        ) from None
+    schemas: dict[int, Schema] = {}
+    channels: dict[int, ChannelInfo] = {}
+    profile, truncated = "", None
+    with stream:
+        records = StreamReader(stream, validate_crcs=True).records
+        try:
+            first = next(records)
+        except (*READ_ERRORS, StopIteration) as error:
+            raise RecordingError(
+                f"{source}: not an MCAP file ({error or 'empty'}); "
+                "give a zenav recording or a ROS 2 bag"
+            ) from None
+        if not isinstance(first, Header):
+            raise RecordingError(f"{source}: not an MCAP file (no header record); "
+                                 "give a zenav recording or a ROS 2 bag")  # fmt: skip
+        profile = first.profile
+        try:
+            for record in records:
+                if isinstance(record, Schema):
+                    schemas[record.id] = record
+                elif isinstance(record, Channel) and record.id not in channels:
+                    schema = schemas.get(record.schema_id)
+                    channels[record.id] = ChannelInfo(
+                        record.topic,
+                        schema.name if schema is not None else "",
+                        record.message_encoding,
+                        decodable=_decodable(schema, record),
+                    )
+                elif isinstance(record, Message) and record.channel_id in channels:
+                    channels[record.channel_id].add(record)
+        except READ_ERRORS as error:
+            truncated = str(error) or type(error).__name__
+    topics = sorted(channels.values(), key=lambda c: c.topic)
+    return RecordingInfo(str(source), profile, topics, truncated)
