@@ -93,3 +93,125 @@ def info(
             typer.echo(f"  {c.topic:<{width}}  {c.type}  {c.encoding}  {c.count}  {rate}")
         for problem in found.problems():
             typer.echo(f"zenav info: warning: {problem}", err=True)
+
+
+def replay(
+    path: Annotated[Path, typer.Argument(metavar="FILE", help="a zenav recording")],
+    scenario: Annotated[
+        Path, typer.Option(help="the scenario whose robot and planner parameters to run with")
+    ],
+    robot: Annotated[str, typer.Option(help="the recorded robot's namespace")] = "robot",
+    map_path: Annotated[
+        Path | None, typer.Option("--map", help="a map_server YAML [default: the recorded map]")
+    ] = None,
+    record_to: Annotated[
+        Path | None, typer.Option("--record", help="write the pipeline's answers here (MCAP)")
+    ] = None,
+    expect: Annotated[
+        Path | None, typer.Option(help="compare the answers with this golden recording")
+    ] = None,
+    update_golden: Annotated[
+        bool, typer.Option(help="write the answers to --expect's file instead of comparing")
+    ] = False,
+    as_json: Annotated[bool, typer.Option("--json", help="print the result as JSON")] = False,
+) -> None:
+    """Replay a recording through global-planner and local-apf in lockstep; exit 1 when the
+    answers differ from --expect's golden."""
+    import tempfile
+
+    from rich.progress import Progress
+
+    from zenav.messages.keys import RobotKeys
+    from zenav.replay.compare import first_divergence, outputs
+    from zenav.replay.info import READ_ERRORS
+    from zenav.replay.player import OUTPUTS, Player, ReplayError, read_recording
+    from zenav.replay.recorder import Recorder
+    from zenav.replay.recording import RecordingWriter
+    from zenav.services.local_net import NetworkError, local_network
+    from zenav.sim.scenario import ScenarioError, load_scenario
+
+    if update_golden and expect is None:
+        fail("update-golden: name the golden file with --expect FILE")
+    try:
+        load_scenario(scenario)
+        recorded = read_recording(path, robot)
+    except ScenarioError as error:
+        fail(str(error))
+    except OSError as error:
+        fail(f"{path}: file: cannot read it ({error.strerror}); fix the path")
+    except ReplayError as error:
+        fail(str(error))
+    except READ_ERRORS as error:
+        fail(f"{path}: not a readable recording ({error}); check it with zenav info")
+    if map_path is not None:
+        recorded.map = _map_bytes(map_path)
+    if recorded.map is None:
+        fail(f"{path}: map: the recording holds no map; give one with --map MAP.yaml")
+    answer_keys = {f"{RobotKeys(robot).prefix}/{name}" for name in OUTPUTS}
+    with tempfile.TemporaryDirectory() as scratch:
+        answers = record_to or Path(scratch) / "answers.mcap"
+        flags = ["--scenario", str(scenario.resolve()), "--lockstep"]
+        try:
+            with local_network(["global-planner", "local-apf"], flags, robot=robot) as net:
+                keys = net.keys
+                writer = RecordingWriter(answers)
+                recorder = Recorder(net.session, writer, robot, sorted(answer_keys))
+                player = Player(net.session, recorded)
+                started = time.perf_counter()
+                with Progress(disable=as_json, transient=True) as bar:
+                    task = bar.add_task("replay", total=len(recorded.instants))
+                    answered = player.run(
+                        lambda: (
+                            net.received("local-apf", keys.map, keys.odom)
+                            and net.received("global-planner", keys.map)
+                        ),
+                        lambda done, _total: bar.update(task, completed=done),
+                    )
+                wall_s = time.perf_counter() - started
+                time.sleep(0.2)  # the last answers reach the recorder
+                recorder.close()
+        except (NetworkError, ReplayError) as error:
+            fail(str(error).splitlines()[0])
+        span_s = (recorded.instants[-1].stamp - recorded.instants[0].stamp) / 1e9
+        result: dict[str, object] = {
+            "instants": len(recorded.instants),
+            "answered": answered,
+            "recorded_s": span_s,
+            "wall_s": wall_s,
+            "speedup": span_s / wall_s if wall_s > 0.0 else None,
+        }
+        got = outputs(answers, answer_keys)
+        result["messages"] = {key: len(items) for key, items in sorted(got.items())}
+        exit_code = 0
+        if expect is not None and update_golden:
+            expect.write_bytes(answers.read_bytes())
+            result["golden"] = f"updated {expect}"
+        elif expect is not None:
+            try:
+                divergence = first_divergence(outputs(expect, answer_keys), got)
+            except (*READ_ERRORS, FileNotFoundError) as error:
+                fail(f"{expect}: not a readable golden ({error}); write one with --update-golden")
+            result["golden"] = "identical" if divergence is None else str(divergence)
+            exit_code = 0 if divergence is None else 1
+    if as_json:
+        typer.echo(json.dumps(result))
+    else:
+        typer.echo(
+            f"zenav replay: {path}: {answered} of {len(recorded.instants)} instants answered, "
+            f"{span_s:.2f} s recorded in {wall_s:.2f} s"
+        )
+        if "golden" in result:
+            typer.echo(f"zenav replay: golden: {result['golden']}")
+    raise typer.Exit(exit_code)
+
+
+def _map_bytes(path: Path) -> bytes:
+    """The wire bytes of the map_server map at ``path`` (a bad file is a one-line error)."""
+    from zenav.mapio import MapError, load_map
+    from zenav.messages import encode
+    from zenav.services.map_server import map_message
+
+    try:
+        return encode(map_message(load_map(path)))
+    except MapError as error:
+        fail(str(error))

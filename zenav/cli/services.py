@@ -146,11 +146,10 @@ def up(
     def say(line: str) -> None:
         typer.echo(f"zenav up: {line}")
 
-    with launched(
-        chosen, config, config_path, listen, speed=speed, lockstep=lockstep, say=say
-    ) as (sup, session), recording(session, record, config.robot_name):
+    launch = launched(chosen, config, config_path, listen, speed=speed, lockstep=lockstep, say=say)
+    with launch as (supervisor, session), recording(session, record, config.robot_name):
         typer.echo(f"zenav up: {chosen.value} profile, robot {config.robot_name!r}, at {listen}")
-        sup.run()
+        supervisor.run()
 
 
 @contextmanager

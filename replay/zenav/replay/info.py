@@ -19,7 +19,7 @@ from mcap.exceptions import McapError
 from mcap.records import Channel, Header, Message, Schema
 from mcap.stream_reader import StreamReader
 
-from zenav.replay.recording import MESSAGE_ENCODING, SCHEMA_PREFIX
+from zenav.replay.recording import MESSAGE_ENCODING, PROFILE, SCHEMA_PREFIX
 
 ROS2_TYPES = ("sensor_msgs/msg/LaserScan", "nav_msgs/msg/Odometry", "tf2_msgs/msg/TFMessage")
 """The ROS 2 message types zenav replays."""
@@ -45,6 +45,7 @@ class ChannelInfo:
     topic: str
     type: str
     encoding: str
+    stamped: bool = True  # publish times are stamps (zenav); else 0 means "use the log time"
     count: int = 0
     first_s: float | None = None
     last_s: float | None = None
@@ -63,7 +64,7 @@ class ChannelInfo:
         return (self.count - 1) / span if span > 0.0 else None
 
     def add(self, message: Message) -> None:
-        stamp = message.publish_time or message.log_time
+        stamp = message.publish_time if self.stamped else message.publish_time or message.log_time
         seconds = stamp / 1e9
         if self._last_stamp is not None:
             if stamp < self._last_stamp:
@@ -79,7 +80,7 @@ class ChannelInfo:
         self.count += 1
 
     def problems(self, origin_s: float = 0.0) -> list[str]:
-        """What is wrong with this channel, times in s from ``origin_s`` (the file's start)."""
+        """What is wrong with this channel, times in s from ``origin_s`` (its first stamp)."""
         found = []
         if not self.decodable:
             found.append(f"{self.topic}: {self.type or 'no schema'} ({self.encoding}) is not a "
@@ -126,17 +127,18 @@ class RecordingInfo:
         return sum(c.count for c in self.channels)
 
     @property
-    def start_s(self) -> float:
-        firsts = [c.first_s for c in self.channels if c.first_s is not None]
-        return min(firsts) if firsts else 0.0
-
-    @property
     def duration_s(self) -> float:
-        lasts = [c.last_s for c in self.channels if c.last_s is not None]
-        return max(lasts) - self.start_s if lasts else 0.0
+        """The longest channel's span (channels may run on different clocks: a simulation's
+        stamps beside health on the wall clock)."""
+        spans = [
+            c.last_s - c.first_s
+            for c in self.channels
+            if c.first_s is not None and c.last_s is not None
+        ]
+        return max(spans, default=0.0)
 
     def problems(self) -> list[str]:
-        found = [p for c in self.channels for p in c.problems(self.start_s)]
+        found = [p for c in self.channels for p in c.problems(c.first_s or 0.0)]
         if self.truncated is not None:
             found.insert(0, f"truncated: read {self.count} messages, up to the last complete "
                             f"chunk ({self.truncated})")  # fmt: skip
@@ -201,6 +203,7 @@ def recording_info(path: str | Path) -> RecordingInfo:
                         record.topic,
                         schema.name if schema is not None else "",
                         record.message_encoding,
+                        stamped=profile == PROFILE,
                         decodable=_decodable(schema, record),
                     )
                 elif isinstance(record, Message) and record.channel_id in channels:

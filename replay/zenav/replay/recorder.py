@@ -1,7 +1,8 @@
 """Record a robot's keys from a Zenoh session into a zenav recording.
 
 A :class:`Recorder` subscribes to the robot's topics and health (or the key expressions given),
-asks the map queryable once so the map is in the file, and writes each sample's bytes, unchanged,
+asks the map queryable (every ``MAP_RETRY_S`` until the map service answers) so the map is
+in the file, and writes each sample's bytes, unchanged,
 as it arrives (:class:`~zenav.replay.recording.RecordingWriter`): log time the wall clock at
 arrival, publish time the message's own stamp. Samples on keys outside the zenav layout are
 counted and skipped.
@@ -20,6 +21,7 @@ from zenav.messages.keys import TOPICS, RobotKeys
 from zenav.replay.recording import RecordingWriter
 
 MAP_TIMEOUT_S = 2.0
+MAP_RETRY_S = 1.0
 
 
 class _Stamp(msgspec.Struct):
@@ -70,9 +72,26 @@ class Recorder:
         self._subscribers = [
             session.declare_subscriber(key, self._take) for key in (keys or default_keys(robot))
         ]
-        for reply in session.get(RobotKeys(robot).map, timeout=MAP_TIMEOUT_S):
-            if reply.ok is not None:
-                self._take(reply.ok)
+        self._map_key = RobotKeys(robot).map
+        self._has_map = threading.Event()
+        if keys is None:
+            self._subscribers.append(session.declare_subscriber(self._map_key, self._take_map))
+            threading.Thread(target=self._ask_map, args=(session,), daemon=True).start()
+
+    def _ask_map(self, session: zenoh.Session) -> None:
+        while not self._has_map.is_set() and not self._closed:
+            try:
+                replies = list(session.get(self._map_key, timeout=MAP_TIMEOUT_S))
+            except zenoh.ZError:  # the session closed meanwhile
+                return
+            for reply in replies:
+                if reply.ok is not None:
+                    self._take_map(reply.ok)
+            self._has_map.wait(MAP_RETRY_S)
+
+    def _take_map(self, sample: zenoh.Sample) -> None:
+        self._has_map.set()
+        self._take(sample)
 
     def _take(self, sample: zenoh.Sample) -> None:
         data = sample.payload.to_bytes()
@@ -91,4 +110,5 @@ class Recorder:
             subscriber.undeclare()
         with self._lock:
             self._closed = True
+            self._has_map.set()
             self.writer.close()

@@ -1,0 +1,157 @@
+"""Push a recording's robot side through the live pipeline, in lockstep, and collect its answers.
+
+A :class:`Player` plays the robot (and the map service) for the global-planner and local-apf
+services: it answers the map queryable with the recorded map and publishes, instant by instant,
+the recorded clock, ground truth, scan and odometry of the robot, as the lockstep sim bridge
+does, then waits until local-apf has answered that instant (its cmd_vel stamped with it, or the
+goal's end) before the next. The recorded goal is sent once the first instant is in. Each
+recorded message is sent once: the instants a lockstep bridge publishes again while its clock
+holds are skipped. The pipeline then runs on the recording's stamps alone, so two replays of one
+file give the same answers, bit for bit. The recording is open loop: the robot's recorded motion
+does not follow the new commands; what is compared is what the pipeline decides.
+"""
+
+from __future__ import annotations
+
+import threading
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import zenoh
+from mcap.reader import make_reader
+
+from zenav.messages import CmdVel, NavigationStatus, decode
+from zenav.messages.keys import RobotKeys
+
+ROBOT_SIDE = ("clock", "truth", "scan", "odom")
+"""What the robot publishes at each instant, in the order the lockstep bridge does."""
+OUTPUTS = ("cmd_vel", "route", "status", "obstacles")
+"""What the pipeline answers with."""
+ANSWER_TIMEOUT_S = 10.0
+"""Wall time an instant may take to be answered before the replay gives up."""
+
+
+class ReplayError(RuntimeError):
+    """The recording cannot be replayed, or the pipeline did not answer; the message says why."""
+
+
+@dataclass
+class Instant:
+    """One recorded instant: its stamp (ns) and the robot-side messages (key, bytes) of it."""
+
+    stamp: int
+    messages: list[tuple[str, bytes]] = field(default_factory=list)
+
+
+@dataclass
+class Recorded:
+    """What a replay needs from a zenav recording of robot ``robot``."""
+
+    robot: str
+    map: bytes | None
+    goals: list[bytes]
+    instants: list[Instant]
+
+
+def read_recording(path: Path, robot: str = "robot") -> Recorded:
+    """The map, goals and robot-side instants of ``path``, each message once, in stamp order."""
+    keys = RobotKeys(robot)
+    wanted = {f"{keys.prefix}/{name}": name for name in ROBOT_SIDE}
+    instants: dict[int, Instant] = {}
+    seen: set[tuple[str, int]] = set()
+    recorded_map, goals = None, []
+    with path.open("rb") as stream:
+        for _, channel, message in make_reader(stream).iter_messages(log_time_order=True):
+            if channel.topic == keys.map:
+                recorded_map = recorded_map or message.data
+            elif channel.topic == keys.goal:
+                goals.append(message.data)
+            elif channel.topic in wanted and (channel.topic, message.publish_time) not in seen:
+                seen.add((channel.topic, message.publish_time))
+                instant = instants.setdefault(message.publish_time, Instant(message.publish_time))
+                instant.messages.append((channel.topic, message.data))
+    order = {f"{keys.prefix}/{name}": k for k, name in enumerate(ROBOT_SIDE)}
+    for instant in instants.values():
+        instant.messages.sort(key=lambda item: order[item[0]])
+    if not instants:
+        raise ReplayError(
+            f"{path}: no robot-side messages of robot {robot!r} ({', '.join(ROBOT_SIDE)})"
+        )
+    return Recorded(robot, recorded_map, goals, [instants[t] for t in sorted(instants)])
+
+
+class Player:
+    """Plays ``recorded`` into the pipeline on ``session``; :meth:`run` returns at the goal's end
+    or the recording's."""
+
+    def __init__(self, session: zenoh.Session, recorded: Recorded) -> None:
+        self.session = session
+        self.recorded = recorded
+        self.keys = RobotKeys(recorded.robot)
+        self.answered = 0
+        self._lock = threading.Condition()
+        self._commands: set[int] = set()
+        self._ended: int | None = None
+        self._declared: list[object] = []
+        if recorded.map is not None:
+            grid = recorded.map
+            self._declared.append(session.declare_queryable(
+                self.keys.map, lambda query: query.reply(self.keys.map, grid)
+            ))  # fmt: skip
+        self._declared.append(session.declare_subscriber(self.keys.cmd_vel, self._on_cmd_vel))
+        self._declared.append(session.declare_subscriber(self.keys.status, self._on_status))
+
+    def _on_cmd_vel(self, sample: zenoh.Sample) -> None:
+        stamp = decode(sample.payload.to_bytes(), CmdVel).header.stamp
+        with self._lock:
+            self._commands.add(stamp)
+            self._lock.notify_all()
+
+    def _on_status(self, sample: zenoh.Sample) -> None:
+        status = decode(sample.payload.to_bytes(), NavigationStatus)
+        if status.state.terminal:
+            with self._lock:
+                self._ended = status.header.stamp
+                self._lock.notify_all()
+
+    def run(self, ready: Callable[[], bool], progress: Callable[[int, int], None]) -> int:
+        """Play every instant; ``ready()`` says when local-apf has taken the first (the goal
+        follows it), ``progress(done, total)`` is called per instant. The instants answered."""
+        instants = self.recorded.instants
+        for k, instant in enumerate(instants):
+            for key, data in instant.messages:
+                self.session.put(key, data)
+            if k == 0:
+                _wait(ready, "local-apf did not take the first instant")
+                for goal in self.recorded.goals[:1]:
+                    self.session.put(self.keys.goal, goal)
+                if not self.recorded.goals:
+                    raise ReplayError("the recording holds no goal; give one with --goal X Y")
+            if not self._answer(instant.stamp):
+                break
+            self.answered += 1
+            progress(k + 1, len(instants))
+        for declared in self._declared:
+            declared.undeclare()  # type: ignore[attr-defined]
+        return self.answered
+
+    def _answer(self, stamp: int) -> bool:
+        """Wait for local-apf's answer to ``stamp``: True for a command, False at the goal's end."""
+        with self._lock:
+            answered = self._lock.wait_for(
+                lambda: stamp in self._commands or self._ended is not None, ANSWER_TIMEOUT_S
+            )
+            if not answered:
+                raise ReplayError(f"local-apf did not answer the instant at {stamp / 1e9:.3f} s "
+                                  f"within {ANSWER_TIMEOUT_S:g} s")  # fmt: skip
+            return stamp in self._commands
+
+
+def _wait(check: Callable[[], bool], what: str, timeout_s: float = ANSWER_TIMEOUT_S) -> None:
+    deadline = time.monotonic() + timeout_s
+    while not check():
+        if time.monotonic() >= deadline:
+            raise ReplayError(f"{what} within {timeout_s:g} s")
+        time.sleep(0.05)

@@ -1,0 +1,108 @@
+"""zenav replay in lockstep, as a user runs it: the committed golden, a replay against the live
+run it was recorded from, a change of behaviour caught with a readable diff, and bad input.
+
+The golden files are remade on purpose with ``python tests/golden/remake.py`` (see its
+docstring)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+import msgspec
+from helpers.zenoh_net import REPO, run_zenav
+from mcap.reader import make_reader
+
+from zenav.messages import CmdVel, Route, Twist, decode, encode, pack_points
+from zenav.replay.compare import first_divergence, outputs
+from zenav.replay.recording import RecordingWriter
+
+GOLDEN = REPO / "tests" / "golden"
+MISSION, ANSWERS = GOLDEN / "pacer.mcap", GOLDEN / "pacer_answers.mcap"
+SCENARIO = REPO / "tests" / "fixtures" / "pacer_round_a_wall_end.yaml"
+
+
+def replay(*args: str) -> tuple[int, dict[str, Any]]:
+    done = run_zenav("replay", str(MISSION), "--scenario", str(SCENARIO), "--json", *args)
+    assert "Traceback" not in done.stderr, done.stderr
+    return done.returncode, json.loads(done.stdout) if done.stdout.strip() else {}
+
+
+def test_the_committed_golden_replays_identically() -> None:
+    code, result = replay("--expect", str(ANSWERS))
+    assert (code, result["golden"]) == (0, "identical")
+    assert result["answered"] == result["instants"] - 1  # the last instant ends the goal
+
+
+def test_a_replay_answers_exactly_as_the_live_mission_it_was_recorded_from() -> None:
+    code, result = replay("--expect", str(MISSION))  # its cmd_vel, route, status, obstacles
+    assert (code, result["golden"]) == (0, "identical")
+
+
+def test_a_changed_answer_fails_with_the_stamp_key_field_and_values(tmp_path: Path) -> None:
+    tampered = tmp_path / "tampered.mcap"
+    with RecordingWriter(tampered) as writer, ANSWERS.open("rb") as stream:
+        changed = False
+        for _, channel, message in make_reader(stream).iter_messages():
+            data = message.data
+            if channel.topic.endswith("/cmd_vel") and not changed:
+                command = decode(data, CmdVel)
+                if command.header.stamp == 1_000_000_000:  # the command at t = 1 s
+                    twist = Twist(command.twist.v + 0.01, command.twist.omega)
+                    data = encode(CmdVel(header=command.header, twist=twist))
+                    changed = True
+            writer.write(channel.topic, data, message.log_time, message.publish_time)
+    assert changed
+    code, result = replay("--expect", str(tampered))
+    assert code == 1
+    assert str(result["golden"]).startswith(
+        "zenav/robot/cmd_vel message 20 (t = 1.000 s): twist.v:"
+    )
+
+
+def test_other_planner_parameters_diverge_from_the_golden(tmp_path: Path) -> None:
+    scenario = tmp_path / "slower.yaml"
+    text = SCENARIO.read_text().replace("map: room_07.yaml", f"map: {SCENARIO.parent}/room_07.yaml")
+    scenario.write_text(text + "planner:\n  k_att: 1.0\n")
+    done = run_zenav("replay", str(MISSION), "--scenario", str(scenario), "--expect", str(ANSWERS))
+    assert done.returncode == 1, done.stdout + done.stderr
+    assert "golden: zenav/robot/" in done.stdout and "expected" in done.stdout
+
+
+def test_floats_and_packed_arrays_compare_within_the_tolerance_and_counts_exactly() -> None:
+    got = outputs(ANSWERS)
+    assert first_divergence(got, got) is None
+    key = "zenav/robot/cmd_vel"
+    first = decode(got[key][0], CmdVel)
+
+    def nudged(dv: float) -> dict[str, list[bytes]]:
+        twist = Twist(first.twist.v + dv, first.twist.omega)
+        return {**got, key: [encode(CmdVel(header=first.header, twist=twist)), *got[key][1:]]}
+
+    assert first_divergence(got, nudged(1e-12)) is None
+    assert first_divergence(got, nudged(1e-6)) is not None
+    route_key = "zenav/robot/route"
+    route = decode(got[route_key][0], Route)
+    path = route.path_array().copy()
+    path[3, 1] += 1e-12
+    same = msgspec.structs.replace(route, path=pack_points(path))
+    assert first_divergence(got, {**got, route_key: [encode(same)]}) is None
+    path[3, 1] += 1e-6
+    moved = msgspec.structs.replace(route, path=pack_points(path))
+    divergence = first_divergence(got, {**got, route_key: [encode(moved)]})
+    assert divergence is not None and divergence.field == "path[7]"  # row 3, y
+    fewer = {k: items[:-1] if k.endswith("/status") else items for k, items in got.items()}
+    divergence = first_divergence(got, fewer)
+    assert divergence is not None and divergence.field == "messages"
+
+
+def test_a_recording_without_robot_side_or_map_gets_one_line(tmp_path: Path) -> None:
+    empty = tmp_path / "answers_only.mcap"
+    empty.write_bytes(ANSWERS.read_bytes())
+    done = run_zenav("replay", str(empty), "--scenario", str(SCENARIO))
+    assert done.returncode == 2 and "no robot-side messages" in done.stderr
+    not_mcap = tmp_path / "text.mcap"
+    not_mcap.write_text("hello\n")
+    done = run_zenav("replay", str(not_mcap), "--scenario", str(SCENARIO))
+    assert done.returncode == 2 and done.stderr.count("\n") == 1
