@@ -248,3 +248,23 @@ def test_up_stops_every_service_on_sigint() -> None:
         assert up.process.wait(20) == 0
         assert eventually(lambda: client.live_services() == [], 15.0)
     assert all(f"{name}: stopped" in up.output() for name in SERVICES)
+
+
+def test_services_stop_when_their_supervisor_is_killed_outright() -> None:
+    endpoint = free_loopback_endpoint()
+    with (
+        zenav_process(["up", "--scenario", str(STATIC), "--listen", endpoint]) as up,
+        Client.connect(ZenohSettings(connect=[endpoint]), "robot") as client,
+    ):
+        assert eventually(lambda: len(client.live_services()) == len(SERVICES), 60.0)
+        pids = [h.pid for h in client.health()]
+        up.process.send_signal(signal.SIGKILL)  # it cannot stop its services
+        assert eventually(lambda: not any(_running(pid) for pid in pids), 15.0), pids
+
+
+def _running(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    return True

@@ -19,14 +19,12 @@ import typer
 from zenav.cli.common import EXIT_BAD_INPUT, EXIT_NO_PATH, fail
 
 if TYPE_CHECKING:
-    import zenoh
-
     from zenav.messages import Pose2D
     from zenav.services.client import Client, Progress
     from zenav.services.config import ServicesConfig
     from zenav.services.launch import Profile
     from zenav.services.supervisor import Supervisor
-    from zenav.services.transport import ZenohSettings
+    from zenav.services.transport import Session, ZenohSettings
 
 DEFAULT_ENDPOINT = "tcp/127.0.0.1:7448"
 """Where ``zenav up`` listens and the other commands connect (zenav.services.transport's)."""
@@ -163,7 +161,7 @@ def launched(
     lockstep: bool,
     say: Callable[[str], None],
     output: IO[bytes] | None = None,
-) -> Iterator[tuple[Supervisor, zenoh.Session]]:
+) -> Iterator[tuple[Supervisor, Session]]:
     """A supervisor of ``profile``'s services (each a ``zenav run`` process, connecting to
     ``listen``), not yet started, with the session that listens there open for the block;
     ``say`` prints its status lines, ``output`` takes the services' own (None: the terminal).
@@ -195,7 +193,7 @@ def launched(
 
 
 @contextmanager
-def recording(session: zenoh.Session, path: Path | None, robot: str) -> Iterator[None]:
+def recording(session: Session, path: Path | None, robot: str) -> Iterator[None]:
     """Record ``robot``'s keys from ``session`` to ``path`` for the block (None: nothing)."""
     if path is None:
         yield

@@ -41,10 +41,13 @@ from zenav.messages import (
 )
 from zenav.messages.keys import RobotKeys
 from zenav.services.log import Log
+from zenav.services.supervisor import SUPERVISOR_ENV
 from zenav.services.transport import ZenohSettings, open_session
 
 T = TypeVar("T", bound=Message)
 
+PARENT_CHECK_S = 1.0
+"""How often (wall time) a supervised service checks that its supervisor is still there."""
 TIMINGS = 1000
 """Handler durations kept for the health's percentiles (of the loop, and of each key)."""
 _VERSIONS = (version("zenav"), version("eclipse-zenoh"))
@@ -140,6 +143,9 @@ class Node:
         self._health = Publisher[Health](self, health_key)
         self.serve(health_key, None, lambda _: self.health())
         self.every(health_period_s, lambda: self._health.put(self.health()))
+        supervisor = os.environ.get(SUPERVISOR_ENV)
+        if supervisor:
+            self.every(PARENT_CHECK_S, lambda: self._check_supervisor(int(supervisor)))
 
     # ----------------------------------------------------------------- declaring
 
@@ -263,6 +269,13 @@ class Node:
             return False
         self._dispatch(*item)
         return True
+
+    def _check_supervisor(self, pid: int) -> None:
+        """Stop when the supervisor that started this service is gone (this process was
+        handed to another parent)."""
+        if os.getppid() != pid:
+            self.log.warning("supervisor_gone", supervisor=pid)
+            self.stop()
 
     def stop(self) -> None:
         """Ask :meth:`run` to return (safe from any thread and from a signal handler)."""

@@ -4,11 +4,13 @@ Each service runs as ``python -m zenav.cli run <service> ...`` in its own proces
 exits while the supervisor is running (a crash, a kill) is started again after a backoff that
 doubles from ``BACKOFF_S`` up to ``BACKOFF_MAX_S`` and resets once the service has stayed up for
 ``STABLE_S``. The supervisor prints one line per service event, and on SIGINT or SIGTERM stops
-every service (SIGTERM, then SIGKILL after ``STOP_TIMEOUT_S``) and returns.
+every service (SIGTERM, then SIGKILL after ``STOP_TIMEOUT_S``) and returns. A supervisor killed
+outright leaves no service behind: each one stops when it sees its supervisor gone.
 """
 
 from __future__ import annotations
 
+import os
 import signal
 import subprocess
 import sys
@@ -18,6 +20,9 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import IO
 
+SUPERVISOR_ENV = "ZENAV_SUPERVISOR_PID"
+"""Set for each service to its supervisor's pid: a service whose supervisor is gone (killed
+with SIGKILL, so it could not stop its services) stops itself (see ``Node``)."""
 BACKOFF_S = 0.5
 BACKOFF_MAX_S = 10.0
 STABLE_S = 10.0
@@ -89,6 +94,7 @@ class Supervisor:
             stdout=self._output,
             stderr=subprocess.STDOUT if self._output is not None else None,
             start_new_session=True,
+            env={**os.environ, SUPERVISOR_ENV: str(os.getpid())},
         )
         child.started = time.monotonic()
         child.restart_at = None

@@ -18,6 +18,9 @@ from enum import StrEnum
 import msgspec
 import zenoh
 
+Session = zenoh.Session
+"""A Zenoh session (for type hints where zenoh itself is not imported)."""
+
 DEFAULT_ENDPOINT = "tcp/127.0.0.1:7448"
 """Where ``zenav up`` listens and every other command connects, unless told otherwise (7447 is
 left to a Zenoh router, such as the one rmw_zenoh uses)."""
