@@ -11,12 +11,15 @@ import signal
 import threading
 import time
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
 from zenav.cli.common import fail
 from zenav.cli.services import DEFAULT_ENDPOINT
+
+if TYPE_CHECKING:
+    from zenav.replay.player import Recorded
 
 
 def record(
@@ -96,13 +99,17 @@ def info(
 
 
 def replay(
-    path: Annotated[Path, typer.Argument(metavar="FILE", help="a zenav recording")],
+    path: Annotated[Path, typer.Argument(metavar="FILE", help="a zenav recording or ROS 2 bag")],
     scenario: Annotated[
         Path, typer.Option(help="the scenario whose robot and planner parameters to run with")
     ],
     robot: Annotated[str, typer.Option(help="the recorded robot's namespace")] = "robot",
     map_path: Annotated[
         Path | None, typer.Option("--map", help="a map_server YAML [default: the recorded map]")
+    ] = None,
+    goal: Annotated[
+        tuple[float, float] | None,
+        typer.Option(metavar="X Y", help="the goal (m) [default: the recorded goal]"),
     ] = None,
     record_to: Annotated[
         Path | None, typer.Option("--record", help="write the pipeline's answers here (MCAP)")
@@ -124,7 +131,7 @@ def replay(
     from zenav.messages.keys import RobotKeys
     from zenav.replay.compare import first_divergence, outputs
     from zenav.replay.info import READ_ERRORS
-    from zenav.replay.player import OUTPUTS, Player, ReplayError, read_recording
+    from zenav.replay.player import OUTPUTS, Player, ReplayError, open_map
     from zenav.replay.recorder import Recorder
     from zenav.replay.recording import RecordingWriter
     from zenav.services.local_net import NetworkError, local_network
@@ -133,8 +140,8 @@ def replay(
     if update_golden and expect is None:
         fail("update-golden: name the golden file with --expect FILE")
     try:
-        load_scenario(scenario)
-        recorded = read_recording(path, robot)
+        spec = load_scenario(scenario)
+        recorded = _robot_side(path, robot)
     except ScenarioError as error:
         fail(str(error))
     except OSError as error:
@@ -143,10 +150,17 @@ def replay(
         fail(str(error))
     except READ_ERRORS as error:
         fail(f"{path}: not a readable recording ({error}); check it with zenav info")
+    if goal is not None:
+        recorded.goals = [_goal_bytes(goal, spec.goal_tolerance)]
+    if not recorded.goals:
+        fail(f"{path}: goal: the recording holds no goal; give one with --goal X Y")
     if map_path is not None:
         recorded.map = _map_bytes(map_path)
     if recorded.map is None:
-        fail(f"{path}: map: the recording holds no map; give one with --map MAP.yaml")
+        recorded.map = open_map(recorded)
+        if not as_json:
+            typer.echo(f"zenav replay: {path} holds no map: free space round the trail, "
+                       "the scan alone shows obstacles (--map MAP.yaml gives one)")  # fmt: skip
     answer_keys = {f"{RobotKeys(robot).prefix}/{name}" for name in OUTPUTS}
     with tempfile.TemporaryDirectory() as scratch:
         answers = record_to or Path(scratch) / "answers.mcap"
@@ -215,3 +229,26 @@ def _map_bytes(path: Path) -> bytes:
         return encode(map_message(load_map(path)))
     except MapError as error:
         fail(str(error))
+
+
+def _robot_side(path: Path, robot: str) -> Recorded:
+    """The robot side of a zenav recording or (by its MCAP profile) a ROS 2 bag."""
+    from mcap.reader import make_reader
+
+    from zenav.replay.player import read_recording
+
+    with path.open("rb") as stream:
+        profile = make_reader(stream).get_header().profile
+    if profile == "ros2":
+        from zenav.replay.ros2 import read_ros2_bag
+
+        return read_ros2_bag(path, robot)
+    return read_recording(path, robot)
+
+
+def _goal_bytes(goal: tuple[float, float], tolerance: float) -> bytes:
+    from zenav.messages import Goal, Header, Pose2D, encode
+
+    x, y = goal
+    return encode(Goal(header=Header(stamp=0), goal_id="replay", pose=Pose2D(x, y),
+                       tolerance=tolerance))  # fmt: skip

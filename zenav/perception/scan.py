@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numba
@@ -15,8 +16,10 @@ from zenav.local.types import Pose2D
 class LaserScan:
     """One sweep of a planar lidar, as sensor_msgs/LaserScan.
 
-    Beam ``i`` points at ``angle_min + i * angle_increment`` in the robot frame. A range outside
-    ``[range_min, range_max)`` (including ``inf`` and ``nan``) is "no return".
+    Beam ``i`` points at ``angle_min + i * angle_increment`` in the sensor's frame, which sits at
+    ``mount`` (x, y, yaw) in the robot's (ROS's base_link -> laser transform; zero: the robot's
+    own). A range outside ``[range_min, range_max)`` (including ``inf`` and ``nan``) is "no
+    return".
     """
 
     stamp: float
@@ -25,6 +28,15 @@ class LaserScan:
     range_min: float
     range_max: float
     ranges: npt.NDArray[np.float32]
+    mount: tuple[float, float, float] = (0.0, 0.0, 0.0)
+
+    def sensor_pose(self, pose: Pose2D) -> Pose2D:
+        """Where the sensor is when the robot is at ``pose``."""
+        mx, my, myaw = self.mount
+        if mx == my == myaw == 0.0:
+            return pose
+        c, s = math.cos(pose.yaw), math.sin(pose.yaw)
+        return Pose2D(pose.x + c * mx - s * my, pose.y + s * mx + c * my, pose.yaw + myaw)
 
     @property
     def angles(self) -> npt.NDArray[np.float64]:
@@ -36,7 +48,8 @@ class LaserScan:
         return np.isfinite(r) & (r >= self.range_min) & (r < self.range_max)
 
     def points(self, pose: Pose2D) -> npt.NDArray[np.float64]:
-        """Map-frame hit points ``(n, 2)`` of the valid returns, seen from ``pose``."""
+        """Map-frame hit points ``(n, 2)`` of the valid returns, the robot at ``pose``."""
+        pose = self.sensor_pose(pose)
         r, theta = _valid_polar(
             self.ranges, self.angle_min, self.angle_increment, self.range_min, self.range_max,
             pose.yaw,
@@ -47,6 +60,7 @@ class LaserScan:
         """Map-frame ends ``(n, 2)``, at ``range_max``, of the beams that met nothing within it
         (``inf`` or at least ``range_max``; ``nan`` and too-near readings tell nothing): space
         those beams saw free."""
+        pose = self.sensor_pose(pose)
         r = self.ranges
         clear = np.isinf(r) | (r >= self.range_max)
         theta = pose.yaw + self.angles[clear]

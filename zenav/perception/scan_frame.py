@@ -112,8 +112,10 @@ class ScanFrame:
 
     @classmethod
     def build(cls, scan: LaserScan, pose: Pose2D, match: MapMatch | None = None) -> ScanFrame:
-        """The frame of ``scan`` taken at ``pose``; without ``match`` no return is the map's."""
-        return cls.of_points(scan.stamp, (pose.x, pose.y), scan.points(pose),
+        """The frame of ``scan`` taken with the robot at ``pose`` (its beams start at the
+        sensor); without ``match`` no return is the map's."""
+        sensor = scan.sensor_pose(pose)
+        return cls.of_points(scan.stamp, (sensor.x, sensor.y), scan.points(pose),
                              scan.clear_points(pose), match)  # fmt: skip
 
     @classmethod

@@ -29,6 +29,8 @@ class LaserScan(Message, frozen=True, kw_only=True):
     ``ranges`` (m) and ``intensities`` (empty, or one per beam) are packed little-endian float32.
     A range outside ``[range_min, range_max]``, ``inf`` or ``nan`` is "no return" (REP 117); a
     negative range is invalid. ``time_increment`` (s) separates beams, ``scan_time`` (s) scans.
+    ``mount`` is the sensor's pose in the robot's frame (base_link -> laser; None: the robot's
+    origin, facing forward).
     """
 
     header: Header
@@ -41,6 +43,7 @@ class LaserScan(Message, frozen=True, kw_only=True):
     range_max: float
     ranges: bytes
     intensities: bytes = b""
+    mount: Pose2D | None = None
 
     def __post_init__(self) -> None:
         require_finite(

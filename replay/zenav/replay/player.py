@@ -19,10 +19,12 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import numpy as np
 import zenoh
 from mcap.reader import make_reader
 
-from zenav.messages import CmdVel, NavigationStatus, decode
+from zenav.grid import OccupancyGrid as Grid
+from zenav.messages import CmdVel, Header, NavigationStatus, OccupancyGrid, Odometry, decode, encode
 from zenav.messages.keys import RobotKeys
 
 ROBOT_SIDE = ("clock", "truth", "scan", "odom")
@@ -53,6 +55,28 @@ class Recorded:
     map: bytes | None
     goals: list[bytes]
     instants: list[Instant]
+
+
+OPEN_MAP_MARGIN_M = 10.0
+OPEN_MAP_RESOLUTION = 0.05
+
+
+def open_map(recorded: Recorded) -> bytes:
+    """Free space round the recorded odometry (``OPEN_MAP_MARGIN_M`` on every side): the map of
+    a recording without one, on which the route is straight and only the scan shows obstacles."""
+    odom_key = RobotKeys(recorded.robot).odom
+    trail = np.array([
+        (pose.x, pose.y)
+        for instant in recorded.instants
+        for key, data in instant.messages
+        if key == odom_key and (pose := decode(data, Odometry).pose) is not None
+    ]).reshape(-1, 2)  # fmt: skip
+    low = trail.min(axis=0) - OPEN_MAP_MARGIN_M if len(trail) else np.zeros(2)
+    high = trail.max(axis=0) + OPEN_MAP_MARGIN_M if len(trail) else np.zeros(2)
+    width, height = np.ceil((high - low) / OPEN_MAP_RESOLUTION).astype(int) + 1
+    grid = Grid(np.zeros((height, width), dtype=np.int8), OPEN_MAP_RESOLUTION,
+                (float(low[0]), float(low[1]), 0.0))  # fmt: skip
+    return encode(OccupancyGrid.from_grid(grid, header=Header(stamp=0, frame_id="map")))
 
 
 def read_recording(path: Path, robot: str = "robot") -> Recorded:

@@ -472,4 +472,5 @@ def _scan(message: LaserScan) -> Scan:
         range_min=message.range_min,
         range_max=message.range_max,
         ranges=message.ranges_array(),
+        mount=(m.x, m.y, m.yaw) if (m := message.mount) is not None else (0.0, 0.0, 0.0),
     )

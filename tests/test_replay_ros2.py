@@ -1,0 +1,104 @@
+"""ROS 2 bags into the pipeline: a bag written with mcap-ros2-support (inf and nan ranges, a laser
+mounted off-centre and turned backwards, frames with a leading slash) read as a replay's robot
+side, its scan points where the geometry puts them, then replayed through the services."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+from helpers.ros2_bags import Ros2Bag
+from helpers.zenoh_net import REPO, run_zenav
+
+from zenav.local.types import Pose2D
+from zenav.messages import Clock, LaserScan, Odometry, decode
+from zenav.perception.scan import LaserScan as Scan
+from zenav.replay.compare import first_divergence, outputs
+from zenav.replay.player import ReplayError
+from zenav.replay.ros2 import read_ros2_bag
+
+WALL_X = -3.0
+"""A wall across the map at x = -3: the backward-facing laser sees it as the robot drives off."""
+MOUNT = (0.2, 0.1, math.pi)
+"""base_link -> laser: 0.2 m ahead of the centre, 0.1 m to its left, facing backwards."""
+SCENARIO = REPO / "tests" / "fixtures" / "pacer_round_a_wall_end.yaml"  # the robot's parameters
+
+
+def drive_away_bag(path: Path) -> None:
+    """3 s of a robot driving along +x at 0.5 m/s from the origin, odometry at 20 Hz, a scan
+    every other odometry, of the wall at x = -3 behind it."""
+    bag = Ros2Bag(path)
+    t0 = 1_700_000_000 * 1_000_000_000
+    bag.static_tf(t0, "base_link", "base_scan_mount", 0.2, 0.0, 0.0)
+    bag.static_tf(t0, "/base_scan_mount", "laser", 0.0, 0.1, math.pi)  # chained, slashed
+    angle_min, increment, beams = -math.pi, 2 * math.pi / 360, 360
+    for k in range(60):
+        ns = t0 + k * 50_000_000
+        x = 0.5 * k * 0.05
+        bag.odometry(ns, x, 0.0, 0.0, 0.5, 0.0)
+        if k % 2 == 0:
+            sx, syaw = x + MOUNT[0], MOUNT[2]  # the wall is across x: the sensor's y is moot
+            ranges = []
+            for i in range(beams):
+                c = math.cos(syaw + angle_min + i * increment)
+                r = (WALL_X - sx) / c if c < -1e-3 else math.inf
+                ranges.append(r if r < 12.0 else math.inf)
+            ranges[7] = math.nan  # a reading the driver could not make
+            bag.scan(ns, "/laser", angle_min, increment, ranges)
+    bag.close()
+
+
+def test_a_bags_scans_land_where_the_geometry_says(tmp_path: Path) -> None:
+    bag = tmp_path / "drive.mcap"
+    drive_away_bag(bag)
+    recorded = read_ros2_bag(bag)
+    assert len(recorded.instants) == 60 and recorded.map is None and recorded.goals == []
+    checked = 0
+    for instant in recorded.instants:
+        kinds = dict(instant.messages)
+        odom = decode(kinds["zenav/robot/odom"], Odometry)
+        clock = decode(kinds["zenav/robot/clock"], Clock)
+        assert clock.stamp == odom.header.stamp == instant.stamp
+        if "zenav/robot/scan" not in kinds:
+            continue
+        wire = decode(kinds["zenav/robot/scan"], LaserScan)
+        assert wire.mount is not None
+        assert (wire.mount.x, wire.mount.y) == pytest.approx(MOUNT[:2])
+        assert math.remainder(wire.mount.yaw - MOUNT[2], math.tau) == pytest.approx(0.0)
+        ranges = wire.ranges_array()
+        assert np.isinf(ranges).any() and np.isnan(ranges).any()
+        scan = Scan(stamp=0.0, angle_min=wire.angle_min, angle_increment=wire.angle_increment,
+                    range_min=wire.range_min, range_max=wire.range_max, ranges=ranges,
+                    mount=(wire.mount.x, wire.mount.y, wire.mount.yaw))  # fmt: skip
+        points = scan.points(Pose2D(odom.pose.x, odom.pose.y, odom.pose.yaw))
+        assert len(points) > 50
+        np.testing.assert_allclose(points[:, 0], WALL_X, atol=1e-4)  # float32 ranges
+        checked += 1
+    assert checked == 30
+
+
+def test_a_bag_without_odometry_or_the_lasers_transform_is_refused(tmp_path: Path) -> None:
+    bag = Ros2Bag(tmp_path / "no_tf.mcap")
+    bag.odometry(0, 0.0, 0.0, 0.0, 0.0, 0.0)
+    bag.scan(0, "laser", 0.0, 0.1, [1.0, 2.0])
+    bag.close()
+    with pytest.raises(ReplayError, match="no static transform from 'base_link'"):
+        read_ros2_bag(tmp_path / "no_tf.mcap")
+
+
+def test_a_bag_replays_through_the_pipeline_the_same_twice(tmp_path: Path) -> None:
+    bag = tmp_path / "drive.mcap"
+    drive_away_bag(bag)
+    answers = []
+    for run in range(2):
+        out = tmp_path / f"answers{run}.mcap"
+        done = run_zenav("replay", str(bag), "--scenario", str(SCENARIO), "--goal", "4", "0",
+                         "--record", str(out), "--json")  # fmt: skip
+        assert done.returncode == 0, done.stdout + done.stderr
+        result = json.loads(done.stdout)
+        assert result["answered"] >= 1 and result["messages"]["zenav/robot/cmd_vel"] >= 1
+        answers.append(outputs(out))
+    assert first_divergence(answers[0], answers[1]) is None
