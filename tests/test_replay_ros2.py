@@ -17,7 +17,7 @@ from zenav.local.types import Pose2D
 from zenav.messages import Clock, LaserScan, Odometry, decode
 from zenav.perception.scan import LaserScan as Scan
 from zenav.replay.compare import first_divergence, outputs
-from zenav.replay.player import ReplayError
+from zenav.replay.robot_side import ReplayError
 from zenav.replay.ros2 import read_ros2_bag
 
 WALL_X = -3.0

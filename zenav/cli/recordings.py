@@ -19,7 +19,7 @@ from zenav.cli.common import fail
 from zenav.cli.services import DEFAULT_ENDPOINT
 
 if TYPE_CHECKING:
-    from zenav.replay.player import Recorded
+    from zenav.replay.robot_side import Recorded
 
 
 def record(
@@ -131,9 +131,10 @@ def replay(
     from zenav.messages.keys import RobotKeys
     from zenav.replay.compare import first_divergence, outputs
     from zenav.replay.info import READ_ERRORS
-    from zenav.replay.player import OUTPUTS, Player, ReplayError, open_map
+    from zenav.replay.player import OUTPUTS, Player
     from zenav.replay.recorder import Recorder
     from zenav.replay.recording import RecordingWriter
+    from zenav.replay.robot_side import ReplayError, open_map
     from zenav.services.local_net import NetworkError, local_network
     from zenav.sim.scenario import ScenarioError, load_scenario
 
@@ -235,7 +236,7 @@ def _robot_side(path: Path, robot: str) -> Recorded:
     """The robot side of a zenav recording or (by its MCAP profile) a ROS 2 bag."""
     from mcap.reader import make_reader
 
-    from zenav.replay.player import read_recording
+    from zenav.replay.robot_side import read_recording
 
     with path.open("rb") as stream:
         profile = make_reader(stream).get_header().profile

@@ -16,94 +16,17 @@ from __future__ import annotations
 import threading
 import time
 from collections.abc import Callable
-from dataclasses import dataclass, field
-from pathlib import Path
 
-import numpy as np
 import zenoh
-from mcap.reader import make_reader
 
-from zenav.grid import OccupancyGrid as Grid
-from zenav.messages import CmdVel, Header, NavigationStatus, OccupancyGrid, Odometry, decode, encode
+from zenav.messages import CmdVel, NavigationStatus, decode
 from zenav.messages.keys import RobotKeys
+from zenav.replay.robot_side import Recorded, ReplayError
 
-ROBOT_SIDE = ("clock", "truth", "scan", "odom")
-"""What the robot publishes at each instant, in the order the lockstep bridge does."""
 OUTPUTS = ("cmd_vel", "route", "status", "obstacles")
 """What the pipeline answers with."""
 ANSWER_TIMEOUT_S = 10.0
 """Wall time an instant may take to be answered before the replay gives up."""
-
-
-class ReplayError(RuntimeError):
-    """The recording cannot be replayed, or the pipeline did not answer; the message says why."""
-
-
-@dataclass
-class Instant:
-    """One recorded instant: its stamp (ns) and the robot-side messages (key, bytes) of it."""
-
-    stamp: int
-    messages: list[tuple[str, bytes]] = field(default_factory=list)
-
-
-@dataclass
-class Recorded:
-    """What a replay needs from a zenav recording of robot ``robot``."""
-
-    robot: str
-    map: bytes | None
-    goals: list[bytes]
-    instants: list[Instant]
-
-
-OPEN_MAP_MARGIN_M = 10.0
-OPEN_MAP_RESOLUTION = 0.05
-
-
-def open_map(recorded: Recorded) -> bytes:
-    """Free space round the recorded odometry (``OPEN_MAP_MARGIN_M`` on every side): the map of
-    a recording without one, on which the route is straight and only the scan shows obstacles."""
-    odom_key = RobotKeys(recorded.robot).odom
-    trail = np.array([
-        (pose.x, pose.y)
-        for instant in recorded.instants
-        for key, data in instant.messages
-        if key == odom_key and (pose := decode(data, Odometry).pose) is not None
-    ]).reshape(-1, 2)  # fmt: skip
-    low = trail.min(axis=0) - OPEN_MAP_MARGIN_M if len(trail) else np.zeros(2)
-    high = trail.max(axis=0) + OPEN_MAP_MARGIN_M if len(trail) else np.zeros(2)
-    width, height = np.ceil((high - low) / OPEN_MAP_RESOLUTION).astype(int) + 1
-    grid = Grid(np.zeros((height, width), dtype=np.int8), OPEN_MAP_RESOLUTION,
-                (float(low[0]), float(low[1]), 0.0))  # fmt: skip
-    return encode(OccupancyGrid.from_grid(grid, header=Header(stamp=0, frame_id="map")))
-
-
-def read_recording(path: Path, robot: str = "robot") -> Recorded:
-    """The map, goals and robot-side instants of ``path``, each message once, in stamp order."""
-    keys = RobotKeys(robot)
-    wanted = {f"{keys.prefix}/{name}": name for name in ROBOT_SIDE}
-    instants: dict[int, Instant] = {}
-    seen: set[tuple[str, int]] = set()
-    recorded_map, goals = None, []
-    with path.open("rb") as stream:
-        for _, channel, message in make_reader(stream).iter_messages(log_time_order=True):
-            if channel.topic == keys.map:
-                recorded_map = recorded_map or message.data
-            elif channel.topic == keys.goal:
-                goals.append(message.data)
-            elif channel.topic in wanted and (channel.topic, message.publish_time) not in seen:
-                seen.add((channel.topic, message.publish_time))
-                instant = instants.setdefault(message.publish_time, Instant(message.publish_time))
-                instant.messages.append((channel.topic, message.data))
-    order = {f"{keys.prefix}/{name}": k for k, name in enumerate(ROBOT_SIDE)}
-    for instant in instants.values():
-        instant.messages.sort(key=lambda item: order[item[0]])
-    if not instants:
-        raise ReplayError(
-            f"{path}: no robot-side messages of robot {robot!r} ({', '.join(ROBOT_SIDE)})"
-        )
-    return Recorded(robot, recorded_map, goals, [instants[t] for t in sorted(instants)])
 
 
 class Player:

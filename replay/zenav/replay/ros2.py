@@ -21,18 +21,9 @@ import numpy as np
 from mcap.reader import make_reader
 from mcap_ros2.decoder import DecoderFactory
 
-from zenav.messages import (
-    Clock,
-    GroundTruth,
-    Header,
-    LaserScan,
-    Odometry,
-    Pose2D,
-    Twist,
-    encode,
-)
+from zenav.messages import Header, LaserScan, Pose2D
 from zenav.messages.keys import RobotKeys
-from zenav.replay.player import Instant, Recorded, ReplayError
+from zenav.replay.robot_side import PoseSample, Recorded, ReplayError, robot_instants
 
 SCAN, ODOM, TF = "sensor_msgs/msg/LaserScan", "nav_msgs/msg/Odometry", "tf2_msgs/msg/TFMessage"
 BASE_FRAMES = ("base_link", "base_footprint")
@@ -121,11 +112,12 @@ def read_ros2_bag(path: Path, robot: str = "robot") -> Recorded:
     poses = _poses(odometry, moving)
     if not poses:
         raise ReplayError(f"{path}: no {ODOM}, nor odom -> base_link on /tf; nothing to replay")
-    base = poses[0][4]
+    base = poses[0].base
     mount = {
         laser: mount_of(static, base, laser) for laser in {frame(s.header.frame_id) for s in scans}
     }
-    return Recorded(robot, None, [], _instants(RobotKeys(robot), scans, poses, mount))
+    wire = [_scan(scan, mount) for scan in scans]
+    return Recorded(robot, None, [], robot_instants(RobotKeys(robot), wire, poses))
 
 
 def _topics(path: Path) -> list[str]:
@@ -140,73 +132,30 @@ def _topics(path: Path) -> list[str]:
     ]
 
 
-Pose = tuple[int, float, float, float, str, float, float]
-"""stamp (ns), x, y, yaw, base frame, v, omega."""
-
-
-def _poses(odometry: list[Any], moving: list[tuple[int, Transform2D]]) -> list[Pose]:
+def _poses(odometry: list[Any], moving: list[tuple[int, Transform2D]]) -> list[PoseSample]:
     """The robot's poses in stamp order, from Odometry, or else from /tf's odom -> base."""
     if odometry:
-        found = [
-            (stamp_ns(o.header.stamp), float(o.pose.pose.position.x), float(o.pose.pose.position.y),
-             yaw_of(o.pose.pose.orientation), frame(o.child_frame_id) or BASE_FRAMES[0],
-             float(o.twist.twist.linear.x), float(o.twist.twist.angular.z))
-            for o in odometry
-        ]  # fmt: skip
-        return sorted(found)
+        return sorted(
+            (PoseSample(stamp_ns(o.header.stamp), float(o.pose.pose.position.x),
+                        float(o.pose.pose.position.y), yaw_of(o.pose.pose.orientation),
+                        float(o.twist.twist.linear.x), float(o.twist.twist.angular.z),
+                        frame(o.child_frame_id) or BASE_FRAMES[0])
+             for o in odometry),
+            key=lambda p: p.stamp,
+        )  # fmt: skip
     for base in BASE_FRAMES:
-        steps = sorted((t, m) for t, m in moving if m.child == base)
-        if steps:
-            out: list[Pose] = []
-            for k, (t, m) in enumerate(steps):
-                v = omega = 0.0
-                if k:
-                    t0, m0 = steps[k - 1]
-                    dt = (t - t0) / 1e9
-                    if dt > 0.0:
-                        v = math.hypot(m.x - m0.x, m.y - m0.y) / dt
-                        omega = math.remainder(m.yaw - m0.yaw, math.tau) / dt
-                out.append((t, m.x, m.y, m.yaw, base, v, omega))
+        steps = sorted(((t, m) for t, m in moving if m.child == base), key=lambda s: s[0])
+        out: list[PoseSample] = []
+        for k, (t, m) in enumerate(steps):
+            v = omega = 0.0
+            if k and (dt := (t - steps[k - 1][0]) / 1e9) > 0.0:
+                before = steps[k - 1][1]
+                v = math.hypot(m.x - before.x, m.y - before.y) / dt
+                omega = math.remainder(m.yaw - before.yaw, math.tau) / dt
+            out.append(PoseSample(t, m.x, m.y, m.yaw, v, omega, base))
+        if out:
             return out
     return []
-
-
-def _instants(
-    keys: RobotKeys, scans: list[Any], poses: list[Pose], mount: dict[str, Transform2D]
-) -> list[Instant]:
-    """One instant per pose: clock, truth, the scans that came since the last, odometry."""
-    ordered = sorted(scans, key=lambda s: stamp_ns(s.header.stamp))
-    instants, next_scan, newest, distance = [], 0, None, 0.0
-    last: tuple[float, float] | None = None
-    seen: set[int] = set()
-    for t, x, y, yaw, base, v, omega in poses:
-        if t in seen:
-            continue  # a repeated odometry stamp: the same instant
-        seen.add(t)
-        header = Header(stamp=t, frame_id="odom")
-        due = []
-        while next_scan < len(ordered) and stamp_ns(ordered[next_scan].header.stamp) <= t:
-            due.append(ordered[next_scan])
-            next_scan += 1
-        if due:
-            newest = stamp_ns(due[-1].header.stamp)
-        if last is not None:
-            distance += math.hypot(x - last[0], y - last[1])
-        last = (x, y)
-        pose, twist = Pose2D(x, y, yaw), Twist(v, omega)
-        messages = [
-            (keys.clock, encode(Clock(stamp=t, scan=newest))),
-            (
-                keys.truth,
-                encode(GroundTruth(header=header, pose=pose, twist=twist, distance_m=distance)),
-            ),
-        ]
-        if due:
-            messages.append((keys.scan, encode(_scan(due[-1], mount))))
-        messages.append((keys.odom, encode(Odometry(header=header, child_frame_id=base,
-                                                     pose=pose, twist=twist))))  # fmt: skip
-        instants.append(Instant(t, messages))
-    return instants
 
 
 def _scan(scan: Any, mount: dict[str, Transform2D]) -> LaserScan:

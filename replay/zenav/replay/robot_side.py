@@ -1,0 +1,155 @@
+"""A replay's robot side: the instants a robot publishes, from a recording, a bag or a log.
+
+Each :class:`Instant` holds what the lockstep sim bridge publishes at one stamp, as wire bytes:
+the clock (naming the newest scan), the ground truth, the scan if a new one came, and the
+odometry. :func:`read_recording` takes them from a zenav recording (each recorded message once);
+:func:`robot_instants` builds them from decoded scans and odometry (ROS 2 bags, CARMEN logs);
+:func:`open_map` gives a recording without a map free space round its trail. Pure: no Zenoh.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+from mcap.reader import make_reader
+
+from zenav.grid import OccupancyGrid as Grid
+from zenav.messages import (
+    Clock,
+    GroundTruth,
+    Header,
+    LaserScan,
+    OccupancyGrid,
+    Odometry,
+    Pose2D,
+    Twist,
+    decode,
+    encode,
+)
+from zenav.messages.keys import RobotKeys
+
+ROBOT_SIDE = ("clock", "truth", "scan", "odom")
+"""What the robot publishes at each instant, in the order the lockstep bridge does."""
+
+
+class ReplayError(RuntimeError):
+    """The recording cannot be replayed, or the pipeline did not answer; the message says why."""
+
+
+@dataclass
+class Instant:
+    """One recorded instant: its stamp (ns) and the robot-side messages (key, bytes) of it."""
+
+    stamp: int
+    messages: list[tuple[str, bytes]] = field(default_factory=list)
+
+
+@dataclass
+class Recorded:
+    """What a replay needs from a zenav recording of robot ``robot``."""
+
+    robot: str
+    map: bytes | None
+    goals: list[bytes]
+    instants: list[Instant]
+
+
+OPEN_MAP_MARGIN_M = 10.0
+OPEN_MAP_RESOLUTION = 0.05
+
+
+def open_map(recorded: Recorded) -> bytes:
+    """Free space round the recorded odometry (``OPEN_MAP_MARGIN_M`` on every side): the map of
+    a recording without one, on which the route is straight and only the scan shows obstacles."""
+    odom_key = RobotKeys(recorded.robot).odom
+    trail = np.array([
+        (pose.x, pose.y)
+        for instant in recorded.instants
+        for key, data in instant.messages
+        if key == odom_key and (pose := decode(data, Odometry).pose) is not None
+    ]).reshape(-1, 2)  # fmt: skip
+    low = trail.min(axis=0) - OPEN_MAP_MARGIN_M if len(trail) else np.zeros(2)
+    high = trail.max(axis=0) + OPEN_MAP_MARGIN_M if len(trail) else np.zeros(2)
+    width, height = np.ceil((high - low) / OPEN_MAP_RESOLUTION).astype(int) + 1
+    grid = Grid(np.zeros((height, width), dtype=np.int8), OPEN_MAP_RESOLUTION,
+                (float(low[0]), float(low[1]), 0.0))  # fmt: skip
+    return encode(OccupancyGrid.from_grid(grid, header=Header(stamp=0, frame_id="map")))
+
+
+def read_recording(path: Path, robot: str = "robot") -> Recorded:
+    """The map, goals and robot-side instants of ``path``, each message once, in stamp order."""
+    keys = RobotKeys(robot)
+    wanted = {f"{keys.prefix}/{name}": name for name in ROBOT_SIDE}
+    instants: dict[int, Instant] = {}
+    seen: set[tuple[str, int]] = set()
+    recorded_map, goals = None, []
+    with path.open("rb") as stream:
+        for _, channel, message in make_reader(stream).iter_messages(log_time_order=True):
+            if channel.topic == keys.map:
+                recorded_map = recorded_map or message.data
+            elif channel.topic == keys.goal:
+                goals.append(message.data)
+            elif channel.topic in wanted and (channel.topic, message.publish_time) not in seen:
+                seen.add((channel.topic, message.publish_time))
+                instant = instants.setdefault(message.publish_time, Instant(message.publish_time))
+                instant.messages.append((channel.topic, message.data))
+    order = {f"{keys.prefix}/{name}": k for k, name in enumerate(ROBOT_SIDE)}
+    for instant in instants.values():
+        instant.messages.sort(key=lambda item: order[item[0]])
+    if not instants:
+        raise ReplayError(
+            f"{path}: no robot-side messages of robot {robot!r} ({', '.join(ROBOT_SIDE)})"
+        )
+    return Recorded(robot, recorded_map, goals, [instants[t] for t in sorted(instants)])
+
+
+@dataclass(frozen=True)
+class PoseSample:
+    """One odometry sample: stamp (ns), the pose in the odometry frame, the robot frame's name
+    and the velocity."""
+
+    stamp: int
+    x: float
+    y: float
+    yaw: float
+    v: float = 0.0
+    omega: float = 0.0
+    base: str = "base_link"
+
+
+def robot_instants(
+    keys: RobotKeys, scans: list[LaserScan], poses: list[PoseSample]
+) -> list[Instant]:
+    """One instant per odometry sample (a repeated stamp once), in stamp order: the clock, a
+    ground truth of the odometry pose (no contact), the newest scan that came since the last
+    instant, and the odometry."""
+    ordered = sorted(scans, key=lambda scan: scan.header.stamp)
+    instants: list[Instant] = []
+    next_scan, newest, distance = 0, None, 0.0
+    last: PoseSample | None = None
+    for sample in sorted(poses, key=lambda p: p.stamp):
+        if last is not None and sample.stamp == last.stamp:
+            continue
+        t = sample.stamp
+        due = []
+        while next_scan < len(ordered) and ordered[next_scan].header.stamp <= t:
+            due.append(ordered[next_scan])
+            next_scan += 1
+        if due:
+            newest = due[-1].header.stamp
+        if last is not None:
+            distance += math.hypot(sample.x - last.x, sample.y - last.y)
+        last = sample
+        header = Header(stamp=t, frame_id="odom")
+        pose, twist = Pose2D(sample.x, sample.y, sample.yaw), Twist(sample.v, sample.omega)
+        truth = GroundTruth(header=header, pose=pose, twist=twist, distance_m=distance)
+        messages = [(keys.clock, encode(Clock(stamp=t, scan=newest))), (keys.truth, encode(truth))]
+        if due:
+            messages.append((keys.scan, encode(due[-1])))
+        odom = Odometry(header=header, child_frame_id=sample.base, pose=pose, twist=twist)
+        messages.append((keys.odom, encode(odom)))
+        instants.append(Instant(t, messages))
+    return instants
