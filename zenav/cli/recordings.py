@@ -19,7 +19,7 @@ from zenav.cli.common import fail
 from zenav.cli.services import DEFAULT_ENDPOINT
 
 if TYPE_CHECKING:
-    from zenav.replay.robot_side import Recorded
+    from zenav.replay.robot_side import Instant, Recorded
 
 
 def record(
@@ -75,7 +75,9 @@ def record(
 
 
 def info(
-    path: Annotated[Path, typer.Argument(metavar="FILE", help="a zenav recording or ROS 2 bag")],
+    path: Annotated[
+        Path, typer.Argument(metavar="FILE", help="a zenav recording, ROS 2 bag or CARMEN log")
+    ],
     as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
 ) -> None:
     """List a recording's channels (topic, type, encoding, count, rate) and its problems."""
@@ -99,7 +101,9 @@ def info(
 
 
 def replay(
-    path: Annotated[Path, typer.Argument(metavar="FILE", help="a zenav recording or ROS 2 bag")],
+    path: Annotated[
+        Path, typer.Argument(metavar="FILE", help="a zenav recording, ROS 2 bag or CARMEN log")
+    ],
     scenario: Annotated[
         Path, typer.Option(help="the scenario whose robot and planner parameters to run with")
     ],
@@ -110,6 +114,10 @@ def replay(
     goal: Annotated[
         tuple[float, float] | None,
         typer.Option(metavar="X Y", help="the goal (m) [default: the recorded goal]"),
+    ] = None,
+    start: Annotated[float, typer.Option(min=0.0, help="skip the first S seconds")] = 0.0,
+    end: Annotated[
+        float | None, typer.Option(min=0.0, help="stop E seconds into the recording")
     ] = None,
     record_to: Annotated[
         Path | None, typer.Option("--record", help="write the pipeline's answers here (MCAP)")
@@ -151,6 +159,9 @@ def replay(
         fail(str(error))
     except READ_ERRORS as error:
         fail(f"{path}: not a readable recording ({error}); check it with zenav info")
+    recorded.instants = _between(recorded.instants, start, end)
+    if not recorded.instants:
+        fail(f"start: nothing recorded between {start:g} s and {end} s; widen --start/--end")
     if goal is not None:
         recorded.goals = [_goal_bytes(goal, spec.goal_tolerance)]
     if not recorded.goals:
@@ -232,12 +243,25 @@ def _map_bytes(path: Path) -> bytes:
         fail(str(error))
 
 
+def _between(instants: list[Instant], start: float, end: float | None) -> list[Instant]:
+    """The instants from ``start`` to ``end`` seconds after the first."""
+    if not instants:
+        return instants
+    first = instants[0].stamp
+    low, high = first + round(start * 1e9), first + round(end * 1e9) if end is not None else None
+    return [i for i in instants if i.stamp >= low and (high is None or i.stamp <= high)]
+
+
 def _robot_side(path: Path, robot: str) -> Recorded:
-    """The robot side of a zenav recording or (by its MCAP profile) a ROS 2 bag."""
+    """The robot side of a CARMEN log (by its name), a ROS 2 bag (by its MCAP profile) or a zenav
+    recording."""
     from mcap.reader import make_reader
 
+    from zenav.replay.carmen import carmen_robot_side, is_carmen
     from zenav.replay.robot_side import read_recording
 
+    if is_carmen(path):
+        return carmen_robot_side(path, robot)
     with path.open("rb") as stream:
         profile = make_reader(stream).get_header().profile
     if profile == "ros2":
@@ -253,3 +277,33 @@ def _goal_bytes(goal: tuple[float, float], tolerance: float) -> bytes:
     x, y = goal
     return encode(Goal(header=Header(stamp=0), goal_id="replay", pose=Pose2D(x, y),
                        tolerance=tolerance))  # fmt: skip
+
+
+import_app = typer.Typer(help="Convert other logs into zenav recordings.", no_args_is_help=True)
+
+
+@import_app.command("carmen")
+def import_carmen(
+    log: Annotated[Path, typer.Argument(metavar="LOG", help="a CARMEN log (.clf, .clf.bz2)")],
+    output: Annotated[Path, typer.Argument(metavar="OUT.mcap", help="the recording to write")],
+    robot: Annotated[str, typer.Option(help="robot namespace")] = "robot",
+) -> None:
+    """Write a CARMEN log's FLASER scans and ODOM odometry as a zenav recording."""
+    from zenav.replay.carmen import carmen_robot_side
+    from zenav.replay.recording import RecordingWriter
+    from zenav.replay.robot_side import ReplayError
+
+    try:
+        recorded = carmen_robot_side(log, robot)
+    except ReplayError as error:
+        fail(str(error))
+    try:
+        writer = RecordingWriter(output)
+    except OSError as error:
+        fail(f"{output}: file: cannot write it ({error.strerror}); fix the path")
+    with writer:
+        for instant in recorded.instants:
+            for key, data in instant.messages:
+                writer.write(key, data, instant.stamp, instant.stamp)
+    typer.echo(f"zenav import carmen: {output}: {len(recorded.instants)} instants, "
+               f"{writer.messages} messages")  # fmt: skip

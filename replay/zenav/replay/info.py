@@ -64,19 +64,24 @@ class ChannelInfo:
         return (self.count - 1) / span if span > 0.0 else None
 
     def add(self, message: Message) -> None:
+        """Count an MCAP message (its publish time, or its log time for a bag without one)."""
         stamp = message.publish_time if self.stamped else message.publish_time or message.log_time
+        self.add_stamped(stamp, message.data)
+
+    def add_stamped(self, stamp: int, data: bytes) -> None:
+        """Count a message of ``stamp`` (ns) holding ``data``."""
         seconds = stamp / 1e9
         if self._last_stamp is not None:
             if stamp < self._last_stamp:
                 self.backwards += 1
-            elif stamp == self._last_stamp and message.data == self._last_data:
+            elif stamp == self._last_stamp and data == self._last_data:
                 self.duplicates += 1
             limit = _gap_limit(self.topic)
             if limit is not None and (stamp - self._last_stamp) / 1e9 > limit:
                 self.gaps.append((self._last_stamp / 1e9, seconds))
         self.first_s = seconds if self.first_s is None else min(self.first_s, seconds)
         self.last_s = seconds if self.last_s is None else max(self.last_s, seconds)
-        self._last_stamp, self._last_data = stamp, message.data
+        self._last_stamp, self._last_data = stamp, data
         self.count += 1
 
     def problems(self, origin_s: float = 0.0) -> list[str]:
@@ -121,6 +126,7 @@ class RecordingInfo:
     profile: str
     channels: list[ChannelInfo]
     truncated: str | None = None  # why reading stopped early (None: read to its end)
+    notes: list[str] = field(default_factory=list)
 
     @property
     def count(self) -> int:
@@ -138,7 +144,7 @@ class RecordingInfo:
         return max(spans, default=0.0)
 
     def problems(self) -> list[str]:
-        found = [p for c in self.channels for p in c.problems(c.first_s or 0.0)]
+        found = [p for c in self.channels for p in c.problems(c.first_s or 0.0)] + self.notes
         if self.truncated is not None:
             found.insert(0, f"truncated: read {self.count} messages, up to the last complete "
                             f"chunk ({self.truncated})")  # fmt: skip
@@ -156,8 +162,8 @@ class RecordingInfo:
 
 
 def _gap_limit(topic: str) -> float | None:
-    name = topic.rstrip("/").rsplit("/", 1)[-1]
-    return GAP_S.get(name)
+    name = topic.rstrip("/").rsplit("/", 1)[-1].lower()
+    return GAP_S.get({"flaser": "scan"}.get(name, name))
 
 
 def _decodable(schema: Schema | None, channel: Channel) -> bool:
@@ -167,10 +173,33 @@ def _decodable(schema: Schema | None, channel: Channel) -> bool:
     return channel.message_encoding == "cdr" and name in ROS2_TYPES
 
 
+def carmen_info(path: Path) -> RecordingInfo:
+    """A CARMEN log's FLASER and ODOM lines as two channels (the lines skipped as a problem)."""
+    from zenav.replay.carmen import read_carmen
+    from zenav.replay.robot_side import ReplayError
+
+    try:
+        log = read_carmen(path)
+    except ReplayError as error:
+        raise RecordingError(str(error)) from None
+    scans = ChannelInfo("FLASER", "carmen/FLASER", "text")
+    for scan in log.scans:
+        scans.add_stamped(scan.header.stamp, scan.ranges)
+    odometry = ChannelInfo("ODOM", "carmen/ODOM", "text")
+    for pose in log.poses:
+        odometry.add_stamped(pose.stamp, repr((pose.x, pose.y, pose.yaw)).encode())
+    info = RecordingInfo(str(path), "carmen", [scans, odometry])
+    if log.skipped:
+        info.notes.append(f"{log.skipped} lines of other messages or broken ones skipped")
+    return info
+
+
 def recording_info(path: str | Path) -> RecordingInfo:
     """Read ``path`` through (see the module docstring); :class:`RecordingError` if it is not
-    MCAP."""
+    MCAP (or a CARMEN log, by its name)."""
     source = Path(path)
+    if source.name.endswith((".clf", ".clf.bz2")):
+        return carmen_info(source)
     try:
         stream = source.open("rb")
     except OSError as error:
