@@ -14,6 +14,7 @@ import numpy as np
 import pytest
 from helpers.zenoh_net import REPO, Running, eventually, run_zenav, zenav_process
 from mcap.reader import make_reader
+from mcap_protobuf.decoder import DecoderFactory as ProtobufDecoders
 from test_services import STATIC, goal, services
 
 from zenav.messages import GroundTruth, decode
@@ -46,12 +47,13 @@ def test_a_mission_is_recorded_losslessly_and_a_killed_recorder_leaves_a_readabl
     reader = make_reader(clean.open("rb"))
     summary = reader.get_summary()
     assert summary is not None and reader.get_header().profile == "zenav"
-    for channel in summary.channels.values():
+    wire = [c for c in summary.channels.values() if c.topic.startswith("zenav/")]  # not views
+    for channel in wire:
         schema = summary.schemas[channel.schema_id]
         assert channel.message_encoding == MESSAGE_ENCODING and schema.encoding == "jsonschema"
         assert b"$ref" not in schema.data and json.loads(schema.data)["title"]
     truths = []
-    for _, channel, message in reader.iter_messages():
+    for _, channel, message in reader.iter_messages(topics=[c.topic for c in wire]):
         decoded = decode(message.data, type_of(channel.topic))  # every message is a valid one
         if isinstance(decoded, GroundTruth):
             truths.append(decoded)
@@ -65,10 +67,37 @@ def test_a_mission_is_recorded_losslessly_and_a_killed_recorder_leaves_a_readabl
         assert channels[f"zenav/robot/{name}"]["count"] > 0, name
     assert all({"topic", "type", "encoding", "count"} <= set(c) for c in channels.values())
 
+    _views_chain_up_to_the_map(clean)
+
     after_kill = run_zenav("info", str(killed))
     assert after_kill.returncode == 0, after_kill.stderr
     assert "truncated" in after_kill.stderr and "Traceback" not in after_kill.stderr
     assert 0 < recording_info(killed).count <= recording_info(clean).count
+
+
+def _views_chain_up_to_the_map(path: Path) -> None:
+    """Every Foxglove view has a foxglove.* schema, and every frame they use reaches ``map``."""
+    views = [c for c in recording_info(path).channels if c.topic.startswith("/zenav/robot/view/")]
+    assert {c.topic.rsplit("/", 1)[-1] for c in views} == {
+        "map", "scan", "tf", "trail", "route", "obstacles"
+    }
+    assert all(c.type.startswith("foxglove.") and c.encoding == "protobuf" for c in views)
+    parents: dict[str, str] = {}
+    frames: set[str] = set()
+    reader = make_reader(path.open("rb"), decoder_factories=[ProtobufDecoders()])
+    for _, channel, _, view in reader.iter_decoded_messages(topics=[c.topic for c in views]):
+        if channel.topic.endswith("/tf"):
+            for t in view.transforms:
+                parents[t.child_frame_id] = t.parent_frame_id
+        elif channel.topic.endswith(("/scan", "/map", "/trail")):
+            frames.add(view.frame_id)
+    assert parents == {"base_link": "map", "laser": "base_link"}
+    for name in frames | set(parents):
+        seen = {name}
+        while name != "map":
+            name = parents[name]
+            assert name not in seen
+            seen.add(name)
 
 
 def _says(process: Running, text: str) -> bool:

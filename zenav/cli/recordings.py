@@ -32,6 +32,9 @@ def record(
         float | None, typer.Option(help="stop after this long (wall s) [default: at Ctrl-C]")
     ] = None,
     connect: Annotated[str, typer.Option(help="Zenoh endpoint to connect to")] = DEFAULT_ENDPOINT,
+    views: Annotated[
+        bool, typer.Option(help="write Foxglove views beside the wire channels")
+    ] = True,
 ) -> None:
     """Record the robot's keys, wire bytes unchanged, until Ctrl-C (or --seconds)."""
     from rich.live import Live
@@ -45,7 +48,7 @@ def record(
     if seconds is not None and not seconds > 0.0:
         fail(f"seconds: must be > 0, got {seconds}; fix the value")
     try:
-        writer = RecordingWriter(output)
+        writer = RecordingWriter(output, views=views)
     except OSError as error:
         fail(f"{output}: file: cannot write it ({error.strerror}); fix the path")
     stop = threading.Event()
@@ -298,7 +301,7 @@ def import_carmen(
     except ReplayError as error:
         fail(str(error))
     try:
-        writer = RecordingWriter(output)
+        writer = RecordingWriter(output, views=True)
     except OSError as error:
         fail(f"{output}: file: cannot write it ({error.strerror}); fix the path")
     with writer:

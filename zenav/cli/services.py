@@ -202,7 +202,7 @@ def recording(session: Session, path: Path | None, robot: str) -> Iterator[None]
     from zenav.replay.recording import RecordingWriter
 
     try:
-        writer = RecordingWriter(path)
+        writer = RecordingWriter(path, views=True)
     except OSError as error:
         fail(f"{path}: file: cannot write it ({error.strerror}); fix the path")
     recorder = Recorder(session, writer, robot)

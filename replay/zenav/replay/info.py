@@ -170,6 +170,8 @@ def _decodable(schema: Schema | None, channel: Channel) -> bool:
     name = schema.name if schema is not None else ""
     if channel.message_encoding == MESSAGE_ENCODING:
         return name.startswith(SCHEMA_PREFIX)
+    if channel.message_encoding == "protobuf" and name.startswith("foxglove."):
+        return True  # a view zenav writes for Foxglove (zenav.replay.views)
     return channel.message_encoding == "cdr" and name in ROS2_TYPES
 
 

@@ -15,13 +15,16 @@ from __future__ import annotations
 import json
 from pathlib import Path
 from types import TracebackType
-from typing import IO
+from typing import IO, TYPE_CHECKING
 
 from mcap.well_known import SchemaEncoding
 from mcap.writer import CompressionType, Writer
 
 from zenav.messages import Message, json_schema
 from zenav.messages.keys import robot_of, type_of
+
+if TYPE_CHECKING:
+    from zenav.replay.views import Views
 
 PROFILE = "zenav"
 """The MCAP profile of a zenav recording."""
@@ -38,9 +41,12 @@ def schema_name(message_type: type[Message]) -> str:
 
 class RecordingWriter:
     """Writes a zenav recording to ``output``: :meth:`write` each message's wire bytes under its
-    key, then :meth:`close` (or use it as a context manager)."""
+    key, then :meth:`close` (or use it as a context manager). With ``views``, each message's
+    Foxglove views are written beside it (:mod:`zenav.replay.views`)."""
 
-    def __init__(self, output: str | Path | IO[bytes], *, library: str = "zenav") -> None:
+    def __init__(
+        self, output: str | Path | IO[bytes], *, library: str = "zenav", views: bool = False
+    ) -> None:
         self._file: IO[bytes] | None = None
         if isinstance(output, str | Path):
             self._file = open(output, "wb")  # noqa: SIM115 (closed in close())
@@ -50,6 +56,10 @@ class RecordingWriter:
         self._schemas: dict[type[Message], int] = {}
         self._channels: dict[str, int] = {}
         self._sequence: dict[int, int] = {}
+        self._views: Views | None = None
+        self._view_channels: dict[str, int] = {}
+        self._view_schemas: dict[str, int] = {}
+        self.views = views
         self.messages = 0
         self.bytes = 0
 
@@ -82,6 +92,25 @@ class RecordingWriter:
         self._writer.add_message(channel, log_time_ns, data, publish, sequence)
         self.messages += 1
         self.bytes += len(data)
+        if self.views:
+            self._write_views(key, data, log_time_ns, publish)
+
+    def _write_views(self, key: str, data: bytes, log_time_ns: int, publish: int) -> None:
+        if self._views is None:
+            from zenav.replay.views import Views
+
+            self._views = Views(robot_of(key))
+        for topic, view in self._views.of(key, data):
+            channel = self._view_channels.get(topic)
+            if channel is None:
+                schema = type(view).get_schema()  # type: ignore[attr-defined]
+                sid = self._view_schemas.get(schema.name)
+                if sid is None:
+                    sid = self._writer.register_schema(schema.name, schema.encoding, schema.data)
+                    self._view_schemas[schema.name] = sid
+                channel = self._writer.register_channel(topic, schema.encoding, sid)
+                self._view_channels[topic] = channel
+            self._writer.add_message(channel, log_time_ns, view.encode(), publish)  # type: ignore[attr-defined]
 
     def close(self) -> None:
         """Write the summary and close the file (if this writer opened it)."""

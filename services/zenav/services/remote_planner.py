@@ -7,8 +7,8 @@ rebuilds it from the same map), and the :class:`~zenav.messages.PlanResult` beco
 :class:`~zenav.planning.global_planner.GlobalPlan` an in-process planner would have made. In
 lockstep the request waits for its answer, so the run is the simulator's; live, it does not, and
 the navigator drives on meanwhile. A query that ends with no reply at all (the planner not yet
-reachable, or restarting) is asked again every ``RETRY_S``; no answer within ``timeout_s`` is a
-failed plan that says so.
+reachable, or restarting) or with ``no_map`` (the planner still waiting for the map service) is
+asked again every ``RETRY_S``; no answer within ``timeout_s`` is a failed plan that says so.
 """
 
 from __future__ import annotations
@@ -73,6 +73,7 @@ class RemoteTicket:
         self._deadline = time.monotonic() + timeout_s
         self._timeout_s = timeout_s
         self._plan: GlobalPlan | None = None
+        self._no_map = False  # the planner answered that it has no map yet
         self._lock = threading.Lock()
 
     def take(self, payload: bytes) -> None:
@@ -82,6 +83,9 @@ class RemoteTicket:
         except MessageError as error:
             plan = failed_plan(self.query, PlanStatus.INVALID_REQUEST, error.reason)
         else:
+            if result.status is PlanStatus.NO_MAP and self.remaining_s > DEADLINE_SLACK_S:
+                self._no_map = True  # the planner is still starting: ask again
+                return
             if result.route is not None:
                 plan = result.route.to_plan()
             else:
@@ -111,8 +115,10 @@ class RemoteTicket:
     def result(self) -> GlobalPlan | None:
         with self._lock:
             if self._plan is None and time.monotonic() >= self._deadline:
-                message = f"the global planner did not answer within {self._timeout_s:g} s"
-                self._plan = failed_plan(self.query, PlanStatus.NO_VALID_PATH, message)
+                said = "had no map" if self._no_map else "did not answer"
+                message = f"the global planner {said} within {self._timeout_s:g} s"
+                status = PlanStatus.NO_MAP if self._no_map else PlanStatus.NO_VALID_PATH
+                self._plan = failed_plan(self.query, status, message)
             return self._plan
 
 
