@@ -77,6 +77,35 @@ def record(
                f"{writer.bytes / 1e6:.2f} MB{skipped}")  # fmt: skip
 
 
+def view(
+    robot: Annotated[str, typer.Option(help="robot namespace")] = "robot",
+    host: Annotated[str, typer.Option(help="where the WebSocket server listens")] = "127.0.0.1",
+    port: Annotated[int, typer.Option(min=0, max=65535, help="its port (0: any free one)")] = 8765,
+    connect: Annotated[str, typer.Option(help="Zenoh endpoint to connect to")] = DEFAULT_ENDPOINT,
+) -> None:
+    """Serve the robot's keys live as Foxglove views (map, scan, tf, trail, route, obstacles)."""
+    from zenav.cli.services import client_settings
+    from zenav.replay.live_view import LiveView
+    from zenav.services.transport import open_session
+
+    stop = threading.Event()
+    for signum in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(signum, lambda *_: stop.set())
+    session = open_session(client_settings(connect))
+    try:
+        live = LiveView(session, robot, host=host, port=port)
+    except RuntimeError as error:  # the port is taken, or the host is not this machine's
+        session.close()
+        fail(f"port: cannot serve at {host}:{port} ({error}); pick another with --port")
+    typer.echo(f"zenav view: robot {robot!r} from {connect} at ws://{host}:{live.port}: "
+               "open it in Foxglove (Open connection, Foxglove WebSocket)")  # fmt: skip
+    try:
+        stop.wait()
+    finally:
+        live.close()
+        session.close()
+
+
 def info(
     path: Annotated[
         Path, typer.Argument(metavar="FILE", help="a zenav recording, ROS 2 bag or CARMEN log")

@@ -1,17 +1,18 @@
-"""Record a robot's keys from a Zenoh session into a zenav recording.
+"""Listen to a robot's keys on a Zenoh session: record them, or hand them to a live view.
 
-A :class:`Recorder` subscribes to the robot's topics and health (or the key expressions given),
-asks the map queryable (every ``MAP_RETRY_S`` until the map service answers) so the map is
-in the file, and writes each sample's bytes, unchanged,
-as it arrives (:class:`~zenav.replay.recording.RecordingWriter`): log time the wall clock at
-arrival, publish time the message's own stamp. Samples on keys outside the zenav layout are
-counted and skipped.
+A :class:`KeyListener` subscribes to the robot's topics and health (or the key expressions
+given) and asks the map queryable every ``MAP_RETRY_S`` until the map service answers, so the map
+is heard too; samples on keys outside the zenav layout are counted and skipped. A
+:class:`Recorder` writes each sample's bytes, unchanged, as it arrives
+(:class:`~zenav.replay.recording.RecordingWriter`): log time the wall clock at arrival, publish
+time the message's own stamp.
 """
 
 from __future__ import annotations
 
 import threading
 import time
+from abc import ABC, abstractmethod
 from collections.abc import Sequence
 
 import msgspec
@@ -55,28 +56,26 @@ def default_keys(robot: str) -> list[str]:
     return [f"{keys.prefix}/{name}" for name in TOPICS] + [keys.any_health]
 
 
-class Recorder:
-    """Writes what ``session`` receives on ``keys`` (and ``robot``'s map) to ``writer``."""
+class KeyListener(ABC):
+    """Hands what ``session`` receives on ``keys`` (and ``robot``'s map, asked for until the map
+    service answers, when ``keys`` is the default) to :meth:`take`, one message at a time."""
 
-    def __init__(
-        self,
-        session: zenoh.Session,
-        writer: RecordingWriter,
-        robot: str,
-        keys: Sequence[str] | None = None,
-    ) -> None:
-        self.writer = writer
+    def __init__(self, session: zenoh.Session, robot: str, keys: Sequence[str] | None) -> None:
         self.skipped = 0
         self._lock = threading.Lock()
         self._closed = False
         self._subscribers = [
-            session.declare_subscriber(key, self._take) for key in (keys or default_keys(robot))
+            session.declare_subscriber(key, self._on) for key in (keys or default_keys(robot))
         ]
         self._map_key = RobotKeys(robot).map
         self._has_map = threading.Event()
         if keys is None:
             self._subscribers.append(session.declare_subscriber(self._map_key, self._take_map))
             threading.Thread(target=self._ask_map, args=(session,), daemon=True).start()
+
+    @abstractmethod
+    def take(self, key: str, data: bytes, arrived_ns: int) -> None:
+        """Use one message (under the listener's lock; a ValueError counts it as skipped)."""
 
     def _ask_map(self, session: zenoh.Session) -> None:
         while not self._has_map.is_set() and not self._closed:
@@ -91,24 +90,45 @@ class Recorder:
 
     def _take_map(self, sample: zenoh.Sample) -> None:
         self._has_map.set()
-        self._take(sample)
+        self._on(sample)
 
-    def _take(self, sample: zenoh.Sample) -> None:
+    def _on(self, sample: zenoh.Sample) -> None:
         data = sample.payload.to_bytes()
         arrived = time.time_ns()
         with self._lock:
             if self._closed:
                 return
             try:
-                self.writer.write(str(sample.key_expr), data, arrived, stamp_of(data))
-            except ValueError:  # a key outside the layout: no type to give its channel
+                self.take(str(sample.key_expr), data, arrived)
+            except ValueError:  # a key outside the layout: no type for it
                 self.skipped += 1
 
     def close(self) -> None:
-        """Stop subscribing and finish the file."""
+        """Stop listening; :meth:`take` is not called again."""
         for subscriber in self._subscribers:
             subscriber.undeclare()
         with self._lock:
             self._closed = True
             self._has_map.set()
-            self.writer.close()
+
+
+class Recorder(KeyListener):
+    """Writes what the listener hears to ``writer``, wire bytes unchanged."""
+
+    def __init__(
+        self,
+        session: zenoh.Session,
+        writer: RecordingWriter,
+        robot: str,
+        keys: Sequence[str] | None = None,
+    ) -> None:
+        self.writer = writer
+        super().__init__(session, robot, keys)
+
+    def take(self, key: str, data: bytes, arrived_ns: int) -> None:
+        self.writer.write(key, data, arrived_ns, stamp_of(data))
+
+    def close(self) -> None:
+        """Stop listening and finish the file."""
+        super().close()
+        self.writer.close()

@@ -1,0 +1,60 @@
+"""``zenav view`` as Foxglove sees it: a real WebSocket client speaking Foxglove's protocol
+connects, finds the view channels advertised with their schemas, subscribes to the scan and
+receives one, while services run on loopback."""
+
+from __future__ import annotations
+
+import asyncio
+import json
+import socket
+import struct
+
+import websockets
+from helpers.zenoh_net import eventually, zenav_process
+from test_services import STATIC, services
+from websockets.typing import Subprotocol
+
+SUBPROTOCOL = "foxglove.sdk.v1"
+MESSAGE_DATA = 0x01
+"""The opcode of a binary message holding one logged message."""
+
+
+def free_port() -> int:
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        return int(probe.getsockname()[1])
+
+
+async def first_scan(port: int) -> tuple[dict[str, str], int, bytes]:
+    """Connect, wait for the scan view to be advertised, subscribe, return the advertised
+    schemas by topic and the first message's subscription id and payload."""
+    url = f"ws://127.0.0.1:{port}"
+    async with websockets.connect(url, subprotocols=[Subprotocol(SUBPROTOCOL)]) as ws:
+        assert ws.subprotocol == SUBPROTOCOL
+        schemas: dict[str, str] = {}
+        ids: dict[str, int] = {}
+        while "/zenav/robot/view/scan" not in ids:
+            message = json.loads(await asyncio.wait_for(ws.recv(), 10.0))
+            for channel in message.get("channels", []) if message["op"] == "advertise" else []:
+                schemas[channel["topic"]] = channel["schemaName"]
+                ids[channel["topic"]] = channel["id"]
+        subscribe = {"id": 7, "channelId": ids["/zenav/robot/view/scan"]}
+        await ws.send(json.dumps({"op": "subscribe", "subscriptions": [subscribe]}))
+        while True:
+            frame = await asyncio.wait_for(ws.recv(), 10.0)
+            if isinstance(frame, bytes) and frame[0] == MESSAGE_DATA:
+                _, subscription, _ = struct.unpack_from("<BIQ", frame)
+                return schemas, subscription, frame[13:]
+
+
+def test_a_foxglove_client_subscribes_and_receives_a_scan() -> None:
+    port = free_port()
+    with (
+        services(STATIC, "--lockstep") as (endpoint, _),  # the held instant repeats its scan
+        zenav_process(["view", "--port", str(port), "--connect", endpoint]) as view,
+    ):
+        assert eventually(lambda: "open it in Foxglove" in view.output(), 30.0), view.output()
+        schemas, subscription, payload = asyncio.run(first_scan(port))
+    assert schemas["/zenav/robot/view/scan"] == "foxglove.LaserScan"
+    assert schemas["/zenav/robot/view/tf"] == "foxglove.FrameTransforms"
+    assert subscription == 7 and len(payload) > 360 * 4  # hundreds of ranges, encoded
