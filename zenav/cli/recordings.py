@@ -171,11 +171,9 @@ def replay(
     from zenav.messages.keys import RobotKeys
     from zenav.replay.compare import first_divergence, outputs
     from zenav.replay.info import READ_ERRORS
-    from zenav.replay.player import OUTPUTS, Player
-    from zenav.replay.recorder import Recorder
-    from zenav.replay.recording import RecordingWriter
+    from zenav.replay.player import OUTPUTS, replay_through_services
     from zenav.replay.robot_side import ReplayError, open_map
-    from zenav.services.local_net import NetworkError, local_network
+    from zenav.services.local_net import NetworkError
     from zenav.sim.scenario import ScenarioError, load_scenario
 
     if update_golden and expect is None:
@@ -208,35 +206,22 @@ def replay(
     answer_keys = {f"{RobotKeys(robot).prefix}/{name}" for name in OUTPUTS}
     with tempfile.TemporaryDirectory() as scratch:
         answers = record_to or Path(scratch) / "answers.mcap"
-        flags = ["--scenario", str(scenario.resolve()), "--lockstep"]
         try:
-            with local_network(["global-planner", "local-apf"], flags, robot=robot) as net:
-                keys = net.keys
-                writer = RecordingWriter(answers)
-                recorder = Recorder(net.session, writer, robot, sorted(answer_keys))
-                player = Player(net.session, recorded)
-                started = time.perf_counter()
-                with Progress(disable=as_json, transient=True) as bar:
-                    task = bar.add_task("replay", total=len(recorded.instants))
-                    answered = player.run(
-                        lambda: (
-                            net.received("local-apf", keys.map, keys.odom)
-                            and net.received("global-planner", keys.map)
-                        ),
-                        lambda done, _total: bar.update(task, completed=done),
-                    )
-                wall_s = time.perf_counter() - started
-                time.sleep(0.2)  # the last answers reach the recorder
-                recorder.close()
+            with Progress(disable=as_json, transient=True) as bar:
+                task = bar.add_task("replay", total=len(recorded.instants))
+
+                def show(done: int, _total: int) -> None:
+                    bar.update(task, completed=done)
+
+                run = replay_through_services(recorded, scenario, answers, show)
         except (NetworkError, ReplayError) as error:
             fail(str(error).splitlines()[0])
-        span_s = (recorded.instants[-1].stamp - recorded.instants[0].stamp) / 1e9
         result: dict[str, object] = {
-            "instants": len(recorded.instants),
-            "answered": answered,
-            "recorded_s": span_s,
-            "wall_s": wall_s,
-            "speedup": span_s / wall_s if wall_s > 0.0 else None,
+            "instants": run.instants,
+            "answered": run.answered,
+            "recorded_s": run.recorded_s,
+            "wall_s": run.wall_s,
+            "speedup": run.speedup,
         }
         got = outputs(answers, answer_keys)
         result["messages"] = {key: len(items) for key, items in sorted(got.items())}
@@ -255,8 +240,8 @@ def replay(
         typer.echo(json.dumps(result))
     else:
         typer.echo(
-            f"zenav replay: {path}: {answered} of {len(recorded.instants)} instants answered, "
-            f"{span_s:.2f} s recorded in {wall_s:.2f} s"
+            f"zenav replay: {path}: {run.answered} of {run.instants} instants answered, "
+            f"{run.recorded_s:.2f} s recorded in {run.wall_s:.2f} s"
         )
         if "golden" in result:
             typer.echo(f"zenav replay: golden: {result['golden']}")

@@ -16,12 +16,17 @@ from __future__ import annotations
 import threading
 import time
 from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
 
 import zenoh
 
 from zenav.messages import CmdVel, NavigationStatus, decode
 from zenav.messages.keys import RobotKeys
+from zenav.replay.recorder import Recorder
+from zenav.replay.recording import RecordingWriter
 from zenav.replay.robot_side import Recorded, ReplayError
+from zenav.services.local_net import local_network
 
 OUTPUTS = ("cmd_vel", "route", "status", "obstacles")
 """What the pipeline answers with."""
@@ -102,3 +107,45 @@ def _wait(check: Callable[[], bool], what: str, timeout_s: float = ANSWER_TIMEOU
         if time.monotonic() >= deadline:
             raise ReplayError(f"{what} within {timeout_s:g} s")
         time.sleep(0.05)
+
+
+@dataclass(frozen=True)
+class ReplayRun:
+    """What a replay did: the instants played and answered, and in how much wall time."""
+
+    instants: int
+    answered: int
+    recorded_s: float
+    wall_s: float
+
+    @property
+    def speedup(self) -> float | None:
+        """Recorded seconds per wall second of the instants (start-up not counted)."""
+        return self.recorded_s / self.wall_s if self.wall_s > 0.0 else None
+
+
+def replay_through_services(
+    recorded: Recorded, scenario: Path, answers: Path, progress: Callable[[int, int], None]
+) -> ReplayRun:
+    """Start a global-planner and a local-apf in lockstep on ``scenario`` (its robot and planner
+    parameters), play ``recorded`` into them and write their answers to ``answers``. Raises
+    :class:`ReplayError`, or the services' :class:`~zenav.services.local_net.NetworkError`."""
+    flags = ["--scenario", str(scenario.resolve()), "--lockstep"]
+    robot = recorded.robot
+    with local_network(["global-planner", "local-apf"], flags, robot=robot) as net:
+        keys = net.keys
+        outputs = sorted(f"{keys.prefix}/{name}" for name in OUTPUTS)
+        recorder = Recorder(net.session, RecordingWriter(answers), robot, outputs)
+        started = time.perf_counter()
+        answered = Player(net.session, recorded).run(
+            lambda: (
+                net.received("local-apf", keys.map, keys.odom)
+                and net.received("global-planner", keys.map)
+            ),
+            progress,
+        )
+        wall_s = time.perf_counter() - started
+        time.sleep(0.2)  # the last answers reach the recorder
+        recorder.close()
+    span_s = (recorded.instants[-1].stamp - recorded.instants[0].stamp) / 1e9
+    return ReplayRun(len(recorded.instants), answered, span_s, wall_s)
