@@ -4,8 +4,10 @@ encoding bit for bit, and the wire enums cover the library's codes."""
 from __future__ import annotations
 
 import dataclasses
+import math
 from pathlib import Path
 
+import msgspec
 import numpy as np
 import numpy.typing as npt
 import pytest
@@ -14,10 +16,13 @@ from messages_samples import HEADER
 from zenav.costmap import Costmap, InflationParams, inflate
 from zenav.mapio import load_map
 from zenav.messages import (
+    Header,
+    LaserScan,
     NavOutcome,
     OccupancyGrid,
     PlanResult,
     PlanStatus,
+    Pose2D,
     Route,
     decode,
     encode,
@@ -145,3 +150,18 @@ def test_the_wire_enums_cover_the_library_codes() -> None:
     assert {s.value for s in astar.PlanStatus} <= {s.value for s in PlanStatus}
     assert {o.value for o in Outcome} <= {o.value for o in NavOutcome}
     assert {"sensor_timeout", "canceled"} <= {o.value for o in NavOutcome}
+
+
+def test_a_wire_scan_becomes_the_perception_scan_with_its_mount() -> None:
+    from zenav.local.types import Pose2D as RobotPose
+
+    wire = LaserScan.from_ranges(
+        np.array([1.0, np.inf, 2.0], dtype=np.float32), header=Header(stamp=1_500_000_000),
+        angle_min=-0.5, angle_increment=0.5, range_min=0.1, range_max=10.0,
+    )  # fmt: skip
+    mounted = msgspec.structs.replace(wire, mount=Pose2D(0.2, 0.0, math.pi))
+    scan, turned = wire.to_scan(), mounted.to_scan()
+    assert (scan.stamp, scan.mount, turned.mount) == (1.5, (0.0, 0.0, 0.0), (0.2, 0.0, math.pi))
+    np.testing.assert_array_equal(scan.ranges, wire.ranges_array())
+    ahead = turned.points(RobotPose(0.0, 0.0, 0.0))  # the sensor faces backwards, 0.2 m ahead
+    np.testing.assert_allclose(ahead[:, 0], [0.2 - math.cos(0.5), 0.2 - 2 * math.cos(0.5)])

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 import numpy.typing as npt
 
@@ -13,8 +15,12 @@ from zenav.messages.common import (
     Pose2D,
     Twist,
     require_finite,
+    to_seconds,
 )
 from zenav.messages.packing import FLOAT32, pack
+
+if TYPE_CHECKING:
+    from zenav.perception.scan import LaserScan as PerceptionScan
 
 SCAN_COUNT_TOL = 0.01
 """How far (in beams) the beam count may sit from ``(angle_max - angle_min) / angle_increment + 1``:
@@ -89,6 +95,21 @@ class LaserScan(Message, frozen=True, kw_only=True):
     @property
     def beams(self) -> int:
         return len(self.ranges) // FLOAT32.itemsize
+
+    def to_scan(self) -> PerceptionScan:
+        """The scan as zenav's perception takes it, sharing this message's ranges (read-only)."""
+        from zenav.perception.scan import LaserScan as Scan  # numba: imported when first used
+
+        mount = self.mount
+        return Scan(
+            stamp=to_seconds(self.header.stamp),
+            angle_min=self.angle_min,
+            angle_increment=self.angle_increment,
+            range_min=self.range_min,
+            range_max=self.range_max,
+            ranges=self.ranges_array(),
+            mount=(mount.x, mount.y, mount.yaw) if mount is not None else (0.0, 0.0, 0.0),
+        )
 
     def ranges_array(self) -> npt.NDArray[np.float32]:
         """The ranges as a read-only float32 view of the message's bytes (no copy)."""

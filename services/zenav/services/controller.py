@@ -45,7 +45,6 @@ from zenav.messages import (
 )
 from zenav.navigation.local_stack import LocalStack
 from zenav.navigation.outcome import Outcome
-from zenav.perception.scan import LaserScan as Scan
 from zenav.planning.global_planner import GlobalPlan
 from zenav.services.config import ConfigError, ServicesConfig
 from zenav.services.node import Node
@@ -299,7 +298,7 @@ class Controller:
         pose = self._pose_at(scan.header.stamp)
         if pose is None:
             return
-        frame = stack.perceive(_scan(scan), pose)
+        frame = stack.perceive(scan.to_scan(), pose)
         self._tracked = (
             TrackedObstacles(
                 header=Header(stamp=scan.header.stamp, frame_id="map"),
@@ -461,16 +460,3 @@ class Controller:
 
 def _pose(odom: Odometry) -> Pose2D:
     return Pose2D(odom.pose.x, odom.pose.y, odom.pose.yaw)
-
-
-def _scan(message: LaserScan) -> Scan:
-    """The wire scan as the perception modules take it (its ranges not copied)."""
-    return Scan(
-        stamp=to_seconds(message.header.stamp),
-        angle_min=message.angle_min,
-        angle_increment=message.angle_increment,
-        range_min=message.range_min,
-        range_max=message.range_max,
-        ranges=message.ranges_array(),
-        mount=(m.x, m.y, m.yaw) if (m := message.mount) is not None else (0.0, 0.0, 0.0),
-    )

@@ -54,7 +54,6 @@ from zenav.messages import (
 from zenav.messages import Pose2D as WirePose
 from zenav.navigation.local_stack import LocalStack
 from zenav.navigation.replanner import InProcessPlanner
-from zenav.perception.scan import LaserScan as Scan
 from zenav.services.local_net import LocalNetwork, NetworkError, local_network
 from zenav.services.node import TIMINGS
 from zenav.services.sim_robot import SimRobot
@@ -258,18 +257,6 @@ def drive(net: LocalNetwork, scenario: Scenario, seconds: float, warmup_s: float
     return robot
 
 
-def _scan(message: LaserScan) -> Scan:
-    """The wire scan as the perception modules take it (as the local-apf service does)."""
-    return Scan(
-        stamp=to_seconds(message.header.stamp),
-        angle_min=message.angle_min,
-        angle_increment=message.angle_increment,
-        range_min=message.range_min,
-        range_max=message.range_max,
-        ranges=message.ranges_array(),
-    )
-
-
 def in_process_steps(scenario: Scenario, robot: _Robot) -> list[float]:
     """The measured frames' step times (ms) through an in-process LocalStack: the same scans and
     odometry, the same goals from the same frames; a goal that ends here is started again."""
@@ -291,7 +278,7 @@ def in_process_steps(scenario: Scenario, robot: _Robot) -> list[float]:
         if goal is not None and (i in goals or not running):
             running = stack.start(stamp, pose, goal, scenario.goal_tolerance) is None
         tick = time.perf_counter()
-        stack.perceive(_scan(frame.scan), pose)
+        stack.perceive(frame.scan.to_scan(), pose)
         if running:
             decision = stack.cycle(stamp, pose, Twist2D(odom.twist.v, odom.twist.omega))
             running = decision.outcome is None
