@@ -20,17 +20,6 @@ ORIGIN = (0.0, 0.0, 0.0)
 NO_TRACKS = (np.empty((0, 2)), np.empty(0))
 
 
-def gap(
-    points: np.ndarray,
-    pose: tuple[float, float, float],
-    command: tuple[float, float],
-    travel: float,
-    radius: float,
-) -> tuple[float, float]:
-    """:func:`sweep_gap` to scan points (size 0)."""
-    return sweep_gap(points, np.zeros(len(points)), pose, command, travel, radius)
-
-
 def wall_at(x: float) -> np.ndarray:
     """Points on the line x = ``x``, 1 cm apart, from y = -2 to 2."""
     return wall(x, -2.0, 2.0, spacing=0.01)

@@ -79,7 +79,12 @@ def _views_chain_up_to_the_map(path: Path) -> None:
     """Every Foxglove view has a foxglove.* schema, and every frame they use reaches ``map``."""
     views = [c for c in recording_info(path).channels if c.topic.startswith("/zenav/robot/view/")]
     assert {c.topic.rsplit("/", 1)[-1] for c in views} == {
-        "map", "scan", "tf", "trail", "route", "obstacles"
+        "map",
+        "scan",
+        "tf",
+        "trail",
+        "route",
+        "obstacles",
     }
     assert all(c.type.startswith("foxglove.") and c.encoding == "protobuf" for c in views)
     parents: dict[str, str] = {}

@@ -7,24 +7,14 @@ import math
 
 import numpy as np
 import pytest
+from helpers.worlds import scan_gap
 
 from zenav.local.dwa import unicycle_states
-from zenav.local.sweep import braking_travel, contact_distance, free_distance_ahead, sweep_gap
+from zenav.local.sweep import braking_travel, contact_distance, free_distance_ahead
 
 RADIUS = 0.2
 ORIGIN = (0.0, 0.0, 0.0)
 NONE, NO_RADII = np.empty((0, 2)), np.empty(0)
-
-
-def gap(
-    points: np.ndarray,
-    pose: tuple[float, float, float],
-    command: tuple[float, float],
-    travel: float,
-    radius: float,
-) -> tuple[float, float]:
-    """:func:`sweep_gap` to scan points (size 0)."""
-    return sweep_gap(points, np.zeros(len(points)), pose, command, travel, radius)
 
 
 # --- free distance (the APF's drive) ------------------------------------------------------------
@@ -105,27 +95,27 @@ def test_contact_distance_ignores_what_the_robot_moves_away_from() -> None:
 
 def test_straight_toward_a_point_loses_the_travel() -> None:
     points = np.array([[1.0, 0.0]])
-    now, smallest = gap(points, ORIGIN, (0.5, 0.0), 0.3, RADIUS)
+    now, smallest = scan_gap(points, ORIGIN, (0.5, 0.0), 0.3, RADIUS)
     assert now == pytest.approx(0.8)
     assert smallest == pytest.approx(0.5)
 
 
 def test_backward_moves_away_from_a_point_ahead() -> None:
     points = np.array([[1.0, 0.0]])
-    now, smallest = gap(points, ORIGIN, (-0.5, 0.0), 0.3, RADIUS)
+    now, smallest = scan_gap(points, ORIGIN, (-0.5, 0.0), 0.3, RADIUS)
     assert smallest == pytest.approx(now)
 
 
 def test_an_arc_keeps_its_distance_to_its_centre() -> None:
     """Curvature 2 turns about (0, 0.5): a point there stays 0.5 m from the robot centre."""
-    now, smallest = gap(np.array([[0.0, 0.5]]), ORIGIN, (0.5, 1.0), 1.0, RADIUS)
+    now, smallest = scan_gap(np.array([[0.0, 0.5]]), ORIGIN, (0.5, 1.0), 1.0, RADIUS)
     assert now == pytest.approx(0.3)
     assert smallest == pytest.approx(0.3, abs=1e-9)
 
 
 def test_an_arc_swings_into_a_point_beside_it() -> None:
     """Turning left at radius 0.5 from (0, 0) reaches (0.5, 0.5) after a quarter circle."""
-    now, smallest = gap(np.array([[0.5, 0.5]]), ORIGIN, (0.5, 1.0), math.pi / 4, RADIUS)
+    now, smallest = scan_gap(np.array([[0.5, 0.5]]), ORIGIN, (0.5, 1.0), math.pi / 4, RADIUS)
     assert now == pytest.approx(math.hypot(0.5, 0.5) - RADIUS)
     assert smallest == pytest.approx(-RADIUS, abs=0.02)
 

@@ -1,5 +1,5 @@
 """Small worlds for the tests: walled rooms, costmaps without inflation, seeded random maps with a
-plan across them, and walls as scan points."""
+plan across them, walls as scan points, and the sweep's gap to them."""
 
 from __future__ import annotations
 
@@ -8,6 +8,7 @@ import numpy.typing as npt
 
 from zenav.costmap import Costmap, InflationParams, inflate
 from zenav.grid import FREE, OCCUPIED, OccupancyGrid
+from zenav.local.sweep import sweep_gap
 from zenav.planning.astar import plan_cells
 
 
@@ -61,3 +62,15 @@ def random_plan(seed: int) -> tuple[Costmap, npt.NDArray[np.int64]]:
         plan = plan_cells(costmap, (int(start[0]), int(start[1])), (int(goal[0]), int(goal[1])))
         if plan.ok and len(plan.cells) >= 20:
             return costmap, plan.cells
+
+
+def scan_gap(
+    points: np.ndarray,
+    pose: tuple[float, float, float],
+    command: tuple[float, float],
+    travel: float,
+    radius: float,
+) -> tuple[float, float]:
+    """:func:`~zenav.local.sweep.sweep_gap` to scan points (size 0): the gap now and the
+    smallest along the braking arc."""
+    return sweep_gap(points, np.zeros(len(points)), pose, command, travel, radius)
