@@ -162,3 +162,21 @@ def test_a_recording_cut_anywhere_reads_up_to_the_cut(
         assert found.truncated is not None and found.problems()[0].startswith("truncated")
         counts.append(found.count)
     assert counts == sorted(counts) and counts[-1] > 0  # the more of the file, the more read
+
+
+def test_zenav_sim_records_the_run_it_prints(tmp_path: Path) -> None:
+    path = tmp_path / "sim.mcap"
+    done = run_zenav("sim", str(STATIC), "--record", str(path), "--json")
+    assert done.returncode == 0, done.stderr
+    summary = json.loads(done.stdout)
+    truths = [
+        decode(message.data, GroundTruth)
+        for _, _, message in make_reader(path.open("rb")).iter_messages(
+            topics=["zenav/robot/truth"]
+        )
+    ]
+    final = max(truths, key=lambda t: t.header.stamp)
+    assert final.header.stamp == round(summary["time_s"] * 1e9)
+    assert final.distance_m == summary["path_length_m"]
+    refused = run_zenav("sim", str(STATIC), "--record", str(path), "--planner", "apf")
+    assert refused.returncode == 2 and "record:" in refused.stderr

@@ -1,13 +1,18 @@
 """``zenav sim``: one scenario in the built-in simulator, with the paper's planners."""
 
+from __future__ import annotations
+
 import json
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
 from zenav.choices import PlannerName, SimMode
 from zenav.cli.common import fail
+
+if TYPE_CHECKING:
+    from zenav.sim.scenario import Scenario
 
 EXIT_NOT_REACHED = 1
 
@@ -21,6 +26,10 @@ def sim(
     seed: Annotated[int | None, typer.Option(help="override the scenario's seed")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
     plot: Annotated[Path | None, typer.Option(help="write a PNG plot here")] = None,
+    record: Annotated[
+        Path | None,
+        typer.Option(help="also record the run, through the services in lockstep, to this MCAP"),
+    ] = None,
 ) -> None:
     """Simulate one scenario to its outcome: reached, collision, timeout, stuck or no_path.
 
@@ -31,11 +40,16 @@ def sim(
     from zenav.sim.runner import RunSettings, run
     from zenav.sim.scenario import ScenarioError, load_scenario
 
+    if record is not None and (planner is not PlannerName.HYBRID or seed is not None or mode):
+        fail("record: the services run the scenario as it is with the hybrid; drop --planner, "
+             "--seed and --mode, or --record")  # fmt: skip
     try:
         scenario = load_scenario(scenario_path)
         result = run(scenario, RunSettings(planner=planner, mode=mode, seed=seed))
     except (ScenarioError, MapError) as error:  # the scenario file, or the map it names
         fail(str(error))
+    if record is not None:
+        _record_through_services(scenario_path, scenario, record)
     if plot is not None:
         from zenav.plotting import plot_run
 
@@ -52,3 +66,25 @@ def sim(
         )
     if result.outcome is not Outcome.REACHED:
         raise typer.Exit(EXIT_NOT_REACHED)
+
+
+def _record_through_services(path: Path, scenario: Scenario, record: Path) -> None:
+    """Record the same run through the four services in lockstep, which drive exactly
+    ``zenav sim``'s trajectory (tests/test_services.py), so the file holds the wire messages."""
+    from zenav.cli.services import follow_goal, recording
+    from zenav.messages import Pose2D
+    from zenav.services.launch import PROFILES, Profile
+    from zenav.services.local_net import NetworkError, local_network
+
+    names = [service.value for service in PROFILES[Profile.ALL]]
+    flags = ["--scenario", str(path.resolve()), "--lockstep"]
+    x, y = scenario.goal
+    try:
+        with (
+            local_network(names, flags) as net,
+            recording(net.session, record, net.keys.robot),
+        ):
+            budget = scenario.timeout + 60.0
+            follow_goal(net.client, Pose2D(x, y), scenario.goal_tolerance, budget, quiet=True)
+    except NetworkError as error:
+        fail(f"record: {str(error).splitlines()[0]}")
