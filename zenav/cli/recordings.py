@@ -162,8 +162,10 @@ def replay(
     ] = False,
     as_json: Annotated[bool, typer.Option("--json", help="print the result as JSON")] = False,
 ) -> None:
-    """Replay a recording through global-planner and local-apf in lockstep; exit 1 when the
-    answers differ from --expect's golden."""
+    """Replay a recording through global-planner and local-apf in lockstep, against a golden.
+
+    Exits 1 when the answers differ from --expect's golden, 2 on bad input.
+    """
     import tempfile
 
     from rich.progress import Progress
