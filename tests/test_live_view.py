@@ -26,14 +26,15 @@ def free_port() -> int:
 
 
 async def first_scan(port: int) -> tuple[dict[str, str], int, bytes]:
-    """Connect, wait for the scan view to be advertised, subscribe, return the advertised
+    """Connect, wait for the scan and tf views to be advertised, subscribe, return the advertised
     schemas by topic and the first message's subscription id and payload."""
     url = f"ws://127.0.0.1:{port}"
     async with websockets.connect(url, subprotocols=[Subprotocol(SUBPROTOCOL)]) as ws:
         assert ws.subprotocol == SUBPROTOCOL
         schemas: dict[str, str] = {}
         ids: dict[str, int] = {}
-        while "/zenav/robot/view/scan" not in ids:
+        wanted = {"/zenav/robot/view/scan", "/zenav/robot/view/tf"}  # created one after the other
+        while not wanted <= set(ids):
             message = json.loads(await asyncio.wait_for(ws.recv(), 10.0))
             for channel in message.get("channels", []) if message["op"] == "advertise" else []:
                 schemas[channel["topic"]] = channel["schemaName"]
