@@ -234,8 +234,12 @@ class Controller:
         self._perceive(stamp)
         self._begin()
         mission = self.mission
-        running = mission is not None and not mission.state.terminal and self._waiting is None
-        if running and mission is not None and stamp > mission.last_cycle:
+        if (
+            mission is not None
+            and not mission.state.terminal
+            and self._waiting is None
+            and stamp > mission.last_cycle
+        ):
             self._cycle(odom)
         if self._tracked is not None:
             self._obstacles.put(self._tracked)
