@@ -1,21 +1,31 @@
-"""Push a recording's robot side through the live pipeline, in lockstep, and collect its answers.
+"""Push a recording's robot side through the live pipeline and collect its answers.
 
 A :class:`Player` plays the robot (and the map service) for the global-planner and local-apf
 services: it answers the map queryable with the recorded map and publishes, instant by instant,
-the recorded clock, ground truth, scan and odometry of the robot, as the lockstep sim bridge
-does, then waits until local-apf has answered that instant (its cmd_vel stamped with it, or the
-goal's end) before the next. The recorded goal is sent once the first instant is in. Each
-recorded message is sent once: the instants a lockstep bridge publishes again while its clock
-holds are skipped. The pipeline then runs on the recording's stamps alone, so two replays of one
-file give the same answers, bit for bit. The recording is open loop: the robot's recorded motion
-does not follow the new commands; what is compared is what the pipeline decides.
+the recorded clock, ground truth, scan and odometry, as the sim bridge does. The recorded goal
+is sent once local-apf has the first instant. Each recorded message is sent once: the instants a
+lockstep bridge publishes again while its clock holds are skipped. The recording is open loop:
+the robot's recorded motion does not follow the new commands; what is compared is what the
+pipeline decides.
+
+Two timings (:class:`Timing`):
+
+- lockstep: the services run on the recording's stamps alone, and each instant counts once
+  local-apf has answered it (its cmd_vel stamped with it, or the goal's end). Local-apf answers
+  every instant from that instant's own stamp and odometry, so up to ``WINDOW`` instants may be
+  in flight at once and two replays of one file still give the same answers, bit for bit.
+- rate: the services run live, and the instants go out at their recorded pace times ``rate``
+  (as a robot would send them): what comes back depends on the machine, as on a robot.
+
+Answers stamped after the goal's end (local-apf perceives the instants still in flight) are
+not kept, so the answers are the same whatever the window.
 """
 
 from __future__ import annotations
 
 import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -23,35 +33,75 @@ import zenoh
 
 from zenav.messages import CmdVel, NavigationStatus, decode
 from zenav.messages.keys import RobotKeys
-from zenav.replay.recorder import Recorder
+from zenav.replay.recorder import KeyListener, stamp_of
 from zenav.replay.recording import RecordingWriter
-from zenav.replay.robot_side import Recorded, ReplayError
+from zenav.replay.robot_side import Instant, Recorded, ReplayError
 from zenav.services.local_net import local_network
 
 OUTPUTS = ("cmd_vel", "route", "status", "obstacles")
 """What the pipeline answers with."""
 ANSWER_TIMEOUT_S = 10.0
 """Wall time an instant may take to be answered before the replay gives up."""
+WINDOW = 32
+"""Lockstep: instants in flight at once (local-apf keeps the inputs of 100)."""
+
+
+@dataclass(frozen=True)
+class Timing:
+    """How the instants go out: in ``lockstep`` (``rate`` None) or at ``rate`` times their
+    recorded pace."""
+
+    rate: float | None = None
+
+    @property
+    def lockstep(self) -> bool:
+        return self.rate is None
+
+    def service_flags(self) -> list[str]:
+        """The ``zenav run`` flags of the services for this timing."""
+        return ["--lockstep"] if self.rate is None else ["--speed", repr(self.rate)]
+
+
+class AnswerLog(KeyListener):
+    """What the pipeline answers on ``keys``, kept until the replay knows where the goal ended."""
+
+    def __init__(self, session: zenoh.Session, robot: str, keys: Sequence[str]) -> None:
+        self.answers: list[tuple[str, bytes, int, int | None]] = []
+        super().__init__(session, robot, keys)
+
+    def take(self, key: str, data: bytes, arrived_ns: int) -> None:
+        self.answers.append((key, data, arrived_ns, stamp_of(data)))
+
+    def write(self, path: Path, until: int | None) -> None:
+        """Write the answers stamped at or before ``until`` (None: all) to ``path``."""
+        self.close()
+        with RecordingWriter(path) as writer:
+            for key, data, arrived, stamp in self.answers:
+                if until is None or stamp is None or stamp <= until:
+                    writer.write(key, data, arrived, stamp)
 
 
 class Player:
-    """Plays ``recorded`` into the pipeline on ``session``; :meth:`run` returns at the goal's end
-    or the recording's."""
+    """Plays ``recorded`` into the pipeline on ``session`` with ``timing``; :meth:`run` returns
+    at the goal's end or the recording's."""
 
-    def __init__(self, session: zenoh.Session, recorded: Recorded) -> None:
+    def __init__(self, session: zenoh.Session, recorded: Recorded, timing: Timing) -> None:
         self.session = session
         self.recorded = recorded
+        self.timing = timing
         self.keys = RobotKeys(recorded.robot)
         self.answered = 0
+        self.ended: int | None = None  # the stamp of the goal's end
         self._lock = threading.Condition()
         self._commands: set[int] = set()
-        self._ended: int | None = None
         self._declared: list[object] = []
+        self._publishers: dict[str, zenoh.Publisher] = {}
         if recorded.map is not None:
             grid = recorded.map
             self._declared.append(session.declare_queryable(
                 self.keys.map, lambda query: query.reply(self.keys.map, grid)
             ))  # fmt: skip
+            session.put(self.keys.map, grid)  # as a map service does: no wait for a retry
         self._declared.append(session.declare_subscriber(self.keys.cmd_vel, self._on_cmd_vel))
         self._declared.append(session.declare_subscriber(self.keys.status, self._on_status))
 
@@ -65,40 +115,88 @@ class Player:
         status = decode(sample.payload.to_bytes(), NavigationStatus)
         if status.state.terminal:
             with self._lock:
-                self._ended = status.header.stamp
+                self.ended = status.header.stamp if self.ended is None else self.ended
                 self._lock.notify_all()
+
+    def _send(self, instant: Instant) -> None:
+        for key, data in instant.messages:
+            publisher = self._publishers.get(key)
+            if publisher is None:  # blocking: a busy pipeline slows the replay, loses nothing
+                publisher = self.session.declare_publisher(
+                    key, congestion_control=zenoh.CongestionControl.BLOCK
+                )
+                self._publishers[key] = publisher
+            publisher.put(data)
 
     def run(self, ready: Callable[[], bool], progress: Callable[[int, int], None]) -> int:
         """Play every instant; ``ready()`` says when local-apf has taken the first (the goal
-        follows it), ``progress(done, total)`` is called per instant. The instants answered."""
+        follows it), ``progress(done, total)`` is called per instant. The instants answered
+        (lockstep) or sent (rate) before the goal's end."""
         instants = self.recorded.instants
-        for k, instant in enumerate(instants):
-            for key, data in instant.messages:
-                self.session.put(key, data)
-            if k == 0:
-                _wait(ready, "local-apf did not take the first instant")
-                for goal in self.recorded.goals[:1]:
-                    self.session.put(self.keys.goal, goal)
-                if not self.recorded.goals:
-                    raise ReplayError("the recording holds no goal; give one with --goal X Y")
-            if not self._answer(instant.stamp):
-                break
-            self.answered += 1
-            progress(k + 1, len(instants))
-        for declared in self._declared:
-            declared.undeclare()  # type: ignore[attr-defined]
+        if not self.recorded.goals:
+            raise ReplayError("the recording holds no goal; give one with --goal X Y")
+        self._send(instants[0])
+        _wait(ready, "local-apf did not take the first instant")
+        self.session.put(self.keys.goal, self.recorded.goals[0])
+        try:
+            if self.timing.rate is None:
+                self._lockstep(instants, progress)
+            else:
+                self._paced(instants, self.timing.rate, progress)
+        finally:
+            self._barrier()
+            for declared in [*self._declared, *self._publishers.values()]:
+                declared.undeclare()  # type: ignore[attr-defined]
         return self.answered
+
+    def _lockstep(self, instants: list[Instant], progress: Callable[[int, int], None]) -> None:
+        """Keep up to ``WINDOW`` instants in flight (one until the goal has started on the
+        first), counting each once answered."""
+        sent = 1
+        while self.answered < len(instants):
+            window = WINDOW if self.answered else 1
+            while sent < len(instants) and sent - self.answered < window:
+                self._send(instants[sent])
+                sent += 1
+            if not self._answer(instants[self.answered].stamp):
+                return
+            self.answered += 1
+            progress(self.answered, len(instants))
+
+    def _paced(
+        self, instants: list[Instant], rate: float, progress: Callable[[int, int], None]
+    ) -> None:
+        """Send each instant at its recorded time after the first, divided by ``rate``."""
+        started, first = time.perf_counter(), instants[0].stamp
+        for k, instant in enumerate(instants):
+            if k:
+                delay = started + (instant.stamp - first) / 1e9 / rate - time.perf_counter()
+                if delay > 0.0:
+                    time.sleep(delay)
+                self._send(instant)
+            with self._lock:
+                if self.ended is not None:
+                    return
+            self.answered = k + 1
+            progress(k + 1, len(instants))
 
     def _answer(self, stamp: int) -> bool:
         """Wait for local-apf's answer to ``stamp``: True for a command, False at the goal's end."""
         with self._lock:
             answered = self._lock.wait_for(
-                lambda: stamp in self._commands or self._ended is not None, ANSWER_TIMEOUT_S
+                lambda: stamp in self._commands or (self.ended is not None and self.ended <= stamp),
+                ANSWER_TIMEOUT_S,
             )
             if not answered:
                 raise ReplayError(f"local-apf did not answer the instant at {stamp / 1e9:.3f} s "
                                   f"within {ANSWER_TIMEOUT_S:g} s")  # fmt: skip
             return stamp in self._commands
+
+    def _barrier(self) -> None:
+        """Wait until local-apf has taken everything sent: it answers a status query after the
+        inputs queued before it, and its answers travel ahead of the reply."""
+        for _ in self.session.get(self.keys.status, timeout=ANSWER_TIMEOUT_S):
+            pass
 
 
 def _wait(check: Callable[[], bool], what: str, timeout_s: float = ANSWER_TIMEOUT_S) -> None:
@@ -125,19 +223,26 @@ class ReplayRun:
 
 
 def replay_through_services(
-    recorded: Recorded, scenario: Path, answers: Path, progress: Callable[[int, int], None]
+    recorded: Recorded,
+    scenario: Path | None,
+    answers: Path,
+    progress: Callable[[int, int], None],
+    timing: Timing = Timing(),
 ) -> ReplayRun:
-    """Start a global-planner and a local-apf in lockstep on ``scenario`` (its robot and planner
-    parameters), play ``recorded`` into them and write their answers to ``answers``. Raises
-    :class:`ReplayError`, or the services' :class:`~zenav.services.local_net.NetworkError`."""
-    flags = ["--scenario", str(scenario.resolve()), "--lockstep"]
+    """Start a global-planner and a local-apf (on ``scenario``'s robot and planner parameters,
+    if given) with ``timing``, play ``recorded`` into them and write their answers to
+    ``answers``. Raises :class:`ReplayError`, or the services'
+    :class:`~zenav.services.local_net.NetworkError`."""
+    flags = timing.service_flags()
+    if scenario is not None:
+        flags += ["--scenario", str(scenario.resolve())]
     robot = recorded.robot
     with local_network(["global-planner", "local-apf"], flags, robot=robot) as net:
         keys = net.keys
-        outputs = sorted(f"{keys.prefix}/{name}" for name in OUTPUTS)
-        recorder = Recorder(net.session, RecordingWriter(answers), robot, outputs)
+        log = AnswerLog(net.session, robot, sorted(f"{keys.prefix}/{name}" for name in OUTPUTS))
+        player = Player(net.session, recorded, timing)
         started = time.perf_counter()
-        answered = Player(net.session, recorded).run(
+        answered = player.run(
             lambda: (
                 net.received("local-apf", keys.map, keys.odom)
                 and net.received("global-planner", keys.map)
@@ -145,7 +250,7 @@ def replay_through_services(
             progress,
         )
         wall_s = time.perf_counter() - started
-        time.sleep(0.2)  # the last answers reach the recorder
-        recorder.close()
-    span_s = (recorded.instants[-1].stamp - recorded.instants[0].stamp) / 1e9
-    return ReplayRun(len(recorded.instants), answered, span_s, wall_s)
+        log.write(answers, player.ended)
+    played = recorded.instants[: max(answered, 1)]
+    return ReplayRun(len(recorded.instants), answered, (played[-1].stamp - played[0].stamp) / 1e9,
+                     wall_s)  # fmt: skip

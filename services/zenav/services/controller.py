@@ -6,13 +6,15 @@ the odometry on either side, exact when a sample has the scan's stamp), and each
 of a goal is one control cycle, answered by a cmd_vel stamped with the odometry's stamp. In
 lockstep an instant is answered once all of it has come (its clock, ground truth, odometry and
 the scan the clock names), whatever order the keys' messages arrive in, and the last instant of a
-goal gets no command: the simulator then holds, as ``zenav sim`` ends its loop. Routes
+goal gets no command: the simulator then holds, as ``zenav sim`` ends its loop. Each instant is
+answered from its own stamp and odometry alone, however many later ones have come meanwhile, so a
+replay may keep several instants in flight and still get the same answers. Routes
 come from the global-planner service (:class:`~zenav.services.remote_planner.RemotePlanner`).
 It publishes the goal's :class:`~zenav.messages.NavigationStatus` (and answers it on query),
 the adopted routes and the tracked obstacles. A contact reported by the robot (the ground
 truth's count, the simulator's bumper) ends the goal as a collision, as in ``zenav sim``. When
-the scan or the odometry is older than its timeout (by the simulation clock in lockstep, else
-the wall clock), it commands zero and reports ``sensor_timeout`` until they come back.
+the scan or the odometry is older than its timeout (at each instant by its stamp in lockstep, else
+by the wall clock), it commands zero and reports ``sensor_timeout`` until they come back.
 """
 
 from __future__ import annotations
@@ -111,6 +113,8 @@ class Controller:
         self._truths: dict[int, GroundTruth] = {}
         self._answered = -1  # lockstep: the newest instant answered
         self._odom: list[tuple[int, Odometry]] = []
+        self._current: Odometry | None = None  # the odometry of the newest instant answered
+        self._previous: Odometry | None = None  # and of the one before it
         self._clock: int | None = None
         self._collisions = 0
         self._seen_wall = {"scan": -math.inf, "odom": -math.inf}
@@ -132,7 +136,8 @@ class Controller:
         self._ask_map = node.querier(keys.map, OccupancyGrid, self._on_map)
         self._ask_map(None)
         node.every(MAP_RETRY_S, lambda: self._ask_map(None) if self.stack is None else None)
-        node.every(STALE_CHECK_S, self._check_stale)
+        if not self._lockstep:
+            node.every(STALE_CHECK_S, self._check_stale)
         node.every(STALE_CHECK_S, self._begin)
 
     # ----------------------------------------------------------------- inputs
@@ -231,8 +236,11 @@ class Controller:
         """One instant's odometry: perceive the scans it reaches, start a waiting goal, run the
         goal's cycle."""
         stamp = odom.header.stamp
+        self._previous, self._current = self._current, odom
         self._perceive(stamp)
         self._begin()
+        if self._lockstep:
+            self._check_stale()
         mission = self.mission
         if (
             mission is not None
@@ -259,7 +267,7 @@ class Controller:
         mission = self.mission
         if self._waiting is None or mission is None:
             return
-        if self.stack is None or not self._odom:
+        if self.stack is None or self._current is None:
             if time.monotonic() >= self._waiting:
                 self._waiting = None
                 missing = "map" if self.stack is None else "odometry"
@@ -267,8 +275,8 @@ class Controller:
             return
         self._waiting = None
         goal = mission.goal
-        stamp, odom = self._odom[-1]
-        start = to_seconds(stamp)
+        odom = self._current
+        start = to_seconds(odom.header.stamp)
         self.mission = _Mission(goal, start, self._collisions)
         pose = _pose(odom)
         outcome = self.stack.start(start, pose, (goal.pose.x, goal.pose.y), goal.tolerance)
@@ -322,11 +330,9 @@ class Controller:
         stamp_ns = odom.header.stamp
         stamp = to_seconds(stamp_ns)
         mission.last_cycle = stamp_ns
-        if len(self._odom) > 1:
-            (_, before), (_, now) = self._odom[-2], self._odom[-1]
-            mission.path_length_m += math.hypot(
-                now.pose.x - before.pose.x, now.pose.y - before.pose.y
-            )
+        if self._previous is not None:
+            before = self._previous.pose
+            mission.path_length_m += math.hypot(odom.pose.x - before.x, odom.pose.y - before.y)
         if mission.stale:
             mission.last_command = STOP
             self._progress(stamp)
@@ -388,8 +394,8 @@ class Controller:
         mission, stack = self.mission, self.stack
         assert mission is not None
         remaining = None
-        if stack is not None and self._odom:
-            remaining = stack.navigator.remaining_m(_pose(self._odom[-1][1]))
+        if stack is not None and self._current is not None:
+            remaining = stack.navigator.remaining_m(_pose(self._current))
         replans = stack.navigator.replans if stack is not None else 0
         self.status = NavigationStatus(
             header=Header(stamp=round(stamp * 1e9), frame_id="map"),
@@ -409,19 +415,18 @@ class Controller:
     # ----------------------------------------------------------------- time and staleness
 
     def _now(self) -> float:
-        """The newest stamp (s): the simulation clock's, else the newest odometry's."""
-        if self._clock is not None:
+        """The present (s): in lockstep the newest instant answered; live the simulation clock,
+        else the newest odometry."""
+        if self._clock is not None and not self._lockstep:
             return to_seconds(self._clock)
-        return to_seconds(self._odom[-1][0]) if self._odom else 0.0
+        return to_seconds(self._current.header.stamp) if self._current is not None else 0.0
 
     def _check_stale(self) -> None:
         """Zero and ``sensor_timeout`` while the scan or the odometry is too old; back to the
-        goal when both are fresh again."""
+        goal when both are fresh again. Lockstep checks at each instant, live on a timer."""
         mission = self.mission
         if mission is None or mission.state.terminal or mission.last_cycle < 0:
             return  # a goal not yet driven is waiting for its inputs, which its status says
-        if self._lockstep and self._clock is None:
-            return  # lockstep has no wall-clock deadlines: time is the clock's alone
         limits = {"scan": self.config.scan_timeout_s, "odom": self.config.odom_timeout_s}
         ages = self._ages()
         stale = [f"{name} is {age:.2f} s old" for name, age in ages.items() if age > limits[name]]
@@ -435,14 +440,14 @@ class Controller:
         self._publish_status(self._now(), None, reason)
 
     def _ages(self) -> dict[str, float]:
-        """How old the newest scan and odometry are (s of stamp time): in lockstep by the
-        simulation clock, else by the wall time since they came, times the simulation's speed
-        (1 on a robot)."""
+        """How old the newest scan and odometry are (s of stamp time): in lockstep at the
+        instant, the scan perceived and the odometry before it (a gap in either is stale, as it
+        was live); else by the wall time since they came, times the simulation's speed (1 on a
+        robot)."""
         if self._lockstep:
-            now = self._clock or 0
-            odom = self._odom[-1][0] if self._odom else 0
-            scan = max([self._perceived, *self._scans])
-            return {"scan": (now - scan) / 1e9, "odom": (now - odom) / 1e9}
+            now = self._current.header.stamp if self._current is not None else 0
+            before = self._previous.header.stamp if self._previous is not None else now
+            return {"scan": (now - self._perceived) / 1e9, "odom": (now - before) / 1e9}
         wall = time.monotonic()
         return {name: (wall - seen) * self._speed for name, seen in self._seen_wall.items()}
 
