@@ -59,6 +59,8 @@ local_apf:
                           # goal, for the map and odometry)
   goal_timeout_s: null    # s of stamp time before a goal ends as timeout; null: the
                           # scenario's timeout, or 300
+  control_period_s: null  # the control cycle's period (stamp time); null: the scenario's dt,
+                          # or 0.05. Odometry between cycles holds the last command
   planner: {}             # local-planner parameters, as a scenario's planner: mapping (the
                           # scenario's keys of the same names win)
 

@@ -85,7 +85,13 @@ class Ros2Bag:
         self.writer.write_message("/odom", self.odom_schema, message, ns, ns)
 
     def scan(
-        self, ns: int, frame: str, angle_min: float, increment: float, ranges: Sequence[float]
+        self,
+        ns: int,
+        frame: str,
+        angle_min: float,
+        increment: float,
+        ranges: Sequence[float],
+        topic: str = "/scan",
     ) -> None:
         message = {
             "header": {"stamp": stamp(ns), "frame_id": frame},
@@ -99,7 +105,7 @@ class Ros2Bag:
             "ranges": list(ranges),
             "intensities": [],
         }
-        self.writer.write_message("/scan", self.scan_schema, message, ns, ns)
+        self.writer.write_message(topic, self.scan_schema, message, ns, ns)
 
     def close(self) -> None:
         self.writer.finish()

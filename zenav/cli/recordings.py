@@ -21,6 +21,9 @@ from zenav.cli.services import DEFAULT_ENDPOINT
 if TYPE_CHECKING:
     from zenav.replay.robot_side import Instant, Recorded
 
+GOAL_TOLERANCE_M = 0.25
+"""A --goal's tolerance without a scenario (a scenario's default too)."""
+
 
 def record(
     output: Annotated[Path, typer.Argument(metavar="OUT.mcap", help="the recording to write")],
@@ -137,9 +140,25 @@ def replay(
         Path, typer.Argument(metavar="FILE", help="a zenav recording, ROS 2 bag or CARMEN log")
     ],
     scenario: Annotated[
-        Path, typer.Option(help="the scenario whose robot and planner parameters to run with")
-    ],
+        Path | None,
+        typer.Option(help="run with this scenario's robot and planner parameters"),
+    ] = None,
+    config: Annotated[
+        Path | None,
+        typer.Option(help="a services config (robot:, local_apf:, global_planner:)"),
+    ] = None,
     robot: Annotated[str, typer.Option(help="the recorded robot's namespace")] = "robot",
+    rate: Annotated[
+        float | None,
+        typer.Option(help="send at R times the recorded pace, the services live"),
+    ] = None,
+    lockstep: Annotated[
+        bool, typer.Option("--lockstep", help="each instant once the last is answered (default)")
+    ] = False,
+    remap: Annotated[
+        list[str] | None,
+        typer.Option(metavar="FROM:TO", help="play recorded topic FROM as scan, odom..."),
+    ] = None,
     map_path: Annotated[
         Path | None, typer.Option("--map", help="a map_server YAML [default: the recorded map]")
     ] = None,
@@ -162,7 +181,7 @@ def replay(
     ] = False,
     as_json: Annotated[bool, typer.Option("--json", help="print the result as JSON")] = False,
 ) -> None:
-    """Replay a recording through global-planner and local-apf in lockstep, against a golden.
+    """Replay a recording through global-planner and local-apf, in lockstep or at a --rate.
 
     Exits 1 when the answers differ from --expect's golden, 2 on bad input.
     """
@@ -173,16 +192,24 @@ def replay(
     from zenav.messages.keys import RobotKeys
     from zenav.replay.compare import first_divergence, outputs
     from zenav.replay.info import READ_ERRORS
-    from zenav.replay.player import OUTPUTS, replay_through_services
+    from zenav.replay.player import OUTPUTS, Timing, replay_through_services
     from zenav.replay.robot_side import ReplayError, open_map
     from zenav.services.local_net import NetworkError
     from zenav.sim.scenario import ScenarioError, load_scenario
 
     if update_golden and expect is None:
         fail("update-golden: name the golden file with --expect FILE")
+    if rate is not None and not rate > 0.0:
+        fail(f"rate: must be > 0, got {rate}; e.g. --rate 1 for the recorded pace")
+    if rate is not None and lockstep:
+        fail("rate: --rate and --lockstep exclude each other; pick one")
+    if rate is not None and expect is not None:
+        fail("rate: a paced replay depends on the machine; compare with --expect in lockstep")
+    if config is not None:
+        _check_config(config)
     try:
-        spec = load_scenario(scenario)
-        recorded = _robot_side(path, robot)
+        tolerance = load_scenario(scenario).goal_tolerance if scenario else GOAL_TOLERANCE_M
+        recorded = _robot_side(path, robot, remap or [])
     except ScenarioError as error:
         fail(str(error))
     except OSError as error:
@@ -195,7 +222,7 @@ def replay(
     if not recorded.instants:
         fail(f"start: nothing recorded between {start:g} s and {end} s; widen --start/--end")
     if goal is not None:
-        recorded.goals = [_goal_bytes(goal, spec.goal_tolerance)]
+        recorded.goals = [_goal_bytes(goal, tolerance)]
     if not recorded.goals:
         fail(f"{path}: goal: the recording holds no goal; give one with --goal X Y")
     if map_path is not None:
@@ -215,7 +242,8 @@ def replay(
                 def show(done: int, _total: int) -> None:
                     bar.update(task, completed=done)
 
-                run = replay_through_services(recorded, scenario, answers, show)
+                run = replay_through_services(recorded, answers, show, scenario=scenario,
+                                              config=config, timing=Timing(rate))  # fmt: skip
         except (NetworkError, ReplayError) as error:
             fail(str(error).splitlines()[0])
         result: dict[str, object] = {
@@ -271,23 +299,36 @@ def _between(instants: list[Instant], start: float, end: float | None) -> list[I
     return [i for i in instants if i.stamp >= low and (high is None or i.stamp <= high)]
 
 
-def _robot_side(path: Path, robot: str) -> Recorded:
+def _robot_side(path: Path, robot: str, remap: list[str]) -> Recorded:
     """The robot side of a CARMEN log (by its name), a ROS 2 bag (by its MCAP profile) or a zenav
-    recording."""
+    recording, with the ``FROM:TO`` remaps (none for a CARMEN log: it has one laser)."""
     from mcap.reader import make_reader
 
     from zenav.replay.carmen import carmen_robot_side, is_carmen
-    from zenav.replay.robot_side import read_recording
+    from zenav.replay.robot_side import ROBOT_SIDE, ReplayError, parse_remaps, read_recording
 
     if is_carmen(path):
+        if remap:
+            raise ReplayError(f"remap: {path} is a CARMEN log: its FLASER and ODOM play as they "
+                              "are; leave --remap out")  # fmt: skip
         return carmen_robot_side(path, robot)
     with path.open("rb") as stream:
         profile = make_reader(stream).get_header().profile
     if profile == "ros2":
-        from zenav.replay.ros2 import read_ros2_bag
+        from zenav.replay.ros2 import PLAYED, read_ros2_bag
 
-        return read_ros2_bag(path, robot)
-    return read_recording(path, robot)
+        return read_ros2_bag(path, robot, parse_remaps(remap, list(PLAYED)))
+    return read_recording(path, robot, parse_remaps(remap, ROBOT_SIDE))
+
+
+def _check_config(path: Path) -> None:
+    """A bad services config is a one-line error here, before any service starts."""
+    from zenav.services.config import ConfigError, load_config
+
+    try:
+        load_config(path)
+    except ConfigError as error:
+        fail(str(error))
 
 
 def _goal_bytes(goal: tuple[float, float], tolerance: float) -> bytes:

@@ -224,18 +224,21 @@ class ReplayRun:
 
 def replay_through_services(
     recorded: Recorded,
-    scenario: Path | None,
     answers: Path,
     progress: Callable[[int, int], None],
+    *,
+    scenario: Path | None = None,
+    config: Path | None = None,
     timing: Timing = Timing(),
 ) -> ReplayRun:
-    """Start a global-planner and a local-apf (on ``scenario``'s robot and planner parameters,
-    if given) with ``timing``, play ``recorded`` into them and write their answers to
-    ``answers``. Raises :class:`ReplayError`, or the services'
+    """Start a global-planner and a local-apf with ``timing`` (on ``scenario``'s robot and
+    planner parameters, and ``config``'s services config, where given), play ``recorded`` into
+    them and write their answers to ``answers``. Raises :class:`ReplayError`, or the services'
     :class:`~zenav.services.local_net.NetworkError`."""
     flags = timing.service_flags()
-    if scenario is not None:
-        flags += ["--scenario", str(scenario.resolve())]
+    for flag, path in (("--scenario", scenario), ("--config", config)):
+        if path is not None:
+            flags += [flag, str(path.resolve())]
     robot = recorded.robot
     with local_network(["global-planner", "local-apf"], flags, robot=robot) as net:
         keys = net.keys

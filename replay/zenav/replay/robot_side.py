@@ -4,12 +4,14 @@ Each :class:`Instant` holds what the lockstep sim bridge publishes at one stamp,
 the clock (naming the newest scan), the ground truth, the scan if a new one came, and the
 odometry. :func:`read_recording` takes them from a zenav recording (each recorded message once);
 :func:`robot_instants` builds them from decoded scans and odometry (ROS 2 bags, CARMEN logs);
-:func:`open_map` gives a recording without a map free space round its trail. Pure: no Zenoh.
+:func:`open_map` gives a recording without a map free space round its trail. A remap
+(:func:`parse_remaps`) plays a recorded topic as one of the robot side's. Pure: no Zenoh.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -79,10 +81,28 @@ def open_map(recorded: Recorded) -> bytes:
     return encode(OccupancyGrid.from_grid(grid, header=Header(stamp=0, frame_id="map")))
 
 
-def read_recording(path: Path, robot: str = "robot") -> Recorded:
-    """The map, goals and robot-side instants of ``path``, each message once, in stamp order."""
+def parse_remaps(texts: Sequence[str], names: Sequence[str]) -> dict[str, str]:
+    """``FROM:TO`` pairs as {recorded topic: the name of ``names`` it plays as}; a
+    :class:`ReplayError` naming the fix for a malformed pair or an unknown ``TO``."""
+    remaps: dict[str, str] = {}
+    for text in texts:
+        source, colon, target = text.rpartition(":")
+        if not colon or not source or target not in names:
+            raise ReplayError(f"remap: {text!r} is not FROM:TO with TO one of {', '.join(names)}; "
+                              "e.g. --remap /front/scan:scan")  # fmt: skip
+        remaps[source] = target
+    return remaps
+
+
+def read_recording(
+    path: Path, robot: str = "robot", remaps: Mapping[str, str] | None = None
+) -> Recorded:
+    """The map, goals and robot-side instants of ``path``, each message once, in stamp order;
+    ``remaps`` plays a recorded key as a robot-side name (``{"zenav/r2/scan": "scan"}``)."""
     keys = RobotKeys(robot)
-    wanted = {f"{keys.prefix}/{name}": name for name in ROBOT_SIDE}
+    remaps = dict(remaps or {})
+    wanted = {f"{keys.prefix}/{name}": name for name in ROBOT_SIDE if name not in remaps.values()}
+    wanted.update(remaps)
     instants: dict[int, Instant] = {}
     seen: set[tuple[str, int]] = set()
     recorded_map, goals = None, []
@@ -95,7 +115,7 @@ def read_recording(path: Path, robot: str = "robot") -> Recorded:
             elif channel.topic in wanted and (channel.topic, message.publish_time) not in seen:
                 seen.add((channel.topic, message.publish_time))
                 instant = instants.setdefault(message.publish_time, Instant(message.publish_time))
-                instant.messages.append((channel.topic, message.data))
+                instant.messages.append((f"{keys.prefix}/{wanted[channel.topic]}", message.data))
     order = {f"{keys.prefix}/{name}": k for k, name in enumerate(ROBOT_SIDE)}
     for instant in instants.values():
         instant.messages.sort(key=lambda item: order[item[0]])

@@ -7,12 +7,14 @@ are compared without a leading slash, and ranges go through unchanged (``inf`` a
 "no return" for zenav as for ROS). Every odometry sample becomes an instant, as the lockstep sim
 bridge publishes one: the clock (naming the newest scan at or before it), a ground truth (its
 pose, no contact), the scan if a new one came, and the odometry, each as zenav's wire message.
-Messages of other types are not decoded.
+Messages of other types are not decoded. A bag with several scan or odometry topics needs a
+remap naming the one to play (``{"/front/scan": "scan"}``).
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -26,6 +28,8 @@ from zenav.messages.keys import RobotKeys
 from zenav.replay.robot_side import PoseSample, Recorded, ReplayError, robot_instants
 
 SCAN, ODOM, TF = "sensor_msgs/msg/LaserScan", "nav_msgs/msg/Odometry", "tf2_msgs/msg/TFMessage"
+PLAYED = {"scan": SCAN, "odom": ODOM}
+"""What a remap may name, and the type its topic must have."""
 BASE_FRAMES = ("base_link", "base_footprint")
 """The robot frames a bag's odometry and tf may use, in order of preference."""
 
@@ -85,8 +89,11 @@ def mount_of(static: dict[str, Transform2D], base: str, laser: str) -> Transform
     return mount
 
 
-def read_ros2_bag(path: Path, robot: str = "robot") -> Recorded:
-    """The robot side of the ROS 2 bag at ``path`` as a replay's instants (no map, no goal)."""
+def read_ros2_bag(
+    path: Path, robot: str = "robot", remaps: Mapping[str, str] | None = None
+) -> Recorded:
+    """The robot side of the ROS 2 bag at ``path`` as a replay's instants (no map, no goal);
+    ``remaps`` names the scan or odometry topic to play (``{"/front/scan": "scan"}``)."""
     scans: list[Any] = []
     odometry: list[Any] = []
     moving: list[tuple[int, Transform2D]] = []
@@ -94,7 +101,7 @@ def read_ros2_bag(path: Path, robot: str = "robot") -> Recorded:
     with path.open("rb") as stream:
         reader = make_reader(stream, decoder_factories=[DecoderFactory()])
         for schema, channel, _, decoded in reader.iter_decoded_messages(
-            topics=_topics(path), log_time_order=True
+            topics=_topics(path, remaps or {}), log_time_order=True
         ):
             name = schema.name if schema is not None else ""
             if name == SCAN:
@@ -120,16 +127,30 @@ def read_ros2_bag(path: Path, robot: str = "robot") -> Recorded:
     return Recorded(robot, None, [], robot_instants(RobotKeys(robot), wire, poses))
 
 
-def _topics(path: Path) -> list[str]:
-    """The bag's channels zenav decodes (others are never handed to the CDR decoder)."""
+def _topics(path: Path, remaps: Mapping[str, str]) -> list[str]:
+    """The bag's channels zenav decodes (others are never handed to the CDR decoder): tf, and
+    the one scan and odometry topic, the remapped one where several are."""
     with path.open("rb") as stream:
         summary = make_reader(stream).get_summary()
     if summary is None:
         raise ReplayError(f"{path}: the bag has no summary (cut short?); check it with zenav info")
     names = {sid: schema.name for sid, schema in summary.schemas.items()}
-    return [
-        c.topic for c in summary.channels.values() if names.get(c.schema_id) in (SCAN, ODOM, TF)
-    ]
+    typed = {c.topic: names.get(c.schema_id) for c in summary.channels.values()}
+    chosen = [topic for topic, name in typed.items() if name == TF]
+    for played, type_name in PLAYED.items():
+        named = [topic for topic, target in remaps.items() if target == played]
+        candidates = [topic for topic, name in typed.items() if name == type_name]
+        for topic in named:
+            if typed.get(topic) != type_name:
+                found = ", ".join(candidates) or "none"
+                raise ReplayError(
+                    f"remap: {path} has no {type_name} topic {topic!r}; it has: {found}"
+                )
+        if not named and len(candidates) > 1:
+            raise ReplayError(f"{path}: several {type_name} topics ({', '.join(candidates)}); "
+                              f"pick one with --remap {candidates[0]}:{played}")  # fmt: skip
+        chosen += named or candidates
+    return chosen
 
 
 def _poses(odometry: list[Any], moving: list[tuple[int, Transform2D]]) -> list[PoseSample]:

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from enum import StrEnum
 from pathlib import Path
+from typing import Annotated
 
 import msgspec
 
@@ -64,6 +65,9 @@ class LocalSection(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
     - ``plan_timeout_s`` 5.0: wall time to wait for the global planner's answer.
     - ``goal_timeout_s``: a mission not ended after this long (stamp time) is a ``timeout``;
       default: the scenario's ``timeout``, or 300. (Each goal carries its own tolerance.)
+    - ``control_period_s``: the control cycle's period (stamp time), which the planner's
+      acceleration limits assume; default: the scenario's ``dt``, or 0.05 (20 Hz). A cycle runs
+      on the odometry nearest each period; the odometry between holds the last command.
     - ``planner``: local-planner parameters, as a scenario's ``planner:`` mapping; a scenario's
       keys of the same names take precedence, as in ``global_planner``.
     """
@@ -72,6 +76,7 @@ class LocalSection(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
     odom_timeout_s: float = 0.25
     plan_timeout_s: float = 5.0
     goal_timeout_s: float | None = None
+    control_period_s: Annotated[float, msgspec.Meta(gt=0.0)] | None = None
     planner: dict[str, object] = msgspec.field(default_factory=dict)
 
 

@@ -2,8 +2,11 @@
 
 It runs the :class:`~zenav.navigation.local_stack.LocalStack` that ``zenav sim`` runs, on
 messages: each scan becomes one frame, from the odometry pose at its stamp (interpolated between
-the odometry on either side, exact when a sample has the scan's stamp), and each odometry message
-of a goal is one control cycle, answered by a cmd_vel stamped with the odometry's stamp. In
+the odometry on either side, exact when a sample has the scan's stamp), and every odometry message
+of a goal is answered by a cmd_vel stamped with its stamp: a control cycle's, on the odometry
+nearest each control period (every one in simulation, where odometry comes once a period), else
+the last cycle's command, held. A robot without a simulated world runs on the config's robot and
+control period (:func:`robot_scenario`). In
 lockstep an instant is answered once all of it has come (its clock, ground truth, odometry and
 the scan the clock names), whatever order the keys' messages arrive in, and the last instant of a
 goal gets no command: the simulator then holds, as ``zenav sim`` ends its loop. Each instant is
@@ -20,11 +23,16 @@ by the wall clock), it commands zero and reports ``sensor_timeout`` until they c
 from __future__ import annotations
 
 import bisect
+import dataclasses
 import math
 import time
 from dataclasses import dataclass
+from pathlib import Path
+
+import msgspec
 
 from zenav.choices import PlannerName
+from zenav.local.limits import RobotLimits
 from zenav.local.types import Pose2D, Twist2D
 from zenav.messages import (
     CancelGoal,
@@ -48,10 +56,11 @@ from zenav.messages import (
 from zenav.navigation.local_stack import LocalStack
 from zenav.navigation.outcome import Outcome
 from zenav.planning.global_planner import GlobalPlan
-from zenav.services.config import ConfigError, ServicesConfig
+from zenav.services.config import RobotSection, ServicesConfig
 from zenav.services.node import Node
+from zenav.services.planner_server import planning_setup
 from zenav.services.remote_planner import RemotePlanner
-from zenav.sim.runner import route_costmap, route_setup
+from zenav.sim.runner import route_costmap
 from zenav.sim.scenario import Scenario
 
 MAP_RETRY_S = 1.0
@@ -64,6 +73,25 @@ STOP = Twist(0.0, 0.0)
 PENDING = 100
 """Messages of this many instants at most wait to be used (scans, and lockstep's clocks and
 ground truths)."""
+ROBOT_CONTROL_PERIOD_S = 0.05
+ROBOT_GOAL_TIMEOUT_S = 300.0
+
+
+def robot_scenario(config: ServicesConfig) -> Scenario:
+    """What local-apf runs on without a scenario (a real robot, a replay): the config's
+    ``robot:`` and control period, a goal timeout of ``ROBOT_GOAL_TIMEOUT_S``; no world, for
+    the map comes from the map service."""
+    robot = msgspec.structs.asdict(config.robot or RobotSection())
+    return Scenario(
+        source=Path("local_apf"),
+        name=config.robot_name,
+        map_path=Path(config.map.file or "."),
+        start=Pose2D(0.0, 0.0, 0.0),
+        goal=(0.0, 0.0),
+        robot=RobotLimits(**robot),
+        timeout=ROBOT_GOAL_TIMEOUT_S,
+        dt=config.local_apf.control_period_s or ROBOT_CONTROL_PERIOD_S,
+    )
 
 
 @dataclass
@@ -78,6 +106,8 @@ class _Mission:
     plan: GlobalPlan | None = None
     path_length_m: float = 0.0
     last_cycle: int = -1  # the stamp (ns) of the last odometry answered
+    next_cycle: int = -1  # the stamp (ns) the next control cycle is due at
+    pose: tuple[float, float] | None = None  # where the last odometry answered was
     last_command: Twist = STOP
     stale: str = ""
     last_status: float = -math.inf
@@ -87,12 +117,15 @@ class Controller:
     """The local-apf service; see the module docstring."""
 
     def __init__(self, node: Node, config: ServicesConfig, scenario: Scenario | None) -> None:
-        if scenario is None:
-            raise ConfigError("config: scenario: local-apf needs a scenario (its robot, planner)")
         self.node = node
         self.config = config.local_apf
+        self.setup, _ = planning_setup(config, scenario)
+        if scenario is None:
+            scenario = robot_scenario(config)
+        elif self.config.control_period_s is not None:
+            scenario = dataclasses.replace(scenario, dt=self.config.control_period_s)
         self.scenario = scenario
-        self.setup = route_setup(scenario)
+        self.period_ns = round(scenario.dt * 1e9)
         self.goal_timeout_s = self.config.goal_timeout_s or scenario.timeout
         self._lockstep = config.robot_bridge.lockstep
         self._speed = config.robot_bridge.speed
@@ -248,7 +281,7 @@ class Controller:
             and self._waiting is None
             and stamp > mission.last_cycle
         ):
-            self._cycle(odom)
+            self._drive(odom)
         if self._tracked is not None:
             self._obstacles.put(self._tracked)
             self._tracked = None
@@ -277,7 +310,8 @@ class Controller:
         goal = mission.goal
         odom = self._current
         start = to_seconds(odom.header.stamp)
-        self.mission = _Mission(goal, start, self._collisions)
+        self.mission = _Mission(goal, start, self._collisions, next_cycle=odom.header.stamp,
+                                pose=(odom.pose.x, odom.pose.y))  # fmt: skip
         pose = _pose(odom)
         outcome = self.stack.start(start, pose, (goal.pose.x, goal.pose.y), goal.tolerance)
         self.node.log.info("goal", goal_id=goal.goal_id, x=goal.pose.x, y=goal.pose.y)
@@ -285,7 +319,7 @@ class Controller:
             self._end(start, NavOutcome(outcome.value), self.stack.navigator.reason)
             return
         self._progress(start)
-        self._cycle(odom)  # the goal's first cycle is on the instant it started at
+        self._drive(odom)  # the goal's first cycle is on the instant it started at
 
     def _on_cancel(self, cancel: CancelGoal) -> None:
         mission = self.mission
@@ -324,15 +358,31 @@ class Controller:
             )
         )  # fmt: skip
 
+    def _drive(self, odom: Odometry) -> None:
+        """One odometry message of the goal: the path driven, then a control cycle if one is due
+        (this odometry is nearer its time than the next will be), else the held command."""
+        mission = self.mission
+        assert mission is not None and mission.pose is not None
+        stamp = odom.header.stamp
+        x, y = mission.pose
+        mission.path_length_m += math.hypot(odom.pose.x - x, odom.pose.y - y)
+        mission.pose = (odom.pose.x, odom.pose.y)
+        before = self._previous.header.stamp if self._previous is not None else stamp
+        half_interval = (stamp - before) // 2
+        if stamp + half_interval < mission.next_cycle:
+            mission.last_cycle = stamp
+            self._command(stamp, STOP if mission.stale else mission.last_command)
+            return
+        due = mission.next_cycle + self.period_ns
+        mission.next_cycle = due if due > stamp else stamp + self.period_ns
+        self._cycle(odom)
+
     def _cycle(self, odom: Odometry) -> None:
         mission, stack = self.mission, self.stack
         assert mission is not None and stack is not None
         stamp_ns = odom.header.stamp
         stamp = to_seconds(stamp_ns)
         mission.last_cycle = stamp_ns
-        if self._previous is not None:
-            before = self._previous.pose
-            mission.path_length_m += math.hypot(odom.pose.x - before.x, odom.pose.y - before.y)
         if mission.stale:
             mission.last_command = STOP
             self._progress(stamp)
