@@ -66,6 +66,7 @@ BENCH = [
         "apf",
     ],
     ["zenav", "bench", "latency"],
+    ["zenav", "bench", "replay"],
     ["python", "-m", "bench.services_bench", "plan"],
     ["python", "-m", "bench.services_bench", "lockstep"],
 ]

@@ -1,4 +1,5 @@
-"""``zenav bench latency`` end to end: real service processes over loopback, a JSON report.
+"""``zenav bench latency`` and ``zenav bench replay`` end to end: real service processes over
+loopback, a JSON report.
 
 A correctness test: it checks that the benchmark runs, cleans up and reports sensible fields,
 never how fast anything is.
@@ -28,3 +29,14 @@ def test_bench_latency_reports_the_round_trip_the_step_and_the_baseline() -> Non
     assert 0.0 < report["inprocess_p50_ms"] <= report["inprocess_p99_ms"]
     assert 0.0 <= report["transport_share"] <= 1.0
     assert report["ratio_p50"] > 0.0
+
+
+def test_bench_replay_answers_every_instant_of_its_recording_and_reports_the_baseline() -> None:
+    done = run_zenav("bench", "replay", "--minutes", "0.2", "--json", timeout_s=300.0)
+    assert done.returncode == 0, done.stdout + done.stderr
+    report = json.loads(done.stdout)
+    assert report["instants"] == report["answered"] == 600  # 12 s of 50 Hz odometry
+    assert report["scans"] == 120  # at 10 Hz
+    assert report["recorded_s"] == 11.98
+    assert report["speedup"] > 0.0 and report["in_process_speedup"] > 0.0
+    assert report["decode_ms"] > 0.0 and report["step_ms"] > 0.0

@@ -53,6 +53,7 @@ from zenav.messages import (
     Twist,
     to_seconds,
 )
+from zenav.navigation.control_rate import ControlRate
 from zenav.navigation.local_stack import LocalStack
 from zenav.navigation.outcome import Outcome
 from zenav.planning.global_planner import GlobalPlan
@@ -101,12 +102,12 @@ class _Mission:
     goal: Goal
     start_stamp: float
     start_collisions: int
+    rate: ControlRate
     state: NavState = NavState.PLANNING
     route_id: int = -1
     plan: GlobalPlan | None = None
     path_length_m: float = 0.0
     last_cycle: int = -1  # the stamp (ns) of the last odometry answered
-    next_cycle: int = -1  # the stamp (ns) the next control cycle is due at
     pose: tuple[float, float] | None = None  # where the last odometry answered was
     last_command: Twist = STOP
     stale: str = ""
@@ -289,7 +290,7 @@ class Controller:
     def _on_goal(self, goal: Goal) -> None:
         if self.mission is not None and not self.mission.state.terminal:
             self._end(self._now(), NavOutcome.CANCELED, f"preempted by goal {goal.goal_id}")
-        self.mission = _Mission(goal, self._now(), self._collisions)
+        self.mission = _Mission(goal, self._now(), self._collisions, ControlRate(self.period_ns))
         self._waiting = time.monotonic() + self.config.plan_timeout_s
         self._publish_status(self._now(), None, "waiting for the map and odometry")
         self._begin()
@@ -310,8 +311,10 @@ class Controller:
         goal = mission.goal
         odom = self._current
         start = to_seconds(odom.header.stamp)
-        self.mission = _Mission(goal, start, self._collisions, next_cycle=odom.header.stamp,
-                                pose=(odom.pose.x, odom.pose.y))  # fmt: skip
+        rate = ControlRate(self.period_ns)
+        self.mission = _Mission(
+            goal, start, self._collisions, rate, pose=(odom.pose.x, odom.pose.y)
+        )
         pose = _pose(odom)
         outcome = self.stack.start(start, pose, (goal.pose.x, goal.pose.y), goal.tolerance)
         self.node.log.info("goal", goal_id=goal.goal_id, x=goal.pose.x, y=goal.pose.y)
@@ -367,14 +370,10 @@ class Controller:
         x, y = mission.pose
         mission.path_length_m += math.hypot(odom.pose.x - x, odom.pose.y - y)
         mission.pose = (odom.pose.x, odom.pose.y)
-        before = self._previous.header.stamp if self._previous is not None else stamp
-        half_interval = (stamp - before) // 2
-        if stamp + half_interval < mission.next_cycle:
+        if not mission.rate.due(stamp):
             mission.last_cycle = stamp
             self._command(stamp, STOP if mission.stale else mission.last_command)
             return
-        due = mission.next_cycle + self.period_ns
-        mission.next_cycle = due if due > stamp else stamp + self.period_ns
         self._cycle(odom)
 
     def _cycle(self, odom: Odometry) -> None:
