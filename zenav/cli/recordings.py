@@ -193,7 +193,7 @@ def replay(
     from zenav.replay.compare import first_divergence, outputs
     from zenav.replay.info import READ_ERRORS
     from zenav.replay.player import OUTPUTS, Timing, replay_through_services
-    from zenav.replay.robot_side import ReplayError, open_map
+    from zenav.replay.robot_side import ReplayError, scans_map
     from zenav.services.local_net import NetworkError
     from zenav.sim.scenario import ScenarioError, load_scenario
 
@@ -228,10 +228,10 @@ def replay(
     if map_path is not None:
         recorded.map = _map_bytes(map_path)
     if recorded.map is None:
-        recorded.map = open_map(recorded)
+        recorded.map = scans_map(recorded)
         if not as_json:
-            typer.echo(f"zenav replay: {path} holds no map: free space round the trail, "
-                       "the scan alone shows obstacles (--map MAP.yaml gives one)")  # fmt: skip
+            typer.echo(f"zenav replay: {path} holds no map: mapped from its own scans and "
+                       "odometry (--map MAP.yaml gives one)")  # fmt: skip
     answer_keys = {f"{RobotKeys(robot).prefix}/{name}" for name in OUTPUTS}
     with tempfile.TemporaryDirectory() as scratch:
         answers = record_to or Path(scratch) / "answers.mcap"

@@ -4,7 +4,7 @@ Each :class:`Instant` holds what the lockstep sim bridge publishes at one stamp,
 the clock (naming the newest scan), the ground truth, the scan if a new one came, and the
 odometry. :func:`read_recording` takes them from a zenav recording (each recorded message once);
 :func:`robot_instants` builds them from decoded scans and odometry (ROS 2 bags, CARMEN logs);
-:func:`open_map` gives a recording without a map free space round its trail. A remap
+:func:`scans_map` maps a recording without a map from its own scans. A remap
 (:func:`parse_remaps`) plays a recorded topic as one of the robot side's. Pure: no Zenoh.
 """
 
@@ -15,10 +15,9 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import numpy as np
 from mcap.reader import make_reader
 
-from zenav.grid import OccupancyGrid as Grid
+from zenav.local.types import Pose2D
 from zenav.messages import (
     Clock,
     GroundTruth,
@@ -26,12 +25,13 @@ from zenav.messages import (
     LaserScan,
     OccupancyGrid,
     Odometry,
-    Pose2D,
     Twist,
     decode,
     encode,
 )
+from zenav.messages import Pose2D as WirePose
 from zenav.messages.keys import RobotKeys
+from zenav.perception.scan_map import scan_map
 
 ROBOT_SIDE = ("clock", "truth", "scan", "odom")
 """What the robot publishes at each instant, in the order the lockstep bridge does."""
@@ -59,25 +59,23 @@ class Recorded:
     instants: list[Instant]
 
 
-OPEN_MAP_MARGIN_M = 10.0
-OPEN_MAP_RESOLUTION = 0.05
+MAP_MARGIN_M = 10.0
+MAP_RESOLUTION = 0.05
 
 
-def open_map(recorded: Recorded) -> bytes:
-    """Free space round the recorded odometry (``OPEN_MAP_MARGIN_M`` on every side): the map of
-    a recording without one, on which the route is straight and only the scan shows obstacles."""
-    odom_key = RobotKeys(recorded.robot).odom
-    trail = np.array([
-        (pose.x, pose.y)
-        for instant in recorded.instants
-        for key, data in instant.messages
-        if key == odom_key and (pose := decode(data, Odometry).pose) is not None
-    ]).reshape(-1, 2)  # fmt: skip
-    low = trail.min(axis=0) - OPEN_MAP_MARGIN_M if len(trail) else np.zeros(2)
-    high = trail.max(axis=0) + OPEN_MAP_MARGIN_M if len(trail) else np.zeros(2)
-    width, height = np.ceil((high - low) / OPEN_MAP_RESOLUTION).astype(int) + 1
-    grid = Grid(np.zeros((height, width), dtype=np.int8), OPEN_MAP_RESOLUTION,
-                (float(low[0]), float(low[1]), 0.0))  # fmt: skip
+def scans_map(recorded: Recorded) -> bytes:
+    """The map of a recording without one, from its own scans at its odometry's poses
+    (:func:`~zenav.perception.scan_map.scan_map`, ``MAP_MARGIN_M`` of unknown round what they
+    saw): walls mapped, so that the tracker follows what moves."""
+    keys = RobotKeys(recorded.robot)
+    scans = []
+    for instant in recorded.instants:
+        messages = dict(instant.messages)
+        if keys.scan in messages and keys.odom in messages:
+            pose = decode(messages[keys.odom], Odometry).pose
+            scan = decode(messages[keys.scan], LaserScan).to_scan()
+            scans.append((Pose2D(pose.x, pose.y, pose.yaw), scan))
+    grid = scan_map(scans, MAP_RESOLUTION, MAP_MARGIN_M)
     return encode(OccupancyGrid.from_grid(grid, header=Header(stamp=0, frame_id="map")))
 
 
@@ -164,7 +162,7 @@ def robot_instants(
             distance += math.hypot(sample.x - last.x, sample.y - last.y)
         last = sample
         header = Header(stamp=t, frame_id="odom")
-        pose, twist = Pose2D(sample.x, sample.y, sample.yaw), Twist(sample.v, sample.omega)
+        pose, twist = WirePose(sample.x, sample.y, sample.yaw), Twist(sample.v, sample.omega)
         truth = GroundTruth(header=header, pose=pose, twist=twist, distance_m=distance)
         messages = [(keys.clock, encode(Clock(stamp=t, scan=newest))), (keys.truth, encode(truth))]
         if due:
