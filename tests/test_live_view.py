@@ -10,8 +10,9 @@ import socket
 import struct
 
 import websockets
+from helpers.up import services
 from helpers.zenoh_net import eventually, zenav_process
-from test_services import STATIC, services
+from test_services import STATIC
 from websockets.typing import Subprotocol
 
 SUBPROTOCOL = "foxglove.sdk.v1"

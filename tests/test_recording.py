@@ -12,10 +12,11 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from helpers.up import goal, services
 from helpers.zenoh_net import REPO, Running, eventually, run_zenav, zenav_process
 from mcap.reader import make_reader
 from mcap_protobuf.decoder import DecoderFactory as ProtobufDecoders
-from test_services import STATIC, goal, services
+from test_services import STATIC
 
 from zenav.messages import GroundTruth, decode
 from zenav.messages.keys import type_of

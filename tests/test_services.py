@@ -10,20 +10,13 @@ import json
 import os
 import signal
 import subprocess
-from collections.abc import Iterator
-from contextlib import ExitStack, contextmanager
+from contextlib import ExitStack
 from pathlib import Path
 
 import numpy as np
 import pytest
-from helpers.zenoh_net import (
-    REPO,
-    Running,
-    eventually,
-    run_zenav,
-    zenav,
-    zenav_process,
-)
+from helpers.up import SERVICES, all_alive, goal, services
+from helpers.zenoh_net import REPO, eventually, run_zenav, zenav, zenav_process
 
 from zenav.messages import (
     CmdVel,
@@ -44,37 +37,11 @@ from zenav.services.client import Client
 from zenav.services.transport import ZenohSettings, free_loopback_endpoint, open_session
 from zenav.sim.scenario import load_scenario
 
-SERVICES = ("global-planner", "local-apf", "map", "robot-bridge")
 KEYS = RobotKeys()
 DEMO = REPO / "scenarios" / "demo" / "office_doorway.yaml"
 STATIC = REPO / "scenarios" / "generated" / "gen002_room_00_static.yaml"
 STANDING = REPO / "tests" / "fixtures" / "box_hidden_behind_a_box.yaml"  # replans, remotely
 DYNAMIC = REPO / "scenarios" / "generated" / "gen003_room_00_dynamic.yaml"
-
-
-@contextmanager
-def services(scenario: Path, *flags: str, robot: str = "robot") -> Iterator[tuple[str, Running]]:
-    """``zenav up`` on ``scenario`` until every service is alive: its endpoint and process."""
-    endpoint = free_loopback_endpoint()
-    argv = ["up", "--scenario", str(scenario), "--listen", endpoint, "--robot", robot, *flags]
-    with zenav_process(argv) as up:
-        assert all_alive(endpoint, robot), up.output()
-        yield endpoint, up
-
-
-def all_alive(endpoint: str, robot: str, timeout_s: float = 60.0) -> bool:
-    """Whether robot ``robot``'s four services are alive at ``endpoint`` within ``timeout_s``."""
-    with Client.connect(ZenohSettings(connect=[endpoint]), robot) as client:
-        key = RobotKeys(robot).any_health
-        return eventually(lambda: len(client.live_services(key)) == len(SERVICES), timeout_s)
-
-
-def goal(endpoint: str, scenario: Path, *extra: str) -> subprocess.CompletedProcess[str]:
-    """``zenav goal --wait --json`` to the scenario's goal, at its tolerance."""
-    spec = load_scenario(scenario)
-    x, y = spec.goal
-    args = [str(x), str(y), "--tolerance", str(spec.goal_tolerance), "--wait", "--json"]
-    return run_zenav("goal", *args, "--connect", endpoint, *extra)
 
 
 @pytest.mark.parametrize("scenario", [STATIC, STANDING, DYNAMIC], ids=lambda p: p.stem)

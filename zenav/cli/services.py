@@ -42,6 +42,7 @@ class GoalExit(IntEnum):
     SENSOR_TIMEOUT = 7
     CANCELED = 8
     UNAVAILABLE = 9
+    LOST = 10
 
 
 ConfigOption = Annotated[
@@ -294,13 +295,17 @@ def follow_goal(
 
 def goal_summary(progress: Progress) -> dict[str, object]:
     """The goal's end as ``zenav goal --wait --json`` prints it: ``outcome`` (a wait that timed
-    out without a final status is ``timeout``, or ``sensor_timeout`` if the last status said so),
-    ``time_s``, ``path_length_m``, ``replans``, ``message`` and ``goal_id``."""
+    out without a final status is ``timeout``, or ``sensor_timeout`` if the last status said so;
+    a goal local-apf no longer knows after a restart is ``lost``), ``time_s``, ``path_length_m``,
+    ``replans``, ``message`` and ``goal_id``."""
     status = progress.status
     ended = status is not None and status.state.terminal and status.outcome is not None
     message = status.message if status is not None else ""
     outcome = status.outcome.value if ended and status and status.outcome else "timeout"
-    if not ended:
+    if progress.lost:
+        outcome = "lost"
+        message = "local-apf restarted during the goal and no longer has it; send it again"
+    elif not ended:
         if message.startswith("sensor_timeout"):
             outcome = "sensor_timeout"
         message = "no final status before the wait timed out" + (

@@ -1,7 +1,10 @@
 """The CLI's side of the wire: send goals and cancels, follow a goal's status, list services.
 
 Everything here waits with a wall-clock bound, so that ``zenav goal --wait`` ends with a typed
-reason even when no service answers.
+reason even when no service answers. A goal lives in local-apf's navigator: when local-apf's
+liveliness token goes and comes back, the follower asks its status, and a local-apf that no
+longer knows the goal (it was restarted) has lost it, which the follower reports rather than
+waiting; a link that was cut and mended finds the goal still driven and follows on.
 """
 
 from __future__ import annotations
@@ -34,6 +37,8 @@ from zenav.services.transport import ZenohSettings, open_session
 
 LOCAL = "local-apf"
 """The service that takes goals (its navigator owns the mission)."""
+ALIVE = "alive"
+"""The follower's inbox key for local-apf's liveliness token coming back."""
 
 
 XY = tuple[float, float]
@@ -53,6 +58,7 @@ class Progress:
     odom_trail: list[XY] = field(default_factory=list)
     routes: list[Route] = field(default_factory=list)
     tracks: dict[int, list[XY]] = field(default_factory=dict)
+    lost: bool = False  # local-apf came back without the goal
 
     @property
     def path_length_m(self) -> float:
@@ -176,11 +182,18 @@ class Client:
         def queue_on(key: str) -> Callable[[zenoh.Sample], None]:
             return lambda sample: inbox.put((key, sample.payload.to_bytes()))
 
+        def on_token(sample: zenoh.Sample) -> None:
+            if sample.kind == zenoh.SampleKind.PUT:
+                inbox.put((ALIVE, b""))
+
         keys = self.keys
         subscribers = [
             self.session.declare_subscriber(key, queue_on(key))
             for key in (keys.status, keys.truth, keys.odom, keys.route, keys.obstacles)
         ]
+        subscribers.append(
+            self.session.liveliness().declare_subscriber(keys.health(LOCAL), on_token)
+        )
         progress = Progress()
         try:
             goal_id = start()
@@ -190,6 +203,12 @@ class Client:
                     key, payload = inbox.get(timeout=0.1)
                 except queue.Empty:
                     continue
+                if key == ALIVE:
+                    status = self.status()
+                    if status is None or status.goal_id == goal_id:
+                        continue
+                    progress.lost = True
+                    return progress
                 if self._update(progress, key, payload, goal_id):
                     on_progress(progress)
                     status = progress.status
