@@ -22,7 +22,6 @@ by the wall clock), it commands zero and reports ``sensor_timeout`` until they c
 
 from __future__ import annotations
 
-import bisect
 import dataclasses
 import math
 import time
@@ -61,6 +60,7 @@ from zenav.services.config import RobotSection, ServicesConfig
 from zenav.services.node import Node
 from zenav.services.planner_server import planning_setup
 from zenav.services.remote_planner import RemotePlanner
+from zenav.services.robot_inputs import Instants, OdometryHistory, PendingScans, pose_of
 from zenav.sim.runner import route_costmap
 from zenav.sim.scenario import Scenario
 
@@ -68,12 +68,7 @@ MAP_RETRY_S = 1.0
 STATUS_PERIOD_S = 0.2
 """A goal's status is published at least this often in stamp time, and at every change."""
 STALE_CHECK_S = 0.05
-ODOM_HISTORY = 200
-"""Odometry samples kept to find the pose a scan was taken at."""
 STOP = Twist(0.0, 0.0)
-PENDING = 100
-"""Messages of this many instants at most wait to be used (scans, and lockstep's clocks and
-ground truths)."""
 ROBOT_CONTROL_PERIOD_S = 0.05
 ROBOT_GOAL_TIMEOUT_S = 300.0
 
@@ -141,12 +136,9 @@ class Controller:
         self.map_id = ""
         self.mission: _Mission | None = None
         self.status = NavigationStatus(header=Header(stamp=0), state=NavState.IDLE)
-        self._scans: dict[int, LaserScan] = {}  # not yet perceived, by stamp
-        self._perceived = -1  # stamp (ns) of the newest scan perceived
-        self._clocks: dict[int, Clock] = {}  # lockstep: the instants not yet answered
-        self._truths: dict[int, GroundTruth] = {}
-        self._answered = -1  # lockstep: the newest instant answered
-        self._odom: list[tuple[int, Odometry]] = []
+        self._scans = PendingScans()
+        self._instants = Instants()  # lockstep
+        self._odom = OdometryHistory()
         self._current: Odometry | None = None  # the odometry of the newest instant answered
         self._previous: Odometry | None = None  # and of the one before it
         self._clock: int | None = None
@@ -188,23 +180,20 @@ class Controller:
         )
         self.stack = LocalStack(navigator, costmap)
         self.map_id = message.map_id
-        self._perceived = -1
+        self._scans.perceived = -1
         self.node.log.info("map", map_id=message.map_id)
         self._begin()
 
     def _on_clock(self, clock: Clock) -> None:
         self._clock = clock.stamp
-        if self._lockstep and clock.stamp > self._answered:
-            self._clocks[clock.stamp] = clock
-            self._clocks = dict(sorted(self._clocks.items())[-PENDING:])
+        if self._lockstep:
+            self._instants.add_clock(clock)
             self._advance()
 
     def _on_truth(self, truth: GroundTruth) -> None:
         if self._lockstep:
-            if truth.header.stamp > self._answered:
-                self._truths[truth.header.stamp] = truth
-                self._truths = dict(sorted(self._truths.items())[-PENDING:])
-                self._advance()
+            self._instants.add_truth(truth)
+            self._advance()
             return
         self._contact(truth)
 
@@ -220,11 +209,9 @@ class Controller:
 
     def _on_scan(self, scan: LaserScan) -> None:
         self._seen_wall["scan"] = time.monotonic()
-        if scan.header.stamp > self._perceived:
-            self._scans[scan.header.stamp] = scan
-            self._scans = dict(sorted(self._scans.items())[-PENDING:])
-            if self._lockstep:
-                self._advance()
+        self._scans.add(scan)
+        if self._lockstep:
+            self._advance()
 
     def _on_odom(self, odom: Odometry) -> None:
         self._seen_wall["odom"] = time.monotonic()
@@ -236,10 +223,8 @@ class Controller:
                 self._progress(to_seconds(stamp))
             self._command(stamp, mission.last_command)  # asked again: the same answer
             return
-        if self._odom and stamp <= self._odom[-1][0]:
+        if not self._odom.add(odom):
             return
-        self._odom.append((stamp, odom))
-        del self._odom[:-ODOM_HISTORY]
         if self._lockstep:
             self._advance()
         else:
@@ -248,21 +233,7 @@ class Controller:
     def _advance(self) -> None:
         """Lockstep: answer the instants whose clock, ground truth, odometry and scan (the one
         the clock names) have all come, in stamp order."""
-        for stamp, odom in list(self._odom):
-            if stamp <= self._answered:
-                continue
-            clock, truth = self._clocks.get(stamp), self._truths.get(stamp)
-            if clock is None or truth is None:
-                return
-            if (
-                clock.scan is not None
-                and clock.scan > self._perceived
-                and clock.scan not in self._scans
-            ):
-                return
-            self._answered = stamp
-            self._clocks = {t: c for t, c in self._clocks.items() if t > stamp}
-            self._truths = {t: g for t, g in self._truths.items() if t > stamp}
+        for odom, truth in self._instants.complete(self._odom, self._scans):
             self._contact(truth)
             self._instant(odom)
 
@@ -315,7 +286,7 @@ class Controller:
         self.mission = _Mission(
             goal, start, self._collisions, rate, pose=(odom.pose.x, odom.pose.y)
         )
-        pose = _pose(odom)
+        pose = pose_of(odom)
         outcome = self.stack.start(start, pose, (goal.pose.x, goal.pose.y), goal.tolerance)
         self.node.log.info("goal", goal_id=goal.goal_id, x=goal.pose.x, y=goal.pose.y)
         if outcome is not None:
@@ -338,13 +309,10 @@ class Controller:
     def _perceive(self, until: int) -> None:
         """Take the newest scan that odometry has reached (older ones it passed are dropped)."""
         stack = self.stack
-        due = [t for t in self._scans if t <= until]
-        if stack is None or not due:
+        scan = self._scans.take(until) if stack is not None else None
+        if stack is None or scan is None:
             return
-        scan = self._scans[max(due)]
-        self._scans = {t: m for t, m in self._scans.items() if t > max(due)}
-        self._perceived = scan.header.stamp
-        pose = self._pose_at(scan.header.stamp)
+        pose = self._odom.pose_at(scan.header.stamp)
         if pose is None:
             return
         frame = stack.perceive(scan.to_scan(), pose)
@@ -388,7 +356,7 @@ class Controller:
             self._command(stamp_ns, STOP)
             return
         navigator = stack.navigator
-        decision = stack.cycle(stamp, _pose(odom), Twist2D(odom.twist.v, odom.twist.omega))
+        decision = stack.cycle(stamp, pose_of(odom), Twist2D(odom.twist.v, odom.twist.omega))
         outcome = decision.outcome or navigator.check_timeout(stamp, self.goal_timeout_s)
         if outcome is not None:
             reason = navigator.reason if outcome is Outcome.NO_PATH else outcome.value
@@ -444,7 +412,7 @@ class Controller:
         assert mission is not None
         remaining = None
         if stack is not None and self._current is not None:
-            remaining = stack.navigator.remaining_m(_pose(self._current))
+            remaining = stack.navigator.remaining_m(pose_of(self._current))
         replans = stack.navigator.replans if stack is not None else 0
         self.status = NavigationStatus(
             header=Header(stamp=round(stamp * 1e9), frame_id="map"),
@@ -496,25 +464,6 @@ class Controller:
         if self._lockstep:
             now = self._current.header.stamp if self._current is not None else 0
             before = self._previous.header.stamp if self._previous is not None else now
-            return {"scan": (now - self._perceived) / 1e9, "odom": (now - before) / 1e9}
+            return {"scan": (now - self._scans.perceived) / 1e9, "odom": (now - before) / 1e9}
         wall = time.monotonic()
         return {name: (wall - seen) * self._speed for name, seen in self._seen_wall.items()}
-
-    def _pose_at(self, stamp: int) -> Pose2D | None:
-        """The odometry pose at ``stamp``: the sample's own, or interpolated between the two
-        either side (None when no odometry brackets it)."""
-        stamps = [s for s, _ in self._odom]
-        i = bisect.bisect_left(stamps, stamp)
-        if i < len(stamps) and stamps[i] == stamp:
-            return _pose(self._odom[i][1])
-        if i == 0 or i == len(stamps):
-            return None
-        (t0, a), (t1, b) = self._odom[i - 1], self._odom[i]
-        w = (stamp - t0) / (t1 - t0)
-        yaw = a.pose.yaw + w * math.remainder(b.pose.yaw - a.pose.yaw, 2.0 * math.pi)
-        x, y = a.pose.x + w * (b.pose.x - a.pose.x), a.pose.y + w * (b.pose.y - a.pose.y)
-        return Pose2D(x, y, yaw)
-
-
-def _pose(odom: Odometry) -> Pose2D:
-    return Pose2D(odom.pose.x, odom.pose.y, odom.pose.yaw)

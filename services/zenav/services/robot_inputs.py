@@ -1,0 +1,124 @@
+"""What local-apf has heard from the robot and not yet used: its odometry history, its scans not
+yet perceived and, in lockstep, the instants being put together.
+
+Messages on different keys may arrive in any order, and a replay keeps several instants in
+flight, so each is kept by its stamp until its turn. Pure: no Zenoh.
+"""
+
+from __future__ import annotations
+
+import bisect
+import math
+from collections.abc import Iterator
+
+from zenav.local.types import Pose2D
+from zenav.messages import Clock, GroundTruth, LaserScan, Odometry
+
+PENDING = 100
+"""Messages of this many instants at most wait to be used (scans, clocks, ground truths)."""
+ODOM_HISTORY = 200
+"""Odometry samples kept to find the pose a scan was taken at."""
+
+
+def pose_of(odom: Odometry) -> Pose2D:
+    return Pose2D(odom.pose.x, odom.pose.y, odom.pose.yaw)
+
+
+def _newest(pending: dict[int, Clock] | dict[int, GroundTruth] | dict[int, LaserScan]) -> None:
+    """Keep the ``PENDING`` newest of ``pending`` (by stamp), in place."""
+    for stamp in sorted(pending)[:-PENDING]:
+        del pending[stamp]
+
+
+class OdometryHistory:
+    """The latest ``ODOM_HISTORY`` odometry samples, in stamp order."""
+
+    def __init__(self) -> None:
+        self.samples: list[tuple[int, Odometry]] = []
+
+    def add(self, odom: Odometry) -> bool:
+        """Keep ``odom`` if it is newer than every sample; whether it was."""
+        stamp = odom.header.stamp
+        if self.samples and stamp <= self.samples[-1][0]:
+            return False
+        self.samples.append((stamp, odom))
+        del self.samples[:-ODOM_HISTORY]
+        return True
+
+    def pose_at(self, stamp: int) -> Pose2D | None:
+        """The pose at ``stamp``: the sample's own, or interpolated between the two either side
+        (None when no sample brackets it)."""
+        stamps = [s for s, _ in self.samples]
+        i = bisect.bisect_left(stamps, stamp)
+        if i < len(stamps) and stamps[i] == stamp:
+            return pose_of(self.samples[i][1])
+        if i == 0 or i == len(stamps):
+            return None
+        (t0, a), (t1, b) = self.samples[i - 1], self.samples[i]
+        w = (stamp - t0) / (t1 - t0)
+        yaw = a.pose.yaw + w * math.remainder(b.pose.yaw - a.pose.yaw, 2.0 * math.pi)
+        x, y = a.pose.x + w * (b.pose.x - a.pose.x), a.pose.y + w * (b.pose.y - a.pose.y)
+        return Pose2D(x, y, yaw)
+
+
+class PendingScans:
+    """Scans not yet perceived, by stamp; ``perceived`` is the newest one taken (ns, -1: none)."""
+
+    def __init__(self) -> None:
+        self.scans: dict[int, LaserScan] = {}
+        self.perceived = -1
+
+    def add(self, scan: LaserScan) -> None:
+        if scan.header.stamp > self.perceived:
+            self.scans[scan.header.stamp] = scan
+            _newest(self.scans)
+
+    def has(self, stamp: int | None) -> bool:
+        """Whether the scan at ``stamp`` has come (taken already, or waiting; None: no scan)."""
+        return stamp is None or stamp <= self.perceived or stamp in self.scans
+
+    def take(self, until: int) -> LaserScan | None:
+        """The newest scan at or before ``until`` (older ones it passed are dropped)."""
+        due = [t for t in self.scans if t <= until]
+        if not due:
+            return None
+        newest = max(due)
+        scan = self.scans[newest]
+        self.scans = {t: s for t, s in self.scans.items() if t > newest}
+        self.perceived = newest
+        return scan
+
+
+class Instants:
+    """Lockstep: an instant is complete once its clock, ground truth and odometry have come, and
+    the scan its clock names; :meth:`complete` gives the complete ones in stamp order."""
+
+    def __init__(self) -> None:
+        self.clocks: dict[int, Clock] = {}
+        self.truths: dict[int, GroundTruth] = {}
+        self.answered = -1  # the newest instant given
+
+    def add_clock(self, clock: Clock) -> None:
+        if clock.stamp > self.answered:
+            self.clocks[clock.stamp] = clock
+            _newest(self.clocks)
+
+    def add_truth(self, truth: GroundTruth) -> None:
+        if truth.header.stamp > self.answered:
+            self.truths[truth.header.stamp] = truth
+            _newest(self.truths)
+
+    def complete(
+        self, odometry: OdometryHistory, scans: PendingScans
+    ) -> Iterator[tuple[Odometry, GroundTruth]]:
+        """The next complete instants (odometry and ground truth), in stamp order, each once."""
+        for stamp, odom in list(odometry.samples):
+            if stamp <= self.answered:
+                continue
+            clock, truth = self.clocks.get(stamp), self.truths.get(stamp)
+            if clock is None or truth is None or not scans.has(clock.scan):
+                return
+            self.answered = stamp
+            self.clocks = {t: c for t, c in self.clocks.items() if t > stamp}
+            self.truths = {t: g for t, g in self.truths.items() if t > stamp}
+            yield odom, truth
