@@ -62,10 +62,22 @@ local_apf:
   planner: {}             # local-planner parameters, as a scenario's planner: mapping (the
                           # scenario's keys of the same names win)
 
-# The robot's side: the built-in simulator.
+# The robot's side: the built-in simulator, or a ROS 2 robot over Zenoh (docs/ros2.md).
 robot_bridge:
-  backend: sim            # the only backend so far
+  backend: sim            # sim | ros2-rmw-zenoh | ros2-zenoh-bridge
   deadman_s: 0.25         # the robot stops when the newest cmd_vel is older than this
-                          # (simulated time)
+                          # (simulated time; wall time on a ROS 2 robot, sent a zero twist)
   speed: 1.0              # simulated seconds per wall second; ignored in lockstep
   lockstep: false         # step the simulator only once local-apf has answered each step
+  ros2:                   # the ROS 2 backends only
+    connect: [tcp/127.0.0.1:7447]  # rmw_zenoh's router, or zenoh-bridge-ros2dds
+    domain_id: 0          # ROS_DOMAIN_ID
+    namespace: /          # the robot's ROS namespace (rmw_zenoh) or the bridge's namespace
+    topics:               # a relative name is in the namespace
+      scan: scan          # sensor_msgs/msg/LaserScan
+      odom: odom          # nav_msgs/msg/Odometry
+      cmd_vel: cmd_vel    # geometry_msgs/msg/Twist or TwistStamped
+      tf: /tf             # tf2_msgs/msg/TFMessage: the laser's mount on the base...
+      tf_static: /tf_static  # ...chained from base_frame to the scan's frame
+    twist: Twist          # Twist | TwistStamped (Jazzy's controllers take TwistStamped)
+    base_frame: base_link # the robot frame, when the odometry leaves it empty

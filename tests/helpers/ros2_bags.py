@@ -1,7 +1,8 @@
 """ROS 2 bags for the tests, written with mcap-ros2-support: LaserScan, Odometry and tf.
 
-The message definitions are ROS 2's own (sensor_msgs, nav_msgs, tf2_msgs and what they use), in
-the concatenated form rosbag2 stores them in.
+The message definitions are ROS 2's own (sensor_msgs, nav_msgs, tf2_msgs, geometry_msgs' Twist
+and what they use), in the concatenated form rosbag2 stores them in; the tests' ROS 2 robot
+(helpers.ros2_robot) encodes and decodes with them too.
 """
 
 from __future__ import annotations
@@ -32,6 +33,13 @@ ODOMETRY = SEP.join([
     "MSG: geometry_msgs/Point\nfloat64 x\nfloat64 y\nfloat64 z",
     QUATERNION,
     "MSG: geometry_msgs/TwistWithCovariance\ngeometry_msgs/Twist twist\nfloat64[36] covariance",
+    "MSG: geometry_msgs/Twist\ngeometry_msgs/Vector3 linear\ngeometry_msgs/Vector3 angular",
+    VECTOR3,
+])  # fmt: skip
+TWIST = SEP.join(["geometry_msgs/Vector3 linear\ngeometry_msgs/Vector3 angular", VECTOR3])
+TWIST_STAMPED = SEP.join([
+    "std_msgs/Header header\ngeometry_msgs/Twist twist",
+    HEADER, TIME,
     "MSG: geometry_msgs/Twist\ngeometry_msgs/Vector3 linear\ngeometry_msgs/Vector3 angular",
     VECTOR3,
 ])  # fmt: skip

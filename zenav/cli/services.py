@@ -59,14 +59,23 @@ RecordOption = Annotated[
 ConnectOption = Annotated[
     str, typer.Option("--connect", help="Zenoh endpoint to connect to", show_default=True)
 ]
+BackendOption = Annotated[
+    str | None,
+    typer.Option(help="robot bridge: sim | ros2-rmw-zenoh | ros2-zenoh-bridge [default: config]"),
+]
 
 
 def services_config(path: Path | None, **overrides: object) -> ServicesConfig:
     """The config at ``path`` with the command line's overrides; a bad one is a one-line error."""
-    from zenav.services.config import ConfigError, load_config
+    from zenav.services.config import Backend, ConfigError, load_config
     from zenav.services.launch import with_overrides
     from zenav.sim.scenario import ScenarioError, load_scenario
 
+    backend = overrides.get("backend")
+    if backend is not None and backend not in set(Backend):
+        fail(f"backend: unknown backend {backend!r}; use one of {', '.join(Backend)}")
+    if backend is not None:
+        overrides["backend"] = Backend(str(backend))
     try:
         config = with_overrides(load_config(path), **overrides)
         if config.scenario:
@@ -94,6 +103,10 @@ def run(
     listen: Annotated[str | None, typer.Option(help="Zenoh endpoint to listen on")] = None,
     speed: Annotated[float | None, typer.Option(help="simulated s per wall s (sim bridge)")] = None,
     lockstep: Annotated[bool, typer.Option(help="step the simulator on each cmd_vel")] = False,
+    backend: BackendOption = None,
+    robot_connect: Annotated[
+        str | None, typer.Option(help="the ROS 2 robot's Zenoh endpoint (robot bridge)")
+    ] = None,
 ) -> None:
     """Run one service in this process until Ctrl-C or SIGTERM."""
     from zenav.services.config import ConfigError
@@ -112,6 +125,8 @@ def run(
         listen=[listen] if listen else None,
         speed=speed,
         lockstep=lockstep or None,
+        backend=backend,
+        robot_connect=[robot_connect] if robot_connect else None,
     )
     try:
         code = run_service(chosen, config)
@@ -131,6 +146,11 @@ def up(
         str, typer.Option(help="Zenoh endpoint the services are reached at", show_default=True)
     ] = DEFAULT_ENDPOINT,
     record: RecordOption = None,
+    backend: BackendOption = None,
+    connect: Annotated[
+        str | None,
+        typer.Option(help="the ROS 2 robot's Zenoh endpoint, e.g. rmw_zenoh's tcp/127.0.0.1:7447"),
+    ] = None,
 ) -> None:
     """Start a profile's services as supervised processes; Ctrl-C stops them all."""
     from zenav.services.launch import Profile
@@ -139,12 +159,15 @@ def up(
         chosen = Profile(profile)
     except ValueError:
         fail(f"profile: unknown profile {profile!r}; use one of {', '.join(Profile)}")
-    config = services_config(config_path, scenario=scenario, robot_name=robot)
+    config = services_config(config_path, scenario=scenario, robot_name=robot, backend=backend,
+                             robot_connect=[connect] if connect else None)  # fmt: skip
 
     def say(line: str) -> None:
         typer.echo(f"zenav up: {line}")
 
-    launch = launched(chosen, config, config_path, listen, speed=speed, lockstep=lockstep, say=say)
+    robot_side = {"--backend": backend, "--robot-connect": connect}
+    launch = launched(chosen, config, config_path, listen, speed=speed, lockstep=lockstep, say=say,
+                      robot_side=robot_side)  # fmt: skip
     with launch as (supervisor, session), recording(session, record, config.robot_name):
         typer.echo(f"zenav up: {chosen.value} profile, robot {config.robot_name!r}, at {listen}")
         supervisor.run()
@@ -161,10 +184,12 @@ def launched(
     lockstep: bool,
     say: Callable[[str], None],
     output: IO[bytes] | None = None,
+    robot_side: dict[str, str | None] | None = None,
 ) -> Iterator[tuple[Supervisor, Session]]:
     """A supervisor of ``profile``'s services (each a ``zenav run`` process, connecting to
     ``listen``), not yet started, with the session that listens there open for the block;
-    ``say`` prints its status lines, ``output`` takes the services' own (None: the terminal).
+    ``say`` prints its status lines, ``output`` takes the services' own (None: the terminal),
+    ``robot_side`` holds the robot bridge's flags (``--backend``, ``--robot-connect``).
     The kernels are compiled first (:func:`~zenav.services.launch.warm_once`)."""
     from zenav.services.launch import PROFILES, service_commands, warm_once
     from zenav.services.supervisor import Supervisor
@@ -175,7 +200,8 @@ def launched(
     if speed is not None and not speed > 0.0:
         fail(f"speed: must be > 0, got {speed}; fix the value")
     flags = ["--robot", config.robot_name]
-    for flag, value in (("--config", config_path), ("--scenario", config.scenario)):
+    given = [("--config", config_path), ("--scenario", config.scenario)]
+    for flag, value in [*given, *(robot_side or {}).items()]:
         if value is not None:
             flags += [flag, str(value)]
     if speed is not None:

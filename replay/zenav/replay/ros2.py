@@ -13,76 +13,28 @@ Messages of other types are not decoded.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-import numpy as np
 from mcap.reader import make_reader
 from mcap_ros2.decoder import DecoderFactory
 
-from zenav.messages import Header, LaserScan, Pose2D
 from zenav.messages.keys import RobotKeys
+from zenav.messages.ros2 import (
+    FrameError,
+    Transform2D,
+    frame,
+    mount_of,
+    stamp_ns,
+    transform_of,
+    wire_odometry,
+    wire_scan,
+)
 from zenav.replay.robot_side import PoseSample, Recorded, ReplayError, robot_instants
 
 SCAN, ODOM, TF = "sensor_msgs/msg/LaserScan", "nav_msgs/msg/Odometry", "tf2_msgs/msg/TFMessage"
 BASE_FRAMES = ("base_link", "base_footprint")
 """The robot frames a bag's odometry and tf may use, in order of preference."""
-
-
-@dataclass(frozen=True)
-class Transform2D:
-    """A planar transform: ``child``'s pose in ``parent``'s frame."""
-
-    parent: str
-    child: str
-    x: float
-    y: float
-    yaw: float
-
-    def then(self, inner: Transform2D) -> Transform2D:
-        """This transform followed by ``inner`` (``inner.parent`` is this one's child)."""
-        c, s = math.cos(self.yaw), math.sin(self.yaw)
-        return Transform2D(self.parent, inner.child, self.x + c * inner.x - s * inner.y,
-                           self.y + s * inner.x + c * inner.y, self.yaw + inner.yaw)  # fmt: skip
-
-
-def frame(name: str) -> str:
-    """A tf frame name without its leading slash (ROS 1 habit, still in many bags)."""
-    return name.lstrip("/")
-
-
-def stamp_ns(stamp: Any) -> int:
-    """A builtin_interfaces/Time as integer nanoseconds."""
-    return int(stamp.sec) * 1_000_000_000 + int(stamp.nanosec)
-
-
-def yaw_of(q: Any) -> float:
-    """The heading of a quaternion (its rotation about z)."""
-    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
-
-
-def _transform(message: Any) -> Transform2D:
-    t, r = message.transform.translation, message.transform.rotation
-    return Transform2D(frame(message.header.frame_id), frame(message.child_frame_id), float(t.x),
-                       float(t.y), yaw_of(r))  # fmt: skip
-
-
-def mount_of(static: dict[str, Transform2D], base: str, laser: str) -> Transform2D:
-    """The laser's pose in the base frame, chained from ``static`` (child -> its transform)."""
-    chain: list[Transform2D] = []
-    at = laser
-    while at != base:
-        step = static.get(at)
-        if step is None or len(chain) > 32:
-            raise ReplayError(f"no static transform from {base!r} to the scan's frame {laser!r} "
-                              "in /tf_static; record it with the bag")  # fmt: skip
-        chain.append(step)
-        at = step.parent
-    mount = Transform2D(base, base, 0.0, 0.0, 0.0)
-    for step in reversed(chain):
-        mount = mount.then(step)
-    return mount
 
 
 def read_ros2_bag(path: Path, robot: str = "robot") -> Recorded:
@@ -104,19 +56,21 @@ def read_ros2_bag(path: Path, robot: str = "robot") -> Recorded:
             elif name == TF:
                 for t in decoded.transforms:
                     if channel.topic.endswith("tf_static"):
-                        static[frame(t.child_frame_id)] = _transform(t)
+                        static[frame(t.child_frame_id)] = transform_of(t)
                     else:
-                        moving.append((stamp_ns(t.header.stamp), _transform(t)))
+                        moving.append((stamp_ns(t.header.stamp), transform_of(t)))
     if not scans:
         raise ReplayError(f"{path}: no {SCAN} in the bag; nothing to replay")
     poses = _poses(odometry, moving)
     if not poses:
         raise ReplayError(f"{path}: no {ODOM}, nor odom -> base_link on /tf; nothing to replay")
     base = poses[0].base
-    mount = {
-        laser: mount_of(static, base, laser) for laser in {frame(s.header.frame_id) for s in scans}
-    }
-    wire = [_scan(scan, mount) for scan in scans]
+    try:
+        mount = {laser: mount_of(static, base, laser)
+                 for laser in {frame(s.header.frame_id) for s in scans}}  # fmt: skip
+    except FrameError as error:
+        raise ReplayError(f"{error}; record it with the bag") from None
+    wire = [wire_scan(scan, mount[frame(scan.header.frame_id)]) for scan in scans]
     return Recorded(robot, None, [], robot_instants(RobotKeys(robot), wire, poses))
 
 
@@ -135,12 +89,10 @@ def _topics(path: Path) -> list[str]:
 def _poses(odometry: list[Any], moving: list[tuple[int, Transform2D]]) -> list[PoseSample]:
     """The robot's poses in stamp order, from Odometry, or else from /tf's odom -> base."""
     if odometry:
+        wire = [wire_odometry(o, BASE_FRAMES[0]) for o in odometry]
         return sorted(
-            (PoseSample(stamp_ns(o.header.stamp), float(o.pose.pose.position.x),
-                        float(o.pose.pose.position.y), yaw_of(o.pose.pose.orientation),
-                        float(o.twist.twist.linear.x), float(o.twist.twist.angular.z),
-                        frame(o.child_frame_id) or BASE_FRAMES[0])
-             for o in odometry),
+            (PoseSample(o.header.stamp, o.pose.x, o.pose.y, o.pose.yaw, o.twist.v, o.twist.omega,
+                        o.child_frame_id) for o in wire),
             key=lambda p: p.stamp,
         )  # fmt: skip
     for base in BASE_FRAMES:
@@ -156,22 +108,3 @@ def _poses(odometry: list[Any], moving: list[tuple[int, Transform2D]]) -> list[P
         if out:
             return out
     return []
-
-
-def _scan(scan: Any, mount: dict[str, Transform2D]) -> LaserScan:
-    laser = frame(scan.header.frame_id)
-    m = mount[laser]
-    ranges = np.asarray(scan.ranges, dtype="<f4").copy()
-    ranges[ranges < 0.0] = np.nan  # some drivers mark "no return" so; zenav refuses negatives
-    return LaserScan(
-        header=Header(stamp=stamp_ns(scan.header.stamp), frame_id=laser),
-        angle_min=float(scan.angle_min),
-        angle_max=float(scan.angle_min) + float(scan.angle_increment) * (ranges.size - 1),
-        angle_increment=float(scan.angle_increment),
-        time_increment=max(float(scan.time_increment), 0.0),
-        scan_time=max(float(scan.scan_time), 0.0),
-        range_min=float(scan.range_min),
-        range_max=float(scan.range_max),
-        ranges=ranges.tobytes(),
-        mount=Pose2D(m.x, m.y, m.yaw),
-    )

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from enum import StrEnum
 from pathlib import Path
+from typing import Annotated
 
 import msgspec
 
@@ -76,24 +77,75 @@ class LocalSection(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
 
 
 class Backend(StrEnum):
-    """Robot bridge backends."""
+    """Robot bridge backends: the built-in simulator, or a ROS 2 robot over Zenoh."""
 
     SIM = "sim"
+    RMW_ZENOH = "ros2-rmw-zenoh"
+    ZENOH_BRIDGE = "ros2-zenoh-bridge"
+
+
+class TwistType(StrEnum):
+    """The message a ROS 2 robot takes on cmd_vel (Jazzy's controllers take the stamped one)."""
+
+    TWIST = "Twist"
+    TWIST_STAMPED = "TwistStamped"
+
+
+ROS2_ROUTER = "tcp/127.0.0.1:7447"
+"""Where rmw_zenoh's router (and zenoh-bridge-ros2dds) listens by default."""
+
+
+class Ros2Topics(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
+    """``robot_bridge.ros2.topics:`` — the robot's topics; a relative name is in the namespace.
+
+    - ``scan`` ``scan`` (sensor_msgs/LaserScan), ``odom`` ``odom`` (nav_msgs/Odometry),
+      ``cmd_vel`` ``cmd_vel`` (geometry_msgs/Twist or TwistStamped), ``tf`` ``/tf`` and
+      ``tf_static`` ``/tf_static`` (tf2_msgs/TFMessage: the laser's mount on the base).
+    """
+
+    scan: str = "scan"
+    odom: str = "odom"
+    cmd_vel: str = "cmd_vel"
+    tf: str = "/tf"
+    tf_static: str = "/tf_static"
+
+
+class Ros2Section(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
+    """``robot_bridge.ros2:`` — a ROS 2 robot (backends ``ros2-rmw-zenoh``, ``ros2-zenoh-bridge``).
+
+    - ``connect``: the robot's Zenoh endpoints (rmw_zenoh's router, or the bridge); default
+      ``[ROS2_ROUTER]``.
+    - ``domain_id`` 0: the ROS domain (rmw_zenoh puts it first in every key).
+    - ``namespace`` ``/``: the robot's ROS namespace (rmw_zenoh), or the bridge's ``namespace``.
+    - ``topics``: the topic names, see :class:`Ros2Topics`.
+    - ``twist`` ``Twist``: or ``TwistStamped``, the message the robot takes on cmd_vel.
+    - ``base_frame`` ``base_link``: the robot frame, when the odometry leaves it empty.
+    """
+
+    connect: list[str] = msgspec.field(default_factory=lambda: [ROS2_ROUTER])
+    domain_id: Annotated[int, msgspec.Meta(ge=0, le=232)] = 0
+    namespace: str = "/"
+    topics: Ros2Topics = msgspec.field(default_factory=Ros2Topics)
+    twist: TwistType = TwistType.TWIST
+    base_frame: str = "base_link"
 
 
 class BridgeSection(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
     """``robot_bridge:`` — the robot's side: the built-in simulator by default.
 
-    - ``backend``: ``sim``.
-    - ``deadman_s`` 0.25: the robot stops when the newest cmd_vel is older than this.
+    - ``backend``: ``sim``, ``ros2-rmw-zenoh`` or ``ros2-zenoh-bridge``.
+    - ``deadman_s`` 0.25: the robot stops when the newest cmd_vel is older than this (simulated
+      time with ``sim``; wall time on a ROS 2 robot, which is sent a zero twist).
     - ``speed`` 1.0: simulated seconds per wall second (real time 1); ignored in lockstep.
     - ``lockstep``: step the simulator only once the local planner has answered each step.
+    - ``ros2``: the ROS 2 robot, see :class:`Ros2Section`.
     """
 
     backend: Backend = Backend.SIM
     deadman_s: float = 0.25
     speed: float = 1.0
     lockstep: bool = False
+    ros2: Ros2Section = msgspec.field(default_factory=Ros2Section)
 
 
 class ServicesConfig(msgspec.Struct, frozen=True, forbid_unknown_fields=True):

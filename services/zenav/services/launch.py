@@ -76,6 +76,12 @@ def _local_apf(node: Node, config: ServicesConfig, scenario: Scenario | None) ->
 
 
 def _robot_bridge(node: Node, config: ServicesConfig, scenario: Scenario | None) -> object:
+    from zenav.services.config import Backend
+
+    if config.robot_bridge.backend is not Backend.SIM:
+        from zenav.services.ros2_robot import Ros2Robot
+
+        return Ros2Robot(node, config.robot_bridge)
     from zenav.services.robot_bridge import RobotBridge
     from zenav.services.sim_robot import SimRobot
 
@@ -133,8 +139,13 @@ def warm_once(services: Iterable[str], say: Callable[[str], None]) -> None:
 def with_overrides(config: ServicesConfig, **changes: object) -> ServicesConfig:
     """``config`` with the command line's options applied (None leaves a field as it is)."""
     given = {k: v for k, v in changes.items() if v is not None}
-    bridge = {k: given.pop(k) for k in ("speed", "lockstep") if k in given}
+    bridge: dict[str, object] = {
+        k: given.pop(k) for k in ("speed", "lockstep", "backend") if k in given
+    }
     zenoh = {k: given.pop(k) for k in ("connect", "listen") if k in given}
+    if "robot_connect" in given:  # the ROS 2 robot's endpoints
+        ros2 = config.robot_bridge.ros2
+        bridge["ros2"] = msgspec.structs.replace(ros2, connect=given.pop("robot_connect"))
     if "scenario" in given:
         given["scenario"] = str(Path(str(given["scenario"])).resolve())
     config = msgspec.structs.replace(config, **given)

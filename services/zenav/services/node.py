@@ -80,6 +80,7 @@ class _Input(Generic[T]):
     handler: Callable[[T | None], Any]
     query: bool = False
     deadline_s: float | None = None
+    decoder: Callable[[bytes], Any] | None = None  # instead of zenav's codec (foreign payloads)
 
 
 @dataclass(order=True)
@@ -127,6 +128,7 @@ class Node:
         )
         self._inputs: list[_Input[Any]] = []
         self._declared: list[Any] = []
+        self._closers: list[Callable[[], None]] = []
         self._counters: dict[str, _Counters] = {}
         self._timers: list[_Timer] = []
         self._order = itertools.count()
@@ -204,6 +206,22 @@ class Node:
             self.session.get(key, on_reply, payload=data, timeout=timeout_s)
 
         return ask
+
+    def listener(
+        self, key: str, decoder: Callable[[bytes], Any], handler: Callable[[Any], Any]
+    ) -> Callable[[zenoh.Sample], None]:
+        """A sample callback for a declaration of the caller's own (on another session, an
+        advanced subscriber...): each payload, decoded by ``decoder`` (which raises
+        :class:`MessageError` on bad input), reaches ``handler`` on the service's thread,
+        counted against ``key`` as a subscription's samples are."""
+        index = self._add(key, None, handler, False, None)
+        self._inputs[index].decoder = decoder
+        return self._enqueue(index)
+
+    def on_close(self, action: Callable[[], None]) -> None:
+        """Run ``action`` when the node closes, before its own session (the caller's
+        declarations and sessions), the latest first."""
+        self._closers.append(action)
 
     def every(self, period_s: float, action: Callable[[], None]) -> None:
         """Run ``action`` on the service's thread every ``period_s`` of wall-clock time (health,
@@ -296,6 +314,9 @@ class Node:
 
     def _close(self) -> None:
         self.state = "stopped"
+        for action in reversed(self._closers):
+            action()
+        self._closers.clear()
         for entity in reversed(self._declared):
             entity.undeclare()
         self._declared.clear()
@@ -323,7 +344,10 @@ class Node:
         counters = self.counters(spec.key)
         counters.received += 1
         try:
-            message = None if spec.type is None else decode(payload, spec.type)
+            if spec.decoder is not None:
+                message = spec.decoder(payload)
+            else:
+                message = None if spec.type is None else decode(payload, spec.type)
         except MessageError as error:
             counters.rejected += 1
             counters.last_reject = error.reason

@@ -67,10 +67,11 @@ def _env_endpoints(name: str) -> list[str] | None:
     return [e.strip() for e in value.split(",") if e.strip()] if value else None
 
 
-def resolve(settings: ZenohSettings) -> ZenohSettings:
-    """``settings`` with the environment's endpoints applied and the defaults filled in."""
-    connect = _env_endpoints(CONNECT_ENV) or settings.connect
-    listen = _env_endpoints(LISTEN_ENV) or settings.listen
+def resolve(settings: ZenohSettings, *, environment: bool = True) -> ZenohSettings:
+    """``settings`` with the environment's endpoints applied (unless ``environment`` is off:
+    a session to another network than zenav's) and the defaults filled in."""
+    connect = (environment and _env_endpoints(CONNECT_ENV)) or settings.connect
+    listen = (environment and _env_endpoints(LISTEN_ENV)) or settings.listen
     if connect is None:
         connect = [] if settings.mode is Mode.ROUTER else [DEFAULT_ENDPOINT]
     if listen is None:
@@ -80,9 +81,9 @@ def resolve(settings: ZenohSettings) -> ZenohSettings:
     return msgspec.structs.replace(settings, connect=connect, listen=listen)
 
 
-def zenoh_config(settings: ZenohSettings) -> zenoh.Config:
+def zenoh_config(settings: ZenohSettings, *, environment: bool = True) -> zenoh.Config:
     """The Zenoh config for ``settings`` (resolved with :func:`resolve`)."""
-    settings = resolve(settings)
+    settings = resolve(settings, environment=environment)
     config = (
         zenoh.Config.from_file(settings.config_file) if settings.config_file else zenoh.Config()
     )
@@ -106,6 +107,6 @@ def free_loopback_endpoint() -> str:
         return f"tcp/127.0.0.1:{probe.getsockname()[1]}"
 
 
-def open_session(settings: ZenohSettings) -> zenoh.Session:
-    """Open a Zenoh session with ``settings``."""
-    return zenoh.open(zenoh_config(settings))
+def open_session(settings: ZenohSettings, *, environment: bool = True) -> zenoh.Session:
+    """Open a Zenoh session with ``settings`` (``environment``: see :func:`resolve`)."""
+    return zenoh.open(zenoh_config(settings, environment=environment))
