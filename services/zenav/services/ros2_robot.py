@@ -53,9 +53,9 @@ class Ros2Robot:
         self.node = node
         self.settings = settings
         config = settings.ros2
-        self.session = open_session(
-            ZenohSettings(connect=config.connect, listen=[]), environment=False
-        )
+        # a peer listening on loopback as rmw_zenoh's sessions do, so the robot's peers can
+        # reach it directly once the router's gossip has told them where it is
+        self.session = open_session(ZenohSettings(connect=config.connect), environment=False)
         node.on_close(self.session.close)
         self._rmw = RmwZenoh(config.domain_id, config.namespace)
         self._bridge = ZenohBridge(config.namespace)
