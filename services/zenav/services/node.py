@@ -214,9 +214,7 @@ class Node:
         advanced subscriber...): each payload, decoded by ``decoder`` (which raises
         :class:`MessageError` on bad input), reaches ``handler`` on the service's thread,
         counted against ``key`` as a subscription's samples are."""
-        index = self._add(key, None, handler, False, None)
-        self._inputs[index].decoder = decoder
-        return self._enqueue(index)
+        return self._enqueue(self._add(key, None, handler, False, None, decoder))
 
     def on_close(self, action: Callable[[], None]) -> None:
         """Run ``action`` when the node closes, before its own session (the caller's
@@ -236,8 +234,9 @@ class Node:
         handler: Callable[[Any], Any],
         query: bool,
         deadline_s: float | None,
+        decoder: Callable[[bytes], Any] | None = None,
     ) -> int:
-        self._inputs.append(_Input(key, message_type, handler, query, deadline_s))
+        self._inputs.append(_Input(key, message_type, handler, query, deadline_s, decoder))
         return len(self._inputs) - 1
 
     def _enqueue(self, index: int) -> Callable[[Any], None]:
