@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 import random
+from collections.abc import Sequence
 
 import pytest
 
@@ -36,7 +37,7 @@ def instant_messages(k: int) -> list[object]:
     return messages + ([scan(stamp)] if k % 2 == 0 else [])
 
 
-def answered(order: list[object]) -> list[int]:
+def answered(order: Sequence[object]) -> list[int]:
     instants, history, scans = Instants(), OdometryHistory(), PendingScans()
     done = []
     for message in order:
