@@ -83,17 +83,34 @@ class Capture:
         self.samples.append((time.monotonic(), sample.payload.to_bytes(), attachment))
 
 
+def robot_config(path: Path) -> Path:
+    """A real robot's services config for the scenario's robot: its map, footprint, limits and
+    control period, no scenario."""
+    spec = load_scenario(STATIC)
+    r = spec.robot
+    path.write_text(
+        f"map: {{file: {spec.map_path}}}\n"
+        f"robot: {{radius: {r.radius}, max_speed: {r.max_speed}, max_yaw_rate: {r.max_yaw_rate}, "
+        f"max_accel: {r.max_accel}, max_yaw_accel: {r.max_yaw_accel}}}\n"
+        f"local_apf: {{control_period_s: {spec.dt}}}\n"
+    )
+    return path
+
+
 @pytest.mark.parametrize("flavour", ["rmw", "bridge"])
-def test_a_mission_through_a_ros2_robot_reaches_its_goal(flavour: str) -> None:
+def test_a_mission_through_a_ros2_robot_reaches_its_goal(flavour: str, tmp_path: Path) -> None:
     """zenav drives the robot to the scenario's goal; what it sent on cmd_vel is the ROS 2
     Twist, on the key (and, with rmw_zenoh, with the attachment) the robot's subscriber takes,
-    from a publisher that ROS 2's graph lists; the scan zenav got was mounted by /tf_static."""
+    from a publisher that ROS 2's graph lists; the scan zenav got was mounted by /tf_static.
+    With rmw_zenoh the services run as on a real robot, from a config without a scenario."""
     spec = load_scenario(STATIC)
     with robot(flavour) as (robot_endpoint, robot_side, process):
         key = rmw_key(0, "cmd_vel", TWIST) if flavour == "rmw" else "cmd_vel"
         sent = Capture(robot_side, key)
         listen = free_loopback_endpoint()
-        argv = ["up", "--scenario", str(STATIC), "--listen", listen,
+        setup = (["--config", str(robot_config(tmp_path / "robot.yaml"))] if flavour == "rmw"
+                 else ["--scenario", str(STATIC)])  # fmt: skip
+        argv = ["up", *setup, "--listen", listen,
                 "--backend", BACKENDS[flavour], "--connect", robot_endpoint]  # fmt: skip
         with zenav_process(argv) as up:
             zenav_side = open_session(ZenohSettings(connect=[listen]))
@@ -111,7 +128,15 @@ def test_a_mission_through_a_ros2_robot_reaches_its_goal(flavour: str) -> None:
                              "--wait", "--json", "--connect", listen)  # fmt: skip
             robot_zid = str(robot_side.info.routers_zid()[0])
             pattern = "@ros2_lv/**" if flavour == "rmw" else "@/*/@ros2_lv/**"
-            zenav_tokens = [t for t in tokens(robot_side, pattern) if f"/{robot_zid}/" not in t]
+            zenav_tokens: list[str] = []
+
+            def zenav_seen() -> bool:  # a liveliness query on a loaded machine may come back short
+                zenav_tokens[:] = [
+                    t for t in tokens(robot_side, pattern) if f"/{robot_zid}/" not in t
+                ]
+                return any("/MP/" in t for t in zenav_tokens)
+
+            eventually(zenav_seen, 15.0, poll_s=0.5)
             zenav_side.close()
     assert done.returncode == 0, done.stdout + done.stderr + up.output()
     assert json.loads(done.stdout)["outcome"] == "reached"
