@@ -23,9 +23,13 @@ zenoh:
   listen: null          # endpoints to listen on; null: [tcp/127.0.0.1:0] (loopback, an OS-picked port)
   multicast: false      # multicast scouting; off, peers find each other through connect and gossip
   shared_memory: false  # Zenoh's shared-memory transport; off
-  config_file: null     # a full Zenoh json5 config to start from (TLS, access control, ...);
-                        # the keys above are applied on top of it
-# ZENAV_CONNECT and ZENAV_LISTEN (comma-separated endpoints) override connect and listen.
+  config_file: null     # a Zenoh json5 config to start from (deploy/zenoh/, deploy/secure/):
+                        # TLS, authentication, access control; null connect and listen take
+                        # its endpoints, mode, multicast and shared_memory apply on top
+  credentials: null     # a user:password file (deploy/secure/make-certs.sh writes one): each
+                        # session logs in as its own name (the service's, cli, router)
+# ZENAV_CONNECT and ZENAV_LISTEN (comma-separated endpoints) override connect and listen;
+# --zenoh-config and --credentials (ZENAV_ZENOH_CONFIG, ZENAV_CREDENTIALS) config_file and credentials.
 
 # The map service.
 map:

@@ -6,12 +6,13 @@ with a message instead of hanging, and leaves no process behind.
 
 from __future__ import annotations
 
+import os
 import signal
 import subprocess
 import sys
 import tempfile
 import time
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from contextlib import contextmanager
 from pathlib import Path
 from typing import IO
@@ -87,3 +88,27 @@ def stop(process: subprocess.Popen[bytes], timeout_s: float = 15.0) -> int:
             process.kill()
             process.wait()
     return process.returncode
+
+
+def tcp_links(pids: Iterable[int]) -> set[tuple[int, int, int]]:
+    """The established TCP connections of processes ``pids``, from Linux's /proc: (pid, local
+    port, remote port) each, to tell which process is linked to which (on loopback, a port
+    names one socket)."""
+    owner = {}
+    for pid in pids:
+        for fd in Path(f"/proc/{pid}/fd").glob("*"):
+            try:
+                target = os.readlink(fd)
+            except OSError:
+                continue  # closed meanwhile
+            if target.startswith("socket:["):
+                owner[target[8:-1]] = pid
+    links = set()
+    for table in ("/proc/net/tcp", "/proc/net/tcp6"):
+        for line in Path(table).read_text().splitlines()[1:]:
+            fields = line.split()
+            local, remote, state, inode = fields[1], fields[2], fields[3], fields[9]
+            if state == "01" and inode in owner:  # 01: ESTABLISHED
+                ports = (int(local.split(":")[1], 16), int(remote.split(":")[1], 16))
+                links.add((owner[inode], *ports))
+    return links

@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING, Annotated
 import typer
 
 from zenav.cli.common import fail
-from zenav.cli.services import DEFAULT_ENDPOINT
+from zenav.cli.services import ConnectOption, CredentialsOption, ZenohConfigOption
 
 if TYPE_CHECKING:
     from zenav.replay.robot_side import Instant, Recorded
@@ -31,7 +31,9 @@ def record(
     seconds: Annotated[
         float | None, typer.Option(help="stop after this long (wall s) [default: at Ctrl-C]")
     ] = None,
-    connect: Annotated[str, typer.Option(help="Zenoh endpoint to connect to")] = DEFAULT_ENDPOINT,
+    connect: ConnectOption = None,
+    zenoh_config: ZenohConfigOption = None,
+    credentials: CredentialsOption = None,
     views: Annotated[
         bool, typer.Option(help="write Foxglove views beside the wire channels")
     ] = True,
@@ -40,7 +42,7 @@ def record(
     from rich.live import Live
     from rich.text import Text
 
-    from zenav.cli.services import client_settings
+    from zenav.cli.services import client_settings, connected_to
     from zenav.replay.recorder import Recorder
     from zenav.replay.recording import RecordingWriter
     from zenav.services.transport import open_session
@@ -54,10 +56,11 @@ def record(
     stop = threading.Event()
     for signum in (signal.SIGINT, signal.SIGTERM):
         signal.signal(signum, lambda *_: stop.set())
-    session = open_session(client_settings(connect))
+    settings = client_settings(connect, zenoh_config, credentials)
+    session = open_session(settings)
     recorder = Recorder(session, writer, robot, keys)
     started = time.monotonic()
-    typer.echo(f"zenav record: recording robot {robot!r} from {connect} to {output}")
+    typer.echo(f"zenav record: recording robot {robot!r} from {connected_to(settings)} to {output}")
 
     def line() -> Text:
         return Text(f"zenav record: {output}: {writer.messages} messages, "
@@ -81,24 +84,28 @@ def view(
     robot: Annotated[str, typer.Option(help="robot namespace")] = "robot",
     host: Annotated[str, typer.Option(help="where the WebSocket server listens")] = "127.0.0.1",
     port: Annotated[int, typer.Option(min=0, max=65535, help="its port (0: any free one)")] = 8765,
-    connect: Annotated[str, typer.Option(help="Zenoh endpoint to connect to")] = DEFAULT_ENDPOINT,
+    connect: ConnectOption = None,
+    zenoh_config: ZenohConfigOption = None,
+    credentials: CredentialsOption = None,
 ) -> None:
     """Serve the robot's keys live as Foxglove views (map, scan, tf, trail, route, obstacles)."""
-    from zenav.cli.services import client_settings
+    from zenav.cli.services import client_settings, connected_to
     from zenav.replay.live_view import LiveView
     from zenav.services.transport import open_session
 
     stop = threading.Event()
     for signum in (signal.SIGINT, signal.SIGTERM):
         signal.signal(signum, lambda *_: stop.set())
-    session = open_session(client_settings(connect))
+    settings = client_settings(connect, zenoh_config, credentials)
+    session = open_session(settings)
     try:
         live = LiveView(session, robot, host=host, port=port)
     except RuntimeError as error:  # the port is taken, or the host is not this machine's
         session.close()
         fail(f"port: cannot serve at {host}:{port} ({error}); pick another with --port")
-    typer.echo(f"zenav view: robot {robot!r} from {connect} at ws://{host}:{live.port}: "
-               "open it in Foxglove (Open connection, Foxglove WebSocket)")  # fmt: skip
+    typer.echo(f"zenav view: robot {robot!r} from {connected_to(settings)} at "
+               f"ws://{host}:{live.port}: open it in Foxglove (Open connection, Foxglove "
+               "WebSocket)")  # fmt: skip
     try:
         stop.wait()
     finally:

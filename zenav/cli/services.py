@@ -19,7 +19,7 @@ import typer
 from zenav.cli.common import EXIT_BAD_INPUT, EXIT_NO_PATH, fail
 
 if TYPE_CHECKING:
-    from zenav.messages import Pose2D
+    from zenav.messages import Health, Pose2D
     from zenav.services.client import Client, Progress
     from zenav.services.config import ServicesConfig
     from zenav.services.launch import Profile
@@ -57,8 +57,26 @@ RecordOption = Annotated[
     Path | None, typer.Option("--record", help="record the robot's keys to this MCAP file")
 ]
 ConnectOption = Annotated[
-    str, typer.Option("--connect", help="Zenoh endpoint to connect to", show_default=True)
+    str | None,
+    typer.Option(
+        "--connect", help=f"Zenoh endpoint to connect to [default: the --zenoh-config file's, "
+        f"else {DEFAULT_ENDPOINT}]"
+    ),
 ]
+ZenohConfigOption = Annotated[
+    Path | None,
+    typer.Option(
+        "--zenoh-config", envvar="ZENAV_ZENOH_CONFIG",
+        help="a Zenoh json5 config for the session (deploy/zenoh/, deploy/secure/)",
+    ),
+]  # fmt: skip
+CredentialsOption = Annotated[
+    Path | None,
+    typer.Option(
+        "--credentials", envvar="ZENAV_CREDENTIALS",
+        help="a user:password file; the session logs in with its own name's line",
+    ),
+]  # fmt: skip
 
 
 def services_config(path: Path | None, **overrides: object) -> ServicesConfig:
@@ -78,11 +96,39 @@ def services_config(path: Path | None, **overrides: object) -> ServicesConfig:
     return config
 
 
-def client_settings(connect: str) -> ZenohSettings:
-    """A CLI command's session: a peer connecting to ``connect``."""
+def client_settings(
+    connect: str | None, zenoh_config: Path | None = None, credentials: Path | None = None
+) -> ZenohSettings:
+    """A CLI command's session: a peer connecting to ``connect`` (None: the Zenoh config file's
+    endpoints, else the default), from ``zenoh_config``, logging in as ``cli``; a bad file is
+    a one-line error."""
     from zenav.services.transport import Mode, ZenohSettings
 
-    return ZenohSettings(mode=Mode.PEER, connect=[connect])
+    settings = ZenohSettings(
+        mode=Mode.PEER,
+        connect=[connect] if connect else None,
+        config_file=str(zenoh_config) if zenoh_config else None,
+        credentials=str(credentials) if credentials else None,
+    )
+    checked(settings, "cli")
+    return settings
+
+
+def checked(settings: ZenohSettings, identity: str) -> None:
+    """Fail with one line if ``settings``' Zenoh config or credentials file is bad."""
+    from zenav.services.transport import TransportConfigError, zenoh_config
+
+    try:
+        zenoh_config(settings, identity)
+    except TransportConfigError as error:
+        fail(str(error))
+
+
+def connected_to(settings: ZenohSettings) -> str:
+    """Where a session with ``settings`` connects, for messages."""
+    from zenav.services.transport import resolve
+
+    return ", ".join(resolve(settings).connect or [])
 
 
 def run(
@@ -94,10 +140,13 @@ def run(
     listen: Annotated[str | None, typer.Option(help="Zenoh endpoint to listen on")] = None,
     speed: Annotated[float | None, typer.Option(help="simulated s per wall s (sim bridge)")] = None,
     lockstep: Annotated[bool, typer.Option(help="step the simulator on each cmd_vel")] = False,
+    zenoh_config: ZenohConfigOption = None,
+    credentials: CredentialsOption = None,
 ) -> None:
     """Run one service in this process until Ctrl-C or SIGTERM."""
     from zenav.services.config import ConfigError
     from zenav.services.launch import Service, run_service
+    from zenav.services.transport import TransportConfigError
     from zenav.sim.scenario import ScenarioError
 
     try:
@@ -112,10 +161,12 @@ def run(
         listen=[listen] if listen else None,
         speed=speed,
         lockstep=lockstep or None,
+        config_file=zenoh_config,
+        credentials=credentials,
     )
     try:
         code = run_service(chosen, config)
-    except (ConfigError, ScenarioError) as error:
+    except (ConfigError, ScenarioError, TransportConfigError) as error:
         fail(str(error))
     raise typer.Exit(code)
 
@@ -131,6 +182,12 @@ def up(
         str, typer.Option(help="Zenoh endpoint the services are reached at", show_default=True)
     ] = DEFAULT_ENDPOINT,
     record: RecordOption = None,
+    connect: Annotated[
+        str | None,
+        typer.Option(help="another machine's router to connect to [default: the config's]"),
+    ] = None,
+    zenoh_config: ZenohConfigOption = None,
+    credentials: CredentialsOption = None,
 ) -> None:
     """Start a profile's services as supervised processes; Ctrl-C stops them all."""
     from zenav.services.launch import Profile
@@ -139,14 +196,21 @@ def up(
         chosen = Profile(profile)
     except ValueError:
         fail(f"profile: unknown profile {profile!r}; use one of {', '.join(Profile)}")
-    config = services_config(config_path, scenario=scenario, robot_name=robot)
+    config = services_config(
+        config_path,
+        scenario=scenario,
+        robot_name=robot,
+        connect=[connect] if connect else None,
+        config_file=zenoh_config,
+        credentials=credentials,
+    )
 
     def say(line: str) -> None:
         typer.echo(f"zenav up: {line}")
 
     launch = launched(chosen, config, config_path, listen, speed=speed, lockstep=lockstep, say=say)
-    with launch as (supervisor, session), recording(session, record, config.robot_name):
-        typer.echo(f"zenav up: {chosen.value} profile, robot {config.robot_name!r}, at {listen}")
+    with launch as (supervisor, session, where), recording(session, record, config.robot_name):
+        typer.echo(f"zenav up: {chosen.value} profile, robot {config.robot_name!r}, {where}")
         supervisor.run()
 
 
@@ -161,21 +225,34 @@ def launched(
     lockstep: bool,
     say: Callable[[str], None],
     output: IO[bytes] | None = None,
-) -> Iterator[tuple[Supervisor, Session]]:
-    """A supervisor of ``profile``'s services (each a ``zenav run`` process, connecting to
-    ``listen``), not yet started, with the session that listens there open for the block;
-    ``say`` prints its status lines, ``output`` takes the services' own (None: the terminal).
-    The kernels are compiled first (:func:`~zenav.services.launch.warm_once`)."""
+) -> Iterator[tuple[Supervisor, Session, str]]:
+    """A supervisor of ``profile``'s services (each a ``zenav run`` process), not yet started,
+    with this machine's rendezvous open for the block, and where it is (for the status line).
+
+    The rendezvous is a Zenoh router listening at ``listen``, connected to the config's
+    ``zenoh.connect`` endpoints (another machine's router: see deploy/), and every service
+    connects to it; with ``zenoh.mode: client`` (deploy/secure/) there is none, and the
+    rendezvous and the services are all clients of the router at ``zenoh.connect``. ``say``
+    prints the status lines, ``output`` takes the services' own (None: the terminal). The
+    kernels are compiled first (:func:`~zenav.services.launch.warm_once`)."""
+    import msgspec
+
     from zenav.services.launch import PROFILES, service_commands, warm_once
     from zenav.services.supervisor import Supervisor
-    from zenav.services.transport import ZenohSettings, open_session
+    from zenav.services.transport import Mode, open_session
 
     if speed is not None and lockstep:
         fail("speed: --speed and --lockstep exclude each other; pick one")
     if speed is not None and not speed > 0.0:
         fail(f"speed: must be > 0, got {speed}; fix the value")
     flags = ["--robot", config.robot_name]
-    for flag, value in (("--config", config_path), ("--scenario", config.scenario)):
+    zenoh = config.zenoh
+    for flag, value in (
+        ("--config", config_path),
+        ("--scenario", config.scenario),
+        ("--zenoh-config", zenoh.config_file),
+        ("--credentials", zenoh.credentials),
+    ):
         if value is not None:
             flags += [flag, str(value)]
     if speed is not None:
@@ -183,13 +260,23 @@ def launched(
     if lockstep:
         flags += ["--lockstep"]
     names = [s.value for s in PROFILES[profile]]
+    if zenoh.mode is Mode.CLIENT:
+        rendezvous, identity = zenoh, "cli"
+        commands = {name: ["run", name, *flags] for name in names}
+        where = f"clients of {connected_to(zenoh)}"
+    else:
+        rendezvous = msgspec.structs.replace(zenoh, mode=Mode.ROUTER, listen=[listen])
+        identity = "router"
+        commands = service_commands(names, listen, flags)
+        uplink = connected_to(rendezvous)
+        where = f"at {listen}" + (f", connected to {uplink}" if uplink else "")
+    checked(rendezvous, identity)
     warm_once(names, say)
-    commands = service_commands(names, listen, flags)
-    rendezvous = open_session(ZenohSettings(connect=[], listen=[listen]))
+    session = open_session(rendezvous, identity)
     try:
-        yield Supervisor(commands, say, output), rendezvous
+        yield Supervisor(commands, say, output), session, where
     finally:
-        rendezvous.close()
+        session.close()
 
 
 @contextmanager
@@ -213,19 +300,36 @@ def recording(session: Session, path: Path | None, robot: str) -> Iterator[None]
 
 
 def router(
-    listen: Annotated[str, typer.Option(help="endpoint to listen on")] = "tcp/0.0.0.0:7447",
+    listen: Annotated[
+        str | None, typer.Option(help="endpoint to listen on [default: the --zenoh-config "
+                                      "file's, else tcp/0.0.0.0:7447]")
+    ] = None,
+    connect: Annotated[
+        str | None, typer.Option(help="another router to connect to (the other machine's)")
+    ] = None,
+    zenoh_config: ZenohConfigOption = None,
+    credentials: CredentialsOption = None,
 ) -> None:
     """Run a Zenoh router (for a robot and a laptop on one network) until Ctrl-C."""
     import signal
     import threading
 
-    from zenav.services.transport import Mode, ZenohSettings, open_session
+    from zenav.services.transport import Mode, ZenohSettings, open_session, resolve
 
+    settings = ZenohSettings(
+        mode=Mode.ROUTER,
+        connect=[connect] if connect else None,
+        listen=[listen] if listen else None,
+        config_file=str(zenoh_config) if zenoh_config else None,
+        credentials=str(credentials) if credentials else None,
+    )
+    checked(settings, "router")
     stop = threading.Event()
     for signum in (signal.SIGINT, signal.SIGTERM):
         signal.signal(signum, lambda *_: stop.set())
-    session = open_session(ZenohSettings(mode=Mode.ROUTER, connect=[], listen=[listen]))
-    typer.echo(f"zenav router: listening at {listen}")
+    session = open_session(settings, "router")
+    endpoints = ", ".join(resolve(settings).listen or [])  # the file's, where it names them
+    typer.echo(f"zenav router: listening at {endpoints}")
     try:
         stop.wait()
     finally:
@@ -241,7 +345,9 @@ def goal(
     wait: Annotated[bool, typer.Option(help="follow the goal to its end")] = False,
     timeout: Annotated[float, typer.Option(help="give up waiting after this long (s)")] = 300.0,
     as_json: Annotated[bool, typer.Option("--json", help="print the final status as JSON")] = False,
-    connect: ConnectOption = DEFAULT_ENDPOINT,
+    connect: ConnectOption = None,
+    zenoh_config: ZenohConfigOption = None,
+    credentials: CredentialsOption = None,
 ) -> None:
     """Send a goal; with --wait, follow it and exit with its typed reason (0: reached)."""
     from zenav.messages import Pose2D
@@ -252,10 +358,11 @@ def goal(
             fail(f"{name}: must be a finite number, got {value}; fix the value")
     if not tolerance > 0.0:
         fail(f"tolerance: must be > 0, got {tolerance}; fix the value")
-    with Client.connect(client_settings(connect), robot) as client:
+    settings = client_settings(connect, zenoh_config, credentials)
+    with Client.connect(settings, robot) as client:
         if not client.wait_for(LOCAL, min(timeout, 10.0)):
-            fail(f"no {LOCAL} service for robot {robot!r} at {connect}; start one with zenav up",
-                 GoalExit.UNAVAILABLE)  # fmt: skip
+            fail(f"no {LOCAL} service for robot {robot!r} at {connected_to(settings)}; start one "
+                 "with zenav up", GoalExit.UNAVAILABLE)  # fmt: skip
         target = Pose2D(x, y, yaw)
         if not wait:
             goal_id = client.send_goal(target, tolerance)
@@ -331,15 +438,18 @@ def finish_goal(summary: dict[str, object], as_json: bool) -> None:
 
 def cancel(
     robot: Annotated[str, typer.Option(help="robot namespace")] = "robot",
-    connect: ConnectOption = DEFAULT_ENDPOINT,
+    connect: ConnectOption = None,
+    zenoh_config: ZenohConfigOption = None,
+    credentials: CredentialsOption = None,
 ) -> None:
     """Cancel the robot's goal: it stops, and the goal's status says canceled."""
     from zenav.services.client import LOCAL, Client
 
-    with Client.connect(client_settings(connect), robot) as client:
+    settings = client_settings(connect, zenoh_config, credentials)
+    with Client.connect(settings, robot) as client:
         if not client.wait_for(LOCAL, 10.0):
-            fail(f"no {LOCAL} service for robot {robot!r} at {connect}; start one with zenav up",
-                 GoalExit.UNAVAILABLE)  # fmt: skip
+            fail(f"no {LOCAL} service for robot {robot!r} at {connected_to(settings)}; start one "
+                 "with zenav up", GoalExit.UNAVAILABLE)  # fmt: skip
         client.cancel()
     typer.echo(f"zenav: cancel sent to robot {robot!r}")
 
@@ -347,7 +457,9 @@ def cancel(
 def status(
     robot: Annotated[str | None, typer.Option(help="only this robot")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
-    connect: ConnectOption = DEFAULT_ENDPOINT,
+    connect: ConnectOption = None,
+    zenoh_config: ZenohConfigOption = None,
+    credentials: CredentialsOption = None,
 ) -> None:
     """List the live services and robots, their health and each robot's current goal."""
     import msgspec
@@ -355,7 +467,8 @@ def status(
     from zenav.messages.keys import ANY_HEALTH, RobotKeys
     from zenav.services.client import Client
 
-    with Client.connect(client_settings(connect), robot or "robot") as client:
+    settings = client_settings(connect, zenoh_config, credentials)
+    with Client.connect(settings, robot or "robot") as client:
         key = RobotKeys(robot).any_health if robot else ANY_HEALTH
         client.discover(key)
         healths = client.health(key)
@@ -364,16 +477,17 @@ def status(
         for name in robots:
             client.keys = RobotKeys(name)
             goals[name] = client.status()
-    versions = {(h.zenav_version, h.zenoh_version) for h in healths}
+    warnings = version_warnings(healths)
     if as_json:
         typer.echo(json.dumps({
             "services": [msgspec.to_builtins(h) for h in healths],
             "goals": {r: msgspec.to_builtins(g) if g else None for r, g in goals.items()},
-            "versions_differ": len(versions) > 1,
+            "versions_differ": bool(warnings),
+            "warnings": warnings,
         }))  # fmt: skip
         return
     if not healths:
-        typer.echo(f"zenav status: no services at {connect}")
+        typer.echo(f"zenav status: no services at {connected_to(settings)}")
         raise typer.Exit(1)
     for h in healths:
         rejected = sum(k.rejected for k in h.keys.values())
@@ -386,6 +500,21 @@ def status(
         if current is not None and current.goal_id:
             typer.echo(f"{name}: goal {current.goal_id} {current.state.value}"
                        + (f" ({current.outcome.value})" if current.outcome else ""))  # fmt: skip
-    if len(versions) > 1:
-        typer.echo("zenav status: warning: the services run different zenav or zenoh versions",
-                   err=True)  # fmt: skip
+    for warning in warnings:
+        typer.echo(f"zenav status: warning: {warning}", err=True)
+
+
+def version_warnings(healths: list[Health]) -> list[str]:
+    """One line per robot whose services report different zenav or Zenoh versions, naming
+    which run which: the machines of one robot should install the same lock."""
+    by_robot: dict[str, dict[str, list[str]]] = {}
+    for h in healths:
+        version = f"zenav {h.zenav_version} zenoh {h.zenoh_version}"
+        by_robot.setdefault(h.robot, {}).setdefault(version, []).append(h.service)
+    return [
+        f"robot {robot!r} runs different versions: "
+        + "; ".join(f"{v} ({', '.join(sorted(names))})" for v, names in sorted(versions.items()))
+        + "; install constraints.txt on every machine (python3 bootstrap.py)"
+        for robot, versions in sorted(by_robot.items())
+        if len(versions) > 1
+    ]

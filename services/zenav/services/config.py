@@ -135,9 +135,21 @@ def load_config(path: str | Path | None) -> ServicesConfig:
         reason = " ".join(str(error).split())  # the parser's lines, as one
         raise ConfigError(f"{source}: yaml: not valid YAML ({reason}); fix the syntax") from None
     base = source.parent
-    scenario = str((base / config.scenario).resolve()) if config.scenario else None
-    map_file = str((base / config.map.file).resolve()) if config.map.file else None
-    return msgspec.structs.replace(config, scenario=scenario, map=MapSection(map_file))
+
+    def beside(path: str | None) -> str | None:
+        return str((base / path).resolve()) if path else None
+
+    zenoh = msgspec.structs.replace(
+        config.zenoh,
+        config_file=beside(config.zenoh.config_file),
+        credentials=beside(config.zenoh.credentials),
+    )
+    return msgspec.structs.replace(
+        config,
+        scenario=beside(config.scenario),
+        map=MapSection(beside(config.map.file)),
+        zenoh=zenoh,
+    )
 
 
 def _field(message: str) -> str:

@@ -134,7 +134,12 @@ def with_overrides(config: ServicesConfig, **changes: object) -> ServicesConfig:
     """``config`` with the command line's options applied (None leaves a field as it is)."""
     given = {k: v for k, v in changes.items() if v is not None}
     bridge = {k: given.pop(k) for k in ("speed", "lockstep") if k in given}
-    zenoh = {k: given.pop(k) for k in ("connect", "listen") if k in given}
+    zenoh: dict[str, object] = {k: given.pop(k) for k in ("connect", "listen") if k in given}
+    zenoh |= {
+        k: str(Path(str(given.pop(k))).resolve())
+        for k in ("config_file", "credentials")
+        if k in given
+    }
     if "scenario" in given:
         given["scenario"] = str(Path(str(given["scenario"])).resolve())
     config = msgspec.structs.replace(config, **given)

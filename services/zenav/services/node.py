@@ -121,7 +121,7 @@ class Node:
         self.robot = robot
         self.keys = RobotKeys(robot)
         self.log = log or Log(service, robot)
-        self.session = open_session(settings)
+        self.session = open_session(settings, service)
         self._inbox: queue.SimpleQueue[tuple[int, str, bytes, zenoh.Query | None] | None] = (
             queue.SimpleQueue()
         )

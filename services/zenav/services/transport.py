@@ -14,6 +14,7 @@ import json
 import os
 import socket
 from enum import StrEnum
+from pathlib import Path
 
 import msgspec
 import zenoh
@@ -24,6 +25,9 @@ Session = zenoh.Session
 DEFAULT_ENDPOINT = "tcp/127.0.0.1:7448"
 """Where ``zenav up`` listens and every other command connects, unless told otherwise (7447 is
 left to a Zenoh router, such as the one rmw_zenoh uses)."""
+
+ROUTER_ENDPOINT = "tcp/0.0.0.0:7447"
+"""Where a router listens unless told otherwise: every interface, Zenoh's port."""
 
 LOOPBACK_EPHEMERAL = "tcp/127.0.0.1:0"
 """A peer's own listening endpoint: loopback, on a port the OS picks."""
@@ -50,8 +54,13 @@ class ZenohSettings(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
     - ``listen``: endpoints to listen on; default ``[LOOPBACK_EPHEMERAL]`` for a peer.
     - ``multicast``: multicast scouting (off: peers find each other only through ``connect``).
     - ``shared_memory``: Zenoh's shared-memory transport (off, see the module docstring).
-    - ``config_file``: a full Zenoh json5 config to start from (TLS, access control, ...); the
-      settings above are applied on top of it.
+    - ``config_file``: a full Zenoh json5 config to start from (TLS, authentication, access
+      control; ``deploy/zenoh/``, ``deploy/secure/``). ``mode``, ``multicast`` and
+      ``shared_memory`` are applied on top of it; ``connect`` and ``listen``, when null, are the
+      file's endpoints, if it names any.
+    - ``credentials``: a ``user:password`` file, one line a user (Zenoh's usrpwd dictionary): the
+      session logs in with the line of its own name (the service's, ``cli`` for the commands,
+      ``router`` for a router); a router also checks the users that connect to it against it.
     """
 
     mode: Mode = Mode.PEER
@@ -60,6 +69,14 @@ class ZenohSettings(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
     multicast: bool = False
     shared_memory: bool = False
     config_file: str | None = None
+    credentials: str | None = None
+
+
+def _first(*choices: list[str] | None, last: list[str]) -> list[str]:
+    for choice in choices:
+        if choice is not None:
+            return choice
+    return last
 
 
 def _env_endpoints(name: str) -> list[str] | None:
@@ -68,35 +85,89 @@ def _env_endpoints(name: str) -> list[str] | None:
 
 
 def resolve(settings: ZenohSettings) -> ZenohSettings:
-    """``settings`` with the environment's endpoints applied and the defaults filled in."""
-    connect = _env_endpoints(CONNECT_ENV) or settings.connect
-    listen = _env_endpoints(LISTEN_ENV) or settings.listen
-    if connect is None:
-        connect = [] if settings.mode is Mode.ROUTER else [DEFAULT_ENDPOINT]
-    if listen is None:
-        listen = [DEFAULT_ENDPOINT] if settings.mode is Mode.ROUTER else [LOOPBACK_EPHEMERAL]
+    """``settings`` with the endpoints filled in: the environment's, else the settings' own,
+    else those its config file names, else zenav's defaults."""
+    base = _read_config(settings.config_file) if settings.config_file else None
+    connect = _first(
+        _env_endpoints(CONNECT_ENV),
+        settings.connect,
+        _file_endpoints(base, "connect"),
+        last=[] if settings.mode is Mode.ROUTER else [DEFAULT_ENDPOINT],
+    )
+    listen = _first(
+        _env_endpoints(LISTEN_ENV),
+        settings.listen,
+        _file_endpoints(base, "listen"),
+        last=[ROUTER_ENDPOINT] if settings.mode is Mode.ROUTER else [LOOPBACK_EPHEMERAL],
+    )
     if settings.mode is Mode.CLIENT:
         listen = []
     return msgspec.structs.replace(settings, connect=connect, listen=listen)
 
 
-def zenoh_config(settings: ZenohSettings) -> zenoh.Config:
-    """The Zenoh config for ``settings`` (resolved with :func:`resolve`)."""
+def _file_endpoints(base: zenoh.Config | None, kind: str) -> list[str] | None:
+    """The ``connect`` or ``listen`` endpoints a config file names (None: it names none, and
+    Zenoh's own defaults are not zenav's)."""
+    if base is None:
+        return None
+    endpoints = json.loads(base.get_json(f"{kind}/endpoints"))
+    default = json.loads(zenoh.Config().get_json(f"{kind}/endpoints"))
+    return endpoints if isinstance(endpoints, list) and endpoints != default else None
+
+
+def zenoh_config(settings: ZenohSettings, identity: str = "cli") -> zenoh.Config:
+    """The Zenoh config for ``settings`` (resolved with :func:`resolve`), for a session named
+    ``identity`` (its user in ``settings.credentials``). A bad file raises
+    :class:`TransportConfigError` naming it."""
     settings = resolve(settings)
-    config = (
-        zenoh.Config.from_file(settings.config_file) if settings.config_file else zenoh.Config()
-    )
-    values = {
+    config = _read_config(settings.config_file) if settings.config_file else zenoh.Config()
+    values: dict[str, object] = {
         "mode": settings.mode.value,
         "connect/endpoints": settings.connect,
         "listen/endpoints": settings.listen,
         "scouting/multicast/enabled": settings.multicast,
-        "scouting/gossip/enabled": True,
         "transport/shared_memory/enabled": settings.shared_memory,
     }
+    if settings.credentials:
+        values["transport/auth/usrpwd"] = {
+            "user": identity,
+            "password": _password(settings.credentials, identity),
+            "dictionary_file": settings.credentials if settings.mode is Mode.ROUTER else None,
+        }
     for key, value in values.items():
         config.insert_json5(key, json.dumps(value))
     return config
+
+
+class TransportConfigError(ValueError):
+    """A Zenoh config or credentials file is unreadable or invalid; the message names it."""
+
+
+def _read_config(path: str) -> zenoh.Config:
+    try:
+        return zenoh.Config.from_file(path)
+    except Exception as error:  # zenoh raises its own ZError for a missing or invalid file
+        reason = " ".join(str(error).split())
+        raise TransportConfigError(
+            f"{path}: zenoh config: {reason}; fix the file (keys: Zenoh's DEFAULT_CONFIG.json5)"
+        ) from None
+
+
+def _password(path: str, user: str) -> str:
+    """``user``'s password in the ``user:password`` file at ``path``."""
+    try:
+        lines = Path(path).read_text().splitlines()
+    except OSError as error:
+        raise TransportConfigError(
+            f"{path}: credentials: cannot read it ({error.strerror}); fix the path"
+        ) from None
+    for line in lines:
+        name, sep, password = line.strip().partition(":")
+        if sep and name == user:
+            return password
+    raise TransportConfigError(
+        f"{path}: credentials: no line for user {user!r}; add one (deploy/secure/make-certs.sh)"
+    )
 
 
 def free_loopback_endpoint() -> str:
@@ -106,6 +177,6 @@ def free_loopback_endpoint() -> str:
         return f"tcp/127.0.0.1:{probe.getsockname()[1]}"
 
 
-def open_session(settings: ZenohSettings) -> zenoh.Session:
-    """Open a Zenoh session with ``settings``."""
-    return zenoh.open(zenoh_config(settings))
+def open_session(settings: ZenohSettings, identity: str = "cli") -> zenoh.Session:
+    """Open a Zenoh session with ``settings``, as ``identity`` (see :func:`zenoh_config`)."""
+    return zenoh.open(zenoh_config(settings, identity))

@@ -1,0 +1,175 @@
+"""deploy/: the Zenoh configs as shipped, and a robot and a laptop as two Zenoh machines.
+
+The two-machine test runs the laptop's router, ``zenav up --profile laptop`` and ``zenav up
+--profile robot`` as processes on this host, with the shipped configs, each machine on free
+loopback ports of its own and multicast off, the two linked only through the laptop's router;
+a mission sent from the laptop's side drives the robot's side to its goal.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Iterator
+from contextlib import ExitStack, contextmanager
+from dataclasses import dataclass
+from importlib.metadata import version
+from pathlib import Path
+
+import pytest
+import zenoh
+from helpers.zenoh_net import REPO, Running, eventually, run_zenav, tcp_links, zenav_process
+
+from zenav.messages import Header, Health, encode
+from zenav.messages.keys import RobotKeys
+from zenav.services.client import Client
+from zenav.services.config import load_config
+from zenav.services.launch import PROFILES, Profile
+from zenav.services.transport import (
+    ZenohSettings,
+    free_loopback_endpoint,
+    open_session,
+    zenoh_config,
+)
+from zenav.sim.scenario import load_scenario
+
+DEPLOY = REPO / "deploy"
+ZENOH_CONFIGS = sorted((DEPLOY / "zenoh").glob("*.json5"))
+
+
+def test_the_demo_config_file_is_the_one_zenav_builds() -> None:
+    """deploy/zenoh/demo.json5 says, key for key, what zenav's defaults make in code."""
+    shipped = zenoh.Config.from_file(str(DEPLOY / "zenoh" / "demo.json5"))
+    assert json.loads(str(shipped)) == json.loads(str(zenoh_config(ZenohSettings())))
+
+
+@pytest.mark.parametrize("path", ZENOH_CONFIGS, ids=lambda p: p.name)
+def test_every_shipped_zenoh_config_is_valid_and_keeps_multicast_off(path: Path) -> None:
+    config = zenoh.Config.from_file(str(path))  # Zenoh refuses an unknown key
+    assert json.loads(config.get_json("scouting/multicast/enabled")) is False
+
+
+@pytest.mark.parametrize("side", ["robot", "laptop"])
+def test_a_sides_config_names_its_zenoh_file_and_the_demo_world(side: str) -> None:
+    config = load_config(DEPLOY / f"{side}.yaml")
+    assert config.zenoh.config_file == str(DEPLOY / "zenoh" / f"{side}.json5")
+    assert config.scenario == str(REPO / "scenarios" / "demo" / "office_doorway.yaml")
+
+
+@dataclass
+class TwoMachines:
+    """The laptop's router and the two ``zenav up``: endpoints, processes and service pids."""
+
+    router: str
+    laptop: str
+    robot: str
+    processes: dict[str, Running]
+    pids: dict[str, int]
+
+    def side_pids(self) -> dict[str, set[int]]:
+        """Each machine's processes: its ``zenav up`` (the laptop's router alone) and services."""
+        return {
+            "router": {self.processes["router"].process.pid},
+            **{
+                side: {self.processes[side].process.pid}
+                | {self.pids[s.value] for s in PROFILES[Profile(side)]}
+                for side in ("robot", "laptop")
+            },
+        }
+
+
+@contextmanager
+def two_machines(*robot_flags: str) -> Iterator[TwoMachines]:
+    """The laptop (its router, then ``zenav up --profile laptop``) and the robot (``zenav up
+    --profile robot``), with deploy/'s configs, every service alive."""
+    router, laptop, robot = (free_loopback_endpoint() for _ in range(3))
+    with ExitStack() as stack:
+        processes = {
+            "router": stack.enter_context(zenav_process(
+                ["router", "--zenoh-config", str(DEPLOY / "zenoh" / "router.json5"),
+                 "--listen", router])),
+            "laptop": stack.enter_context(zenav_process(
+                ["up", "--profile", "laptop", "--config", str(DEPLOY / "laptop.yaml"),
+                 "--listen", laptop, "--connect", router])),
+            "robot": stack.enter_context(zenav_process(
+                ["up", "--profile", "robot", "--config", str(DEPLOY / "robot.yaml"),
+                 "--listen", robot, "--connect", router, *robot_flags])),
+        }  # fmt: skip
+        with Client.connect(ZenohSettings(connect=[laptop]), "robot") as client:
+            everyone = sorted(client.keys.health(s.value) for s in PROFILES[Profile.ALL])
+            alive = eventually(lambda: client.live_services() == everyone, 90.0)
+            assert alive, "\n".join(p.output() for p in processes.values())
+            pids = {h.service: h.pid for h in client.health()}
+        yield TwoMachines(router, laptop, robot, processes, pids)
+
+
+def crossing_links(net: TwoMachines) -> set[tuple[str, int, int]]:
+    """The TCP connections from one machine's processes to another's: (side, pid, the remote
+    port) each, seen from the side that holds it."""
+    links = {side: tcp_links(pids) for side, pids in net.side_pids().items()}
+    ports = {side: {local for _, local, _ in found} for side, found in links.items()}
+    return {
+        (side, pid, remote)
+        for side, found in links.items()
+        for pid, _, remote in found
+        if any(remote in ports[other] for other in ports if other != side)
+    }
+
+
+def test_the_robot_and_the_laptop_drive_a_mission_across_one_link() -> None:
+    """Lockstep across the two machines: the goal, sent on the laptop's side, reaches the
+    robot's local-apf through the one link, and the run is ``zenav sim``'s."""
+    scenario = REPO / "scenarios" / "demo" / "office_doorway.yaml"
+    sim = json.loads(run_zenav("sim", str(scenario), "--json").stdout)
+    spec = load_scenario(scenario)
+    with two_machines("--lockstep") as net:
+        x, y = spec.goal
+        tolerance = str(spec.goal_tolerance)
+        done = run_zenav("goal", str(x), str(y), "--tolerance", tolerance, "--wait", "--json",
+                         "--connect", net.laptop)  # fmt: skip
+        crossing = crossing_links(net)
+        shown = run_zenav("status", "--json", "--connect", net.robot)
+    result = json.loads(done.stdout)
+    assert done.returncode == 0 and result["outcome"] == "reached", done.stdout + done.stderr
+    assert (result["time_s"], result["path_length_m"]) == (sim["time_s"], sim["path_length_m"])
+    # the only connections between the machines: each zenav up's to the laptop's router
+    router_port = int(net.router.rsplit(":", 1)[1])
+    outgoing = {(side, pid, port) for side, pid, port in crossing if side != "router"}
+    assert outgoing == {
+        (side, net.processes[side].process.pid, router_port) for side in ("robot", "laptop")
+    }, crossing
+    report = json.loads(shown.stdout)
+    assert sorted(s["service"] for s in report["services"]) == sorted(
+        s.value for s in PROFILES[Profile.ALL]
+    )
+    assert not report["versions_differ"]
+
+
+def test_status_warns_when_one_robots_services_run_different_versions() -> None:
+    """A real map service and, beside it, a service of the same robot that reports another
+    zenav version in its Health: ``zenav status`` names the robot, the versions and who runs
+    which; another robot's services are not compared with them."""
+    endpoint = free_loopback_endpoint()
+    scenario = REPO / "scenarios" / "demo" / "office_doorway.yaml"
+    session = open_session(ZenohSettings(connect=[], listen=[endpoint]))
+    keys = RobotKeys("robot")
+    with zenav_process(["run", "map", "--scenario", str(scenario), "--connect", endpoint]) as up:
+        mine = session.liveliness().declare_token(keys.health("global-planner"))
+        old = Health(header=Header(stamp=0), service="global-planner", robot="robot", pid=1,
+                     zenav_version="0.0.9", zenoh_version="1.10.2", uptime_s=1.0)  # fmt: skip
+        answer = session.declare_queryable(
+            keys.health("global-planner"), lambda q: q.reply(q.key_expr, encode(old))
+        )
+        with Client.connect(ZenohSettings(connect=[endpoint]), "robot") as client:
+            assert eventually(lambda: len(client.live_services()) == 2, 60.0), up.output()
+        shown = run_zenav("status", "--connect", endpoint)
+        report = json.loads(run_zenav("status", "--json", "--connect", endpoint).stdout)
+        answer.undeclare()
+        mine.undeclare()
+    session.close()
+    assert shown.returncode == 0, shown.stderr
+    assert "robot/global-planner: ok, pid 1, up 1 s" in shown.stdout
+    assert (
+        "zenav status: warning: robot 'robot' runs different versions: zenav 0.0.9 zenoh 1.10.2 "
+        f"(global-planner); zenav {version('zenav')} zenoh {version('eclipse-zenoh')} (map)"
+    ) in shown.stderr
+    assert report["versions_differ"] and len(report["warnings"]) == 1
