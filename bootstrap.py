@@ -6,6 +6,10 @@ Needs only Python >= 3.11 with pip and venv. Usage::
     python3 bootstrap.py demo     # install, then run the main job
     python3 bootstrap.py test     # install, then lint, type-check and run the whole test suite
     python3 bootstrap.py bench    # install, run the benchmarks and write docs/benchmarks.md
+    python3 bootstrap.py lock     # install pyproject.toml's dependencies, pin them: constraints.txt
+
+Every job installs the exact versions of constraints.txt, so that a robot and a laptop run the
+same zenav, Zenoh and numpy; ``lock`` writes that file from the venv after a dependency changes.
 """
 
 from __future__ import annotations
@@ -25,6 +29,12 @@ REPO = Path(__file__).resolve().parent
 VENV = REPO / ".venv"
 BIN = VENV / ("Scripts" if sys.platform == "win32" else "bin")
 STAMP = VENV / ".zenav-installed"
+CONSTRAINTS = REPO / "constraints.txt"
+"""The lock: every installed distribution at its exact version (``python3 bootstrap.py lock``)."""
+LOCK_HEADER = """# The exact versions zenav is tested with, every machine's (pip constraints, one a line).
+# Written by `python3 bootstrap.py lock` from its venv (pip freeze); do not edit by hand.
+# Install: pip install -c constraints.txt -e '.[dev]'
+"""
 BENCH_REPORT = Path("docs") / "benchmarks.md"
 """Where the bench job writes what its commands print (relative to the repository)."""
 REPORT_INTRO = """# Benchmarks
@@ -69,22 +79,39 @@ BENCH = [
     ["python", "-m", "bench.services_bench", "plan"],
     ["python", "-m", "bench.services_bench", "lockstep"],
 ]
-JOBS = {"demo": DEMO, "test": TEST, "bench": BENCH}
+JOBS = {"demo": DEMO, "test": TEST, "bench": BENCH, "lock": []}
 
 
-def _install() -> None:
-    """Create the venv and install zenav with its dev extras, unless pyproject.toml is unchanged."""
+def _install(locked: bool = True) -> None:
+    """Create the venv and install zenav with its dev extras at the lock's versions (``locked``;
+    else whatever pip resolves, for :func:`lock`), unless pyproject.toml and the lock are
+    unchanged since the last install."""
     if sys.version_info < (3, 11):  # noqa: UP036 - this script runs on any python3
         sys.exit(f"zenav needs Python >= 3.11, this is {sys.version.split()[0]}")
-    digest = hashlib.sha256((REPO / "pyproject.toml").read_bytes()).hexdigest()
+    sources = [REPO / "pyproject.toml", *([CONSTRAINTS] if locked else [])]
+    digest = hashlib.sha256(b"".join(p.read_bytes() for p in sources)).hexdigest()
     if STAMP.is_file() and STAMP.read_text() == digest:
         return
     if not (BIN / "python").exists():
         print(f"creating {VENV}", flush=True)
         venv.EnvBuilder(with_pip=True).create(VENV)
     pip = [str(BIN / "python"), "-m", "pip", "install", "--disable-pip-version-check", "-q"]
-    subprocess.run([*pip, "-e", f"{REPO}[dev]"], check=True)
+    constraints = ["-c", str(CONSTRAINTS)] if locked else []
+    subprocess.run([*pip, *constraints, "-e", f"{REPO}[dev]"], check=True)
     STAMP.write_text(digest)
+
+
+def lock(bin_dir: Path = BIN, path: Path = CONSTRAINTS) -> None:
+    """Write every distribution installed in the venv at ``bin_dir``, but zenav itself and pip,
+    at its exact version to ``path``."""
+    frozen = subprocess.run(
+        [str(bin_dir / "python"), "-m", "pip", "freeze", "--all", "--exclude-editable",
+         "--exclude", "pip", "--disable-pip-version-check"],
+        capture_output=True, text=True, check=True,
+    ).stdout  # fmt: skip
+    pins = sorted((line for line in frozen.splitlines() if "==" in line), key=str.lower)
+    path.write_text(LOCK_HEADER + "".join(f"{pin}\n" for pin in pins))
+    print(f"wrote {path}: {len(pins)} pinned", flush=True)
 
 
 def _expand(arg: str, repo: Path) -> list[str]:
@@ -187,6 +214,10 @@ def main(argv: list[str]) -> int:
     if len(argv) != 1 or argv[0] not in JOBS:
         print(__doc__, file=sys.stderr)
         return 2
+    if argv[0] == "lock":
+        _install(locked=False)
+        lock()
+        return 0
     _install()
     (REPO / "out").mkdir(exist_ok=True)
     if argv[0] == "bench":

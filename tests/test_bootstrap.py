@@ -1,10 +1,13 @@
-"""The bench job's report: bootstrap.py runs each command and writes what it printed, stamped
-with the commit, to docs/benchmarks.md (here on a fake job list in a scratch repository)."""
+"""bootstrap.py: the bench job's report, which it writes with each command's output, stamped with
+the commit, to docs/benchmarks.md (here on a fake job list in a scratch repository), and the lock
+of exact versions every job installs."""
 
 from __future__ import annotations
 
+import re
 import subprocess
 import sys
+from importlib.metadata import distributions
 from pathlib import Path
 
 import pytest
@@ -81,3 +84,24 @@ def test_a_failing_command_stops_the_job_and_leaves_the_report_alone(repo: Path)
     failing = ["python", "-c", "raise SystemExit(3)"]
     assert bootstrap.run_bench([JOBS[0], failing, JOBS[1]], repo, BIN) == 3
     assert report.read_text() == "the last good run\n"
+
+
+def test_the_lock_pins_every_installed_distribution_at_the_version_installed() -> None:
+    """constraints.txt is the venv the tests run in, to the version: what a robot and a laptop
+    install with ``python3 bootstrap.py`` is what was tested (``python3 bootstrap.py lock``
+    writes it again after a dependency changes)."""
+    lines = bootstrap.CONSTRAINTS.read_text().splitlines()
+    pins = dict(line.split("==") for line in lines if line and not line.startswith("#"))
+    installed = {
+        canonical(d.metadata["Name"]): d.version
+        for d in distributions()
+        if canonical(d.metadata["Name"]) not in ("zenav", "pip")
+    }
+    assert {canonical(name): version for name, version in pins.items()} == installed
+    for name in ("eclipse-zenoh", "numpy", "msgspec", "numba"):
+        assert canonical(name) in installed
+
+
+def canonical(name: str) -> str:
+    """A distribution's name as pip compares them (PEP 503)."""
+    return re.sub(r"[-_.]+", "-", name).lower()
