@@ -31,7 +31,7 @@ BIN = VENV / ("Scripts" if sys.platform == "win32" else "bin")
 STAMP = VENV / ".zenav-installed"
 CONSTRAINTS = REPO / "constraints.txt"
 """The lock: every installed distribution at its exact version (``python3 bootstrap.py lock``)."""
-LOCK_HEADER = """# The exact versions zenav is tested with, every machine's (pip constraints, one a line).
+LOCK_HEADER = """# The exact versions zenav is tested with, on every machine (pip constraints).
 # Written by `python3 bootstrap.py lock` from its venv (pip freeze); do not edit by hand.
 # Install: pip install -c constraints.txt -e '.[dev]'
 """
