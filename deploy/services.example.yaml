@@ -18,7 +18,8 @@ scenario: null
 
 # How each service's Zenoh session is opened (zenav.services.transport.ZenohSettings).
 zenoh:
-  mode: peer            # peer | client (through a router only) | router
+  mode: null            # peer | client (through a router only) | router; null: the
+                        # config_file's, else peer
   connect: null         # endpoints to connect to; null: [tcp/127.0.0.1:7448], where zenav up listens
   listen: null          # endpoints to listen on; null: [tcp/127.0.0.1:0] (loopback, an OS-picked port)
   multicast: false      # multicast scouting; off, peers find each other through connect and gossip

@@ -42,10 +42,9 @@ def record(
     from rich.live import Live
     from rich.text import Text
 
-    from zenav.cli.services import client_settings, connected_to
+    from zenav.cli.services import client_settings, connected_to, opened
     from zenav.replay.recorder import Recorder
     from zenav.replay.recording import RecordingWriter
-    from zenav.services.transport import open_session
 
     if seconds is not None and not seconds > 0.0:
         fail(f"seconds: must be > 0, got {seconds}; fix the value")
@@ -57,7 +56,7 @@ def record(
     for signum in (signal.SIGINT, signal.SIGTERM):
         signal.signal(signum, lambda *_: stop.set())
     settings = client_settings(connect, zenoh_config, credentials)
-    session = open_session(settings)
+    session = opened(settings, 1)
     recorder = Recorder(session, writer, robot, keys)
     started = time.monotonic()
     typer.echo(f"zenav record: recording robot {robot!r} from {connected_to(settings)} to {output}")
@@ -89,15 +88,14 @@ def view(
     credentials: CredentialsOption = None,
 ) -> None:
     """Serve the robot's keys live as Foxglove views (map, scan, tf, trail, route, obstacles)."""
-    from zenav.cli.services import client_settings, connected_to
+    from zenav.cli.services import client_settings, connected_to, opened
     from zenav.replay.live_view import LiveView
-    from zenav.services.transport import open_session
 
     stop = threading.Event()
     for signum in (signal.SIGINT, signal.SIGTERM):
         signal.signal(signum, lambda *_: stop.set())
     settings = client_settings(connect, zenoh_config, credentials)
-    session = open_session(settings)
+    session = opened(settings, 1)
     try:
         live = LiveView(session, robot, host=host, port=port)
     except RuntimeError as error:  # the port is taken, or the host is not this machine's

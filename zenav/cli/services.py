@@ -99,13 +99,12 @@ def services_config(path: Path | None, **overrides: object) -> ServicesConfig:
 def client_settings(
     connect: str | None, zenoh_config: Path | None = None, credentials: Path | None = None
 ) -> ZenohSettings:
-    """A CLI command's session: a peer connecting to ``connect`` (None: the Zenoh config file's
-    endpoints, else the default), from ``zenoh_config``, logging in as ``cli``; a bad file is
-    a one-line error."""
-    from zenav.services.transport import Mode, ZenohSettings
+    """A CLI command's session: connecting to ``connect`` (None: the Zenoh config file's
+    endpoints, else the default), from ``zenoh_config`` (its mode; without one, a peer),
+    logging in as ``cli``; a bad file is a one-line error."""
+    from zenav.services.transport import ZenohSettings
 
     settings = ZenohSettings(
-        mode=Mode.PEER,
         connect=[connect] if connect else None,
         config_file=str(zenoh_config) if zenoh_config else None,
         credentials=str(credentials) if credentials else None,
@@ -124,6 +123,16 @@ def checked(settings: ZenohSettings, identity: str) -> None:
         fail(str(error))
 
 
+def opened(settings: ZenohSettings, code: int, identity: str = "cli") -> Session:
+    """A session with ``settings``; one that cannot open is a one-line error, exit ``code``."""
+    from zenav.services.transport import SessionError, open_session
+
+    try:
+        return open_session(settings, identity)
+    except SessionError as error:
+        fail(str(error), code)
+
+
 def connected_to(settings: ZenohSettings) -> str:
     """Where a session with ``settings`` connects, for messages."""
     from zenav.services.transport import resolve
@@ -136,7 +145,9 @@ def run(
     config_path: ConfigOption = None,
     scenario: ScenarioOption = None,
     robot: RobotOption = None,
-    connect: Annotated[str | None, typer.Option(help="Zenoh endpoint to connect to")] = None,
+    connect: Annotated[
+        list[str] | None, typer.Option(help="Zenoh endpoint to connect to (again: another)")
+    ] = None,
     listen: Annotated[str | None, typer.Option(help="Zenoh endpoint to listen on")] = None,
     speed: Annotated[float | None, typer.Option(help="simulated s per wall s (sim bridge)")] = None,
     lockstep: Annotated[bool, typer.Option(help="step the simulator on each cmd_vel")] = False,
@@ -146,7 +157,7 @@ def run(
     """Run one service in this process until Ctrl-C or SIGTERM."""
     from zenav.services.config import ConfigError
     from zenav.services.launch import Service, run_service
-    from zenav.services.transport import TransportConfigError
+    from zenav.services.transport import SessionError, TransportConfigError
     from zenav.sim.scenario import ScenarioError
 
     try:
@@ -157,7 +168,7 @@ def run(
         config_path,
         scenario=scenario,
         robot_name=robot,
-        connect=[connect] if connect else None,
+        connect=connect or None,
         listen=[listen] if listen else None,
         speed=speed,
         lockstep=lockstep or None,
@@ -168,6 +179,8 @@ def run(
         code = run_service(chosen, config)
     except (ConfigError, ScenarioError, TransportConfigError) as error:
         fail(str(error))
+    except SessionError as error:  # a client whose router is not up yet: zenav up restarts it
+        fail(str(error), 1)
     raise typer.Exit(code)
 
 
@@ -239,7 +252,7 @@ def launched(
 
     from zenav.services.launch import PROFILES, service_commands, warm_once
     from zenav.services.supervisor import Supervisor
-    from zenav.services.transport import Mode, open_session
+    from zenav.services.transport import Mode, resolve
 
     if speed is not None and lockstep:
         fail("speed: --speed and --lockstep exclude each other; pick one")
@@ -260,9 +273,10 @@ def launched(
     if lockstep:
         flags += ["--lockstep"]
     names = [s.value for s in PROFILES[profile]]
-    if zenoh.mode is Mode.CLIENT:
+    if resolve(zenoh).mode is Mode.CLIENT:
         rendezvous, identity = zenoh, "cli"
-        commands = {name: ["run", name, *flags] for name in names}
+        router = [arg for e in resolve(zenoh).connect or [] for arg in ("--connect", e)]
+        commands = {name: ["run", name, *router, *flags] for name in names}
         where = f"clients of {connected_to(zenoh)}"
     else:
         rendezvous = msgspec.structs.replace(zenoh, mode=Mode.ROUTER, listen=[listen])
@@ -272,7 +286,7 @@ def launched(
         where = f"at {listen}" + (f", connected to {uplink}" if uplink else "")
     checked(rendezvous, identity)
     warm_once(names, say)
-    session = open_session(rendezvous, identity)
+    session = opened(rendezvous, GoalExit.UNAVAILABLE, identity)
     try:
         yield Supervisor(commands, say, output), session, where
     finally:
@@ -314,7 +328,7 @@ def router(
     import signal
     import threading
 
-    from zenav.services.transport import Mode, ZenohSettings, open_session, resolve
+    from zenav.services.transport import Mode, ZenohSettings, resolve
 
     settings = ZenohSettings(
         mode=Mode.ROUTER,
@@ -327,7 +341,7 @@ def router(
     stop = threading.Event()
     for signum in (signal.SIGINT, signal.SIGTERM):
         signal.signal(signum, lambda *_: stop.set())
-    session = open_session(settings, "router")
+    session = opened(settings, EXIT_BAD_INPUT, "router")
     endpoints = ", ".join(resolve(settings).listen or [])  # the file's, where it names them
     typer.echo(f"zenav router: listening at {endpoints}")
     try:
@@ -359,7 +373,7 @@ def goal(
     if not tolerance > 0.0:
         fail(f"tolerance: must be > 0, got {tolerance}; fix the value")
     settings = client_settings(connect, zenoh_config, credentials)
-    with Client.connect(settings, robot) as client:
+    with Client(opened(settings, GoalExit.UNAVAILABLE), robot, owned=True) as client:
         if not client.wait_for(LOCAL, min(timeout, 10.0)):
             fail(f"no {LOCAL} service for robot {robot!r} at {connected_to(settings)}; start one "
                  "with zenav up", GoalExit.UNAVAILABLE)  # fmt: skip
@@ -446,7 +460,7 @@ def cancel(
     from zenav.services.client import LOCAL, Client
 
     settings = client_settings(connect, zenoh_config, credentials)
-    with Client.connect(settings, robot) as client:
+    with Client(opened(settings, GoalExit.UNAVAILABLE), robot, owned=True) as client:
         if not client.wait_for(LOCAL, 10.0):
             fail(f"no {LOCAL} service for robot {robot!r} at {connected_to(settings)}; start one "
                  "with zenav up", GoalExit.UNAVAILABLE)  # fmt: skip
@@ -468,7 +482,7 @@ def status(
     from zenav.services.client import Client
 
     settings = client_settings(connect, zenoh_config, credentials)
-    with Client.connect(settings, robot or "robot") as client:
+    with Client(opened(settings, 1), robot or "robot", owned=True) as client:
         key = RobotKeys(robot).any_health if robot else ANY_HEALTH
         client.discover(key)
         healths = client.health(key)

@@ -49,21 +49,22 @@ class Mode(StrEnum):
 class ZenohSettings(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
     """The ``zenoh:`` section of a zenav config.
 
-    - ``mode``: ``peer`` (default), ``client`` (through a router only) or ``router``.
+    - ``mode``: ``peer``, ``client`` (through a router only) or ``router``; null: the config
+      file's, else ``peer``.
     - ``connect``: endpoints to connect to; default ``[DEFAULT_ENDPOINT]``.
     - ``listen``: endpoints to listen on; default ``[LOOPBACK_EPHEMERAL]`` for a peer.
     - ``multicast``: multicast scouting (off: peers find each other only through ``connect``).
     - ``shared_memory``: Zenoh's shared-memory transport (off, see the module docstring).
     - ``config_file``: a full Zenoh json5 config to start from (TLS, authentication, access
-      control; ``deploy/zenoh/``, ``deploy/secure/``). ``mode``, ``multicast`` and
-      ``shared_memory`` are applied on top of it; ``connect`` and ``listen``, when null, are the
-      file's endpoints, if it names any.
+      control; ``deploy/zenoh/``, ``deploy/secure/``). ``multicast`` and ``shared_memory`` are
+      applied on top of it; ``mode``, ``connect`` and ``listen``, when null, are the file's, if
+      it names them.
     - ``credentials``: a ``user:password`` file, one line a user (Zenoh's usrpwd dictionary): the
       session logs in with the line of its own name (the service's, ``cli`` for the commands,
       ``router`` for a router); a router also checks the users that connect to it against it.
     """
 
-    mode: Mode = Mode.PEER
+    mode: Mode | None = None
     connect: list[str] | None = None
     listen: list[str] | None = None
     multicast: bool = False
@@ -85,24 +86,26 @@ def _env_endpoints(name: str) -> list[str] | None:
 
 
 def resolve(settings: ZenohSettings) -> ZenohSettings:
-    """``settings`` with the endpoints filled in: the environment's, else the settings' own,
-    else those its config file names, else zenav's defaults."""
+    """``settings`` with the mode and the endpoints filled in: the environment's endpoints,
+    else the settings' own, else those its config file names, else zenav's defaults."""
     base = _read_config(settings.config_file) if settings.config_file else None
+    named = json.loads(base.get_json("mode")) if base else None  # null: the file names none
+    mode = settings.mode or (Mode(named) if named else Mode.PEER)
     connect = _first(
         _env_endpoints(CONNECT_ENV),
         settings.connect,
         _file_endpoints(base, "connect"),
-        last=[] if settings.mode is Mode.ROUTER else [DEFAULT_ENDPOINT],
+        last=[] if mode is Mode.ROUTER else [DEFAULT_ENDPOINT],
     )
     listen = _first(
         _env_endpoints(LISTEN_ENV),
         settings.listen,
         _file_endpoints(base, "listen"),
-        last=[ROUTER_ENDPOINT] if settings.mode is Mode.ROUTER else [LOOPBACK_EPHEMERAL],
+        last=[ROUTER_ENDPOINT] if mode is Mode.ROUTER else [LOOPBACK_EPHEMERAL],
     )
-    if settings.mode is Mode.CLIENT:
+    if mode is Mode.CLIENT:
         listen = []
-    return msgspec.structs.replace(settings, connect=connect, listen=listen)
+    return msgspec.structs.replace(settings, mode=mode, connect=connect, listen=listen)
 
 
 def _file_endpoints(base: zenoh.Config | None, kind: str) -> list[str] | None:
@@ -120,9 +123,10 @@ def zenoh_config(settings: ZenohSettings, identity: str = "cli") -> zenoh.Config
     ``identity`` (its user in ``settings.credentials``). A bad file raises
     :class:`TransportConfigError` naming it."""
     settings = resolve(settings)
+    mode = settings.mode or Mode.PEER  # resolved: never None
     config = _read_config(settings.config_file) if settings.config_file else zenoh.Config()
     values: dict[str, object] = {
-        "mode": settings.mode.value,
+        "mode": mode.value,
         "connect/endpoints": settings.connect,
         "listen/endpoints": settings.listen,
         "scouting/multicast/enabled": settings.multicast,
@@ -132,7 +136,7 @@ def zenoh_config(settings: ZenohSettings, identity: str = "cli") -> zenoh.Config
         values["transport/auth/usrpwd"] = {
             "user": identity,
             "password": _password(settings.credentials, identity),
-            "dictionary_file": settings.credentials if settings.mode is Mode.ROUTER else None,
+            "dictionary_file": settings.credentials if mode is Mode.ROUTER else None,
         }
     for key, value in values.items():
         config.insert_json5(key, json.dumps(value))
@@ -143,14 +147,31 @@ class TransportConfigError(ValueError):
     """A Zenoh config or credentials file is unreadable or invalid; the message names it."""
 
 
+FILE_KEYS = (
+    *(f"transport/link/tls/{name}" for name in (
+        "root_ca_certificate", "listen_private_key", "listen_certificate",
+        "connect_private_key", "connect_certificate",
+    )),
+    "transport/auth/usrpwd/dictionary_file",
+)  # fmt: skip
+"""The keys of a Zenoh config that name files: relative, they resolve against its folder."""
+
+
 def _read_config(path: str) -> zenoh.Config:
+    """The Zenoh config file at ``path``, the files it names resolved against its folder (as a
+    zenav config's are), so that it works from any working directory."""
     try:
-        return zenoh.Config.from_file(path)
+        config = zenoh.Config.from_file(path)
+        for key in FILE_KEYS:
+            named = json.loads(config.get_json(key))
+            if isinstance(named, str) and not Path(named).is_absolute():
+                config.insert_json5(key, json.dumps(str(Path(path).parent.resolve() / named)))
     except Exception as error:  # zenoh raises its own ZError for a missing or invalid file
         reason = " ".join(str(error).split())
         raise TransportConfigError(
             f"{path}: zenoh config: {reason}; fix the file (keys: Zenoh's DEFAULT_CONFIG.json5)"
         ) from None
+    return config
 
 
 def _password(path: str, user: str) -> str:
@@ -177,6 +198,21 @@ def free_loopback_endpoint() -> str:
         return f"tcp/127.0.0.1:{probe.getsockname()[1]}"
 
 
+class SessionError(RuntimeError):
+    """A session did not open: a client's router is unreachable, or refused it (its certificate
+    or its password)."""
+
+
 def open_session(settings: ZenohSettings, identity: str = "cli") -> zenoh.Session:
-    """Open a Zenoh session with ``settings``, as ``identity`` (see :func:`zenoh_config`)."""
-    return zenoh.open(zenoh_config(settings, identity))
+    """Open a Zenoh session with ``settings``, as ``identity`` (see :func:`zenoh_config`);
+    :class:`SessionError` if it cannot."""
+    config = zenoh_config(settings, identity)
+    try:
+        return zenoh.open(config)
+    except zenoh.ZError as error:
+        where = ", ".join(resolve(settings).connect or [])
+        reason = str(error).split("  at ")[0]  # Zenoh's source location is no help here
+        raise SessionError(
+            f"{where}: cannot open a Zenoh session as {identity!r} ({reason}); check that the "
+            "router is up, and the certificate and credentials it expects"
+        ) from None
