@@ -6,6 +6,7 @@ Needs only Python >= 3.11 with pip and venv. Usage::
     python3 bootstrap.py demo     # install, then run the main job
     python3 bootstrap.py test     # install, then lint, type-check and run the whole test suite
     python3 bootstrap.py bench    # install, run the benchmarks and write docs/benchmarks.md
+    python3 bootstrap.py install  # install, and nothing else (a robot, a laptop)
     python3 bootstrap.py lock     # install pyproject.toml's dependencies, pin them: constraints.txt
 
 Every job installs the exact versions of constraints.txt, so that a robot and a laptop run the
@@ -79,7 +80,13 @@ BENCH = [
     ["python", "-m", "bench.services_bench", "plan"],
     ["python", "-m", "bench.services_bench", "lockstep"],
 ]
-JOBS = {"demo": DEMO, "test": TEST, "bench": BENCH, "lock": []}
+JOBS: dict[str, list[list[str]]] = {
+    "demo": DEMO,
+    "test": TEST,
+    "bench": BENCH,
+    "install": [],
+    "lock": [],
+}
 
 
 def _install(locked: bool = True) -> None:

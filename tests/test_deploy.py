@@ -57,10 +57,10 @@ def test_a_sides_config_names_its_zenoh_file_and_the_demo_world(side: str) -> No
 
 @dataclass
 class TwoMachines:
-    """The laptop's router and the two ``zenav up``: endpoints, processes and service pids."""
+    """The laptop's router and the two ``zenav up``: the router's endpoint and the robot's
+    (its ``zenav up``; the laptop's is a client of the router), processes and service pids."""
 
     router: str
-    laptop: str
     robot: str
     processes: dict[str, Running]
     pids: dict[str, int]
@@ -81,7 +81,7 @@ class TwoMachines:
 def two_machines(*robot_flags: str) -> Iterator[TwoMachines]:
     """The laptop (its router, then ``zenav up --profile laptop``) and the robot (``zenav up
     --profile robot``), with deploy/'s configs, every service alive."""
-    router, laptop, robot = (free_loopback_endpoint() for _ in range(3))
+    router, robot = free_loopback_endpoint(), free_loopback_endpoint()
     with ExitStack() as stack:
         processes = {
             "router": stack.enter_context(zenav_process(
@@ -89,17 +89,17 @@ def two_machines(*robot_flags: str) -> Iterator[TwoMachines]:
                  "--listen", router])),
             "laptop": stack.enter_context(zenav_process(
                 ["up", "--profile", "laptop", "--config", str(DEPLOY / "laptop.yaml"),
-                 "--listen", laptop, "--connect", router])),
+                 "--connect", router])),
             "robot": stack.enter_context(zenav_process(
                 ["up", "--profile", "robot", "--config", str(DEPLOY / "robot.yaml"),
                  "--listen", robot, "--connect", router, *robot_flags])),
         }  # fmt: skip
-        with Client.connect(ZenohSettings(connect=[laptop]), "robot") as client:
+        with Client.connect(ZenohSettings(connect=[router]), "robot") as client:
             everyone = sorted(client.keys.health(s.value) for s in PROFILES[Profile.ALL])
             alive = eventually(lambda: client.live_services() == everyone, 90.0)
             assert alive, "\n".join(p.output() for p in processes.values())
             pids = {h.service: h.pid for h in client.health()}
-        yield TwoMachines(router, laptop, robot, processes, pids)
+        yield TwoMachines(router, robot, processes, pids)
 
 
 def crossing_links(net: TwoMachines) -> set[tuple[str, int, int]]:
@@ -125,18 +125,21 @@ def test_the_robot_and_the_laptop_drive_a_mission_across_one_link() -> None:
         x, y = spec.goal
         tolerance = str(spec.goal_tolerance)
         done = run_zenav("goal", str(x), str(y), "--tolerance", tolerance, "--wait", "--json",
-                         "--connect", net.laptop)  # fmt: skip
+                         "--zenoh-config", str(DEPLOY / "zenoh" / "laptop.json5"),
+                         "--connect", net.router)  # fmt: skip
         crossing = crossing_links(net)
         shown = run_zenav("status", "--json", "--connect", net.robot)
     result = json.loads(done.stdout)
     assert done.returncode == 0 and result["outcome"] == "reached", done.stdout + done.stderr
     assert (result["time_s"], result["path_length_m"]) == (sim["time_s"], sim["path_length_m"])
-    # the only connections between the machines: each zenav up's to the laptop's router
+    # the robot's one connection off board: its zenav up's to the laptop's router; the
+    # laptop's sessions are all clients of that router, and none reaches the robot
     router_port = int(net.router.rsplit(":", 1)[1])
-    outgoing = {(side, pid, port) for side, pid, port in crossing if side != "router"}
-    assert outgoing == {
-        (side, net.processes[side].process.pid, router_port) for side in ("robot", "laptop")
-    }, crossing
+    off_board = {(side, pid, port) for side, pid, port in crossing if side == "robot"}
+    assert off_board == {("robot", net.processes["robot"].process.pid, router_port)}, crossing
+    laptop = net.side_pids()["laptop"]
+    assert {port for side, _, port in crossing if side == "laptop"} == {router_port}, crossing
+    assert {pid for side, pid, _ in crossing if side == "laptop"} == laptop, crossing
     report = json.loads(shown.stdout)
     assert sorted(s["service"] for s in report["services"]) == sorted(
         s.value for s in PROFILES[Profile.ALL]
