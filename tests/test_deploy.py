@@ -9,6 +9,7 @@ a mission sent from the laptop's side drives the robot's side to its goal.
 from __future__ import annotations
 
 import json
+import re
 from collections.abc import Iterator
 from contextlib import ExitStack, contextmanager
 from dataclasses import dataclass
@@ -140,6 +141,12 @@ def test_the_robot_and_the_laptop_drive_a_mission_across_one_link() -> None:
     laptop = net.side_pids()["laptop"]
     assert {port for side, _, port in crossing if side == "laptop"} == {router_port}, crossing
     assert {pid for side, pid, _ in crossing if side == "laptop"} == laptop, crossing
+    # each side's zenav up started exactly its profile's services, the live ones
+    for side in ("robot", "laptop"):
+        started = re.findall(r"zenav up: ([a-z-]+): started \(pid (\d+)\)",
+                             net.processes[side].output())  # fmt: skip
+        expected = {s.value: net.pids[s.value] for s in PROFILES[Profile(side)]}
+        assert {name: int(pid) for name, pid in started} == expected, side
     report = json.loads(shown.stdout)
     assert sorted(s["service"] for s in report["services"]) == sorted(
         s.value for s in PROFILES[Profile.ALL]

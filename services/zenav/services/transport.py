@@ -1,11 +1,14 @@
 """Zenoh sessions as zenav opens them: loopback peers, no multicast, endpoints from config or env.
 
-Every zenav process is a Zenoh peer by default. ``zenav up`` listens on one well-known endpoint
-(``DEFAULT_ENDPOINT``); each service and CLI command connects to it and also listens on an
-ephemeral loopback port, so that gossip scouting (through the connected peer, never multicast)
-meshes the peers directly and a service that restarts rejoins without a router. Shared memory is
-off: on loopback it was not measured to help messages of a few kilobytes (``zenav bench
-latency``), and it ties processes to one host's segments.
+Every zenav service and command is a Zenoh peer by default. ``zenav up`` is a router listening
+on one well-known endpoint (``DEFAULT_ENDPOINT``), connected to another machine's router where
+the config says so; each service and CLI command connects to it and also listens on an
+ephemeral loopback port, so that gossip scouting (through the connected router, never
+multicast) meshes the peers directly and a service that restarts rejoins. A Zenoh config file
+(``deploy/zenoh/``, ``deploy/secure/``) adds what zenav's settings do not say: TLS, logins,
+access control, another mode or other endpoints. Shared memory is off: on loopback it was not
+measured to help messages of a few kilobytes (``zenav bench latency``), and it ties processes
+to one host's segments.
 """
 
 from __future__ import annotations
@@ -74,6 +77,7 @@ class ZenohSettings(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
 
 
 def _first(*choices: list[str] | None, last: list[str]) -> list[str]:
+    """The first of ``choices`` given (an empty list is given: no endpoint), else ``last``."""
     for choice in choices:
         if choice is not None:
             return choice
