@@ -2,7 +2,7 @@
 
 The robot is a process of its own (helpers.ros2_robot): the simulator's world on a Zenoh router
 of its own, publishing CDR LaserScan, Odometry and tf exactly as rmw_zenoh or the DDS bridge
-would, and driven by the twist it receives. zenav runs as ``zenav up --backend ... --connect``
+would, and driven by the twist it receives. zenav runs as ``zenav up --backend ... --robot-connect``
 (or the robot bridge alone) on another endpoint. The bytes zenav sends are checked with
 mcap-ros2-support's decoder, not with the library zenav encodes them with.
 """
@@ -111,7 +111,7 @@ def test_a_mission_through_a_ros2_robot_reaches_its_goal(flavour: str, tmp_path:
         setup = (["--config", str(robot_config(tmp_path / "robot.yaml"))] if flavour == "rmw"
                  else ["--scenario", str(STATIC)])  # fmt: skip
         argv = ["up", *setup, "--listen", listen,
-                "--backend", BACKENDS[flavour], "--connect", robot_endpoint]  # fmt: skip
+                "--backend", BACKENDS[flavour], "--robot-connect", robot_endpoint]  # fmt: skip
         with zenav_process(argv) as up:
             zenav_side = open_session(ZenohSettings(connect=[listen]))
             scans: list[LaserScan] = []

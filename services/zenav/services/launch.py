@@ -142,10 +142,15 @@ def with_overrides(config: ServicesConfig, **changes: object) -> ServicesConfig:
     bridge: dict[str, object] = {
         k: given.pop(k) for k in ("speed", "lockstep", "backend") if k in given
     }
-    zenoh = {k: given.pop(k) for k in ("connect", "listen") if k in given}
     if "robot_connect" in given:  # the ROS 2 robot's endpoints
         ros2 = config.robot_bridge.ros2
         bridge["ros2"] = msgspec.structs.replace(ros2, connect=given.pop("robot_connect"))
+    zenoh: dict[str, object] = {k: given.pop(k) for k in ("connect", "listen") if k in given}
+    zenoh |= {
+        k: str(Path(str(given.pop(k))).resolve())
+        for k in ("config_file", "credentials")
+        if k in given
+    }
     if "scenario" in given:
         given["scenario"] = str(Path(str(given["scenario"])).resolve())
     config = msgspec.structs.replace(config, **given)
