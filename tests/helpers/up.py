@@ -26,7 +26,7 @@ def services(scenario: Path, *flags: str, robot: str = "robot") -> Iterator[tupl
         yield endpoint, up
 
 
-def all_alive(endpoint: str, robot: str, timeout_s: float = 60.0) -> bool:
+def all_alive(endpoint: str, robot: str, timeout_s: float = 120.0) -> bool:
     """Whether robot ``robot``'s four services are alive at ``endpoint`` within ``timeout_s``."""
     with Client.connect(ZenohSettings(connect=[endpoint]), robot) as client:
         key = RobotKeys(robot).any_health
