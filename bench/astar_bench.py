@@ -1,15 +1,22 @@
-"""Global-planner benchmark: zenav A* and JPS against a pure-Python A* and pyastar2d.
+"""Global-planner benchmark: zenav's grid searches against pyastar2d and a pure-Python A*.
 
-    python -m bench.astar_bench [--data DIR] [--queries N] [--reference-queries K] [--json]
+    python -m bench.astar_bench [grid] [--data DIR] [--queries N] [--reference-queries K] [--json]
     python -m bench.astar_bench movingai [--data DIR] [--json]
-    python -m bench.astar_bench latency
+    python -m bench.astar_bench latency [--runs N]
 
-The first form plans the same seeded, solvable start/goal queries on (a) the Nav2 warehouse map
-(no inflation: a binary grid, unknown space traversable) and (b) a seeded 1000 x 1000 grid with
-20 % obstacles, and prints median query times, expansions per second, the ratios and the peak
-memory per cell. The second plans every scenario of the five Moving AI sets and reports
-mismatches against the optimal lengths (there must be none). The third times, in fresh
-interpreters, the first plan after ``import zenav.planning.astar`` (numba cache warm).
+``grid`` plans seeded solvable queries, short, medium and long apart (:mod:`bench.plan_queries`),
+on (a) the Nav2 warehouse (no inflation: a binary grid, unknown space traversable) and (b) a
+seeded 1000 x 1000 grid with 20 % obstacles, with every zenav search: one-off plans (``zenav
+plan``: the grid padded and the arrays allocated per plan, JPS scanning online) and a planner
+per map (:class:`~zenav.planning.grid_planner.GridPlanner`, as the planner service holds it:
+A*, JPS+ and both with landmark bounds). It prints median times per class, the long queries'
+time split into setup, search and path extraction, pyastar2d's times on the same queries in the
+same run, and a verdict per target. Every zenav search must find the same cost on every query,
+and the pure-Python reference the same on the first queries of each class. Cost-aware plans
+(``cost_weight`` 1, the maps inflated) are timed on their long queries too. ``movingai`` plans
+every scenario of the five Moving AI sets, by length class, and reports mismatches against the
+optimal lengths (there must be none). ``latency`` times, in fresh processes with numba's cache
+warm, the kernels' loading and the first plan against the steady-state plan.
 
 pyastar2d solves an easier problem than zenav: every move, diagonal or not, costs the weight of
 the cell entered (no sqrt(2)), and diagonals may cut corners. Its times are a yardstick, not a
@@ -20,54 +27,60 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import os
 import statistics
-import subprocess
 import sys
 import time
-import tracemalloc
-from dataclasses import asdict, dataclass
+from collections.abc import Callable
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 import numpy as np
 import pyastar2d
 
+from bench.plan_latency import print_latency, run_latency
+from bench.plan_queries import CLASSES, Query, class_queries
 from bench.reference_astar import reference_astar
 from zenav.costmap import Costmap, InflationParams, inflate
-from zenav.grid import OCCUPIED, Cell, OccupancyGrid
+from zenav.grid import OCCUPIED, OccupancyGrid
 from zenav.mapio import load_map
-from zenav.planning.astar import Algorithm, GridPlan, plan_cells
+from zenav.planning.astar import GridPlan
+from zenav.planning.grid_planner import GridPlanner, plan_cells
 from zenav.planning.movingai_bench import MovingAiReport, run_movingai
 from zenav.tables import markdown_table
 
 BINARY = InflationParams(robot_radius=0.0, inflation_radius=0.0)
 MOVINGAI_SETS = ["arena", "den312d", "Berlin_1_256", "random512-10-0", "maze512-1-0"]
-ALGORITHMS: tuple[Algorithm, ...] = ("astar", "jps")
-Query = tuple[Cell, Cell]
+LANDMARKS = 16
+"""Landmarks of the map planners that use them (more: fewer expansions, longer setup)."""
+COST_WEIGHT = 1.0
+TARGET_RATIO = 1.0
+"""Long queries: at most this times pyastar2d's median time."""
+Planner = Callable[[Query], GridPlan]
 
 
 @dataclass
 class PlannerResult:
-    """Timing of one planner on one map (times in ms; expansions None when not reported)."""
+    """One planner on one map: median ms per class, and the long queries' medians."""
 
     planner: str
-    queries: int
-    median_ms: float
-    median_expansions: float | None
-    expansions_per_s: float | None
-    speedup_vs_reference: float | None = None
-    speedup_vs_pyastar2d: float | None = None
-    note: str = ""
+    median_ms: dict[str, float]
+    long_expansions: float | None = None
+    long_split_ms: tuple[float, float, float] | None = None  # setup, search, extract
+    long_vs_pyastar2d: float | None = None
 
 
 @dataclass
 class MapResult:
     name: str
     shape: tuple[int, int]
+    queries: dict[str, int]
     planners: list[PlannerResult]
     cost_mismatches: int
+    reference_checked: int
+    setup_ms: dict[str, float]
     bytes_per_cell: dict[str, float]
+    cost_aware: list[PlannerResult] = field(default_factory=list)
 
 
 def default_data_dir() -> Path:
@@ -76,170 +89,224 @@ def default_data_dir() -> Path:
     return Path(os.environ.get("ZENAV_DATA", repo.parent / "shared" / "data")).resolve()
 
 
-def random_grid(size: int = 1000, density: float = 0.2, seed: int = 0) -> Costmap:
+def random_grid(size: int = 1000, density: float = 0.2, seed: int = 0) -> OccupancyGrid:
     rng = np.random.default_rng(seed)
     data = np.where(rng.random((size, size)) < density, OCCUPIED, 0).astype(np.int8)
-    return inflate(OccupancyGrid(data, 1.0), BINARY)
+    return OccupancyGrid(data, 1.0)
 
 
-def solvable_queries(costmap: Costmap, count: int, seed: int) -> list[Query]:
-    """``count`` seeded start/goal pairs of traversable cells joined by a path."""
-    rng = np.random.default_rng(seed)
-    free = np.argwhere(costmap.traversable)
-    queries: list[Query] = []
-    while len(queries) < count:
-        a, b = free[rng.integers(len(free), size=2)]
-        query = ((int(a[0]), int(a[1])), (int(b[0]), int(b[1])))
-        if plan_cells(costmap, *query, algorithm="jps").ok:
-            queries.append(query)
-    return queries
-
-
-def timed_plan(costmap: Costmap, query: Query, algorithm: Algorithm) -> tuple[float, GridPlan]:
-    """(wall time in ms, plan) of one zenav query, Python wrapper included."""
+def _timed(planner: Planner, query: Query) -> tuple[float, GridPlan]:
     t0 = time.perf_counter()
-    plan = plan_cells(costmap, *query, algorithm=algorithm)
+    plan = planner(query)
     return (time.perf_counter() - t0) * 1e3, plan
 
 
-def summarise(
-    name: str, times: list[float], expansions: list[int] | None, note: str = ""
-) -> PlannerResult:
-    rate = None
-    if expansions is not None:
-        rate = sum(expansions) / (sum(times) / 1e3)
-    return PlannerResult(
-        planner=name,
-        queries=len(times),
-        median_ms=statistics.median(times),
-        median_expansions=statistics.median(expansions) if expansions is not None else None,
-        expansions_per_s=rate,
-        note=note,
-    )
+def _planners(
+    costmap: Costmap, landmarks: int, cost_weight: float
+) -> tuple[dict[str, Planner], dict[str, float], dict[str, GridPlanner]]:
+    """The zenav searches to time, the per-map setup each needs (ms) and the map planners."""
+    plain = GridPlanner(costmap)
+    t0 = time.perf_counter()
+    plain.build_jump_table()
+    table_ms = (time.perf_counter() - t0) * 1e3
+    bounded = GridPlanner(costmap, landmarks=landmarks)
+    bounded.build_jump_table()
+    setup = {"map planner": plain.setup_ms, "JPS+ table": table_ms, "landmarks": bounded.setup_ms}
+    lm = f" + {landmarks} landmarks"
+    if cost_weight > 0.0:
+        planners: dict[str, Planner] = {
+            "A* one-off": lambda q: plan_cells(costmap, *q, cost_weight=cost_weight),
+            "A* map planner": lambda q: plain.plan(*q, cost_weight=cost_weight),
+            f"A* map planner{lm}": lambda q: bounded.plan(*q, cost_weight=cost_weight),
+        }
+    else:
+        planners = {
+            "A* one-off": lambda q: plan_cells(costmap, *q),
+            "JPS one-off (zenav plan)": lambda q: plan_cells(costmap, *q, algorithm="jps"),
+            "A* map planner": lambda q: plain.plan(*q),
+            "JPS+ map planner": lambda q: plain.plan(*q, algorithm="jps"),
+            f"A* map planner{lm}": lambda q: bounded.plan(*q),
+            f"JPS+ map planner{lm}": lambda q: bounded.plan(*q, algorithm="jps"),
+        }
+    return planners, setup, {"map planner": plain, f"map planner{lm}": bounded}
 
 
-def peak_bytes_per_cell(costmap: Costmap, query: Query, algorithm: Algorithm) -> float:
-    """(tracemalloc peak of one plan + the costmap's own arrays) / cells.
+def _weights(costmap: Costmap, cost_weight: float) -> np.ndarray:
+    """pyastar2d's cell weights for the same costmap (>= 1; inf where zenav may not go)."""
+    weights = 1.0 + cost_weight * costmap.cost.astype(np.float32) / 252.0
+    return np.where(costmap.traversable, weights, np.inf).astype(np.float32)
 
-    numpy and numba both allocate through the Python allocator hooks, so tracemalloc sees the
-    padded grid, every search array and the path; the inputs (occupancy, cost and clearance
-    grids) are added by their size.
-    """
+
+def bench_costmap(
+    costmap: Costmap,
+    queries: dict[str, list[Query]],
+    reference_queries: int,
+    landmarks: int,
+    cost_weight: float = 0.0,
+) -> tuple[list[PlannerResult], int, int, dict[str, float], dict[str, GridPlanner]]:
+    """Time every planner and pyastar2d on ``queries``; (results, cost mismatches, queries the
+    reference checked, per-map setup ms, the map planners)."""
+    planners, setup, map_planners = _planners(costmap, landmarks, cost_weight)
+    weights = _weights(costmap, cost_weight)
+    first = next(q for qs in queries.values() for q in qs)
+    for planner in planners.values():  # load the compiled kernels before timing
+        planner(first)
+    pyastar2d.astar_path(weights, *first, allow_diagonal=True)
+    free_lists = costmap.traversable.tolist()
+    res = costmap.grid.resolution
+    times: dict[str, dict[str, list[float]]] = {n: {c: [] for c in CLASSES} for n in planners}
+    times["pyastar2d"] = {c: [] for c in CLASSES}
+    long_plans: dict[str, list[GridPlan]] = {n: [] for n in planners}
+    mismatches = checked = 0
+    for name in CLASSES:
+        for i, query in enumerate(queries[name]):
+            costs = []
+            for planner_name, planner in planners.items():
+                ms, plan = _timed(planner, query)
+                times[planner_name][name].append(ms)
+                costs.append(plan.cost)
+                if name == "long":
+                    long_plans[planner_name].append(plan)
+            t0 = time.perf_counter()
+            pyastar2d.astar_path(weights, *query, allow_diagonal=True)
+            times["pyastar2d"][name].append((time.perf_counter() - t0) * 1e3)
+            if i < reference_queries and cost_weight == 0.0:
+                costs.append(reference_astar(free_lists, *query, res)[0])
+                checked += 1
+            mismatches += max(costs) - min(costs) > 1e-9 * max(1.0, min(costs))
+    py_long = _median(times["pyastar2d"]["long"])
+    results = []
+    for planner_name in [*planners, "pyastar2d"]:
+        medians = {c: _median(times[planner_name][c]) for c in CLASSES}
+        result = PlannerResult(planner_name, medians)
+        plans = long_plans.get(planner_name)
+        if plans:
+            result.long_expansions = statistics.median(p.expansions for p in plans)
+            result.long_split_ms = (
+                statistics.median(p.setup_ms for p in plans),
+                statistics.median(p.search_ms for p in plans),
+                statistics.median(p.extract_ms for p in plans),
+            )
+        result.long_vs_pyastar2d = medians["long"] / py_long if py_long > 0 else None
+        results.append(result)
+    return results, mismatches, checked, setup, map_planners
+
+
+def _median(values: list[float]) -> float:
+    return statistics.median(values) if values else float("nan")
+
+
+def bytes_per_cell(costmap: Costmap, planner: GridPlanner) -> float:
+    """A map planner's arrays (padded grid, search arrays, JPS+ table, landmarks) and the
+    costmap's own (occupancy, cost, clearance), per cell."""
     inputs = costmap.grid.data.nbytes + costmap.cost.nbytes + costmap.clearance.nbytes
-    plan_cells(costmap, *query, algorithm=algorithm)
-    tracemalloc.start()
-    plan_cells(costmap, *query, algorithm=algorithm)
-    _, peak = tracemalloc.get_traced_memory()
-    tracemalloc.stop()
-    return (peak + inputs) / costmap.cost.size
+    return (planner.nbytes + inputs) / costmap.cost.size
 
 
 def bench_map(
-    name: str, costmap: Costmap, queries: list[Query], reference_queries: int
+    name: str,
+    grid: OccupancyGrid,
+    inflation: InflationParams,
+    count: int,
+    seed: int,
+    reference_queries: int,
+    landmarks: int,
 ) -> MapResult:
-    free = costmap.traversable
-    weights = np.where(free, 1.0, np.inf).astype(np.float32)
-    free_lists = free.tolist()
-    res = costmap.grid.resolution
-    for algorithm in ALGORITHMS:  # load the compiled kernels before timing
-        plan_cells(costmap, *queries[0], algorithm=algorithm)
-    pyastar2d.astar_path(weights, *queries[0], allow_diagonal=True)
-
-    times: dict[str, list[float]] = {k: [] for k in ("astar", "jps", "pyastar2d", "reference")}
-    expansions: dict[str, list[int]] = {k: [] for k in ("astar", "jps", "reference")}
-    mismatches = 0
-    for i, (start, goal) in enumerate(queries):
-        costs = []
-        for algorithm in ALGORITHMS:
-            ms, plan = timed_plan(costmap, (start, goal), algorithm)
-            times[algorithm].append(ms)
-            expansions[algorithm].append(plan.expansions)
-            costs.append(plan.cost)
-        t0 = time.perf_counter()
-        pyastar2d.astar_path(weights, start, goal, allow_diagonal=True)
-        times["pyastar2d"].append((time.perf_counter() - t0) * 1e3)
-        if i < reference_queries:
-            t0 = time.perf_counter()
-            cost, _, expanded = reference_astar(free_lists, start, goal, res)
-            times["reference"].append((time.perf_counter() - t0) * 1e3)
-            expansions["reference"].append(expanded)
-            costs.append(cost)
-        mismatches += max(costs) - min(costs) > 1e-9 * max(1.0, min(costs))
-
-    k = len(times["reference"])
-    ref_median = statistics.median(times["reference"])
-    py_median = statistics.median(times["pyastar2d"])
-    results = [
-        summarise("zenav A* (octile)", times["astar"], expansions["astar"]),
-        summarise("zenav JPS", times["jps"], expansions["jps"], "expansions = jump points"),
-        summarise(
-            "pure-Python A* (bench/reference_astar.py)",
-            times["reference"],
-            expansions["reference"],
-            f"first {k} queries only (slow)",
-        ),
-        summarise(
-            "pyastar2d", times["pyastar2d"], None, "easier problem: unit diagonals, corner cutting"
-        ),
-    ]
-    for result, key in zip(results, ("astar", "jps", "reference", "pyastar2d"), strict=True):
-        same = statistics.median(times[key][:k])  # the queries the reference also ran
-        result.speedup_vs_reference = ref_median / same
-        result.speedup_vs_pyastar2d = py_median / result.median_ms
-    longest = max(queries, key=lambda q: math.dist(*q))
-    memory: dict[str, float] = {a: peak_bytes_per_cell(costmap, longest, a) for a in ALGORITHMS}
-    return MapResult(name, (costmap.grid.height, costmap.grid.width), results, mismatches, memory)
+    costmap = inflate(grid, BINARY)
+    queries = class_queries(costmap, count, seed)
+    results, mismatches, checked, setup, planners = bench_costmap(
+        costmap, queries, reference_queries, landmarks
+    )
+    memory = {k: bytes_per_cell(costmap, p) for k, p in planners.items()}
+    inflated = inflate(grid, inflation)
+    long_only = {"short": [], "medium": [], "long": class_queries(inflated, count, seed)["long"]}
+    aware, aware_mismatches, *_ = bench_costmap(
+        inflated, long_only, 0, landmarks, cost_weight=COST_WEIGHT
+    )
+    sizes = {c: len(q) for c, q in queries.items()}
+    shape = (grid.height, grid.width)
+    return MapResult(
+        name, shape, sizes, results, mismatches + aware_mismatches, checked, setup, memory, aware
+    )
 
 
-def fmt(value: float | None, spec: str) -> str:
-    return "n/a" if value is None else format(value, spec)
+def _fmt(value: float | None, spec: str) -> str:
+    return "n/a" if value is None or value != value else format(value, spec)
+
+
+def _rows(results: list[PlannerResult], classes: tuple[str, ...]) -> list[tuple[str, ...]]:
+    rows = []
+    for p in results:
+        split = p.long_split_ms
+        rows.append(
+            (
+                p.planner,
+                *(_fmt(p.median_ms[c], ".2f") for c in classes),
+                _fmt(p.long_expansions, ".0f"),
+                " / ".join(f"{v:.2f}" for v in split) if split else "n/a",
+                _fmt(p.long_vs_pyastar2d, ".2f"),
+            )
+        )
+    return rows
+
+
+def verdict(results: list[PlannerResult], label: str) -> str:
+    """The target's sentence for one map: met or not, by which search, with the figures."""
+    zenav = [p for p in results if p.planner != "pyastar2d" and p.long_vs_pyastar2d is not None]
+    py = next(p for p in results if p.planner == "pyastar2d").median_ms["long"]
+    best = min(zenav, key=lambda p: p.long_vs_pyastar2d or float("inf"))
+    ratio = best.long_vs_pyastar2d or float("inf")
+    state = "met" if ratio <= TARGET_RATIO else "not met"
+    return (
+        f"- Target, {label}: long queries at most {TARGET_RATIO:.1f}x pyastar2d's median time: "
+        f"{state}; the fastest zenav search, {best.planner}, takes {best.median_ms['long']:.2f} ms"
+        f" against pyastar2d's {py:.2f} ms ({ratio:.2f}x)."
+    )
 
 
 def print_map(result: MapResult) -> None:
     height, width = result.shape
-    print(f"\n### {result.name} ({height} x {width} cells)\n")
+    sizes = ", ".join(f"{n} {c}" for c, n in result.queries.items())
+    print(f"\n### {result.name} ({height} x {width} cells; queries: {sizes})\n")
     columns = (
         "planner",
-        "queries",
-        "median ms",
-        "median expansions",
-        "expansions/s",
-        "x vs reference",
-        "x vs pyastar2d",
-        "note",
+        "short ms",
+        "medium ms",
+        "long ms",
+        "long: expansions",
+        "long: setup / search / extract ms",
+        "long: x pyastar2d",
     )
-    rows = [
-        (
-            p.planner,
-            str(p.queries),
-            f"{p.median_ms:.2f}",
-            fmt(p.median_expansions, ".0f"),
-            fmt(p.expansions_per_s, ".3g"),
-            fmt(p.speedup_vs_reference, ".1f"),
-            fmt(p.speedup_vs_pyastar2d, ".2f"),
-            p.note,
-        )
-        for p in result.planners
-    ]
-    print(markdown_table(columns, rows, "lrrrrrrl"))
+    print(markdown_table(columns, _rows(result.planners, CLASSES), "lrrrrrr"))
+    setup = ", ".join(f"{k} {v:.1f} ms" for k, v in result.setup_ms.items())
     memory = ", ".join(f"{k} {v:.1f}" for k, v in result.bytes_per_cell.items())
-    print(f"\nCost mismatches between zenav A*, JPS and the reference: {result.cost_mismatches}.")
-    print(f"Peak memory, bytes per cell (longest query): {memory}: the tracemalloc peak of one")
+    print(f"\nSet up once per map: {setup}. Bytes per cell (with the costmap's 10): {memory}.")
     print(
-        "plan_cells call (numpy and numba allocations: padded grid, search arrays, path) plus the"
+        f"Cost mismatches between the zenav searches on every query, and the pure-Python "
+        f"reference on {result.reference_checked} of them: {result.cost_mismatches}."
     )
-    print("costmap's own arrays (occupancy, cost, clearance: 10 bytes per cell).")
-    print("'x vs reference' compares medians over the queries the reference ran; 'x vs pyastar2d'")
-    print("is pyastar2d's median time over this planner's (> 1: faster than pyastar2d).")
+    print("Times are wall medians of the call; 'x pyastar2d' is this over pyastar2d's median.")
+    print(f"\nCost-aware (cost_weight {COST_WEIGHT:g}, the map inflated), long queries:\n")
+    columns_aware = ("planner", "long ms", *columns[4:])
+    print(markdown_table(columns_aware, _rows(result.cost_aware, ("long",)), "lrrrr"))
+    print()
+    print(verdict(result.planners, "binary grid"))
+    print(verdict(result.cost_aware, f"cost-aware (cost_weight {COST_WEIGHT:g})"))
 
 
-def run_grid(data: Path, n_queries: int, reference_queries: int) -> list[MapResult]:
-    warehouse = inflate(load_map(data / "maps" / "nav2" / "warehouse.yaml"), BINARY)
-    random = random_grid()
-    maps = [("Nav2 warehouse (0.03 m)", warehouse), ("random 1000 x 1000, 20 % obstacles", random)]
+def run_grid(data: Path, count: int, reference_queries: int, landmarks: int) -> list[MapResult]:
+    warehouse = load_map(data / "maps" / "nav2" / "warehouse.yaml")
+    maps = [
+        ("Nav2 warehouse (0.03 m)", warehouse, InflationParams()),
+        (
+            "random 1000 x 1000, 20 % obstacles",
+            random_grid(),
+            InflationParams(robot_radius=0.0, inflation_radius=3.0, cost_scaling_factor=1.0),
+        ),
+    ]
     return [
-        bench_map(name, costmap, solvable_queries(costmap, n_queries, seed), reference_queries)
-        for seed, (name, costmap) in enumerate(maps, start=1)
+        bench_map(name, grid, inflation, count, seed, reference_queries, landmarks)
+        for seed, (name, grid, inflation) in enumerate(maps, start=1)
     ]
 
 
@@ -248,7 +315,7 @@ def run_movingai_sets(data: Path) -> list[MovingAiReport]:
     return [
         run_movingai(root / "maps" / f"{name}.map", root / "scen" / f"{name}.map.scen", algorithm=a)
         for name in MOVINGAI_SETS
-        for a in ALGORITHMS
+        for a in ("astar", "jps")
     ]
 
 
@@ -259,7 +326,7 @@ def print_movingai(reports: list[MovingAiReport]) -> None:
         "scenarios",
         "mismatches",
         "max error",
-        "median ms",
+        *(f"{c} ms" for c in CLASSES),
         "expansions/s",
     )
     rows = [
@@ -269,58 +336,22 @@ def print_movingai(reports: list[MovingAiReport]) -> None:
             str(r.checked),
             str(len(r.mismatches)),
             f"{r.max_error:.1e}",
-            f"{r.median_ms:.3f}",
+            *(_fmt(r.median_ms_by_class.get(c), ".3f") for c in CLASSES),
             f"{r.expansions_per_s:.3g}",
         )
         for r in reports
     ]
-    print(markdown_table(columns, rows, "llrrrrr"))
+    print(markdown_table(columns, rows, "llrrrrrrr"))
+    print(
+        "\nJPS plans with the map's JPS+ table; classes as in the grid benchmark (long: start and"
+    )
+    print("goal more than 0.6 of the free space's height plus width apart); n/a: none in the set.")
     for r in reports:
         for m in r.mismatches[:5]:
             print(
                 f"MISMATCH {r.map_name} {r.algorithm} #{m.index}: {m.start} -> {m.goal} "
                 f"expected {m.expected}, got {m.got} ({m.status})"
             )
-
-
-FIRST_PLAN = """
-import time
-t0 = time.perf_counter()
-import numpy as np
-import zenav.planning.astar as astar
-from zenav.costmap import InflationParams, inflate
-from zenav.grid import OccupancyGrid
-t1 = time.perf_counter()
-costmap = inflate(OccupancyGrid(np.zeros((20, 20), dtype=np.int8), 0.05), InflationParams())
-plan = astar.plan_cells(costmap, (0, 0), (19, 19))
-t2 = time.perf_counter()
-assert plan.ok
-print(t1 - t0, t2 - t1)
-"""
-
-
-def first_plan_latency(runs: int = 5) -> list[tuple[float, float]]:
-    """(import s, first plan s) in fresh interpreters; a first untimed run warms the numba cache."""
-    times = []
-    for i in range(runs + 1):
-        out = subprocess.run(
-            [sys.executable, "-c", FIRST_PLAN], check=True, capture_output=True, text=True
-        )
-        if i > 0:
-            imported, planned = (float(v) for v in out.stdout.split())
-            times.append((imported, planned))
-    return times
-
-
-def print_latency(times: list[tuple[float, float]]) -> None:
-    totals = sorted(a + b for a, b in times)
-    columns = ("run", "import zenav.planning.astar (s)", "first plan (s)", "total (s)")
-    rows = [
-        (str(i), f"{imported:.3f}", f"{planned:.3f}", f"{imported + planned:.3f}")
-        for i, (imported, planned) in enumerate(times, start=1)
-    ]
-    print(markdown_table(columns, rows, "rrrr"))
-    print(f"\nmedian total {statistics.median(totals):.3f} s (numba cache warm, fresh processes)")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -331,18 +362,20 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument(
         "--data", type=Path, default=default_data_dir(), help="the shared data folder"
     )
-    parser.add_argument("--queries", type=int, default=30, help="queries per map")
+    parser.add_argument("--queries", type=int, default=20, help="queries per class and map")
     parser.add_argument(
-        "--reference-queries", type=int, default=3, help="queries for the slow reference"
+        "--reference-queries", type=int, default=1, help="queries per class for the slow reference"
     )
+    parser.add_argument("--landmarks", type=int, default=LANDMARKS, help="landmarks per map")
+    parser.add_argument("--runs", type=int, default=5, help="fresh processes (latency)")
     parser.add_argument("--json", action="store_true", help="print JSON instead of markdown")
     args = parser.parse_args(argv)
     if args.mode == "latency":
-        times = first_plan_latency()
+        runs = run_latency(args.runs)
         if args.json:
-            print(json.dumps([{"import_s": a, "first_plan_s": b} for a, b in times]))
+            print(json.dumps([asdict(r) for r in runs]))
         else:
-            print_latency(times)
+            print_latency(runs)
         return 0
     if args.mode == "movingai":
         reports = run_movingai_sets(args.data)
@@ -351,7 +384,7 @@ def main(argv: list[str] | None = None) -> int:
         else:
             print_movingai(reports)
         return 1 if any(r.mismatches for r in reports) else 0
-    results = run_grid(args.data, args.queries, min(args.reference_queries, args.queries))
+    results = run_grid(args.data, args.queries, args.reference_queries, args.landmarks)
     if args.json:
         print(json.dumps([asdict(r) for r in results], indent=2))
     else:

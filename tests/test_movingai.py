@@ -12,7 +12,8 @@ import pytest
 from helpers.worlds import point_costmap
 
 from zenav.mapio.movingai import load_movingai_map, load_scenarios
-from zenav.planning.astar import Algorithm, PlanStatus, plan_cells
+from zenav.planning.astar import Algorithm, PlanStatus
+from zenav.planning.grid_planner import plan_cells
 from zenav.planning.movingai_bench import length_tolerance, run_movingai, sample
 
 # map name -> scenarios checked here (of 160, 320, 910, 1670 and 11960)

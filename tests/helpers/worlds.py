@@ -9,7 +9,7 @@ import numpy.typing as npt
 from zenav.costmap import Costmap, InflationParams, inflate
 from zenav.grid import FREE, OCCUPIED, OccupancyGrid
 from zenav.local.sweep import sweep_gap
-from zenav.planning.astar import plan_cells
+from zenav.planning.grid_planner import plan_cells
 
 
 def walled_room(

@@ -9,7 +9,7 @@ from typing import Annotated
 import typer
 
 from zenav.choices import PlannerName
-from zenav.cli.common import EXIT_NO_PATH, fail, progress_bar
+from zenav.cli.common import EXIT_NO_PATH, fail, progress_bar, say_if_compiled
 
 app = typer.Typer(
     help="Benchmarks on third-party data, and the services' latency over Zenoh.",
@@ -22,13 +22,24 @@ def movingai(
     map_path: Annotated[Path, typer.Argument(metavar="MAP.map", help="Moving AI octile map")],
     scen_path: Annotated[Path, typer.Argument(metavar="SCEN.scen", help="its scenario file")],
     limit: Annotated[int | None, typer.Option(min=1, help="run only the first N scenarios")] = None,
+    algorithm: Annotated[
+        str,
+        typer.Option(
+            help="grid search: astar, jps (JPS+ on the map), or auto (as zenav plan: jps)"
+        ),
+    ] = "auto",
     as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
 ) -> None:
     """Plan every scenario and compare each cost with the scenario's optimal length."""
+    from zenav.planning.global_planner import GlobalPlannerParams
     from zenav.planning.movingai_bench import run_movingai
 
+    if algorithm not in ("auto", "astar", "jps"):
+        fail(f"--algorithm: unknown search {algorithm!r}; use auto, astar or jps")
+    search = GlobalPlannerParams(algorithm=algorithm).search  # type: ignore[arg-type]  # checked
+    say_if_compiled()
     try:
-        report = run_movingai(map_path, scen_path, limit=limit)
+        report = run_movingai(map_path, scen_path, limit=limit, algorithm=search)
     except ValueError as error:  # MapError, or a scenario file for another map
         fail(str(error))
     if as_json:
@@ -41,12 +52,13 @@ def movingai(
             "mismatched": [dataclasses.asdict(m) for m in report.mismatches],
             "max_error": report.max_error,
             "median_ms": report.median_ms,
+            "median_ms_by_class": report.median_ms_by_class,
             "expansions_per_s": report.expansions_per_s,
         }
         typer.echo(json.dumps(summary))
     else:
         typer.echo(
-            f"{report.map_name}: {report.checked}/{report.total} scenarios, "
+            f"{report.map_name} ({report.algorithm}): {report.checked}/{report.total} scenarios, "
             f"{len(report.mismatches)} mismatches (max error {report.max_error:.2e}), "
             f"median {report.median_ms:.3f} ms, {report.expansions_per_s:,.0f} expansions/s"
         )

@@ -32,6 +32,20 @@ def open_map(path: Path) -> OccupancyGrid:
         fail(str(error))
 
 
+def say_if_compiled() -> None:
+    """Make the planning kernels ready before a plan is timed; if numba had to compile them (a
+    first run, or changed sources), say so on stderr with the time it took."""
+    from zenav.planning.grid_planner import load_kernels
+
+    load = load_kernels()
+    if load.compiled:
+        typer.echo(
+            f"zenav: compiled the planning kernels in {load.seconds:.1f} s (cached for later runs; "
+            "python3 bootstrap.py does this at install)",
+            err=True,
+        )
+
+
 @contextmanager
 def progress_bar(
     description: str, total: int, *, disable: bool = False

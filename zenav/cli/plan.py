@@ -7,7 +7,7 @@ from typing import Annotated
 import typer
 
 from zenav.choices import Heuristic
-from zenav.cli.common import EXIT_NO_PATH, fail, open_map
+from zenav.cli.common import EXIT_NO_PATH, fail, open_map, say_if_compiled
 
 BAD_REQUEST = {  # keyed by zenav.planning.astar.PlanStatus values
     "start_outside_map": (
@@ -97,6 +97,7 @@ def plan(
         min_turn_radius=min_turn_radius,
     )
     costmap = inflate(grid, inflation)
+    say_if_compiled()
     result = plan_path(costmap, start, goal, params)
 
     if plot is not None and result.ok:

@@ -29,6 +29,7 @@ from zenav.navigation.route import RouteFollower, polyline_arc
 from zenav.navigation.subgoals import Point
 from zenav.planning.astar import PlanStatus
 from zenav.planning.global_planner import GlobalPlan, GlobalPlannerParams, plan_path
+from zenav.planning.grid_planner import GridPlanner
 
 FloatArray = npt.NDArray[np.float64]
 
@@ -93,15 +94,17 @@ def plan_route(
     goal: Point,
     params: GlobalPlannerParams,
     start_search: float,
+    planner: GridPlanner | None = None,
 ) -> GlobalPlan:
-    """The global planner's route from ``start`` to ``goal`` on ``costmap``; a start in the
-    inflated band (A*'s ``START_OCCUPIED``) plans from the nearest traversable cell within
-    ``start_search`` instead, the route starting with the step out to it."""
-    plan = plan_path(costmap, start, goal, params)
+    """The global planner's route from ``start`` to ``goal`` on ``costmap`` (with ``planner``,
+    its :class:`GridPlanner`, if the caller holds one); a start in the inflated band (A*'s
+    ``START_OCCUPIED``) plans from the nearest traversable cell within ``start_search`` instead,
+    the route starting with the step out to it."""
+    plan = plan_path(costmap, start, goal, params, planner)
     if plan.status is PlanStatus.START_OCCUPIED:
         free = _nearest_free(costmap, start, start_search)
         if free is not None:
-            plan = _prepend(plan_path(costmap, free, goal, params), start)
+            plan = _prepend(plan_path(costmap, free, goal, params, planner), start)
     return plan
 
 

@@ -14,8 +14,9 @@ import numpy.typing as npt
 
 from zenav.costmap import Costmap
 from zenav.params import require_non_negative, require_positive
-from zenav.planning.astar import Algorithm, GridPlan, Heuristic, PlanStatus, plan_cells
+from zenav.planning.astar import Algorithm, GridPlan, Heuristic, PlanStatus
 from zenav.planning.geometry import segment_free
+from zenav.planning.grid_planner import GridPlanner, with_setup
 from zenav.planning.keynodes import key_nodes
 from zenav.planning.smoothing import SmoothPath, polyline_path, smooth_path
 
@@ -117,19 +118,30 @@ def plan_path(
     start: tuple[float, float],
     goal: tuple[float, float],
     params: GlobalPlannerParams | None = None,
+    planner: GridPlanner | None = None,
 ) -> GlobalPlan:
-    """Plan from ``start`` to ``goal`` (map-frame metres); failures come back typed, not raised."""
+    """Plan from ``start`` to ``goal`` (map-frame metres); failures come back typed, not raised.
+
+    ``planner`` is ``costmap``'s :class:`GridPlanner`, for a caller that plans on one map again
+    and again (set up once, JPS+); without it the search is set up for this plan alone (JPS
+    scanning online), its setup counted in ``plan_time_ms``.
+    """
     params = params or GlobalPlannerParams()
     grid = costmap.grid
-    grid_plan = plan_cells(
-        costmap,
+    if planner is not None and planner.costmap is not costmap:
+        raise ValueError("plan_path: the planner was set up for another costmap")
+    search = planner or GridPlanner(costmap)
+    grid_plan = search.plan(
         grid.world_to_cell(*start),
         grid.world_to_cell(*goal),
         heuristic=params.heuristic,
         cost_weight=params.cost_weight,
         goal_tolerance=params.goal_tolerance,
         algorithm=params.search,
+        precomputed=planner is not None,
     )
+    if planner is None:
+        grid_plan = with_setup(grid_plan, search.setup_ms)
     empty = np.empty((0, 2))
     if not grid_plan.ok:
         return GlobalPlan(grid_plan, start, goal, empty, None, empty, 0.0)

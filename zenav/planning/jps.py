@@ -21,14 +21,20 @@ import numpy as np
 import numpy.typing as npt
 
 from zenav.costmap import INSCRIBED
-from zenav.planning.astar import (
-    _CLOSED,
-    _OPEN,
+from zenav.planning.astar import heuristic_cells
+from zenav.planning.landmarks import Landmarks, goal_steps, landmark_bound
+from zenav.planning.open_list import (
+    CLOSED,
+    FOUND,
+    HEAP_FULL,
     NO_CANDIDATE,
-    heuristic_cells,
-    new_search,
+    NO_PATH,
+    OPEN,
+    Heap,
+    begin,
     next_node,
-    relax,
+    open_node,
+    room,
     trace_back,
 )
 
@@ -153,6 +159,165 @@ def _scan(
     return _jump_straight(cost, node, dcol, width, goal)
 
 
+JumpTable = npt.NDArray[np.int16]
+"""JPS+'s precomputed scans: per padded cell and direction (:func:`direction_index`), the steps
+to the jump point the scan reaches (> 0), or minus the free steps before it runs into an obstacle
+(<= 0). The goal is not in it: a query checks for it on the line scanned. Empty: scan online."""
+NO_TABLE: JumpTable = np.empty((0, 8), dtype=np.int16)
+MAX_SIDE = 32767
+"""The longest row or column (padded) a table holds: its steps are int16."""
+
+
+@numba.njit(cache=True, inline="always")
+def direction_index(drow: int, dcol: int) -> int:
+    """The column of a jump table for direction (drow, dcol), each in -1..1 and not both 0."""
+    t = (drow + 1) * 3 + dcol + 1
+    return t if t < 4 else t - 1
+
+
+_DIRECTIONS = ((0, 1), (0, -1), (1, 0), (-1, 0), (1, 1), (1, -1), (-1, 1), (-1, -1))
+"""The table's directions in the order they are filled: a diagonal reads its two straights."""
+
+
+@numba.njit(cache=True, inline="always")
+def _extend(after: int) -> int:
+    """A cell's entry one step before a cell whose entry is ``after`` (no jump point between)."""
+    return after + 1 if after > 0 else after - 1
+
+
+@numba.njit(cache=True)
+def _entry(cost: npt.NDArray[np.uint8], width: int, table: JumpTable, x: int, d: int) -> int:
+    """Cell ``x``'s entry in direction column ``d``, from the entry of the next cell along it."""
+    drow, dcol = _DIRECTIONS[d]
+    column = direction_index(drow, dcol)
+    vstep, hstep = drow * width, dcol
+    y = x + vstep + hstep
+    if cost[x] >= INSCRIBED or y < 0 or y >= cost.size or cost[y] >= INSCRIBED:
+        return 0
+    if drow == 0 or dcol == 0:
+        side = 1 if dcol == 0 else width
+        step = vstep + hstep
+        if _forced(cost, y, step, side) or _forced(cost, y, step, -side):
+            return 1
+        return _extend(table[y, column])
+    if cost[x + vstep] >= INSCRIBED or cost[x + hstep] >= INSCRIBED:
+        return 0
+    if table[y, direction_index(drow, 0)] > 0 or table[y, direction_index(0, dcol)] > 0:
+        return 1  # a straight scan from the next diagonal cell finds a jump point
+    return _extend(table[y, column])
+
+
+@numba.njit(cache=True)
+def jump_table(cost: npt.NDArray[np.uint8], width: int) -> JumpTable:
+    """The JPS+ table of the padded flat ``cost`` grid: 16 bytes per cell, linear time (each
+    cell's entry from the next cell's, filled from the far end back). Rows and columns must be
+    at most ``MAX_SIDE`` cells."""
+    n = cost.size
+    table = np.empty((n, 8), dtype=np.int16)
+    for d in range(8):
+        drow, dcol = _DIRECTIONS[d]
+        column = direction_index(drow, dcol)
+        forward = drow * width + dcol > 0
+        for i in range(n):
+            x = n - 1 - i if forward else i
+            table[x, column] = _entry(cost, width, table, x, d)
+    return table
+
+
+@numba.njit(cache=True)
+def _dirty(
+    changed: npt.NDArray[np.int64], offsets: npt.NDArray[np.int64], n: int, forward: bool
+) -> npt.NDArray[np.int64]:
+    """The cells ``changed + offsets`` inside the grid, unique, in fill order."""
+    cells = (changed.reshape(-1, 1) + offsets.reshape(1, -1)).ravel()
+    cells = np.unique(cells[(cells >= 0) & (cells < n)])
+    return cells[::-1] if forward else cells
+
+
+@numba.njit(cache=True)
+def _update(
+    old: npt.NDArray[np.uint8], cost: npt.NDArray[np.uint8], width: int, table: JumpTable
+) -> None:
+    """Update ``table`` in place from grid ``old`` to grid ``cost`` (see update_jump_table)."""
+    n = cost.size
+    changed = np.nonzero((old >= INSCRIBED) != (cost >= INSCRIBED))[0].astype(np.int64)
+    straight_changed = np.zeros(n, dtype=np.bool_)
+    for d in range(8):
+        drow, dcol = _DIRECTIONS[d]
+        column = direction_index(drow, dcol)
+        vstep, hstep = drow * width, dcol
+        step = vstep + hstep
+        if d == 4:  # the diagonals also read the straight entries that changed
+            changed = np.concatenate((changed, np.nonzero(straight_changed)[0].astype(np.int64)))
+        if drow == 0 or dcol == 0:
+            side = 1 if dcol == 0 else width
+            offsets = np.array([0, -step, -step + side, -step - side, side, -side])
+        else:
+            offsets = np.array([0, -vstep, -hstep, -step])
+        for x0 in _dirty(changed, offsets, n, step > 0):
+            x = x0
+            while 0 <= x < n:
+                entry = _entry(cost, width, table, x, d)
+                if entry == table[x, column]:
+                    break  # the cells before it read only this entry and their own cells
+                table[x, column] = entry
+                if d < 4:
+                    straight_changed[x] = True
+                x -= step
+
+
+def update_jump_table(
+    table: JumpTable, old: npt.NDArray[np.uint8], cost: npt.NDArray[np.uint8], width: int
+) -> JumpTable:
+    """The JPS+ table of padded grid ``cost`` from ``table``, that of grid ``old`` (same shape):
+    only the entries a changed cell can reach are recomputed, each line walked back from the
+    change until an entry comes out as it was. Equal to :func:`jump_table` of ``cost``."""
+    updated = table.copy()
+    _update(old, cost, width, updated)
+    return updated
+
+
+@numba.njit(cache=True, inline="always")
+def _goal_on_line(table: JumpTable, node: int, steps: int, along: int, goal: int, d: int) -> bool:
+    """Whether ``goal`` lies ``steps >= 0`` steps of ``along`` from ``node``, within the scan
+    of direction column ``d`` from ``node``."""
+    return 0 <= steps <= abs(table[node, d]) and node + steps * along == goal
+
+
+@numba.njit(cache=True)
+def _scan_table(
+    table: JumpTable, width: int, node: int, drow: int, dcol: int, goal: int
+) -> tuple[int, int]:
+    """:func:`_scan` read from the table, the goal checked on the line: the same result."""
+    jump = table[node, direction_index(drow, dcol)]
+    reach = abs(jump)
+    row, col = node // width, node % width
+    goal_row, goal_col = goal // width, goal % width
+    if drow == 0 or dcol == 0:
+        steps = (goal_row - row) * drow + (goal_col - col) * dcol
+        if 1 <= steps <= reach and node + steps * (drow * width + dcol) == goal:
+            return goal, steps
+        return (node + jump * (drow * width + dcol), jump) if jump > 0 else (-1, 0)
+    # On a diagonal the goal stops the scan where the diagonal crosses its row or column, if the
+    # straight scan from there reaches it; each is one cell, so both are checked directly.
+    stop = jump if jump > 0 else reach + 1
+    diagonal = drow * width + dcol
+    dh, dv = direction_index(0, dcol), direction_index(drow, 0)
+    k = (goal_row - row) * drow
+    if 1 <= k < stop:
+        cell = node + k * diagonal
+        if _goal_on_line(table, cell, (goal_col - col - k * dcol) * dcol, dcol, goal, dh):
+            stop = k
+    k = (goal_col - col) * dcol
+    if 1 <= k < stop:
+        cell = node + k * diagonal
+        if _goal_on_line(table, cell, (goal_row - row - k * drow) * drow, drow * width, goal, dv):
+            stop = k
+    if stop > reach and jump <= 0:
+        return -1, 0
+    return node + stop * diagonal, stop
+
+
 @numba.njit(cache=True)
 def jps_kernel(
     cost: npt.NDArray[np.uint8],
@@ -160,33 +325,57 @@ def jps_kernel(
     start: int,
     goal: int,
     kind: int,
-) -> tuple[npt.NDArray[np.int64], int]:
-    """JPS on the padded flat ``cost`` grid (same layout and search arrays as the A* kernel).
-
-    Returns the full cell path (flat indices) and the number of expanded jump points.
-    """
+    table: JumpTable,
+    landmarks: Landmarks,
+    g: npt.NDArray[np.float64],
+    parent: npt.NDArray[np.int32],
+    state: npt.NDArray[np.uint8],
+    order: npt.NDArray[np.int32],
+    heap: Heap,
+) -> tuple[int, int]:
+    """JPS on the padded flat ``cost`` grid (the A* kernel's layout and search arrays), scanning
+    online or, with a ``table`` (:func:`jump_table`), reading the scans from it (JPS+): the same
+    jump points either way. Returns (outcome as the A* kernel's, expanded jump points); the jump
+    points are
+    left in ``parent`` (:func:`path_cells` makes them a path)."""
     diagonal = math.sqrt(2.0)
     goal_row, goal_col = goal // width, goal % width
-    g, parent, state, heap = new_search(cost.size, start)
+    precomputed = table.shape[0] > 0
+    bounded = landmarks.shape[0] > 0
+    to_goal = goal_steps(landmarks, goal) if bounded else np.empty((0, 2))
+    begin(start, g, parent, state, order)
     directions = np.empty((8, 2), dtype=np.int64)
     current, size, counter, expansions = start, 0, 1, 0
     while current >= 0:
         if current == goal:
-            return _interpolate(trace_back(parent, goal), width), expansions
-        state[current] = _CLOSED
+            return FOUND, expansions
+        if not room(heap, size):
+            return HEAP_FULL, expansions
+        state[current] = CLOSED
         expansions += 1
         best = NO_CANDIDATE
         for k in range(_directions(cost, width, current, parent[current], directions)):
             drow, dcol = directions[k, 0], directions[k, 1]
-            jp, steps = _scan(cost, width, current, drow, dcol, goal)
+            if precomputed:
+                jp, steps = _scan_table(table, width, current, drow, dcol, goal)
+            else:
+                jp, steps = _scan(cost, width, current, drow, dcol, goal)
             if jp < 0:
                 continue
             new_g = g[current] + steps * (diagonal if drow != 0 and dcol != 0 else 1.0)
-            if state[jp] == _CLOSED or (state[jp] == _OPEN and new_g >= g[jp]):
+            if state[jp] == CLOSED or (state[jp] == OPEN and new_g >= g[jp]):
                 continue
             h = heuristic_cells(kind, jp // width - goal_row, jp % width - goal_col)
-            best, size, counter = relax(
-                jp, new_g, h, current, best, size, counter, g, parent, state, heap
+            if bounded:
+                h = landmark_bound(landmarks, jp, to_goal, h)
+            best, size, counter = open_node(
+                jp, new_g, h, current, best, size, counter, g, parent, state, order, heap
             )
-        current, size = next_node(best, size, heap)
-    return np.empty(0, dtype=np.int64), expansions
+        current, size = next_node(best, size, heap, state)
+    return NO_PATH, expansions
+
+
+@numba.njit(cache=True)
+def path_cells(parent: npt.NDArray[np.int32], goal: int, width: int) -> npt.NDArray[np.int64]:
+    """Every cell (flat) of the path to ``goal`` through the jump points in ``parent``."""
+    return _interpolate(trace_back(parent, goal), width)

@@ -2,7 +2,10 @@
 
 The Moving AI optimal lengths assume the moves zenav's A* uses (8-connected, diagonal sqrt(2),
 no corner cutting), so an optimal planner must reproduce every one of them. The map is planned at
-resolution 1 with no inflation (only blocked cells are obstacles), as the benchmark intends.
+resolution 1 with no inflation (only blocked cells are obstacles), as the benchmark intends, by
+one :class:`~zenav.planning.grid_planner.GridPlanner` (JPS with its JPS+ table). Times are also
+given per length class: a scenario is long when its start and goal are more than ``LONG`` of the
+free space's height plus width apart (Manhattan), short below ``SHORT``.
 """
 
 from __future__ import annotations
@@ -12,10 +15,16 @@ import statistics
 from dataclasses import dataclass
 from pathlib import Path
 
-from zenav.costmap import InflationParams, inflate
-from zenav.mapio.movingai import Scenario, load_movingai_map, load_scenarios
-from zenav.planning.astar import Algorithm, plan_cells
+import numpy as np
 
+from zenav.costmap import Costmap, InflationParams, inflate
+from zenav.grid import Cell
+from zenav.mapio.movingai import Scenario, load_movingai_map, load_scenarios
+from zenav.planning.astar import Algorithm
+from zenav.planning.grid_planner import GridPlanner
+
+SHORT, LONG = 0.1, 0.6
+"""Length classes: Manhattan distance over the free space's height plus width."""
 ABS_TOLERANCE = 1e-4
 """Required agreement with the oracle where the file prints enough digits."""
 _G_DIGITS = 6
@@ -46,10 +55,23 @@ class MovingAiReport:
     max_error: float
     median_ms: float
     expansions_per_s: float
+    median_ms_by_class: dict[str, float]
 
     @property
     def ok(self) -> bool:
         return not self.mismatches
+
+
+def free_extent(costmap: Costmap) -> int:
+    """Height plus width, in cells, of the bounding box of the traversable cells (1 if none)."""
+    free = np.argwhere(costmap.traversable)
+    return int((free.max(axis=0) - free.min(axis=0)).sum()) + 2 if free.size else 1
+
+
+def length_class(start: Cell, goal: Cell, extent: int) -> str:
+    """ "short", "medium" or "long": the Manhattan distance over ``extent`` (see the module)."""
+    share = (abs(goal[0] - start[0]) + abs(goal[1] - start[1])) / extent
+    return "short" if share < SHORT else "long" if share > LONG else "medium"
 
 
 def length_tolerance(expected: float) -> float:
@@ -98,16 +120,20 @@ def run_movingai(
     scenarios = load_scenarios(scen_path)
     mismatches: list[MovingAiMismatch] = []
     times: list[float] = []
+    by_class: dict[str, list[float]] = {"short": [], "medium": [], "long": []}
     expansions = 0
     max_error = 0.0
     indices = sample(len(scenarios), limit)
-    if scenarios:  # load the compiled kernel before timing
-        plan_cells(costmap, scenarios[0].start_cell, scenarios[0].goal_cell, algorithm=algorithm)
+    planner = GridPlanner(costmap)
+    extent = free_extent(costmap)
     for index in indices:
         scenario = scenarios[index]
         _check_size(scenario, grid.height, grid.width, Path(scen_path))
-        plan = plan_cells(costmap, scenario.start_cell, scenario.goal_cell, algorithm=algorithm)
+        plan = planner.plan(scenario.start_cell, scenario.goal_cell, algorithm=algorithm)
         times.append(plan.plan_time_ms)
+        by_class[length_class(scenario.start_cell, scenario.goal_cell, extent)].append(
+            plan.plan_time_ms
+        )
         expansions += plan.expansions
         error = abs(plan.cost - scenario.optimal_length)
         max_error = max(max_error, error)
@@ -132,4 +158,5 @@ def run_movingai(
         max_error=max_error,
         median_ms=statistics.median(times) if times else math.nan,
         expansions_per_s=expansions / total_s if total_s > 0 else math.nan,
+        median_ms_by_class={k: statistics.median(v) for k, v in by_class.items() if v},
     )

@@ -5,6 +5,9 @@ the robot has seen) gets a :class:`~zenav.messages.PlanResult`, planned by
 :func:`~zenav.navigation.replanner.plan_route` on the costmap ``zenav sim`` plans on
 (:func:`~zenav.sim.runner.route_costmap`) with the blockers added
 (:func:`~zenav.navigation.replanner.costmap_with`): the very route the in-process planner makes.
+What does not depend on the request is set up once per map: a
+:class:`~zenav.planning.grid_planner.GridPlanner` (padded grid, search arrays, JPS+ table),
+moved to a request's blockers by a local update (``GridPlanner.with_costmap``).
 A request that cannot be planned gets its typed status and a message (``goal_outside_map``, ...,
 ``no_map`` before a map has come), never silence. The map comes from the map queryable at start
 and from the map topic when it is replaced.
@@ -15,6 +18,7 @@ from __future__ import annotations
 from zenav.costmap import Costmap
 from zenav.messages import Header, OccupancyGrid, PlanRequest, PlanResult, PlanStatus
 from zenav.navigation.replanner import costmap_with, plan_route
+from zenav.planning.grid_planner import GridPlanner
 from zenav.services.config import ServicesConfig
 from zenav.services.node import Node
 from zenav.sim.runner import RouteSetup, RunSettings, route_costmap, route_setup
@@ -56,6 +60,7 @@ class PlannerServer:
         self.node = node
         self.setup, self.radius = planning_setup(config, scenario)
         self.costmap: Costmap | None = None
+        self.planner: GridPlanner | None = None
         self.map_id = ""
         node.subscribe(node.keys.map, OccupancyGrid, self._on_map)
         node.serve(node.keys.plan, PlanRequest, self._plan)
@@ -71,12 +76,14 @@ class PlannerServer:
         if message.map_id == self.map_id:
             return
         self.costmap = route_costmap(message.to_grid(), self.radius, self.setup.padding)
+        self.planner = GridPlanner(self.costmap)
+        self.planner.build_jump_table()
         self.map_id = message.map_id
         self.node.log.info("map", map_id=message.map_id)
 
     def _plan(self, request: PlanRequest) -> PlanResult:
         header = Header(stamp=request.header.stamp, frame_id=MAP_FRAME)
-        if self.costmap is None:
+        if self.costmap is None or self.planner is None:
             return PlanResult(
                 header=header,
                 request_id=request.request_id,
@@ -86,7 +93,10 @@ class PlannerServer:
         start = (request.start.x, request.start.y)
         blockers = request.blockers_array()
         costmap = costmap_with(self.costmap, blockers, start) if len(blockers) else self.costmap
-        plan = plan_route(costmap, start, request.goal, self.setup.planner, request.start_search)
+        planner = self.planner if costmap is self.costmap else self.planner.with_costmap(costmap)
+        plan = plan_route(
+            costmap, start, request.goal, self.setup.planner, request.start_search, planner
+        )
         return PlanResult.from_plan(
             plan,
             header=header,

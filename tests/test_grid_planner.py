@@ -1,0 +1,160 @@
+"""The per-map grid planner: JPS+ plans as JPS does, landmarks keep plans optimal, blockers
+update the table locally, the heap grows, and plans report where their time went."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from helpers.grid_oracle import BINARY, Case, assert_valid_path, oracle_cost, random_case
+
+from zenav.costmap import InflationParams, inflate
+from zenav.grid import OCCUPIED, OccupancyGrid
+from zenav.planning.astar import PlanStatus, padded_cost
+from zenav.planning.global_planner import plan_path
+from zenav.planning.grid_planner import GridPlanner, load_kernels, plan_cells
+from zenav.planning.jps import jump_table, update_jump_table
+from zenav.planning.open_list import Workspace
+
+
+@pytest.fixture(scope="module")
+def cases() -> list[Case]:
+    return [random_case(seed, inflated=False) for seed in range(120)]
+
+
+def test_jps_plus_expands_the_same_jump_points_as_online_jps(cases: list[Case]) -> None:
+    for case in cases:
+        planner = GridPlanner(case.costmap)
+        for start, goal in case.queries:
+            online = planner.plan(start, goal, algorithm="jps", precomputed=False)
+            table = planner.plan(start, goal, algorithm="jps")
+            assert table.status is online.status
+            assert np.array_equal(table.cells, online.cells)
+            assert table.expansions == online.expansions
+        assert planner.has_jump_table or not case.queries
+
+
+@pytest.mark.parametrize("algorithm", ["astar", "jps"])
+def test_landmark_plans_cost_the_optimum(algorithm: str, cases: list[Case]) -> None:
+    for case in cases:
+        planner = GridPlanner(case.costmap, landmarks=4)
+        for start, goal in case.queries:
+            plan = planner.plan(start, goal, algorithm=algorithm)  # type: ignore[arg-type]
+            expected = oracle_cost(case.costmap, start, goal)
+            if math.isinf(expected):
+                assert plan.status is PlanStatus.NO_VALID_PATH
+            else:
+                assert plan.cost == pytest.approx(expected, abs=1e-9)
+                assert_valid_path(case.costmap, plan, start)
+
+
+def test_cost_aware_landmark_plans_cost_the_optimum() -> None:
+    for seed in range(60):
+        case = random_case(1000 + seed, inflated=True)
+        planner = GridPlanner(case.costmap, landmarks=3)
+        for start, goal in case.queries:
+            plan = planner.plan(start, goal, cost_weight=3.0)
+            expected = oracle_cost(case.costmap, start, goal, 3.0)
+            if not math.isinf(expected):
+                assert plan.cost == pytest.approx(expected, abs=1e-9)
+                assert_valid_path(case.costmap, plan, start, 3.0)
+
+
+def _blocked(grid: OccupancyGrid, rng: np.random.Generator, cells: int) -> OccupancyGrid:
+    data = grid.data.copy()
+    rows = rng.integers(grid.height, size=cells)
+    cols = rng.integers(grid.width, size=cells)
+    data[rows, cols] = OCCUPIED
+    return OccupancyGrid(data, grid.resolution)
+
+
+def test_local_table_update_equals_a_rebuild() -> None:
+    rng = np.random.default_rng(7)
+    for _ in range(150):
+        height, width = (int(v) for v in rng.integers(2, 45, size=2))
+        data = np.where(rng.random((height, width)) < rng.uniform(0, 0.5), OCCUPIED, 0)
+        before = inflate(OccupancyGrid(data.astype(np.int8), 1.0), BINARY)
+        changed = data.copy()
+        for _ in range(int(rng.integers(1, 8))):  # blocked and freed cells
+            changed[rng.integers(height), rng.integers(width)] = (
+                OCCUPIED if rng.random() < 0.7 else 0
+            )
+        after = inflate(OccupancyGrid(changed.astype(np.int8), 1.0), BINARY)
+        old, new = padded_cost(before.cost), padded_cost(after.cost)
+        updated = update_jump_table(jump_table(old, width + 2), old, new, width + 2)
+        assert np.array_equal(updated, jump_table(new, width + 2))
+
+
+def test_blockers_move_the_planner_to_the_new_map() -> None:
+    rng = np.random.default_rng(3)
+    grid = OccupancyGrid(np.where(rng.random((60, 70)) < 0.2, OCCUPIED, 0).astype(np.int8), 1.0)
+    static = GridPlanner(inflate(grid, BINARY), landmarks=4)
+    static.build_jump_table()
+    for _ in range(10):
+        blocked = inflate(_blocked(grid, rng, 40), BINARY)
+        moved = static.with_costmap(blocked)
+        fresh = GridPlanner(blocked)
+        assert moved.has_jump_table and moved.landmarks is static.landmarks  # only blocked
+        free = np.argwhere(blocked.traversable)
+        for _ in range(5):
+            a, b = free[rng.integers(len(free), size=2)]
+            start, goal = (int(a[0]), int(a[1])), (int(b[0]), int(b[1]))
+            expected = fresh.plan(start, goal, algorithm="jps")
+            plan = moved.plan(start, goal, algorithm="jps")
+            assert plan.status is expected.status
+            if plan.ok:
+                assert plan.cost == pytest.approx(oracle_cost(blocked, start, goal), abs=1e-9)
+    freed = inflate(OccupancyGrid(np.zeros((60, 70), dtype=np.int8), 1.0), BINARY)
+    assert static.with_costmap(freed).landmarks is not static.landmarks  # rebuilt
+
+
+def test_a_full_heap_grows_and_the_plan_is_unchanged(cases: list[Case]) -> None:
+    case = max(cases, key=lambda c: c.costmap.cost.size)
+    cells = (case.costmap.grid.height + 2) * (case.costmap.grid.width + 2)
+    roomy = Workspace.for_cells(cells)
+    tight = Workspace(
+        roomy.g.copy(),
+        roomy.parent.copy(),
+        roomy.state.copy(),
+        roomy.order.copy(),
+        np.empty((9, 3), dtype=np.int64),
+    )
+    planner = GridPlanner(case.costmap, workspace=tight)
+    for start, goal in case.queries:
+        assert np.array_equal(
+            planner.plan(start, goal).cells, plan_cells(case.costmap, start, goal).cells
+        )
+    assert planner.workspace.heap.shape[0] > 9
+
+
+def test_a_plan_reports_its_setup_search_and_extraction() -> None:
+    costmap = inflate(OccupancyGrid(np.zeros((40, 40), dtype=np.int8), 0.05), InflationParams())
+    one_off = plan_cells(costmap, (2, 2), (37, 37), algorithm="jps")
+    planner = GridPlanner(costmap)
+    first = planner.plan((2, 2), (37, 37), algorithm="jps")  # builds the JPS+ table
+    second = planner.plan((2, 2), (37, 37), algorithm="jps")
+    for plan in (one_off, first, second):
+        parts = (plan.setup_ms, plan.search_ms, plan.extract_ms)
+        assert min(parts) >= 0.0 and sum(parts) <= plan.plan_time_ms
+    assert load_kernels() is load_kernels()
+
+
+def test_plan_path_with_the_map_planner_equals_a_one_off_plan() -> None:
+    from zenav.mapio import load_map
+    from zenav.shipped import maps_folder
+
+    costmap = inflate(load_map(maps_folder() / "office.yaml"))
+    planner = GridPlanner(costmap)
+    for start, goal in (((3.0, 1.2), (38.5, 28.5)), ((10.0, 20.0), (30.0, 5.0))):
+        one_off = plan_path(costmap, start, goal)
+        held = plan_path(costmap, start, goal, planner=planner)
+        assert np.array_equal(one_off.grid_plan.cells, held.grid_plan.cells)
+        assert np.array_equal(one_off.path, held.path)
+    with pytest.raises(ValueError, match="another costmap"):
+        plan_path(
+            inflate(load_map(maps_folder() / "office.yaml")),
+            (3.0, 1.2),
+            (38.5, 28.5),
+            planner=planner,
+        )
