@@ -6,6 +6,9 @@ Needs only Python >= 3.11 with pip and venv. Usage::
     python3 bootstrap.py demo     # install, then run the main job
     python3 bootstrap.py test     # install, then lint, type-check and run the whole test suite
     python3 bootstrap.py bench    # install, run the benchmarks and write docs/benchmarks.md
+
+The install ends by warming numba's cache (every kernel compiled once, a second or so when it is
+warm already), so that a job's first plan or control cycle never waits for a compiler.
 """
 
 from __future__ import annotations
@@ -85,6 +88,11 @@ def _install() -> None:
     pip = [str(BIN / "python"), "-m", "pip", "install", "--disable-pip-version-check", "-q"]
     subprocess.run([*pip, "-e", f"{REPO}[dev]"], check=True)
     STAMP.write_text(digest)
+
+
+def _warm() -> None:
+    """Compile zenav's numba kernels into numba's on-disk cache (or load them, when it is warm)."""
+    subprocess.run([str(BIN / "python"), "-m", "zenav.sim.warmup"], check=True)
 
 
 def _expand(arg: str, repo: Path) -> list[str]:
@@ -188,6 +196,7 @@ def main(argv: list[str]) -> int:
         print(__doc__, file=sys.stderr)
         return 2
     _install()
+    _warm()
     (REPO / "out").mkdir(exist_ok=True)
     if argv[0] == "bench":
         return run_bench(BENCH)

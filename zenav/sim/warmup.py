@@ -3,7 +3,8 @@
 numba compiles each kernel at its first call, or loads it from its on-disk cache. On a fresh
 machine that takes seconds per process, and a live service whose first plan or control cycle
 takes seconds misses its deadlines (the planner's answer times out, the robot's deadman stops
-it). So each service runs :func:`warm_up` before it declares itself alive.
+it). So each service runs :func:`warm_up` before it declares itself alive, and
+``python -m zenav.sim.warmup`` (run by ``python3 bootstrap.py`` after the install) fills the cache.
 """
 
 from __future__ import annotations
@@ -12,6 +13,7 @@ import dataclasses
 import time
 from pathlib import Path
 
+from zenav.planning.grid_planner import load_kernels
 from zenav.shipped import scenarios_folder
 from zenav.sim.runner import RunSettings, run
 from zenav.sim.scenario import load_scenario
@@ -23,8 +25,16 @@ WARM_UP_S = 3.0
 
 
 def warm_up() -> float:
-    """Run the hybrid on the warm-up scenario for ``WARM_UP_S``; the wall seconds it took."""
-    scenario = load_scenario(scenarios_folder() / WARM_UP_SCENARIO)
+    """Make every planning kernel ready (:func:`load_kernels`: the planner service's too), then
+    run the hybrid on the warm-up scenario for ``WARM_UP_S``; the wall seconds it took."""
     tick = time.perf_counter()
+    load_kernels()
+    scenario = load_scenario(scenarios_folder() / WARM_UP_SCENARIO)
     run(dataclasses.replace(scenario, timeout=WARM_UP_S), RunSettings(record_trajectory=False))
     return time.perf_counter() - tick
+
+
+if __name__ == "__main__":
+    seconds = warm_up()
+    how = "compiled" if load_kernels().compiled else "loaded from numba's cache"
+    print(f"zenav: kernels ready in {seconds:.1f} s (the planner's {how})", flush=True)
