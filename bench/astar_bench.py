@@ -126,6 +126,9 @@ def _planners(
             "A* map planner": lambda q: plain.plan(*q),
             "JPS+ map planner": lambda q: plain.plan(*q, algorithm="jps"),
             f"A* map planner{lm}": lambda q: bounded.plan(*q),
+            f"JPS map planner{lm}, online scans": lambda q: bounded.plan(
+                *q, algorithm="jps", precomputed=False
+            ),
             f"JPS+ map planner{lm}": lambda q: bounded.plan(*q, algorithm="jps"),
         }
     return planners, setup, {"map planner": plain, f"map planner{lm}": bounded}

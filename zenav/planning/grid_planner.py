@@ -114,6 +114,9 @@ class GridPlanner:
         self.setup_ms = (time.perf_counter() - t0) * 1e3
 
     def _landmarks(self, count: int) -> Landmarks:
+        if count <= 0:
+            return NO_LANDMARKS
+
         def dijkstra(cell: int) -> tuple[npt.NDArray[np.int32], npt.NDArray[np.uint8]]:
             self._search(4, cell, -1, 0.0, "astar", False, NO_LANDMARKS)  # 4: the zero heuristic
             return self.workspace.parent, self.workspace.state

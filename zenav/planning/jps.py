@@ -284,15 +284,23 @@ def _goal_on_line(table: JumpTable, node: int, steps: int, along: int, goal: int
     return 0 <= steps <= abs(table[node, d]) and node + steps * along == goal
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _scan_table(
-    table: JumpTable, width: int, node: int, drow: int, dcol: int, goal: int
+    table: JumpTable,
+    width: int,
+    node: int,
+    row: int,
+    col: int,
+    drow: int,
+    dcol: int,
+    goal: int,
+    goal_row: int,
+    goal_col: int,
 ) -> tuple[int, int]:
-    """:func:`_scan` read from the table, the goal checked on the line: the same result."""
+    """:func:`_scan` read from the table, the goal checked on the line: the same result
+    (``row``, ``col`` and ``goal_row``, ``goal_col``: the node's and the goal's cells)."""
     jump = table[node, direction_index(drow, dcol)]
     reach = abs(jump)
-    row, col = node // width, node % width
-    goal_row, goal_col = goal // width, goal % width
     if drow == 0 or dcol == 0:
         steps = (goal_row - row) * drow + (goal_col - col) * dcol
         if 1 <= steps <= reach and node + steps * (drow * width + dcol) == goal:
@@ -354,10 +362,13 @@ def jps_kernel(
         state[current] = CLOSED
         expansions += 1
         best = NO_CANDIDATE
+        row, col = current // width, current % width
         for k in range(_directions(cost, width, current, parent[current], directions)):
             drow, dcol = directions[k, 0], directions[k, 1]
             if precomputed:
-                jp, steps = _scan_table(table, width, current, drow, dcol, goal)
+                jp, steps = _scan_table(
+                    table, width, current, row, col, drow, dcol, goal, goal_row, goal_col
+                )
             else:
                 jp, steps = _scan(cost, width, current, drow, dcol, goal)
             if jp < 0:
