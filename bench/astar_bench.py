@@ -54,6 +54,7 @@ MOVINGAI_SETS = ["arena", "den312d", "Berlin_1_256", "random512-10-0", "maze512-
 LANDMARKS = 16
 """Landmarks of the map planners that use them (more: fewer expansions, longer setup)."""
 COST_WEIGHT = 1.0
+REFERENCE = "pure-Python A* (bench/reference_astar.py), first queries of each class only"
 TARGET_RATIO = 1.0
 """Long queries: at most this times pyastar2d's median time."""
 Planner = Callable[[Query], GridPlan]
@@ -159,6 +160,7 @@ def bench_costmap(
     res = costmap.grid.resolution
     times: dict[str, dict[str, list[float]]] = {n: {c: [] for c in CLASSES} for n in planners}
     times["pyastar2d"] = {c: [] for c in CLASSES}
+    times[REFERENCE] = {c: [] for c in CLASSES}
     long_plans: dict[str, list[GridPlan]] = {n: [] for n in planners}
     mismatches = checked = 0
     for name in CLASSES:
@@ -174,12 +176,14 @@ def bench_costmap(
             pyastar2d.astar_path(weights, *query, allow_diagonal=True)
             times["pyastar2d"][name].append((time.perf_counter() - t0) * 1e3)
             if i < reference_queries and cost_weight == 0.0:
+                t0 = time.perf_counter()
                 costs.append(reference_astar(free_lists, *query, res)[0])
+                times[REFERENCE][name].append((time.perf_counter() - t0) * 1e3)
                 checked += 1
             mismatches += max(costs) - min(costs) > 1e-9 * max(1.0, min(costs))
     py_long = _median(times["pyastar2d"]["long"])
     results = []
-    for planner_name in [*planners, "pyastar2d"]:
+    for planner_name in [*planners, "pyastar2d", *([REFERENCE] if checked else [])]:
         medians = {c: _median(times[planner_name][c]) for c in CLASSES}
         result = PlannerResult(planner_name, medians)
         plans = long_plans.get(planner_name)
@@ -190,7 +194,8 @@ def bench_costmap(
                 statistics.median(p.search_ms for p in plans),
                 statistics.median(p.extract_ms for p in plans),
             )
-        result.long_vs_pyastar2d = medians["long"] / py_long if py_long > 0 else None
+        if planner_name != REFERENCE:
+            result.long_vs_pyastar2d = medians["long"] / py_long if py_long > 0 else None
         results.append(result)
     return results, mismatches, checked, setup, map_planners
 

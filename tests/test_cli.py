@@ -58,6 +58,22 @@ def test_plan_json_has_every_documented_key(tmp_path: Path) -> None:
     assert plot.stat().st_size > 10_000 and plot.read_bytes()[:4] == b"\x89PNG"
 
 
+def test_plan_says_when_it_compiled_the_kernels_and_not_otherwise(tmp_path: Path) -> None:
+    import os
+
+    env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path / "numba")}  # an empty cache
+    args = [ZENAV, "plan", OFFICE, "--start", "3.0", "1.2", "--goal", "38.5", "28.5", "--json"]
+    runs = [
+        subprocess.run(args, capture_output=True, text=True, timeout=600, cwd=REPO, env=env)
+        for _ in range(2)
+    ]
+    assert [r.returncode for r in runs] == [0, 0]
+    assert "zenav: compiled the planning kernels in" in runs[0].stderr
+    assert runs[1].stderr == ""  # the same cache, now warm
+    first, warm = (json.loads(r.stdout) for r in runs)
+    assert first["path"] == warm["path"]
+
+
 def test_plan_bad_requests_exit_2_with_the_option_named() -> None:
     outside = zenav("plan", OFFICE, "--start", "-3", "1", "--goal", "38.5", "28.5")
     assert outside.returncode == 2
@@ -128,6 +144,19 @@ def test_bench_movingai_matches_every_optimal_length(shared_data: Path) -> None:
     assert done.returncode == 0, done.stderr
     report = json.loads(done.stdout)
     assert report["scenarios"] == 160 and report["mismatches"] == 0
+    assert report["algorithm"] == "jps"  # auto, as for zenav plan
+    assert set(report["median_ms_by_class"]) <= {"short", "medium", "long"}
+
+
+def test_bench_movingai_takes_the_search_to_run(shared_data: Path) -> None:
+    base = shared_data / "movingai"
+    files = (str(base / "maps" / "arena.map"), str(base / "scen" / "arena.map.scen"))
+    done = zenav("bench", "movingai", *files, "--algorithm", "astar", "--limit", "20", "--json")
+    assert done.returncode == 0, done.stderr
+    report = json.loads(done.stdout)
+    assert (report["algorithm"], report["scenarios"], report["mismatches"]) == ("astar", 20, 0)
+    bad = zenav("bench", "movingai", *files, "--algorithm", "dijkstra")
+    assert bad.returncode == 2 and "--algorithm" in bad.stderr and "Traceback" not in bad.stderr
 
 
 def test_experiment_table1_prints_the_table_and_verdicts() -> None:
