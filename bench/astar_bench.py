@@ -82,6 +82,8 @@ class MapResult:
     setup_ms: dict[str, float]
     bytes_per_cell: dict[str, float]
     cost_aware: list[PlannerResult] = field(default_factory=list)
+    cost_aware_setup_ms: dict[str, float] = field(default_factory=dict)
+    cost_aware_bytes_per_cell: dict[str, float] = field(default_factory=dict)
 
 
 def default_data_dir() -> Path:
@@ -115,11 +117,17 @@ def _planners(
     setup = {"map planner": plain.setup_ms, "JPS+ table": table_ms, "landmarks": bounded.setup_ms}
     lm = f" + {landmarks} landmarks"
     if cost_weight > 0.0:
+        weighted = GridPlanner(costmap, landmarks=landmarks, landmark_cost_weight=cost_weight)
+        setup[f"landmarks at cost_weight {cost_weight:g}"] = weighted.setup_ms
         planners: dict[str, Planner] = {
             "A* one-off": lambda q: plan_cells(costmap, *q, cost_weight=cost_weight),
             "A* map planner": lambda q: plain.plan(*q, cost_weight=cost_weight),
             f"A* map planner{lm}": lambda q: bounded.plan(*q, cost_weight=cost_weight),
+            f"A* map planner{lm} at cost_weight {cost_weight:g}": lambda q: weighted.plan(
+                *q, cost_weight=cost_weight
+            ),
         }
+        return planners, setup, {"map planner": plain, f"map planner{lm} (weighted)": weighted}
     else:
         planners = {
             "A* one-off": lambda q: plan_cells(costmap, *q),
@@ -228,13 +236,23 @@ def bench_map(
     memory = {k: bytes_per_cell(costmap, p) for k, p in planners.items()}
     inflated = inflate(grid, inflation)
     long_only = {"short": [], "medium": [], "long": class_queries(inflated, count, seed)["long"]}
-    aware, aware_mismatches, *_ = bench_costmap(
+    aware, aware_mismatches, _, aware_setup, aware_planners = bench_costmap(
         inflated, long_only, 0, landmarks, cost_weight=COST_WEIGHT
     )
     sizes = {c: len(q) for c, q in queries.items()}
     shape = (grid.height, grid.width)
     return MapResult(
-        name, shape, sizes, results, mismatches + aware_mismatches, checked, setup, memory, aware
+        name,
+        shape,
+        sizes,
+        results,
+        mismatches + aware_mismatches,
+        checked,
+        setup,
+        memory,
+        aware,
+        aware_setup,
+        {k: bytes_per_cell(inflated, p) for k, p in aware_planners.items()},
     )
 
 
@@ -297,6 +315,9 @@ def print_map(result: MapResult) -> None:
     print(f"\nCost-aware (cost_weight {COST_WEIGHT:g}, the map inflated), long queries:\n")
     columns_aware = ("planner", "long ms", *columns[4:])
     print(markdown_table(columns_aware, _rows(result.cost_aware, ("long",)), "lrrrr"))
+    setup = ", ".join(f"{k} {v:.1f} ms" for k, v in result.cost_aware_setup_ms.items())
+    memory = ", ".join(f"{k} {v:.1f}" for k, v in result.cost_aware_bytes_per_cell.items())
+    print(f"\nSet up once per map: {setup}. Bytes per cell: {memory}.")
     print()
     print(verdict(result.planners, "binary grid"))
     print(verdict(result.cost_aware, f"cost-aware (cost_weight {COST_WEIGHT:g})"))

@@ -61,6 +61,20 @@ def test_cost_aware_landmark_plans_cost_the_optimum() -> None:
                 assert_valid_path(case.costmap, plan, start, 3.0)
 
 
+def test_landmarks_measured_with_a_cost_weight_keep_every_plan_optimal() -> None:
+    for seed in range(60):
+        case = random_case(2000 + seed, inflated=True)
+        planner = GridPlanner(case.costmap, landmarks=3, landmark_cost_weight=2.0)
+        for start, goal in case.queries:
+            for weight in (0.0, 2.0, 5.0):  # below the landmarks' weight they are not used
+                plan = planner.plan(start, goal, cost_weight=weight)
+                expected = oracle_cost(case.costmap, start, goal, weight)
+                if math.isinf(expected):
+                    assert plan.status is PlanStatus.NO_VALID_PATH
+                else:
+                    assert plan.cost == pytest.approx(expected, abs=1e-9)
+
+
 def _blocked(grid: OccupancyGrid, rng: np.random.Generator, cells: int) -> OccupancyGrid:
     data = grid.data.copy()
     rows = rng.integers(grid.height, size=cells)

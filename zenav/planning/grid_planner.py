@@ -39,7 +39,7 @@ from zenav.planning.jps import (
     path_cells,
     update_jump_table,
 )
-from zenav.planning.landmarks import NO_LANDMARKS, Landmarks, build_landmarks
+from zenav.planning.landmarks import NO_LANDMARKS, Landmarks, Search, build_landmarks
 from zenav.planning.open_list import FOUND, HEAP_FULL, Workspace, trace_back
 
 _TINY = Costmap(
@@ -79,6 +79,9 @@ def load_kernels() -> KernelLoad:
         planner.plan((0, 0), (0, 1), algorithm="jps")
         planner.plan((0, 0), (0, 1), algorithm="jps", precomputed=False)
         planner.with_costmap(_TINY)
+        weighted = GridPlanner(_TINY, landmarks=1, landmark_cost_weight=1.0, kernels_loaded=True)
+        weighted.plan((0, 0), (0, 1), cost_weight=1.0)
+        weighted.plan((0, 0), (0, 1), algorithm="jps")  # binary: bounded by no landmark
         compiled = sum(sum(k.stats.cache_misses.values()) for k in kernels) > misses
         _loaded = KernelLoad(time.perf_counter() - t0, compiled)
     return _loaded
@@ -89,7 +92,9 @@ class GridPlanner:
 
     ``landmarks`` > 0 builds that many landmark lower bounds (:mod:`~zenav.planning.landmarks`)
     for every search: far fewer expansions on cluttered maps, the same optimal cost, but possibly
-    another path among equal-cost ones than without. ``setup_ms`` is what setting the planner up
+    another path among equal-cost ones than without. With ``landmark_cost_weight`` > 0 they are
+    measured with that cost weight and bound only plans of at least that weight (others run
+    without them). ``setup_ms`` is what setting the planner up
     took (padding the grid, allocating the search arrays, the landmarks). Not thread-safe: one
     query at a time per planner.
     """
@@ -99,6 +104,7 @@ class GridPlanner:
         costmap: Costmap,
         *,
         landmarks: int = 0,
+        landmark_cost_weight: float = 0.0,
         workspace: Workspace | None = None,
         kernels_loaded: bool = False,
     ) -> None:
@@ -110,6 +116,7 @@ class GridPlanner:
         self.flat_cost = padded_cost(costmap.cost)
         self.workspace = workspace or Workspace.for_cells(self.flat_cost.size)
         self._table: JumpTable | None = None
+        self.landmark_cost_weight = float(landmark_cost_weight)
         self.landmarks = self._landmarks(landmarks)
         self.setup_ms = (time.perf_counter() - t0) * 1e3
 
@@ -117,11 +124,14 @@ class GridPlanner:
         if count <= 0:
             return NO_LANDMARKS
 
-        def dijkstra(cell: int) -> tuple[npt.NDArray[np.int32], npt.NDArray[np.uint8]]:
-            self._search(4, cell, -1, 0.0, "astar", False, NO_LANDMARKS)  # 4: the zero heuristic
-            return self.workspace.parent, self.workspace.state
+        weight = self.landmark_cost_weight
 
-        return build_landmarks(self.flat_cost < INSCRIBED, self.width, count, dijkstra)
+        def dijkstra(cell: int) -> Search:
+            self._search(4, cell, -1, weight, "astar", False, NO_LANDMARKS)  # 4: zero heuristic
+            return self.workspace.parent, self.workspace.state, self.workspace.g
+
+        traversable = self.flat_cost < INSCRIBED
+        return build_landmarks(traversable, self.width, count, dijkstra, weighted=weight > 0.0)
 
     @property
     def has_jump_table(self) -> bool:
@@ -155,14 +165,21 @@ class GridPlanner:
                 f"got {costmap.cost.shape}"
             )
         t0 = time.perf_counter()
-        other = GridPlanner(costmap, workspace=self.workspace, kernels_loaded=True)
+        other = GridPlanner(
+            costmap,
+            landmark_cost_weight=self.landmark_cost_weight,
+            workspace=self.workspace,
+            kernels_loaded=True,
+        )
         if self._table is not None:
             other._table = update_jump_table(
                 self._table, self.flat_cost, other.flat_cost, self.width
             )
         if self.landmarks.shape[0] > 0:
-            freed = np.any((self.flat_cost >= INSCRIBED) & (other.flat_cost < INSCRIBED))
-            other.landmarks = other._landmarks(self.landmarks.shape[1]) if freed else self.landmarks
+            cheaper = np.any(other.flat_cost < self.flat_cost)  # a cell freed, or its cost lower
+            other.landmarks = (
+                other._landmarks(self.landmarks.shape[1]) if cheaper else self.landmarks
+            )
         other.setup_ms = (time.perf_counter() - t0) * 1e3
         return other
 
@@ -240,7 +257,7 @@ class GridPlanner:
             float(cost_weight),
             algorithm,
             precomputed,
-            self.landmarks,
+            self.landmarks if cost_weight >= self.landmark_cost_weight else NO_LANDMARKS,
         )
         t3 = time.perf_counter()
         times = {"setup_ms": (t2 - t1) * 1e3, "search_ms": (t3 - t2) * 1e3}

@@ -7,7 +7,10 @@ obstacles the octile distance ignores: on a cluttered map A* and JPS expand a fr
 nodes. It stays admissible when cells are blocked (distances only grow) and for cost-aware
 plans (steps only cost more), so it is built once per map: one Dijkstra search per landmark,
 landmarks picked farthest-first. Distances are kept exact as counts of straight and diagonal
-steps (``uint16`` pairs: 4 bytes per landmark and cell).
+steps (``uint16`` pairs: 4 bytes per landmark and cell). Landmarks measured with a cost weight
+(``weighted``) bound cost-aware plans of at least that weight better; their distances are
+float64 (8 bytes per landmark and cell, -1 where not reached), and as a step costs the cell it
+enters, the grid is directed: only ``d(L, goal) - d(L, n) <= d(n, goal)`` holds.
 """
 
 from __future__ import annotations
@@ -21,10 +24,13 @@ import numpy.typing as npt
 
 from zenav.planning.open_list import CLOSED
 
-Landmarks = npt.NDArray[np.uint16]
-"""(cells, landmarks, 2): straight and diagonal steps from each landmark, ``UNREACHED`` where
-the landmark cannot reach the cell. Empty (0 cells): no landmark bounds."""
+Landmarks = npt.NDArray[np.uint16] | npt.NDArray[np.float64]
+"""(cells, landmarks, 2) uint16: straight and diagonal steps from each landmark, ``UNREACHED``
+where the landmark cannot reach the cell; or (cells, landmarks, 1) float64: weighted distances,
+-1 where not reached. Empty (0 cells): no landmark bounds."""
 NO_LANDMARKS: Landmarks = np.empty((0, 0, 2), dtype=np.uint16)
+Search = tuple[npt.NDArray[np.int32], npt.NDArray[np.uint8], npt.NDArray[np.float64]]
+"""A finished search's parent, state and g arrays."""
 UNREACHED = 65535
 MAX_STEPS = UNREACHED - 1
 
@@ -35,11 +41,15 @@ def landmark_bound(
 ) -> float:
     """``h`` raised to the best landmark bound of ``node`` (``goal_steps``: the goal's steps as
     floats, a landmark that cannot reach the goal marked by a negative count)."""
+    weighted = landmarks.shape[2] == 1
     for k in range(goal_steps.shape[0]):
         if goal_steps[k, 0] >= 0.0:
-            straight = goal_steps[k, 0] - landmarks[node, k, 0]
-            diagonal = goal_steps[k, 1] - landmarks[node, k, 1]
-            h = max(h, abs(straight + diagonal * math.sqrt(2.0)))
+            if weighted:  # one-sided: a weighted grid is directed (a step costs its target cell)
+                h = max(h, goal_steps[k, 0] - landmarks[node, k, 0])
+            else:
+                straight = goal_steps[k, 0] - landmarks[node, k, 0]
+                diagonal = goal_steps[k, 1] - landmarks[node, k, 1]
+                h = max(h, abs(straight + diagonal * math.sqrt(2.0)))
     return h
 
 
@@ -47,10 +57,12 @@ def landmark_bound(
 def goal_steps(landmarks: Landmarks, goal: int) -> npt.NDArray[np.float64]:
     """The goal's steps from each landmark as floats, -1 where it is not reached."""
     out = np.empty((landmarks.shape[1], 2), dtype=np.float64)
+    weighted = landmarks.shape[2] == 1
     for k in range(landmarks.shape[1]):
-        reached = landmarks[goal, k, 0] != UNREACHED
-        out[k, 0] = landmarks[goal, k, 0] if reached else -1.0
-        out[k, 1] = landmarks[goal, k, 1] if reached else -1.0
+        value = landmarks[goal, k, 0]
+        reached = value >= 0 if weighted else value != UNREACHED
+        out[k, 0] = value if reached else -1.0
+        out[k, 1] = 0.0 if weighted or not reached else landmarks[goal, k, 1]
     return out
 
 
@@ -95,27 +107,34 @@ def build_landmarks(
     traversable: npt.NDArray[np.bool_],
     width: int,
     count: int,
-    dijkstra: Callable[[int], tuple[npt.NDArray[np.int32], npt.NDArray[np.uint8]]],
+    dijkstra: Callable[[int], Search],
+    weighted: bool = False,
 ) -> Landmarks:
     """``count`` landmarks on the padded flat grid whose free cells are ``traversable``, picked
     farthest-first from the first free cell; ``dijkstra(cell)`` runs a full search from ``cell``
-    and returns its (parent, state) arrays. :data:`NO_LANDMARKS` when the map has no free cell
-    or a distance does not fit in 16 bits."""
+    and returns its (parent, state, g) arrays; ``weighted``: keep its g, else step counts.
+    :data:`NO_LANDMARKS` when the map has no free cell or a count does not fit in 16 bits."""
     free = np.flatnonzero(traversable)
     if count <= 0 or free.size == 0:
         return NO_LANDMARKS
-    landmarks = np.empty((traversable.size, count, 2), dtype=np.uint16)
+    shape, dtype = ((count, 1), np.float64) if weighted else ((count, 2), np.uint16)
+    landmarks = np.empty((traversable.size, *shape), dtype=dtype)
     steps = np.empty((traversable.size, 2), dtype=np.uint16)
     nearest = np.full(traversable.size, np.inf)  # distance to the nearest landmark so far
     source = int(free[0])  # a seed, not a landmark: the first landmark is the cell farthest from it
     for k in range(-1, count):
-        parent, state = dijkstra(source)
-        if not _step_counts(parent, state, width, steps):
+        parent, state, g = dijkstra(source)
+        reached = state == CLOSED
+        if weighted:
+            distance = np.where(reached, g, np.inf)
+            row = np.where(reached, g, -1.0)[:, None]
+        elif _step_counts(parent, state, width, steps):
+            distance = np.where(reached, steps[:, 0] + math.sqrt(2.0) * steps[:, 1], np.inf)
+            row = steps
+        else:
             return NO_LANDMARKS
-        reached = steps[:, 0] != UNREACHED
-        distance = np.where(reached, steps[:, 0] + math.sqrt(2.0) * steps[:, 1], np.inf)
         if k >= 0:
-            landmarks[:, k] = steps
+            landmarks[:, k] = row
             nearest = np.minimum(nearest, distance)
         else:
             nearest = distance

@@ -113,8 +113,9 @@ Segment = Line | Arc
 
 class GridSearch(msgspec.Struct, frozen=True, kw_only=True):
     """What the grid search reported (:class:`zenav.planning.astar.GridPlan`): its cost and
-    length (m), expansions, time (ms), start and goal cells ``(row, col)``, whether the goal
-    was moved to a free cell, and how many cells its path had (the cells stay with the planner).
+    length (m), expansions, time (ms, and its setup, search and extraction parts), start and goal
+    cells ``(row, col)``, whether the goal was moved to a free cell, and how many cells its path
+    had (the cells stay with the planner).
     """
 
     cost: NonNegFloat
@@ -126,9 +127,14 @@ class GridSearch(msgspec.Struct, frozen=True, kw_only=True):
     goal_adjusted: bool = False
     message: str = ""
     cells: NonNegInt = 0
+    setup_ms: NonNegFloat = 0.0
+    search_ms: NonNegFloat = 0.0
+    extract_ms: NonNegFloat = 0.0
 
     def __post_init__(self) -> None:
-        require_finite(self, "cost", "length_m", "plan_time_ms")
+        require_finite(
+            self, "cost", "length_m", "plan_time_ms", "setup_ms", "search_ms", "extract_ms"
+        )
 
 
 class Route(Message, frozen=True, kw_only=True):
@@ -216,6 +222,9 @@ class Route(Message, frozen=True, kw_only=True):
                 goal_adjusted=gp.goal_adjusted,
                 message=gp.message,
                 cells=len(gp.cells),
+                setup_ms=gp.setup_ms,
+                search_ms=gp.search_ms,
+                extract_ms=gp.extract_ms,
             ),
         )
 
@@ -239,6 +248,9 @@ class Route(Message, frozen=True, kw_only=True):
             goal=search.goal_cell,
             goal_adjusted=search.goal_adjusted,
             message=search.message,
+            setup_ms=search.setup_ms,
+            search_ms=search.search_ms,
+            extract_ms=search.extract_ms,
         )
         kinds = {Line: LineSegment, Arc: ArcSegment}
         segments = tuple(kinds[type(s)](**msgspec.structs.asdict(s)) for s in self.segments)

@@ -22,7 +22,7 @@ from mcap.reader import make_reader
 from zenav.messages import decode
 from zenav.messages.keys import type_of
 
-WALL_TIMINGS = frozenset({"plan_time_ms"})
+WALL_TIMINGS = frozenset({"plan_time_ms", "setup_ms", "search_ms", "extract_ms"})
 """Fields that measure the wall clock (how long a search took), never compared: they differ
 from run to run while every decision stays the same."""
 FLOAT_TOLERANCE = 1e-9
