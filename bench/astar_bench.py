@@ -270,7 +270,7 @@ def _rows(results: list[PlannerResult], classes: tuple[str, ...]) -> list[tuple[
                 *(_fmt(p.median_ms[c], ".2f") for c in classes),
                 _fmt(p.long_expansions, ".0f"),
                 " / ".join(f"{v:.2f}" for v in split) if split else "n/a",
-                _fmt(p.long_vs_pyastar2d, ".2f"),
+                _fmt(p.long_vs_pyastar2d, ".3g"),
             )
         )
     return rows
@@ -286,7 +286,7 @@ def verdict(results: list[PlannerResult], label: str) -> str:
     return (
         f"- Target, {label}: long queries at most {TARGET_RATIO:.1f}x pyastar2d's median time: "
         f"{state}; the fastest zenav search, {best.planner}, takes {best.median_ms['long']:.2f} ms"
-        f" against pyastar2d's {py:.2f} ms ({ratio:.2f}x)."
+        f" against pyastar2d's {py:.2f} ms ({ratio:.3g}x)."
     )
 
 
