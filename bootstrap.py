@@ -11,6 +11,8 @@ Needs only Python >= 3.11 with pip and venv. Usage::
 
 Every job installs the exact versions of constraints.txt, so that a robot and a laptop run the
 same zenav, Zenoh and numpy; ``lock`` writes that file from the venv after a dependency changes.
+The install ends by warming numba's cache (every kernel compiled once, a second or so when it is
+warm already), so that a job's first plan or control cycle never waits for a compiler.
 """
 
 from __future__ import annotations
@@ -122,6 +124,11 @@ def lock(bin_dir: Path = BIN, path: Path = CONSTRAINTS) -> None:
     print(f"wrote {path}: {len(pins)} pinned", flush=True)
 
 
+def _warm() -> None:
+    """Compile zenav's numba kernels into numba's on-disk cache (or load them, when it is warm)."""
+    subprocess.run([str(BIN / "python"), "-m", "zenav.sim.warmup"], check=True)
+
+
 def _expand(arg: str, repo: Path) -> list[str]:
     """A glob pattern becomes the sorted files it matches, as in a shell (the jobs run without
     one); one that matches nothing stays as it is, for the command to name the missing file."""
@@ -227,6 +234,7 @@ def main(argv: list[str]) -> int:
         lock()
         return 0
     _install()
+    _warm()
     (REPO / "out").mkdir(exist_ok=True)
     if argv[0] == "bench":
         return run_bench(BENCH)
