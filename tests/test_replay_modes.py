@@ -3,6 +3,7 @@ with topics remapped, and across a sensor gap, which gives sensor_timeout as it 
 
 from __future__ import annotations
 
+import bisect
 import json
 import math
 from pathlib import Path
@@ -80,19 +81,21 @@ def test_a_bag_with_two_lasers_plays_the_one_remapped(tmp_path: Path) -> None:
 
 
 def without_scans(source: Path, target: Path, gap: tuple[float, float]) -> None:
-    """``source`` with the scans stamped within ``gap`` (s) left out, its clocks naming the newest
-    scan that is left, as a lidar that stalls would leave them."""
+    """``source`` with the scans stamped within ``gap`` (s) left out, each clock naming the newest
+    scan left at or before its stamp, as a lidar that stalls would leave them."""
     low, high = (round(t * 1e9) for t in gap)
-    newest = None
-    with source.open("rb") as stream, RecordingWriter(target) as writer:
-        for _, channel, message in make_reader(stream).iter_messages(log_time_order=True):
+    with source.open("rb") as stream:
+        messages = list(make_reader(stream).iter_messages(log_time_order=True))
+    kept = sorted(m.publish_time for _, c, m in messages
+                  if c.topic.endswith("/scan") and not low <= m.publish_time < high)  # fmt: skip
+    with RecordingWriter(target) as writer:
+        for _, channel, message in messages:
             data, stamp = message.data, message.publish_time
-            if channel.topic.endswith("/scan"):
-                if low <= stamp < high:
-                    continue
-                newest = stamp
+            if channel.topic.endswith("/scan") and low <= stamp < high:
+                continue
             if channel.topic.endswith("/clock"):
-                data = encode(Clock(stamp=decode(data, Clock).stamp, scan=newest))
+                before = kept[: bisect.bisect_right(kept, stamp)]
+                data = encode(Clock(stamp=stamp, scan=before[-1] if before else None))
             writer.write(channel.topic, data, message.log_time, stamp)
 
 
