@@ -16,6 +16,10 @@ robot_name: robot
 # --scenario on the command line sets it.
 scenario: null
 
+# True: this map and global-planner serve every robot on the network (zenav/*/map, zenav/*/plan),
+# their health under robot_name; a robot's own services ignore it. --fleet sets it.
+fleet: false
+
 # How each service's Zenoh session is opened (zenav.services.transport.ZenohSettings).
 zenoh:
   mode: null            # peer | client (through a router only) | router; null: the

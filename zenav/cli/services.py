@@ -170,6 +170,7 @@ def run(
     robot_connect: RobotConnectOption = None,
     zenoh_config: ZenohConfigOption = None,
     credentials: CredentialsOption = None,
+    fleet: Annotated[bool, typer.Option(help="map, global-planner: serve every robot")] = False,
 ) -> None:
     """Run one service in this process until Ctrl-C or SIGTERM."""
     from zenav.services.config import ConfigError
@@ -193,6 +194,7 @@ def run(
         robot_connect=[robot_connect] if robot_connect else None,
         config_file=zenoh_config,
         credentials=credentials,
+        fleet=fleet or None,
     )
     try:
         code = run_service(chosen, config)

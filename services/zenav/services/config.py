@@ -157,9 +157,13 @@ class ServicesConfig(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
 
     - ``robot_name``: the robot's namespace on the Zenoh network (``zenav/<robot_name>/...``).
     - ``scenario``: a scenario file (relative to the config file) for a simulated setup.
+    - ``fleet``: false. True: the map and global-planner serve every robot on the network
+      (``zenav/*/map``, ``zenav/*/plan``), each on its own keys, their health under
+      ``robot_name``; the robots' own services ignore it.
     """
 
     robot_name: str = "robot"
+    fleet: bool = False
     scenario: str | None = None
     zenoh: ZenohSettings = msgspec.field(default_factory=ZenohSettings)
     map: MapSection = msgspec.field(default_factory=MapSection)

@@ -60,7 +60,7 @@ def map_path(config: ServicesConfig, scenario: Scenario | None) -> Path:
 def _map(node: Node, config: ServicesConfig, scenario: Scenario | None) -> object:
     from zenav.services.map_server import MapServer
 
-    return MapServer(node, map_path(config, scenario))
+    return MapServer(node, map_path(config, scenario), shared=config.fleet)
 
 
 def _global_planner(node: Node, config: ServicesConfig, scenario: Scenario | None) -> object:

@@ -8,7 +8,8 @@ thread of its own, waits (bounded) for every one's liveliness token and yields a
 :class:`LocalNetwork`. On leaving the block, normally, on an error or on SIGINT/SIGTERM, every
 service gets SIGTERM and, if still there after the supervisor's stop timeout, SIGKILL; nothing is
 left behind. A service that exits during the block is an error (a benchmark of a crashed service
-measures nothing), reported with the services' output.
+measures nothing), reported with the services' output. :func:`fleet_network` does the same for a
+fleet: shared services once, under :data:`FLEET`, and each robot's own services in its namespace.
 """
 
 from __future__ import annotations
@@ -26,7 +27,7 @@ from typing import IO
 import zenoh
 
 from zenav.messages import Health
-from zenav.messages.keys import RobotKeys
+from zenav.messages.keys import ANY_HEALTH, RobotKeys
 from zenav.services.client import Client
 from zenav.services.launch import service_commands, warm_once
 from zenav.services.supervisor import Supervisor
@@ -34,6 +35,8 @@ from zenav.services.transport import ZenohSettings, free_loopback_endpoint, open
 
 START_TIMEOUT_S = 60.0
 """How long the services may take to come up (imports, numba's cache, the map)."""
+FLEET = "fleet"
+"""The namespace of a fleet's shared services' health (``zenav/fleet/health/map``...)."""
 
 
 class NetworkError(RuntimeError):
@@ -68,18 +71,22 @@ class LocalNetwork:
             raise NetworkError(f"{exited[0]}\n{self.output()}")
 
     def alive(self) -> list[str]:
-        """The health keys of this robot's live services."""
-        return self.client.live_services(self.keys.any_health)
+        """The health keys of the network's live services."""
+        return self.client.live_services(ANY_HEALTH)
 
-    def health(self, service: str, timeout_s: float = 2.0) -> Health | None:
-        """``service``'s health, asked for directly (None: no valid answer in time)."""
-        found = self.client.health(self.keys.health(service), timeout_s)
+    def health(
+        self, service: str, timeout_s: float = 2.0, *, robot: str | None = None
+    ) -> Health | None:
+        """``service``'s health (of ``robot``, default the network's), asked for directly (None:
+        no valid answer in time)."""
+        keys = self.keys if robot is None else RobotKeys(robot)
+        found = self.client.health(keys.health(service), timeout_s)
         return found[0] if found else None
 
-    def received(self, service: str, *keys: str) -> bool:
-        """Whether ``service``'s health shows a message received on each of ``keys`` (the map
-        it needs, the odometry...)."""
-        health = self.health(service)
+    def received(self, service: str, *keys: str, robot: str | None = None) -> bool:
+        """Whether ``service``'s health (of ``robot``, default the network's) shows a message
+        received on each of ``keys`` (the map it needs, the odometry...)."""
+        health = self.health(service, robot=robot)
         return health is not None and all(
             key in health.keys and health.keys[key].received > 0 for key in keys
         )
@@ -114,16 +121,55 @@ def local_network(
     ``--lockstep``...) on a private endpoint, alive, for the block; see the module docstring.
     The services' output goes to ``output`` (a readable file; default a temporary one), the
     supervisor's lines also to ``say``."""
+    units = [(name, robot, name, flags) for name in services]
+    with _network(units, RobotKeys(robot), start_timeout_s, output, say) as net:
+        yield net
+
+
+@contextmanager
+def fleet_network(
+    shared: Sequence[str],
+    robots: Sequence[str],
+    per_robot: Sequence[str],
+    flags: Sequence[str],
+    *,
+    start_timeout_s: float = START_TIMEOUT_S,
+    output: IO[bytes] | None = None,
+    say: Callable[[str], None] | None = None,
+) -> Iterator[LocalNetwork]:
+    """``shared`` services once with ``--fleet`` (their health under :data:`FLEET`, the
+    network's ``keys``) and ``per_robot`` services once for each of ``robots``, all with
+    ``flags``; as :func:`local_network` otherwise."""
+    units: list[tuple[str, str, str, Sequence[str]]]
+    units = [(name, FLEET, name, [*flags, "--fleet"]) for name in shared]
+    units += [(f"{robot}/{name}", robot, name, flags) for robot in robots for name in per_robot]
+    with _network(units, RobotKeys(FLEET), start_timeout_s, output, say) as net:
+        yield net
+
+
+@contextmanager
+def _network(
+    units: Sequence[tuple[str, str, str, Sequence[str]]],
+    keys: RobotKeys,
+    start_timeout_s: float,
+    output: IO[bytes] | None,
+    say: Callable[[str], None] | None,
+) -> Iterator[LocalNetwork]:
+    """The (label, robot, service, flags) ``units`` as ``zenav run`` processes under one
+    supervisor; the body of :func:`local_network` and :func:`fleet_network`."""
     endpoint = free_loopback_endpoint()
-    commands = service_commands(services, endpoint, ["--robot", robot, *flags])
-    warm_once(services, say or (lambda line: None))
+    commands = {
+        label: service_commands([name], endpoint, ["--robot", robot, *flags])[name]
+        for label, robot, name, flags in units
+    }
+    warm_once([name for _, _, name, _ in units], say or (lambda line: None))
     previous = None
     if threading.current_thread() is threading.main_thread():
         previous = signal.signal(signal.SIGTERM, _raise_interrupt)  # SIGTERM unwinds as Ctrl-C
     session = open_session(ZenohSettings(connect=[], listen=[endpoint]))
     try:
         with output or tempfile.TemporaryFile() as log:
-            net = LocalNetwork(endpoint, session, RobotKeys(robot), log)
+            net = LocalNetwork(endpoint, session, keys, log)
 
             def event(line: str) -> None:
                 net._events.append(line)
@@ -134,9 +180,9 @@ def local_network(
             thread = threading.Thread(target=supervisor.run, name="supervisor", daemon=True)
             thread.start()
             try:
-                wanted = sorted(net.keys.health(name) for name in services)
+                wanted = sorted(RobotKeys(robot).health(name) for _, robot, name, _ in units)
                 net.wait_until(
-                    f"services {', '.join(services)} alive",
+                    f"services {', '.join(commands)} alive",
                     lambda: net.alive() == wanted,
                     start_timeout_s,
                 )

@@ -360,7 +360,9 @@ class Node:
             if answer is None:
                 query.reply_err(b"the service failed to answer; see its log")
             else:
-                query.reply(spec.key, encode(answer))  # its own key: replies stay apart
+                # Its own key, so replies to a wildcard query stay apart; a queryable shared by
+                # robots (``zenav/*/plan``) answers on the key asked, the robot's own.
+                query.reply(key if "*" in spec.key else spec.key, encode(answer))
                 counters.published += 1
         elapsed = time.perf_counter() - tick
         self._timings.append(elapsed)

@@ -10,13 +10,16 @@ What does not depend on the request is set up once per map: a
 moved to a request's blockers by a local update (``GridPlanner.with_costmap``).
 A request that cannot be planned gets its typed status and a message (``goal_outside_map``, ...,
 ``no_map`` before a map has come), never silence. The map comes from the map queryable at start
-and from the map topic when it is replaced.
+and from the map topic when it is replaced. A planner shared by a fleet answers every robot's plan
+queryable (``zenav/*/plan``) on the one map of a shared map service, which it asks for on its
+own namespace.
 """
 
 from __future__ import annotations
 
 from zenav.costmap import Costmap
 from zenav.messages import Header, OccupancyGrid, PlanRequest, PlanResult, PlanStatus
+from zenav.messages.keys import ANY_PLAN
 from zenav.navigation.replanner import costmap_with, plan_route
 from zenav.planning.grid_planner import GridPlanner
 from zenav.services.config import ServicesConfig
@@ -63,7 +66,7 @@ class PlannerServer:
         self.planner: GridPlanner | None = None
         self.map_id = ""
         node.subscribe(node.keys.map, OccupancyGrid, self._on_map)
-        node.serve(node.keys.plan, PlanRequest, self._plan)
+        node.serve(ANY_PLAN if config.fleet else node.keys.plan, PlanRequest, self._plan)
         self._ask_map = node.querier(node.keys.map, OccupancyGrid, self._on_map)
         self._ask_map(None)
         node.every(MAP_RETRY_S, self._ask_for_map)
