@@ -80,6 +80,7 @@ BENCH = [
     ],
     ["zenav", "bench", "latency"],
     ["zenav", "bench", "replay"],
+    ["zenav", "bench", "fleet"],
     ["python", "-m", "bench.services_bench", "plan"],
     ["python", "-m", "bench.services_bench", "lockstep"],
 ]

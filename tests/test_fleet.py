@@ -1,8 +1,9 @@
 """A fleet: robots in their own namespaces sharing one map service and one global planner.
 
 The services run as ``zenav run`` processes on a private loopback endpoint (multicast off),
-through :func:`~zenav.services.local_net.fleet_network`. Nothing here depends on the machine's
-speed: the missions run in lockstep.
+through :func:`~zenav.services.local_net.fleet_network`; the benchmark through its CLI. Nothing
+here depends on the machine's speed: the missions run in lockstep, and the benchmark's figures
+are only checked for consistency.
 """
 
 from __future__ import annotations
@@ -100,3 +101,21 @@ def test_each_robots_cmd_vel_goes_to_that_robot_alone_with_a_shared_map_and_plan
     assert sorted(commands) == sorted(RobotKeys(r).cmd_vel for r in goals)
     assert planner is not None and planner.keys[ANY_PLAN].received >= len(goals)
 
+
+def test_the_fleet_benchmark_runs_its_smallest_step() -> None:
+    """``zenav bench fleet`` with one robot: a consistent report (its speed is not checked)."""
+    done = run_zenav(
+        "bench", "fleet", "--max-robots", "1", "--seconds", "2", "--json", timeout_s=300.0
+    )
+    assert done.returncode == 0, done.stdout + done.stderr
+    report = json.loads(done.stdout)
+    (step,) = report["steps"]
+    assert step["robots"] == 1 and step["goals"] >= 1
+    assert step["published"] > 0 and step["apf_odometry"] > 0 and step["counted"] > 0
+    assert 0 <= step["late"] <= step["counted"]
+    rate = (step["late"] + step["skipped"]) / (step["counted"] + step["skipped"])
+    assert step["missed_deadline_rate"] == rate
+    assert report["max_robots"] == (1 if rate < report["max_missed_rate"] else 0)
+    assert report["missed_deadline_rate"] == rate
+    assert report["plan_p99_ms"] == step["plan_p99_ms"] >= step["plan_p50_ms"] > 0.0
+    assert step["plans"] > 0 and step["probe_failed"] == 0  # the probe's routes, planned

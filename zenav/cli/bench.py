@@ -1,4 +1,4 @@
-"""``zenav bench``: planner benchmarks on third-party data, and the services' latency."""
+"""``zenav bench``: planner benchmarks on third-party data, the services' latency, and a fleet."""
 
 import dataclasses
 import json
@@ -12,7 +12,7 @@ from zenav.choices import PlannerName
 from zenav.cli.common import EXIT_NO_PATH, fail, progress_bar, say_if_compiled
 
 app = typer.Typer(
-    help="Benchmarks on third-party data, and the services' latency over Zenoh.",
+    help="Benchmarks on third-party data, and the services' latency and fleet over Zenoh.",
     no_args_is_help=True,
 )
 
@@ -144,5 +144,29 @@ def replay(
         with progress_bar("replaying", round(minutes * 3000), disable=as_json) as tick:
             report = measure(minutes, lambda done, total: tick(done))
     except (NetworkError, ReplayError) as error:
+        fail(f"services: {str(error).splitlines()[0]}")
+    typer.echo(json.dumps(as_builtins(report)) if as_json else render(report))
+
+
+@app.command()
+def fleet(
+    max_robots: Annotated[int, typer.Option(min=1, help="the largest fleet tried")] = 8,
+    seconds: Annotated[float, typer.Option(min=1.0, help="measured wall seconds per fleet")] = 15.0,
+    scenario: Annotated[
+        Path | None, typer.Option(help="scenario [default: the demo, office_doorway]")
+    ] = None,
+    as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
+) -> None:
+    """N robots (each its own robot-bridge and local-apf) sharing one map and one global-planner,
+    N = 1, 2, ...: the largest N whose control holds its rate with under 1 % missed deadlines."""
+    from zenav.services.fleet import as_builtins, measure, render
+    from zenav.services.local_net import NetworkError
+
+    if scenario is not None and not scenario.is_file():
+        fail(f"{scenario}: file: not found; give an existing scenario YAML file")
+    say = (lambda line: None) if as_json else (lambda line: typer.echo(line, err=True))
+    try:
+        report = measure(scenario, max_robots=max_robots, seconds=seconds, say=say)
+    except NetworkError as error:
         fail(f"services: {str(error).splitlines()[0]}")
     typer.echo(json.dumps(as_builtins(report)) if as_json else render(report))
