@@ -80,7 +80,7 @@ BENCH = [
     ],
     ["zenav", "bench", "latency"],
     ["zenav", "bench", "replay"],
-    ["zenav", "bench", "fleet"],
+    ["zenav", "bench", "fleet", "--min-robots", "16", "--max-robots", "40"],
     ["python", "-m", "bench.services_bench", "plan"],
     ["python", "-m", "bench.services_bench", "lockstep"],
 ]

@@ -115,7 +115,8 @@ def test_the_fleet_benchmark_runs_its_smallest_step() -> None:
     assert 0 <= step["late"] <= step["counted"]
     rate = (step["late"] + step["skipped"]) / (step["counted"] + step["skipped"])
     assert step["missed_deadline_rate"] == rate
-    assert report["max_robots"] == (1 if rate < report["max_missed_rate"] else 0)
+    held = rate < report["max_missed_rate"]
+    assert (report["max_robots"], report["limit_found"]) == ((1, False) if held else (0, True))
     assert report["missed_deadline_rate"] == rate
     assert report["plan_p99_ms"] == step["plan_p99_ms"] >= step["plan_p50_ms"] > 0.0
     assert step["plans"] > 0 and step["probe_failed"] == 0  # the probe's routes, planned

@@ -150,6 +150,7 @@ def replay(
 
 @app.command()
 def fleet(
+    min_robots: Annotated[int, typer.Option(min=1, help="the first fleet tried")] = 1,
     max_robots: Annotated[int, typer.Option(min=1, help="the largest fleet tried")] = 8,
     seconds: Annotated[float, typer.Option(min=1.0, help="measured wall seconds per fleet")] = 15.0,
     scenario: Annotated[
@@ -164,9 +165,13 @@ def fleet(
 
     if scenario is not None and not scenario.is_file():
         fail(f"{scenario}: file: not found; give an existing scenario YAML file")
+    if min_robots > max_robots:
+        fail(f"--min-robots: {min_robots} is over --max-robots {max_robots}; lower it")
     say = (lambda line: None) if as_json else (lambda line: typer.echo(line, err=True))
     try:
-        report = measure(scenario, max_robots=max_robots, seconds=seconds, say=say)
+        report = measure(
+            scenario, min_robots=min_robots, max_robots=max_robots, seconds=seconds, say=say
+        )
     except NetworkError as error:
         fail(f"services: {str(error).splitlines()[0]}")
     typer.echo(json.dumps(as_builtins(report)) if as_json else render(report))

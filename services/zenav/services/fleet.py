@@ -21,7 +21,7 @@ on a namespace of its own, and times each round trip, queued behind the robots' 
 planner's own time per plan comes from its health (its newest
 :data:`~zenav.services.node.TIMINGS` plans). The steps stop at
 the first N over :data:`MAX_MISSED_RATE`; ``max_robots`` is the largest N under it (0 if even
-one robot misses more).
+the first misses more; ``min_robots`` above 1 skips the small fleets).
 """
 
 from __future__ import annotations
@@ -138,6 +138,8 @@ class FleetReport:
     max_robots: int
     missed_deadline_rate: float
     plan_p99_ms: float
+    limit_found: bool
+    """Whether a fleet missed (False: every one up to the bound held, the limit is beyond)."""
     cores: int = field(default_factory=lambda: os.cpu_count() or 1)
 
 
@@ -375,18 +377,20 @@ def run_step(count: int, scenario_file: Path, seconds: float, warmup_s: float) -
 def measure(
     scenario_file: Path | None = None,
     *,
+    min_robots: int = 1,
     max_robots: int = 8,
     seconds: float = 15.0,
     warmup_s: float = 3.0,
     say: Callable[[str], None] | None = None,
 ) -> FleetReport:
-    """Steps of 1, 2, ... robots up to ``max_robots``, stopping after the first that misses
+    """Steps of ``min_robots``, one more, ... robots up to ``max_robots``, stopping after the
+    first that misses
     :data:`MAX_MISSED_RATE` or more; raises :class:`NetworkError` if the services do not come up
     or one exits. ``say`` gets a line per step."""
     path = scenario_file or scenarios_folder() / "demo" / "office_doorway.yaml"
     scenario = load_scenario(path)
     steps: list[FleetStep] = []
-    for count in range(1, max_robots + 1):
+    for count in range(min_robots, max_robots + 1):
         step = run_step(count, path, seconds, warmup_s)
         steps.append(step)
         if say is not None:
@@ -405,6 +409,7 @@ def measure(
         max_robots=held[-1].robots if held else 0,
         missed_deadline_rate=best.missed_deadline_rate,
         plan_p99_ms=best.plan_p99_ms,
+        limit_found=not steps[-1].holds,
     )
 
 
@@ -429,9 +434,10 @@ def render(report: FleetReport) -> str:
             f"| {s.plan_p50_ms:.2f} / {s.plan_p99_ms:.2f} | {s.plan_handler_p99_ms:.2f} "
             f"| {s.load_1min:.1f} |"
         )
+    bound = "" if r.limit_found else "; every fleet tried held, so the limit is beyond"
     lines += [
         "",
-        f"max_robots {r.max_robots} (missed deadlines under {100.0 * MAX_MISSED_RATE:g} %): "
+        f"max_robots {r.max_robots} (missed deadlines under {100.0 * MAX_MISSED_RATE:g} %{bound}): "
         f"missed_deadline_rate {100.0 * r.missed_deadline_rate:.2f} %, plan_p99_ms "
         f"{r.plan_p99_ms:.2f}.",
     ]
