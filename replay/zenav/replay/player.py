@@ -31,7 +31,7 @@ from pathlib import Path
 
 import zenoh
 
-from zenav.messages import CmdVel, Health, NavigationStatus, decode
+from zenav.messages import CmdVel, NavigationStatus, decode
 from zenav.messages.keys import RobotKeys
 from zenav.replay.recorder import KeyListener, stamp_of
 from zenav.replay.recording import RecordingWriter
@@ -52,10 +52,6 @@ class Timing:
     recorded pace."""
 
     rate: float | None = None
-
-    @property
-    def lockstep(self) -> bool:
-        return self.rate is None
 
     def service_flags(self) -> list[str]:
         """The ``zenav run`` flags of the services for this timing."""
@@ -209,14 +205,12 @@ def _wait(check: Callable[[], bool], what: str, timeout_s: float = ANSWER_TIMEOU
 
 @dataclass(frozen=True)
 class ReplayRun:
-    """What a replay did: the instants played and answered, in how much wall time, and
-    local-apf's health at the end (its handler times)."""
+    """What a replay did: the instants played and answered, and in how much wall time."""
 
     instants: int
     answered: int
     recorded_s: float
     wall_s: float
-    controller: Health | None = None
 
     @property
     def speedup(self) -> float | None:
@@ -256,7 +250,6 @@ def replay_through_services(
         )
         wall_s = time.perf_counter() - started
         log.write(answers, player.ended)
-        health = net.health("local-apf", ANSWER_TIMEOUT_S)
     played = recorded.instants[: max(answered, 1)]
     span_s = (played[-1].stamp - played[0].stamp) / 1e9
-    return ReplayRun(len(recorded.instants), answered, span_s, wall_s, health)
+    return ReplayRun(len(recorded.instants), answered, span_s, wall_s)
