@@ -1,23 +1,26 @@
 """The local-apf service: the tracker and the navigator with the hybrid's potential field.
 
 It runs the :class:`~zenav.navigation.local_stack.LocalStack` that ``zenav sim`` runs, on
-messages: each scan becomes one frame, from the odometry pose at its stamp (interpolated between
-the odometry on either side, exact when a sample has the scan's stamp), and every odometry message
-of a goal is answered by a cmd_vel stamped with its stamp: a control cycle's, on the odometry
-nearest each control period (every one in simulation, where odometry comes once a period), else
-the last cycle's command, held. A robot without a simulated world runs on the config's robot and
-control period (:func:`robot_scenario`). In
-lockstep an instant is answered once all of it has come (its clock, ground truth, odometry and
-the scan the clock names), whatever order the keys' messages arrive in, and the last instant of a
-goal gets no command: the simulator then holds, as ``zenav sim`` ends its loop. Each instant is
-answered from its own stamp and odometry alone, however many later ones have come meanwhile, so a
-replay may keep several instants in flight and still get the same answers. Routes
-come from the global-planner service (:class:`~zenav.services.remote_planner.RemotePlanner`).
-It publishes the goal's :class:`~zenav.messages.NavigationStatus` (and answers it on query),
-the adopted routes and the tracked obstacles. A contact reported by the robot (the ground
-truth's count, the simulator's bumper) ends the goal as a collision, as in ``zenav sim``. When
-the scan or the odometry is older than its timeout (at each instant by its stamp in lockstep, else
-by the wall clock), it commands zero and reports ``sensor_timeout`` until they come back.
+messages. Each scan becomes one frame, from the odometry pose at its stamp (interpolated between
+the samples either side, exact when one has the scan's stamp). Every odometry message of a goal
+is answered by a cmd_vel stamped with its stamp: a control cycle's on the odometry nearest each
+control period (every one in simulation, where odometry comes once a period), else the last
+cycle's command, held. A robot without a simulated world runs on the config's robot and control
+period (:func:`robot_scenario`). Routes come from the global-planner service
+(:class:`~zenav.services.remote_planner.RemotePlanner`). It publishes the goal's
+:class:`~zenav.messages.NavigationStatus` (and answers it on query), the adopted routes and the
+tracked obstacles; a contact the robot reports (the ground truth's count) ends the goal as a
+collision, as in ``zenav sim``.
+
+In lockstep an instant is answered once all of it has come (its clock, ground truth, odometry
+and the scan the clock names; :mod:`~zenav.services.robot_inputs`), whatever order the keys
+deliver them in, and from its own stamp and odometry alone, so a replay may keep several instants
+in flight and get the same answers. The last instant of a goal gets no command: the simulator
+then holds, as ``zenav sim`` ends its loop.
+
+When the scan or the odometry is older than its timeout (at each instant by its stamp in
+lockstep, else by the wall clock), it commands zero and reports ``sensor_timeout`` until they
+come back.
 """
 
 from __future__ import annotations
