@@ -288,6 +288,17 @@ def navigator_for(
     )
 
 
+def hybrid_stack(scenario: Scenario) -> LocalStack:
+    """The hybrid's LocalStack for ``scenario``, routes planned in this process: what the
+    benchmarks time the services against."""
+    setup = route_setup(scenario)
+    costmap = route_costmap(scenario.load_map(), scenario.robot.radius, setup.padding)
+    navigator = navigator_for(
+        PlannerName.HYBRID, scenario, setup.local, costmap, InProcessPlanner(setup.planner)
+    )
+    return LocalStack(navigator, costmap)
+
+
 def run(scenario: Scenario, settings: RunSettings | None = None) -> RunResult:
     """Run ``scenario`` to its outcome with the chosen planner."""
     settings = settings or RunSettings()

@@ -29,7 +29,6 @@ from pathlib import Path
 
 import numpy as np
 
-from zenav.choices import PlannerName
 from zenav.grid import OccupancyGrid as Grid
 from zenav.local.types import Pose2D, Twist2D
 from zenav.mapio import save_map
@@ -48,12 +47,10 @@ from zenav.messages import (
 from zenav.messages import Pose2D as WirePose
 from zenav.messages.keys import RobotKeys, type_of
 from zenav.navigation.control_rate import ControlRate
-from zenav.navigation.local_stack import LocalStack
-from zenav.navigation.replanner import InProcessPlanner
 from zenav.replay.player import replay_through_services
 from zenav.replay.robot_side import Instant, Recorded
 from zenav.services.sim_robot import SimRobot
-from zenav.sim.runner import navigator_for, route_costmap, route_setup
+from zenav.sim.runner import hybrid_stack
 from zenav.sim.scenario import Scenario, load_scenario
 
 SPEED = 0.5
@@ -123,12 +120,7 @@ def decode_seconds(recorded: Recorded) -> float:
 def in_process_seconds(recorded: Recorded, scenario: Scenario) -> float:
     """Wall time (s) of the recording's instants decoded and run through one in-process
     LocalStack: each scan perceived, a cycle at each due odometry, as local-apf runs them."""
-    setup = route_setup(scenario)
-    grid = scenario.load_map()
-    costmap = route_costmap(grid, scenario.robot.radius, setup.padding)
-    navigator = navigator_for(PlannerName.HYBRID, scenario, setup.local, costmap,
-                              InProcessPlanner(setup.planner))  # fmt: skip
-    stack = LocalStack(navigator, costmap)
+    stack = hybrid_stack(scenario)
     keys = RobotKeys(recorded.robot)
     goal = decode(recorded.goals[0], Goal)
     rate = ControlRate(round(CONTROL_PERIOD_S * 1e9))

@@ -38,7 +38,6 @@ import msgspec
 import numpy as np
 import zenoh
 
-from zenav.choices import PlannerName
 from zenav.local.types import Pose2D, Twist2D
 from zenav.messages import (
     CmdVel,
@@ -52,13 +51,11 @@ from zenav.messages import (
     to_seconds,
 )
 from zenav.messages import Pose2D as WirePose
-from zenav.navigation.local_stack import LocalStack
-from zenav.navigation.replanner import InProcessPlanner
 from zenav.services.local_net import LocalNetwork, NetworkError, local_network
 from zenav.services.node import TIMINGS
 from zenav.services.sim_robot import SimRobot
 from zenav.shipped import scenarios_folder
-from zenav.sim.runner import navigator_for, route_costmap, route_setup
+from zenav.sim.runner import hybrid_stack
 from zenav.sim.scenario import Scenario, load_scenario
 
 SERVICES = ("map", "global-planner", "local-apf")
@@ -260,12 +257,7 @@ def drive(net: LocalNetwork, scenario: Scenario, seconds: float, warmup_s: float
 def in_process_steps(scenario: Scenario, robot: _Robot) -> list[float]:
     """The measured frames' step times (ms) through an in-process LocalStack: the same scans and
     odometry, the same goals from the same frames; a goal that ends here is started again."""
-    setup = route_setup(scenario)
-    costmap = route_costmap(scenario.load_map(), scenario.robot.radius, setup.padding)
-    navigator = navigator_for(
-        PlannerName.HYBRID, scenario, setup.local, costmap, InProcessPlanner(setup.planner)
-    )
-    stack = LocalStack(navigator, costmap)
+    stack = hybrid_stack(scenario)
     goals = dict(robot.goals)
     goal: tuple[float, float] | None = None
     running = False
