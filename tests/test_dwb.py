@@ -40,7 +40,8 @@ from zenav.sim.runner import PlannerName, RunSettings, run
 from zenav.sim.scenario import load_scenario
 
 ROBOT = RobotLimits(radius=0.25, max_speed=0.8, max_yaw_rate=2.0)
-COSTMAP = LocalCostmapParams()
+COSTMAP = LocalCostmapParams(costmap_resolution=0.05, costmap_padding=0.01)
+"""Nav2's own local costmap, whose 0.05 m cells make the hand-made cases below easy to count."""
 
 
 def trajectories(*paths: list[tuple[float, float, float]], step: float = 0.1) -> Trajectories:
@@ -116,6 +117,8 @@ def test_base_obstacle_scores_the_last_pose_and_rejects_the_inscribed() -> None:
 
 
 def test_local_costmap_inflates_the_returns_by_the_padded_radius() -> None:
+    finer = rolling_costmap(np.array([[1.0, 0.0]]), (0.0, 0.0), 0.25, LocalCostmapParams())
+    assert finer.cost.shape == (120, 120) and finer.params.robot_radius == pytest.approx(0.27)
     costmap = rolling_costmap(np.array([[1.0, 0.0], [9.0, 9.0]]), (0.0, 0.0), 0.25, COSTMAP)
     assert costmap.cost.shape == (60, 60) and costmap.grid.origin[:2] == (-1.5, -1.5)
     assert costmap.params.robot_radius == pytest.approx(0.26)  # Nav2's 0.01 m padding

@@ -120,9 +120,10 @@ def twist_samples(
         horizon,
         params.vtheta_samples,
     )
-    pairs = [(s, r) for s in speeds for r in rates if s != 0.0 or r != 0.0]
-    grid = np.array(pairs, dtype=np.float64).reshape(-1, 2)
-    return grid[:, 0].copy(), grid[:, 1].copy()
+    vx = np.repeat(np.array(speeds), len(rates))
+    vtheta = np.tile(np.array(rates), len(speeds))
+    moving = (vx != 0.0) | (vtheta != 0.0)
+    return vx[moving], vtheta[moving]
 
 
 @dataclass(frozen=True, eq=False)

@@ -24,22 +24,25 @@ from zenav.params import require_non_negative, require_positive
 
 @dataclass(frozen=True)
 class LocalCostmapParams:
-    """The local costmap (m), Nav2's defaults.
+    """The local costmap (m): Nav2's, but finer.
 
-    - ``costmap_width``: the side of the square window centred on the robot (3 m: DWB rejects a
-      trajectory that leaves it, and the fastest reaches 0.8 m).
-    - ``costmap_resolution``: its cell size (Nav2's 0.05 m).
+    - ``costmap_width``: the side of the square window centred on the robot (Nav2's 3 m: DWB
+      rejects a trajectory that leaves it, and the fastest reaches 0.8 m).
+    - ``costmap_resolution``: its cell size. Nav2's 0.05 m puts a return and the robot at their
+      cells' centres, up to half a cell's diagonal (0.035 m) off each: in clutter that leaves the
+      robot 0.05-0.1 m a side, the inscribed test then both stops it clear of an obstacle and
+      lets it touch one. 0.025 m halves that.
     - ``inflation_radius``: inflation reaches this far from a return (Nav2's local 0.55 m).
     - ``cost_scaling_factor``: the decay of the inflated cost (Nav2's local 3.0).
     - ``costmap_padding``: added to the robot's radius for the inscribed cells (Nav2's
-      ``footprint_padding``, 0.01).
+      ``footprint_padding``, 0.01 m, made 0.02 m to cover the half diagonal of a cell).
     """
 
     costmap_width: float = 3.0
-    costmap_resolution: float = 0.05
+    costmap_resolution: float = 0.025
     inflation_radius: float = 0.55
     cost_scaling_factor: float = 3.0
-    costmap_padding: float = 0.01
+    costmap_padding: float = 0.02
 
     def __post_init__(self) -> None:
         require_positive(
