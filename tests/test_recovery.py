@@ -102,6 +102,18 @@ def test_a_back_up_that_would_hit_something_is_aborted() -> None:
     assert steps[backup][2] is None and Event.RECOVERY_DONE in steps[backup][3]
 
 
+def test_a_back_up_stops_short_of_touching_but_may_leave_a_wall() -> None:
+    recovery = Recovery(RecoveryParams(), 0.25)
+    here = Pose2D(0.0, 0.0, 0.0)
+    # A return 0.5 m behind: backing 0.3 m would leave 0.2 m, short of the 0.25 m disc.
+    assert not recovery._backing_clear(here, 0.3, np.array([[-0.5, 0.0]]))
+    # 0.3 m behind: backing 0.025 m would leave it 0.025 m short of touching, within 0.03 m.
+    assert not recovery._backing_clear(here, 0.025, np.array([[-0.3, 0.0]]))
+    assert recovery._backing_clear(here, 0.01, np.array([[-0.3, 0.0]]))
+    # A wall 0.26 m ahead, within the padding already: backing away from it goes on.
+    assert recovery._backing_clear(here, 0.3, np.array([[0.26, y] for y in (-0.1, 0.0, 0.1)]))
+
+
 def test_recovery_is_deterministic() -> None:
     first = drive(Recovery(RecoveryParams(), 0.25), 40.0, legal=False)
     second = drive(Recovery(RecoveryParams(), 0.25), 40.0, legal=False)

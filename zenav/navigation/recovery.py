@@ -57,8 +57,9 @@ class RecoveryParams:
       ``sqrt(2 rotational_acc_lim remaining)`` held within ``min_rotational_vel`` and
       ``max_rotational_vel`` (0.4, 1.0, 3.2 rad/s^2).
     - ``wait_duration``: the wait (5).
-    - ``backup_dist``, ``backup_speed``: the back-up (0.30 m at 0.15 m/s), aborted when the
-      robot disc would meet a scan return within ``simulate_ahead_time`` (2) of backing.
+    - ``backup_dist``, ``backup_speed``: the back-up (0.30 m at 0.15 m/s), aborted when, within
+      ``simulate_ahead_time`` (2) of backing, the robot disc would come nearer to a scan return
+      than ``backup_padding`` (0.03 m, against range noise) short of touching it.
     - ``time_allowance``: an action that takes longer is aborted (10).
     - ``number_of_retries``: recovery actions before a failure is final (6).
     """
@@ -73,6 +74,7 @@ class RecoveryParams:
     wait_duration: float = 5.0
     backup_dist: float = 0.30
     backup_speed: float = 0.15
+    backup_padding: float = 0.03
     simulate_ahead_time: float = 2.0
     time_allowance: float = 10.0
     number_of_retries: int = 6
@@ -84,7 +86,7 @@ class RecoveryParams:
         )  # fmt: skip
         require_non_negative(
             self, "failure_tolerance", "spin_dist", "min_rotational_vel", "wait_duration",
-            "backup_dist", "simulate_ahead_time",
+            "backup_dist", "backup_padding", "simulate_ahead_time",
         )  # fmt: skip
         if self.number_of_retries < 0:
             raise ParamError(
@@ -203,8 +205,9 @@ class Recovery:
         return None  # CLEAR: done at once
 
     def _backing_clear(self, pose: Pose2D, remaining: float, points: FloatArray) -> bool:
-        """Whether the disc can back ``remaining`` (at most ``simulate_ahead_time`` of backing)
-        without meeting a scan return, checked a centimetre at a time."""
+        """Whether the disc can back ``remaining`` (at most ``simulate_ahead_time`` of backing),
+        checked a centimetre at a time, without coming nearer to a scan return than it is and
+        within ``backup_padding`` of touching it: a robot pressed against a wall may back away."""
         reach = min(remaining, self.params.backup_speed * self.params.simulate_ahead_time)
         if not len(points) or reach <= 0.0:
             return True
@@ -213,4 +216,6 @@ class Recovery:
             (pose.x - steps * math.cos(pose.yaw), pose.y - steps * math.sin(pose.yaw))
         )
         offsets = points[None, :, :] - centres[:, None, :]
-        return bool(np.min(np.hypot(offsets[..., 0], offsets[..., 1])) >= self.collision_radius)
+        gaps = np.min(np.hypot(offsets[..., 0], offsets[..., 1]), axis=1)
+        closest = float(gaps[1:].min())
+        return closest >= self.collision_radius + self.params.backup_padding or closest >= gaps[0]
