@@ -503,6 +503,29 @@ def test_the_local_planner_is_handed_moving_tracks_and_ones_that_just_slowed_dow
     assert not any(1 in h for h in handed)
 
 
+def test_a_pacing_track_keeps_its_pace_through_a_turn_and_knows_its_lane() -> None:
+    # A person pacing 1 m to and fro at 0.5 m/s: turning back at either end, its velocity goes
+    # through 0, its pace (the fastest velocity of the last moving_memory) does not; once it
+    # has walked its lane both ways, it is known to go on to the lane's end before turning back.
+    planner = SeeingPlanner()
+    nav = Navigator(costmap_of(empty_room()), planner, quiet_params())
+    here = Pose2D(5.0, 1.0, 0.0)
+    nav.start(0.0, here, (8.0, 8.0))
+    watch(
+        nav, here, [0.1 * k for k in range(1, 81)],
+        lambda t: [pacing(t, (5.0, 4.0), 0)[0]], lambda t: (pacing(t, (5.0, 4.0), 0)[1],),
+    )  # fmt: skip
+    seen = [(0.1 * k, o) for k, handed in enumerate(planner.seen, start=1) for o in handed]
+    assert all(math.hypot(*o.pace) == pytest.approx(0.5) for _, o in seen if o.pace)
+    ends = (4.5, 5.5)
+    for t, o in seen:
+        assert o.pace is not None
+        if t > 4.5:  # both ends seen
+            end = ends[1] if o.pace[0] > 0.0 else ends[0]
+            assert o.lane_ahead == pytest.approx(abs(end - o.position[0]), abs=0.06)
+    assert any(t > 4.5 and o.lane_ahead > 0.5 for t, o in seen)
+
+
 def test_a_box_whose_fitted_centre_drifts_is_not_moving_a_walker_is() -> None:
     # The centre fitted to a box drifts as the robot moves round it or another box hides part
     # of it: here 0.2 m/s for 2 s, which the filter reads as speed and which displaces the track

@@ -224,6 +224,14 @@ def test_velocity_converges(paper_run: Run) -> None:
     assert np.all(np.isfinite(settled)), "a moving obstacle lost its track"
 
 
+def test_velocity_std_falls_from_the_birth_value_and_settles(paper_run: Run) -> None:
+    # A new track's velocity is unknown (initial_velocity_std, 1 m/s); scan by scan the filter
+    # learns it, to the steady value its process noise allows (0.16 m/s with the defaults).
+    stds = [[t.velocity_std for t in tracks] for tracks in paper_run.tracks if tracks]
+    assert max(stds[0]) <= 1.0 and min(stds[0]) > 0.2
+    assert all(0.15 < s < 0.18 for s in stds[-1])
+
+
 def test_position_error_bounded(paper_run: Run) -> None:
     settled = paper_run.pos_err[10:]
     print(f"median / max position error: {np.nanmedian(settled):.3f} / {np.nanmax(settled):.3f} m")

@@ -32,12 +32,19 @@ class Twist2D:
 @dataclass(frozen=True)
 class TrackedObstacle:
     """A moving obstacle as perceived: map-frame centre (m), velocity (m/s) and radius (m);
-    ``track_id`` names the same obstacle from scan to scan (None: not known)."""
+    ``track_id`` names the same obstacle from scan to scan (None: not known), ``velocity_std``
+    the standard deviation of the velocity estimate along its most uncertain axis (m/s; 0: not
+    known), ``pace`` the fastest velocity it has shown lately (None: ``velocity``): one pacing a
+    lane slows through rest to turn back, and walks on at its pace; ``lane_ahead`` how far
+    along its pace it has been seen to go before (m): it is expected to turn back no sooner."""
 
     position: tuple[float, float]
     velocity: tuple[float, float]
     radius: float
     track_id: int | None = None
+    velocity_std: float = 0.0
+    pace: tuple[float, float] | None = None
+    lane_ahead: float = 0.0
 
 
 @dataclass(frozen=True, eq=False)

@@ -37,6 +37,8 @@ class NavigatorParams:
       robot off the replanned route).
     - ``moving_memory``: a track that was moving this recently (s) still is (it may be turning
       back, slowing down through 0), for the local planner and the rules below alike.
+    - ``lane_memory``: how long (s) a moving track's way is remembered: one pacing a lane is
+      expected to go as far along it as it has gone within this long before turning back.
     - ``moving_window``: a track is moving only if it is also displaced at ``moving_speed`` on
       average over this long (s; since it was born, while younger): the centre fitted to a box
       seen from a moving robot wanders with the part in view, and its filtered speed with it.
@@ -80,6 +82,7 @@ class NavigatorParams:
     lookahead_nodes: int = 3
     moving_speed: float = 0.1
     moving_memory: float = 2.0
+    lane_memory: float = 30.0
     moving_window: float = 1.0
     blocker_memory_s: float = 20.0
     free_space_share: float = 0.25
@@ -94,8 +97,8 @@ class NavigatorParams:
         require_positive(self, "goal_tolerance", "block_lookahead", "virtual_offset")
         require_non_negative(
             self, "block_clearance", "replan_min_interval_s", "route_margin", "escalation_reset",
-            "moving_speed", "moving_memory", "moving_window", "blocker_memory_s", "start_search",
-            "sight_lost_s", "wait_radius", "yield_radius",
+            "moving_speed", "moving_memory", "lane_memory", "moving_window", "blocker_memory_s",
+            "start_search", "sight_lost_s", "wait_radius", "yield_radius",
         )  # fmt: skip
         if not 0.0 <= self.free_space_share <= 1.0:
             raise ValueError(f"free_space_share must be in [0, 1], got {self.free_space_share}")

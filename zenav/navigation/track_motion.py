@@ -5,13 +5,17 @@ A track moves when it is faster than ``moving_speed`` now, displaced that fast o
 ``moving_window`` (the centre fitted to a box seen from a moving robot wanders with the part in
 view, and its filtered speed with it) and entering space seen free: its returns lie where a scan of
 the last ``moving_window`` saw through. A track seen moving stays so, by id, for ``moving_memory``
-(an obstacle turning back slows down through 0). A standing one is a static obstacle: its scan
-points stay blockers, which the route is replanned round; a moving one's (the frame's returns
-that belong to it) pass. Parameters: :class:`~zenav.navigation.params.NavigatorParams`.
+(an obstacle turning back slows down through 0), and carries the fastest velocity it showed over
+that time, its ``pace``, and how far along it the track has been within the last
+``lane_memory``: one pacing a lane turns back where it did before. A standing one is a static
+obstacle: its scan points stay blockers,
+which the route is replanned round; a moving one's (the frame's returns that belong to it) pass.
+Parameters: :class:`~zenav.navigation.params.NavigatorParams`.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections import deque
 from collections.abc import Callable
@@ -24,6 +28,8 @@ from zenav.navigation.params import NavigatorParams
 from zenav.perception.scan_frame import Beams, ScanFrame
 
 FloatArray = npt.NDArray[np.float64]
+TRAIL_STEP = 0.2
+"""A moving track's way is remembered a place every this long (s)."""
 SeeThrough = Callable[[Beams, FloatArray], npt.NDArray[np.bool_]]
 """Which of the points a scan's beams passed beyond (:meth:`ObstacleMemory.seen_through`)."""
 
@@ -43,6 +49,8 @@ class TrackMotion:
         self._seen_through = seen_through
         self._last_fast: dict[int, float] = {}  # track id -> last stamp it was faster than moving
         self._seen: dict[int, deque[tuple[float, float, float]]] = {}  # id -> (stamp, x, y)
+        self._paces: dict[int, deque[tuple[float, float, float]]] = {}  # id -> (stamp, vx, vy)
+        self._trails: dict[int, deque[tuple[float, float, float]]] = {}  # id -> (stamp, x, y)
         self._recent_scans: deque[tuple[float, Beams]] = deque()
         self.latest = Beams((0.0, 0.0), np.empty((0, 2)))
         """The latest scan's returns as beams, for the obstacle memory."""
@@ -80,7 +88,35 @@ class TrackMotion:
         live = {o.track_id for o in obstacles}
         for track in [i for i in self._seen if i not in live]:
             del self._seen[track]
-        return tuple(o for o, now in zip(obstacles, fast, strict=True) if now or o.track_id in last)
+        for track in [i for i in self._paces if i not in last]:
+            del self._paces[track]
+        for track in [i for i in self._trails if i not in live]:
+            del self._trails[track]
+        moving = [o for o, now in zip(obstacles, fast, strict=True) if now or o.track_id in last]
+        return tuple(self._paced(o, stamp) for o in moving)
+
+    def _paced(self, obstacle: TrackedObstacle, stamp: float) -> TrackedObstacle:
+        """``obstacle`` with its ``pace``, the fastest velocity its track showed over the last
+        ``moving_memory`` seconds, and ``lane_ahead``, how far along the pace the track has been
+        over the last ``lane_memory`` (a track without id: its velocity, and 0)."""
+        if obstacle.track_id is None:
+            return obstacle
+        paces = self._paces.setdefault(obstacle.track_id, deque())
+        paces.append((stamp, *obstacle.velocity))
+        while stamp - paces[0][0] > self.params.moving_memory:
+            paces.popleft()
+        _, vx, vy = max(paces, key=lambda p: math.hypot(p[1], p[2]))
+        trail = self._trails.setdefault(obstacle.track_id, deque())
+        x, y = obstacle.position
+        if not trail or stamp - trail[-1][0] >= TRAIL_STEP:
+            trail.append((stamp, x, y))
+        while stamp - trail[0][0] > self.params.lane_memory:
+            trail.popleft()
+        speed = math.hypot(vx, vy)
+        ahead = 0.0
+        if speed > 0.0:
+            ahead = max(((px - x) * vx + (py - y) * vy) / speed for _, px, py in trail)
+        return dataclasses.replace(obstacle, pace=(vx, vy), lane_ahead=max(ahead, 0.0))
 
     def trails(
         self, moving: tuple[TrackedObstacle, ...]

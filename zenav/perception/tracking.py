@@ -100,10 +100,13 @@ class Track:
     hits: int
     misses: int
     confirmed: bool
+    velocity_std: float = 0.0
 
     @property
     def obstacle(self) -> TrackedObstacle:
-        return TrackedObstacle(self.position, self.velocity, self.radius, self.id)
+        return TrackedObstacle(
+            self.position, self.velocity, self.radius, self.id, self.velocity_std
+        )
 
 
 @dataclass
@@ -185,6 +188,7 @@ class ObstacleTracker:
                 hits=int(t.hits[i]),
                 misses=int(t.misses[i]),
                 confirmed=bool(t.confirmed[i]),
+                velocity_std=velocity_std(t.P[i]),
             )
             for i in range(t.count)
         )
@@ -198,11 +202,13 @@ class ObstacleTracker:
         self._update(frame)
         t = self._table
         n = t.count
-        rows = zip(t.x[:n].tolist(), t.radius[:n].tolist(), t.ids[:n].tolist(), strict=True)
+        rows = zip(
+            t.x[:n].tolist(), t.radius[:n].tolist(), t.ids[:n].tolist(), t.P[:n], strict=True
+        )
         confirmed = t.confirmed[:n].tolist()
         return tuple(
-            TrackedObstacle((s[0], s[1]), (s[2], s[3]), r, i)
-            for (s, r, i), kept in zip(rows, confirmed, strict=True)
+            TrackedObstacle((s[0], s[1]), (s[2], s[3]), r, i, velocity_std(P))
+            for (s, r, i, P), kept in zip(rows, confirmed, strict=True)
             if kept
         )
 
@@ -242,6 +248,13 @@ class ObstacleTracker:
                 arrays, t.count, self._next_id, matches, centres, radii, update
             )
         self._stamp, t.count, self._next_id = stamp, count, next_id
+
+
+def velocity_std(P: FloatArray) -> float:
+    """The standard deviation (m/s) of a track's velocity along its most uncertain axis: the
+    square root of the larger eigenvalue of the velocity block of its covariance ``P`` (4, 4)."""
+    a, b, d = float(P[2, 2]), float(P[2, 3]), float(P[3, 3])
+    return math.sqrt(max(0.5 * (a + d) + math.hypot(0.5 * (a - d), b), 0.0))
 
 
 def _gated_assignment(a: FloatArray, b: FloatArray, gate: float) -> tuple[IntArray, IntArray]:
