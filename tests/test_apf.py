@@ -25,7 +25,7 @@ from zenav.local.obstacle_model import ObstacleModel
 from zenav.local.types import LocalPlanner, Observation, Pose2D, TrackedObstacle, Twist2D
 from zenav.params import replace_fields
 from zenav.perception.scan_frame import ScanFrame
-from zenav.sim.robot import integrate_unicycle
+from zenav.sim.robot import RobotState, integrate_unicycle, step_kinematic
 from zenav.sim.scenario import Scenario
 
 KHATIB, GOAL_DISTANCE, IAPF = FieldTerms.KHATIB, FieldTerms.GOAL_DISTANCE, FieldTerms.IAPF
@@ -526,9 +526,9 @@ CROSSING = TrackedObstacle(position=(3.0, 4.5), velocity=(0.0, -0.5), radius=0.2
 
 
 def test_gives_way_to_an_obstacle_crossing_its_course() -> None:
-    # Holding 0.5 m/s meets the walker where it crosses; slowed to half (the first share that
-    # keeps 0.5 m off it), the robot passes behind it, so it stays on its course (no turn) and
-    # brakes within the acceleration limit. The paper's dynamic field steers round instead.
+    # Holding 0.5 m/s meets the walker where it crosses: the robot stays on its course (no
+    # turn) and brakes within the acceleration limit, to wait or to pass behind it. The
+    # paper's dynamic field steers round instead.
     giving_way = PotentialFieldPlanner(IAPF, ApfParams(), MAP_AWARE, open_floor()).compute(
         on_course(CROSSING)
     )
@@ -537,6 +537,46 @@ def test_gives_way_to_an_obstacle_crossing_its_course() -> None:
         IAPF, replace_fields(ApfParams(), yield_shares=()), MAP_AWARE, open_floor()
     )
     assert steering.compute(on_course(CROSSING)).cmd_vel.omega < -0.1
+
+
+def walker_bound_for(lane_ahead: float) -> TrackedObstacle:
+    """A walker 0.6 m past the robot's line 1.6 m ahead, walking away from it at 0.5 m/s, that
+    has been ``lane_ahead`` m farther along its way before."""
+    return TrackedObstacle(
+        (2.6, 2.4), (0.0, -0.5), 0.25, 1, pace=(0.0, -0.5), lane_ahead=lane_ahead
+    )
+
+
+def test_crosses_behind_a_walker_bound_for_the_far_end_of_its_lane() -> None:
+    # Known to walk on 1.5 m before it turns back, the walker cannot be back before the robot
+    # has crossed: full speed on. Of unknown lane, it may turn back at once: the robot slows.
+    planner = PotentialFieldPlanner(IAPF, ApfParams(), MAP_AWARE, open_floor())
+    assert planner.compute(on_course(walker_bound_for(1.5))).cmd_vel == Twist2D(0.5, 0.0)
+    planner = PotentialFieldPlanner(IAPF, ApfParams(), MAP_AWARE, open_floor())
+    assert planner.compute(on_course(walker_bound_for(0.0))).cmd_vel.v < 0.5
+
+
+def test_waits_outside_the_lane_then_crosses_behind_the_walker() -> None:
+    # Closed loop on the simulator's robot model: a walker comes down its lane 2 m ahead at
+    # 0.5 m/s, just in time to meet the robot driving at 0.5 m/s. The robot stops short of the
+    # strip the walker sweeps and stands there while it passes, then crosses and goes on.
+    planner = PotentialFieldPlanner(IAPF, ApfParams(), MAP_AWARE, open_floor())
+    state = RobotState(Pose2D(1.0, 3.0, 0.0), Twist2D(0.5, 0.0))
+    strip = 3.0 - CROSSING.radius - ApfParams().robot.radius  # the robot's x where it begins
+    nearest = math.inf
+    for k in range(200):
+        t = 0.05 * k
+        walker = dataclasses.replace(CROSSING, position=(3.0, 4.5 - 0.5 * t), pace=(0.0, -0.5))
+        obs = observe(
+            state.pose.x, state.pose.y, state.pose.yaw, goal=(7.0, 3.0), twist=state.twist,
+            obstacles=(walker,), final_goal=False, stamp=t,
+        )  # fmt: skip
+        command = planner.compute(obs).cmd_vel
+        if abs(walker.position[1] - 3.0) < CROSSING.radius + ApfParams().robot.radius + 0.1:
+            nearest = min(nearest, strip - state.pose.x)  # while the walker is at the line
+        state = step_kinematic(state, command, ApfParams().robot, 0.05)
+    assert 0.0 < nearest < 0.6  # it waited at the strip's edge
+    assert state.pose.x > 3.0 + CROSSING.radius + ApfParams().robot.radius  # and crossed
 
 
 def test_does_not_give_way_to_an_obstacle_on_its_line() -> None:

@@ -2,8 +2,8 @@
 with a costmap, scan points and 0-3 tracked obstacles.
 
 Each test draws its cases from its own seeded generator, so a failure names a reproducible case.
-The oracles are the planner's own building blocks: :mod:`zenav.local.sweep` for the collision
-guard's braking arc, :func:`zenav.local.evasion.predict_primitive` for the evasion check.
+The oracles are the planner's own building blocks: :func:`zenav.local.guard.shortfall` for the
+collision guard's rule, :func:`zenav.local.evasion.predict_primitive` for the evasion check.
 """
 
 from __future__ import annotations
@@ -11,6 +11,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pytest
 from helpers.observations import observe
 from helpers.worlds import point_costmap
 
@@ -19,16 +20,19 @@ from zenav.grid import OCCUPIED, OccupancyGrid
 from zenav.local.apf import FieldTerms, PotentialFieldPlanner
 from zenav.local.apf_params import ApfParams
 from zenav.local.drive import Drive
-from zenav.local.evasion import EvasionCheck, predict_primitive, static_gap
-from zenav.local.fields import FloatArray
+from zenav.local.evasion import GUARD_EVERY, EvasionCheck, predict_primitive, static_gap
+from zenav.local.guard import PASS, GuardLimits, braking_continuation, shortfall
 from zenav.local.limits import velocity_window
 from zenav.local.obstacle_model import ObstacleModel, grid_origin
-from zenav.local.sweep import braking_travel, sweep_gap
 from zenav.local.types import LocalCommand, Observation, TrackedObstacle, Twist2D
 from zenav.perception.scan_frame import MapMatch
 
 PRM = ApfParams()
 ROBOT, PERIOD = PRM.robot, PRM.drive.control_period
+GUARD = GuardLimits(
+    ROBOT, PRM.drive.guard_margin, PRM.drive.guard_track_margin, PRM.drive.guard_margin_growth,
+    PRM.drive.guard_velocity_sigmas, PERIOD,
+)  # fmt: skip
 CASES = 200
 """Cases per property: each costs a few planner cycles (tens of ms)."""
 
@@ -80,23 +84,6 @@ def random_observation(
     )
 
 
-def shortfall(
-    command: Twist2D,
-    pose: tuple[float, float, float],
-    discs: FloatArray,
-    sizes: FloatArray,
-    keep: float,
-) -> float:
-    """How far the disc swept while holding ``command`` for one control period and braking to
-    rest at ``max_accel`` on its arc falls short of keeping ``min(keep, gap now)`` to ``discs``
-    of ``sizes`` (<= 0: it keeps it); the guard's own rule."""
-    travel = braking_travel(command.v, PERIOD, ROBOT.max_accel)
-    now, smallest = sweep_gap(
-        discs, sizes, pose, (command.v, command.omega), travel, ROBOT.radius, keep
-    )
-    return min(keep, now) - smallest
-
-
 def test_map_aware_commands_never_exceed_the_limits() -> None:
     # As for the paper's model: within the speed limits and one period's acceleration of the
     # twist (the twist drawn beyond the limits too), zero only at the goal.
@@ -119,42 +106,47 @@ def test_map_aware_commands_never_exceed_the_limits() -> None:
             assert v_lo <= command.cmd_vel.v <= v_hi and w_lo <= command.cmd_vel.omega <= w_hi
 
 
-def test_a_robot_that_can_stop_at_once_is_never_driven_into_a_track_or_the_scan() -> None:
-    # The guard's promise (zenav.local.guard): a driving command's braking arc keeps
-    # min(guard_track_margin, gap now) to every tracked disc at its current place and
-    # min(guard_margin, gap now) to every scan point the planner keeps; a command that fails is
-    # slowed down to the slowest speed in reach. Within max_accel * period of rest that speed is
-    # 0, a turn on the spot that sweeps nothing, so every command either stands or keeps the
-    # gaps. (Faster, the slowest speed in reach may fail too and the guard drives the one
-    # falling least short; tracks are held at their current place, not their predicted one:
-    # evading a moving obstacle is the evasion check's job, see the next test.)
+def test_every_command_sent_is_admissible_or_the_braking_continuation() -> None:
+    # The guard's promise (zenav.local.guard), whatever the field, giving way and the evasion
+    # check asked for: a driving command keeps out of every tracked obstacle's predicted disc
+    # while the robot moves and min(guard_margin, gap now) off every scan point the planner
+    # keeps, or it stands at once, or it is the braking continuation of the twist, sent only
+    # when no command in reach is admissible.
     rng = np.random.default_rng(12)
     stoppable = ROBOT.max_accel * PERIOD
-    checked = 0
-    for _ in range(CASES):
-        obs = random_observation(rng, speed=(-stoppable, stoppable))
+    admissible = braked = 0
+    for _ in range(CASES):  # twists within the robot's limits, as it drives them
+        obs = random_observation(rng, speed=(-PRM.drive.reverse_speed, ROBOT.max_speed))
         fresh = planner()
         command = fresh.compute(obs).cmd_vel
+        rho_g = math.hypot(obs.goal[0] - obs.pose.x, obs.goal[1] - obs.pose.y)
+        if rho_g <= PRM.drive.goal_tolerance:
+            continue  # the goal: zero, the navigator's to end the run
         if command.v == 0.0:
+            assert abs(obs.twist.v) <= stoppable + 1e-12
             continue
         scene = fresh.scene(obs)
         pose = (obs.pose.x, obs.pose.y, obs.pose.yaw)
-        track_margin, margin = PRM.drive.guard_track_margin, PRM.drive.guard_margin
-        assert shortfall(command, pose, scene.centres, scene.radii, track_margin) <= 1e-9
-        points = scene.points
-        assert shortfall(command, pose, points, np.zeros(points.shape[0]), margin) <= 1e-9
-        checked += scene.centres.shape[0] > 0
-    assert checked  # driving commands with tracks near do occur
+        age = obs.stamp - obs.scan.stamp
+        if shortfall(command, scene.points, scene.predicted, pose, GUARD, age) <= PASS:
+            admissible += 1
+        else:  # to the last bit, as the drive clamps it to the window it lies on the edge of
+            brake = braking_continuation(obs.twist, ROBOT, PERIOD)
+            assert (command.v, command.omega) == pytest.approx((brake.v, brake.omega), rel=1e-12)
+            braked += 1
+    assert admissible and braked  # both occur
 
 
 def test_the_evasion_check_replaces_a_command_only_when_holding_it_loses_the_gap() -> None:
     # PotentialFieldPlanner.evade: a command is replaced only if holding it brings a tracked
-    # obstacle (keeping its velocity, or turning back within near_horizon) within evasion_gap
-    # over evasion_horizon, as predict_primitive predicts it from the current twist.
+    # obstacle (keeping its velocity, or walking on or turning back at its pace within
+    # near_horizon) within evasion_gap over evasion_horizon, as predict_primitive predicts it
+    # from the current twist, braked where the collision guard would brake it.
     rng = np.random.default_rng(13)
     limits = EvasionCheck(
         PRM.evasion, ROBOT, PRM.drive.reverse_speed, PRM.obstacles.safety_margin
     ).limits
+    guard = GUARD.settings()
     drive = Drive(PRM.drive, ROBOT, PRM.body_radius)
     statics_of = (COSTMAP.clearance, grid_origin(COSTMAP))
     replaced = 0
@@ -171,9 +163,10 @@ def test_the_evasion_check_replaces_a_command_only_when_holding_it_loses_the_gap
         statics = (scene.unmapped, *statics_of)
         floor = min(static_gap(obs.pose.x, obs.pose.y, *statics, ROBOT.radius), 0.0)
         pose = (obs.pose.x, obs.pose.y, obs.pose.yaw, obs.twist.v, obs.twist.omega)
-        tracked = (scene.centres, scene.velocities, scene.radii)
         held = (command.v, command.omega, command.v)
-        contact, _, _ = predict_primitive(pose, held, limits, tracked, statics, floor)
+        contact, *_ = predict_primitive(
+            pose, held, limits, scene.paced, statics, floor, guard=guard, guard_every=GUARD_EVERY
+        )
         assert contact < math.inf
     assert replaced  # the cases do reach the check
 
@@ -214,9 +207,9 @@ YAW_LIMIT_CASE = observe(
 
 def test_the_guard_weighs_only_turns_the_drive_can_follow() -> None:
     # At 0.356 m/s turning at -1.466 rad/s past a walker, too fast to stop within a period: one
-    # period's yaw acceleration more (-1.766 rad/s) would keep the guard's gap, but it is beyond
-    # the 1.5 rad/s limit, and the drive would clamp it to a turn that does not. The guard weighs
-    # the turns as driven, and keeps the one of them that falls least short.
+    # period's yaw acceleration more (-1.766 rad/s) is beyond the 1.5 rad/s limit, and the drive
+    # would clamp it. The guard weighs the turns as driven, so what it sends is admissible as
+    # the drive sends it.
     open_floor = PotentialFieldPlanner(
         FieldTerms.IAPF,
         ApfParams(),
@@ -224,16 +217,9 @@ def test_the_guard_weighs_only_turns_the_drive_can_follow() -> None:
         point_costmap(OccupancyGrid(np.zeros((60, 100), dtype=np.int8), 0.1)),
     )
     obs = YAW_LIMIT_CASE
-    pose = (obs.pose.x, obs.pose.y, obs.pose.yaw)
-    centres, radii = np.array([WALKER.position]), np.array([WALKER.radius])
-    margin = PRM.drive.guard_track_margin
-    brake = obs.twist.v - ROBOT.max_accel * PERIOD
-    beyond = Twist2D(brake, obs.twist.omega - ROBOT.max_yaw_accel * PERIOD)
-    assert (
-        beyond.omega < -ROBOT.max_yaw_rate and shortfall(beyond, pose, centres, radii, margin) < 0
-    )
     command = open_floor.compute(obs).cmd_vel
-    assert command == Twist2D(brake, -ROBOT.max_yaw_rate)
-    other = Twist2D(brake, obs.twist.omega + ROBOT.max_yaw_accel * PERIOD)
-    gap = shortfall(command, pose, centres, radii, margin)
-    assert gap <= shortfall(other, pose, centres, radii, margin)
+    assert abs(command.omega) <= ROBOT.max_yaw_rate
+    assert command != braking_continuation(obs.twist, ROBOT, PERIOD)
+    scene = open_floor.scene(obs)
+    pose = (obs.pose.x, obs.pose.y, obs.pose.yaw)
+    assert shortfall(command, scene.points, scene.predicted, pose, GUARD) <= PASS

@@ -40,8 +40,17 @@ def test_facing_a_wall_with_an_obstacle_behind_the_robot_turns_on_the_spot_first
         near=1.5,
         keep=0.25,
         lead=0.5,
+        rest_keep=0.25,
     )
-    chaser = (np.array([[-1.5, 0.0]]), np.array([[0.5, 0.0]]), np.array([0.3]))
+    velocity = np.array([[0.5, 0.0]])
+    chaser = (
+        np.array([[-1.5, 0.0]]),
+        velocity,
+        np.array([0.3]),
+        np.zeros(1),
+        velocity,
+        np.zeros(1),
+    )
     statics = (wall, np.full((1, 1), np.inf), (0.0, 0.0, 1.0))
     scales = EvasionScales(
         horizon=3.0, gap=0.25, margin=0.05, max_speed=0.8, max_yaw_rate=1.5, slack=0.02

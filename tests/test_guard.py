@@ -8,16 +8,22 @@ import numpy as np
 import pytest
 from helpers.worlds import wall
 
-from zenav.local.guard import GuardLimits, guard
+from zenav.local.guard import PASS, GuardLimits, TrackedDiscs, guard, shortfall
 from zenav.local.limits import RobotLimits
 from zenav.local.sweep import braking_travel, sweep_gap
 from zenav.local.types import Twist2D
 
 RADIUS, MARGIN, TRACK_MARGIN, ACCEL, YAW_ACCEL, PERIOD = 0.2, 0.02, 0.05, 1.0, 3.0, 0.1
 ROBOT = RobotLimits(radius=RADIUS, max_accel=ACCEL, max_yaw_accel=YAW_ACCEL)
-LIMITS = GuardLimits(ROBOT, MARGIN, TRACK_MARGIN, PERIOD)
+LIMITS = GuardLimits(ROBOT, MARGIN, TRACK_MARGIN, 0.1, 0.0, PERIOD)
 ORIGIN = (0.0, 0.0, 0.0)
-NO_TRACKS = (np.empty((0, 2)), np.empty(0))
+NO_TRACKS = (np.empty((0, 2)), np.empty((0, 2)), np.empty(0), np.empty(0))
+
+
+def standing(centres: list[list[float]], radii: list[float]) -> TrackedDiscs:
+    """Tracked discs at rest, their velocities known exactly."""
+    k = len(radii)
+    return np.array(centres), np.zeros((k, 2)), np.array(radii), np.zeros(k)
 
 
 def wall_at(x: float) -> np.ndarray:
@@ -73,12 +79,28 @@ def test_a_disc_counts_from_its_surface() -> None:
 
 
 def test_it_brakes_for_a_tracked_obstacle_it_would_run_into() -> None:
-    """The planner takes tracked obstacles out of the scan; the guard still holds them off."""
-    tracks = (np.array([[0.7, 0.0]]), np.array([0.3]))  # 0.2 m of gap: 0.5 m/s needs 0.175 m
+    """The planner takes tracked obstacles out of the scan; the guard still holds them off.
+    0.24 m of gap: braking from 0.5 m/s drives 0.15 m in 0.5 s, while the margin grows to
+    0.05 + 0.1 x 0.5 m (and half a sampling step): a little slower passes."""
+    tracks = standing([[0.74, 0.0]], [0.3])
     out = guard(Twist2D(0.5, 0.0), Twist2D(0.5, 0.0), np.empty((0, 2)), tracks, ORIGIN, LIMITS)
-    travel = braking_travel(out.v, PERIOD, ACCEL)
-    assert 0.0 <= out.v < 0.5
-    assert sweep_gap(*tracks, ORIGIN, (out.v, 0.0), travel, RADIUS)[1] >= TRACK_MARGIN - 1e-9
-    far = (np.array([[3.0, 0.0]]), np.array([0.3]))
+    assert 0.4 < out.v < 0.5 and out.omega == 0.0
+    assert shortfall(out, np.empty((0, 2)), tracks, ORIGIN, LIMITS) <= PASS
+    far = standing([[3.0, 0.0]], [0.3])
     drive = Twist2D(0.5, 0.0)
     assert guard(drive, drive, np.empty((0, 2)), far, ORIGIN, LIMITS) == drive
+
+
+def test_when_nothing_passes_it_brakes_along_its_arc_as_hard_as_it_can() -> None:
+    """At 0.5 m/s on an arc, a disc 0.3 m ahead coming at 0.6 m/s: no command in reach keeps out
+    of its predicted place while the robot moves, and the guard sends the braking
+    continuation, slower by max_accel x period on the same arc, not a turn."""
+    tracks: TrackedDiscs = (
+        np.array([[0.8, 0.0]]),
+        np.array([[-0.6, 0.0]]),
+        np.array([0.3]),
+        np.zeros(1),
+    )
+    out = guard(Twist2D(0.5, 0.8), Twist2D(0.5, 0.5), np.empty((0, 2)), tracks, ORIGIN, LIMITS)
+    assert (out.v, out.omega) == pytest.approx((0.4, 0.4))
+    assert shortfall(out, np.empty((0, 2)), tracks, ORIGIN, LIMITS) > PASS

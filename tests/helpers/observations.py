@@ -20,14 +20,15 @@ def observe(
     final_goal: bool = True,
     match: MapMatch | None = None,
     path: np.ndarray | None = None,
+    stamp: float = 0.0,
 ) -> Observation:
     """The robot at ``(x, y, yaw)`` seeing map-frame ``scan`` points (none by default), the
     ``obstacles`` tracked (and moving); ``match`` is the static map's rule (none: no point is the
-    map's); ``path`` the route ahead, for route followers."""
+    map's); ``path`` the route ahead, for route followers; ``stamp`` the scan's and the cycle's."""
     points = np.empty((0, 2)) if scan is None else scan
-    frame = ScanFrame.of_points(0.0, (x, y), points, match=match).with_tracks(obstacles)
+    frame = ScanFrame.of_points(stamp, (x, y), points, match=match).with_tracks(obstacles)
     return Observation(
-        stamp=0.0,
+        stamp=stamp,
         pose=Pose2D(x, y, yaw),
         twist=twist or Twist2D(),
         scan=frame,

@@ -232,10 +232,6 @@ class PotentialFieldPlanner:
         prm = self.params
         robot, fld, obstacles = prm.robot, prm.field, prm.obstacles
         self._drive = Drive(prm.drive, robot, prm.body_radius)
-        self._evasion = EvasionCheck(
-            prm.evasion, robot, prm.drive.reverse_speed, obstacles.safety_margin
-        )
-        self._give_way = GiveWay(prm.give_way, self._evasion.limits)
         reach = max(fld.r, robot.max_speed * prm.evasion.evasion_horizon) + prm.body_radius
         self._static_model = tuple(
             StaticModel(
@@ -278,12 +274,18 @@ class PotentialFieldPlanner:
             )
         )
         self._scenes = SceneBuilder(model, costmap, reach)
-        self._guard_limits = GuardLimits(
+        self._guard = GuardLimits(
             robot=prm.robot,
             margin=prm.drive.guard_margin,
             track_margin=prm.drive.guard_track_margin,
+            margin_growth=prm.drive.guard_margin_growth,
+            velocity_sigmas=prm.drive.guard_velocity_sigmas,
             period=prm.drive.control_period,
+        ).settings()
+        self._evasion = EvasionCheck(
+            prm.evasion, robot, prm.drive.reverse_speed, obstacles.safety_margin, self._guard
         )
+        self._give_way = GiveWay(prm.give_way, self._evasion.limits, self._guard)
 
     def reset(self) -> None:
         """A new run: align with the field before driving, forget giving way (the per-scan cache
@@ -352,7 +354,7 @@ class PotentialFieldPlanner:
         magnitude = math.hypot(fx, fy)
         if not magnitude > 0.0:
             stop = self._drive.limit(0.0, 0.0, obs.twist)
-            return LocalCommand(cmd_vel=stop, direction=(0.0, 0.0))
+            return LocalCommand(cmd_vel=self.guard(stop, scene, obs), direction=(0.0, 0.0))
         direction = (fx / magnitude, fy / magnitude)
         evading = math.hypot(mx, my) > math.hypot(ax, ay)
         heading = direction
@@ -369,12 +371,16 @@ class PotentialFieldPlanner:
             command = self._drive.follow(heading, rho_g, scene, obs, evading)
             if scene.centres.shape[0]:
                 command = self.evade(command, scene, obs)
+        return LocalCommand(cmd_vel=self.guard(command, scene, obs), direction=direction)
+
+    def guard(self, command: Twist2D, scene: Scene, obs: Observation) -> Twist2D:
+        """``command`` held to the collision guard (:mod:`zenav.local.guard`) against the
+        scene's points and its tracked obstacles as predicted from the scan's stamp, then
+        clamped to the limits."""
         pose = (obs.pose.x, obs.pose.y, obs.pose.yaw)
-        tracked = (scene.centres, scene.radii)
-        guarded = guard(command, obs.twist, scene.points, tracked, pose, self._guard_limits)
-        return LocalCommand(
-            cmd_vel=self._drive.limit(guarded.v, guarded.omega, obs.twist), direction=direction
-        )
+        age = max(obs.stamp - obs.scan.stamp, 0.0)
+        guarded = guard(command, obs.twist, scene.points, scene.predicted, pose, self._guard, age)
+        return self._drive.limit(guarded.v, guarded.omega, obs.twist)
 
     def evade(self, command: Twist2D, scene: Scene, obs: Observation) -> Twist2D:
         """The safety check on the field's command against tracked obstacles.

@@ -97,7 +97,10 @@ class DriveParams:
     - ``reverse_speed``: the top backward speed when the repulsion pushes it back (m/s).
     - ``start_alignment``: at the start, it turns on the spot until the heading error is below.
     - ``guard_margin``: the collision guard keeps this gap to every scan point.
-    - ``guard_track_margin``: and this one to every tracked obstacle.
+    - ``guard_track_margin``: and, while the robot moves, this one to every tracked obstacle's
+      predicted place...
+    - ``guard_margin_growth``: ...growing by this much (m/s) per second of prediction...
+    - ``guard_velocity_sigmas``: ...and by this many of the track's velocity standard deviations.
     """
 
     goal_tolerance: float = 0.1
@@ -108,14 +111,22 @@ class DriveParams:
     reverse_speed: float = 0.5
     start_alignment: float = 0.3
     guard_margin: float = 0.01
-    guard_track_margin: float = 0.05
+    guard_track_margin: float = 0.02
+    guard_margin_growth: float = 0.05
+    guard_velocity_sigmas: float = 0.0
 
     def __post_init__(self) -> None:
         require_positive(
             self, "goal_tolerance", "k_heading", "control_period", "slowdown_radius", "corner_speed"
         )
         require_non_negative(
-            self, "reverse_speed", "start_alignment", "guard_margin", "guard_track_margin"
+            self,
+            "reverse_speed",
+            "start_alignment",
+            "guard_margin",
+            "guard_track_margin",
+            "guard_margin_growth",
+            "guard_velocity_sigmas",
         )
 
 
@@ -124,6 +135,7 @@ class EvasionParams:
     """The evasion check against tracked obstacles (:mod:`zenav.local.evasion`).
 
     - ``evasion_gap``: the smallest predicted gap to them a command must keep.
+    - ``rest_gap``: and once the robot stands, in the prediction (one may pass it nearer).
     - ``evasion_horizon``: how far ahead that gap is predicted.
     - ``evasion_turn``: an evasion primitive turns this long, then drives straight.
     - ``evasion_lead``: when no primitive keeps the gap, the first step of a two-step one lasts
@@ -133,6 +145,7 @@ class EvasionParams:
     """
 
     evasion_gap: float = 0.25
+    rest_gap: float = 0.1
     evasion_horizon: float = 3.0
     evasion_turn: float = 1.0
     evasion_lead: float = 0.5
@@ -141,7 +154,13 @@ class EvasionParams:
 
     def __post_init__(self) -> None:
         require_positive(
-            self, "evasion_gap", "evasion_horizon", "evasion_turn", "evasion_lead", "near_horizon"
+            self,
+            "evasion_gap",
+            "rest_gap",
+            "evasion_horizon",
+            "evasion_turn",
+            "evasion_lead",
+            "near_horizon",
         )
         require_non_negative(self, "evasion_slack")
 
@@ -151,20 +170,32 @@ class GiveWayParams:
     """Giving way to tracked obstacles crossing the robot's course, map-aware model only
     (:mod:`zenav.local.give_way`).
 
-    - ``yield_shares``: the shares of the course's speed tried, falling; empty: never give way.
-    - ``yield_gap``: the predicted gap to tracked obstacles that giving way keeps.
+    - ``yield_shares``: the shares of the course's speed a crossing is tried at, falling; empty:
+      never give way.
+    - ``yield_gap``: the predicted gap to tracked obstacles that a crossing keeps.
+    - ``yield_stops``: how far along the course (m) the robot may come to rest to wait, falling
+      (0: as soon as it can).
+    - ``wait_gap``: the predicted gap to tracked obstacles that waiting keeps, and a crossing
+      begun where it cannot wait.
     - ``yield_angle``: only to ones crossing the heading at least this steeply.
     - ``yield_hold``: once giving way fails, the field steers round for this long (doubling).
     """
 
     yield_shares: tuple[float, ...] = (1.0, 0.75, 0.5, 0.25)
-    yield_gap: float = 0.5
+    yield_gap: float = 0.25
+    yield_stops: tuple[float, ...] = (1.0, 0.5, 0.0)
+    wait_gap: float = 0.1
     yield_angle: float = math.radians(45.0)
     yield_hold: float = 2.0
 
     def __post_init__(self) -> None:
-        require_positive(self, "yield_gap", "yield_hold")
+        require_positive(self, "yield_gap", "wait_gap", "yield_hold")
         require_non_negative(self, "yield_angle")
+        stops = self.yield_stops
+        if any(x < 0.0 for x in stops) or list(stops) != sorted(stops, reverse=True):
+            raise ParamError(
+                type(self).__name__, "yield_stops", f"must fall, from >= 0, got {stops}"
+            )
         shares = self.yield_shares
         if any(not 0.0 < x <= 1.0 for x in shares) or list(shares) != sorted(shares, reverse=True):
             raise ParamError(

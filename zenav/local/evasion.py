@@ -16,8 +16,9 @@ import numpy as np
 
 from zenav.local.apf_params import EvasionParams
 from zenav.local.fields import FloatArray
+from zenav.local.guard import GuardSettings, guard_brakes
 from zenav.local.limits import RobotLimits
-from zenav.local.obstacle_model import Scene
+from zenav.local.obstacle_model import Paced, Scene
 from zenav.local.types import Observation, Twist2D
 
 EVASION_SPEEDS = (1.0, 0.5, 0.0, -1.0)
@@ -26,6 +27,11 @@ EVASION_RATES = (-1.0, -0.5, 0.0, 0.5, 1.0)
 """The fan's yaw rates, as shares of ``max_yaw_rate``."""
 EVASION_STEP = 0.1
 """The prediction's time step (s)."""
+NO_GUARD: GuardSettings = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+"""Guard settings (a zero period) of a prediction that does not ask where the collision guard
+would brake."""
+GUARD_EVERY = 0.3
+"""How often (s) a prediction holds the robot's states to the collision guard's rule."""
 
 
 class EvasionLimits(NamedTuple):
@@ -38,9 +44,11 @@ class EvasionLimits(NamedTuple):
     - ``turn``: a primitive turns this long, then drives straight on (``evasion_turn``).
     - ``near``: static obstacles must not be met this soon, and tracked ones may turn back
       within it (``near_horizon``).
-    - ``keep``: the gap to tracked obstacles a command must keep (``evasion_gap``; giving way:
-      ``yield_gap``).
+    - ``keep``: the gap to tracked obstacles a command must keep while the robot moves
+      (``evasion_gap``; giving way: ``yield_gap``).
     - ``lead``: the first step of a two-step primitive lasts this long (``evasion_lead``).
+    - ``rest_keep``: the gap to keep once the robot stands (``rest_gap``; giving way:
+      ``wait_gap``).
     """
 
     max_accel: float
@@ -52,6 +60,7 @@ class EvasionLimits(NamedTuple):
     near: float
     keep: float
     lead: float
+    rest_keep: float
 
 
 class EvasionScales(NamedTuple):
@@ -95,8 +104,10 @@ class EvasionCheck:
         robot: RobotLimits,
         reverse_speed: float,
         safety_margin: float,
+        guard: GuardSettings = NO_GUARD,
     ) -> None:
         self.fan = evasion_fan(robot, reverse_speed)
+        self.guard = guard
         self.limits = EvasionLimits(
             max_accel=robot.max_accel,
             max_yaw_accel=robot.max_yaw_accel,
@@ -107,6 +118,7 @@ class EvasionCheck:
             near=params.near_horizon,
             keep=params.evasion_gap,
             lead=params.evasion_lead,
+            rest_keep=params.rest_gap,
         )
         scales = EvasionScales(
             horizon=params.evasion_horizon,
@@ -127,9 +139,11 @@ class EvasionCheck:
     ) -> tuple[float, float] | None:
         """The ``(v, omega)`` to drive instead of ``command``, None to keep it."""
         pose = (obs.pose.x, obs.pose.y, obs.pose.yaw, obs.twist.v, obs.twist.omega)
-        tracked = (scene.centres, scene.velocities, scene.radii)
+        tracked = scene.paced
         held = (command.v, command.omega)
-        best = choose_primitive(pose, held, self.fan, self._limits, tracked, statics, self._scales)
+        best = choose_primitive(
+            pose, held, self.fan, self._limits, tracked, statics, self._scales, self.guard
+        )
         if best == 0:
             return None
         return float(self.fan[best, 0]), float(self.fan[best, 1])
@@ -167,35 +181,61 @@ def predict_primitive(
     pose: tuple[float, float, float, float, float],
     target: tuple[float, float, float],
     limits: EvasionLimits,
-    tracked: tuple[FloatArray, FloatArray, FloatArray],
+    tracked: Paced,
     statics: tuple[FloatArray, FloatArray, tuple[float, float, float]],
     floor: float,
     lead: tuple[float, float, float] = (0.0, 0.0, 0.0),
-) -> tuple[float, float, float]:
+    stop_at: float = np.inf,
+    guard: GuardSettings = NO_GUARD,
+    guard_every: float = 0.0,
+) -> tuple[float, float, float, float]:
     """One primitive of :func:`choose_primitive`: its contact time, its smallest gap to the
-    tracked obstacles ``(centres, velocities, radii)`` and its smallest gap to the static ones
-    ``(points, clearance, grid)`` within ``near`` seconds. ``lead = (v, omega, duration)`` is
-    driven first (a two-step escape), the primitive after it."""
-    centres, velocities, radii = tracked
+    tracked obstacles (:data:`~zenav.local.obstacle_model.Paced`), its smallest gap to the static
+    ones ``(points, clearance, grid)`` within ``near`` seconds, and the first instant at which the
+    collision guard brakes it (``inf``: none seen). ``lead = (v, omega, duration)`` is driven
+    first (a two-step escape), the primitive after it; ``stop_at`` is an arc length (m) to come
+    to rest at, braking at ``max_accel``.
+
+    With ``guard_every > 0``, the robot's state is held to the collision guard's rule
+    (``guard``: its :meth:`~zenav.local.guard.GuardLimits.settings`) every ``guard_every``
+    seconds while it moves, and from the first state it fails, predicted braking along its arc
+    to rest as the guard will brake it: a primitive is judged by what will be driven. A contact
+    is a gap under ``keep`` while the robot moves, under ``rest_keep`` once it stands (an
+    obstacle passing a robot at rest may pass nearer), each grown by the track's velocity
+    standard deviation times the time ahead: a young track's course is not known yet."""
+    centres, velocities, radii, stds, paces, ahead = tracked
+    predicted = (centres, velocities, radii, stds)  # what the guard predicts
     points, clearance, grid = statics
     accel, yaw_accel, robot_radius = limits.max_accel, limits.max_yaw_accel, limits.robot_radius
     horizon, step, turn = limits.horizon, limits.step, limits.turn
-    near, keep = limits.near, limits.keep
-    contact = moving = still = np.inf
+    near, keep, rest_keep = limits.near, limits.keep, limits.rest_keep
+    contact = moving = still = binds = np.inf
     px, py, th, v, w = pose
     halted = False
+    travelled = 0.0
+    checks = round(guard_every / step) if guard_every > 0.0 and guard[-1] > 0.0 else 0
+    k = 0
     t = 0.0
     while t < horizon:
         t += step
+        k += 1
         if not halted:
-            if t <= lead[2]:
-                rate, speed = lead[1], lead[0]
-            elif t - lead[2] <= turn:
-                rate, speed = target[1], target[0]
+            if binds < np.inf:  # braked by the guard, along its arc
+                slower = max(abs(v) - accel * step, 0.0)
+                w = w * slower / abs(v) if v != 0.0 else 0.0
+                v = math.copysign(slower, v)
             else:
-                rate, speed = 0.0, target[2]
-            v += min(max(speed - v, -accel * step), accel * step)
-            w += min(max(rate - w, -yaw_accel * step), yaw_accel * step)
+                if t <= lead[2]:
+                    rate, speed = lead[1], lead[0]
+                elif t - lead[2] <= turn:
+                    rate, speed = target[1], target[0]
+                else:
+                    rate, speed = 0.0, target[2]
+                if stop_at < np.inf:
+                    cap = math.sqrt(2.0 * accel * max(stop_at - travelled - abs(v) * step, 0.0))
+                    speed = min(max(speed, -cap), cap)
+                v += min(max(speed - v, -accel * step), accel * step)
+                w += min(max(rate - w, -yaw_accel * step), yaw_accel * step)
             qx = px + v * step * math.cos(th + w * step)
             qy = py + v * step * math.sin(th + w * step)
             gap = static_gap(qx, qy, points, clearance, grid, robot_radius)
@@ -206,17 +246,29 @@ def predict_primitive(
             else:
                 th += w * step
                 px, py = qx, qy
+                travelled += abs(v) * step
+        standing = halted or v == 0.0
         for i in range(centres.shape[0]):
-            for sign in (1.0, -1.0):
-                if sign < 0.0 and t > near:
+            for h in range(3):  # its velocity; within ``near``, its pace on or turning back
+                if h == 0:
+                    on, ux, uy = t, velocities[i, 0], velocities[i, 1]
+                elif t > near:
                     break
-                ox = centres[i, 0] + sign * velocities[i, 0] * t
-                oy = centres[i, 1] + sign * velocities[i, 1] * t
+                else:
+                    on, ux, uy = t, paces[i, 0], paces[i, 1]
+                    if h == 2:  # on to where it turned back before, then back
+                        pace = math.hypot(ux, uy)
+                        back = ahead[i] / pace if pace > 0.0 else 0.0
+                        on = t if t <= back else 2.0 * back - t
+                ox, oy = centres[i, 0] + ux * on, centres[i, 1] + uy * on
                 gap = math.hypot(px - ox, py - oy) - radii[i] - robot_radius
                 moving = min(moving, gap)
-                if gap < keep:
+                if gap < (rest_keep if standing else keep) + stds[i] * t:
                     contact = min(contact, t)
-    return contact, moving, still
+        due = checks and k % checks == 0 and binds == np.inf and not halted and v != 0.0
+        if due and guard_brakes((px, py, th), (v, w), predicted, t, guard):
+            binds = t
+    return contact, moving, still, binds
 
 
 @numba.njit(cache=True)
@@ -224,16 +276,19 @@ def within_reach(
     x: float,
     y: float,
     speed: float,
-    tracked: tuple[FloatArray, FloatArray, FloatArray],
+    tracked: Paced,
     limits: EvasionLimits,
 ) -> bool:
-    """Whether a tracked obstacle ``(centres, velocities, radii)`` could come within ``keep`` of
-    the robot at ``(x, y)`` within ``horizon``, the robot no faster than ``speed``: the others
-    need no prediction."""
-    centres, velocities, radii = tracked
+    """Whether a tracked obstacle ``(centres, velocities, radii, _, paces, _)`` could come within
+    ``keep`` of the robot at ``(x, y)`` within ``horizon``, the robot no faster than ``speed``:
+    the others need no prediction."""
+    centres, velocities, radii, _, paces, _ = tracked
     horizon, robot_radius, keep = limits.horizon, limits.robot_radius, limits.keep
     for i in range(centres.shape[0]):
-        closing = (speed + math.hypot(velocities[i, 0], velocities[i, 1])) * horizon + keep
+        fastest = max(
+            math.hypot(velocities[i, 0], velocities[i, 1]), math.hypot(paces[i, 0], paces[i, 1])
+        )
+        closing = (speed + fastest) * horizon + keep
         if math.hypot(centres[i, 0] - x, centres[i, 1] - y) - radii[i] - robot_radius <= closing:
             return True
     return False
@@ -245,9 +300,10 @@ def choose_primitive(
     command: tuple[float, float],
     fan: FloatArray,
     evasion_limits: tuple[float, ...],
-    tracked: tuple[FloatArray, FloatArray, FloatArray],
+    tracked: Paced,
     statics: tuple[FloatArray, FloatArray, tuple[float, float, float]],
     evasion_scales: tuple[float, ...],
+    guard: GuardSettings = NO_GUARD,
 ) -> int:
     """The evasion check: the row of ``fan`` (primitives ``(v, omega, v after the turn)``, row 0
     a placeholder) to drive, 0 (keep ``command``, the field's own) unless holding it brings a
@@ -265,8 +321,8 @@ def choose_primitive(
     boxed in by a wall and an obstacle often has only such a way out. The search is quadratic in
     the rows (576 predictions for the planner's 24), so it is run only then.
 
-    ``pose = (x, y, yaw, v, omega)``; ``tracked = (centres, velocities, radii)``; ``statics =
-    (points, clearance, grid)``; ``evasion_limits`` and ``evasion_scales`` hold an
+    ``pose = (x, y, yaw, v, omega)``; ``tracked``: :data:`~zenav.local.obstacle_model.Paced`;
+    ``statics = (points, clearance, grid)``; ``evasion_limits`` and ``evasion_scales`` hold an
     :class:`EvasionLimits` and :class:`EvasionScales` as plain tuples (numba types a named tuple
     anew on every call from Python, a plain one from its cache).
 
@@ -274,11 +330,13 @@ def choose_primitive(
     last speed (a side-step needs both; a pivot turns on the spot first, the way out for a robot
     facing a wall). After ``near`` seconds it halts where it would go deeper into static
     obstacles than it starts (later cycles brake for them). Obstacles keep their velocity;
-    within ``near`` seconds they may also turn back at once (an obstacle pacing a corridor may
-    reverse at any time). Static obstacles are the ``points`` plus the map's obstacle cells
-    through its ``clearance`` field (m, to cell centres, less a cell diagonal; ``grid = (x0, y0,
-    resolution)``; a 1 x 1 ``inf`` field: none). Gaps are surface to surface (negative:
-    overlap); a robot already inside the (conservative) static band may not go deeper.
+    within ``near`` seconds they may also walk on at their pace, or turn back at it once as far
+    along as they have been before (an obstacle pacing a corridor turns back at its end, and
+    slows through rest to do so). Static
+    obstacles are the ``points`` plus the map's obstacle cells through its ``clearance`` field
+    (m, to cell centres, less a cell diagonal; ``grid = (x0, y0, resolution)``; a 1 x 1 ``inf``
+    field: none). Gaps are surface to surface (negative: overlap); a robot already inside the
+    (conservative) static band may not go deeper.
     """
     limits, scales = EvasionLimits(*evasion_limits), EvasionScales(*evasion_scales)
     x, y, _, v, _ = pose
@@ -293,8 +351,8 @@ def choose_primitive(
     contact, moving, still = np.full(n, np.inf), np.full(n, np.inf), np.full(n, np.inf)
     for k in range(n):
         target = (targets[k, 0], targets[k, 1], targets[k, 2])
-        contact[k], moving[k], still[k] = predict_primitive(
-            pose, target, limits, tracked, statics, floor
+        contact[k], moving[k], still[k], _ = predict_primitive(
+            pose, target, limits, tracked, statics, floor, guard=guard, guard_every=GUARD_EVERY
         )
         if k == 0 and contact[0] == np.inf:
             return 0
@@ -308,7 +366,7 @@ def choose_primitive(
         lead = (targets[k, 0], targets[k, 1], limits.lead)
         for j in range(1, n):
             target = (targets[j, 0], targets[j, 1], targets[j, 2])
-            c, m, s = predict_primitive(pose, target, limits, tracked, statics, floor, lead)
+            c, m, s, _ = predict_primitive(pose, target, limits, tracked, statics, floor, lead)
             if s < floor - scales.slack:
                 continue
             score = _score(targets, k, c, m, s, scales)

@@ -1,16 +1,40 @@
 """The collision guard: the last check on a cmd_vel, against the scan and the tracked obstacles.
 
-A circular differential-drive robot can always avoid driving into what it sees: turning on the
-spot sweeps nothing. The guard holds a command to that. It predicts the robot disc along the
-command's arc for one control period and then braking at ``max_accel`` on the same arc (both
-wheels slowed alike), and requires that the gap to the scan points never falls below
-``min(margin, gap now)``: a robot already closer than ``margin`` may slide along or back away,
-never come nearer. The tracked obstacles, which the planner takes out of the scan, are discs
-held to ``track_margin`` alike, at their current place: the guard keeps the robot from running
-into them, evading one that runs into it is the planner's job (holding the robot to a moving
-obstacle's predicted place vetoes the side-steps that clear its way). A command that fails is
-slowed toward the slowest speed the acceleration limit allows, then, at that speed, turned; if
-none passes, the one falling least short wins.
+A command is *admissible* when the robot, holding it for one control period and then braking at
+its deceleration limit along the same arc to rest (both wheels slowed alike, the speed dropping
+by ``max_accel * period`` at each period's start: :func:`~zenav.local.sweep.braking_decel` on a
+tight arc), keeps
+
+- a gap of ``min(margin, gap now)`` to every scan point over that whole braking sweep: a robot
+  already closer than ``margin`` may slide along or back away, never come nearer;
+- out of every tracked obstacle's predicted disc *while it moves*: at each instant t the robot's
+  place against the obstacle's constant-velocity place at t, its radius grown by
+  ``track_margin + (margin_growth + velocity_std) tau``, ``tau`` the time since the scan it was
+  seen in (:func:`~zenav.local.sweep.moving_shortfall`). Once the robot stands still nothing is
+  asked: an obstacle that runs into a robot at rest has made the contact (Fraichard's passive
+  safety; an inevitable collision state is one from which every motion meets an obstacle).
+
+The guard sends the command if it is admissible, else the first admissible one of: the command
+slowed toward the hardest braking in reach, then at that speed turned either way as far as one
+period allows; a standstill (``v = 0``, a turn on the spot sweeps nothing) always is. If none
+is, it brakes as hard as it can along the arc it is on (the *braking continuation*).
+
+Why there always is one while the predictions hold: the command sent at the last cycle was
+admissible, and its braking continuation is the first period of that very braking sweep, so its
+own sweep is the rest of it, already checked against the same predictions, which a cycle later
+are only more certain (the margin of an instant ``tau`` away only shrinks as ``tau`` does). By
+induction, from a robot at rest, no contact while moving unless an obstacle leaves its
+prediction by more than the margin (it turns back, or the tracker was wrong); even then the
+continuation is what is sent, the motion that ends soonest, never a turn into the obstacle. A
+robot may thus enter an obstacle's lane only if its sweep clears the lane before the obstacle
+arrives or stops short of it; planning to clear lanes is the planner's job (giving way, the
+evasion check), which drives the same rule.
+
+The continuation's exactness asks the base to do what the simulator does, hold each cmd_vel for
+its period; a base that ramps to it instead is ahead of the model by at most
+``max_accel period^2 / 2`` (5 mm at 1 m/s^2 and 0.1 s), which ``track_margin`` covers. Tracks
+reach the guard once the navigator finds them moving; until then their returns are scan points,
+held at their place.
 """
 
 from __future__ import annotations
@@ -18,12 +42,29 @@ from __future__ import annotations
 import math
 from typing import NamedTuple
 
+import numba
 import numpy as np
 
 from zenav.local.fields import FloatArray
 from zenav.local.limits import RobotLimits
-from zenav.local.sweep import braking_travel, sweep_gap
+from zenav.local.sweep import (
+    REST_SPEED,
+    braking_decel,
+    braking_travel,
+    moving_shortfall,
+    sweep_gap,
+)
 from zenav.local.types import Twist2D
+
+TrackedDiscs = tuple[FloatArray, FloatArray, FloatArray, FloatArray]
+"""Tracked obstacles as the guard predicts them: centres (k, 2), velocities (k, 2), radii (k,)
+and velocity standard deviations (k,), as seen at one scan."""
+
+GuardSettings = tuple[float, float, float, float, float, float, float, float, float]
+""":class:`GuardLimits` as the kernels take them (:meth:`GuardLimits.settings`)."""
+
+PASS = 1e-9
+"""A shortfall up to this (m) passes: rounding, not a gap."""
 
 
 class GuardLimits(NamedTuple):
@@ -31,67 +72,152 @@ class GuardLimits(NamedTuple):
 
     - ``robot``: the robot's radius and acceleration limits.
     - ``margin``: the gap it keeps to every scan point.
-    - ``track_margin``: the gap it keeps to every tracked obstacle.
+    - ``track_margin``: the gap it keeps to every tracked obstacle's predicted place...
+    - ``margin_growth``: ...growing by this much per second of prediction (m/s)...
+    - ``velocity_sigmas``: ...and by this many of the track's velocity standard deviations.
     - ``period``: the control period, over which the acceleration limits apply.
     """
 
     robot: RobotLimits
     margin: float
     track_margin: float
+    margin_growth: float
+    velocity_sigmas: float
     period: float
 
-
-def _shortfall(
-    command: tuple[float, float],
-    points: FloatArray,
-    tracked: tuple[FloatArray, FloatArray],
-    pose: tuple[float, float, float],
-    limits: GuardLimits,
-) -> float:
-    """How far ``command`` falls short of the guard's gaps (<= 0: it passes)."""
-    radius, margin, track_margin = limits.robot.radius, limits.margin, limits.track_margin
-    travel = braking_travel(command[0], limits.period, limits.robot.max_accel)
-    now, smallest = sweep_gap(
-        points, np.zeros(points.shape[0]), pose, command, travel, radius, margin
-    )
-    centres, radii = tracked
-    now_t, smallest_t = sweep_gap(centres, radii, pose, command, travel, radius, track_margin)
-    return max(min(margin, now) - smallest, min(track_margin, now_t) - smallest_t)
+    def settings(self) -> GuardSettings:
+        """The limits as the kernel takes them, a plain tuple (numba types a named tuple anew on
+        every call from Python, a plain one from its cache)."""
+        robot = self.robot
+        return (
+            robot.radius, robot.max_accel, robot.max_yaw_accel, robot.max_yaw_rate, self.margin,
+            self.track_margin, self.margin_growth, self.velocity_sigmas, self.period,
+        )  # fmt: skip
 
 
 def guard(
     command: Twist2D,
     twist: Twist2D,
     points: FloatArray,
-    tracked: tuple[FloatArray, FloatArray],
+    tracked: TrackedDiscs,
+    pose: tuple[float, float, float],
+    limits: GuardLimits | GuardSettings,
+    age: float = 0.0,
+) -> Twist2D:
+    """``command`` if it is admissible (see the module docstring) against the scan ``points``
+    and the ``tracked`` discs as seen ``age`` seconds ago, else the first admissible command
+    within one period's acceleration of ``twist``, else the braking continuation of ``twist``;
+    ``command`` is already within the acceleration limits. ``limits`` may be given as
+    :meth:`GuardLimits.settings`, as the planner does each cycle."""
+    settings = limits.settings() if isinstance(limits, GuardLimits) else limits
+    v, w = _guarded(
+        (command.v, command.omega), (twist.v, twist.omega), points, tracked, pose, age, settings
+    )
+    return Twist2D(v, w)
+
+
+def shortfall(
+    command: Twist2D,
+    points: FloatArray,
+    tracked: TrackedDiscs,
     pose: tuple[float, float, float],
     limits: GuardLimits,
-) -> Twist2D:
-    """``command`` if its braking arc keeps clear of ``points`` and of the ``tracked`` discs
-    ``(centres, radii)``, else the nearest command within one period's acceleration
-    of ``twist`` that does (see the module docstring); ``command`` is already within the
-    acceleration limits."""
-    if command.v == 0.0 or points.shape[0] + tracked[0].shape[0] == 0:
+    age: float = 0.0,
+) -> float:
+    """How far ``command`` falls short of being admissible (<= ``PASS``: it is), in metres: the
+    larger of its shortfalls to the scan and to the predicted discs."""
+    command_vw = (command.v, command.omega)
+    return float(_shortfall(command_vw, points, tracked, pose, age, limits.settings()))
+
+
+def braking_continuation(twist: Twist2D, robot: RobotLimits, period: float) -> Twist2D:
+    """The command that brakes ``twist`` as hard as it can along its arc for one period."""
+    v, w = _continuation((twist.v, twist.omega), robot.max_accel, robot.max_yaw_accel, period)
+    return Twist2D(v, w)
+
+
+@numba.njit(cache=True)
+def guard_brakes(
+    pose: tuple[float, float, float],
+    twist: tuple[float, float],
+    tracked: TrackedDiscs,
+    age: float,
+    settings: GuardSettings,
+) -> bool:
+    """Whether the guard would refuse to hold ``twist`` at ``pose`` against the ``tracked``
+    discs seen ``age`` seconds ago (their part of the rule alone, sampled once a period: a
+    little stricter than the guard): a planner predicting its own motion asks this of the
+    states on its way."""
+    radius, accel, yaw_accel, _, _, track_margin, growth, sigmas, period = settings
+    decel = braking_decel(twist[0], twist[1], accel, yaw_accel)
+    margin = (track_margin, growth, sigmas)
+    shortfall = moving_shortfall(pose, twist, decel, period, radius, tracked, age, margin, period)
+    return shortfall > PASS
+
+
+@numba.njit(cache=True)
+def _continuation(
+    twist: tuple[float, float], accel: float, yaw_accel: float, period: float
+) -> tuple[float, float]:
+    """:func:`braking_continuation` in the kernel."""
+    v, w = twist
+    slower = abs(v) - braking_decel(v, w, accel, yaw_accel) * period if v != 0.0 else 0.0
+    if slower <= REST_SPEED:
+        return 0.0, 0.0
+    return math.copysign(slower, v), w * slower / abs(v)
+
+
+@numba.njit(cache=True)
+def _shortfall(
+    command: tuple[float, float],
+    points: FloatArray,
+    tracked: TrackedDiscs,
+    pose: tuple[float, float, float],
+    age: float,
+    settings: GuardSettings,
+) -> float:
+    """:func:`shortfall` in the kernel (``settings``: :meth:`GuardLimits.settings`)."""
+    radius, accel, yaw_accel, _, margin, track_margin, growth, sigmas, period = settings
+    if command[0] == 0.0:
+        return -np.inf
+    decel = braking_decel(command[0], command[1], accel, yaw_accel)
+    travel = braking_travel(command[0], period, decel)
+    sizes = np.zeros(points.shape[0])
+    now, smallest = sweep_gap(points, sizes, pose, command, travel, radius, margin)
+    moving = moving_shortfall(
+        pose, command, decel, period, radius, tracked, age, (track_margin, growth, sigmas)
+    )
+    return max(min(margin, now) - smallest, moving)
+
+
+@numba.njit(cache=True)
+def _guarded(
+    command: tuple[float, float],
+    twist: tuple[float, float],
+    points: FloatArray,
+    tracked: TrackedDiscs,
+    pose: tuple[float, float, float],
+    age: float,
+    settings: GuardSettings,
+) -> tuple[float, float]:
+    """:func:`guard` in the kernel."""
+    _, accel, yaw_accel, top, _, _, _, _, period = settings
+    if _shortfall(command, points, tracked, pose, age, settings) <= PASS:
         return command
-    short = _shortfall((command.v, command.omega), points, tracked, pose, limits)
-    if short <= 1e-9:
-        return command  # the common case: nothing to slow for
-    accel, yaw_accel, period = limits.robot.max_accel, limits.robot.max_yaw_accel, limits.period
-    brake = max(abs(twist.v) - accel * period, 0.0) * math.copysign(1.0, command.v)
-    if abs(brake) > abs(command.v):
-        brake = command.v
-    speeds = [command.v + (brake - command.v) * k / 4.0 for k in range(1, 5)]
-    top = limits.robot.max_yaw_rate  # the drive clamps to it: the guard checks what is driven
-    turn = yaw_accel * period
-    turns = (max(twist.omega - turn, -top), min(twist.omega + turn, top))
-    candidates = [(v, command.omega) for v in speeds] + [(brake, w) for w in turns]
-    best, best_short = (command.v, command.omega), short
-    for v, w in candidates:
-        if v == 0.0:
-            return Twist2D(0.0, w)
-        short = _shortfall((v, w), points, tracked, pose, limits)
-        if short <= 1e-9:
-            return Twist2D(v, w)
-        if short < best_short:
-            best, best_short = (v, w), short
-    return Twist2D(*best)
+    v, w = command
+    brake = max(abs(twist[0]) - accel * period, 0.0) * (1.0 if v > 0.0 else -1.0)
+    if abs(brake) > abs(v):
+        brake = v
+    turn = yaw_accel * period  # the drive clamps to ``top``: the guard checks what is driven
+    for k in range(1, 7):
+        if k <= 4:  # slowed on the command's yaw rate, the hardest braking last
+            candidate = (v + (brake - v) * k / 4.0, w)
+        elif k == 5:
+            candidate = (brake, max(twist[1] - turn, -top))
+        else:
+            candidate = (brake, min(twist[1] + turn, top))
+        if candidate[0] == 0.0:
+            return candidate
+        if _shortfall(candidate, points, tracked, pose, age, settings) <= PASS:
+            return candidate
+    return _continuation(twist, accel, yaw_accel, period)

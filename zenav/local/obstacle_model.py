@@ -32,6 +32,9 @@ from zenav.costmap import Costmap
 from zenav.local.fields import FloatArray
 from zenav.local.types import Observation, TrackedObstacle
 
+Paced = tuple[FloatArray, FloatArray, FloatArray, FloatArray, FloatArray, FloatArray]
+"""Tracked obstacles as the evasion check predicts them: centres (k, 2), velocities (k, 2),
+radii (k,), velocity standard deviations (k,), paces (k, 2) and lanes ahead (k,)."""
 NO_CELLS = np.zeros((1, 1), dtype=np.bool_)
 """A 1 x 1 cell mask without obstacles: the map of a model without one."""
 NO_CLEARANCE = np.full((1, 1), np.inf)
@@ -65,7 +68,8 @@ class Scene:
 
     ``points``: scan points within the field's reach that no tracked obstacle explains, the
     ``n_mapped`` ones the static map explains first (none in the paper's model); ``centres``,
-    ``velocities``, ``radii``: the tracked obstacles; ``velocity``: the robot's.
+    ``velocities``, ``radii``, ``velocity_stds``, ``paces``: the tracked obstacles (a pace
+    unknown is the velocity); ``velocity``: the robot's.
     """
 
     points: FloatArray
@@ -74,6 +78,24 @@ class Scene:
     velocities: FloatArray
     radii: FloatArray
     velocity: tuple[float, float]
+    velocity_stds: FloatArray
+    paces: FloatArray
+    lanes_ahead: FloatArray
+
+    @property
+    def predicted(self) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+        """The tracked obstacles as the collision guard predicts them: centres, velocities,
+        radii and velocity standard deviations."""
+        return self.centres, self.velocities, self.radii, self.velocity_stds
+
+    @property
+    def paced(self) -> Paced:
+        """:attr:`predicted` with the obstacles' paces (k, 2) and lanes ahead (k,), as the
+        evasion check predicts them."""
+        return (
+            self.centres, self.velocities, self.radii, self.velocity_stds, self.paces,
+            self.lanes_ahead,
+        )  # fmt: skip
 
     @property
     def unmapped(self) -> FloatArray:
@@ -115,7 +137,13 @@ class SceneBuilder:
             candidates, n_candidates, obs.pose.x, obs.pose.y, self._reach
         )
         centres, velocities, radii = tracked_arrays(obs.obstacles)
-        return Scene(points, n_mapped, centres, velocities, radii, _velocity(obs))
+        stds = np.array([o.velocity_std for o in obs.obstacles], dtype=np.float64)
+        paces = np.array(
+            [o.velocity if o.pace is None else o.pace for o in obs.obstacles], dtype=np.float64
+        ).reshape(-1, 2)
+        ahead = np.array([o.lane_ahead for o in obs.obstacles], dtype=np.float64)
+        velocity = _velocity(obs)
+        return Scene(points, n_mapped, centres, velocities, radii, velocity, stds, paces, ahead)
 
     def statics(self, scene: Scene) -> tuple[FloatArray, FloatArray, tuple[float, float, float]]:
         """The static obstacles of ``scene`` as the evasion check takes them, ``(points, clearance,

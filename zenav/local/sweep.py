@@ -10,6 +10,8 @@ Each user asks its own question:
   (robot frame) for each sampled ``(v, omega)``, in closed form on the arc too.
 - :func:`sweep_gap`, the collision guard: not where contact happens but the smallest gap over an
   arc of a given length, sampled every ``SWEEP_STEP``.
+- :func:`moving_shortfall`, the collision guard too: the braking sweep in space-time against
+  moving discs, the robot at time t against each disc's predicted place at time t.
 
 Straight on, the first two are one computation, :func:`line_contact`. A point the disc already
 overlaps counts in both only while the motion approaches it.
@@ -226,6 +228,94 @@ def sweep_gap(
     return now, smallest
 
 
+@numba.njit(cache=True)
 def braking_travel(speed: float, period: float, accel: float) -> float:
-    """How far the robot drives holding ``speed`` for ``period`` and then braking at ``accel``."""
+    """How far the robot drives holding ``speed`` for ``period`` and then braking at ``accel``
+    (continuously: no shorter than braking by ``accel * period`` at each period's start)."""
     return abs(speed) * period + speed * speed / (2.0 * accel)
+
+
+@numba.njit(cache=True)
+def braking_decel(v: float, omega: float, accel: float, yaw_accel: float) -> float:
+    """The deceleration (m/s^2) at which a robot driving ``(v, omega)`` brakes along its arc:
+    ``accel``, unless its yaw rate cannot slow down in proportion at ``yaw_accel`` (an arc
+    tighter than ``yaw_accel / accel``), then as fast as the yaw rate can."""
+    if abs(omega) * accel <= abs(v) * yaw_accel:
+        return accel
+    return yaw_accel * abs(v) / abs(omega)
+
+
+SWEEP_TIME = 0.01
+"""Longest sampling step (s) of :func:`moving_shortfall`; a whole number of them make a period."""
+REST_SPEED = 1e-9
+"""Speeds up to this (m/s) are rest: what braking by repeated subtraction leaves of a speed."""
+
+
+@numba.njit(cache=True)
+def moving_shortfall(
+    pose: tuple[float, float, float],
+    command: tuple[float, float],
+    decel: float,
+    period: float,
+    radius: float,
+    tracked: tuple[FloatArray, FloatArray, FloatArray, FloatArray],
+    age: float,
+    margin: tuple[float, float, float],
+    sweep_time: float = SWEEP_TIME,
+) -> float:
+    """How far the robot disc of ``radius``, holding ``command = (v, omega)`` for ``period`` and
+    then braking on its arc (its speed falling by ``decel * period`` at each period's start, as
+    a base follows a cmd_vel stream), comes inside the predicted discs ``tracked = (centres,
+    velocities, radii, velocity_stds)`` while it moves (<= 0: it keeps out of them).
+
+    Space-time, not swept regions: at each instant t, the robot's place on its arc against
+    each disc's constant-velocity place at t, ``age + t`` seconds after it was seen, grown by
+    ``margin = (gap, growth, sigmas)``: ``gap + (growth + sigmas velocity_std) (age + t)``.
+    From the instant it stands still, nothing is required. Sampled every ``sweep_time`` or
+    less, a whole number of samples per period (so a command's samples are its braking
+    continuation's too), each held to the margin of the next instant plus half of what robot and
+    disc can close in by in between: the check is exact, not sampled, for a disc moving as
+    predicted (a coarser ``sweep_time`` only makes it stricter). A disc too far to come within
+    its margin over the whole sweep is not sampled.
+    """
+    centres, velocities, radii, stds = tracked
+    speed = abs(command[0])
+    if speed == 0.0 or centres.shape[0] == 0:
+        return -np.inf
+    sign = 1.0 if command[0] > 0.0 else -1.0
+    curvature = command[1] / speed
+    n = max(1, math.ceil(period / sweep_time - 1e-9))
+    step = period / n
+    gap, growth, sigmas = margin
+    duration = period + speed / decel + step  # it stands by then
+    reach = braking_travel(speed, period, decel)
+    near = np.empty(centres.shape[0], dtype=np.int64)
+    m = 0
+    for i in range(centres.shape[0]):
+        fast = math.hypot(velocities[i, 0], velocities[i, 1])
+        farthest = gap + (growth + sigmas * stds[i]) * (age + duration) + (speed + fast) * step
+        now = math.hypot(centres[i, 0] - pose[0], centres[i, 1] - pose[1]) - radius - radii[i]
+        if now - reach - fast * (age + duration) <= farthest:
+            near[m] = i
+            m += 1
+    worst = -np.inf
+    travelled = 0.0  # arc length at the start of the period
+    k = 0
+    while True:
+        v = speed - k * decel * period
+        samples = n if v > REST_SPEED else 1  # at rest: the instant it stops, the last one
+        for j in range(samples):
+            t = k * period + j * step
+            qx, qy = arc_point(pose, sign, curvature, travelled + v * j * step)
+            for j_near in range(m):
+                i = near[j_near]
+                tau = age + t
+                ux, uy = velocities[i, 0], velocities[i, 1]
+                ox, oy = centres[i, 0] + ux * tau, centres[i, 1] + uy * tau
+                closing = 0.5 * (speed + math.hypot(ux, uy)) * step
+                need = gap + (growth + sigmas * stds[i]) * (tau + step) + closing
+                worst = max(worst, need - (math.hypot(qx - ox, qy - oy) - radius - radii[i]))
+        if samples == 1:
+            return worst
+        travelled += v * period
+        k += 1
