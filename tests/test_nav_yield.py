@@ -55,6 +55,7 @@ def test_a_dynamic_scenario_run_with_and_without_its_obstacles() -> None:
     result = _run((str(PAPER / "fig10a_dynamic.yaml"), "hybrid"))
     assert result.reached and result.free_reached
     # Fig. 10(a)'s obstacle crosses the route: replayed against it, the obstacle-free run
-    # passes it closer than the evasion gap the hybrid keeps, and keeping it costs length.
+    # passes it closer than the evasion gap the hybrid keeps. The hybrid gives way to it on
+    # its course, waiting rather than going round: it costs time, not length.
     assert math.isfinite(result.free_gap_m) and result.free_gap_m < ApfParams().evasion.evasion_gap
-    assert result.length_m > result.free_length_m
+    assert result.length_m == pytest.approx(result.free_length_m, rel=0.01)

@@ -91,6 +91,8 @@ def without_scans(source: Path, target: Path, gap: tuple[float, float]) -> None:
     with RecordingWriter(target) as writer:
         for _, channel, message in messages:
             data, stamp = message.data, message.publish_time
+            if channel.topic.startswith("/"):
+                continue  # a Foxglove view recorded beside the keys: nothing the replay reads
             if channel.topic.endswith("/scan") and low <= stamp < high:
                 continue
             if channel.topic.endswith("/clock"):
