@@ -79,6 +79,11 @@ class WalkerParams:
     attempts: int = 40
 
 
+BUILDING_ATTEMPTS = 5000
+"""Course draws on a building map before giving up: on Willow Garage about one draw in 400 has
+a route through known free space with room for its walkers, so 500 draws failed one scenario in
+four or so (seed 13); 5000 fail about one in 250,000, in about 17 s at worst."""
+
 ALONE = WalkerParams()
 PAIR = WalkerParams(walkers=(2, 2), together=True, stagger=(0.0, 1.5))
 CROWD = WalkerParams(walkers=(1, 3))
@@ -229,7 +234,9 @@ class OncomingParams:
         default_factory=lambda: CourseParams(robot_radius=0.22, distance=(8.0, 40.0))
     )
     building_course: CourseParams = field(
-        default_factory=lambda: CourseParams(robot_radius=0.22, distance=(12.0, 34.0))
+        default_factory=lambda: CourseParams(
+            robot_radius=0.22, distance=(12.0, 34.0), attempts=BUILDING_ATTEMPTS
+        )
     )
     corridor: CorridorParams = field(default_factory=CorridorParams)
     alone: WalkerParams = ALONE
