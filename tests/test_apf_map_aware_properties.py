@@ -31,7 +31,7 @@ PRM = ApfParams()
 ROBOT, PERIOD = PRM.robot, PRM.drive.control_period
 GUARD = GuardLimits(
     ROBOT, PRM.drive.guard_margin, PRM.drive.guard_track_margin, PRM.drive.guard_margin_growth,
-    PRM.drive.guard_velocity_sigmas, PERIOD,
+    PRM.drive.guard_velocity_sigmas, PRM.drive.guard_restart, PERIOD,
 )  # fmt: skip
 CASES = 200
 """Cases per property: each costs a few planner cycles (tens of ms)."""

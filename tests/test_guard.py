@@ -15,15 +15,15 @@ from zenav.local.types import Twist2D
 
 RADIUS, MARGIN, TRACK_MARGIN, ACCEL, YAW_ACCEL, PERIOD = 0.2, 0.02, 0.05, 1.0, 3.0, 0.1
 ROBOT = RobotLimits(radius=RADIUS, max_accel=ACCEL, max_yaw_accel=YAW_ACCEL)
-LIMITS = GuardLimits(ROBOT, MARGIN, TRACK_MARGIN, 0.1, 0.0, PERIOD)
+LIMITS = GuardLimits(ROBOT, MARGIN, TRACK_MARGIN, 0.1, 0.0, 1.0, PERIOD)
 ORIGIN = (0.0, 0.0, 0.0)
-NO_TRACKS = (np.empty((0, 2)), np.empty((0, 2)), np.empty(0), np.empty(0))
+NO_TRACKS = (np.empty((0, 2)), np.empty((0, 2)), np.empty(0), np.empty(0), np.empty((0, 2)))
 
 
 def standing(centres: list[list[float]], radii: list[float]) -> TrackedDiscs:
     """Tracked discs at rest, their velocities known exactly."""
     k = len(radii)
-    return np.array(centres), np.zeros((k, 2)), np.array(radii), np.zeros(k)
+    return np.array(centres), np.zeros((k, 2)), np.array(radii), np.zeros(k), np.zeros((k, 2))
 
 
 def wall_at(x: float) -> np.ndarray:
@@ -100,6 +100,7 @@ def test_when_nothing_passes_it_brakes_along_its_arc_as_hard_as_it_can() -> None
         np.array([[-0.6, 0.0]]),
         np.array([0.3]),
         np.zeros(1),
+        np.array([[-0.6, 0.0]]),
     )
     out = guard(Twist2D(0.5, 0.8), Twist2D(0.5, 0.5), np.empty((0, 2)), tracks, ORIGIN, LIMITS)
     assert (out.v, out.omega) == pytest.approx((0.4, 0.4))

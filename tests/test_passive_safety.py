@@ -39,17 +39,22 @@ from zenav.sim.scenario import load_scenario
 
 ROBOT = RobotLimits(radius=0.25, max_speed=0.8, max_yaw_rate=2.0, max_accel=1.0, max_yaw_accel=3.0)
 PERIOD = 0.05
-TRACK_MARGIN, GROWTH, SIGMAS = 0.05, 0.1, 1.0
-LIMITS = GuardLimits(ROBOT, 0.01, TRACK_MARGIN, GROWTH, SIGMAS, PERIOD)
+TRACK_MARGIN, GROWTH, SIGMAS, RESTART = 0.05, 0.1, 1.0, 1.0
+LIMITS = GuardLimits(ROBOT, 0.01, TRACK_MARGIN, GROWTH, SIGMAS, RESTART, PERIOD)
 NO_POINTS = np.empty((0, 2))
 SAMPLES = 50
 """The reference samples each period this often (every millisecond)."""
 
 
-def discs(*rows: tuple[float, float, float, float, float]) -> TrackedDiscs:
-    """Tracked discs from rows ``(x, y, vx, vy, radius)``, their velocities known exactly."""
+def discs(*rows: tuple[float, float, float, float, float], pace: float = 0.0) -> TrackedDiscs:
+    """Tracked discs from rows ``(x, y, vx, vy, radius)``, their velocities known exactly, each
+    seen at ``pace`` (m/s, straight ahead) at most before (none: its velocity is its pace)."""
     a = np.array(rows, dtype=np.float64).reshape(-1, 5)
-    return a[:, :2].copy(), a[:, 2:4].copy(), a[:, 4].copy(), np.zeros(len(a))
+    velocities = a[:, 2:4].copy()
+    paces = velocities.copy()
+    slow = np.hypot(paces[:, 0], paces[:, 1]) < pace
+    paces[slow] = (pace, 0.0)
+    return a[:, :2].copy(), velocities, a[:, 4].copy(), np.zeros(len(a)), paces
 
 
 def clearance_while_moving(
@@ -59,7 +64,9 @@ def clearance_while_moving(
     the guard's margin, while the robot moves (inf: it never does): ``command`` held for one
     period, then the braking continuation, driven by the simulator's robot model and sampled
     every millisecond; the discs move as predicted. >= 0: the command is admissible."""
-    centres, velocities, radii, stds = tracked
+    centres, velocities, radii, stds, paces = tracked
+    slowed = np.maximum(np.hypot(*paces.T) - np.hypot(*velocities.T), 0.0)
+    spread = GROWTH + SIGMAS * stds + RESTART * slowed
     state, current, t, worst = RobotState(pose, twist), command, 0.0, math.inf
     while current.v != 0.0:
         driven = limit_command(current, state.twist, ROBOT, PERIOD)
@@ -69,7 +76,7 @@ def clearance_while_moving(
             tau = age + t + PERIOD * j / SAMPLES
             o = centres + velocities * tau
             gaps = np.hypot(o[:, 0] - p.x, o[:, 1] - p.y) - ROBOT.radius - radii
-            worst = min(worst, float((gaps - TRACK_MARGIN - (GROWTH + SIGMAS * stds) * tau).min()))
+            worst = min(worst, float((gaps - TRACK_MARGIN - spread * tau).min()))
         state = step_kinematic(state, current, ROBOT, PERIOD)
         t += PERIOD
         current = braking_continuation(state.twist, ROBOT, PERIOD)
@@ -104,6 +111,7 @@ obstacle = st.tuples(
     st.floats(0.0, 1.0),  # speed
     st.floats(0.1, 0.4),  # radius
     st.floats(0.0, 0.3),  # velocity std
+    st.floats(0.0, 1.0),  # how much slower than its pace it is now (paused: its whole pace)
 )
 
 
@@ -115,17 +123,20 @@ def within_reach(twist: Twist2D, change: tuple[float, float]) -> Twist2D:
 
 
 def scene(rows: list[tuple[float, ...]]) -> TrackedDiscs:
-    """Tracked discs from drawn ``(bearing, gap, heading, speed, radius, std)`` rows, the gap
-    measured from a robot at the origin."""
+    """Tracked discs from drawn ``(bearing, gap, heading, speed, radius, std, slowed)`` rows, the
+    gap measured from a robot at the origin, each ``slowed`` below its pace along ``heading``."""
     tracked = []
-    for bearing, gap, heading, speed, radius, _ in rows:
+    for bearing, gap, heading, speed, radius, *_ in rows:
         reach = ROBOT.radius + radius + gap
         tracked.append((
             reach * math.cos(bearing), reach * math.sin(bearing),
             speed * math.cos(heading), speed * math.sin(heading), radius,
         ))  # fmt: skip
-    centres, velocities, radii, _ = discs(*tracked)
-    return centres, velocities, radii, np.array([row[5] for row in rows])
+    centres, velocities, radii, _, _ = discs(*tracked)
+    paces = np.array(
+        [(row[3] + row[6]) * np.array([math.cos(row[2]), math.sin(row[2])]) for row in rows]
+    )
+    return centres, velocities, radii, np.array([row[5] for row in rows]), paces.reshape(-1, 2)
 
 
 @settings(max_examples=150, derandomize=True, deadline=None, database=None)
@@ -177,9 +188,11 @@ def test_after_an_admissible_command_there_is_always_an_admissible_one(
     sent = guarded(within_reach(twist, first), twist, pose, tracked)
     assume(sent.v != 0.0 and shortfall(sent, NO_POINTS, tracked, (0.0, 0.0, yaw), LIMITS) <= PASS)
     after = step_kinematic(RobotState(pose, twist), sent, ROBOT, PERIOD)
-    centres, velocities, radii, stds = tracked
+    centres, velocities, radii, stds, paces = tracked
     age = 0.0 if fresh_scan else PERIOD
-    seen = (centres + velocities * PERIOD, velocities, radii, stds) if fresh_scan else tracked
+    seen = (
+        (centres + velocities * PERIOD, velocities, radii, stds, paces) if fresh_scan else tracked
+    )
     out = guarded(within_reach(after.twist, then), after.twist, after.pose, seen, age)
     if out.v != 0.0:
         xy = (after.pose.x, after.pose.y, after.pose.yaw)
@@ -197,23 +210,33 @@ def drive_past(
     speed: float,
     seconds: float = 10.0,
     appears: float = 0.0,
+    stands_until: float = 0.0,
 ) -> tuple[float, float, float]:
-    """The guard alone against one walker ``(x, y, vx, vy, radius)`` at t = 0 moving exactly as
-    predicted, seen afresh every period from ``appears`` on, the robot starting at the origin
-    heading +x at ``speed`` and asking for full speed ahead every period: the smallest true gap
-    while the robot moves, the smallest at rest and how far it got (m)."""
+    """The guard alone against one walker ``(x, y, vx, vy, radius)`` at t = 0, standing until
+    ``stands_until`` and from then on moving at ``(vx, vy)`` (its pace, known while it stands),
+    seen afresh every period from ``appears`` on, the robot starting at the origin heading +x at
+    ``speed`` and asking for full speed ahead every period: the smallest true gap while the
+    robot moves, the smallest at rest and how far it got (m)."""
     state = RobotState(Pose2D(0.0, 0.0, 0.0), Twist2D(speed, 0.0))
     x, y, vx, vy, radius = walker
+    pace = math.hypot(vx, vy)
+
+    def place(t: float) -> tuple[float, float]:
+        walked = max(t - stands_until, 0.0)
+        return x + vx * walked, y + vy * walked
+
     moving_gap = resting_gap = math.inf
     for k in range(round(seconds / PERIOD)):
         t = k * PERIOD
-        seen = discs((x + vx * t, y + vy * t, vx, vy, radius)) if t >= appears else discs()
+        u = (vx, vy) if t >= stands_until else (0.0, 0.0)
+        seen = discs((*place(t), *u, radius), pace=pace) if t >= appears else discs()
         command = limit_command(full_ahead(state.twist), state.twist, ROBOT, PERIOD)
         sent = guarded(command, state.twist, state.pose, seen)
         for j in range(SAMPLES + 1):
             dt = PERIOD * j / SAMPLES
             p = integrate_unicycle(state.pose, sent, dt)
-            gap = math.hypot(x + vx * (t + dt) - p.x, y + vy * (t + dt) - p.y) - 0.25 - radius
+            ox, oy = place(t + dt)
+            gap = math.hypot(ox - p.x, oy - p.y) - 0.25 - radius
             if sent.v != 0.0:
                 moving_gap = min(moving_gap, gap)
             else:
@@ -252,6 +275,19 @@ def test_a_walker_coming_from_the_side_at_the_top_tracked_speed(angle: float) ->
         )  # fmt: skip
         moving_gap, _, _ = drive_past(walker, 0.8)
         assert moving_gap > 0.0
+
+
+@pytest.mark.parametrize("restart", [0.0, 0.5, 1.0, 1.5, 2.0, 3.0])
+@pytest.mark.parametrize("angle", [90.0, 135.0, 180.0])
+def test_a_paused_walker_that_walks_on_at_once(restart: float, angle: float) -> None:
+    # A walker stands 1.5 m ahead of a robot at rest, then walks at its pace of 0.9 m/s at
+    # the robot's course (across it, or straight at it) the instant the robot has built up
+    # speed: its constant-velocity prediction said it stands. The guard grows a paused
+    # track's disc by its pace, so the robot never meets it moving.
+    heading = math.radians(angle)
+    walker = (1.5, -0.8 * math.sin(heading), 0.9 * math.cos(heading), 0.9 * math.sin(heading), 0.25)
+    moving_gap, _, _ = drive_past(walker, 0.0, seconds=6.0, stands_until=restart)
+    assert moving_gap > 0.0
 
 
 def test_at_full_speed_a_walker_appears_ahead() -> None:

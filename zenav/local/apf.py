@@ -280,6 +280,7 @@ class PotentialFieldPlanner:
             track_margin=prm.drive.guard_track_margin,
             margin_growth=prm.drive.guard_margin_growth,
             velocity_sigmas=prm.drive.guard_velocity_sigmas,
+            restart=prm.drive.guard_restart,
             period=prm.drive.control_period,
         ).settings()
         self._evasion = EvasionCheck(

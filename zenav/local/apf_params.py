@@ -100,7 +100,9 @@ class DriveParams:
     - ``guard_track_margin``: and, while the robot moves, this one to every tracked obstacle's
       predicted place...
     - ``guard_margin_growth``: ...growing by this much (m/s) per second of prediction...
-    - ``guard_velocity_sigmas``: ...and by this many of the track's velocity standard deviations.
+    - ``guard_velocity_sigmas``: ...and by this many of the track's velocity standard deviations...
+    - ``guard_restart``: ...and by this share of how much slower a track is now than its pace: a
+      walker paused, or slowing to turn back, may resume its pace any way, at once.
     """
 
     goal_tolerance: float = 0.1
@@ -114,6 +116,7 @@ class DriveParams:
     guard_track_margin: float = 0.02
     guard_margin_growth: float = 0.05
     guard_velocity_sigmas: float = 0.0
+    guard_restart: float = 1.0
 
     def __post_init__(self) -> None:
         require_positive(
@@ -127,6 +130,7 @@ class DriveParams:
             "guard_track_margin",
             "guard_margin_growth",
             "guard_velocity_sigmas",
+            "guard_restart",
         )
 
 

@@ -27,7 +27,7 @@ EVASION_RATES = (-1.0, -0.5, 0.0, 0.5, 1.0)
 """The fan's yaw rates, as shares of ``max_yaw_rate``."""
 EVASION_STEP = 0.1
 """The prediction's time step (s)."""
-NO_GUARD: GuardSettings = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+NO_GUARD: GuardSettings = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
 """Guard settings (a zero period) of a prediction that does not ask where the collision guard
 would brake."""
 GUARD_EVERY = 0.3
@@ -204,7 +204,7 @@ def predict_primitive(
     obstacle passing a robot at rest may pass nearer), each grown by the track's velocity
     standard deviation times the time ahead: a young track's course is not known yet."""
     centres, velocities, radii, stds, paces, ahead = tracked
-    predicted = (centres, velocities, radii, stds)  # what the guard predicts
+    predicted = (centres, velocities, radii, stds, paces)  # what the guard predicts
     points, clearance, grid = statics
     accel, yaw_accel, robot_radius = limits.max_accel, limits.max_yaw_accel, limits.robot_radius
     horizon, step, turn = limits.horizon, limits.step, limits.turn

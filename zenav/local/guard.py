@@ -56,11 +56,11 @@ from zenav.local.sweep import (
 )
 from zenav.local.types import Twist2D
 
-TrackedDiscs = tuple[FloatArray, FloatArray, FloatArray, FloatArray]
-"""Tracked obstacles as the guard predicts them: centres (k, 2), velocities (k, 2), radii (k,)
-and velocity standard deviations (k,), as seen at one scan."""
+TrackedDiscs = tuple[FloatArray, FloatArray, FloatArray, FloatArray, FloatArray]
+"""Tracked obstacles as the guard predicts them: centres (k, 2), velocities (k, 2), radii (k,),
+velocity standard deviations (k,) and paces (k, 2), as seen at one scan."""
 
-GuardSettings = tuple[float, float, float, float, float, float, float, float, float]
+GuardSettings = tuple[float, float, float, float, float, float, float, float, float, float]
 """:class:`GuardLimits` as the kernels take them (:meth:`GuardLimits.settings`)."""
 
 PASS = 1e-9
@@ -74,7 +74,9 @@ class GuardLimits(NamedTuple):
     - ``margin``: the gap it keeps to every scan point.
     - ``track_margin``: the gap it keeps to every tracked obstacle's predicted place...
     - ``margin_growth``: ...growing by this much per second of prediction (m/s)...
-    - ``velocity_sigmas``: ...and by this many of the track's velocity standard deviations.
+    - ``velocity_sigmas``: ...and by this many of the track's velocity standard deviations...
+    - ``restart``: ...and by this share of how much slower the track is than its pace (a walker
+      paused, or slowing to turn back, may resume its pace any way).
     - ``period``: the control period, over which the acceleration limits apply.
     """
 
@@ -83,6 +85,7 @@ class GuardLimits(NamedTuple):
     track_margin: float
     margin_growth: float
     velocity_sigmas: float
+    restart: float
     period: float
 
     def settings(self) -> GuardSettings:
@@ -91,7 +94,7 @@ class GuardLimits(NamedTuple):
         robot = self.robot
         return (
             robot.radius, robot.max_accel, robot.max_yaw_accel, robot.max_yaw_rate, self.margin,
-            self.track_margin, self.margin_growth, self.velocity_sigmas, self.period,
+            self.track_margin, self.margin_growth, self.velocity_sigmas, self.restart, self.period,
         )  # fmt: skip
 
 
@@ -148,9 +151,9 @@ def guard_brakes(
     discs seen ``age`` seconds ago (their part of the rule alone, sampled once a period: a
     little stricter than the guard): a planner predicting its own motion asks this of the
     states on its way."""
-    radius, accel, yaw_accel, _, _, track_margin, growth, sigmas, period = settings
+    radius, accel, yaw_accel, _, _, track_margin, growth, sigmas, restart, period = settings
     decel = braking_decel(twist[0], twist[1], accel, yaw_accel)
-    margin = (track_margin, growth, sigmas)
+    margin = (track_margin, growth, sigmas, restart)
     shortfall = moving_shortfall(pose, twist, decel, period, radius, tracked, age, margin, period)
     return shortfall > PASS
 
@@ -177,7 +180,7 @@ def _shortfall(
     settings: GuardSettings,
 ) -> float:
     """:func:`shortfall` in the kernel (``settings``: :meth:`GuardLimits.settings`)."""
-    radius, accel, yaw_accel, _, margin, track_margin, growth, sigmas, period = settings
+    radius, accel, yaw_accel, _, margin, track_margin, growth, sigmas, restart, period = settings
     if command[0] == 0.0:
         return -np.inf
     decel = braking_decel(command[0], command[1], accel, yaw_accel)
@@ -185,7 +188,7 @@ def _shortfall(
     sizes = np.zeros(points.shape[0])
     now, smallest = sweep_gap(points, sizes, pose, command, travel, radius, margin)
     moving = moving_shortfall(
-        pose, command, decel, period, radius, tracked, age, (track_margin, growth, sigmas)
+        pose, command, decel, period, radius, tracked, age, (track_margin, growth, sigmas, restart)
     )
     return max(min(margin, now) - smallest, moving)
 
@@ -201,7 +204,7 @@ def _guarded(
     settings: GuardSettings,
 ) -> tuple[float, float]:
     """:func:`guard` in the kernel."""
-    _, accel, yaw_accel, top, _, _, _, _, period = settings
+    _, accel, yaw_accel, top, _, _, _, _, _, period = settings
     if _shortfall(command, points, tracked, pose, age, settings) <= PASS:
         return command
     v, w = command

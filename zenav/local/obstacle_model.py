@@ -83,10 +83,10 @@ class Scene:
     lanes_ahead: FloatArray
 
     @property
-    def predicted(self) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+    def predicted(self) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray, FloatArray]:
         """The tracked obstacles as the collision guard predicts them: centres, velocities,
-        radii and velocity standard deviations."""
-        return self.centres, self.velocities, self.radii, self.velocity_stds
+        radii, velocity standard deviations and paces."""
+        return self.centres, self.velocities, self.radii, self.velocity_stds, self.paces
 
     @property
     def paced(self) -> Paced:

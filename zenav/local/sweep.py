@@ -258,19 +258,21 @@ def moving_shortfall(
     decel: float,
     period: float,
     radius: float,
-    tracked: tuple[FloatArray, FloatArray, FloatArray, FloatArray],
+    tracked: tuple[FloatArray, FloatArray, FloatArray, FloatArray, FloatArray],
     age: float,
-    margin: tuple[float, float, float],
+    margin: tuple[float, float, float, float],
     sweep_time: float = SWEEP_TIME,
 ) -> float:
     """How far the robot disc of ``radius``, holding ``command = (v, omega)`` for ``period`` and
     then braking on its arc (its speed falling by ``decel * period`` at each period's start, as
     a base follows a cmd_vel stream), comes inside the predicted discs ``tracked = (centres,
-    velocities, radii, velocity_stds)`` while it moves (<= 0: it keeps out of them).
+    velocities, radii, velocity_stds, paces)`` while it moves (<= 0: it keeps out of them).
 
     Space-time, not swept regions: at each instant t, the robot's place on its arc against
     each disc's constant-velocity place at t, ``age + t`` seconds after it was seen, grown by
-    ``margin = (gap, growth, sigmas)``: ``gap + (growth + sigmas velocity_std) (age + t)``.
+    ``margin = (gap, growth, sigmas, restart)``: ``gap + spread (age + t)``, the disc's spread
+    ``growth + sigmas velocity_std + restart max(|pace| - |velocity|, 0)`` (m/s): a track slower
+    now than its pace (paused, or turning back) may resume it, any way.
     From the instant it stands still, nothing is required. Sampled every ``sweep_time`` or
     less, a whole number of samples per period (so a command's samples are its braking
     continuation's too), each held to the margin of the next instant plus half of what robot and
@@ -278,7 +280,7 @@ def moving_shortfall(
     predicted (a coarser ``sweep_time`` only makes it stricter). A disc too far to come within
     its margin over the whole sweep is not sampled.
     """
-    centres, velocities, radii, stds = tracked
+    centres, velocities, radii, stds, paces = tracked
     speed = abs(command[0])
     if speed == 0.0 or centres.shape[0] == 0:
         return -np.inf
@@ -286,14 +288,20 @@ def moving_shortfall(
     curvature = command[1] / speed
     n = max(1, math.ceil(period / sweep_time - 1e-9))
     step = period / n
-    gap, growth, sigmas = margin
+    gap, growth, sigmas, restart = margin
+    spread = np.empty(centres.shape[0])
+    for i in range(centres.shape[0]):
+        slowed = math.hypot(paces[i, 0], paces[i, 1]) - math.hypot(
+            velocities[i, 0], velocities[i, 1]
+        )
+        spread[i] = growth + sigmas * stds[i] + restart * max(slowed, 0.0)
     duration = period + speed / decel + step  # it stands by then
     reach = braking_travel(speed, period, decel)
     near = np.empty(centres.shape[0], dtype=np.int64)
     m = 0
     for i in range(centres.shape[0]):
         fast = math.hypot(velocities[i, 0], velocities[i, 1])
-        farthest = gap + (growth + sigmas * stds[i]) * (age + duration) + (speed + fast) * step
+        farthest = gap + spread[i] * (age + duration) + (speed + fast) * step
         now = math.hypot(centres[i, 0] - pose[0], centres[i, 1] - pose[1]) - radius - radii[i]
         if now - reach - fast * (age + duration) <= farthest:
             near[m] = i
@@ -313,7 +321,7 @@ def moving_shortfall(
                 ux, uy = velocities[i, 0], velocities[i, 1]
                 ox, oy = centres[i, 0] + ux * tau, centres[i, 1] + uy * tau
                 closing = 0.5 * (speed + math.hypot(ux, uy)) * step
-                need = gap + (growth + sigmas * stds[i]) * (tau + step) + closing
+                need = gap + spread[i] * (tau + step) + closing
                 worst = max(worst, need - (math.hypot(qx - ox, qy - oy) - radius - radii[i]))
         if samples == 1:
             return worst
