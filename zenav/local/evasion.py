@@ -199,12 +199,15 @@ def predict_primitive(
     With ``guard_every > 0``, the robot's state is held to the collision guard's rule
     (``guard``: its :meth:`~zenav.local.guard.GuardLimits.settings`) every ``guard_every``
     seconds while it moves, and from the first state it fails, predicted braking along its arc
-    to rest as the guard will brake it: a primitive is judged by what will be driven. A contact
+    to rest as the guard will brake it: a primitive is judged by what will be driven. The
+    guard's restart spread (``guard_restart``) is left out of that: these predictions walk a
+    slowed walker on at its pace themselves, and a spread grown over seconds ahead would have the
+    guard brake beside every walker turning at its lane's end. A contact
     is a gap under ``keep`` while the robot moves, under ``rest_keep`` once it stands (an
     obstacle passing a robot at rest may pass nearer), each grown by the track's velocity
     standard deviation times the time ahead: a young track's course is not known yet."""
     centres, velocities, radii, stds, paces, ahead = tracked
-    predicted = (centres, velocities, radii, stds, paces)  # what the guard predicts
+    predicted = (centres, velocities, radii, stds, velocities)  # the guard's, without restart
     points, clearance, grid = statics
     accel, yaw_accel, robot_radius = limits.max_accel, limits.max_yaw_accel, limits.robot_radius
     horizon, step, turn = limits.horizon, limits.step, limits.turn
