@@ -189,8 +189,10 @@ def bench_replan(case: Building, data: Path, repeats: int) -> ReplanResult:
     here = (float(plan.path[0, 0]), float(plan.path[0, 1]))
     box = plan.path[len(plan.path) // 3] + BOX
 
+    planner = InProcessPlanner()  # set up at its first query (warm-up), as at a run's first plan
+
     def replan() -> None:
-        replanner = Replanner(InProcessPlanner(), costmap, case.goal, params, 0.0)
+        replanner = Replanner(planner, costmap, case.goal, params, 0.0)
         replanner.replan(0.0, here, box, abandon=False)
         replanner.collect(here, route)
 

@@ -1,5 +1,6 @@
-"""The per-map grid planner: JPS+ plans as JPS does, landmarks keep plans optimal, blockers
-update the table locally, the heap grows, and plans report where their time went."""
+"""The per-map grid planner: JPS+ plans as JPS does, landmarks keep plans optimal (the planner
+service's configuration too, round blockers), blockers update the table locally, the heap grows,
+and plans report where their time went."""
 
 from __future__ import annotations
 
@@ -11,8 +12,15 @@ from helpers.grid_oracle import BINARY, Case, assert_valid_path, oracle_cost, ra
 
 from zenav.costmap import InflationParams, inflate
 from zenav.grid import OCCUPIED, OccupancyGrid
+from zenav.params import ParamError
 from zenav.planning.astar import PlanStatus, padded_cost
-from zenav.planning.global_planner import plan_path
+from zenav.planning.global_planner import (
+    AUTO_LANDMARK_CELLS,
+    AUTO_LANDMARKS,
+    GlobalPlannerParams,
+    map_planner,
+    plan_path,
+)
 from zenav.planning.grid_planner import GridPlanner, load_kernels, plan_cells
 from zenav.planning.jps import jump_table, update_jump_table
 from zenav.planning.open_list import Workspace
@@ -172,3 +180,49 @@ def test_plan_path_with_the_map_planner_equals_a_one_off_plan() -> None:
             (38.5, 28.5),
             planner=planner,
         )
+
+
+def test_auto_landmarks_go_to_large_maps_only() -> None:
+    auto = GlobalPlannerParams()
+    assert auto.landmarks == "auto"
+    assert auto.landmark_count(AUTO_LANDMARK_CELLS - 1) == 0
+    assert auto.landmark_count(AUTO_LANDMARK_CELLS) == AUTO_LANDMARKS
+    assert GlobalPlannerParams(landmarks=3).landmark_count(10) == 3
+    assert GlobalPlannerParams(landmarks=0).landmark_count(AUTO_LANDMARK_CELLS) == 0
+    for bad in (-1, "many", 2.5, True):
+        with pytest.raises(ParamError, match="landmarks"):
+            GlobalPlannerParams(landmarks=bad)  # type: ignore[arg-type]
+
+
+@pytest.mark.parametrize("cost_weight", [0.0, 2.0])
+def test_the_service_configuration_stays_optimal_round_blockers(cost_weight: float) -> None:
+    """The planner service's configuration on a large map (``AUTO_LANDMARKS``, measured at the
+    plans' cost weight), moved to blockers by ``with_costmap``: every cost the optimum."""
+    rng = np.random.default_rng(11)
+    inflation = InflationParams(robot_radius=0.0, inflation_radius=2.0, cost_scaling_factor=1.0)
+    params = GlobalPlannerParams(cost_weight=cost_weight, landmarks=AUTO_LANDMARKS)
+    for _ in range(4):
+        grid = OccupancyGrid(np.where(rng.random((50, 60)) < 0.2, OCCUPIED, 0).astype(np.int8), 1.0)
+        static = map_planner(inflate(grid, inflation), params)
+        assert static.has_jump_table and static.landmarks.shape[1] == AUTO_LANDMARKS
+        assert (static.landmarks.shape[2] == 1) == (cost_weight > 0.0)  # weighted distances
+        for _ in range(3):
+            blocked = inflate(_blocked(grid, rng, 30), inflation)
+            moved = static.with_costmap(blocked)
+            assert moved.landmarks is static.landmarks  # only blocked: the bounds still hold
+            free = np.argwhere(blocked.traversable)
+            for _ in range(6):
+                a, b = free[rng.integers(len(free), size=2)]
+                start, goal = (int(a[0]), int(a[1])), (int(b[0]), int(b[1]))
+                plan = moved.plan(start, goal, cost_weight=cost_weight, algorithm=params.search)
+                expected = oracle_cost(blocked, start, goal, cost_weight)
+                if math.isinf(expected):
+                    assert plan.status is PlanStatus.NO_VALID_PATH
+                else:
+                    assert plan.cost == pytest.approx(expected, abs=1e-9)
+                    assert_valid_path(blocked, plan, start, cost_weight)
+        freed = inflate(OccupancyGrid(np.zeros_like(grid.data), 1.0), inflation)
+        rebuilt = static.with_costmap(freed)
+        assert rebuilt.landmarks is not static.landmarks  # a cell freed: measured again
+        plan = rebuilt.plan((0, 0), (49, 59), cost_weight=cost_weight, algorithm=params.search)
+        assert plan.cost == pytest.approx(oracle_cost(freed, (0, 0), (49, 59), cost_weight))

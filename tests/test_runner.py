@@ -358,7 +358,12 @@ def test_planner_keys_of_another_planner_are_ignored_unknown_ones_rejected(
     shared.write_text(yaml.safe_dump(doc), encoding="utf-8")
     with pytest.raises(ScenarioError, match=r"planner\.no_such_gain"):
         simulate(shared)
-    for key, value in (("heuristic", "bogus"), ("footprint_padding", "wide"), ("cost_weight", -1)):
+    for key, value in (
+        ("heuristic", "bogus"),
+        ("footprint_padding", "wide"),
+        ("cost_weight", -1),
+        ("landmarks", "many"),
+    ):
         doc["planner"] = {key: value}
         shared.write_text(yaml.safe_dump(doc), encoding="utf-8")
         with pytest.raises(ScenarioError, match=rf"^{shared}: planner\.{key}: .*{value}"):

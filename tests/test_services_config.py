@@ -29,6 +29,7 @@ def test_relative_paths_resolve_against_the_config_file(tmp_path: Path) -> None:
         ("local_apf: {scan_timeout: 0.5}\n", "local_apf"),  # a misspelt key
         ("robot_bridge: {deadman_s: soon}\n", "robot_bridge.deadman_s"),
         ("zenoh: {mode: mesh}\n", "zenoh.mode"),
+        ("global_planner: {landmarks: -1}\n", "global_planner.landmarks"),
         ("robot_name: [1, 2]\n", "robot_name"),
     ],
 )

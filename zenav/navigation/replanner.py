@@ -1,8 +1,9 @@
 """Replanning: a route from the robot's pose round the blockers, adopted with hysteresis.
 
 Every plan, the first one included, goes through a :class:`RoutePlanner`; in process that is
-:class:`InProcessPlanner`, the global planner pipeline (:func:`plan_path`). A replan plans on the
-static costmap with the blockers' cells set occupied and re-inflated round them. A robot that has
+:class:`InProcessPlanner`, the global planner pipeline (:func:`plan_path`) on a :class:`MapPlanner`
+set up once per run, as the planner service sets one up per map. A replan plans on the static
+costmap with the blockers' cells set occupied and re-inflated round them. A robot that has
 drifted into the inflated band (A*'s ``START_OCCUPIED``) plans from the nearest traversable cell
 within ``start_search`` instead, and the route starts with the step out to it (as Nav2 planners
 do for a start in the inflation); a route that ends farther than ``goal_tolerance`` from the goal
@@ -16,7 +17,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import NamedTuple, Protocol
 
 import numpy as np
@@ -28,7 +29,7 @@ from zenav.navigation.params import NavigatorParams
 from zenav.navigation.route import RouteFollower, polyline_arc
 from zenav.navigation.subgoals import Point
 from zenav.planning.astar import PlanStatus
-from zenav.planning.global_planner import GlobalPlan, GlobalPlannerParams, plan_path
+from zenav.planning.global_planner import GlobalPlan, GlobalPlannerParams, map_planner, plan_path
 from zenav.planning.grid_planner import GridPlanner
 
 FloatArray = npt.NDArray[np.float64]
@@ -39,10 +40,10 @@ class RouteQuery:
     """One route the navigator asks for at ``stamp``: from ``start`` to ``goal`` round
     ``blockers``.
 
-    ``costmap`` is the static costmap with the blockers' cells added (:func:`costmap_with`): a
-    planner in this process plans on it, a remote one is sent the blockers and rebuilds it from
-    its own copy of the static map. A start inside the inflated band is moved to the nearest
-    traversable cell within ``start_search`` (:func:`plan_route`).
+    ``costmap`` is ``static`` (the static costmap) with the blockers' cells added
+    (:func:`costmap_with`): a planner in this process plans on it, a remote one is sent the
+    blockers and rebuilds it from its own copy of the static map. A start inside the inflated band
+    is moved to the nearest traversable cell within ``start_search`` (:func:`plan_route`).
     """
 
     stamp: float
@@ -51,6 +52,7 @@ class RouteQuery:
     blockers: FloatArray
     costmap: Costmap
     start_search: float
+    static: Costmap
 
 
 class PlanTicket(Protocol):
@@ -76,16 +78,35 @@ class Answered:
         return self.plan
 
 
-@dataclass(frozen=True)
-class InProcessPlanner:
-    """The :class:`RoutePlanner` that runs :func:`plan_route` in this process, with ``params``."""
+class MapPlanner:
+    """The global planner set up once on a static ``costmap`` with ``params``, as the planner
+    service holds it per map and the in-process planner per run: its
+    :func:`~zenav.planning.global_planner.map_planner` (JPS+ table, landmarks), moved to a
+    query's blockers by ``GridPlanner.with_costmap``."""
 
-    params: GlobalPlannerParams = field(default_factory=GlobalPlannerParams)
+    def __init__(self, costmap: Costmap, params: GlobalPlannerParams) -> None:
+        self.costmap = costmap
+        self.params = params
+        self.grid = map_planner(costmap, params)
+
+    def plan(self, costmap: Costmap, start: Point, goal: Point, start_search: float) -> GlobalPlan:
+        """:func:`plan_route` on ``costmap``: this map, or it with blockers added."""
+        grid = self.grid if costmap is self.costmap else self.grid.with_costmap(costmap)
+        return plan_route(costmap, start, goal, self.params, start_search, grid)
+
+
+class InProcessPlanner:
+    """The :class:`RoutePlanner` that plans in this process with ``params``: a
+    :class:`MapPlanner` on the queries' static costmap, set up at the first of them."""
+
+    def __init__(self, params: GlobalPlannerParams | None = None) -> None:
+        self.params = params or GlobalPlannerParams()
+        self._map: MapPlanner | None = None
 
     def request(self, query: RouteQuery) -> Answered:
-        return Answered(
-            plan_route(query.costmap, query.start, query.goal, self.params, query.start_search)
-        )
+        if self._map is None or self._map.costmap is not query.static:
+            self._map = MapPlanner(query.static, self.params)
+        return Answered(self._map.plan(query.costmap, query.start, query.goal, query.start_search))
 
 
 def plan_route(
@@ -162,7 +183,9 @@ class Replanner:
     ) -> None:
         """Ask for a route from ``position`` on ``costmap`` (the static one with ``blockers``)."""
         start_search = self.params.start_search
-        query = RouteQuery(stamp, position, self.goal, blockers, costmap, start_search)
+        query = RouteQuery(
+            stamp, position, self.goal, blockers, costmap, start_search, self.costmap
+        )
         self._pending = _Pending(self.planner.request(query), costmap, abandon)
 
     def usable(self, plan: GlobalPlan) -> bool:

@@ -13,7 +13,7 @@ import numpy as np
 import numpy.typing as npt
 
 from zenav.costmap import INSCRIBED, Costmap
-from zenav.params import require_non_negative, require_positive
+from zenav.params import ParamError, require_non_negative, require_positive
 from zenav.planning.astar import Algorithm, GridPlan, Heuristic, PlanStatus
 from zenav.planning.geometry import segment_free
 from zenav.planning.grid_planner import GridPlanner, with_setup
@@ -31,7 +31,10 @@ class GlobalPlannerParams:
     it applies (``cost_weight`` 0 and the octile heuristic) and A* elsewhere. ``prune`` keeps only
     key nodes; ``smooth`` fillets every
     remaining turn (Eq. 4-8). ``sample_spacing`` (m, default: the map resolution) is the spacing
-    of the resampled polyline handed to controllers.
+    of the resampled polyline handed to controllers. ``landmarks`` is how many landmark lower
+    bounds a planner held per map builds (:func:`map_planner`; measured at ``cost_weight``):
+    "auto" builds :data:`AUTO_LANDMARKS` on maps of at least :data:`AUTO_LANDMARK_CELLS` cells
+    and none on smaller ones. A one-off plan (no planner held) builds none.
     """
 
     heuristic: Heuristic = Heuristic.OCTILE
@@ -42,9 +45,18 @@ class GlobalPlannerParams:
     goal_tolerance: float | None = None
     min_turn_radius: float = 0.0
     sample_spacing: float | None = None
+    landmarks: int | Literal["auto"] = "auto"
 
     def __post_init__(self) -> None:
         require_non_negative(self, "cost_weight", "min_turn_radius")
+        if self.landmarks != "auto":
+            if isinstance(self.landmarks, bool) or not isinstance(self.landmarks, int):
+                raise ParamError(
+                    type(self).__name__,
+                    "landmarks",
+                    f'must be "auto" or a count >= 0, got {self.landmarks!r}',
+                )
+            require_non_negative(self, "landmarks")
         if self.goal_tolerance is not None:
             require_non_negative(self, "goal_tolerance")
         if self.sample_spacing is not None:
@@ -59,6 +71,25 @@ class GlobalPlannerParams:
             return self.algorithm
         binary_octile = self.cost_weight == 0.0 and self.heuristic is Heuristic.OCTILE
         return "jps" if binary_octile else "astar"
+
+    def landmark_count(self, cells: int) -> int:
+        """The landmarks a planner held for a map of ``cells`` cells builds."""
+        if self.landmarks != "auto":
+            return self.landmarks
+        return AUTO_LANDMARKS if cells >= AUTO_LANDMARK_CELLS else 0
+
+
+AUTO_LANDMARKS = 8
+"""Landmarks of ``landmarks="auto"`` on a large map. On the 1000 x 1000 random grid (20 %
+blocked) JPS+'s long queries take 45 ms without landmarks, 15 ms with 4, 7.5 ms with 8 and 7.8 ms
+with 16, which cost 1.6, 3.3 and 3.7 s to build and 16, 32 and 64 MB (docs/global-planner.md)."""
+AUTO_LANDMARK_CELLS = 1_000_000
+"""The map size from which ``landmarks="auto"`` builds landmarks. At 1 M cells and more (the
+random grid, the Nav2 warehouse's 1.7 M) 8 landmarks cut the long queries 6x on the random grid,
+and cost-aware ones 3.7x there and 4.9x on the warehouse, for 2.4-5 s of building once per map.
+Below (every committed map, office's 0.51 M cells, Willow Garage's 0.34 M), JPS+'s long queries
+take under 0.5 ms without landmarks and cost-aware ones gain under 10 %: not worth the build
+(45-125 ms) at every start of a run."""
 
 
 TRADITIONAL = GlobalPlannerParams(
@@ -111,6 +142,17 @@ class GlobalPlan:
             "path": self.path.tolist(),
             "segments": [segment.to_dict() for segment in route.segments] if route else [],
         }
+
+
+def map_planner(costmap: Costmap, params: GlobalPlannerParams) -> GridPlanner:
+    """The :class:`GridPlanner` held for ``costmap`` under ``params``: by the planner service per
+    map, and by the navigator's in-process planner per run, so both plan alike. Its JPS+ table and
+    its landmarks (``params.landmarks``, measured at ``params.cost_weight``) are built here, once:
+    their time is in its ``setup_ms``, never in a plan's ``plan_time_ms``."""
+    planner = GridPlanner(costmap, landmark_cost_weight=params.cost_weight)
+    planner.build_jump_table()
+    planner.build_landmarks(params.landmark_count(costmap.cost.size))
+    return planner
 
 
 def plan_path(

@@ -120,6 +120,13 @@ class GridPlanner:
         self.landmarks = self._landmarks(landmarks)
         self.setup_ms = (time.perf_counter() - t0) * 1e3
 
+    def build_landmarks(self, count: int) -> None:
+        """Build ``count`` landmarks now (replacing any; 0: none), measured at
+        ``landmark_cost_weight``; their time is added to ``setup_ms``."""
+        t0 = time.perf_counter()
+        self.landmarks = self._landmarks(count)
+        self.setup_ms += (time.perf_counter() - t0) * 1e3
+
     def _landmarks(self, count: int) -> Landmarks:
         if count <= 0:
             return NO_LANDMARKS

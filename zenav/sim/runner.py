@@ -29,7 +29,7 @@ import dataclasses
 import math
 import time
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
 import numpy.typing as npt
@@ -84,7 +84,7 @@ APF_PLANNERS = {
 """What each potential-field planner drives: the field's terms and the obstacle model. The
 hybrid's local planner sees the costmap its route is planned on; the baselines see the scan."""
 
-GLOBAL_KEYS = {"heuristic", "cost_weight", "footprint_padding"}
+GLOBAL_KEYS = {"heuristic", "cost_weight", "footprint_padding", "landmarks"}
 """Scenario ``planner:`` keys for the global planner; the rest go to the local planner."""
 
 
@@ -102,6 +102,7 @@ class RunSettings:
     footprint_padding: float = 0.1
     cost_weight: float = 0.0
     heuristic: Heuristic = Heuristic.OCTILE
+    landmarks: int | Literal["auto"] = "auto"  # GlobalPlannerParams.landmarks
     record_trajectory: bool = True
 
 
@@ -277,12 +278,25 @@ def route_setup(scenario: Scenario, settings: RunSettings | None = None) -> Rout
             f"unknown heuristic {brief(heuristic)}",
             f"use one of {', '.join(Heuristic)}",
         )
+    landmarks = overrides.pop("landmarks", settings.landmarks)
+    if landmarks != "auto" and (type(landmarks) is not int or landmarks < 0):
+        raise ScenarioError(
+            str(scenario.source),
+            "planner.landmarks",
+            f"must be a count >= 0 or auto, got {brief(landmarks)}",
+            "use auto (landmarks on maps of at least 1 M cells) or a count such as 8",
+        )
     route = GlobalPlannerParams(
         heuristic=Heuristic(heuristic),
         cost_weight=_global_number(scenario, overrides, "cost_weight", settings.cost_weight),
+        landmarks=landmarks,
     )
     planner = (
-        dataclasses.replace(TRADITIONAL, cost_weight=route.cost_weight or ASTAR_DWA_COST_WEIGHT)
+        dataclasses.replace(
+            TRADITIONAL,
+            cost_weight=route.cost_weight or ASTAR_DWA_COST_WEIGHT,
+            landmarks=route.landmarks,
+        )
         if settings.planner is PlannerName.ASTAR_DWA
         else route
     )

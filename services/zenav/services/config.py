@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from enum import StrEnum
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Literal
 
 import msgspec
 
@@ -49,12 +49,16 @@ class PlannerSection(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
 
     - ``footprint_padding`` (m) 0.1: added to the robot radius for global planning only.
     - ``heuristic`` octile; ``cost_weight`` 0 (the paper's binary-grid A*).
+    - ``landmarks`` auto: landmark lower bounds built once per map, when it arrives
+      (``GlobalPlannerParams.landmarks``: 8 on maps of at least 1 M cells, none below); or a
+      count (0: none).
     A scenario's ``planner:`` keys of the same names take precedence, as in ``zenav sim``.
     """
 
     footprint_padding: float | None = None
     heuristic: Heuristic | None = None
     cost_weight: float | None = None
+    landmarks: Annotated[int, msgspec.Meta(ge=0)] | Literal["auto"] | None = None
 
 
 class LocalSection(msgspec.Struct, frozen=True, forbid_unknown_fields=True):

@@ -5,9 +5,10 @@ the robot has seen) gets a :class:`~zenav.messages.PlanResult`, planned by
 :func:`~zenav.navigation.replanner.plan_route` on the costmap ``zenav sim`` plans on
 (:func:`~zenav.sim.runner.route_costmap`) with the blockers added
 (:func:`~zenav.navigation.replanner.costmap_with`): the very route the in-process planner makes.
-What does not depend on the request is set up once per map: a
-:class:`~zenav.planning.grid_planner.GridPlanner` (padded grid, search arrays, JPS+ table),
-moved to a request's blockers by a local update (``GridPlanner.with_costmap``).
+What does not depend on the request is set up once per map, when it arrives and before any plan
+is answered: a :class:`~zenav.navigation.replanner.MapPlanner` (padded grid, search arrays, JPS+
+table, the landmarks of ``GlobalPlannerParams.landmarks``), moved to a request's blockers by a
+local update (``GridPlanner.with_costmap``), as ``zenav sim``'s in-process planner does per run.
 A request that cannot be planned gets its typed status and a message (``goal_outside_map``, ...,
 ``no_map`` before a map has come), never silence. The map comes from the map queryable at start
 and from the map topic when it is replaced. A planner shared by a fleet answers every robot's plan
@@ -20,8 +21,7 @@ from __future__ import annotations
 from zenav.costmap import Costmap
 from zenav.messages import Header, OccupancyGrid, PlanRequest, PlanResult, PlanStatus
 from zenav.messages.keys import ANY_PLAN
-from zenav.navigation.replanner import costmap_with, plan_route
-from zenav.planning.grid_planner import GridPlanner
+from zenav.navigation.replanner import MapPlanner, costmap_with
 from zenav.services.config import ServicesConfig
 from zenav.services.node import Node
 from zenav.sim.runner import RouteSetup, RunSettings, route_costmap, route_setup
@@ -45,6 +45,7 @@ def planning_setup(config: ServicesConfig, scenario: Scenario | None) -> tuple[R
         ),
         cost_weight=defaults.cost_weight if section.cost_weight is None else section.cost_weight,
         heuristic=defaults.heuristic if section.heuristic is None else section.heuristic,
+        landmarks=defaults.landmarks if section.landmarks is None else section.landmarks,
     )
     if scenario is not None:
         return route_setup(scenario, settings), scenario.robot.radius
@@ -52,7 +53,9 @@ def planning_setup(config: ServicesConfig, scenario: Scenario | None) -> tuple[R
     radius = robot.radius if robot is not None else 0.22
     from zenav.planning.global_planner import GlobalPlannerParams
 
-    params = GlobalPlannerParams(heuristic=settings.heuristic, cost_weight=settings.cost_weight)
+    params = GlobalPlannerParams(
+        heuristic=settings.heuristic, cost_weight=settings.cost_weight, landmarks=settings.landmarks
+    )
     return RouteSetup(params, params, settings.footprint_padding, {}), radius
 
 
@@ -63,7 +66,7 @@ class PlannerServer:
         self.node = node
         self.setup, self.radius = planning_setup(config, scenario)
         self.costmap: Costmap | None = None
-        self.planner: GridPlanner | None = None
+        self.planner: MapPlanner | None = None
         self.map_id = ""
         node.subscribe(node.keys.map, OccupancyGrid, self._on_map)
         node.serve(ANY_PLAN if config.fleet else node.keys.plan, PlanRequest, self._plan)
@@ -79,10 +82,15 @@ class PlannerServer:
         if message.map_id == self.map_id:
             return
         self.costmap = route_costmap(message.to_grid(), self.radius, self.setup.padding)
-        self.planner = GridPlanner(self.costmap)
-        self.planner.build_jump_table()
+        self.planner = MapPlanner(self.costmap, self.setup.planner)
         self.map_id = message.map_id
-        self.node.log.info("map", map_id=message.map_id)
+        grid = self.planner.grid
+        self.node.log.info(
+            "map",
+            map_id=message.map_id,
+            landmarks=int(grid.landmarks.shape[1]),
+            setup_ms=round(grid.setup_ms, 1),
+        )
 
     def _plan(self, request: PlanRequest) -> PlanResult:
         header = Header(stamp=request.header.stamp, frame_id=MAP_FRAME)
@@ -96,10 +104,7 @@ class PlannerServer:
         start = (request.start.x, request.start.y)
         blockers = request.blockers_array()
         costmap = costmap_with(self.costmap, blockers, start) if len(blockers) else self.costmap
-        planner = self.planner if costmap is self.costmap else self.planner.with_costmap(costmap)
-        plan = plan_route(
-            costmap, start, request.goal, self.setup.planner, request.start_search, planner
-        )
+        plan = self.planner.plan(costmap, start, request.goal, request.start_search)
         return PlanResult.from_plan(
             plan,
             header=header,
