@@ -57,7 +57,7 @@ global_planner:
   footprint_padding: null  # m, 0.1: added to the robot radius for global planning only
   heuristic: null          # octile (or euclidean, paper-eq3, manhattan, zero)
   cost_weight: null        # 0: the paper's binary-grid A*
-  landmarks: null          # auto: 8 landmark bounds per map of at least 1 M cells, built when
+  landmarks: null          # auto: 16 landmark bounds per map of at least 1 M cells, built when
                            # the map arrives (none below); or a count, 0: none
 
 # The local-apf service: the tracker, the navigator (it owns the mission) and the hybrid's

@@ -79,17 +79,20 @@ class GlobalPlannerParams:
         return AUTO_LANDMARKS if cells >= AUTO_LANDMARK_CELLS else 0
 
 
-AUTO_LANDMARKS = 8
+AUTO_LANDMARKS = 16
 """Landmarks of ``landmarks="auto"`` on a large map. On the 1000 x 1000 random grid (20 %
-blocked) JPS+'s long queries take 45 ms without landmarks, 15 ms with 4, 7.5 ms with 8 and 7.8 ms
-with 16, which cost 1.6, 3.3 and 3.7 s to build and 16, 32 and 64 MB (docs/global-planner.md)."""
+blocked) they cut JPS+'s long queries from 74 000 expanded jump points to 24 000 with 8
+landmarks and 13 000 with 16: 1.4x and 0.76x pyastar2d's time in the same run. 16 cost 3.7 s to
+build there, 5.8 s on the Nav2 warehouse (a machine at load 3; four to eight times that at load
+8), and 4 bytes per cell each (8 measured at a cost weight): ``python -m bench.landmark_payoff``.
+"""
 AUTO_LANDMARK_CELLS = 1_000_000
 """The map size from which ``landmarks="auto"`` builds landmarks. At 1 M cells and more (the
-random grid, the Nav2 warehouse's 1.7 M) 8 landmarks cut the long queries 6x on the random grid,
-and cost-aware ones 3.7x there and 4.9x on the warehouse, for 2.4-5 s of building once per map.
-Below (every committed map, office's 0.51 M cells, Willow Garage's 0.34 M), JPS+'s long queries
-take under 0.5 ms without landmarks and cost-aware ones gain under 10 %: not worth the build
-(45-125 ms) at every start of a run."""
+random grid, the Nav2 warehouse's 1.7 M) they cut the binary long queries 4-6x on the random grid
+and the cost-aware ones 4-12x on both, for seconds of building once per map. Below (every
+committed map, office's 0.51 M cells, Willow Garage's 0.34 M), JPS+'s long queries take under
+0.5 ms without landmarks and cost-aware ones gain under 10 %: not worth a build of 0.1-0.2 s at
+every start of a run (``python -m bench.landmark_payoff``)."""
 
 
 TRADITIONAL = GlobalPlannerParams(

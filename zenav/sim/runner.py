@@ -284,7 +284,7 @@ def route_setup(scenario: Scenario, settings: RunSettings | None = None) -> Rout
             str(scenario.source),
             "planner.landmarks",
             f"must be a count >= 0 or auto, got {brief(landmarks)}",
-            "use auto (landmarks on maps of at least 1 M cells) or a count such as 8",
+            "use auto (landmarks on maps of at least 1 M cells) or a count such as 16",
         )
     route = GlobalPlannerParams(
         heuristic=Heuristic(heuristic),

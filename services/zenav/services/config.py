@@ -50,7 +50,7 @@ class PlannerSection(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
     - ``footprint_padding`` (m) 0.1: added to the robot radius for global planning only.
     - ``heuristic`` octile; ``cost_weight`` 0 (the paper's binary-grid A*).
     - ``landmarks`` auto: landmark lower bounds built once per map, when it arrives
-      (``GlobalPlannerParams.landmarks``: 8 on maps of at least 1 M cells, none below); or a
+      (``GlobalPlannerParams.landmarks``: 16 on maps of at least 1 M cells, none below); or a
       count (0: none).
     A scenario's ``planner:`` keys of the same names take precedence, as in ``zenav sim``.
     """
