@@ -59,6 +59,7 @@ BENCH = [
     ["python", "-m", "bench.messages_bench"],
     ["python", "-m", "bench.astar_bench", "grid"],
     ["python", "-m", "bench.astar_bench", "latency"],
+    ["python", "-m", "bench.landmark_payoff"],
     ["python", "-m", "bench.astar_bench", "movingai"],
     ["zenav", "experiment", "table1"],
     ["python", "-m", "bench.nav_speed"],

@@ -9,14 +9,16 @@ on (a) the Nav2 warehouse (no inflation: a binary grid, unknown space traversabl
 seeded 1000 x 1000 grid with 20 % obstacles, with every zenav search: one-off plans (``zenav
 plan``: the grid padded and the arrays allocated per plan, JPS scanning online) and a planner
 per map (:class:`~zenav.planning.grid_planner.GridPlanner`, as the planner service holds it:
-A*, JPS+ and both with landmark bounds). It prints median times per class, the long queries'
+A*, JPS+ and both with landmark bounds; and the service configuration, the map planner the
+service holds with its default parameters). It prints median times per class, the long queries'
 time split into setup, search and path extraction, pyastar2d's times on the same queries in the
 same run, and a verdict per target. Every zenav search must find the same cost on every query,
 and the pure-Python reference the same on the first queries of each class. Cost-aware plans
 (``cost_weight`` 1, the maps inflated) are timed on their long queries too. ``movingai`` plans
 every scenario of the five Moving AI sets, by length class, and reports mismatches against the
 optimal lengths (there must be none). ``latency`` times, in fresh processes with numba's cache
-warm, the kernels' loading and the first plan against the steady-state plan.
+warm, the kernels' loading and the first plan against the steady-state plan, one-off and as the
+planner service plans (:mod:`bench.plan_latency`).
 
 pyastar2d solves an easier problem than zenav: every move, diagonal or not, costs the weight of
 the cell entered (no sqrt(2)), and diagonals may cut corners. Its times are a yardstick, not a
@@ -44,6 +46,7 @@ from zenav.costmap import Costmap, InflationParams, inflate
 from zenav.grid import OCCUPIED, OccupancyGrid
 from zenav.mapio import load_map
 from zenav.planning.astar import GridPlan
+from zenav.planning.global_planner import GlobalPlannerParams, map_planner
 from zenav.planning.grid_planner import GridPlanner, plan_cells
 from zenav.planning.movingai_bench import MovingAiReport, run_movingai
 from zenav.shipped import data_folder
@@ -55,6 +58,9 @@ LANDMARKS = 16
 """Landmarks of the map planners that use them (more: fewer expansions, longer setup)."""
 COST_WEIGHT = 1.0
 REFERENCE = "pure-Python A* (bench/reference_astar.py), first queries of each class only"
+SERVICE = "service configuration"
+"""The map planner the planner service holds with its default parameters
+(:func:`~zenav.planning.global_planner.map_planner`: JPS+ table, ``landmarks="auto"``)."""
 TARGET_RATIO = 1.0
 """Long queries: at most this times pyastar2d's median time."""
 Planner = Callable[[Query], GridPlan]
@@ -108,8 +114,19 @@ def _planners(
     table_ms = (time.perf_counter() - t0) * 1e3
     bounded = GridPlanner(costmap, landmarks=landmarks)
     bounded.build_jump_table()
-    setup = {"map planner": plain.setup_ms, "JPS+ table": table_ms, "landmarks": bounded.setup_ms}
+    params = GlobalPlannerParams(cost_weight=cost_weight)
+    service = map_planner(costmap, params)
+    setup = {
+        "map planner": plain.setup_ms,
+        "JPS+ table": table_ms,
+        "landmarks": bounded.setup_ms,
+        SERVICE: service.setup_ms,
+    }
     lm = f" + {landmarks} landmarks"
+    service_row = (
+        f"{SERVICE}: {params.search}, {service.landmarks.shape[1]} landmarks",
+        lambda q: service.plan(*q, cost_weight=cost_weight, algorithm=params.search),
+    )
     if cost_weight > 0.0:
         weighted = GridPlanner(costmap, landmarks=landmarks, landmark_cost_weight=cost_weight)
         setup[f"landmarks at cost_weight {cost_weight:g}"] = weighted.setup_ms
@@ -120,8 +137,13 @@ def _planners(
             f"A* map planner{lm} at cost_weight {cost_weight:g}": lambda q: weighted.plan(
                 *q, cost_weight=cost_weight
             ),
+            service_row[0]: service_row[1],
         }
-        return planners, setup, {"map planner": plain, f"map planner{lm} (weighted)": weighted}
+        return (
+            planners,
+            setup,
+            {"map planner": plain, f"map planner{lm} (weighted)": weighted, SERVICE: service},
+        )
     else:
         planners = {
             "A* one-off": lambda q: plan_cells(costmap, *q),
@@ -133,8 +155,9 @@ def _planners(
                 *q, algorithm="jps", precomputed=False
             ),
             f"JPS+ map planner{lm}": lambda q: bounded.plan(*q, algorithm="jps"),
+            service_row[0]: service_row[1],
         }
-    return planners, setup, {"map planner": plain, f"map planner{lm}": bounded}
+    return planners, setup, {"map planner": plain, f"map planner{lm}": bounded, SERVICE: service}
 
 
 def _weights(costmap: Costmap, cost_weight: float) -> np.ndarray:
@@ -270,16 +293,22 @@ def _rows(results: list[PlannerResult], classes: tuple[str, ...]) -> list[tuple[
     return rows
 
 
-def verdict(results: list[PlannerResult], label: str) -> str:
-    """The target's sentence for one map: met or not, by which search, with the figures."""
+def verdict(results: list[PlannerResult], label: str, service: bool = False) -> str:
+    """The target's sentence for one map: met or not, with the figures, by the fastest zenav
+    search or (``service``) by what the planner service runs."""
     zenav = [p for p in results if p.planner != "pyastar2d" and p.long_vs_pyastar2d is not None]
     py = next(p for p in results if p.planner == "pyastar2d").median_ms["long"]
-    best = min(zenav, key=lambda p: p.long_vs_pyastar2d or float("inf"))
+    if service:
+        best = next(p for p in zenav if p.planner.startswith(SERVICE))
+        who = f"as the planner service runs it ({best.planner})"
+    else:
+        best = min(zenav, key=lambda p: p.long_vs_pyastar2d or float("inf"))
+        who = f"the fastest zenav search, {best.planner},"
     ratio = best.long_vs_pyastar2d or float("inf")
     state = "met" if ratio <= TARGET_RATIO else "not met"
     return (
         f"- Target, {label}: long queries at most {TARGET_RATIO:.1f}x pyastar2d's median time: "
-        f"{state}; the fastest zenav search, {best.planner}, takes {best.median_ms['long']:.2f} ms"
+        f"{state}; {who} takes {best.median_ms['long']:.2f} ms"
         f" against pyastar2d's {py:.2f} ms ({ratio:.3g}x)."
     )
 
@@ -313,8 +342,14 @@ def print_map(result: MapResult) -> None:
     memory = ", ".join(f"{k} {v:.1f}" for k, v in result.cost_aware_bytes_per_cell.items())
     print(f"\nSet up once per map: {setup}. Bytes per cell: {memory}.")
     print()
-    print(verdict(result.planners, "binary grid"))
-    print(verdict(result.cost_aware, f"cost-aware (cost_weight {COST_WEIGHT:g})"))
+    aware = f"cost-aware (cost_weight {COST_WEIGHT:g})"
+    for service in (False, True):
+        print(verdict(result.planners, "binary grid", service))
+        print(verdict(result.cost_aware, aware, service))
+    print(
+        f"The {SERVICE}'s setup (JPS+ table and landmarks, built once when the map arrives, "
+        f"never in a plan's time) is its 'Set up once per map' figure above."
+    )
 
 
 def run_grid(data: Path, count: int, reference_queries: int, landmarks: int) -> list[MapResult]:
@@ -392,7 +427,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--json", action="store_true", help="print JSON instead of markdown")
     args = parser.parse_args(argv)
     if args.mode == "latency":
-        runs = run_latency(args.runs)
+        runs = run_latency(args.runs, args.data)
         if args.json:
             print(json.dumps([asdict(r) for r in runs]))
         else:
