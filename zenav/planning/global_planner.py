@@ -88,11 +88,12 @@ build there, 5.8 s on the Nav2 warehouse (a machine at load 3; four to eight tim
 """
 AUTO_LANDMARK_CELLS = 1_000_000
 """The map size from which ``landmarks="auto"`` builds landmarks. At 1 M cells and more (the
-random grid, the Nav2 warehouse's 1.7 M) they cut the binary long queries 4-6x on the random grid
-and the cost-aware ones 4-12x on both, for seconds of building once per map. Below (every
-committed map, office's 0.51 M cells, Willow Garage's 0.34 M), JPS+'s long queries take under
-0.5 ms without landmarks and cost-aware ones gain under 10 %: not worth a build of 0.1-0.2 s at
-every start of a run (``python -m bench.landmark_payoff``)."""
+random grid, the Nav2 warehouse's 1.7 M) they cut the binary long queries 4x on the random grid
+(where the target needs them) and the cost-aware ones 2.6-15x on both, for seconds of building
+once per map. Below (every committed map, office's 0.51 M cells, Willow Garage's 0.34 M), JPS+'s
+long queries take under 0.5 ms without landmarks and gain nothing measurable: not worth a build
+of 0.04-1.3 s at every start of a run. Cost-aware plans there gain on some maps and not on
+others: ask for a count (``python -m bench.landmark_payoff``, docs/global-planner.md)."""
 
 
 TRADITIONAL = GlobalPlannerParams(
