@@ -42,9 +42,10 @@ DEMO = REPO / "scenarios" / "demo" / "office_doorway.yaml"
 STATIC = REPO / "scenarios" / "generated" / "gen002_room_00_static.yaml"
 STANDING = REPO / "tests" / "fixtures" / "box_hidden_behind_a_box.yaml"  # replans, remotely
 DYNAMIC = REPO / "scenarios" / "generated" / "gen003_room_00_dynamic.yaml"
+LANDMARKS = REPO / "tests" / "fixtures" / "box_hidden_behind_a_box_landmarks.yaml"  # replans too
 
 
-@pytest.mark.parametrize("scenario", [STATIC, STANDING, DYNAMIC], ids=lambda p: p.stem)
+@pytest.mark.parametrize("scenario", [STATIC, STANDING, DYNAMIC, LANDMARKS], ids=lambda p: p.stem)
 def test_lockstep_drives_the_simulators_trajectory_bit_for_bit(scenario: Path) -> None:
     """Four processes, stamps as integer nanoseconds, routes over the wire: the same run."""
     sim = json.loads(run_zenav("sim", str(scenario), "--json").stdout)
