@@ -6,10 +6,11 @@
 ``plan``: PlanRequest -> PlanResult round trips to the global-planner service (``zenav run
 global-planner`` and ``zenav run map`` as processes, pointed by a config file at the Nav2
 warehouse map, ``$ZENAV_DATA/maps/nav2/warehouse.yaml``) against the same plan made here
-(:func:`~zenav.navigation.replanner.plan_route` on the costmap the service plans on, the
-service's planning code path). Seeded start/goal pairs of that map's free space, the two
-alternating, medians of ``repeats`` per pair; the service's own handler time (its health) is
-shown apart.
+(a :class:`~zenav.navigation.replanner.MapPlanner` on the costmap the service plans on, the
+service's planning code path, set up before the first plan as the service sets its own up when
+the map arrives: the first answer waits for that, up to :data:`FIRST_ANSWER_S`). Seeded
+start/goal pairs of that map's free space, the two alternating, medians of ``repeats`` per pair;
+the service's own handler time (its health) is shown apart.
 
 ``lockstep``: simulated seconds per wall second of a lockstep mission across the four services
 (map, global-planner, local-apf, robot-bridge as processes; the trajectory is ``zenav sim``'s
@@ -53,7 +54,7 @@ from zenav.messages import (
     decode,
     encode,
 )
-from zenav.navigation.replanner import plan_route
+from zenav.navigation.replanner import MapPlanner, plan_route
 from zenav.planning.global_planner import GlobalPlannerParams
 from zenav.services.config import load_config
 from zenav.services.local_net import LocalNetwork, local_network
@@ -72,6 +73,9 @@ LOCKSTEP_SCENARIOS = (
 START_SEARCH_M = 0.5
 MIN_PAIR_M = 10.0
 """Start/goal pairs at least this far apart (straight line), so each plan crosses the map."""
+FIRST_ANSWER_S = 300.0
+"""How long the first plan query may wait: the service builds its map planner (on the warehouse,
+the JPS+ table and 16 landmarks) when the map arrives, seconds on a loaded machine."""
 MISSION_TIMEOUT_S = 600.0
 
 
@@ -141,6 +145,7 @@ def plan_bench(data: Path, count: int, repeats: int, seed: int = 0) -> PlanRepor
         setup, radius = planning_setup(load_config(config_file), None)
         costmap = route_costmap(load_map(map_file), radius, setup.padding)
         pairs = _pairs(costmap, setup.planner, count, seed)
+        held = MapPlanner(costmap, setup.planner)  # what the service sets up as the map arrives
         services = ("map", "global-planner")
         with local_network(services, ["--config", str(config_file)]) as net:
             net.wait_until(
@@ -154,7 +159,7 @@ def plan_bench(data: Path, count: int, repeats: int, seed: int = 0) -> PlanRepor
                 local, remote = [], []
                 for i in range(repeats + 1):  # the first of each: warm-up
                     tick = time.perf_counter()
-                    plan_route(costmap, tuple(start), tuple(goal), setup.planner, START_SEARCH_M)
+                    held.plan(costmap, tuple(start), tuple(goal), START_SEARCH_M)
                     in_process = time.perf_counter() - tick
                     request_id += 1
                     request = PlanRequest(
@@ -164,7 +169,7 @@ def plan_bench(data: Path, count: int, repeats: int, seed: int = 0) -> PlanRepor
                     )  # fmt: skip
                     payload = encode(request)
                     tick = time.perf_counter()
-                    result = _ask(net, payload)
+                    result = _ask(net, payload, FIRST_ANSWER_S if request_id == 1 else 30.0)
                     round_trip = time.perf_counter() - tick
                     if result.request_id != request_id or result.status is not PlanStatus.OK:
                         raise RuntimeError(f"plan {request_id}: {result.status}: {result.message}")
@@ -187,14 +192,14 @@ def plan_bench(data: Path, count: int, repeats: int, seed: int = 0) -> PlanRepor
     )
 
 
-def _ask(net: LocalNetwork, payload: bytes) -> PlanResult:
+def _ask(net: LocalNetwork, payload: bytes, timeout_s: float = 30.0) -> PlanResult:
     """One plan query's reply (the first, valid one)."""
-    for reply in net.session.get(net.keys.plan, payload=payload, timeout=30.0):
+    for reply in net.session.get(net.keys.plan, payload=payload, timeout=timeout_s):
         if reply.ok is not None:
             return decode(reply.ok.payload.to_bytes(), PlanResult)
         error = reply.err.payload.to_bytes() if reply.err is not None else b""
         raise RuntimeError(f"plan query failed: {error!r}")
-    raise RuntimeError("plan query: no reply within 30 s")
+    raise RuntimeError(f"plan query: no reply within {timeout_s:g} s")
 
 
 def render_plan(report: PlanReport) -> str:
