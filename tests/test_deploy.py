@@ -10,8 +10,10 @@ from __future__ import annotations
 
 import json
 import re
+from collections.abc import Callable
 from importlib.metadata import version
 from pathlib import Path
+from typing import Any
 
 import pytest
 import zenoh
@@ -53,11 +55,13 @@ def test_a_sides_config_names_its_zenoh_file_and_the_demo_world(side: str) -> No
     assert config.scenario == str(REPO / "scenarios" / "demo" / "office_doorway.yaml")
 
 
-def test_the_robot_and_the_laptop_drive_a_mission_across_one_link() -> None:
+def test_the_robot_and_the_laptop_drive_a_mission_across_one_link(
+    zenav_sim: Callable[[Path], dict[str, Any]],
+) -> None:
     """Lockstep across the two machines: the goal, sent on the laptop's side, reaches the
     robot's local-apf through the one link, and the run is ``zenav sim``'s."""
     scenario = REPO / "scenarios" / "demo" / "office_doorway.yaml"
-    sim = json.loads(run_zenav("sim", str(scenario), "--json").stdout)
+    sim = zenav_sim(scenario)
     spec = load_scenario(scenario)
     with two_machines("--lockstep") as net:
         x, y = spec.goal

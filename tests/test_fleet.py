@@ -11,7 +11,10 @@ from __future__ import annotations
 import json
 import queue
 from collections import defaultdict
+from collections.abc import Callable
 from functools import partial
+from pathlib import Path
+from typing import Any
 
 import zenoh
 from helpers.zenoh_net import REPO, run_zenav
@@ -35,13 +38,15 @@ STATIC = REPO / "scenarios" / "generated" / "gen002_room_00_static.yaml"
 MISSION_TIMEOUT_S = 300.0
 
 
-def test_each_robots_cmd_vel_goes_to_that_robot_alone_with_a_shared_map_and_planner() -> None:
+def test_each_robots_cmd_vel_goes_to_that_robot_alone_with_a_shared_map_and_planner(
+    zenav_sim: Callable[[Path], dict[str, Any]],
+) -> None:
     """Two robots in one room, each its own goal, one map and one planner for both:
     each reaches its own goal on routes to it, robot a exactly as ``zenav sim`` drives it, and
     every cmd_vel a robot's local-apf sends reaches that robot's bridge and no other."""
     spec = load_scenario(STATIC)
     goals = {"a": spec.goal, "b": (8.0, 6.0)}
-    sim = json.loads(run_zenav("sim", str(STATIC), "--json").stdout)
+    sim = zenav_sim(STATIC)
     flags = ["--scenario", str(STATIC), "--lockstep"]
     ended: queue.SimpleQueue[NavigationStatus] = queue.SimpleQueue()
     commands: dict[str, int] = defaultdict(int)  # cmd_vel seen here, per key
