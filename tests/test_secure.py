@@ -1,8 +1,9 @@
 """deploy/secure/: mutual TLS, user/password logins and the access-control list, for real.
 
-Each test makes a CA, certificates and credentials into tmp_path with deploy/secure/make-certs.sh,
-copies the shipped Zenoh configs beside them (their relative paths then name those files), and
-runs the secured router and ``zenav up`` as processes on a free loopback port, multicast off.
+The module makes a CA, certificates and credentials once with deploy/secure/make-certs.sh and
+copies the shipped Zenoh configs beside them (their relative paths then name those files); each
+test runs the secured router (and ``zenav up``) as processes on a free loopback port of its own,
+multicast off. The tests that only try to connect share one secured ``zenav up``.
 """
 
 from __future__ import annotations
@@ -15,6 +16,7 @@ from collections.abc import Callable, Iterator
 from contextlib import ExitStack, contextmanager
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import msgspec
 import pytest
@@ -61,18 +63,36 @@ class Secured:
         )
 
 
-@pytest.fixture
-def secured(tmp_path: Path) -> Secured:
+@pytest.fixture(scope="module")
+def secure_folder(tmp_path_factory: pytest.TempPathFactory) -> Path:
     """Certificates and credentials made by the shipped script, and the shipped configs."""
+    folder = tmp_path_factory.mktemp("secure")
     made = subprocess.run(
-        ["sh", str(SECURE / "make-certs.sh"), str(tmp_path / "certs")],
+        ["sh", str(SECURE / "make-certs.sh"), str(folder / "certs")],
         capture_output=True, text=True, timeout=60,
     )  # fmt: skip
     assert made.returncode == 0, made.stderr
     for name in ("router.json5", "client.json5", "services.yaml"):
-        shutil.copy(SECURE / name, tmp_path / name)
-    endpoint = free_loopback_endpoint().replace("tcp/", "tls/")
-    return Secured(endpoint, tmp_path)
+        shutil.copy(SECURE / name, folder / name)
+    return folder
+
+
+def _secured(folder: Path) -> Secured:
+    return Secured(free_loopback_endpoint().replace("tcp/", "tls/"), folder)
+
+
+@pytest.fixture
+def secured(secure_folder: Path) -> Secured:
+    """The module's certificates, credentials and configs, and a free endpoint of the test's own."""
+    return _secured(secure_folder)
+
+
+@pytest.fixture(scope="module")
+def secured_up(secure_folder: Path) -> Iterator[Secured]:
+    """The secured router and ``zenav up`` running, for the tests that drive no mission."""
+    net = _secured(secure_folder)
+    with secured_services(net):
+        yield net
 
 
 @contextmanager
@@ -111,12 +131,12 @@ def test_git_ignores_every_file_the_script_makes_where_it_makes_them(secured: Se
 
 
 def test_a_secured_mission_arrives_and_a_session_not_allowed_cmd_vel_cannot_move_the_robot(
-    secured: Secured,
+    secured: Secured, zenav_sim: Callable[[Path], dict[str, Any]]
 ) -> None:
     """A lockstep mission through the secured router while a logged-in session (the CLI's
     certificate and password) answers every instant with its own cmd_vel: the router drops
     each of them, so no session sees one and the run is ``zenav sim``'s, pose for pose."""
-    sim = json.loads(run_zenav("sim", str(SCENARIO), "--json").stdout)
+    sim = zenav_sim(SCENARIO)
     spec = load_scenario(SCENARIO)
     with secured_services(secured, "--lockstep"):
         seen: list[CmdVel] = []
@@ -170,21 +190,20 @@ def _wrong_password(secured: Secured) -> tuple[Path, Path]:
 @pytest.mark.parametrize("intruder", [_without_certificate, _wrong_password],
                          ids=["no certificate", "a wrong password"])  # fmt: skip
 def test_a_session_without_a_certificate_or_its_password_cannot_connect(
-    secured: Secured, intruder: Callable[[Secured], tuple[Path, Path]]
+    secured_up: Secured, intruder: Callable[[Secured], tuple[Path, Path]]
 ) -> None:
     """A client session opens only when it has both: without, the router refuses it at the TLS
     handshake or at the login, and ``zenav status`` says so in one line."""
-    config, credentials = intruder(secured)
-    with secured_services(secured):
-        good = msgspec.structs.replace(secured.settings(), mode=Mode.CLIENT)
-        open_session(good).close()  # the CLI's own config and password connect
-        bad = msgspec.structs.replace(good, config_file=str(config), credentials=str(credentials))
-        with pytest.raises(SessionError):
-            open_session(bad).close()
-        shown = run_zenav("status", "--connect", secured.endpoint, "--zenoh-config",
-                          str(config), "--credentials", str(credentials))  # fmt: skip
+    config, credentials = intruder(secured_up)
+    good = msgspec.structs.replace(secured_up.settings(), mode=Mode.CLIENT)
+    open_session(good).close()  # the CLI's own config and password connect
+    bad = msgspec.structs.replace(good, config_file=str(config), credentials=str(credentials))
+    with pytest.raises(SessionError):
+        open_session(bad).close()
+    shown = run_zenav("status", "--connect", secured_up.endpoint, "--zenoh-config",
+                      str(config), "--credentials", str(credentials))  # fmt: skip
     assert shown.returncode == 1, shown.stdout + shown.stderr
-    assert shown.stderr.startswith(f"zenav: {secured.endpoint}: cannot open a Zenoh session as")
+    assert shown.stderr.startswith(f"zenav: {secured_up.endpoint}: cannot open a Zenoh session as")
     assert len(shown.stderr.splitlines()) == 1  # one line, no traceback
 
 
