@@ -10,6 +10,7 @@ it). So each service runs :func:`warm_up` before it declares itself alive, and
 from __future__ import annotations
 
 import dataclasses
+import gc
 import time
 from pathlib import Path
 
@@ -26,11 +27,17 @@ WARM_UP_S = 3.0
 
 def warm_up() -> float:
     """Make every planning kernel ready (:func:`load_kernels`: the planner service's too), then
-    run the hybrid on the warm-up scenario for ``WARM_UP_S``; the wall seconds it took."""
+    run the hybrid on the warm-up scenario for ``WARM_UP_S``; the wall seconds it took.
+
+    What that leaves (numba's dispatchers, LLVM's modules, every import: some 130 000 objects)
+    lives as long as the process, so it is frozen out of the garbage collector
+    (:func:`gc.freeze`): no later collection scans it, nor the one at exit, which took a second
+    or more per service (a dozen objects of the run's garbage stay with it)."""
     tick = time.perf_counter()
     load_kernels()
     scenario = load_scenario(scenarios_folder() / WARM_UP_SCENARIO)
     run(dataclasses.replace(scenario, timeout=WARM_UP_S), RunSettings(record_trajectory=False))
+    gc.freeze()
     return time.perf_counter() - tick
 
 
