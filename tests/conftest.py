@@ -1,24 +1,27 @@
 """Shared fixtures: the third-party test data (never copied into the repo), per-test RNGs, and
-the ``zenav sim`` runs the process tests compare their missions with; hypothesis's profiles."""
+the ``zenav sim`` runs the process tests compare their missions with, one ``zenav up`` for the
+tests that need the services but not a robot at its start; hypothesis's profiles."""
 
 from __future__ import annotations
 
 import hashlib
 import json
 import os
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from functools import cache
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import pytest
-from helpers.zenoh_net import run_zenav
+from helpers.up import services
+from helpers.zenoh_net import Running, run_zenav
 from hypothesis import settings
 
 from zenav.shipped import data_folder
 
 REPO = Path(__file__).resolve().parents[1]
+STATIC = REPO / "scenarios" / "generated" / "gen002_room_00_static.yaml"
 
 # hypothesis: ``ci`` (the default) keeps its example counts with no deadline, for a property
 # never depends on the machine's speed; HYPOTHESIS_PROFILE=thorough tries many more examples
@@ -59,3 +62,12 @@ def zenav_sim() -> Callable[[Path], dict[str, Any]]:
         return result
 
     return sim
+
+
+@pytest.fixture(scope="session")
+def static_lockstep() -> Iterator[tuple[str, Running]]:
+    """``zenav up --lockstep`` on the static room: its endpoint and process, shared by the tests
+    whose outcome is the same from wherever an earlier one left the robot (a goal in a wall, a
+    mission under a flood of junk, a live view of the held instant)."""
+    with services(STATIC, "--lockstep") as running:
+        yield running

@@ -1,7 +1,10 @@
 """The services end to end, as a user runs them: ``zenav up`` and ``zenav goal`` as processes.
 
-Each test starts its own ``zenav up`` on a free loopback endpoint (multicast off), talks to it
-only through the CLI or a Zenoh session of its own, and stops it with SIGINT.
+Each ``zenav up`` runs on a free loopback endpoint (multicast off); a test talks to it only
+through the CLI or a Zenoh session of its own, and it is stopped with SIGINT. A test whose
+mission is compared with ``zenav sim`` starts its own; the tests that only ask the services, or
+whose outcome does not depend on where the robot stands, share one (static_lockstep: the
+session's).
 """
 
 from __future__ import annotations
@@ -10,13 +13,16 @@ import json
 import os
 import signal
 import subprocess
+from collections.abc import Callable, Iterator
 from contextlib import ExitStack
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
-from helpers.up import SERVICES, all_alive, goal, services
-from helpers.zenoh_net import REPO, eventually, run_zenav, zenav, zenav_process
+import zenoh
+from helpers.up import SERVICES, all_alive, goal, goal_args, services
+from helpers.zenoh_net import REPO, Running, eventually, run_zenav, zenav, zenav_process
 
 from zenav.messages import (
     CmdVel,
@@ -44,21 +50,44 @@ STANDING = REPO / "tests" / "fixtures" / "box_hidden_behind_a_box.yaml"  # repla
 DYNAMIC = REPO / "scenarios" / "generated" / "gen003_room_00_dynamic.yaml"
 
 
-@pytest.mark.parametrize("scenario", [STATIC, STANDING, DYNAMIC], ids=lambda p: p.stem)
-def test_lockstep_drives_the_simulators_trajectory_bit_for_bit(scenario: Path) -> None:
-    """Four processes, stamps as integer nanoseconds, routes over the wire: the same run."""
-    sim = json.loads(run_zenav("sim", str(scenario), "--json").stdout)
-    truths: dict[int, GroundTruth] = {}
-    with services(scenario, "--lockstep") as (endpoint, _):
+@pytest.fixture(scope="module")
+def static_up() -> Iterator[tuple[str, Running]]:
+    """``zenav up`` on STATIC in real time, for the tests that drive no mission."""
+    with services(STATIC) as running:
+        yield running
+
+
+def test_lockstep_drives_the_simulators_trajectory_bit_for_bit(
+    zenav_sim: Callable[[Path], dict[str, Any]],
+) -> None:
+    """Four processes, stamps as integer nanoseconds, routes over the wire: the same run, on the
+    scenario that replans (the two rooms of the next test are driven the same way)."""
+    sim = zenav_sim(STANDING)
+    with services(STANDING, "--lockstep") as (endpoint, _):
         session = open_session(ZenohSettings(connect=[endpoint]))
-        session.declare_subscriber(
-            KEYS.truth,
-            lambda s: truths.setdefault(*_stamped(decode(s.payload.to_bytes(), GroundTruth))),
-        )
-        done = goal(endpoint, scenario)
+        truths = _truths(session, "robot")
+        done = goal(endpoint, STANDING)
         session.close()
-    result = json.loads(done.stdout)
-    assert result["outcome"] == sim["outcome"] == "reached" and done.returncode == 0
+    _assert_the_same_run(done.returncode, json.loads(done.stdout), truths, sim)
+
+
+def _truths(session: zenoh.Session, robot: str) -> dict[int, GroundTruth]:
+    """Robot ``robot``'s ground truth from now on, by stamp (the first of each instant)."""
+    truths: dict[int, GroundTruth] = {}
+
+    def take(sample: zenoh.Sample) -> None:
+        truth = decode(sample.payload.to_bytes(), GroundTruth)
+        truths.setdefault(truth.header.stamp, truth)
+
+    session.declare_subscriber(RobotKeys(robot).truth, take)
+    return truths
+
+
+def _assert_the_same_run(
+    code: int, result: dict[str, Any], truths: dict[int, GroundTruth], sim: dict[str, Any]
+) -> None:
+    """A mission's ``zenav goal --json`` and ground truth are ``zenav sim``'s run, pose for pose."""
+    assert result["outcome"] == sim["outcome"] == "reached" and code == 0
     assert (result["time_s"], result["path_length_m"]) == (sim["time_s"], sim["path_length_m"])
     assert result["replans"] == sim["replans"]
     for t, x, y, yaw in sim["trajectory"]:
@@ -66,47 +95,48 @@ def test_lockstep_drives_the_simulators_trajectory_bit_for_bit(scenario: Path) -
         assert (truth.pose.x, truth.pose.y, truth.pose.yaw) == (x, y, yaw), t
 
 
-def _stamped(truth: GroundTruth) -> tuple[int, GroundTruth]:
-    return truth.header.stamp, truth
-
-
-def test_two_robots_share_one_network_without_crosstalk() -> None:
+def test_two_robots_share_one_network_without_crosstalk(
+    zenav_sim: Callable[[Path], dict[str, Any]],
+) -> None:
     """Robot a in one room through ``zenav up``, robot b in another through ``zenav run``
-    processes joining the same network: each drives its own ``zenav sim`` run, in lockstep."""
-    runs = {"a": STATIC, "b": DYNAMIC}
-    sims = {r: json.loads(run_zenav("sim", str(f), "--json").stdout) for r, f in runs.items()}
+    processes joining the same network: each drives its own ``zenav sim`` run in lockstep, bit
+    for bit."""
+    sims = {"a": zenav_sim(STATIC), "b": zenav_sim(DYNAMIC)}
     with services(STATIC, "--lockstep", robot="a") as (endpoint, _), ExitStack() as stack:
         for name in SERVICES:
             argv = ["run", name, "--robot", "b", "--scenario", str(DYNAMIC), "--lockstep"]
             stack.enter_context(zenav_process([*argv, "--connect", endpoint]))
         assert all_alive(endpoint, "b")
+        session = open_session(ZenohSettings(connect=[endpoint]))
+        truths = {robot: _truths(session, robot) for robot in sims}
         first = subprocess.Popen(
-            zenav(*_goal_args(STATIC), "--robot", "a", "--connect", endpoint),
+            zenav(*goal_args(STATIC, endpoint, "--robot", "a")),
             stdout=subprocess.PIPE, text=True, cwd=REPO,
         )  # fmt: skip
         second = goal(endpoint, DYNAMIC, "--robot", "b")
         out, _ = first.communicate(timeout=120)
-    for robot, done in (("a", json.loads(out)), ("b", json.loads(second.stdout))):
-        assert done["outcome"] == sims[robot]["outcome"] == "reached", robot
-        assert (done["time_s"], done["path_length_m"]) == (
-            sims[robot]["time_s"], sims[robot]["path_length_m"],
-        ), robot  # fmt: skip
+        session.close()
+    ends = {"a": (first.returncode, out), "b": (second.returncode, second.stdout)}
+    for robot, (code, printed) in ends.items():
+        _assert_the_same_run(code, json.loads(printed), truths[robot], sims[robot])
 
 
-def test_a_goal_in_a_wall_fails_with_no_path_and_says_why() -> None:
-    with services(STATIC, "--lockstep") as (endpoint, _):
-        done = run_zenav("goal", "0.02", "0.02", "--wait", "--json", "--connect", endpoint)
+def test_a_goal_in_a_wall_fails_with_no_path_and_says_why(
+    static_lockstep: tuple[str, Running],
+) -> None:
+    endpoint, _ = static_lockstep
+    done = run_zenav("goal", "0.02", "0.02", "--wait", "--json", "--connect", endpoint)
     assert done.returncode == 3, done.stdout + done.stderr
     result = json.loads(done.stdout)
     assert result["outcome"] == "no_path"
     assert "goal" in result["message"]
 
 
-def test_a_plan_request_outside_the_map_gets_goal_outside_map() -> None:
-    with (
-        services(STATIC) as (endpoint, _),
-        Client.connect(ZenohSettings(connect=[endpoint]), "robot") as c,
-    ):
+def test_a_plan_request_outside_the_map_gets_goal_outside_map(
+    static_up: tuple[str, Running],
+) -> None:
+    endpoint, _ = static_up
+    with Client.connect(ZenohSettings(connect=[endpoint]), "robot") as c:
         assert c.wait_for("global-planner", 10.0)  # this new session has its route to it
         request = PlanRequest(
             header=Header(stamp=0), request_id=7, start=Pose2D(1.0, 1.0), goal=(500.0, 3.0)
@@ -145,37 +175,42 @@ def test_cancel_stops_the_robot_and_the_goal_says_canceled() -> None:
     assert commands[-1].twist.v == 0.0 and commands[-1].twist.omega == 0.0
 
 
-def test_status_lists_every_live_service_and_the_goal() -> None:
-    with services(STATIC) as (endpoint, _):
-        shown = run_zenav("status", "--json", "--connect", endpoint)
+def test_status_lists_every_live_service_and_the_goal(static_up: tuple[str, Running]) -> None:
+    endpoint, _ = static_up
+    with Client.connect(ZenohSettings(connect=[endpoint]), "robot") as client:
+        # all four, a map killed by another test back too
+        assert eventually(lambda: len(client.live_services()) == len(SERVICES), 60.0)
+    shown = run_zenav("status", "--json", "--connect", endpoint)
     assert shown.returncode == 0, shown.stderr
     report = json.loads(shown.stdout)
     assert sorted(s["service"] for s in report["services"]) == list(SERVICES)
     assert not report["versions_differ"]
 
 
-def test_malformed_payloads_are_dropped_counted_and_the_mission_still_arrives() -> None:
+def test_malformed_payloads_are_dropped_counted_and_the_mission_still_arrives(
+    static_lockstep: tuple[str, Running],
+) -> None:
     rng = np.random.default_rng(18)
     junk = [rng.bytes(int(n)) for n in rng.integers(0, 400, 1000)]
     junk.append(encode(CmdVel(header=Header(stamp=1), twist=Twist())))  # valid, the wrong type
     topics = [c.key.replace("/*", "/x") for c in KEYS.channels() if c.kind == "topic"]
-    with services(STATIC, "--lockstep") as (endpoint, up):
-        client = Client.connect(ZenohSettings(connect=[endpoint]), "robot")
-        assert eventually(lambda: len(client.live_services()) == len(SERVICES), 30.0)
-        waiting = subprocess.Popen(
-            zenav(*_goal_args(STATIC), "--connect", endpoint), stdout=subprocess.PIPE,
-            text=True, cwd=REPO,
-        )  # fmt: skip
-        for payload in junk:
-            for key in topics:
-                if key not in (KEYS.goal, KEYS.cancel):  # a valid goal would replace the mission
-                    client.session.put(key, payload)
-        for payload in junk[::20]:
-            list(client.session.get(KEYS.plan, payload=payload, timeout=1.0))
-        out, _ = waiting.communicate(timeout=120)
-        healths = client.health()
-        client.close()
-        assert up.alive()
+    endpoint, up = static_lockstep
+    client = Client.connect(ZenohSettings(connect=[endpoint]), "robot")
+    assert eventually(lambda: len(client.live_services()) == len(SERVICES), 30.0)
+    waiting = subprocess.Popen(
+        zenav(*_goal_args(STATIC), "--connect", endpoint), stdout=subprocess.PIPE,
+        text=True, cwd=REPO,
+    )  # fmt: skip
+    for payload in junk:
+        for key in topics:
+            if key not in (KEYS.goal, KEYS.cancel):  # a valid goal would replace the mission
+                client.session.put(key, payload)
+    for payload in junk[::20]:
+        list(client.session.get(KEYS.plan, payload=payload, timeout=1.0))
+    out, _ = waiting.communicate(timeout=120)
+    healths = client.health()
+    client.close()
+    assert up.alive()
     assert waiting.returncode == 0 and json.loads(out)["outcome"] == "reached", out
     assert sorted(h.service for h in healths) == list(SERVICES)
     rejected = {h.service: sum(k.rejected for k in h.keys.values()) for h in healths}
@@ -188,11 +223,9 @@ def _goal_args(scenario: Path) -> list[str]:
     return ["goal", str(spec.goal[0]), str(spec.goal[1]), "--wait", "--json"]
 
 
-def test_a_killed_service_is_started_again() -> None:
-    with (
-        services(STATIC) as (endpoint, up),
-        Client.connect(ZenohSettings(connect=[endpoint]), "robot") as client,
-    ):
+def test_a_killed_service_is_started_again(static_up: tuple[str, Running]) -> None:
+    endpoint, up = static_up
+    with Client.connect(ZenohSettings(connect=[endpoint]), "robot") as client:
         assert client.discover() == sorted(KEYS.health(name) for name in SERVICES)
         (before,) = client.health(KEYS.health("map"))
         os.kill(before.pid, signal.SIGKILL)
