@@ -26,6 +26,8 @@ def pose_of(odom: Odometry) -> Pose2D:
 
 def _newest(pending: dict[int, Clock] | dict[int, GroundTruth] | dict[int, LaserScan]) -> None:
     """Keep the ``PENDING`` newest of ``pending`` (by stamp), in place."""
+    if len(pending) <= PENDING:
+        return
     for stamp in sorted(pending)[:-PENDING]:
         del pending[stamp]
 
@@ -45,14 +47,18 @@ class OdometryHistory:
         del self.samples[:-ODOM_HISTORY]
         return True
 
+    def after(self, stamp: int) -> int:
+        """The index of the first sample newer than ``stamp``."""
+        return bisect.bisect_left(self.samples, (stamp + 1,))  # a 1-tuple sorts before its kin
+
     def pose_at(self, stamp: int) -> Pose2D | None:
         """The pose at ``stamp``: the sample's own, or interpolated between the two either side
         (None when no sample brackets it)."""
-        stamps = [s for s, _ in self.samples]
-        i = bisect.bisect_left(stamps, stamp)
-        if i < len(stamps) and stamps[i] == stamp:
-            return pose_of(self.samples[i][1])
-        if i == 0 or i == len(stamps):
+        samples = self.samples
+        i = self.after(stamp - 1)
+        if i < len(samples) and samples[i][0] == stamp:
+            return pose_of(samples[i][1])
+        if i == 0 or i == len(samples):
             return None
         (t0, a), (t1, b) = self.samples[i - 1], self.samples[i]
         w = (stamp - t0) / (t1 - t0)
@@ -112,9 +118,10 @@ class Instants:
         self, odometry: OdometryHistory, scans: PendingScans
     ) -> Iterator[tuple[Odometry, GroundTruth]]:
         """The next complete instants (odometry and ground truth), in stamp order, each once."""
-        for stamp, odom in list(odometry.samples):
-            if stamp <= self.answered:
-                continue
+        samples = odometry.samples
+        i = odometry.after(self.answered)
+        while i < len(samples):
+            stamp, odom = samples[i]
             clock, truth = self.clocks.get(stamp), self.truths.get(stamp)
             if clock is None or truth is None or not scans.has(clock.scan):
                 return
@@ -122,3 +129,4 @@ class Instants:
             self.clocks = {t: c for t, c in self.clocks.items() if t > stamp}
             self.truths = {t: g for t, g in self.truths.items() if t > stamp}
             yield odom, truth
+            i = odometry.after(stamp)  # the consumer may have added samples meanwhile
