@@ -153,7 +153,10 @@ class Node:
 
     def counters(self, key: str) -> _Counters:
         """The counters of ``key`` (created on first use)."""
-        return self._counters.setdefault(key, _Counters())
+        counters = self._counters.get(key)
+        if counters is None:
+            counters = self._counters[key] = _Counters()
+        return counters
 
     def subscribe(
         self,
@@ -240,16 +243,19 @@ class Node:
         return len(self._inputs) - 1
 
     def _enqueue(self, index: int) -> Callable[[Any], None]:
-        inbox = self._inbox
+        """The callback that queues input ``index``'s samples (or queries): on a Zenoh thread,
+        holding the GIL the service's thread waits for, so it does no more than it must."""
+        put, spec = self._inbox.put, self._inputs[index]
+        exact = None if "*" in spec.key else spec.key  # the key of every sample, if no wildcard
 
-        def on_sample(item: Any) -> None:  # a zenoh.Sample or a zenoh.Query, on a Zenoh thread
-            if isinstance(item, zenoh.Query):
-                payload = item.payload.to_bytes() if item.payload is not None else b""
-                inbox.put((index, str(item.key_expr), payload, item))
-            else:
-                inbox.put((index, str(item.key_expr), item.payload.to_bytes(), None))
+        def on_query(query: zenoh.Query) -> None:
+            payload = query.payload.to_bytes() if query.payload is not None else b""
+            put((index, exact or str(query.key_expr), payload, query))
 
-        return on_sample
+        def on_sample(sample: zenoh.Sample) -> None:
+            put((index, exact or str(sample.key_expr), sample.payload.to_bytes(), None))
+
+        return on_query if spec.query else on_sample
 
     # ----------------------------------------------------------------- running
 
