@@ -58,6 +58,7 @@ from zenav.messages import (
 from zenav.navigation.control_rate import ControlRate
 from zenav.navigation.local_stack import LocalStack
 from zenav.navigation.outcome import Outcome
+from zenav.perception.scan_frame import ScanFrame
 from zenav.planning.global_planner import GlobalPlan
 from zenav.services.config import RobotSection, ServicesConfig
 from zenav.services.node import Node
@@ -91,6 +92,20 @@ def robot_scenario(config: ServicesConfig) -> Scenario:
         timeout=ROBOT_GOAL_TIMEOUT_S,
         dt=config.local_apf.control_period_s or ROBOT_CONTROL_PERIOD_S,
     )
+
+
+def tracked_obstacles(stamp_ns: int, frame: ScanFrame) -> TrackedObstacles:
+    """The tracks of the frame of the scan at ``stamp_ns``, as local-apf publishes them."""
+    return TrackedObstacles(
+        header=Header(stamp=stamp_ns, frame_id="map"),
+        obstacles=tuple(
+            TrackedObstacle(
+                id=t.track_id or 0, x=t.position[0], y=t.position[1],
+                vx=t.velocity[0], vy=t.velocity[1], radius=t.radius,
+            )
+            for t in frame.tracks
+        ),
+    )  # fmt: skip
 
 
 @dataclass
@@ -148,7 +163,8 @@ class Controller:
         self._collisions = 0
         self._seen_wall = {"scan": -math.inf, "odom": -math.inf}
         self._waiting: float | None = None  # the wall deadline of a goal waiting to start
-        self._tracked: TrackedObstacles | None = None  # published once the cmd_vel is out
+        self._tracked: tuple[int, ScanFrame] | None = None  # (the scan's stamp, its frame):
+        # its tracks are published once the cmd_vel is out
         keys = node.keys
         self._cmd = node.publisher(keys.cmd_vel, CmdVel)
         self._status = node.publisher(keys.status, NavigationStatus)
@@ -258,7 +274,7 @@ class Controller:
         ):
             self._drive(odom)
         if self._tracked is not None:
-            self._obstacles.put(self._tracked)
+            self._obstacles.put(tracked_obstacles(*self._tracked))
             self._tracked = None
 
     def _on_goal(self, goal: Goal) -> None:
@@ -318,19 +334,7 @@ class Controller:
         pose = self._odom.pose_at(scan.header.stamp)
         if pose is None:
             return
-        frame = stack.perceive(scan.to_scan(), pose)
-        self._tracked = (
-            TrackedObstacles(
-                header=Header(stamp=scan.header.stamp, frame_id="map"),
-                obstacles=tuple(
-                    TrackedObstacle(
-                        id=t.track_id or 0, x=t.position[0], y=t.position[1],
-                        vx=t.velocity[0], vy=t.velocity[1], radius=t.radius,
-                    )
-                    for t in frame.tracks
-                ),
-            )
-        )  # fmt: skip
+        self._tracked = scan.header.stamp, stack.perceive(scan.to_scan(), pose)
 
     def _drive(self, odom: Odometry) -> None:
         """One odometry message of the goal: the path driven, then a control cycle if one is due
