@@ -22,7 +22,10 @@ frames (50 s at 20 Hz, the default) keeps the start's first calls out of its p99
 The baseline, measured in the same run once the services have stopped: the very frames sent,
 through an in-process
 :class:`~zenav.navigation.local_stack.LocalStack` (``perceive`` + ``cycle``, as ``zenav sim``
-times its step), with routes planned in-process.
+times its step), with routes planned in-process, twice: back to back, as ``zenav sim`` runs, and
+paced at ``rate`` (sleeping out each period, as the service waits for its next frame). A step
+that follows a sleep finds the processor's caches cold, so the paced baseline is the one the
+service's step compares with.
 """
 
 from __future__ import annotations
@@ -102,8 +105,13 @@ class LatencyReport:
     transport_share: float
     inprocess_p50_ms: float
     inprocess_p99_ms: float
+    paced_p50_ms: float
+    """The in-process step with a sleep of the rest of each period before it (as the service)."""
+    paced_p99_ms: float
     ratio_p50: float
     ratio_p99: float
+    step_ratio_paced: float
+    """The service's step median / the paced in-process one: the services' own share of it."""
     step_window: int
     """Cycles the service's step percentiles cover: its latest ones, at most ``TIMINGS``."""
     step_measured_only: bool
@@ -254,10 +262,12 @@ def drive(net: LocalNetwork, scenario: Scenario, seconds: float, warmup_s: float
     return robot
 
 
-def in_process_steps(scenario: Scenario, robot: _Robot) -> list[float]:
+def in_process_steps(scenario: Scenario, robot: _Robot, *, paced: bool = False) -> list[float]:
     """The measured frames' step times (ms) through an in-process LocalStack: the same scans and
-    odometry, the same goals from the same frames; a goal that ends here is started again."""
+    odometry, the same goals from the same frames; a goal that ends here is started again.
+    ``paced``: each measured step at the start of its own period, the rest of it slept."""
     stack = hybrid_stack(scenario)
+    due = time.perf_counter()
     goals = dict(robot.goals)
     goal: tuple[float, float] | None = None
     running = False
@@ -269,6 +279,9 @@ def in_process_steps(scenario: Scenario, robot: _Robot) -> list[float]:
         goal = goals.get(i, goal)
         if goal is not None and (i in goals or not running):
             running = stack.start(stamp, pose, goal, scenario.goal_tolerance) is None
+        if paced and frame.measured:
+            due += scenario.dt
+            time.sleep(max(due - time.perf_counter(), 0.0))
         tick = time.perf_counter()
         stack.perceive(frame.scan.to_scan(), pose)
         if running:
@@ -309,8 +322,10 @@ def measure(
     ]
     late = sum(1 for f in measured if f.odom.header.stamp not in robot.received)
     local = in_process_steps(scenario, robot)
+    paced = in_process_steps(scenario, robot, paced=True)
     p50, p99 = percentile(latencies, 50), percentile(latencies, 99)
     local50, local99 = percentile(local, 50), percentile(local, 99)
+    paced50 = percentile(paced, 50)
     transport = max(p50 - step.p50_ms - scan_handler.p50_ms, 0.0)
     return LatencyReport(
         scenario=scenario.name,
@@ -330,8 +345,11 @@ def measure(
         transport_share=transport / p50 if p50 > 0.0 else 0.0,
         inprocess_p50_ms=local50,
         inprocess_p99_ms=local99,
+        paced_p50_ms=paced50,
+        paced_p99_ms=percentile(paced, 99),
         ratio_p50=p50 / local50 if local50 > 0.0 else 0.0,
         ratio_p99=p99 / local99 if local99 > 0.0 else 0.0,
+        step_ratio_paced=step.p50_ms / paced50 if paced50 > 0.0 else 0.0,
         step_window=min(step.received, TIMINGS),
         step_measured_only=len(measured) >= TIMINGS,
         load_1min=load,
@@ -355,8 +373,11 @@ def render(report: LatencyReport) -> str:
         f"| services, transport (end to end - step - scan handler) | {r.transport_p50_ms:.3f} | |",
         f"| in-process LocalStack, same frames | {r.inprocess_p50_ms:.3f} "
         f"| {r.inprocess_p99_ms:.3f} |",
-        f"| services / in-process | {r.ratio_p50:.2f} | {r.ratio_p99:.2f} |",
+        f"| in-process LocalStack, same frames, paced at {r.rate_hz:g} Hz | {r.paced_p50_ms:.3f} "
+        f"| {r.paced_p99_ms:.3f} |",
+        f"| services end to end / in-process | {r.ratio_p50:.2f} | {r.ratio_p99:.2f} |",
         "",
+        f"The service's step / the paced in-process step (medians): {r.step_ratio_paced:.2f}. "
         f"Transport share of the median: {100.0 * r.transport_share:.0f} %. "
         f"Target p99 <= {TARGET_P99_MS:g} ms end to end: "
         + ("met." if r.p99_ms <= TARGET_P99_MS else "not met."),
