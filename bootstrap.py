@@ -12,7 +12,9 @@ Needs only Python >= 3.11 with pip and venv. Usage::
 Every job installs the exact versions of constraints.txt, so that a robot and a laptop run the
 same zenav, Zenoh and numpy; ``lock`` writes that file from the venv after a dependency changes.
 The install ends by warming numba's cache (every kernel compiled once, a second or so when it is
-warm already), so that a job's first plan or control cycle never waits for a compiler.
+warm already; all of them anew when zenav's sources changed since, as numba would keep a
+changed callee's old code inlined), so that a job's first plan or control cycle never waits for
+a compiler.
 """
 
 from __future__ import annotations

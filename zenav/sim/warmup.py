@@ -5,12 +5,19 @@ machine that takes seconds per process, and a live service whose first plan or c
 takes seconds misses its deadlines (the planner's answer times out, the robot's deadman stops
 it). So each service runs :func:`warm_up` before it declares itself alive, and
 ``python -m zenav.sim.warmup`` (run by ``python3 bootstrap.py`` after the install) fills the cache.
+
+numba invalidates a cached kernel when its own file changes, not when a kernel it calls in
+another file does: the cached machine code keeps the old callee inlined. So the command first
+compares a fingerprint of zenav's sources with the one it warmed the cache from, and when they
+differ (an update, a local change) it drops zenav's cached kernels before compiling them anew.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import gc
+import hashlib
+import os
 import time
 from pathlib import Path
 
@@ -23,6 +30,10 @@ WARM_UP_SCENARIO = Path("generated") / "gen003_room_00_dynamic.yaml"
 """A small room with a person walking in view: planning, lidar, tracking and the APF all run."""
 WARM_UP_S = 3.0
 """Simulated seconds of it."""
+PACKAGE = Path(__file__).resolve().parents[1]
+"""zenav's core package folder: the kernels' sources, and numba's cache beside them."""
+STAMP = "zenav-kernels.sha256"
+"""The fingerprint of the sources the cache was warmed from, in the cache's folder."""
 
 
 def warm_up() -> float:
@@ -41,7 +52,46 @@ def warm_up() -> float:
     return time.perf_counter() - tick
 
 
+def source_fingerprint(package: Path = PACKAGE) -> str:
+    """A hash of every Python source under ``package``, by relative path and content."""
+    digest = hashlib.sha256()
+    for path in sorted(package.rglob("*.py")):
+        digest.update(path.relative_to(package).as_posix().encode())
+        digest.update(path.read_bytes())
+    return digest.hexdigest()
+
+
+def cache_folder(package: Path = PACKAGE) -> Path:
+    """Where numba caches zenav's kernels: beside the sources, or under ``NUMBA_CACHE_DIR``."""
+    override = os.environ.get("NUMBA_CACHE_DIR")
+    return Path(override) if override else package
+
+
+def drop_stale_kernels(package: Path = PACKAGE) -> int:
+    """Delete zenav's cached kernels if the sources changed since the cache was warmed; the
+    number of files deleted. The new fingerprint is written once they are compiled again."""
+    folder = cache_folder(package)
+    stamp = folder / "__pycache__" / STAMP
+    if stamp.is_file() and stamp.read_text().strip() == source_fingerprint(package):
+        return 0
+    stale = [p for ext in ("*.nbi", "*.nbc") for p in folder.rglob(ext) if "zenav" in str(p)]
+    for path in stale:
+        path.unlink()
+    return len(stale)
+
+
+def record_fingerprint(package: Path = PACKAGE) -> None:
+    """Note that the cache now holds the kernels of the sources as they are."""
+    stamp = cache_folder(package) / "__pycache__" / STAMP
+    stamp.parent.mkdir(parents=True, exist_ok=True)
+    stamp.write_text(source_fingerprint(package) + "\n")
+
+
 if __name__ == "__main__":
+    dropped = drop_stale_kernels()
+    if dropped:
+        print(f"zenav: sources changed since the kernels were cached: {dropped} files dropped")
     seconds = warm_up()
+    record_fingerprint()
     how = "compiled" if load_kernels().compiled else "loaded from numba's cache"
     print(f"zenav: kernels ready in {seconds:.1f} s (the planner's {how})", flush=True)
