@@ -68,6 +68,6 @@ def zenav_sim() -> Callable[[Path], dict[str, Any]]:
 def static_lockstep() -> Iterator[tuple[str, Running]]:
     """``zenav up --lockstep`` on the static room: its endpoint and process, shared by the tests
     whose outcome is the same from wherever an earlier one left the robot (a goal in a wall, a
-    mission under a flood of junk, a live view of the held instant)."""
+    mission under a flood of junk)."""
     with services(STATIC, "--lockstep") as running:
         yield running

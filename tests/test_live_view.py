@@ -10,7 +10,9 @@ import socket
 import struct
 
 import websockets
-from helpers.zenoh_net import Running, eventually, zenav_process
+from helpers.up import services
+from helpers.zenoh_net import eventually, zenav_process
+from test_services import STATIC
 from websockets.typing import Subprotocol
 
 SUBPROTOCOL = "foxglove.sdk.v1"
@@ -47,12 +49,12 @@ async def first_scan(port: int) -> tuple[dict[str, str], int, bytes]:
                 return schemas, subscription, frame[13:]
 
 
-def test_a_foxglove_client_subscribes_and_receives_a_scan(
-    static_lockstep: tuple[str, Running],
-) -> None:
+def test_a_foxglove_client_subscribes_and_receives_a_scan() -> None:
     port = free_port()
-    endpoint, _ = static_lockstep  # the held instant repeats its scan
-    with zenav_process(["view", "--port", str(port), "--connect", endpoint]) as view:
+    with (
+        services(STATIC, "--lockstep") as (endpoint, _),  # the held instant repeats its scan
+        zenav_process(["view", "--port", str(port), "--connect", endpoint]) as view,
+    ):
         assert eventually(lambda: "open it in Foxglove" in view.output(), 30.0), view.output()
         schemas, subscription, payload = asyncio.run(first_scan(port))
     assert schemas["/zenav/robot/view/scan"] == "foxglove.LaserScan"
