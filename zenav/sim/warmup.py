@@ -67,11 +67,15 @@ def cache_folder(package: Path = PACKAGE) -> Path:
     return Path(override) if override else package
 
 
+def _stamp(package: Path) -> Path:
+    """The file holding the fingerprint the cache was warmed from."""
+    return cache_folder(package) / "__pycache__" / STAMP
+
+
 def drop_stale_kernels(package: Path = PACKAGE) -> int:
     """Delete zenav's cached kernels if the sources changed since the cache was warmed; the
     number of files deleted. The new fingerprint is written once they are compiled again."""
-    folder = cache_folder(package)
-    stamp = folder / "__pycache__" / STAMP
+    folder, stamp = cache_folder(package), _stamp(package)
     if stamp.is_file() and stamp.read_text().strip() == source_fingerprint(package):
         return 0
     stale = [p for ext in ("*.nbi", "*.nbc") for p in folder.rglob(ext) if "zenav" in str(p)]
@@ -82,7 +86,7 @@ def drop_stale_kernels(package: Path = PACKAGE) -> int:
 
 def record_fingerprint(package: Path = PACKAGE) -> None:
     """Note that the cache now holds the kernels of the sources as they are."""
-    stamp = cache_folder(package) / "__pycache__" / STAMP
+    stamp = _stamp(package)
     stamp.parent.mkdir(parents=True, exist_ok=True)
     stamp.write_text(source_fingerprint(package) + "\n")
 
