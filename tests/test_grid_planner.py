@@ -1,6 +1,6 @@
 """The per-map grid planner: JPS+ plans as JPS does, landmarks keep plans optimal (the planner
 service's configuration too, round blockers), blockers update the table locally, the heap grows,
-and plans report where their time went."""
+landmarks measured apart are the planner's own, and plans report where their time went."""
 
 from __future__ import annotations
 
@@ -21,7 +21,13 @@ from zenav.planning.global_planner import (
     map_planner,
     plan_path,
 )
-from zenav.planning.grid_planner import GridPlanner, load_kernels, plan_cells
+from zenav.planning.grid_planner import (
+    GridPlanner,
+    LandmarksCancelledError,
+    load_kernels,
+    measure_landmarks,
+    plan_cells,
+)
 from zenav.planning.jps import jump_table, update_jump_table
 from zenav.planning.open_list import Workspace
 
@@ -192,6 +198,59 @@ def test_auto_landmarks_go_to_large_maps_only() -> None:
     for bad in (-1, "many", 2.5, True):
         with pytest.raises(ParamError, match="landmarks"):
             GlobalPlannerParams(landmarks=bad)  # type: ignore[arg-type]
+
+
+@pytest.mark.parametrize("cost_weight", [0.0, 2.0])
+def test_landmarks_measured_apart_and_handed_over_plan_as_the_planners_own(
+    cost_weight: float,
+) -> None:
+    """What the planner service does on a worker thread: the landmarks measured on search arrays
+    of their own are the very ones ``map_planner`` builds, and once handed to a planner set up
+    without them it makes the same plans, path for path; before, it plans without them."""
+    rng = np.random.default_rng(5)
+    inflation = InflationParams(robot_radius=0.0, inflation_radius=2.0, cost_scaling_factor=1.0)
+    params = GlobalPlannerParams(cost_weight=cost_weight, landmarks=6)
+    grid = OccupancyGrid(np.where(rng.random((60, 70)) < 0.2, OCCUPIED, 0).astype(np.int8), 1.0)
+    costmap = inflate(grid, inflation)
+    built = map_planner(costmap, params)
+    later = map_planner(costmap, params, landmarks=False)
+    assert later.landmarks.shape[0] == 0 and later.has_jump_table
+    landmarks = measure_landmarks(costmap, 6, cost_weight)
+    assert landmarks.dtype == built.landmarks.dtype
+    assert np.array_equal(landmarks, built.landmarks)
+    free = np.argwhere(costmap.traversable)
+    queries = [tuple(map(tuple, free[rng.integers(len(free), size=2)])) for _ in range(20)]
+    for start, goal in queries:
+        plain = later.plan(start, goal, cost_weight=cost_weight, algorithm=params.search)
+        bounded = built.plan(start, goal, cost_weight=cost_weight, algorithm=params.search)
+        assert plain.status is bounded.status
+        if plain.ok:
+            assert plain.cost == pytest.approx(bounded.cost, abs=1e-9)  # both optimal
+    later.use_landmarks(landmarks)
+    for start, goal in queries:
+        handed = later.plan(start, goal, cost_weight=cost_weight, algorithm=params.search)
+        bounded = built.plan(start, goal, cost_weight=cost_weight, algorithm=params.search)
+        assert np.array_equal(handed.cells, bounded.cells)
+        assert (handed.cost, handed.expansions) == (bounded.cost, bounded.expansions)
+    with pytest.raises(ValueError, match="cells"):
+        later.use_landmarks(landmarks[:5])  # another map's
+
+
+def test_a_cancelled_landmark_build_stops_before_its_next_search() -> None:
+    """A build asked to stop (the planner service got a newer map) runs no further Dijkstra
+    search: it stops after as many as it was let run."""
+    grid = OccupancyGrid(np.zeros((20, 20), dtype=np.int8), 1.0)
+    costmap = inflate(grid, BINARY)
+    asked: list[int] = []
+
+    def cancelled() -> bool:
+        asked.append(1)
+        return len(asked) > 3
+
+    with pytest.raises(LandmarksCancelledError):
+        measure_landmarks(costmap, 8, 0.0, cancelled)
+    assert len(asked) == 4  # the seed search and two landmarks ran; the fourth ask stopped it
+    assert measure_landmarks(costmap, 2, 0.0, lambda: False).shape == (22 * 22, 2, 2)
 
 
 @pytest.mark.parametrize("cost_weight", [0.0, 2.0])

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import NamedTuple, Protocol
 
@@ -30,7 +31,8 @@ from zenav.navigation.route import RouteFollower, polyline_arc
 from zenav.navigation.subgoals import Point
 from zenav.planning.astar import PlanStatus
 from zenav.planning.global_planner import GlobalPlan, GlobalPlannerParams, map_planner, plan_path
-from zenav.planning.grid_planner import GridPlanner
+from zenav.planning.grid_planner import GridPlanner, measure_landmarks
+from zenav.planning.landmarks import Landmarks
 
 FloatArray = npt.NDArray[np.float64]
 
@@ -82,12 +84,28 @@ class MapPlanner:
     """The global planner set up once on a static ``costmap`` with ``params``, as the planner
     service holds it per map and the in-process planner per run: its
     :func:`~zenav.planning.global_planner.map_planner` (JPS+ table, landmarks), moved to a
-    query's blockers by ``GridPlanner.with_costmap``."""
+    query's blockers by ``GridPlanner.with_costmap``. With ``landmarks=False`` it plans without
+    them (the same cost, possibly another of the equal-cost paths) until they are handed over
+    (:meth:`measure_landmarks`, on any thread; :meth:`use_landmarks`, between plans)."""
 
-    def __init__(self, costmap: Costmap, params: GlobalPlannerParams) -> None:
+    def __init__(
+        self, costmap: Costmap, params: GlobalPlannerParams, *, landmarks: bool = True
+    ) -> None:
         self.costmap = costmap
         self.params = params
-        self.grid = map_planner(costmap, params)
+        self.grid = map_planner(costmap, params, landmarks=landmarks)
+        self.landmark_count = params.landmark_count(costmap.cost.size)
+        """How many landmarks ``params`` asks for on this map."""
+
+    def measure_landmarks(self, cancelled: Callable[[], bool] | None = None) -> Landmarks:
+        """This map's landmarks, measured on search arrays of their own: safe on another thread
+        while this planner plans (:func:`~zenav.planning.grid_planner.measure_landmarks`)."""
+        weight = self.params.cost_weight
+        return measure_landmarks(self.costmap, self.landmark_count, weight, cancelled)
+
+    def use_landmarks(self, landmarks: Landmarks) -> None:
+        """Plan with ``landmarks`` (:meth:`measure_landmarks`) from the next plan on."""
+        self.grid.use_landmarks(landmarks)
 
     def plan(self, costmap: Costmap, start: Point, goal: Point, start_search: float) -> GlobalPlan:
         """:func:`plan_route` on ``costmap``: this map, or it with blockers added."""

@@ -127,7 +127,7 @@ def heuristic_cells(kind: int, drow: int, dcol: int) -> float:
     return 0.0
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, nogil=True)
 def astar_kernel(
     cost: npt.NDArray[np.uint8],
     width: int,
@@ -146,7 +146,8 @@ def astar_kernel(
 
     The outcome is FOUND, NO_PATH or HEAP_FULL (:mod:`~zenav.planning.open_list`); the path is
     left in ``parent`` (:func:`~zenav.planning.open_list.trace_back`). Costs are in
-    cells: a step is 1 or sqrt(2) times ``1 + cost_weight * cost / 252``.
+    cells: a step is 1 or sqrt(2) times ``1 + cost_weight * cost / 252``. It releases the GIL:
+    the landmarks' Dijkstra searches run on a worker thread beside the planner service's plans.
     """
     drow = np.array([1, -1, 0, 0, 1, 1, -1, -1])
     dcol = np.array([0, 0, 1, -1, 1, -1, 1, -1])

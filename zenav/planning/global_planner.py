@@ -148,14 +148,19 @@ class GlobalPlan:
         }
 
 
-def map_planner(costmap: Costmap, params: GlobalPlannerParams) -> GridPlanner:
+def map_planner(
+    costmap: Costmap, params: GlobalPlannerParams, *, landmarks: bool = True
+) -> GridPlanner:
     """The :class:`GridPlanner` held for ``costmap`` under ``params``: by the planner service per
     map, and by the navigator's in-process planner per run, so both plan alike. Its JPS+ table and
     its landmarks (``params.landmarks``, measured at ``params.cost_weight``) are built here, once:
-    their time is in its ``setup_ms``, never in a plan's ``plan_time_ms``."""
+    their time is in its ``setup_ms``, never in a plan's ``plan_time_ms``. ``landmarks=False``
+    leaves them to the caller (:func:`~zenav.planning.grid_planner.measure_landmarks`, on another
+    thread): until it hands them over, the planner plans without them."""
     planner = GridPlanner(costmap, landmark_cost_weight=params.cost_weight)
     planner.build_jump_table()
-    planner.build_landmarks(params.landmark_count(costmap.cost.size))
+    if landmarks:
+        planner.build_landmarks(params.landmark_count(costmap.cost.size))
     return planner
 
 

@@ -6,12 +6,15 @@ a JPS+ table built at the first JPS query. :func:`plan_cells` is the one-off for
 planner for one query and scans online, which costs less than building a table once.
 :meth:`GridPlanner.with_costmap` moves a planner to the same map with cells added (a replan's
 blockers), rebuilding only the rows, columns and diagonals of the table that can change.
+:func:`measure_landmarks` measures a map's landmarks on search arrays of its own, so a service
+can build them on a worker thread while its planner answers without them.
 """
 
 from __future__ import annotations
 
 import math
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -96,7 +99,8 @@ class GridPlanner:
     measured with that cost weight and bound only plans of at least that weight (others run
     without them). ``setup_ms`` is what setting the planner up
     took (padding the grid, allocating the search arrays, the landmarks). Not thread-safe: one
-    query at a time per planner.
+    query at a time per planner; its landmarks may be measured on another thread meanwhile
+    (:func:`measure_landmarks`) and handed over between queries (:meth:`use_landmarks`).
     """
 
     def __init__(
@@ -127,13 +131,26 @@ class GridPlanner:
         self.landmarks = self._landmarks(count)
         self.setup_ms += (time.perf_counter() - t0) * 1e3
 
-    def _landmarks(self, count: int) -> Landmarks:
+    def use_landmarks(self, landmarks: Landmarks) -> None:
+        """Bound the searches from now on with ``landmarks`` (:func:`measure_landmarks` on this
+        planner's costmap and ``landmark_cost_weight``)."""
+        if landmarks.shape[0] not in (0, self.flat_cost.size):
+            raise ValueError(
+                f"landmarks for {landmarks.shape[0]} cells, this planner has {self.flat_cost.size}"
+            )
+        self.landmarks = landmarks
+
+    def _landmarks(self, count: int, cancelled: Callable[[], bool] | None = None) -> Landmarks:
+        """``count`` landmarks measured on this planner's search arrays; ``cancelled()`` is asked
+        before each Dijkstra search, and :class:`LandmarksCancelledError` raised when it holds."""
         if count <= 0:
             return NO_LANDMARKS
 
         weight = self.landmark_cost_weight
 
         def dijkstra(cell: int) -> Search:
+            if cancelled is not None and cancelled():
+                raise LandmarksCancelledError
             self._search(4, cell, -1, weight, "astar", False, NO_LANDMARKS)  # 4: zero heuristic
             return self.workspace.parent, self.workspace.state, self.workspace.g
 
@@ -351,6 +368,25 @@ def plan_cells(
         precomputed=False,
     )
     return with_setup(plan, planner.setup_ms)
+
+
+class LandmarksCancelledError(Exception):
+    """A landmark build given up because its caller cancelled it (a newer map came)."""
+
+
+def measure_landmarks(
+    costmap: Costmap,
+    count: int,
+    cost_weight: float = 0.0,
+    cancelled: Callable[[], bool] | None = None,
+) -> Landmarks:
+    """The ``count`` landmarks a :class:`GridPlanner` on ``costmap`` builds (measured at
+    ``cost_weight``), on search arrays of their own: another thread may run this while that
+    planner plans, its kernels releasing the GIL, and hand them over
+    (:meth:`GridPlanner.use_landmarks`). ``cancelled()`` is asked between the Dijkstra searches;
+    when it holds, :class:`LandmarksCancelledError` is raised."""
+    planner = GridPlanner(costmap, landmark_cost_weight=cost_weight, kernels_loaded=True)
+    return planner._landmarks(count, cancelled)
 
 
 def with_setup(plan: GridPlan, setup_ms: float) -> GridPlan:

@@ -66,7 +66,7 @@ def goal_steps(landmarks: Landmarks, goal: int) -> npt.NDArray[np.float64]:
     return out
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, nogil=True)
 def _step_counts(
     parent: npt.NDArray[np.int32],
     state: npt.NDArray[np.uint8],

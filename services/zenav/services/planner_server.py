@@ -5,10 +5,16 @@ the robot has seen) gets a :class:`~zenav.messages.PlanResult`, planned by
 :func:`~zenav.navigation.replanner.plan_route` on the costmap ``zenav sim`` plans on
 (:func:`~zenav.sim.runner.route_costmap`) with the blockers added
 (:func:`~zenav.navigation.replanner.costmap_with`): the very route the in-process planner makes.
-What does not depend on the request is set up once per map, when it arrives and before any plan
-is answered: a :class:`~zenav.navigation.replanner.MapPlanner` (padded grid, search arrays, JPS+
-table, the landmarks of ``GlobalPlannerParams.landmarks``), moved to a request's blockers by a
-local update (``GridPlanner.with_costmap``), as ``zenav sim``'s in-process planner does per run.
+What does not depend on the request is set up once per map, when it arrives: a
+:class:`~zenav.navigation.replanner.MapPlanner` (padded grid, search arrays, JPS+ table), moved
+to a request's blockers by a local update (``GridPlanner.with_costmap``), as ``zenav sim``'s
+in-process planner does per run. The landmarks of ``GlobalPlannerParams.landmarks`` (seconds to
+measure on a building's map) are measured on a worker thread meanwhile, its kernels releasing the
+GIL, so plans are answered at once: without them (plain A* or JPS+, still exactly optimal) until
+they are ready, with them after. A plan without them may take another of the equal-cost paths, so
+in lockstep a plan waits for them: the route is then ``zenav sim``'s, bit for bit (the simulator's
+clock holds while local-apf waits). Until they are ready the service's health state is
+``building_landmarks``.
 A request that cannot be planned gets its typed status and a message (``goal_outside_map``, ...,
 ``no_map`` before a map has come), never silence. The map comes from the map queryable at start
 and from the map topic when it is replaced. A planner shared by a fleet answers every robot's plan
@@ -18,10 +24,15 @@ own namespace.
 
 from __future__ import annotations
 
+import threading
+import time
+
 from zenav.costmap import Costmap
 from zenav.messages import Header, OccupancyGrid, PlanRequest, PlanResult, PlanStatus
 from zenav.messages.keys import ANY_PLAN
 from zenav.navigation.replanner import MapPlanner, costmap_with
+from zenav.planning.grid_planner import LandmarksCancelledError
+from zenav.planning.landmarks import NO_LANDMARKS, Landmarks
 from zenav.services.config import ServicesConfig
 from zenav.services.node import Node
 from zenav.sim.runner import RouteSetup, RunSettings, route_costmap, route_setup
@@ -30,6 +41,13 @@ from zenav.sim.scenario import Scenario
 MAP_FRAME = "map"
 MAP_RETRY_S = 1.0
 """How often (wall time) the map is asked for until it comes."""
+LANDMARKS_CHECK_S = 0.1
+"""How often (wall time) a landmark build is checked for, so the health says it is done."""
+BUILDING_LANDMARKS = "building_landmarks"
+"""The health state while the map's landmarks are being measured (plans answered without)."""
+CANCEL_WAIT_S = 10.0
+"""How long a cancelled landmark build is waited for (it notices before its next Dijkstra
+search)."""
 
 
 def planning_setup(config: ServicesConfig, scenario: Scenario | None) -> tuple[RouteSetup, float]:
@@ -59,6 +77,45 @@ def planning_setup(config: ServicesConfig, scenario: Scenario | None) -> tuple[R
     return RouteSetup(params, params, settings.footprint_padding, {}), radius
 
 
+class LandmarkBuild:
+    """The landmarks of ``planner``'s map, measured on a thread of their own; :attr:`done` once
+    they are there (:attr:`landmarks`: none if the build failed, :attr:`error` says why)."""
+
+    def __init__(self, planner: MapPlanner) -> None:
+        self.planner = planner
+        self.landmarks: Landmarks = NO_LANDMARKS
+        self.error = ""
+        self.seconds = 0.0
+        self._cancel = threading.Event()
+        self._done = threading.Event()
+        self._thread = threading.Thread(target=self._run, name="landmarks", daemon=True)
+        self._thread.start()
+
+    def _run(self) -> None:
+        tick = time.perf_counter()
+        try:
+            self.landmarks = self.planner.measure_landmarks(self._cancel.is_set)
+        except LandmarksCancelledError:
+            pass
+        except Exception as error:  # the service plans on without them, and says why
+            self.error = repr(error)
+        self.seconds = time.perf_counter() - tick
+        self._done.set()
+
+    @property
+    def done(self) -> bool:
+        return self._done.is_set()
+
+    def wait(self) -> None:
+        """Until the build is done."""
+        self._done.wait()
+
+    def cancel(self) -> None:
+        """Give the build up (at its next Dijkstra search) and wait for its thread, bounded."""
+        self._cancel.set()
+        self._thread.join(CANCEL_WAIT_S)
+
+
 class PlannerServer:
     """Plans routes on the latest map; see the module docstring."""
 
@@ -68,11 +125,16 @@ class PlannerServer:
         self.costmap: Costmap | None = None
         self.planner: MapPlanner | None = None
         self.map_id = ""
+        self.lockstep = config.robot_bridge.lockstep
+        self.build: LandmarkBuild | None = None
+        """The landmark build under way, if any."""
         node.subscribe(node.keys.map, OccupancyGrid, self._on_map)
         node.serve(ANY_PLAN if config.fleet else node.keys.plan, PlanRequest, self._plan)
         self._ask_map = node.querier(node.keys.map, OccupancyGrid, self._on_map)
         self._ask_map(None)
         node.every(MAP_RETRY_S, self._ask_for_map)
+        node.every(LANDMARKS_CHECK_S, self._take_landmarks)
+        node.on_close(self._cancel_build)
 
     def _ask_for_map(self) -> None:
         if self.costmap is None:
@@ -81,16 +143,45 @@ class PlannerServer:
     def _on_map(self, message: OccupancyGrid) -> None:
         if message.map_id == self.map_id:
             return
+        self._cancel_build()
         self.costmap = route_costmap(message.to_grid(), self.radius, self.setup.padding)
-        self.planner = MapPlanner(self.costmap, self.setup.planner)
+        self.planner = MapPlanner(self.costmap, self.setup.planner, landmarks=False)
         self.map_id = message.map_id
-        grid = self.planner.grid
+        if self.planner.landmark_count > 0:
+            self.build = LandmarkBuild(self.planner)
+            self.node.state = BUILDING_LANDMARKS
         self.node.log.info(
             "map",
             map_id=message.map_id,
-            landmarks=int(grid.landmarks.shape[1]),
-            setup_ms=round(grid.setup_ms, 1),
+            landmarks=self.planner.landmark_count,
+            setup_ms=round(self.planner.grid.setup_ms, 1),
         )
+
+    def _take_landmarks(self, wait: bool = False) -> None:
+        """Plan with the landmarks from now on if their build is done (``wait``: once it is)."""
+        build, planner = self.build, self.planner
+        if build is None or planner is None or not (wait or build.done):
+            return
+        build.wait()
+        self.build = None
+        planner.use_landmarks(build.landmarks)
+        self.node.state = "ok"
+        if build.error:
+            self.node.log.error("landmarks_failed", map_id=self.map_id, error=build.error)
+            return
+        self.node.log.info(
+            "landmarks",
+            map_id=self.map_id,
+            landmarks=int(build.landmarks.shape[1]),
+            build_s=round(build.seconds, 2),
+            mb=round(build.landmarks.nbytes / 1e6, 1),
+        )
+
+    def _cancel_build(self) -> None:
+        if self.build is not None:
+            self.build.cancel()
+            self.build = None
+            self.node.state = "ok"
 
     def _plan(self, request: PlanRequest) -> PlanResult:
         header = Header(stamp=request.header.stamp, frame_id=MAP_FRAME)
@@ -101,6 +192,7 @@ class PlannerServer:
                 status=PlanStatus.NO_MAP,
                 message="the planner has no map yet: is the map service running?",
             )
+        self._take_landmarks(wait=self.lockstep)
         start = (request.start.x, request.start.y)
         blockers = request.blockers_array()
         costmap = costmap_with(self.costmap, blockers, start) if len(blockers) else self.costmap
