@@ -90,6 +90,8 @@ BENCH = [
     ["zenav", "bench", "replay"],
     ["zenav", "bench", "fleet", "--min-robots", "16", "--max-robots", "40"],
     ["python", "-m", "bench.services_bench", "plan"],
+    ["python", "-m", "bench.planner_start"],
+    ["python", "-m", "bench.planner_start", "--cost-weight", "1"],
     ["python", "-m", "bench.services_bench", "lockstep"],
 ]
 JOBS: dict[str, list[list[str]]] = {

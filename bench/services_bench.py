@@ -7,8 +7,9 @@
 global-planner`` and ``zenav run map`` as processes, pointed by a config file at the Nav2
 warehouse map, ``$ZENAV_DATA/maps/nav2/warehouse.yaml``) against the same plan made here
 (a :class:`~zenav.navigation.replanner.MapPlanner` on the costmap the service plans on, the
-service's planning code path, set up before the first plan as the service sets its own up when
-the map arrives: the first answer waits for that, up to :data:`FIRST_ANSWER_S`). Seeded
+service's planning code path, set up before the first plan; the queries start once the service
+holds the map and its landmarks, measured on a worker thread, up to :data:`FIRST_ANSWER_S`; its
+first answers are ``python -m bench.planner_start``'s). Seeded
 start/goal pairs of that map's free space, the two alternating, medians of ``repeats`` per pair;
 the service's own handler time (its health) is shown apart.
 
@@ -58,7 +59,7 @@ from zenav.navigation.replanner import MapPlanner, plan_route
 from zenav.planning.global_planner import GlobalPlannerParams
 from zenav.services.config import load_config
 from zenav.services.local_net import LocalNetwork, local_network
-from zenav.services.planner_server import planning_setup
+from zenav.services.planner_server import BUILDING_LANDMARKS, planning_setup
 from zenav.shipped import data_folder
 from zenav.sim.runner import RunSettings, route_costmap, run
 from zenav.sim.scenario import load_scenario
@@ -74,8 +75,8 @@ START_SEARCH_M = 0.5
 MIN_PAIR_M = 10.0
 """Start/goal pairs at least this far apart (straight line), so each plan crosses the map."""
 FIRST_ANSWER_S = 300.0
-"""How long the first plan query may wait: the service builds its map planner (on the warehouse,
-the JPS+ table and 16 landmarks) when the map arrives, seconds on a loaded machine."""
+"""How long the service may take to hold the map and its landmarks (on the warehouse, the JPS+
+table and 16 landmarks: seconds on a loaded machine)."""
 MISSION_TIMEOUT_S = 600.0
 
 
@@ -149,9 +150,9 @@ def plan_bench(data: Path, count: int, repeats: int, seed: int = 0) -> PlanRepor
         services = ("map", "global-planner")
         with local_network(services, ["--config", str(config_file)]) as net:
             net.wait_until(
-                "global-planner holding the map",
-                lambda: net.received("global-planner", net.keys.map),
-                30.0,
+                "global-planner holding the map and its landmarks",
+                lambda: net.received("global-planner", net.keys.map) and _planner_ready(net),
+                FIRST_ANSWER_S,
             )
             rows = []
             request_id = 0
@@ -169,7 +170,7 @@ def plan_bench(data: Path, count: int, repeats: int, seed: int = 0) -> PlanRepor
                     )  # fmt: skip
                     payload = encode(request)
                     tick = time.perf_counter()
-                    result = _ask(net, payload, FIRST_ANSWER_S if request_id == 1 else 30.0)
+                    result = _ask(net, payload)
                     round_trip = time.perf_counter() - tick
                     if result.request_id != request_id or result.status is not PlanStatus.OK:
                         raise RuntimeError(f"plan {request_id}: {result.status}: {result.message}")
@@ -190,6 +191,12 @@ def plan_bench(data: Path, count: int, repeats: int, seed: int = 0) -> PlanRepor
         service_ms=statistics.median(p.service_ms for p in rows),
         handler_p50_ms=handler,
     )
+
+
+def _planner_ready(net: LocalNetwork) -> bool:
+    """Whether the global-planner plans as the in-process baseline does: with its landmarks."""
+    health = net.health("global-planner")
+    return health is not None and health.state != BUILDING_LANDMARKS
 
 
 def _ask(net: LocalNetwork, payload: bytes, timeout_s: float = 30.0) -> PlanResult:
