@@ -46,8 +46,8 @@ LANDMARKS_CHECK_S = 0.1
 BUILDING_LANDMARKS = "building_landmarks"
 """The health state while the map's landmarks are being measured (plans answered without)."""
 CANCEL_WAIT_S = 10.0
-"""How long a cancelled landmark build is waited for (it notices before its next Dijkstra
-search)."""
+"""How long closing waits for a cancelled landmark build's thread (it stops before its next
+Dijkstra search)."""
 
 
 def planning_setup(config: ServicesConfig, scenario: Scenario | None) -> tuple[RouteSetup, float]:
@@ -110,10 +110,12 @@ class LandmarkBuild:
         """Until the build is done."""
         self._done.wait()
 
-    def cancel(self) -> None:
-        """Give the build up (at its next Dijkstra search) and wait for its thread, bounded."""
+    def cancel(self, *, wait: bool) -> None:
+        """Give the build up (at its next Dijkstra search); ``wait`` for its thread to end,
+        bounded by :data:`CANCEL_WAIT_S`."""
         self._cancel.set()
-        self._thread.join(CANCEL_WAIT_S)
+        if wait:
+            self._thread.join(CANCEL_WAIT_S)
 
 
 class PlannerServer:
@@ -134,7 +136,7 @@ class PlannerServer:
         self._ask_map(None)
         node.every(MAP_RETRY_S, self._ask_for_map)
         node.every(LANDMARKS_CHECK_S, self._take_landmarks)
-        node.on_close(self._cancel_build)
+        node.on_close(lambda: self._cancel_build(wait=True))
 
     def _ask_for_map(self) -> None:
         if self.costmap is None:
@@ -143,7 +145,7 @@ class PlannerServer:
     def _on_map(self, message: OccupancyGrid) -> None:
         if message.map_id == self.map_id:
             return
-        self._cancel_build()
+        self._cancel_build(wait=False)  # the old map's: its thread ends at its next search
         self.costmap = route_costmap(message.to_grid(), self.radius, self.setup.padding)
         self.planner = MapPlanner(self.costmap, self.setup.planner, landmarks=False)
         self.map_id = message.map_id
@@ -165,10 +167,11 @@ class PlannerServer:
         build.wait()
         self.build = None
         planner.use_landmarks(build.landmarks)
-        self.node.state = "ok"
-        if build.error:
+        if build.error:  # plans stay optimal without them, but not zenav sim's in lockstep
+            self.node.state = "degraded"
             self.node.log.error("landmarks_failed", map_id=self.map_id, error=build.error)
             return
+        self.node.state = "ok"
         self.node.log.info(
             "landmarks",
             map_id=self.map_id,
@@ -177,9 +180,9 @@ class PlannerServer:
             mb=round(build.landmarks.nbytes / 1e6, 1),
         )
 
-    def _cancel_build(self) -> None:
+    def _cancel_build(self, *, wait: bool) -> None:
         if self.build is not None:
-            self.build.cancel()
+            self.build.cancel(wait=wait)
             self.build = None
             self.node.state = "ok"
 
