@@ -7,8 +7,10 @@ untimed run of each case warms the cache. The cases: ``zenav plan``'s one-off pi
 (:func:`~zenav.planning.global_planner.plan_path`) on the office map, and the planner service's
 configuration (a :class:`~zenav.navigation.replanner.MapPlanner` with the default parameters, on
 the costmap the service plans on) on the office and on the Nav2 warehouse, where
-``landmarks="auto"`` builds landmarks. The service sets its map planner up when the map arrives,
-before it answers a plan: that setup is timed apart, never in the first plan.
+``landmarks="auto"`` builds landmarks. The map planner is set up (its landmarks built, as the
+navigator in process builds them) before the first plan: that setup is timed apart, never in
+the first plan. The planner service's first answer after a map arrives, before its landmarks
+are in, is ``python -m bench.planner_start``'s.
 """
 
 from __future__ import annotations
