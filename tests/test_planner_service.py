@@ -1,6 +1,6 @@
 """The global-planner service on a building's map (the Nav2 warehouse, 1.7 M cells): it answers a
 plan sent right after the map at once, before its 16 landmarks are measured, and with them once
-they are; in lockstep it waits for them, as ``zenav sim`` plans with them.
+they are; in lockstep it answers ``preparing`` until they are in, as ``zenav sim`` plans with them.
 
 The service runs as a process on a free loopback endpoint; the test's own session listens there,
 puts the map on the map key and asks for plans. A plan made with landmarks expands far fewer
@@ -76,14 +76,18 @@ def planner_session(request: pytest.FixtureRequest) -> Iterator[tuple[Client, ze
         session.close()
 
 
-def _ask(session: zenoh.Session, request: PlanRequest) -> PlanResult:
-    """The service's answer to ``request`` once it holds the map (``no_map`` asked again)."""
+def _ask(
+    session: zenoh.Session,
+    request: PlanRequest,
+    again: tuple[PlanStatus, ...] = (PlanStatus.NO_MAP,),
+) -> PlanResult:
+    """The service's answer to ``request`` (any of the statuses ``again`` asked again)."""
     answers: list[PlanResult] = []
 
     def answered() -> bool:
         replies = session.get(KEYS.plan, payload=encode(request), timeout=WAIT_S)
         results = [decode(r.ok.payload.to_bytes(), PlanResult) for r in replies if r.ok]
-        answers.extend(r for r in results if r.status is not PlanStatus.NO_MAP)
+        answers.extend(r for r in results if r.status not in again)
         return bool(answers)
 
     assert eventually(answered, WAIT_S)
@@ -137,8 +141,12 @@ def test_in_lockstep_a_plan_waits_for_the_landmarks(
     planner_session: tuple[Client, zenoh.Session],
     warehouse: tuple[bytes, PlanRequest, PlanResult],
 ) -> None:
-    """``zenav sim`` plans with the landmarks; a lockstep run's plans must be its own."""
+    """``zenav sim`` plans with the landmarks; a lockstep run's plans must be its own, so until
+    they are measured a plan is answered ``preparing`` (asked again), then with them."""
     client, session = planner_session
-    answer, without = _answer_to_the_map(session, warehouse)
+    first, without = _answer_to_the_map(session, warehouse)
+    assert first.status is PlanStatus.PREPARING, first.message
+    assert first.route is None
+    answer = _ask(session, warehouse[1], again=(PlanStatus.NO_MAP, PlanStatus.PREPARING))
     _assert_with_landmarks(answer, without)
     assert _state(client) == "ok"

@@ -39,8 +39,9 @@ GoalId = Annotated[str, Meta(min_length=1)]
 
 class PlanStatus(StrEnum):
     """A plan's outcome: :class:`zenav.planning.astar.PlanStatus` (Nav2's ComputePathToPose
-    codes) and two the planner service adds: ``NO_MAP`` (it holds no map yet) and
-    ``INVALID_REQUEST`` (the request cannot be planned as sent, e.g. in another frame)."""
+    codes) and three the planner service adds: ``NO_MAP`` (it holds no map yet), ``PREPARING``
+    (it holds the map but is still setting it up: ask again) and ``INVALID_REQUEST`` (the request
+    cannot be planned as sent, e.g. in another frame)."""
 
     OK = "ok"
     START_OUTSIDE_MAP = "start_outside_map"
@@ -49,6 +50,7 @@ class PlanStatus(StrEnum):
     GOAL_OCCUPIED = "goal_occupied"
     NO_VALID_PATH = "no_valid_path"
     NO_MAP = "no_map"
+    PREPARING = "preparing"
     INVALID_REQUEST = "invalid_request"
 
 

@@ -12,9 +12,10 @@ in-process planner does per run. The landmarks of ``GlobalPlannerParams.landmark
 measure on a building's map) are measured on a worker thread meanwhile, its kernels releasing the
 GIL, so plans are answered at once: without them (plain A* or JPS+, still exactly optimal) until
 they are ready, with them after. A plan without them may take another of the equal-cost paths, so
-in lockstep a plan waits for them: the route is then ``zenav sim``'s, bit for bit (the simulator's
-clock holds while local-apf waits). Until they are ready the service's health state is
-``building_landmarks``.
+in lockstep a plan waits for them: until they are ready it is answered ``preparing``, which
+local-apf asks again without counting the wait against its ``plan_timeout_s`` (the planner is
+alive, and the simulator's clock holds meanwhile), and the route is then ``zenav sim``'s, bit for
+bit. Until they are ready the service's health state is ``building_landmarks``.
 A request that cannot be planned gets its typed status and a message (``goal_outside_map``, ...,
 ``no_map`` before a map has come), never silence. The map comes from the map queryable at start
 and from the map topic when it is replaced. A planner shared by a fleet answers every robot's plan
@@ -106,10 +107,6 @@ class LandmarkBuild:
     def done(self) -> bool:
         return self._done.is_set()
 
-    def wait(self) -> None:
-        """Until the build is done."""
-        self._done.wait()
-
     def cancel(self, *, wait: bool) -> None:
         """Give the build up (at its next Dijkstra search); ``wait`` for its thread to end,
         bounded by :data:`CANCEL_WAIT_S`."""
@@ -159,12 +156,11 @@ class PlannerServer:
             setup_ms=round(self.planner.grid.setup_ms, 1),
         )
 
-    def _take_landmarks(self, wait: bool = False) -> None:
-        """Plan with the landmarks from now on if their build is done (``wait``: once it is)."""
+    def _take_landmarks(self) -> None:
+        """Plan with the landmarks from now on if their build is done."""
         build, planner = self.build, self.planner
-        if build is None or planner is None or not (wait or build.done):
+        if build is None or planner is None or not build.done:
             return
-        build.wait()
         self.build = None
         planner.use_landmarks(build.landmarks)
         if build.error:  # plans stay optimal without them, but not zenav sim's in lockstep
@@ -195,7 +191,14 @@ class PlannerServer:
                 status=PlanStatus.NO_MAP,
                 message="the planner has no map yet: is the map service running?",
             )
-        self._take_landmarks(wait=self.lockstep)
+        if self.lockstep and self.build is not None and not self.build.done:
+            return PlanResult(
+                header=header,
+                request_id=request.request_id,
+                status=PlanStatus.PREPARING,
+                message="measuring the map's landmarks, which a lockstep plan uses: ask again",
+            )
+        self._take_landmarks()
         start = (request.start.x, request.start.y)
         blockers = request.blockers_array()
         costmap = costmap_with(self.costmap, blockers, start) if len(blockers) else self.costmap

@@ -8,7 +8,9 @@ rebuilds it from the same map), and the :class:`~zenav.messages.PlanResult` beco
 lockstep the request waits for its answer, so the run is the simulator's; live, it does not, and
 the navigator drives on meanwhile. A query that ends with no reply at all (the planner not yet
 reachable, or restarting) or with ``no_map`` (the planner still waiting for the map service) is
-asked again every ``RETRY_S``; no answer within ``timeout_s`` is a failed plan that says so.
+asked again every ``RETRY_S``; no answer within ``timeout_s`` is a failed plan that says so. A
+``preparing`` answer (the planner setting up its map) is asked again too, and starts the
+``timeout_s`` anew: a planner that answers is alive, however long its setup takes.
 """
 
 from __future__ import annotations
@@ -83,6 +85,9 @@ class RemoteTicket:
         except MessageError as error:
             plan = failed_plan(self.query, PlanStatus.INVALID_REQUEST, error.reason)
         else:
+            if result.status is PlanStatus.PREPARING:
+                self._deadline = time.monotonic() + self._timeout_s  # alive: wait on, ask again
+                return
             if result.status is PlanStatus.NO_MAP and self.remaining_s > DEADLINE_SLACK_S:
                 self._no_map = True  # the planner is still starting: ask again
                 return
