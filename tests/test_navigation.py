@@ -475,9 +475,13 @@ def pacing(t: float, centre: tuple[float, float], axis: int) -> tuple[Disc, Trac
     return (position, 0.25), TrackedObstacle(position, velocity, 0.25, track_id=7)
 
 
-def test_the_local_planner_is_handed_moving_tracks_and_ones_that_just_slowed_down() -> None:
+@pytest.mark.parametrize("lane_memory", [30.0, 2.0])
+def test_the_local_planner_is_handed_moving_tracks_and_ones_that_just_slowed_down(
+    lane_memory: float,
+) -> None:
     planner = SeeingPlanner()
-    nav = Navigator(costmap_of(empty_room()), planner, quiet_params(moving_speed=0.1))
+    params = quiet_params(moving_speed=0.1, lane_memory=lane_memory)
+    nav = Navigator(costmap_of(empty_room()), planner, params)
     here = Pose2D(5.0, 1.0, 0.0)
     nav.start(0.0, here, (8.0, 8.0))
 
@@ -497,10 +501,14 @@ def test_the_local_planner_is_handed_moving_tracks_and_ones_that_just_slowed_dow
     watch(nav, here, [0.1 * k for k in range(1, 36)], world, tracks)
     handed = [[o.track_id for o in seen] for seen in planner.seen]
     # First seen, nothing is known to move. Then the pacer, crossing the robot's view, enters
-    # space seen free: it is moving, and stays so for moving_memory (2 s) after it was last fast
-    # (at 1 s) even when it stands. The box never is.
-    assert handed[0] == [] and all(h == [2] for h in handed[5:30]) and handed[-1] == []
+    # space seen free: it is moving, and stays so for lane_memory after it was last fast (at
+    # 1 s) even when it stands, with the pace it walked at: a paused walker may walk on. The box
+    # never is.
+    assert handed[0] == [] and all(h == [2] for h in handed[5:30])
+    assert handed[-1] == ([2] if lane_memory > 3.5 else [])
     assert not any(1 in h for h in handed)
+    paces = [math.hypot(*o.pace) for seen in planner.seen[20:] for o in seen if o.pace]
+    assert paces and all(pace == pytest.approx(0.5) for pace in paces)
 
 
 def test_a_pacing_track_keeps_its_pace_through_a_turn_and_knows_its_lane() -> None:
@@ -577,9 +585,9 @@ def test_a_walker_in_open_space_is_seen_to_move_by_the_beams_that_met_nothing(
 
 def test_a_track_out_of_view_keeps_what_it_was() -> None:
     # No returns near a track (it coasts behind something): no evidence either way. One seen
-    # moving stays moving for moving_memory; one never seen moving is not made so by its drift.
+    # moving stays moving for lane_memory; one never seen moving is not made so by its drift.
     planner = SeeingPlanner()
-    nav = Navigator(costmap_of(empty_room()), planner, quiet_params())
+    nav = Navigator(costmap_of(empty_room()), planner, quiet_params(lane_memory=2.0))
     here = Pose2D(2.0, 2.0, 0.0)
     nav.start(0.0, here, (8.0, 8.0))
 

@@ -35,10 +35,14 @@ class NavigatorParams:
       A slower one is static to both: the route is replanned around it, and the local planner
       sees its scan points, not a track (whose velocity terms and evasion check would keep the
       robot off the replanned route).
-    - ``moving_memory``: a track that was moving this recently (s) still is (it may be turning
-      back, slowing down through 0), for the local planner and the rules below alike.
-    - ``lane_memory``: how long (s) a moving track's way is remembered: one pacing a lane is
-      expected to go as far along it as it has gone within this long before turning back.
+    - ``moving_memory``: a moving track's pace is the fastest velocity it showed over this long
+      (s) up to when it was last faster than ``moving_speed``: a walker slowing through 0 to
+      turn back, or pausing, walks on at the pace it walked at.
+    - ``lane_memory``: a track that was moving this recently (s) still is, for the local planner
+      and the rules below alike (it may be turning back, or paused, and walk on at once; the
+      collision guard's restart margin needs its pace); and how long its way is remembered: one
+      pacing a lane is expected to go as far along it as it has gone within this long before
+      turning back.
     - ``moving_window``: a track is moving only if it is also displaced at ``moving_speed`` on
       average over this long (s; since it was born, while younger): the centre fitted to a box
       seen from a moving robot wanders with the part in view, and its filtered speed with it.

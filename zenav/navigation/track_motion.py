@@ -4,11 +4,12 @@ scan points never block the route.
 A track moves when it is faster than ``moving_speed`` now, displaced that fast on average over
 ``moving_window`` (the centre fitted to a box seen from a moving robot wanders with the part in
 view, and its filtered speed with it) and entering space seen free: its returns lie where a scan of
-the last ``moving_window`` saw through. A track seen moving stays so, by id, for ``moving_memory``
-(an obstacle turning back slows down through 0), and carries the fastest velocity it showed over
-that time, its ``pace``, and how far along it the track has been within the last
-``lane_memory``: one pacing a lane turns back where it did before. A standing one is a static
-obstacle: its scan points stay blockers,
+the last ``moving_window`` saw through. A track seen moving stays so, by id, for ``lane_memory``
+(an obstacle turning back slows down through 0; a walker that pauses walks on), and carries its
+``pace``, the fastest velocity it showed over the ``moving_memory`` up to when it was last seen
+moving (a paused walker keeps the pace it walked at), and how far along it the track has been
+within the last ``lane_memory``: one pacing a lane turns back where it did before. A standing
+one is a static obstacle: its scan points stay blockers,
 which the route is replanned round; a moving one's (the frame's returns that belong to it) pass.
 Parameters: :class:`~zenav.navigation.params.NavigatorParams`.
 """
@@ -69,7 +70,7 @@ class TrackMotion:
     def moving(self, frame: ScanFrame) -> tuple[TrackedObstacle, ...]:
         """The moving ones of the frame's tracks: faster than ``moving_speed`` now, displaced
         that fast over ``moving_window`` (:meth:`_displaced`) and entering space seen free
-        (:meth:`_entering_free_space`), or, by track id, so within the last ``moving_memory``
+        (:meth:`_entering_free_space`), or, by track id, so within the last ``lane_memory``
         seconds. Call once per frame, after :meth:`record_scan`: each call records a sighting
         of every track."""
         p, last, obstacles, stamp = self.params, self._last_fast, frame.tracks, frame.stamp
@@ -83,7 +84,7 @@ class TrackMotion:
         for o, now in zip(obstacles, fast, strict=True):
             if now and o.track_id is not None:
                 last[o.track_id] = stamp
-        for track in [i for i, t in last.items() if stamp - t > p.moving_memory]:
+        for track in [i for i, t in last.items() if stamp - t > p.lane_memory]:
             del last[track]
         live = {o.track_id for o in obstacles}
         for track in [i for i in self._seen if i not in live]:
@@ -96,14 +97,17 @@ class TrackMotion:
         return tuple(self._paced(o, stamp) for o in moving)
 
     def _paced(self, obstacle: TrackedObstacle, stamp: float) -> TrackedObstacle:
-        """``obstacle`` with its ``pace``, the fastest velocity its track showed over the last
-        ``moving_memory`` seconds, and ``lane_ahead``, how far along the pace the track has been
-        over the last ``lane_memory`` (a track without id: its velocity, and 0)."""
+        """``obstacle`` with its ``pace``, the fastest velocity its track showed over the
+        ``moving_memory`` seconds up to when it was last faster than ``moving_speed`` (so a
+        paused walker keeps the pace it walked at, and the collision guard its restart margin),
+        and ``lane_ahead``, how far along the pace the track has been over the last
+        ``lane_memory`` (a track without id: its velocity, and 0)."""
         if obstacle.track_id is None:
             return obstacle
         paces = self._paces.setdefault(obstacle.track_id, deque())
         paces.append((stamp, *obstacle.velocity))
-        while stamp - paces[0][0] > self.params.moving_memory:
+        last_fast = self._last_fast.get(obstacle.track_id, stamp)
+        while last_fast - paces[0][0] > self.params.moving_memory:
             paces.popleft()
         _, vx, vy = max(paces, key=lambda p: math.hypot(p[1], p[2]))
         trail = self._trails.setdefault(obstacle.track_id, deque())
