@@ -27,6 +27,7 @@ from zenav.local.guard import (
     TrackedDiscs,
     braking_continuation,
     guard,
+    run_into_at_rest,
     shortfall,
 )
 from zenav.local.limits import RobotLimits
@@ -41,6 +42,8 @@ ROBOT = RobotLimits(radius=0.25, max_speed=0.8, max_yaw_rate=2.0, max_accel=1.0,
 PERIOD = 0.05
 TRACK_MARGIN, GROWTH, SIGMAS, RESTART = 0.05, 0.1, 1.0, 1.0
 LIMITS = GuardLimits(ROBOT, 0.01, TRACK_MARGIN, GROWTH, SIGMAS, RESTART, PERIOD)
+EVADING = LIMITS._replace(rest_horizon=2.0)
+"""The guard that lets a robot about to be run into at rest step away (``guard_rest_horizon``)."""
 NO_POINTS = np.empty((0, 2))
 SAMPLES = 50
 """The reference samples each period this often (every millisecond)."""
@@ -58,15 +61,21 @@ def discs(*rows: tuple[float, float, float, float, float], pace: float = 0.0) ->
 
 
 def clearance_while_moving(
-    pose: Pose2D, twist: Twist2D, command: Twist2D, tracked: TrackedDiscs, age: float = 0.0
+    pose: Pose2D,
+    twist: Twist2D,
+    command: Twist2D,
+    tracked: TrackedDiscs,
+    age: float = 0.0,
+    restart: float = RESTART,
 ) -> float:
     """The smallest gap (m) from the robot disc to each tracked disc's predicted place grown by
-    the guard's margin, while the robot moves (inf: it never does): ``command`` held for one
-    period, then the braking continuation, driven by the simulator's robot model and sampled
-    every millisecond; the discs move as predicted. >= 0: the command is admissible."""
+    the guard's margin (with ``restart`` times its shortfall from its pace), while the robot
+    moves (inf: it never does): ``command`` held for one period, then the braking continuation,
+    driven by the simulator's robot model and sampled every millisecond; the discs move as
+    predicted. >= 0: the command is admissible."""
     centres, velocities, radii, stds, paces = tracked
     slowed = np.maximum(np.hypot(*paces.T) - np.hypot(*velocities.T), 0.0)
-    spread = GROWTH + SIGMAS * stds + RESTART * slowed
+    spread = GROWTH + SIGMAS * stds + restart * slowed
     state, current, t, worst = RobotState(pose, twist), command, 0.0, math.inf
     while current.v != 0.0:
         driven = limit_command(current, state.twist, ROBOT, PERIOD)
@@ -84,9 +93,14 @@ def clearance_while_moving(
 
 
 def guarded(
-    command: Twist2D, twist: Twist2D, pose: Pose2D, tracked: TrackedDiscs, age: float = 0.0
+    command: Twist2D,
+    twist: Twist2D,
+    pose: Pose2D,
+    tracked: TrackedDiscs,
+    age: float = 0.0,
+    limits: GuardLimits = LIMITS,
 ) -> Twist2D:
-    return guard(command, twist, NO_POINTS, tracked, (pose.x, pose.y, pose.yaw), LIMITS, age)
+    return guard(command, twist, NO_POINTS, tracked, (pose.x, pose.y, pose.yaw), limits, age)
 
 
 def test_the_braking_continuation_is_driven_as_is_and_keeps_to_its_arc() -> None:
@@ -139,12 +153,14 @@ def scene(rows: list[tuple[float, ...]]) -> TrackedDiscs:
     return centres, velocities, radii, np.array([row[5] for row in rows]), paces.reshape(-1, 2)
 
 
+@pytest.mark.parametrize("limits", [LIMITS, EVADING])
 @settings(max_examples=150, derandomize=True, deadline=None, database=None)
 @given(
     twists, changes, st.floats(-math.pi, math.pi), st.lists(obstacle, min_size=1, max_size=3),
     st.floats(0.0, 0.1),
 )  # fmt: skip
 def test_what_the_guard_sends_keeps_out_of_every_predicted_disc_while_moving(
+    limits: GuardLimits,
     twist_vw: tuple[float, float],
     change: tuple[float, float],
     yaw: float,
@@ -154,15 +170,22 @@ def test_what_the_guard_sends_keeps_out_of_every_predicted_disc_while_moving(
     # Any twist, any command in reach, any obstacles: what the guard sends stands at once, or
     # keeps out of every predicted disc while the robot moves (the simulator's motion, sampled
     # every millisecond), or is the braking continuation, and then only because no admissible
-    # command was found.
+    # command was found. With guard_rest_horizon, a robot that a track keeping its velocity
+    # would run into where it comes to rest is held to the discs without the restart spread;
+    # any other is guarded exactly as without the horizon.
     twist, pose, tracked = Twist2D(*twist_vw), Pose2D(0.0, 0.0, yaw), scene(rows)
-    out = guarded(within_reach(twist, change), twist, pose, tracked, age)
+    command = within_reach(twist, change)
+    out = guarded(command, twist, pose, tracked, age, limits)
+    xy = (0.0, 0.0, yaw)
+    evading = run_into_at_rest(xy, twist_vw, tracked, age, limits.settings())
+    if not evading:
+        assert out == guarded(command, twist, pose, tracked, age)
     if out.v == 0.0:
         assert abs(twist.v) <= ROBOT.max_accel * PERIOD  # a standstill it can reach at once
         return
-    admissible = shortfall(out, NO_POINTS, tracked, (0.0, 0.0, yaw), LIMITS, age) <= PASS
-    if admissible:
-        assert clearance_while_moving(pose, twist, out, tracked, age) >= -1e-9
+    held = limits._replace(restart=0.0) if evading else limits
+    if shortfall(out, NO_POINTS, tracked, xy, held, age) <= PASS:
+        assert clearance_while_moving(pose, twist, out, tracked, age, held.restart) >= -1e-9
     else:
         assert out == braking_continuation(twist, ROBOT, PERIOD)
 
@@ -198,6 +221,42 @@ def test_after_an_admissible_command_there_is_always_an_admissible_one(
         xy = (after.pose.x, after.pose.y, after.pose.yaw)
         assert shortfall(out, NO_POINTS, seen, xy, LIMITS, age) <= PASS
         assert clearance_while_moving(after.pose, after.twist, out, seen, age) >= -1e-9
+
+
+def step_away(limits: GuardLimits, seconds: float = 5.0) -> tuple[float, float, float]:
+    """A robot at rest at the origin heading +x, a walker paused 0.1 m ahead of it (pace
+    1 m/s: it may walk on any moment) and another walking at it from 2 m to its left at
+    0.8 m/s; a planner asking to back away at 0.5 m/s every period, guarded by ``limits``. The
+    smallest true gap to either walker while the robot moves, at rest, and the robot's x (m)."""
+    state = RobotState(Pose2D(0.0, 0.0, 0.0), Twist2D(0.0, 0.0))
+    moving_gap = resting_gap = math.inf
+    for k in range(round(seconds / PERIOD)):
+        t = k * PERIOD
+        seen = discs((0.6, 0.0, 0.0, 0.0, 0.25), (0.0, 2.0 - 0.8 * t, 0.0, -0.8, 0.25), pace=1.0)
+        command = limit_command(Twist2D(-0.5, 0.0), state.twist, ROBOT, PERIOD)
+        sent = guarded(command, state.twist, state.pose, seen, limits=limits)
+        for j in range(SAMPLES + 1):
+            dt = PERIOD * j / SAMPLES
+            p = integrate_unicycle(state.pose, sent, dt)
+            walkers = ((0.6, 0.0), (0.0, 2.0 - 0.8 * (t + dt)))
+            gap = min(math.hypot(x - p.x, y - p.y) - 0.5 for x, y in walkers)
+            if sent.v != 0.0:
+                moving_gap = min(moving_gap, gap)
+            else:
+                resting_gap = min(resting_gap, gap)
+        state = step_kinematic(state, sent, ROBOT, PERIOD)
+    return moving_gap, resting_gap, state.pose.x
+
+
+def test_a_robot_steps_out_of_the_way_of_a_walker_rather_than_wait_to_be_hit() -> None:
+    # Held to the paused walker's restart spread alone, the robot may not move (backing away
+    # from it sweeps less than the spread grows) and the other walker walks into it at rest.
+    # With guard_rest_horizon the paused walker is held to its velocity, so the robot backs
+    # out of the walker's way, and meets neither while moving.
+    moving_gap, resting_gap, x = step_away(LIMITS)
+    assert x == 0.0 and resting_gap < 0.0
+    moving_gap, resting_gap, x = step_away(EVADING)
+    assert moving_gap > 0.0 and resting_gap > 0.0 and x < -0.5
 
 
 def full_ahead(twist: Twist2D) -> Twist2D:

@@ -282,6 +282,7 @@ class PotentialFieldPlanner:
             velocity_sigmas=prm.drive.guard_velocity_sigmas,
             restart=prm.drive.guard_restart,
             period=prm.drive.control_period,
+            rest_horizon=prm.drive.guard_rest_horizon,
         ).settings()
         self._evasion = EvasionCheck(
             prm.evasion, robot, prm.drive.reverse_speed, obstacles.safety_margin, self._guard

@@ -102,7 +102,10 @@ class DriveParams:
     - ``guard_margin_growth``: ...growing by this much (m/s) per second of prediction...
     - ``guard_velocity_sigmas``: ...and by this many of the track's velocity standard deviations...
     - ``guard_restart``: ...and by this share of how much slower a track is now than its pace: a
-      walker paused, or slowing to turn back, may resume its pace any way, at once.
+      walker paused, or slowing to turn back, may resume its pace any way, at once...
+    - ``guard_rest_horizon``: ...unless a track keeping its velocity would run into the robot
+      at rest within this long (s; 0: never): then the robot may step out of its way under the
+      constant-velocity prediction alone, rather than stand and be hit.
     """
 
     goal_tolerance: float = 0.1
@@ -117,6 +120,7 @@ class DriveParams:
     guard_margin_growth: float = 0.05
     guard_velocity_sigmas: float = 0.0
     guard_restart: float = 1.0
+    guard_rest_horizon: float = 2.0
 
     def __post_init__(self) -> None:
         require_positive(
@@ -131,6 +135,7 @@ class DriveParams:
             "guard_margin_growth",
             "guard_velocity_sigmas",
             "guard_restart",
+            "guard_rest_horizon",
         )
 
 

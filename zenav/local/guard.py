@@ -49,6 +49,7 @@ from zenav.local.fields import FloatArray
 from zenav.local.limits import RobotLimits
 from zenav.local.sweep import (
     REST_SPEED,
+    arc_point,
     braking_decel,
     braking_travel,
     moving_shortfall,
@@ -60,7 +61,7 @@ TrackedDiscs = tuple[FloatArray, FloatArray, FloatArray, FloatArray, FloatArray]
 """Tracked obstacles as the guard predicts them: centres (k, 2), velocities (k, 2), radii (k,),
 velocity standard deviations (k,) and paces (k, 2), as seen at one scan."""
 
-GuardSettings = tuple[float, float, float, float, float, float, float, float, float, float]
+GuardSettings = tuple[float, float, float, float, float, float, float, float, float, float, float]
 """:class:`GuardLimits` as the kernels take them (:meth:`GuardLimits.settings`)."""
 
 PASS = 1e-9
@@ -76,8 +77,11 @@ class GuardLimits(NamedTuple):
     - ``margin_growth``: ...growing by this much per second of prediction (m/s)...
     - ``velocity_sigmas``: ...and by this many of the track's velocity standard deviations...
     - ``restart``: ...and by this share of how much slower the track is than its pace (a walker
-      paused, or slowing to turn back, may resume its pace any way).
+      paused, or slowing to turn back, may resume its pace any way)...
     - ``period``: the control period, over which the acceleration limits apply.
+    - ``rest_horizon``: ...unless a track keeping its velocity would run into the robot at rest
+      within this long (s; 0: never): then the restart spread is dropped, so that the robot may
+      step out of its way rather than wait to be hit (:func:`run_into_at_rest`).
     """
 
     robot: RobotLimits
@@ -87,6 +91,7 @@ class GuardLimits(NamedTuple):
     velocity_sigmas: float
     restart: float
     period: float
+    rest_horizon: float = 0.0
 
     def settings(self) -> GuardSettings:
         """The limits as the kernel takes them, a plain tuple (numba types a named tuple anew on
@@ -94,7 +99,8 @@ class GuardLimits(NamedTuple):
         robot = self.robot
         return (
             robot.radius, robot.max_accel, robot.max_yaw_accel, robot.max_yaw_rate, self.margin,
-            self.track_margin, self.margin_growth, self.velocity_sigmas, self.restart, self.period,
+            self.track_margin, self.margin_growth, self.velocity_sigmas, self.restart,
+            self.rest_horizon, self.period,
         )  # fmt: skip
 
 
@@ -151,11 +157,43 @@ def guard_brakes(
     discs seen ``age`` seconds ago (their part of the rule alone, sampled once a period: a
     little stricter than the guard): a planner predicting its own motion asks this of the
     states on its way."""
-    radius, accel, yaw_accel, _, _, track_margin, growth, sigmas, restart, period = settings
+    radius, accel, yaw_accel, _, _, track_margin, growth, sigmas, restart, _, period = settings
     decel = braking_decel(twist[0], twist[1], accel, yaw_accel)
     margin = (track_margin, growth, sigmas, restart)
     shortfall = moving_shortfall(pose, twist, decel, period, radius, tracked, age, margin, period)
     return shortfall > PASS
+
+
+@numba.njit(cache=True)
+def run_into_at_rest(
+    pose: tuple[float, float, float],
+    twist: tuple[float, float],
+    tracked: TrackedDiscs,
+    age: float,
+    settings: GuardSettings,
+) -> bool:
+    """Whether a tracked obstacle keeping its velocity would come within ``track_margin`` of the
+    robot standing where braking from ``twist`` along its arc brings it to rest, within
+    ``rest_horizon`` seconds (the discs seen ``age`` seconds ago). Waiting there is then no
+    safety at all, and the guard drops the restart spread: an obstacle that may walk on at its
+    pace is no reason to stand in the way of one that is walking at the robot."""
+    radius, accel, yaw_accel, _, _, track_margin, _, _, _, horizon, _ = settings
+    centres, velocities, radii, _, _ = tracked
+    if horizon <= 0.0 or centres.shape[0] == 0:
+        return False
+    x, y = pose[0], pose[1]
+    v, w = twist
+    if v != 0.0:
+        decel = braking_decel(v, w, accel, yaw_accel)
+        x, y = arc_point(pose, 1.0 if v > 0.0 else -1.0, w / abs(v), v * v / (2.0 * decel))
+    for i in range(centres.shape[0]):
+        ux, uy = velocities[i, 0], velocities[i, 1]
+        dx, dy = centres[i, 0] + ux * age - x, centres[i, 1] + uy * age - y
+        speed2 = ux * ux + uy * uy
+        t = min(max(-(dx * ux + dy * uy) / speed2, 0.0), horizon) if speed2 > 0.0 else 0.0
+        if math.hypot(dx + ux * t, dy + uy * t) - radius - radii[i] <= track_margin:
+            return True
+    return False
 
 
 @numba.njit(cache=True)
@@ -180,7 +218,7 @@ def _shortfall(
     settings: GuardSettings,
 ) -> float:
     """:func:`shortfall` in the kernel (``settings``: :meth:`GuardLimits.settings`)."""
-    radius, accel, yaw_accel, _, margin, track_margin, growth, sigmas, restart, period = settings
+    radius, accel, yaw_accel, _, margin, track_margin, growth, sigmas, restart, _, period = settings
     if command[0] == 0.0:
         return -np.inf
     decel = braking_decel(command[0], command[1], accel, yaw_accel)
@@ -204,9 +242,18 @@ def _guarded(
     settings: GuardSettings,
 ) -> tuple[float, float]:
     """:func:`guard` in the kernel."""
-    _, accel, yaw_accel, top, _, _, _, _, _, period = settings
     if _shortfall(command, points, tracked, pose, age, settings) <= PASS:
         return command
+    if settings[8] > 0.0 and run_into_at_rest(pose, twist, tracked, age, settings):
+        radius, accel, yaw_accel, top, margin, track_margin, growth, sigmas, _, rest, period = (
+            settings
+        )
+        settings = (
+            radius, accel, yaw_accel, top, margin, track_margin, growth, sigmas, 0.0, rest, period
+        )  # fmt: skip
+        if _shortfall(command, points, tracked, pose, age, settings) <= PASS:
+            return command
+    _, accel, yaw_accel, top, _, _, _, _, _, _, period = settings
     v, w = command
     brake = max(abs(twist[0]) - accel * period, 0.0) * (1.0 if v > 0.0 else -1.0)
     if abs(brake) > abs(v):
