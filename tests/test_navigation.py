@@ -475,39 +475,43 @@ def pacing(t: float, centre: tuple[float, float], axis: int) -> tuple[Disc, Trac
     return (position, 0.25), TrackedObstacle(position, velocity, 0.25, track_id=7)
 
 
-@pytest.mark.parametrize("lane_memory", [30.0, 2.0])
+@pytest.mark.parametrize(
+    ("lane_memory", "pause_walk", "kept"),
+    [(30.0, 1.0, True), (2.0, 1.0, False), (30.0, 2.0, False)],
+)
 def test_the_local_planner_is_handed_moving_tracks_and_ones_that_just_slowed_down(
-    lane_memory: float,
+    lane_memory: float, pause_walk: float, kept: bool
 ) -> None:
     planner = SeeingPlanner()
-    params = quiet_params(moving_speed=0.1, lane_memory=lane_memory)
+    params = quiet_params(moving_speed=0.1, lane_memory=lane_memory, pause_walk=pause_walk)
     nav = Navigator(costmap_of(empty_room()), planner, params)
     here = Pose2D(5.0, 1.0, 0.0)
     nav.start(0.0, here, (8.0, 8.0))
 
-    def pacer_x(t: float) -> float:  # 0.5 m/s until 1 s, then 0.05 m/s, standing from 2 s
-        return 5.0 + 0.5 * min(t, 1.0) + 0.05 * min(max(t - 1.0, 0.0), 1.0)
+    def pacer_x(t: float) -> float:  # 0.5 m/s until 2.4 s, then 0.05 m/s, standing from 3.4 s
+        return 4.0 + 0.5 * min(t, 2.4) + 0.05 * min(max(t - 2.4, 0.0), 1.0)
 
     def speed(t: float) -> float:
-        return 0.5 if t <= 1.0 else 0.05 if t <= 2.0 else 0.0
+        return 0.5 if t <= 2.4 else 0.05 if t <= 3.4 else 0.0
 
     def world(t: float) -> list[Disc]:
-        return [((4.0, 4.0), 0.2), ((pacer_x(t), 4.0), 0.2)]
+        return [((3.0, 4.0), 0.2), ((pacer_x(t), 4.0), 0.2)]
 
     def tracks(t: float) -> tuple[TrackedObstacle, ...]:
-        box = TrackedObstacle((4.0, 4.0), (0.02, 0.0), 0.2, track_id=1)  # standing throughout
+        box = TrackedObstacle((3.0, 4.0), (0.02, 0.0), 0.2, track_id=1)  # standing throughout
         return box, TrackedObstacle((pacer_x(t), 4.0), (speed(t), 0.0), 0.2, track_id=2)
 
-    watch(nav, here, [0.1 * k for k in range(1, 36)], world, tracks)
+    watch(nav, here, [0.1 * k for k in range(1, 61)], world, tracks)
     handed = [[o.track_id for o in seen] for seen in planner.seen]
     # First seen, nothing is known to move. Then the pacer, crossing the robot's view, enters
-    # space seen free: it is moving, and stays so for lane_memory after it was last fast (at
-    # 1 s) even when it stands, with the pace it walked at: a paused walker may walk on. The box
-    # never is.
-    assert handed[0] == [] and all(h == [2] for h in handed[5:30])
-    assert handed[-1] == ([2] if lane_memory > 3.5 else [])
+    # space seen free: it is moving, and stays so for moving_memory (2 s) after it was last
+    # fast (at 2.4 s) even when it stands. Having walked 1.25 m, it stays so for lane_memory,
+    # with the pace it walked at: a paused walker may walk on (not one that walked less than
+    # pause_walk, as a box whose fitted centre drifts). The box never is.
+    assert handed[0] == [] and all(h == [2] for h in handed[5:40])
+    assert handed[-1] == ([2] if kept else [])
     assert not any(1 in h for h in handed)
-    paces = [math.hypot(*o.pace) for seen in planner.seen[20:] for o in seen if o.pace]
+    paces = [math.hypot(*o.pace) for seen in planner.seen[30:] for o in seen if o.pace]
     assert paces and all(pace == pytest.approx(0.5) for pace in paces)
 
 

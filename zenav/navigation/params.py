@@ -38,11 +38,14 @@ class NavigatorParams:
     - ``moving_memory``: a moving track's pace is the fastest velocity it showed over this long
       (s) up to when it was last faster than ``moving_speed``: a walker slowing through 0 to
       turn back, or pausing, walks on at the pace it walked at.
-    - ``lane_memory``: a track that was moving this recently (s) still is, for the local planner
-      and the rules below alike (it may be turning back, or paused, and walk on at once; the
-      collision guard's restart margin needs its pace); and how long its way is remembered: one
-      pacing a lane is expected to go as far along it as it has gone within this long before
-      turning back.
+    - ``lane_memory``: how long (s) a moving track's way is remembered: one pacing a lane is
+      expected to go as far along it as it has gone within this long before turning back. A
+      track that was moving within ``moving_memory`` still is, for the local planner and the
+      rules below alike (it may be turning back); one that was within ``lane_memory`` still is
+      if it walked ``pause_walk`` since (paused, it may walk on at once: the collision guard's
+      restart margin needs its pace).
+    - ``pause_walk``: how far (m) a track must have walked within ``lane_memory`` to stay moving
+      while it stands: a walker has, a box whose fitted centre drifted for a moment has not.
     - ``moving_window``: a track is moving only if it is also displaced at ``moving_speed`` on
       average over this long (s; since it was born, while younger): the centre fitted to a box
       seen from a moving robot wanders with the part in view, and its filtered speed with it.
@@ -87,6 +90,7 @@ class NavigatorParams:
     moving_speed: float = 0.1
     moving_memory: float = 2.0
     lane_memory: float = 30.0
+    pause_walk: float = 1.0
     moving_window: float = 1.0
     blocker_memory_s: float = 20.0
     free_space_share: float = 0.25
@@ -101,7 +105,8 @@ class NavigatorParams:
         require_positive(self, "goal_tolerance", "block_lookahead", "virtual_offset")
         require_non_negative(
             self, "block_clearance", "replan_min_interval_s", "route_margin", "escalation_reset",
-            "moving_speed", "moving_memory", "lane_memory", "moving_window", "blocker_memory_s",
+            "moving_speed", "moving_memory", "lane_memory", "pause_walk", "moving_window",
+            "blocker_memory_s",
             "start_search", "sight_lost_s", "wait_radius", "yield_radius",
         )  # fmt: skip
         if not 0.0 <= self.free_space_share <= 1.0:

@@ -4,8 +4,9 @@ scan points never block the route.
 A track moves when it is faster than ``moving_speed`` now, displaced that fast on average over
 ``moving_window`` (the centre fitted to a box seen from a moving robot wanders with the part in
 view, and its filtered speed with it) and entering space seen free: its returns lie where a scan of
-the last ``moving_window`` saw through. A track seen moving stays so, by id, for ``lane_memory``
-(an obstacle turning back slows down through 0; a walker that pauses walks on), and carries its
+the last ``moving_window`` saw through. A track seen moving stays so, by id, for
+``moving_memory`` (an obstacle turning back slows down through 0), and for ``lane_memory`` once
+it has walked ``pause_walk`` (a walker that pauses walks on), and carries its
 ``pace``, the fastest velocity it showed over the ``moving_memory`` up to when it was last seen
 moving (a paused walker keeps the pace it walked at), and how far along it the track has been
 within the last ``lane_memory``: one pacing a lane turns back where it did before. A standing
@@ -70,9 +71,9 @@ class TrackMotion:
     def moving(self, frame: ScanFrame) -> tuple[TrackedObstacle, ...]:
         """The moving ones of the frame's tracks: faster than ``moving_speed`` now, displaced
         that fast over ``moving_window`` (:meth:`_displaced`) and entering space seen free
-        (:meth:`_entering_free_space`), or, by track id, so within the last ``lane_memory``
-        seconds. Call once per frame, after :meth:`record_scan`: each call records a sighting
-        of every track."""
+        (:meth:`_entering_free_space`), or, by track id, so a moment ago
+        (:meth:`_still_moving`). Call once per frame, after :meth:`record_scan`: each call
+        records a sighting of every track."""
         p, last, obstacles, stamp = self.params, self._last_fast, frame.tracks, frame.stamp
         displaced = [self._displaced(o, stamp) for o in obstacles]  # every sighting recorded
         fast = [
@@ -93,8 +94,25 @@ class TrackMotion:
             del self._paces[track]
         for track in [i for i in self._trails if i not in live]:
             del self._trails[track]
-        moving = [o for o, now in zip(obstacles, fast, strict=True) if now or o.track_id in last]
+        moving = [
+            o for o, now in zip(obstacles, fast, strict=True) if now or self._still_moving(o, stamp)
+        ]
         return tuple(self._paced(o, stamp) for o in moving)
+
+    def _still_moving(self, obstacle: TrackedObstacle, stamp: float) -> bool:
+        """Whether a track not fast now still counts as moving: it was fast within the last
+        ``moving_memory`` (turning back, slowing through 0), or within ``lane_memory`` and has
+        walked ``pause_walk`` since (a walker that paused; a box whose fitted centre drifted
+        for a moment has not)."""
+        last = self._last_fast.get(obstacle.track_id) if obstacle.track_id is not None else None
+        if last is None:
+            return False
+        if stamp - last <= self.params.moving_memory:
+            return True
+        x, y = obstacle.position
+        trail = self._trails.get(obstacle.track_id, ())
+        walked = max((math.hypot(px - x, py - y) for _, px, py in trail), default=0.0)
+        return walked >= self.params.pause_walk
 
     def _paced(self, obstacle: TrackedObstacle, stamp: float) -> TrackedObstacle:
         """``obstacle`` with its ``pace``, the fastest velocity its track showed over the
