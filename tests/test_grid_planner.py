@@ -13,7 +13,7 @@ from helpers.grid_oracle import BINARY, Case, assert_valid_path, oracle_cost, ra
 from zenav.costmap import InflationParams, inflate
 from zenav.grid import OCCUPIED, OccupancyGrid
 from zenav.params import ParamError
-from zenav.planning.astar import PlanStatus, padded_cost
+from zenav.planning.astar import PlanStatus
 from zenav.planning.global_planner import (
     AUTO_LANDMARK_CELLS,
     AUTO_LANDMARKS,
@@ -28,7 +28,6 @@ from zenav.planning.grid_planner import (
     measure_landmarks,
     plan_cells,
 )
-from zenav.planning.jps import jump_table, update_jump_table
 from zenav.planning.open_list import Workspace
 
 
@@ -97,23 +96,6 @@ def _blocked(grid: OccupancyGrid, rng: np.random.Generator, cells: int) -> Occup
     return OccupancyGrid(data, grid.resolution)
 
 
-def test_local_table_update_equals_a_rebuild() -> None:
-    rng = np.random.default_rng(7)
-    for _ in range(150):
-        height, width = (int(v) for v in rng.integers(2, 45, size=2))
-        data = np.where(rng.random((height, width)) < rng.uniform(0, 0.5), OCCUPIED, 0)
-        before = inflate(OccupancyGrid(data.astype(np.int8), 1.0), BINARY)
-        changed = data.copy()
-        for _ in range(int(rng.integers(1, 8))):  # blocked and freed cells
-            changed[rng.integers(height), rng.integers(width)] = (
-                OCCUPIED if rng.random() < 0.7 else 0
-            )
-        after = inflate(OccupancyGrid(changed.astype(np.int8), 1.0), BINARY)
-        old, new = padded_cost(before.cost), padded_cost(after.cost)
-        updated = update_jump_table(jump_table(old, width + 2), old, new, width + 2)
-        assert np.array_equal(updated, jump_table(new, width + 2))
-
-
 def test_blockers_move_the_planner_to_the_new_map() -> None:
     rng = np.random.default_rng(3)
     grid = OccupancyGrid(np.where(rng.random((60, 70)) < 0.2, OCCUPIED, 0).astype(np.int8), 1.0)
@@ -122,17 +104,20 @@ def test_blockers_move_the_planner_to_the_new_map() -> None:
     for _ in range(10):
         blocked = inflate(_blocked(grid, rng, 40), BINARY)
         moved = static.with_costmap(blocked)
-        fresh = GridPlanner(blocked)
-        assert moved.has_jump_table and moved.landmarks is static.landmarks  # only blocked
+        fresh = GridPlanner(blocked)  # JPS+: its table built at its first query
+        fresh.use_landmarks(static.landmarks)
+        assert moved.landmarks is static.landmarks  # only blocked
         free = np.argwhere(blocked.traversable)
         for _ in range(5):
             a, b = free[rng.integers(len(free), size=2)]
             start, goal = (int(a[0]), int(a[1])), (int(b[0]), int(b[1]))
             expected = fresh.plan(start, goal, algorithm="jps")
-            plan = moved.plan(start, goal, algorithm="jps")
+            plan = moved.plan(start, goal, algorithm="jps")  # scanned online: the same plan
             assert plan.status is expected.status
+            assert np.array_equal(plan.cells, expected.cells)
             if plan.ok:
                 assert plan.cost == pytest.approx(oracle_cost(blocked, start, goal), abs=1e-9)
+        assert fresh.has_jump_table and not moved.has_jump_table
     freed = inflate(OccupancyGrid(np.zeros((60, 70), dtype=np.int8), 1.0), BINARY)
     assert static.with_costmap(freed).landmarks is not static.landmarks  # rebuilt
 

@@ -40,7 +40,6 @@ from zenav.planning.jps import (
     jps_kernel,
     jump_table,
     path_cells,
-    update_jump_table,
 )
 from zenav.planning.landmarks import NO_LANDMARKS, Landmarks, Search, build_landmarks
 from zenav.planning.open_list import FOUND, HEAP_FULL, Workspace, trace_back
@@ -120,6 +119,7 @@ class GridPlanner:
         self.flat_cost = padded_cost(costmap.cost)
         self.workspace = workspace or Workspace.for_cells(self.flat_cost.size)
         self._table: JumpTable | None = None
+        self._online = False  # a planner moved to blockers never builds a table
         self.landmark_cost_weight = float(landmark_cost_weight)
         self.landmarks = self._landmarks(landmarks)
         self.setup_ms = (time.perf_counter() - t0) * 1e3
@@ -159,14 +159,18 @@ class GridPlanner:
 
     @property
     def has_jump_table(self) -> bool:
-        """Whether the JPS+ table is built (at the first JPS query, or kept by
-        :meth:`with_costmap`)."""
+        """Whether the JPS+ table is built (at the first JPS query)."""
         return self._table is not None
 
     def build_jump_table(self) -> None:
-        """Build the JPS+ table now rather than at the first JPS query (no-op if it is built,
-        or if a row or column is too long for one: JPS then scans online)."""
-        if self._table is None and max(self.flat_cost.size // self.width, self.width) <= MAX_SIDE:
+        """Build the JPS+ table now rather than at the first JPS query (no-op if it is built, if
+        a row or column is too long for one, or for a planner moved by :meth:`with_costmap`:
+        JPS then scans online)."""
+        if (
+            self._table is None
+            and not self._online
+            and max(self.flat_cost.size // self.width, self.width) <= MAX_SIDE
+        ):
             self._table = jump_table(self.flat_cost, self.width)
 
     @property
@@ -179,9 +183,10 @@ class GridPlanner:
 
     def with_costmap(self, costmap: Costmap) -> GridPlanner:
         """A planner for ``costmap``, this planner's map with cells blocked or freed (same shape),
-        sharing its search arrays: use one of the two at a time. A built jump table is updated
-        where the change can reach it (:func:`~zenav.planning.jps.update_jump_table`); the
-        landmarks are kept while cells are only blocked (distances only grow, so the bounds
+        sharing its search arrays: use one of the two at a time. It has no JPS+ table and
+        scans online (the same plans): a box on the Nav2 warehouse changes 0.2 M of the
+        table's entries, 117 ms to update against 2.3 ms for the replan's search without it.
+        The landmarks are kept while cells are only blocked (distances only grow, so the bounds
         hold), and rebuilt when one is freed. ``setup_ms`` is what this took."""
         if costmap.cost.shape != self.costmap.cost.shape:
             raise ValueError(
@@ -195,10 +200,7 @@ class GridPlanner:
             workspace=self.workspace,
             kernels_loaded=True,
         )
-        if self._table is not None:
-            other._table = update_jump_table(
-                self._table, self.flat_cost, other.flat_cost, self.width
-            )
+        other._online = True
         if self.landmarks.shape[0] > 0:
             cheaper = np.any(other.flat_cost < self.flat_cost)  # a cell freed, or its cost lower
             other.landmarks = (

@@ -224,59 +224,6 @@ def jump_table(cost: npt.NDArray[np.uint8], width: int) -> JumpTable:
     return table
 
 
-@numba.njit(cache=True)
-def _dirty(
-    changed: npt.NDArray[np.int64], offsets: npt.NDArray[np.int64], n: int, forward: bool
-) -> npt.NDArray[np.int64]:
-    """The cells ``changed + offsets`` inside the grid, unique, in fill order."""
-    cells = (changed.reshape(-1, 1) + offsets.reshape(1, -1)).ravel()
-    cells = np.unique(cells[(cells >= 0) & (cells < n)])
-    return cells[::-1] if forward else cells
-
-
-@numba.njit(cache=True)
-def _update(
-    old: npt.NDArray[np.uint8], cost: npt.NDArray[np.uint8], width: int, table: JumpTable
-) -> None:
-    """Update ``table`` in place from grid ``old`` to grid ``cost`` (see update_jump_table)."""
-    n = cost.size
-    changed = np.nonzero((old >= INSCRIBED) != (cost >= INSCRIBED))[0].astype(np.int64)
-    straight_changed = np.zeros(n, dtype=np.bool_)
-    for d in range(8):
-        drow, dcol = _DIRECTIONS[d]
-        column = direction_index(drow, dcol)
-        vstep, hstep = drow * width, dcol
-        step = vstep + hstep
-        if d == 4:  # the diagonals also read the straight entries that changed
-            changed = np.concatenate((changed, np.nonzero(straight_changed)[0].astype(np.int64)))
-        if drow == 0 or dcol == 0:
-            side = 1 if dcol == 0 else width
-            offsets = np.array([0, -step, -step + side, -step - side, side, -side])
-        else:
-            offsets = np.array([0, -vstep, -hstep, -step])
-        for x0 in _dirty(changed, offsets, n, step > 0):
-            x = x0
-            while 0 <= x < n:
-                entry = _entry(cost, width, table, x, d)
-                if entry == table[x, column]:
-                    break  # the cells before it read only this entry and their own cells
-                table[x, column] = entry
-                if d < 4:
-                    straight_changed[x] = True
-                x -= step
-
-
-def update_jump_table(
-    table: JumpTable, old: npt.NDArray[np.uint8], cost: npt.NDArray[np.uint8], width: int
-) -> JumpTable:
-    """The JPS+ table of padded grid ``cost`` from ``table``, that of grid ``old`` (same shape):
-    only the entries a changed cell can reach are recomputed, each line walked back from the
-    change until an entry comes out as it was. Equal to :func:`jump_table` of ``cost``."""
-    updated = table.copy()
-    _update(old, cost, width, updated)
-    return updated
-
-
 @numba.njit(cache=True, inline="always")
 def _goal_on_line(table: JumpTable, node: int, steps: int, along: int, goal: int, d: int) -> bool:
     """Whether ``goal`` lies ``steps >= 0`` steps of ``along`` from ``node``, within the scan
