@@ -515,6 +515,39 @@ def test_the_local_planner_is_handed_moving_tracks_and_ones_that_just_slowed_dow
     assert paces and all(pace == pytest.approx(0.5) for pace in paces)
 
 
+@pytest.mark.parametrize(("offset", "kept"), [(0.0, True), (1.0, False)])
+def test_a_moving_track_lost_and_born_again_where_it_would_be_keeps_moving_with_its_pace(
+    offset: float, kept: bool
+) -> None:
+    # A walker crossing the view at 0.5 m/s is tracked as 2 until 2.0 s, lost for 0.3 s, then
+    # born again as 3, whose filtered velocity starts at 0 and takes until 3.0 s to build. Born
+    # where 2 would be by now, 3 is 2 again: moving from its first sighting, at 2's pace. Born
+    # 1 m (beyond rebirth_gap) off, it is a new track: nothing known of it until it moves.
+    planner = SeeingPlanner()
+    nav = Navigator(costmap_of(empty_room()), planner, quiet_params())
+    here = Pose2D(5.0, 1.0, 0.0)
+    nav.start(0.0, here, (8.0, 8.0))
+
+    def walker(t: float) -> tuple[float, float]:
+        return 3.0 + 0.5 * t, 4.0 + (offset if t >= 2.25 else 0.0)
+
+    def tracks(t: float) -> tuple[TrackedObstacle, ...]:
+        if t < 2.05:
+            return (TrackedObstacle(walker(t), (0.5, 0.0), 0.2, track_id=2),)
+        if t < 2.25:
+            return ()
+        return (TrackedObstacle(walker(t), (0.5 * (t >= 3.0), 0.0), 0.2, track_id=3),)
+
+    watch(nav, here, [0.1 * k for k in range(1, 29)], lambda t: [(walker(t), 0.2)], tracks)
+    reborn = [o for seen in planner.seen[22:] for o in seen]
+    assert all(h == [2] for h in ([o.track_id for o in seen] for seen in planner.seen[8:20]))
+    if kept:
+        assert [o.track_id for o in reborn] == [3] * 6
+        assert all(o.pace == pytest.approx((0.5, 0.0)) for o in reborn)
+    else:
+        assert reborn == []
+
+
 def test_a_pacing_track_keeps_its_pace_through_a_turn_and_knows_its_lane() -> None:
     # A person pacing 1 m to and fro at 0.5 m/s: turning back at either end, its velocity goes
     # through 0, its pace (the fastest velocity of the last moving_memory) does not; once it

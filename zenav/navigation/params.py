@@ -46,6 +46,9 @@ class NavigatorParams:
       restart margin needs its pace).
     - ``pause_walk``: how far (m) a track must have walked within ``lane_memory`` to stay moving
       while it stands: a walker has, a box whose fitted centre drifted for a moment has not.
+    - ``rebirth_gap``: a track born within this distance (m) of where a moving track lost within
+      ``moving_memory`` would be at its last velocity is that track again (hidden behind
+      another walker, or lost by the tracker and born again): moving at once, with its pace.
     - ``moving_window``: a track is moving only if it is also displaced at ``moving_speed`` on
       average over this long (s; since it was born, while younger): the centre fitted to a box
       seen from a moving robot wanders with the part in view, and its filtered speed with it.
@@ -91,6 +94,7 @@ class NavigatorParams:
     moving_memory: float = 2.0
     lane_memory: float = 30.0
     pause_walk: float = 1.0
+    rebirth_gap: float = 0.5
     moving_window: float = 1.0
     blocker_memory_s: float = 20.0
     free_space_share: float = 0.25
@@ -105,7 +109,8 @@ class NavigatorParams:
         require_positive(self, "goal_tolerance", "block_lookahead", "virtual_offset")
         require_non_negative(
             self, "block_clearance", "replan_min_interval_s", "route_margin", "escalation_reset",
-            "moving_speed", "moving_memory", "lane_memory", "pause_walk", "moving_window",
+            "moving_speed", "moving_memory", "lane_memory", "pause_walk", "rebirth_gap",
+            "moving_window",
             "blocker_memory_s",
             "start_search", "sight_lost_s", "wait_radius", "yield_radius",
         )  # fmt: skip

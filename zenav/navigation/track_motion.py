@@ -9,8 +9,11 @@ the last ``moving_window`` saw through. A track seen moving stays so, by id, for
 it has walked ``pause_walk`` (a walker that pauses walks on), and carries its
 ``pace``, the fastest velocity it showed over the ``moving_memory`` up to when it was last seen
 moving (a paused walker keeps the pace it walked at), and how far along it the track has been
-within the last ``lane_memory``: one pacing a lane turns back where it did before. A standing
-one is a static obstacle: its scan points stay blockers,
+within the last ``lane_memory``: one pacing a lane turns back where it did before. A track born
+within ``rebirth_gap`` of where a moving track lost within ``moving_memory`` would be, keeping
+its velocity, is that track again (one hidden behind another, or lost and found by the tracker):
+it is moving at once, with the lost one's pace and way. A standing one is a static obstacle: its
+scan points stay blockers,
 which the route is replanned round; a moving one's (the frame's returns that belong to it) pass.
 Parameters: :class:`~zenav.navigation.params.NavigatorParams`.
 """
@@ -53,6 +56,8 @@ class TrackMotion:
         self._seen: dict[int, deque[tuple[float, float, float]]] = {}  # id -> (stamp, x, y)
         self._paces: dict[int, deque[tuple[float, float, float]]] = {}  # id -> (stamp, vx, vy)
         self._trails: dict[int, deque[tuple[float, float, float]]] = {}  # id -> (stamp, x, y)
+        self._sighted: dict[int, tuple[TrackedObstacle, float]] = {}  # moving id -> (it, stamp)
+        self._lost: dict[int, tuple[TrackedObstacle, float]] = {}  # as seen last, not seen since
         self._recent_scans: deque[tuple[float, Beams]] = deque()
         self.latest = Beams((0.0, 0.0), np.empty((0, 2)))
         """The latest scan's returns as beams, for the obstacle memory."""
@@ -75,6 +80,7 @@ class TrackMotion:
         (:meth:`_still_moving`). Call once per frame, after :meth:`record_scan`: each call
         records a sighting of every track."""
         p, last, obstacles, stamp = self.params, self._last_fast, frame.tracks, frame.stamp
+        self._rebirths(obstacles, stamp)
         displaced = [self._displaced(o, stamp) for o in obstacles]  # every sighting recorded
         fast = [
             math.hypot(*o.velocity) > p.moving_speed
@@ -92,12 +98,43 @@ class TrackMotion:
             del self._seen[track]
         for track in [i for i in self._paces if i not in last]:
             del self._paces[track]
-        for track in [i for i in self._trails if i not in live]:
+        for track in [i for i in self._trails if i not in live and i not in self._lost]:
             del self._trails[track]
         moving = [
             o for o, now in zip(obstacles, fast, strict=True) if now or self._still_moving(o, stamp)
         ]
+        self._sighted = {o.track_id: (o, stamp) for o in moving if o.track_id is not None}
         return tuple(self._paced(o, stamp) for o in moving)
+
+    def _rebirths(self, obstacles: tuple[TrackedObstacle, ...], stamp: float) -> None:
+        """Carry a moving track lost within ``moving_memory`` over to a track born within
+        ``rebirth_gap`` of where it would be now at its last velocity (the nearest such): its
+        last fast stamp, pace and way, so that it is moving, and paced, from its first
+        sighting again."""
+        live = {o.track_id for o in obstacles}
+        self._lost.update((i, seen) for i, seen in self._sighted.items() if i not in live)
+        memory = self.params.moving_memory
+        for track in [i for i, (_, seen_at) in self._lost.items() if stamp - seen_at > memory]:
+            del self._lost[track]
+        born = [o for o in obstacles if o.track_id is not None and o.track_id not in self._seen]
+        for obstacle in born:
+            best, nearest = None, self.params.rebirth_gap
+            for track, (sighting, seen_at) in self._lost.items():
+                ahead = stamp - seen_at
+                x = sighting.position[0] + sighting.velocity[0] * ahead
+                y = sighting.position[1] + sighting.velocity[1] * ahead
+                gap = math.hypot(obstacle.position[0] - x, obstacle.position[1] - y)
+                if gap <= nearest:
+                    best, nearest = track, gap
+            if best is None or obstacle.track_id is None:
+                continue
+            del self._lost[best]
+            if best in self._last_fast:
+                self._last_fast[obstacle.track_id] = self._last_fast[best]
+            if best in self._paces:
+                self._paces[obstacle.track_id] = self._paces.pop(best)
+            if best in self._trails:
+                self._trails[obstacle.track_id] = self._trails.pop(best)
 
     def _still_moving(self, obstacle: TrackedObstacle, stamp: float) -> bool:
         """Whether a track not fast now still counts as moving: it was fast within the last
