@@ -141,13 +141,14 @@ class TrackMotion:
         ``moving_memory`` (turning back, slowing through 0), or within ``lane_memory`` and has
         walked ``pause_walk`` since (a walker that paused; a box whose fitted centre drifted
         for a moment has not)."""
-        last = self._last_fast.get(obstacle.track_id) if obstacle.track_id is not None else None
-        if last is None:
+        track = obstacle.track_id
+        last = self._last_fast.get(track) if track is not None else None
+        if track is None or last is None:
             return False
         if stamp - last <= self.params.moving_memory:
             return True
         x, y = obstacle.position
-        trail = self._trails.get(obstacle.track_id, ())
+        trail = self._trails.get(track, ())
         walked = max((math.hypot(px - x, py - y) for _, px, py in trail), default=0.0)
         return walked >= self.params.pause_walk
 
