@@ -2,7 +2,7 @@
 
 import typer
 
-from zenav.cli import bench, demo, experiment, plan, recordings, scenarios, services, sim
+from zenav.cli import bench, demo, experiment, goals, plan, recordings, scenarios, services, sim
 
 app = typer.Typer(
     name="zenav",
@@ -17,9 +17,9 @@ app.command(name="sim")(sim.sim)
 app.command(name="run")(services.run)
 app.command(name="up")(services.up)
 app.command(name="router")(services.router)
-app.command(name="goal")(services.goal)
-app.command(name="cancel")(services.cancel)
-app.command(name="status")(services.status)
+app.command(name="goal")(goals.goal)
+app.command(name="cancel")(goals.cancel)
+app.command(name="status")(goals.status)
 app.command(name="record")(recordings.record)
 app.command(name="info")(recordings.info)
 app.command(name="view")(recordings.view)

@@ -15,14 +15,8 @@ import numpy as np
 import typer
 
 from zenav.cli.common import fail
-from zenav.cli.services import (
-    GoalExit,
-    RecordOption,
-    finish_goal,
-    follow_goal,
-    goal_summary,
-    recording,
-)
+from zenav.cli.goals import GoalExit, finish_goal, follow_goal, goal_summary
+from zenav.cli.services import RecordOption, recording
 from zenav.shipped import scenarios_folder
 
 if TYPE_CHECKING:

@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING, Annotated
 import typer
 
 from zenav.cli.common import fail
-from zenav.cli.services import ConnectOption, CredentialsOption, ZenohConfigOption
+from zenav.cli.session import ConnectOption, CredentialsOption, ZenohConfigOption
 
 if TYPE_CHECKING:
     from zenav.replay.robot_side import Instant, Recorded
@@ -45,7 +45,7 @@ def record(
     from rich.live import Live
     from rich.text import Text
 
-    from zenav.cli.services import client_settings, connected_to, opened
+    from zenav.cli.session import client_settings, connected_to, opened
     from zenav.replay.recorder import Recorder
     from zenav.replay.recording import RecordingWriter
 
@@ -91,7 +91,7 @@ def view(
     credentials: CredentialsOption = None,
 ) -> None:
     """Serve the robot's keys live as Foxglove views (map, scan, tf, trail, route, obstacles)."""
-    from zenav.cli.services import client_settings, connected_to, opened
+    from zenav.cli.session import client_settings, connected_to, opened
     from zenav.replay.live_view import LiveView
 
     stop = threading.Event()

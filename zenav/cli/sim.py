@@ -74,7 +74,8 @@ def sim(
 def _record_through_services(path: Path, scenario: Scenario, record: Path) -> None:
     """Record the same run through the four services in lockstep, which drive exactly
     ``zenav sim``'s trajectory (tests/test_services.py), so the file holds the wire messages."""
-    from zenav.cli.services import follow_goal, recording
+    from zenav.cli.goals import follow_goal
+    from zenav.cli.services import recording
     from zenav.messages import Pose2D
     from zenav.services.launch import PROFILES, Profile
     from zenav.services.local_net import NetworkError, local_network
