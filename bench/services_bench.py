@@ -301,7 +301,7 @@ def _services_mission(path: Path) -> Mission:
         )
         net.wait_until(
             "local-apf holding the map and odometry",
-            lambda: net.received("local-apf", keys.map, keys.odom),
+            lambda: net.received("local-apf", keys.map, keys.step),
             30.0,
         )
         statuses: queue.SimpleQueue[NavigationStatus] = queue.SimpleQueue()

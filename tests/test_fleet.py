@@ -76,7 +76,7 @@ def test_each_robots_cmd_vel_goes_to_that_robot_alone_with_a_shared_map_and_plan
         for robot in goals:
             keys = RobotKeys(robot)
             net.wait_until(f"{robot}'s local-apf holding the map and odometry",
-                           partial(net.received, "local-apf", keys.map, keys.odom, robot=robot),
+                           partial(net.received, "local-apf", keys.map, keys.step, robot=robot),
                            60.0)  # fmt: skip
         for robot, (x, y) in goals.items():
             goal = Goal(header=Header(stamp=0), goal_id=f"goal-{robot}", pose=Pose2D(x, y),

@@ -1,5 +1,5 @@
-"""local-apf's inputs kept by stamp: lockstep instants complete whatever order their messages
-come in, scans are taken newest first, and the pose a scan was taken at is interpolated."""
+"""local-apf's inputs kept by stamp: lockstep instants complete whatever order their steps and
+scans come in, scans are taken newest first, and the pose a scan was taken at is interpolated."""
 
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ from collections.abc import Sequence
 import pytest
 
 from zenav.local.types import Pose2D as LocalPose
-from zenav.messages import Clock, GroundTruth, Header, LaserScan, Odometry, Pose2D, Twist
+from zenav.messages import GroundTruth, Header, LaserScan, Odometry, Pose2D, Step, Twist
 from zenav.services.robot_inputs import Instants, OdometryHistory, PendingScans
 
 MS = 1_000_000
@@ -29,11 +29,8 @@ def scan(stamp: int) -> LaserScan:
 def instant_messages(k: int) -> list[object]:
     stamp = k * 50 * MS
     named = stamp if k % 2 == 0 else (k - 1) * 50 * MS  # a scan every other instant
-    messages: list[object] = [
-        Clock(stamp=stamp, scan=named),
-        GroundTruth(header=Header(stamp=stamp), pose=Pose2D(0.1 * k, 0.0), twist=Twist(0.0, 0.0)),
-        odometry(stamp, 0.1 * k),
-    ]
+    truth = GroundTruth(header=Header(stamp=stamp), pose=Pose2D(0.1 * k, 0.0), twist=Twist())
+    messages: list[object] = [Step(odometry=odometry(stamp, 0.1 * k), truth=truth, scan=named)]
     return messages + ([scan(stamp)] if k % 2 == 0 else [])
 
 
@@ -41,17 +38,14 @@ def answered(order: Sequence[object]) -> list[int]:
     instants, history, scans = Instants(), OdometryHistory(), PendingScans()
     done = []
     for message in order:
-        if isinstance(message, Clock):
-            instants.add_clock(message)
-        elif isinstance(message, GroundTruth):
-            instants.add_truth(message)
-        elif isinstance(message, LaserScan):
-            scans.add(message)
+        if isinstance(message, Step):
+            instants.add(message)
+            history.add(message.odometry)
         else:
-            assert isinstance(message, Odometry)
-            history.add(message)
+            assert isinstance(message, LaserScan)
+            scans.add(message)
         for odom, truth in instants.complete(history, scans):
-            assert truth.header.stamp == odom.header.stamp
+            assert truth is not None and truth.header.stamp == odom.header.stamp
             scans.take(odom.header.stamp)
             done.append(odom.header.stamp)
     return done
@@ -62,10 +56,7 @@ def test_instants_complete_in_stamp_order_whatever_order_their_messages_come_in(
     messages = [m for k in range(20) for m in instant_messages(k)]
     expected = [k * 50 * MS for k in range(20)]
     assert answered(messages) == expected
-    streams = [
-        [m for m in messages if type(m) is kind]
-        for kind in (Clock, GroundTruth, LaserScan, Odometry)
-    ]
+    streams = [[m for m in messages if type(m) is kind] for kind in (Step, LaserScan)]
     rng = random.Random(5)
     for _ in range(50):
         queues = [list(stream) for stream in streams]

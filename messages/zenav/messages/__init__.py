@@ -44,7 +44,15 @@ from zenav.messages.planning import (
     Route,
     Segment,
 )
-from zenav.messages.sensors import SCAN_COUNT_TOL, Clock, CmdVel, GroundTruth, LaserScan, Odometry
+from zenav.messages.sensors import (
+    SCAN_COUNT_TOL,
+    Clock,
+    CmdVel,
+    GroundTruth,
+    LaserScan,
+    Odometry,
+    Step,
+)
 
 __all__ = [
     "SCAN_COUNT_TOL",
@@ -77,6 +85,7 @@ __all__ = [
     "Route",
     "SchemaVersionError",
     "Segment",
+    "Step",
     "TrackedObstacle",
     "TrackedObstacles",
     "Twist",

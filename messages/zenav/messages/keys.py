@@ -1,6 +1,6 @@
 """The key-expression layout: one namespace per robot, so robots share a Zenoh network.
 
-    zenav/<robot>/scan  odom  cmd_vel  goal  cancel  route  status  obstacles  clock  truth
+    zenav/<robot>/scan  odom  cmd_vel  goal  cancel  route  status  obstacles  clock  truth  step
     zenav/<robot>/health/<service>
     zenav/<robot>/map   (queryable: replies OccupancyGrid)
     zenav/<robot>/plan  (queryable: PlanRequest in, PlanResult out)
@@ -21,7 +21,7 @@ from zenav.messages.health import Health
 from zenav.messages.maps import OccupancyGrid
 from zenav.messages.navigation import NavigationStatus, TrackedObstacles
 from zenav.messages.planning import CancelGoal, Goal, PlanRequest, PlanResult, Route
-from zenav.messages.sensors import Clock, CmdVel, GroundTruth, LaserScan, Odometry
+from zenav.messages.sensors import Clock, CmdVel, GroundTruth, LaserScan, Odometry, Step
 
 PREFIX = "zenav"
 DEFAULT_ROBOT = "robot"
@@ -40,6 +40,7 @@ TOPICS: dict[str, type[Message]] = {
     "obstacles": TrackedObstacles,
     "clock": Clock,
     "truth": GroundTruth,
+    "step": Step,
 }
 """Each topic of a robot's namespace and the message published on it."""
 
@@ -98,6 +99,7 @@ class RobotKeys:
     obstacles = _Key()
     clock = _Key()
     truth = _Key()
+    step = _Key()
     map = _Key()
     plan = _Key()
 

@@ -1,4 +1,5 @@
-"""What the robot side publishes and consumes: scans, odometry, cmd_vel, the clock, ground truth."""
+"""What the robot side publishes and consumes: scans, odometry, cmd_vel, the clock, ground truth,
+and in lockstep the step that bundles an instant for the controller."""
 
 from __future__ import annotations
 
@@ -196,3 +197,32 @@ class GroundTruth(Message, frozen=True, kw_only=True):
 
     def __post_init__(self) -> None:
         require_finite(self, "distance_m")
+
+
+class Step(Message, frozen=True, kw_only=True):
+    """One lockstep instant of the robot side in one message, for the controller that answers it:
+    the odometry (its stamp is the instant's), the ground truth at it (None: a robot without one)
+    and ``scan``, the stamp of the newest scan published at or before it (None: none yet), as the
+    clock names it. The scan itself travels apart on its own key; the controller answers the
+    step once that scan has come. What a lockstep robot side sends in place of three messages
+    (clock, ground truth, odometry), which it still publishes for everyone else.
+    """
+
+    odometry: Odometry
+    truth: GroundTruth | None = None
+    scan: NonNegInt | None = None
+
+    def __post_init__(self) -> None:
+        stamp = self.odometry.header.stamp
+        if self.truth is not None and self.truth.header.stamp != stamp:
+            raise ValueError(
+                f"truth.header.stamp ({self.truth.header.stamp}) must equal the odometry's "
+                f"({stamp})"
+            )
+        if self.scan is not None and self.scan > stamp:
+            raise ValueError(f"scan ({self.scan}) must not be after the odometry's stamp ({stamp})")
+
+    @property
+    def stamp(self) -> int:
+        """The instant's stamp (ns): the odometry's."""
+        return self.odometry.header.stamp

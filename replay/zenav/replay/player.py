@@ -1,12 +1,13 @@
 """Push a recording's robot side through the live pipeline and collect its answers.
 
 A :class:`Player` plays the robot (and the map service) for the global-planner and local-apf
-services: it answers the map queryable with the recorded map and publishes, instant by instant,
-the recorded clock, ground truth, scan and odometry, as the sim bridge does. The recorded goal
+services: it answers the map queryable with the recorded map and publishes, instant by instant, the
+recorded clock, ground truth, scan and odometry as the sim bridge does (in lockstep, the scan and
+the instant's :class:`~zenav.messages.Step`, which is what local-apf takes there). The recorded goal
 is sent once local-apf has the first instant. Each recorded message is sent once: the instants a
-lockstep bridge publishes again while its clock holds are skipped. The recording is open loop:
-the robot's recorded motion does not follow the new commands; what is compared is what the
-pipeline decides.
+lockstep bridge publishes again while its clock holds are skipped. The recording is open loop: the
+robot's recorded motion does not follow the new commands; what is compared is what the pipeline
+decides.
 
 Two timings (:class:`Timing`):
 
@@ -35,8 +36,9 @@ from zenav.messages import CmdVel, NavigationStatus, decode
 from zenav.messages.keys import RobotKeys
 from zenav.replay.recorder import KeyListener, stamp_of
 from zenav.replay.recording import RecordingWriter
-from zenav.replay.robot_side import Instant, Recorded, ReplayError
+from zenav.replay.robot_side import Instant, Recorded, ReplayError, lockstep_instants
 from zenav.services.local_net import local_network
+from zenav.services.robot_inputs import odometry_key
 
 OUTPUTS = ("cmd_vel", "route", "status", "obstacles")
 """What the pipeline answers with."""
@@ -95,6 +97,10 @@ class Player:
         self.recorded = recorded
         self.timing = timing
         self.keys = RobotKeys(recorded.robot)
+        self.instants = (
+            recorded.instants if timing.rate is not None
+            else lockstep_instants(self.keys, recorded.instants)
+        )  # fmt: skip
         self.answered = 0
         self.ended: int | None = None  # the stamp of the goal's end
         self._lock = threading.Condition()
@@ -137,7 +143,7 @@ class Player:
         """Play every instant; ``ready()`` says when local-apf has taken the first (the goal
         follows it), ``progress(done, total)`` is called per instant. The instants answered
         (lockstep) or sent (rate) before the goal's end."""
-        instants = self.recorded.instants
+        instants = self.instants
         if not self.recorded.goals:
             raise ReplayError("the recording holds no goal; give one with --goal X Y")
         self._send(instants[0])
@@ -252,7 +258,7 @@ def replay_through_services(
         started = time.perf_counter()
         answered = player.run(
             lambda: (
-                net.received("local-apf", keys.map, keys.odom)
+                net.received("local-apf", keys.map, odometry_key(keys, timing.rate is None))
                 and net.received("global-planner", keys.map)
             ),
             progress,

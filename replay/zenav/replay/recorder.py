@@ -50,10 +50,17 @@ def stamp_of(data: bytes) -> int | None:
     return read.stamp if isinstance(read.stamp, int) else None
 
 
+UNRECORDED = ("step",)
+"""Topics left out by default: the lockstep step repeats the clock, ground truth and odometry
+recorded beside it."""
+
+
 def default_keys(robot: str) -> list[str]:
-    """What ``zenav record`` takes by default: every topic of ``robot`` and its health."""
+    """What ``zenav record`` takes by default: every topic of ``robot`` (but ``UNRECORDED``) and
+    its health."""
     keys = RobotKeys(robot)
-    return [f"{keys.prefix}/{name}" for name in TOPICS] + [keys.any_health]
+    topics = [f"{keys.prefix}/{name}" for name in TOPICS if name not in UNRECORDED]
+    return [*topics, keys.any_health]
 
 
 class KeyListener(ABC):

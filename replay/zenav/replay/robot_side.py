@@ -5,7 +5,9 @@ the clock (naming the newest scan), the ground truth, the scan if a new one came
 odometry. :func:`read_recording` takes them from a zenav recording (each recorded message once);
 :func:`robot_instants` builds them from decoded scans and odometry (ROS 2 bags, CARMEN logs);
 :func:`scans_map` maps a recording without a map from its own scans. A remap
-(:func:`parse_remaps`) plays a recorded topic as one of the robot side's. Pure: no Zenoh.
+(:func:`parse_remaps`) plays a recorded topic as one of the robot side's. In lockstep an instant
+goes out as the lockstep bridge sends it to local-apf (:func:`lockstep_instants`: the scan and
+one :class:`~zenav.messages.Step`). Pure: no Zenoh.
 """
 
 from __future__ import annotations
@@ -23,8 +25,10 @@ from zenav.messages import (
     GroundTruth,
     Header,
     LaserScan,
+    MessageError,
     OccupancyGrid,
     Odometry,
+    Step,
     Twist,
     decode,
     encode,
@@ -122,6 +126,35 @@ def read_recording(
             f"{path}: no robot-side messages of robot {robot!r} ({', '.join(ROBOT_SIDE)})"
         )
     return Recorded(robot, recorded_map, goals, [instants[t] for t in sorted(instants)])
+
+
+def lockstep_instants(keys: RobotKeys, instants: Sequence[Instant]) -> list[Instant]:
+    """``instants`` as a lockstep robot side sends them to local-apf: the scan, then the clock,
+    ground truth and odometry as one :class:`~zenav.messages.Step` (naming the clock's scan, or
+    without a clock the newest scan so far); an instant without odometry is its scan alone."""
+    lockstep: list[Instant] = []
+    newest: int | None = None
+    for instant in instants:
+        messages = dict(instant.messages)
+        sent = []
+        if keys.scan in messages:
+            newest = decode(messages[keys.scan], LaserScan).header.stamp
+            sent.append((keys.scan, messages[keys.scan]))
+        if keys.odom in messages:
+            try:
+                step = _step(keys, messages, newest)
+            except MessageError as error:
+                raise ReplayError(f"the instant at {instant.stamp / 1e9:.3f} s: {error}") from None
+            sent.append((keys.step, encode(step)))
+        lockstep.append(Instant(instant.stamp, sent))
+    return lockstep
+
+
+def _step(keys: RobotKeys, messages: Mapping[str, bytes], newest: int | None) -> Step:
+    clock = decode(messages[keys.clock], Clock) if keys.clock in messages else None
+    truth = decode(messages[keys.truth], GroundTruth) if keys.truth in messages else None
+    return Step(odometry=decode(messages[keys.odom], Odometry), truth=truth,
+                scan=clock.scan if clock is not None else newest)  # fmt: skip
 
 
 @dataclass(frozen=True)

@@ -8,7 +8,8 @@ the recording never reaches. local-apf controls at 20 Hz (``CONTROL_PERIOD_S``, 
 controller frequency), holding its command on the odometry between. :func:`measure` replays it
 through global-planner and local-apf processes in lockstep
 (:func:`~zenav.replay.player.replay_through_services`) and reports the recorded seconds per wall
-second (``speedup``). The baseline, in the same run: the same instants decoded and run through
+second (``speedup``). The baseline, in the same run: the same instants (as lockstep sends them:
+the scan and the step) decoded and run through
 an in-process :class:`~zenav.navigation.local_stack.LocalStack` (each scan perceived, a cycle
 at each due odometry by the same :class:`~zenav.navigation.control_rate.ControlRate`), routes
 planned in-process. Where the time goes, per instant: decoding (timed here, as the services
@@ -33,13 +34,11 @@ from zenav.grid import OccupancyGrid as Grid
 from zenav.local.types import Pose2D, Twist2D
 from zenav.mapio import save_map
 from zenav.messages import (
-    Clock,
     Goal,
-    GroundTruth,
     Header,
     LaserScan,
     OccupancyGrid,
-    Odometry,
+    Step,
     decode,
     encode,
     to_seconds,
@@ -48,7 +47,7 @@ from zenav.messages import Pose2D as WirePose
 from zenav.messages.keys import RobotKeys, type_of
 from zenav.navigation.control_rate import ControlRate
 from zenav.replay.player import replay_through_services
-from zenav.replay.robot_side import Instant, Recorded
+from zenav.replay.robot_side import Instant, Recorded, lockstep_instants
 from zenav.services.sim_robot import SimRobot
 from zenav.sim.runner import hybrid_stack
 from zenav.sim.scenario import Scenario, load_scenario
@@ -108,28 +107,27 @@ def corridor_recording(scenario: Scenario, minutes: float, robot: str = "robot")
     return Recorded(robot, encode(grid), [encode(goal)], instants)
 
 
-def decode_seconds(recorded: Recorded) -> float:
-    """Wall time (s) to decode and validate every robot-side message, as the services do."""
+def decode_seconds(instants: list[Instant]) -> float:
+    """Wall time (s) to decode and validate every message of ``instants``, as the services do."""
     started = time.perf_counter()
-    for instant in recorded.instants:
+    for instant in instants:
         for key, data in instant.messages:
             decode(data, type_of(key))
     return time.perf_counter() - started
 
 
-def in_process_seconds(recorded: Recorded, scenario: Scenario) -> float:
-    """Wall time (s) of the recording's instants decoded and run through one in-process
-    LocalStack: each scan perceived, a cycle at each due odometry, as local-apf runs them."""
+def in_process_seconds(recorded: Recorded, instants: list[Instant], scenario: Scenario) -> float:
+    """Wall time (s) of ``instants`` (the recording's, as lockstep sends them) decoded and run
+    through one in-process LocalStack: each scan perceived, a cycle at each due odometry, as
+    local-apf runs them."""
     stack = hybrid_stack(scenario)
     keys = RobotKeys(recorded.robot)
     goal = decode(recorded.goals[0], Goal)
     rate = ControlRate(round(CONTROL_PERIOD_S * 1e9))
     started, outcome = time.perf_counter(), None
-    for k, instant in enumerate(recorded.instants):
+    for k, instant in enumerate(instants):
         messages = dict(instant.messages)
-        odom = decode(messages[keys.odom], Odometry)
-        for key in (keys.clock, keys.truth):
-            decode(messages[key], Clock if key == keys.clock else GroundTruth)
+        odom = decode(messages[keys.step], Step).odometry
         pose, stamp = Pose2D(odom.pose.x, odom.pose.y, odom.pose.yaw), to_seconds(odom.header.stamp)
         if keys.scan in messages:
             stack.perceive(decode(messages[keys.scan], LaserScan).to_scan(), pose)
@@ -172,9 +170,11 @@ def measure(minutes: float, progress: Callable[[int, int], None]) -> ReplayBench
         recorded = corridor_recording(scenario, minutes)
         run = replay_through_services(recorded, folder / "answers.mcap", progress,
                                       scenario=path, config=config)  # fmt: skip
-        in_process_s = in_process_seconds(recorded, scenario)
-    keys, count = RobotKeys(recorded.robot), len(recorded.instants)
-    decode_ms = 1e3 * decode_seconds(recorded) / count
+        keys = RobotKeys(recorded.robot)
+        lockstep = lockstep_instants(keys, recorded.instants)
+        in_process_s = in_process_seconds(recorded, lockstep, scenario)
+    count = len(recorded.instants)
+    decode_ms = 1e3 * decode_seconds(lockstep) / count
     return ReplayBench(
         minutes=minutes,
         instants=count,

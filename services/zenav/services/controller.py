@@ -12,11 +12,12 @@ period (:func:`robot_scenario`). Routes come from the global-planner service
 tracked obstacles; a contact the robot reports (the ground truth's count) ends the goal as a
 collision, as in ``zenav sim``.
 
-In lockstep an instant is answered once all of it has come (its clock, ground truth, odometry
-and the scan the clock names; :mod:`~zenav.services.robot_inputs`), whatever order the keys
-deliver them in, and from its own stamp and odometry alone, so a replay may keep several instants
-in flight and get the same answers. The last instant of a goal gets no command: the simulator
-then holds, as ``zenav sim`` ends its loop.
+In lockstep the robot side sends each instant as one :class:`~zenav.messages.Step` (odometry, ground
+truth and the newest scan's stamp) beside its scan, and the instant is answered once both have come
+(:mod:`~zenav.services.robot_inputs`), whatever order the keys deliver them in, and from its own
+stamp and odometry alone, so a replay may keep several instants in flight and get the same answers.
+The last instant of a goal gets no command: the simulator then holds, as ``zenav sim`` ends its
+loop.
 
 When the scan or the odometry is older than its timeout (at each instant by its stamp in
 lockstep, else by the wall clock), it commands zero and reports ``sensor_timeout`` until they
@@ -50,6 +51,7 @@ from zenav.messages import (
     OccupancyGrid,
     Odometry,
     Route,
+    Step,
     TrackedObstacle,
     TrackedObstacles,
     Twist,
@@ -171,10 +173,13 @@ class Controller:
         self._routes = node.publisher(keys.route, Route)
         self._obstacles = node.publisher(keys.obstacles, TrackedObstacles)
         node.subscribe(keys.map, OccupancyGrid, self._on_map)
-        node.subscribe(keys.clock, Clock, self._on_clock)
-        node.subscribe(keys.truth, GroundTruth, self._on_truth)
         node.subscribe(keys.scan, LaserScan, self._on_scan)
-        node.subscribe(keys.odom, Odometry, self._on_odom, deadline_s=scenario.dt)
+        if self._lockstep:  # one message an instant beside the scan: the step
+            node.subscribe(keys.step, Step, self._on_step, deadline_s=scenario.dt)
+        else:
+            node.subscribe(keys.clock, Clock, self._on_clock)
+            node.subscribe(keys.truth, GroundTruth, self._contact)
+            node.subscribe(keys.odom, Odometry, self._on_odom, deadline_s=scenario.dt)
         node.subscribe(keys.goal, Goal, self._on_goal)
         node.subscribe(keys.cancel, CancelGoal, self._on_cancel)
         node.serve(keys.status, None, lambda _: self.status)
@@ -205,16 +210,10 @@ class Controller:
 
     def _on_clock(self, clock: Clock) -> None:
         self._clock = clock.stamp
-        if self._lockstep:
-            self._instants.add_clock(clock)
-            self._advance()
 
-    def _on_truth(self, truth: GroundTruth) -> None:
-        if self._lockstep:
-            self._instants.add_truth(truth)
-            self._advance()
-            return
-        self._contact(truth)
+    def _on_step(self, step: Step) -> None:
+        self._instants.add(step)
+        self._on_odom(step.odometry)
 
     def _contact(self, truth: GroundTruth) -> None:
         """A new contact the robot reports ends the goal as a collision."""
@@ -250,10 +249,11 @@ class Controller:
             self._instant(odom)
 
     def _advance(self) -> None:
-        """Lockstep: answer the instants whose clock, ground truth, odometry and scan (the one
-        the clock names) have all come, in stamp order."""
+        """Lockstep: answer the instants whose step and scan (the one the step names) have both
+        come, in stamp order."""
         for odom, truth in self._instants.complete(self._odom, self._scans):
-            self._contact(truth)
+            if truth is not None:
+                self._contact(truth)
             self._instant(odom)
 
     def _instant(self, odom: Odometry) -> None:

@@ -1,9 +1,11 @@
 """The robot-bridge service: the robot's side of zenav, here the built-in simulator.
 
-It publishes the robot's clock, ground truth, scan and odometry (in that order, so that a
-controller triggered by odometry already holds the scan and any contact of the same instant),
-and drives the robot on cmd_vel. The simulated clock holds still until a goal is active, so a
-goal sent at any wall time starts the same run, and in three modes it then advances:
+It publishes the robot's clock, ground truth, scan and odometry (in that order, so that a controller
+triggered by odometry already holds the scan and any contact of the same instant), and drives the
+robot on cmd_vel. In lockstep it also publishes each instant as one :class:`~zenav.messages.Step`
+after its scan, which is all local-apf takes beside the scan. The simulated clock holds still until
+a goal is active, so a goal sent at any wall time starts the same run, and in three modes it then
+advances:
 
 - real time (``speed`` 1) or scaled (``speed`` K): one step per ``dt / K`` of wall time, with the
   newest cmd_vel; one older than ``deadman_s`` of simulated time stops the robot;
@@ -25,6 +27,7 @@ from zenav.messages import (
     NavigationStatus,
     NavState,
     Odometry,
+    Step,
 )
 from zenav.services.config import BridgeSection
 from zenav.services.node import Node
@@ -47,6 +50,7 @@ class RobotBridge:
         self._truth = node.publisher(keys.truth, GroundTruth)
         self._scan = node.publisher(keys.scan, LaserScan)
         self._odom = node.publisher(keys.odom, Odometry)
+        self._steps = node.publisher(keys.step, Step) if settings.lockstep else None
         self._command: CmdVel | None = None
         self._active = False
         self._sensing = robot.sense()
@@ -63,6 +67,8 @@ class RobotBridge:
         self._truth.put(sensing.truth)
         if sensing.scan is not None:
             self._scan.put(sensing.scan)
+        if self._steps is not None:
+            self._steps.put(sensing.step)
         self._odom.put(sensing.odometry)
         self._published_at = time.monotonic()
 

@@ -1,5 +1,5 @@
 """What local-apf has heard from the robot and not yet used: its odometry history, its scans not
-yet perceived and, in lockstep, the instants being put together.
+yet perceived and, in lockstep, the steps waiting for their scan.
 
 Messages on different keys may arrive in any order, and a replay keeps several instants in
 flight, so each is kept by its stamp until its turn. Pure: no Zenoh.
@@ -12,10 +12,11 @@ import math
 from collections.abc import Iterator
 
 from zenav.local.types import Pose2D
-from zenav.messages import Clock, GroundTruth, LaserScan, Odometry
+from zenav.messages import GroundTruth, LaserScan, Odometry, Step
+from zenav.messages.keys import RobotKeys
 
 PENDING = 100
-"""Messages of this many instants at most wait to be used (scans, clocks, ground truths)."""
+"""Messages of this many instants at most wait to be used (scans, steps)."""
 ODOM_HISTORY = 200
 """Odometry samples kept to find the pose a scan was taken at."""
 
@@ -24,7 +25,7 @@ def pose_of(odom: Odometry) -> Pose2D:
     return Pose2D(odom.pose.x, odom.pose.y, odom.pose.yaw)
 
 
-def _newest(pending: dict[int, Clock] | dict[int, GroundTruth] | dict[int, LaserScan]) -> None:
+def _newest(pending: dict[int, Step] | dict[int, LaserScan]) -> None:
     """Keep the ``PENDING`` newest of ``pending`` (by stamp), in place."""
     if len(pending) <= PENDING:
         return
@@ -96,37 +97,36 @@ class PendingScans:
 
 
 class Instants:
-    """Lockstep: an instant is complete once its clock, ground truth and odometry have come, and
-    the scan its clock names; :meth:`complete` gives the complete ones in stamp order."""
+    """Lockstep: an instant is complete once its step (odometry, ground truth) has come and the
+    scan the step names; :meth:`complete` gives the complete ones in stamp order."""
 
     def __init__(self) -> None:
-        self.clocks: dict[int, Clock] = {}
-        self.truths: dict[int, GroundTruth] = {}
+        self.steps: dict[int, Step] = {}
         self.answered = -1  # the newest instant given
 
-    def add_clock(self, clock: Clock) -> None:
-        if clock.stamp > self.answered:
-            self.clocks[clock.stamp] = clock
-            _newest(self.clocks)
-
-    def add_truth(self, truth: GroundTruth) -> None:
-        if truth.header.stamp > self.answered:
-            self.truths[truth.header.stamp] = truth
-            _newest(self.truths)
+    def add(self, step: Step) -> None:
+        if step.stamp > self.answered:
+            self.steps[step.stamp] = step
+            _newest(self.steps)
 
     def complete(
         self, odometry: OdometryHistory, scans: PendingScans
-    ) -> Iterator[tuple[Odometry, GroundTruth]]:
+    ) -> Iterator[tuple[Odometry, GroundTruth | None]]:
         """The next complete instants (odometry and ground truth), in stamp order, each once."""
         samples = odometry.samples
         i = odometry.after(self.answered)
         while i < len(samples):
             stamp, odom = samples[i]
-            clock, truth = self.clocks.get(stamp), self.truths.get(stamp)
-            if clock is None or truth is None or not scans.has(clock.scan):
+            step = self.steps.get(stamp)
+            if step is None or not scans.has(step.scan):
                 return
             self.answered = stamp
-            self.clocks = {t: c for t, c in self.clocks.items() if t > stamp}
-            self.truths = {t: g for t, g in self.truths.items() if t > stamp}
-            yield odom, truth
+            self.steps = {t: s for t, s in self.steps.items() if t > stamp}
+            yield odom, step.truth
             i = odometry.after(stamp)  # the consumer may have added samples meanwhile
+
+
+def odometry_key(keys: RobotKeys, lockstep: bool) -> str:
+    """The key local-apf takes its odometry on: the step in lockstep, else odom (for a check
+    that it has some, in its health)."""
+    return keys.step if lockstep else keys.odom

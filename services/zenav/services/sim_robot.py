@@ -19,6 +19,7 @@ from zenav.messages import (
     LaserScan,
     Odometry,
     Pose2D,
+    Step,
     Twist,
     to_nanoseconds,
 )
@@ -39,6 +40,11 @@ class Sensing:
     truth: GroundTruth
     odometry: Odometry
     scan: LaserScan | None
+
+    @property
+    def step(self) -> Step:
+        """The instant as a lockstep controller takes it, beside the scan."""
+        return Step(odometry=self.odometry, truth=self.truth, scan=self.clock.scan)
 
 
 def scan_message(scan: Scan, seq: int) -> LaserScan:
