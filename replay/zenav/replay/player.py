@@ -63,16 +63,25 @@ class Timing:
 
 
 class AnswerLog(KeyListener):
-    """What the pipeline answers on ``keys``, kept until the replay knows where the goal ended."""
+    """What the pipeline answers on ``keys``, kept until the replay knows where the goal ended;
+    each answer is also handed to ``heard`` (key, bytes), as it comes."""
 
-    def __init__(self, session: zenoh.Session, robot: str, keys: Sequence[str]) -> None:
+    def __init__(
+        self,
+        session: zenoh.Session,
+        robot: str,
+        keys: Sequence[str],
+        heard: Callable[[str, bytes], None],
+    ) -> None:
         self.answers: list[tuple[str, bytes, int, int | None]] = []
         self._last = time.monotonic()
+        self._heard = heard
         super().__init__(session, robot, keys)
 
     def take(self, key: str, data: bytes, arrived_ns: int) -> None:
         self.answers.append((key, data, arrived_ns, stamp_of(data)))
         self._last = time.monotonic()
+        self._heard(key, data)
 
     def write(self, path: Path, until: int | None) -> None:
         """Write the answers stamped at or before ``until`` (None: all) to ``path``, once none
@@ -90,7 +99,8 @@ class AnswerLog(KeyListener):
 
 class Player:
     """Plays ``recorded`` into the pipeline on ``session`` with ``timing``; :meth:`run` returns
-    at the goal's end or the recording's."""
+    at the goal's end or the recording's. :attr:`answers` holds what the pipeline answered (one
+    subscription a key serves both: one Python thread's wake-up a sample, not two)."""
 
     def __init__(self, session: zenoh.Session, recorded: Recorded, timing: Timing) -> None:
         self.session = session
@@ -113,21 +123,21 @@ class Player:
                 self.keys.map, lambda query: query.reply(self.keys.map, grid)
             ))  # fmt: skip
             session.put(self.keys.map, grid)  # as a map service does: no wait for a retry
-        self._declared.append(session.declare_subscriber(self.keys.cmd_vel, self._on_cmd_vel))
-        self._declared.append(session.declare_subscriber(self.keys.status, self._on_status))
+        outputs = sorted(f"{self.keys.prefix}/{name}" for name in OUTPUTS)
+        self.answers = AnswerLog(session, recorded.robot, outputs, self._heard)
 
-    def _on_cmd_vel(self, sample: zenoh.Sample) -> None:
-        stamp = decode(sample.payload.to_bytes(), CmdVel).header.stamp
-        with self._lock:
-            self._commands.add(stamp)
-            self._lock.notify_all()
-
-    def _on_status(self, sample: zenoh.Sample) -> None:
-        status = decode(sample.payload.to_bytes(), NavigationStatus)
-        if status.state.terminal:
+    def _heard(self, key: str, data: bytes) -> None:
+        if key == self.keys.cmd_vel:
+            stamp = decode(data, CmdVel).header.stamp
             with self._lock:
-                self.ended = status.header.stamp if self.ended is None else self.ended
+                self._commands.add(stamp)
                 self._lock.notify_all()
+        elif key == self.keys.status:
+            status = decode(data, NavigationStatus)
+            if status.state.terminal:
+                with self._lock:
+                    self.ended = status.header.stamp if self.ended is None else self.ended
+                    self._lock.notify_all()
 
     def _send(self, instant: Instant) -> None:
         for key, data in instant.messages:
@@ -253,7 +263,6 @@ def replay_through_services(
     robot = recorded.robot
     with local_network(["global-planner", "local-apf"], flags, robot=robot) as net:
         keys = net.keys
-        log = AnswerLog(net.session, robot, sorted(f"{keys.prefix}/{name}" for name in OUTPUTS))
         player = Player(net.session, recorded, timing)
         started = time.perf_counter()
         answered = player.run(
@@ -264,7 +273,7 @@ def replay_through_services(
             progress,
         )
         wall_s = time.perf_counter() - started
-        log.write(answers, player.ended)
+        player.answers.write(answers, player.ended)
     played = recorded.instants[: max(answered, 1)]
     span_s = (played[-1].stamp - played[0].stamp) / 1e9
     return ReplayRun(len(recorded.instants), answered, span_s, wall_s)
