@@ -1,20 +1,20 @@
 """``zenav bench replay``: a long recording replayed in lockstep, against the same work in-process.
 
-:func:`corridor_recording` makes the recording as the lockstep sim bridge publishes it: a robot
-driven straight down a corridor (pillars at its walls, walkers pacing in lanes beside the robot's,
-so the tracker has tracks to keep) at 0.5 m/s for ``minutes``, odometry at 50 Hz and 360-beam
-scans at 10 Hz from the simulator's world, the map and a goal at the corridor's far end, which
-the recording never reaches. local-apf controls at 20 Hz (``CONTROL_PERIOD_S``, Nav2's usual
+:func:`corridor_recording` makes the recording as a recorder keeps the lockstep sim bridge's: a
+robot driven straight down a corridor (pillars at its walls, walkers pacing in lanes beside the
+robot's, so the tracker has tracks to keep) at 0.5 m/s for ``minutes``, odometry at 50 Hz and
+360-beam scans at 10 Hz from the simulator's world, the map and a goal at the corridor's far end,
+which the recording never reaches. local-apf controls at 20 Hz (``CONTROL_PERIOD_S``, Nav2's usual
 controller frequency), holding its command on the odometry between. :func:`measure` replays it
 through global-planner and local-apf processes in lockstep
 (:func:`~zenav.replay.player.replay_through_services`) and reports the recorded seconds per wall
-second (``speedup``). The baseline, in the same run: the same instants (as lockstep sends them:
-the scan and the step) decoded and run through
-an in-process :class:`~zenav.navigation.local_stack.LocalStack` (each scan perceived, a cycle
-at each due odometry by the same :class:`~zenav.navigation.control_rate.ControlRate`), routes
-planned in-process. Where the time goes, per instant: decoding (timed here, as the services
-decode), the control step (the baseline less decoding) and the services' own cost (transport,
-thread hops, waiting: the replay less the baseline).
+second (``speedup``). The baseline, in the same run: the same instants (as lockstep sends them: the
+scan and the step) decoded and run through an in-process
+:class:`~zenav.navigation.local_stack.LocalStack` (each scan perceived, a cycle at each due odometry
+by the same :class:`~zenav.navigation.control_rate.ControlRate`), routes planned in-process. Where
+the time goes, per instant: decoding (timed here, as the services decode), the control step (the
+baseline less decoding) and the services' own cost (transport, thread hops, waiting: the replay less
+the baseline).
 """
 
 from __future__ import annotations
@@ -87,8 +87,8 @@ def corridor_scenario(folder: Path, minutes: float) -> Path:
 
 
 def corridor_recording(scenario: Scenario, minutes: float, robot: str = "robot") -> Recorded:
-    """``minutes`` of the robot driven straight down ``scenario``'s corridor, as the lockstep
-    sim bridge publishes each instant (a heading loop keeps it on the centre line)."""
+    """``minutes`` of the robot driven straight down ``scenario``'s corridor, each instant as a
+    recording of the lockstep sim bridge holds it (a heading loop keeps it on the centre line)."""
     keys, sim = RobotKeys(robot), SimRobot(scenario)
     grid = OccupancyGrid.from_grid(scenario.load_map(), header=Header(stamp=0, frame_id="map"))
     goal = Goal(header=Header(stamp=0), goal_id="corridor",
