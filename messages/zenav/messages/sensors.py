@@ -204,8 +204,8 @@ class Step(Message, frozen=True, kw_only=True):
     the odometry (its stamp is the instant's), the ground truth at it (None: a robot without one)
     and ``scan``, the stamp of the newest scan published at or before it (None: none yet), as the
     clock names it. The scan itself travels apart on its own key; the controller answers the
-    step once that scan has come. What a lockstep robot side sends in place of three messages
-    (clock, ground truth, odometry), which it still publishes for everyone else.
+    step once that scan has come. In lockstep local-apf takes it in place of three messages
+    (clock, ground truth, odometry), which the sim bridge still publishes for everyone else.
     """
 
     odometry: Odometry
