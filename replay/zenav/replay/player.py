@@ -1,12 +1,13 @@
 """Push a recording's robot side through the live pipeline and collect its answers.
 
 A :class:`Player` plays the robot (and the map service) for the global-planner and local-apf
-services: it answers the map queryable with the recorded map and publishes, instant by instant,
-the recorded clock, ground truth, scan and odometry, as the sim bridge does. The recorded goal
+services: it answers the map queryable with the recorded map and publishes, instant by instant, the
+recorded clock, ground truth, scan and odometry as the sim bridge does (in lockstep, the scan and
+the instant's :class:`~zenav.messages.Step`, which is what local-apf takes there). The recorded goal
 is sent once local-apf has the first instant. Each recorded message is sent once: the instants a
-lockstep bridge publishes again while its clock holds are skipped. The recording is open loop:
-the robot's recorded motion does not follow the new commands; what is compared is what the
-pipeline decides.
+lockstep bridge publishes again while its clock holds are skipped. The recording is open loop: the
+robot's recorded motion does not follow the new commands; what is compared is what the pipeline
+decides.
 
 Two timings (:class:`Timing`):
 
@@ -35,8 +36,9 @@ from zenav.messages import CmdVel, NavigationStatus, decode
 from zenav.messages.keys import RobotKeys
 from zenav.replay.recorder import KeyListener, stamp_of
 from zenav.replay.recording import RecordingWriter
-from zenav.replay.robot_side import Instant, Recorded, ReplayError
+from zenav.replay.robot_side import Instant, Recorded, ReplayError, lockstep_instants
 from zenav.services.local_net import local_network
+from zenav.services.robot_inputs import odometry_key
 
 OUTPUTS = ("cmd_vel", "route", "status", "obstacles")
 """What the pipeline answers with."""
@@ -61,16 +63,25 @@ class Timing:
 
 
 class AnswerLog(KeyListener):
-    """What the pipeline answers on ``keys``, kept until the replay knows where the goal ended."""
+    """What the pipeline answers on ``keys``, kept until the replay knows where the goal ended;
+    each answer is also handed to ``heard`` (key, bytes), as it comes."""
 
-    def __init__(self, session: zenoh.Session, robot: str, keys: Sequence[str]) -> None:
+    def __init__(
+        self,
+        session: zenoh.Session,
+        robot: str,
+        keys: Sequence[str],
+        heard: Callable[[str, bytes], None],
+    ) -> None:
         self.answers: list[tuple[str, bytes, int, int | None]] = []
         self._last = time.monotonic()
+        self._heard = heard
         super().__init__(session, robot, keys)
 
     def take(self, key: str, data: bytes, arrived_ns: int) -> None:
         self.answers.append((key, data, arrived_ns, stamp_of(data)))
         self._last = time.monotonic()
+        self._heard(key, data)
 
     def write(self, path: Path, until: int | None) -> None:
         """Write the answers stamped at or before ``until`` (None: all) to ``path``, once none
@@ -88,13 +99,18 @@ class AnswerLog(KeyListener):
 
 class Player:
     """Plays ``recorded`` into the pipeline on ``session`` with ``timing``; :meth:`run` returns
-    at the goal's end or the recording's."""
+    at the goal's end or the recording's. :attr:`answers` holds what the pipeline answered (one
+    subscription a key serves both: one Python thread's wake-up a sample, not two)."""
 
     def __init__(self, session: zenoh.Session, recorded: Recorded, timing: Timing) -> None:
         self.session = session
         self.recorded = recorded
         self.timing = timing
         self.keys = RobotKeys(recorded.robot)
+        self.instants = (
+            recorded.instants if timing.rate is not None
+            else lockstep_instants(self.keys, recorded.instants)
+        )  # fmt: skip
         self.answered = 0
         self.ended: int | None = None  # the stamp of the goal's end
         self._lock = threading.Condition()
@@ -107,21 +123,21 @@ class Player:
                 self.keys.map, lambda query: query.reply(self.keys.map, grid)
             ))  # fmt: skip
             session.put(self.keys.map, grid)  # as a map service does: no wait for a retry
-        self._declared.append(session.declare_subscriber(self.keys.cmd_vel, self._on_cmd_vel))
-        self._declared.append(session.declare_subscriber(self.keys.status, self._on_status))
+        outputs = sorted(f"{self.keys.prefix}/{name}" for name in OUTPUTS)
+        self.answers = AnswerLog(session, recorded.robot, outputs, self._heard)
 
-    def _on_cmd_vel(self, sample: zenoh.Sample) -> None:
-        stamp = decode(sample.payload.to_bytes(), CmdVel).header.stamp
-        with self._lock:
-            self._commands.add(stamp)
-            self._lock.notify_all()
-
-    def _on_status(self, sample: zenoh.Sample) -> None:
-        status = decode(sample.payload.to_bytes(), NavigationStatus)
-        if status.state.terminal:
+    def _heard(self, key: str, data: bytes) -> None:
+        if key == self.keys.cmd_vel:
+            stamp = decode(data, CmdVel).header.stamp
             with self._lock:
-                self.ended = status.header.stamp if self.ended is None else self.ended
+                self._commands.add(stamp)
                 self._lock.notify_all()
+        elif key == self.keys.status:
+            status = decode(data, NavigationStatus)
+            if status.state.terminal:
+                with self._lock:
+                    self.ended = status.header.stamp if self.ended is None else self.ended
+                    self._lock.notify_all()
 
     def _send(self, instant: Instant) -> None:
         for key, data in instant.messages:
@@ -137,7 +153,7 @@ class Player:
         """Play every instant; ``ready()`` says when local-apf has taken the first (the goal
         follows it), ``progress(done, total)`` is called per instant. The instants answered
         (lockstep) or sent (rate) before the goal's end."""
-        instants = self.recorded.instants
+        instants = self.instants
         if not self.recorded.goals:
             raise ReplayError("the recording holds no goal; give one with --goal X Y")
         self._send(instants[0])
@@ -247,18 +263,17 @@ def replay_through_services(
     robot = recorded.robot
     with local_network(["global-planner", "local-apf"], flags, robot=robot) as net:
         keys = net.keys
-        log = AnswerLog(net.session, robot, sorted(f"{keys.prefix}/{name}" for name in OUTPUTS))
         player = Player(net.session, recorded, timing)
         started = time.perf_counter()
         answered = player.run(
             lambda: (
-                net.received("local-apf", keys.map, keys.odom)
+                net.received("local-apf", keys.map, odometry_key(keys, timing.rate is None))
                 and net.received("global-planner", keys.map)
             ),
             progress,
         )
         wall_s = time.perf_counter() - started
-        log.write(answers, player.ended)
+        player.answers.write(answers, player.ended)
     played = recorded.instants[: max(answered, 1)]
     span_s = (played[-1].stamp - played[0].stamp) / 1e9
     return ReplayRun(len(recorded.instants), answered, span_s, wall_s)
