@@ -16,7 +16,7 @@ import typer
 
 from zenav.cli.common import fail
 from zenav.cli.goals import GoalExit, finish_goal, follow_goal, goal_summary
-from zenav.cli.services import RecordOption, recording
+from zenav.cli.services import RecordOption, recorded_to_end, recording
 from zenav.shipped import scenarios_folder
 
 if TYPE_CHECKING:
@@ -71,11 +71,12 @@ def demo(
             log.open("w+b") as output,
             local_network(names, flags, start_timeout_s=START_TIMEOUT_S, output=output, say=say)
             as net,
-            recording(net.session, record, net.keys.robot),
+            recording(net.session, record, net.keys.robot) as recorder,
         ):  # fmt: skip
             say(f"goal ({x:g}, {y:g}) from ({scenario.start.x:g}, {scenario.start.y:g})")
             progress = follow_goal(net.client, Pose2D(x, y), scenario.goal_tolerance,
                                    wall_budget, quiet=as_json)  # fmt: skip
+            recorded_to_end(recorder, progress, net.keys)
     except NetworkError as error:
         fail(f"{str(error).splitlines()[0]}; see {log}", GoalExit.UNAVAILABLE)
     summary = goal_summary(progress)

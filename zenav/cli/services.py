@@ -25,6 +25,9 @@ from zenav.cli.session import (
 )
 
 if TYPE_CHECKING:
+    from zenav.messages.keys import RobotKeys
+    from zenav.replay.recorder import Recorder
+    from zenav.services.client import Progress
     from zenav.services.config import ServicesConfig
     from zenav.services.launch import Profile
     from zenav.services.supervisor import Supervisor
@@ -243,10 +246,11 @@ def launched(
 
 
 @contextmanager
-def recording(session: Session, path: Path | None, robot: str) -> Iterator[None]:
-    """Record ``robot``'s keys from ``session`` to ``path`` for the block (None: nothing)."""
+def recording(session: Session, path: Path | None, robot: str) -> Iterator[Recorder | None]:
+    """Record ``robot``'s keys from ``session`` to ``path`` for the block (None: nothing); the
+    block gets the recorder (see :func:`recorded_to_end`)."""
     if path is None:
-        yield
+        yield None
         return
     from zenav.replay.recorder import Recorder
     from zenav.replay.recording import RecordingWriter
@@ -257,9 +261,22 @@ def recording(session: Session, path: Path | None, robot: str) -> Iterator[None]
         fail(f"{path}: file: cannot write it ({error.strerror}); fix the path")
     recorder = Recorder(session, writer, robot)
     try:
-        yield
+        yield recorder
     finally:
         recorder.close()
+
+
+END_WAIT_S = 2.0
+"""How long a recording waits for a goal's last status and ground truth once the client has them."""
+
+
+def recorded_to_end(recorder: Recorder | None, progress: Progress, keys: RobotKeys) -> None:
+    """Let ``recorder`` (None: no recording) write the goal's end before it closes: the status
+    that ended it and the ground truth at that instant."""
+    status = progress.status
+    if recorder is not None and status is not None:
+        end = status.header.stamp
+        recorder.wait_written({keys.status: end, keys.truth: end}, END_WAIT_S)
 
 
 def router(

@@ -75,7 +75,7 @@ def _record_through_services(path: Path, scenario: Scenario, record: Path) -> No
     """Record the same run through the four services in lockstep, which drive exactly
     ``zenav sim``'s trajectory (tests/test_services.py), so the file holds the wire messages."""
     from zenav.cli.goals import follow_goal
-    from zenav.cli.services import recording
+    from zenav.cli.services import recorded_to_end, recording
     from zenav.messages import Pose2D
     from zenav.services.launch import PROFILES, Profile
     from zenav.services.local_net import NetworkError, local_network
@@ -86,9 +86,12 @@ def _record_through_services(path: Path, scenario: Scenario, record: Path) -> No
     try:
         with (
             local_network(names, flags) as net,
-            recording(net.session, record, net.keys.robot),
+            recording(net.session, record, net.keys.robot) as recorder,
         ):
             budget = scenario.timeout + 60.0
-            follow_goal(net.client, Pose2D(x, y), scenario.goal_tolerance, budget, quiet=True)
+            progress = follow_goal(
+                net.client, Pose2D(x, y), scenario.goal_tolerance, budget, quiet=True
+            )
+            recorded_to_end(recorder, progress, net.keys)
     except NetworkError as error:
         fail(f"record: {str(error).splitlines()[0]}")

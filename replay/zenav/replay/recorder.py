@@ -13,7 +13,7 @@ from __future__ import annotations
 import threading
 import time
 from abc import ABC, abstractmethod
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 
 import msgspec
 import zenoh
@@ -130,10 +130,28 @@ class Recorder(KeyListener):
         keys: Sequence[str] | None = None,
     ) -> None:
         self.writer = writer
+        self._newest: dict[str, int] = {}
+        self._written = threading.Condition()
         super().__init__(session, robot, keys)
 
     def take(self, key: str, data: bytes, arrived_ns: int) -> None:
-        self.writer.write(key, data, arrived_ns, stamp_of(data))
+        stamp = stamp_of(data)
+        self.writer.write(key, data, arrived_ns, stamp)
+        if stamp is not None:
+            with self._written:
+                self._newest[key] = max(stamp, self._newest.get(key, stamp))
+                self._written.notify_all()
+
+    def wait_written(self, stamps: Mapping[str, int], timeout_s: float) -> bool:
+        """Wait (at most ``timeout_s``) until a message stamped ``stamps[key]`` or later has been
+        written on each key: a subscriber of the same session may hear a message a moment after
+        another did, so a run's last messages are waited for before the file is closed."""
+
+        def written() -> bool:
+            return all(self._newest.get(key, -1) >= stamp for key, stamp in stamps.items())
+
+        with self._written:
+            return self._written.wait_for(written, timeout_s)
 
     def close(self) -> None:
         """Stop listening and finish the file."""
