@@ -87,10 +87,10 @@ def test_floats_and_packed_arrays_compare_within_the_tolerance_and_counts_exactl
     path = route.path_array().copy()
     path[3, 1] += 1e-12
     same = msgspec.structs.replace(route, path=pack_points(path))
-    assert first_divergence(got, {**got, route_key: [encode(same)]}) is None
+    assert first_divergence(got, {**got, route_key: [encode(same), *got[route_key][1:]]}) is None
     path[3, 1] += 1e-6
     moved = msgspec.structs.replace(route, path=pack_points(path))
-    divergence = first_divergence(got, {**got, route_key: [encode(moved)]})
+    divergence = first_divergence(got, {**got, route_key: [encode(moved), *got[route_key][1:]]})
     assert divergence is not None and divergence.field == "path[7]"  # row 3, y
     fewer = {k: items[:-1] if k.endswith("/status") else items for k, items in got.items()}
     divergence = first_divergence(got, fewer)

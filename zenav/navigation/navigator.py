@@ -53,6 +53,7 @@ from zenav.local.types import (
     Twist2D,
 )
 from zenav.navigation.escape import EscapeLadder, Rung
+from zenav.navigation.lanes import Lane, lanes_crossed, pacing_lane
 from zenav.navigation.obstacle_memory import ObstacleMemory
 from zenav.navigation.outcome import Event, Outcome
 from zenav.navigation.params import NavigatorParams
@@ -122,6 +123,7 @@ class Navigator:
         self._motion = TrackMotion(self.params, resolution, self._memory.seen_through)
         self._frame = ScanFrame.empty()
         self._moving: tuple[TrackedObstacle, ...] = ()
+        self._lanes: tuple[Lane, ...] = ()
         self._ladder = EscapeLadder(self.params, self.costmap, self.collision_radius)
         recovery = self.params.recovery
         self._recovery = None if recovery is None else Recovery(recovery, self.collision_radius)
@@ -241,6 +243,9 @@ class Navigator:
         self._frame = frame
         self._motion.record_scan(frame)
         self._moving = self._motion.moving(frame)
+        turn = self.params.lane_turn
+        paced = (pacing_lane(o, self._motion.trail(o.track_id), turn) for o in self._moving)
+        self._lanes = tuple(lane for lane in paced if lane is not None)
         standing = frame.off_tracks({o.track_id for o in self._moving})
         motion = self._motion
         self._memory.update(frame.stamp, motion.latest, standing, motion.trails(self._moving))
@@ -337,9 +342,19 @@ class Navigator:
         route = self._route
         events += route.follow(stamp, position, blockers, self._queue.current)
         lost = Event.SUBGOAL_HIDDEN in events
-        if self._replanner.due(stamp, route.blocked or lost):
+        if self._replanner.due(stamp, route.blocked or lost or self._crosses_lanes(stamp)):
             events.append(self._replan(stamp, position, blockers, abandon=lost))
         return events
+
+    def _crosses_lanes(self, stamp: float) -> bool:
+        """Whether the rest of the route crosses a lane and has not been replanned round the
+        lanes for ``lane_replan_s``."""
+        assert self._route is not None
+        p, replanner = self.params, self._replanner
+        if p.lane_cost is None or stamp - replanner.last_lane_replan < p.lane_replan_s:
+            return False
+        radius = self.costmap.params.robot_radius
+        return lanes_crossed(self._route.remaining, self._lanes, radius) > 0
 
     def _replan(
         self, stamp: float, position: Point, blockers: FloatArray, *, abandon: bool
@@ -347,7 +362,7 @@ class Navigator:
         """Ask for a route round ``blockers``, to replace the current one if it is better (or
         whatever it is, when the current one is to be ``abandon``-ed); what came of it at once,
         or ``REPLAN_PENDING`` until the planner answers."""
-        self._replanner.replan(stamp, position, blockers, abandon=abandon)
+        self._replanner.replan(stamp, position, blockers, abandon=abandon, lanes=self._lanes)
         came = self._collect(stamp, position)
         return Event.REPLAN_PENDING if came is None else came
 

@@ -52,6 +52,13 @@ class NavigatorParams:
     - ``moving_window``: a track is moving only if it is also displaced at ``moving_speed`` on
       average over this long (s; since it was born, while younger): the centre fitted to a box
       seen from a moving robot wanders with the part in view, and its filtered speed with it.
+    - ``lane_cost``: a replan whose route crosses lanes that walkers pace asks for one round
+      them too, and takes it unless it is longer by more than this (m) per lane crossed
+      (:mod:`~zenav.navigation.lanes`); None: lanes are not planned round.
+    - ``lane_turn``: a moving track paces a lane once it has been seen this far (m) farther
+      along its pace than it is (it has turned back).
+    - ``lane_replan_s``: a route that crosses a lane is replanned (round the lanes, hysteresis
+      applying) at most this often (s).
     - ``blocker_memory_s``: route checks and replans see the standing blockers of this long ago
       (s) too, until a scan sees through them (:mod:`zenav.navigation.obstacle_memory`): a box
       hidden behind another is not forgotten, so the route does not flip back through it.
@@ -96,6 +103,9 @@ class NavigatorParams:
     pause_walk: float = 1.0
     rebirth_gap: float = 0.5
     moving_window: float = 1.0
+    lane_cost: float | None = 4.0
+    lane_turn: float = 0.3
+    lane_replan_s: float = 4.0
     blocker_memory_s: float = 20.0
     free_space_share: float = 0.25
     carrot_distance: float | None = None
@@ -110,7 +120,7 @@ class NavigatorParams:
         require_non_negative(
             self, "block_clearance", "replan_min_interval_s", "route_margin", "escalation_reset",
             "moving_speed", "moving_memory", "lane_memory", "pause_walk", "rebirth_gap",
-            "moving_window",
+            "moving_window", "lane_turn", "lane_replan_s",
             "blocker_memory_s",
             "start_search", "sight_lost_s", "wait_radius", "yield_radius",
         )  # fmt: skip
@@ -120,6 +130,8 @@ class NavigatorParams:
             raise ValueError(f"collision_radius must be >= 0, got {self.collision_radius}")
         if self.carrot_distance is not None and not self.carrot_distance > 0.0:
             raise ValueError(f"carrot_distance must be > 0, got {self.carrot_distance}")
+        if self.lane_cost is not None and self.lane_cost < 0.0:
+            raise ValueError(f"lane_cost must be >= 0, got {self.lane_cost}")
         if self.replan_period_s is not None and not self.replan_period_s > 0.0:
             raise ValueError(f"replan_period_s must be > 0, got {self.replan_period_s}")
         if self.block_cycles < 1 or self.virtual_candidates < 1 or self.collision_points < 1:

@@ -25,6 +25,7 @@ import numpy as np
 import numpy.typing as npt
 
 from zenav.costmap import INSCRIBED, Costmap, with_obstacles
+from zenav.navigation.lanes import Lane, lane_points, lanes_crossed
 from zenav.navigation.outcome import Event
 from zenav.navigation.params import NavigatorParams
 from zenav.navigation.route import RouteFollower, polyline_arc
@@ -158,9 +159,17 @@ class Replan(NamedTuple):
 
 @dataclass(frozen=True, eq=False)
 class _Pending:
+    """A route asked for. With ``lanes``, the query it was asked by (``start``, ``blockers``),
+    so that a route round the lanes can be asked for when it crosses them; ``direct``, once
+    that is asked, the route that crosses them (with its costmap) and how many it crosses."""
+
     ticket: PlanTicket
     costmap: Costmap
     abandon: bool
+    lanes: tuple[Lane, ...] = ()
+    start: Point = (0.0, 0.0)
+    blockers: FloatArray = dataclasses.field(default_factory=lambda: np.empty((0, 2)))
+    direct: tuple[GlobalPlan, Costmap, int] | None = None
 
 
 class Replanner:
@@ -182,6 +191,8 @@ class Replanner:
         self.params = params
         self._last_replan = stamp
         self._pending: _Pending | None = None
+        self.last_lane_replan = -math.inf
+        """When a replan last considered lanes."""
         self.reason = ""
         """Why the last plan that came back cannot be followed (its status and message)."""
 
@@ -198,25 +209,33 @@ class Replanner:
         blockers: FloatArray,
         *,
         abandon: bool = True,
+        lanes: tuple[Lane, ...] = (),
     ) -> None:
-        """Ask for a route from ``position`` on ``costmap`` (the static one with ``blockers``)."""
+        """Ask for a route from ``position`` on ``costmap`` (the static one with ``blockers``);
+        with ``lanes``, round them as well should it cross them (:meth:`collect`)."""
         start_search = self.params.start_search
         query = RouteQuery(
             stamp, position, self.goal, blockers, costmap, start_search, self.costmap
         )
-        self._pending = _Pending(self.planner.request(query), costmap, abandon)
+        ticket = self.planner.request(query)
+        self._pending = _Pending(ticket, costmap, abandon, lanes, position, blockers)
 
     def usable(self, plan: GlobalPlan) -> bool:
         """Whether ``plan`` is a route to the goal: planned, and ending within
         ``goal_tolerance`` of it (A* may end elsewhere, ``GlobalPlannerParams.goal_tolerance``)."""
+        why = self._unusable(plan)
+        if why:
+            self.reason = why
+        return not why
+
+    def _unusable(self, plan: GlobalPlan) -> str:
+        """Why ``plan`` is no route to the goal ("": it is one)."""
         if not plan.ok:
-            self.reason = f"{plan.status.value}: {plan.grid_plan.message}".rstrip(": ")
-            return False
+            return f"{plan.status.value}: {plan.grid_plan.message}".rstrip(": ")
         gap = math.dist(plan.goal, self.goal)
         if gap > self.params.goal_tolerance:
-            self.reason = f"the route ends {gap:.2f} m from the goal"
-            return False
-        return True
+            return f"the route ends {gap:.2f} m from the goal"
+        return ""
 
     def first(self) -> GlobalPlan | None:
         """The first plan once it has come back and can be followed (None: pending, or
@@ -237,14 +256,25 @@ class Replanner:
         recent = stamp - self._last_replan < p.replan_min_interval_s
         return (needed or periodic) and not recent and self._pending is None
 
-    def replan(self, stamp: float, position: Point, blockers: FloatArray, *, abandon: bool) -> None:
-        """Ask for a route from ``position`` round ``blockers``; it is to replace the current
-        route if ``abandon`` (the current route leads nowhere), if blockers close the rest of the
-        current route or if it is shorter than that rest by ``route_margin`` (see
+    def replan(
+        self,
+        stamp: float,
+        position: Point,
+        blockers: FloatArray,
+        *,
+        abandon: bool,
+        lanes: tuple[Lane, ...] = (),
+    ) -> None:
+        """Ask for a route from ``position`` round ``blockers`` (and round ``lanes`` where that
+        costs less than crossing them); it is to replace the current route if ``abandon`` (the
+        current route leads nowhere), if blockers (or the lanes it went round) close the rest of
+        the current route or if it is shorter than that rest by ``route_margin`` (see
         :meth:`collect`)."""
         self._last_replan = stamp
+        if lanes:
+            self.last_lane_replan = stamp
         costmap = costmap_with(self.costmap, blockers, position)
-        self.request(stamp, costmap, position, blockers, abandon=abandon)
+        self.request(stamp, costmap, position, blockers, abandon=abandon, lanes=lanes)
 
     def abandon_current(self) -> None:
         """The pending route, when it comes, replaces the current one whatever it is."""
@@ -259,6 +289,11 @@ class Replanner:
             return None
         self._pending = None
         costmap = pending.costmap
+        if pending.direct is not None:
+            plan, costmap = self._cheaper(plan, costmap, pending.direct)
+        elif self.usable(plan) and (crossed := self._crossed(plan, pending.lanes)):
+            self._round_lanes(pending, plan, crossed)
+            return self.collect(position, route)
         if not self.usable(plan):
             return Replan(Event.REPLAN_FAILED, None, costmap)
         new_length = float(polyline_arc(plan.path)[-1])
@@ -266,6 +301,37 @@ class Replanner:
         if not (pending.abandon or shorter or self._closed(route.remaining, costmap)):
             return Replan(Event.REPLAN_REJECTED, None, costmap)
         return Replan(Event.REPLAN, plan, costmap)
+
+    def _crossed(self, plan: GlobalPlan, lanes: tuple[Lane, ...]) -> int:
+        """How many of ``lanes`` the route crosses (0 with ``lane_cost`` None)."""
+        if self.params.lane_cost is None or not lanes:
+            return 0
+        return lanes_crossed(plan.path, lanes, self.costmap.params.robot_radius)
+
+    def _round_lanes(self, pending: _Pending, direct: GlobalPlan, crossed: int) -> None:
+        """Ask, as ``pending`` asked, for a route with its lanes' bands as blockers too."""
+        lanes = lane_points(pending.lanes, self.costmap.grid.resolution)
+        blockers = np.vstack((pending.blockers, lanes))
+        costmap = costmap_with(self.costmap, blockers, pending.start)
+        stamp = self._last_replan
+        self.request(stamp, costmap, pending.start, blockers, abandon=pending.abandon)
+        assert self._pending is not None
+        self._pending = dataclasses.replace(
+            self._pending, direct=(direct, pending.costmap, crossed)
+        )
+
+    def _cheaper(
+        self, round_plan: GlobalPlan, costmap: Costmap, direct: tuple[GlobalPlan, Costmap, int]
+    ) -> tuple[GlobalPlan, Costmap]:
+        """The route round the lanes (planned on ``costmap``) unless it fails or is longer
+        than the one ``direct`` crosses them by by more than ``lane_cost`` per lane crossed."""
+        plan, direct_costmap, crossed = direct
+        assert self.params.lane_cost is not None
+        if not self._unusable(round_plan):
+            detour = float(polyline_arc(round_plan.path)[-1] - polyline_arc(plan.path)[-1])
+            if detour <= self.params.lane_cost * crossed:
+                return round_plan, costmap
+        return plan, direct_costmap
 
     def _closed(self, path: FloatArray, costmap: Costmap) -> bool:
         """Whether blockers (in ``costmap``) close part of ``path`` that the static map leaves

@@ -178,6 +178,13 @@ class TrackMotion:
             ahead = max(((px - x) * vx + (py - y) * vy) / speed for _, px, py in trail)
         return dataclasses.replace(obstacle, pace=(vx, vy), lane_ahead=max(ahead, 0.0))
 
+    def trail(self, track_id: int | None) -> list[tuple[float, float]]:
+        """The places a moving track has been, ``TRAIL_STEP`` apart over the last
+        ``lane_memory`` (none for a track without id)."""
+        if track_id is None:
+            return []
+        return [(x, y) for _, x, y in self._trails.get(track_id, ())]
+
     def trails(
         self, moving: tuple[TrackedObstacle, ...]
     ) -> tuple[FloatArray, FloatArray, FloatArray]:

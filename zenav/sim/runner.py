@@ -331,6 +331,7 @@ def navigator_for(
             collision_radius=scenario.robot.radius,
             carrot_distance=DWB_PRUNE_DISTANCE if dwb else None,
             recovery=RecoveryParams() if dwb else None,
+            lane_cost=None if dwb else NavigatorParams.lane_cost,  # Nav2 plans round no lanes
         ),
         route_planner,
     )
