@@ -13,7 +13,7 @@ from zenav.costmap import Costmap, InflationParams, inflate
 from zenav.grid import OCCUPIED, OccupancyGrid
 from zenav.local.types import TrackedObstacle
 from zenav.navigation import InProcessPlanner, NavigatorParams
-from zenav.navigation.lanes import Lane, lane_points, lanes_crossed, pacing_lane
+from zenav.navigation.lanes import Lane, lane_points, lanes_crossed, walked_lane
 from zenav.navigation.outcome import Event
 from zenav.navigation.replanner import Replanner
 from zenav.navigation.route import RouteFollower
@@ -33,18 +33,29 @@ def room(wall_to_wall: bool = False) -> Costmap:
     return inflate(OccupancyGrid(data, RES), params)
 
 
-def walker(position: tuple[float, float], lane_ahead: float) -> TrackedObstacle:
-    return TrackedObstacle(position, (0.4, 0.0), 0.3, track_id=3, pace=(0.4, 0.0),
-                           lane_ahead=lane_ahead)  # fmt: skip
+def walker(position: tuple[float, float]) -> TrackedObstacle:
+    return TrackedObstacle(position, (0.4, 0.0), 0.3, track_id=3, pace=(0.4, 0.0))
 
 
-def test_a_walker_paces_a_lane_once_it_has_turned_back_and_the_lane_is_its_trail() -> None:
-    trail = [(2.0, 5.02), (3.0, 4.98), (5.0, 5.0), (6.0, 5.01)]
-    assert pacing_lane(walker((4.0, 5.0), 0.0), trail, turn=0.3) is None  # not turned back yet
-    lane = pacing_lane(walker((4.0, 5.0), 2.0), trail, turn=0.3)
-    assert lane is not None
-    assert lane.start == pytest.approx((2.0, 5.0)) and lane.end == pytest.approx((6.0, 5.0))
-    assert lane.radius == 0.3
+@pytest.mark.parametrize(
+    ("xs", "paced"),
+    [
+        ([3.0, 4.0, 5.0, 6.0], False),  # walking on
+        ([4.0, 6.0, 5.0, 3.0], False),  # turned at one end: the other is not known
+        ([3.0, 6.0, 5.0, 2.0, 3.0], True),  # turned at both
+        ([3.0, 6.0, 5.9, 6.0, 5.8, 2.0, 4.0], True),  # a jitter is no turn
+        ([2.0, 6.0, 5.9, 6.0, 5.8, 6.0, 5.9], False),
+    ],
+)
+def test_a_walker_paces_a_lane_once_its_trail_has_turned_back_at_both_ends(
+    xs: list[float], paced: bool
+) -> None:
+    trail = [(x, 5.0 + 0.01 * (-1) ** k) for k, x in enumerate(xs[:-1])]
+    lane = walked_lane(walker((xs[-1], 5.0)), trail, turn=0.3)
+    assert lane is not None and lane.radius == 0.3 and lane.paced is paced
+    assert lane.start == pytest.approx((min(xs), 5.0)) and lane.end == pytest.approx((max(xs), 5.0))
+    standing = TrackedObstacle((1.0, 1.0), (0.0, 0.0), 0.3, track_id=4)
+    assert walked_lane(standing, trail, turn=0.3) is None
 
 
 def test_a_lanes_points_fill_its_band_and_no_more() -> None:
@@ -57,6 +68,9 @@ def test_a_lanes_points_fill_its_band_and_no_more() -> None:
     assert points[:, 1].min() >= 5.0 - 0.3 - 1e-9 and points[:, 1].max() <= 5.0 + 0.3 + 1e-9
     assert points[:, 0].min() >= 0.7 - 1e-9 and points[:, 0].max() <= 6.8 + 1e-9
     assert lane_points([], RES).shape == (0, 2)
+    longer = lane_points([LANE], RES, beyond=0.5)  # past the ends, not beside them
+    assert longer[:, 0].min() == pytest.approx(0.2) and longer[:, 0].max() >= 7.3 - 1e-9
+    assert longer[:, 1].max() <= 5.0 + 0.3 + 1e-9
 
 
 def test_a_path_crosses_the_lanes_whose_band_it_enters() -> None:
@@ -68,10 +82,18 @@ def test_a_path_crosses_the_lanes_whose_band_it_enters() -> None:
     assert lanes_crossed(beyond, [LANE], clearance=0.22) == 0
     assert lanes_crossed(graze, [LANE], clearance=0.22) == 1
     assert lanes_crossed(np.empty((0, 2)), [LANE], clearance=0.22) == 0
+    assert lanes_crossed(across, [LANE._replace(paced=False)], clearance=0.22) == 0
+    along = np.array([(0.5, 5.1), (7.0, 5.1)])  # down the lane, as a walker met head-on
+    assert lanes_crossed(along, [LANE], clearance=0.22) == 0
 
 
 def replan_across(
-    costmap: Costmap, lane_cost: float | None, lanes: tuple[Lane, ...] = (LANE,)
+    costmap: Costmap,
+    lane_cost: float | None,
+    lanes: tuple[Lane, ...] = (LANE,),
+    *,
+    abandon: bool = False,
+    round_only: bool = False,
 ) -> tuple[Event, npt.NDArray[np.float64]]:
     """Follow the first route from START to GOAL, replan at once with ``lanes`` known, and return
     what came of it and the route followed after it."""
@@ -81,7 +103,8 @@ def replan_across(
     first = replanner.first()
     assert first is not None
     route = RouteFollower(first, costmap, params, 0.22)
-    replanner.replan(1.0, START, np.empty((0, 2)), abandon=False, lanes=lanes)
+    none = np.empty((0, 2))
+    replanner.replan(1.0, START, none, abandon=abandon, lanes=lanes, round_only=round_only)
     came = replanner.collect(START, route)
     assert came is not None
     path = came.plan.path if came.plan is not None else first.path
@@ -110,3 +133,21 @@ def test_a_replan_crosses_a_lane_it_cannot_go_round() -> None:
     event, path = replan_across(costmap, lane_cost=100.0, lanes=(gap_lane,))
     assert event is Event.REPLAN_REJECTED
     assert lanes_crossed(path, [gap_lane], clearance=0.22) == 1
+
+
+def test_a_replan_for_lanes_alone_replaces_the_route_only_by_one_round_them() -> None:
+    # Asked because the route crosses a lane, a replan that would cross it anyway changes
+    # nothing, even where the current route is to be abandoned; one round it does.
+    event, _ = replan_across(room(), lane_cost=0.5, abandon=True, round_only=True)
+    assert event is Event.REPLAN_REJECTED
+    event, path = replan_across(room(), lane_cost=4.0, abandon=True, round_only=True)
+    assert event is Event.REPLAN and lanes_crossed(path, [LANE], clearance=0.22) == 0
+
+
+def test_a_route_round_a_lane_keeps_off_a_stretch_another_walker_walked() -> None:
+    # Round the paced lane's open east end lies a stretch another walker has walked (not yet
+    # seen to turn at both ends): no way round, so the route crosses the lane.
+    walked = Lane((6.6, 5.0), (9.5, 5.0), 0.3, paced=False)
+    event, path = replan_across(room(), lane_cost=100.0, lanes=(LANE, walked))
+    assert event is Event.REPLAN_REJECTED
+    assert lanes_crossed(path, [LANE], clearance=0.22) == 1

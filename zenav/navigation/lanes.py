@@ -1,70 +1,88 @@
 """Lanes that walkers pace: where a replan's route goes round traffic when a way round exists.
 
-A moving track that has turned back (it has been seen farther along its pace than it is:
-``lane_ahead``) paces a lane: the stretch of its pace's line that its trail of the last
-``lane_memory`` covers, as wide as the walker. A route that crosses a lane meets the walker there
-again and again, and a robot waiting at its edge may wait long; a route round it meets it never.
-So a replan whose route crosses lanes asks for a second route with every lane's band as
-blockers, and takes it unless it is longer by more than ``lane_cost`` per lane the first one
-crosses: a cost on the lanes, not a wall (Nav2's costmaps know no such layer). Parameters:
-:class:`~zenav.navigation.params.NavigatorParams`.
+A moving track has walked the stretch of its pace's line that its trail of the last
+``lane_memory`` covers, as wide as the walker, and paces it as a lane once the trail has turned
+back at both ends. A route that crosses a lane meets the walker there again and again, and a
+robot waiting at its edge may wait long; a route round it meets it never. So a replan whose
+route crosses lanes asks for a second route with every walked stretch's band as blockers (a way
+round one lane through another walker's way is none), and takes it unless it is longer by more
+than ``lane_cost`` per lane the first one crosses: a cost on the lanes, not a wall (Nav2's costmaps
+know no such layer). A route along a lane (a walker met head-on in a corridor) does not cross
+it. Parameters: :class:`~zenav.navigation.params.NavigatorParams`.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from typing import NamedTuple
 
 import numpy as np
 import numpy.typing as npt
 
 from zenav.local.types import TrackedObstacle
-from zenav.planning.geometry import polyline_gap
 
 FloatArray = npt.NDArray[np.float64]
 _NONE = np.empty((0, 2))
 CROSS_STEP = 0.05
-"""A lane's stretch is sampled this far apart (m) to tell whether a route crosses it."""
+"""A route is sampled this far apart (m) to tell whether it crosses a lane."""
 
 
 class Lane(NamedTuple):
-    """A stretch ``start -> end`` (m, map frame) that a walker of ``radius`` paces."""
+    """A stretch ``start -> end`` (m, map frame) that a walker of ``radius`` has walked;
+    ``paced`` if it has turned back at both of its ends."""
 
     start: tuple[float, float]
     end: tuple[float, float]
     radius: float
+    paced: bool = True
 
 
-def pacing_lane(
-    obstacle: TrackedObstacle, trail: Iterable[tuple[float, float]], turn: float
+def walked_lane(
+    obstacle: TrackedObstacle, trail: Sequence[tuple[float, float]], turn: float
 ) -> Lane | None:
-    """The lane ``obstacle`` paces, from the places of its ``trail``: the stretch of its pace's
-    line through its position that the trail's projections span. None unless it has turned
-    back (``lane_ahead`` at least ``turn``)."""
+    """The stretch ``obstacle`` has walked, from the places of its ``trail`` (oldest first): the
+    stretch of its pace's line through its position that the trail's projections span, paced
+    once the trail has turned back at both ends, each time by ``turn`` (m); a walker seen to
+    turn at one end may walk on at the other as far as it likes. None without a pace."""
     pace = obstacle.pace or obstacle.velocity
     speed = math.hypot(*pace)
-    if obstacle.lane_ahead < turn or speed == 0.0:
+    if speed == 0.0:
         return None
     x, y = obstacle.position
     ux, uy = pace[0] / speed, pace[1] / speed
-    along = [(px - x) * ux + (py - y) * uy for px, py in trail]
-    low, high = min(along, default=0.0), max(along, default=0.0)
-    start = (x + min(low, 0.0) * ux, y + min(low, 0.0) * uy)
-    end = (x + max(high, 0.0) * ux, y + max(high, 0.0) * uy)
-    return Lane(start, end, obstacle.radius)
+    along = [(px - x) * ux + (py - y) * uy for px, py in trail] + [0.0]
+    low, high = min(along), max(along)
+    start, end = (x + low * ux, y + low * uy), (x + high * ux, y + high * uy)
+    return Lane(start, end, obstacle.radius, _turns(along, turn) >= 2)
 
 
-def lane_points(lanes: Iterable[Lane], spacing: float) -> FloatArray:
-    """Points ``spacing`` apart filling each lane's band: the walker's width either side of the
-    stretch and beyond its ends, as blockers for a replan to go round."""
+def _turns(along: list[float], turn: float) -> int:
+    """How often the sequence ``along`` turns back by at least ``turn`` from its farthest."""
+    count, heading, farthest = 0, 0.0, along[0]
+    for p in along[1:]:
+        if heading == 0.0:
+            if abs(p - farthest) >= turn:
+                heading, farthest = math.copysign(1.0, p - farthest), p
+        elif (p - farthest) * heading > 0.0:
+            farthest = p
+        elif (farthest - p) * heading >= turn:
+            count, heading, farthest = count + 1, -heading, p
+    return count
+
+
+def lane_points(lanes: Iterable[Lane], spacing: float, beyond: float = 0.0) -> FloatArray:
+    """Points ``spacing`` apart filling each lane's band, as blockers for a replan to go round:
+    the walker's width either side of the stretch, and that plus ``beyond`` (m) past its ends
+    (a walker turns back where it did give or take its step)."""
     bands = [_NONE]
     for lane in lanes:
         a, b = np.asarray(lane.start), np.asarray(lane.end)
         length = float(np.hypot(*(b - a)))
         u = (b - a) / length if length > 0.0 else np.array([1.0, 0.0])
         normal = np.array([-u[1], u[0]])
-        along = np.arange(-lane.radius, length + lane.radius + spacing / 2, spacing)
+        reach = lane.radius + beyond
+        along = np.arange(-reach, length + reach + spacing / 2, spacing)
         across = np.arange(-lane.radius, lane.radius + spacing / 2, spacing)
         s, t = np.meshgrid(along, across, indexing="ij")
         bands.append(a + s.reshape(-1, 1) * u + t.reshape(-1, 1) * normal)
@@ -72,15 +90,31 @@ def lane_points(lanes: Iterable[Lane], spacing: float) -> FloatArray:
 
 
 def lanes_crossed(path: FloatArray, lanes: Iterable[Lane], clearance: float) -> int:
-    """How many ``lanes`` the polyline ``path`` comes nearer than ``clearance`` (the robot's
-    radius) to the walker's band (the stretch sampled :data:`CROSS_STEP` apart: a path across
-    it passes within half of that of a sample)."""
+    """How many of the paced ``lanes`` the polyline ``path`` crosses: it comes nearer than
+    ``clearance`` (the robot's radius) to the walker's band, and goes farther across the lane
+    there than along it.
+    A route that runs along a lane (a walker pacing a corridor, met head-on) does not cross it:
+    going round it would only squeeze past beside it."""
     if len(path) == 0:
         return 0
+    points = _resampled(path, CROSS_STEP)
     count = 0
-    for lane in lanes:
+    for lane in (lane for lane in lanes if lane.paced):
         a, b = np.asarray(lane.start), np.asarray(lane.end)
-        n = max(2, math.ceil(float(np.hypot(*(b - a))) / CROSS_STEP) + 1)
-        stretch = a + np.linspace(0.0, 1.0, n)[:, None] * (b - a)
-        count += polyline_gap(stretch, path) < lane.radius + clearance
+        length = float(np.hypot(*(b - a)))
+        u = (b - a) / length if length > 0.0 else np.array([1.0, 0.0])
+        along, across = (points - a) @ u, (points - a) @ np.array([-u[1], u[0]])
+        gap = np.hypot(along - np.clip(along, 0.0, length), across)
+        inside = gap < lane.radius + clearance
+        count += bool(inside.any()) and np.ptp(along[inside]) <= np.ptp(across[inside])
     return count
+
+
+def _resampled(path: FloatArray, spacing: float) -> FloatArray:
+    """``path``'s vertices and points at most ``spacing`` apart between them."""
+    step = np.diff(path, axis=0)
+    counts = np.maximum(1, np.ceil(np.hypot(step[:, 0], step[:, 1]) / spacing)).astype(np.int64)
+    segment = np.repeat(np.arange(len(step)), counts)
+    first = np.repeat(np.cumsum(counts) - counts, counts)
+    t = (np.arange(int(counts.sum())) - first + 1) / counts[segment]
+    return np.vstack((path[:1], path[segment] + t[:, None] * step[segment]))

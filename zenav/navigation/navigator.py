@@ -53,7 +53,7 @@ from zenav.local.types import (
     Twist2D,
 )
 from zenav.navigation.escape import EscapeLadder, Rung
-from zenav.navigation.lanes import Lane, lanes_crossed, pacing_lane
+from zenav.navigation.lanes import Lane, lanes_crossed, walked_lane
 from zenav.navigation.obstacle_memory import ObstacleMemory
 from zenav.navigation.outcome import Event, Outcome
 from zenav.navigation.params import NavigatorParams
@@ -244,8 +244,8 @@ class Navigator:
         self._motion.record_scan(frame)
         self._moving = self._motion.moving(frame)
         turn = self.params.lane_turn
-        paced = (pacing_lane(o, self._motion.trail(o.track_id), turn) for o in self._moving)
-        self._lanes = tuple(lane for lane in paced if lane is not None)
+        walked = (walked_lane(o, self._motion.trail(o.track_id), turn) for o in self._moving)
+        self._lanes = tuple(lane for lane in walked if lane is not None)
         standing = frame.off_tracks({o.track_id for o in self._moving})
         motion = self._motion
         self._memory.update(frame.stamp, motion.latest, standing, motion.trails(self._moving))
@@ -342,8 +342,12 @@ class Navigator:
         route = self._route
         events += route.follow(stamp, position, blockers, self._queue.current)
         lost = Event.SUBGOAL_HIDDEN in events
-        if self._replanner.due(stamp, route.blocked or lost or self._crosses_lanes(stamp)):
-            events.append(self._replan(stamp, position, blockers, abandon=lost))
+        needed = route.blocked or lost
+        crossing = not needed and self._crosses_lanes(stamp)
+        if self._replanner.due(stamp, needed or crossing):
+            events.append(
+                self._replan(stamp, position, blockers, abandon=lost, round_only=crossing)
+            )
         return events
 
     def _crosses_lanes(self, stamp: float) -> bool:
@@ -357,12 +361,23 @@ class Navigator:
         return lanes_crossed(self._route.remaining, self._lanes, radius) > 0
 
     def _replan(
-        self, stamp: float, position: Point, blockers: FloatArray, *, abandon: bool
+        self,
+        stamp: float,
+        position: Point,
+        blockers: FloatArray,
+        *,
+        abandon: bool,
+        round_only: bool = False,
     ) -> Event:
         """Ask for a route round ``blockers``, to replace the current one if it is better (or
-        whatever it is, when the current one is to be ``abandon``-ed); what came of it at once,
-        or ``REPLAN_PENDING`` until the planner answers."""
-        self._replanner.replan(stamp, position, blockers, abandon=abandon, lanes=self._lanes)
+        whatever it is, when the current one is to be ``abandon``-ed; with ``round_only``, only
+        a route round the lanes); what came of it at once, or ``REPLAN_PENDING`` until the
+        planner answers."""
+        lanes = self._lanes
+        replanner = self._replanner
+        replanner.replan(
+            stamp, position, blockers, abandon=abandon, lanes=lanes, round_only=round_only
+        )
         came = self._collect(stamp, position)
         return Event.REPLAN_PENDING if came is None else came
 

@@ -55,8 +55,10 @@ class NavigatorParams:
     - ``lane_cost``: a replan whose route crosses lanes that walkers pace asks for one round
       them too, and takes it unless it is longer by more than this (m) per lane crossed
       (:mod:`~zenav.navigation.lanes`); None: lanes are not planned round.
-    - ``lane_turn``: a moving track paces a lane once it has been seen this far (m) farther
-      along its pace than it is (it has turned back).
+    - ``lane_turn``: a moving track paces a lane once its trail has turned back at both ends,
+      each time by this much (m) from the farthest it had gone.
+    - ``lane_margin``: a route round a lane keeps this far (m) more off its ends than off
+      its sides: the walker turns back where it did give or take its step.
     - ``lane_replan_s``: a route that crosses a lane is replanned (round the lanes, hysteresis
       applying) at most this often (s).
     - ``blocker_memory_s``: route checks and replans see the standing blockers of this long ago
@@ -105,6 +107,7 @@ class NavigatorParams:
     moving_window: float = 1.0
     lane_cost: float | None = 4.0
     lane_turn: float = 0.3
+    lane_margin: float = 0.5
     lane_replan_s: float = 4.0
     blocker_memory_s: float = 20.0
     free_space_share: float = 0.25
@@ -120,7 +123,7 @@ class NavigatorParams:
         require_non_negative(
             self, "block_clearance", "replan_min_interval_s", "route_margin", "escalation_reset",
             "moving_speed", "moving_memory", "lane_memory", "pause_walk", "rebirth_gap",
-            "moving_window", "lane_turn", "lane_replan_s",
+            "moving_window", "lane_turn", "lane_margin", "lane_replan_s",
             "blocker_memory_s",
             "start_search", "sight_lost_s", "wait_radius", "yield_radius",
         )  # fmt: skip

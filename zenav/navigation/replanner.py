@@ -161,7 +161,8 @@ class Replan(NamedTuple):
 class _Pending:
     """A route asked for. With ``lanes``, the query it was asked by (``start``, ``blockers``),
     so that a route round the lanes can be asked for when it crosses them; ``direct``, once
-    that is asked, the route that crosses them (with its costmap) and how many it crosses."""
+    that is asked, the route that crosses them (with its costmap) and how many it crosses;
+    ``round_only``: a route that does not go round them is not to replace the current one."""
 
     ticket: PlanTicket
     costmap: Costmap
@@ -170,6 +171,7 @@ class _Pending:
     start: Point = (0.0, 0.0)
     blockers: FloatArray = dataclasses.field(default_factory=lambda: np.empty((0, 2)))
     direct: tuple[GlobalPlan, Costmap, int] | None = None
+    round_only: bool = False
 
 
 class Replanner:
@@ -210,6 +212,7 @@ class Replanner:
         *,
         abandon: bool = True,
         lanes: tuple[Lane, ...] = (),
+        round_only: bool = False,
     ) -> None:
         """Ask for a route from ``position`` on ``costmap`` (the static one with ``blockers``);
         with ``lanes``, round them as well should it cross them (:meth:`collect`)."""
@@ -218,7 +221,9 @@ class Replanner:
             stamp, position, self.goal, blockers, costmap, start_search, self.costmap
         )
         ticket = self.planner.request(query)
-        self._pending = _Pending(ticket, costmap, abandon, lanes, position, blockers)
+        self._pending = _Pending(
+            ticket, costmap, abandon, lanes, position, blockers, round_only=round_only
+        )
 
     def usable(self, plan: GlobalPlan) -> bool:
         """Whether ``plan`` is a route to the goal: planned, and ending within
@@ -264,17 +269,22 @@ class Replanner:
         *,
         abandon: bool,
         lanes: tuple[Lane, ...] = (),
+        round_only: bool = False,
     ) -> None:
         """Ask for a route from ``position`` round ``blockers`` (and round ``lanes`` where that
         costs less than crossing them); it is to replace the current route if ``abandon`` (the
         current route leads nowhere), if blockers (or the lanes it went round) close the rest of
         the current route or if it is shorter than that rest by ``route_margin`` (see
-        :meth:`collect`)."""
-        self._last_replan = stamp
+        :meth:`collect`); with ``round_only``, only if it goes round lanes (and the minimum
+        interval to the next replan does not start)."""
+        if not round_only:
+            self._last_replan = stamp
         if lanes:
             self.last_lane_replan = stamp
         costmap = costmap_with(self.costmap, blockers, position)
-        self.request(stamp, costmap, position, blockers, abandon=abandon, lanes=lanes)
+        self.request(
+            stamp, costmap, position, blockers, abandon=abandon, lanes=lanes, round_only=round_only
+        )
 
     def abandon_current(self) -> None:
         """The pending route, when it comes, replaces the current one whatever it is."""
@@ -294,6 +304,8 @@ class Replanner:
         elif self.usable(plan) and (crossed := self._crossed(plan, pending.lanes)):
             self._round_lanes(pending, plan, crossed)
             return self.collect(position, route)
+        if pending.round_only and (pending.direct is None or plan is pending.direct[0]):
+            return Replan(Event.REPLAN_REJECTED, None, costmap)
         if not self.usable(plan):
             return Replan(Event.REPLAN_FAILED, None, costmap)
         new_length = float(polyline_arc(plan.path)[-1])
@@ -310,14 +322,15 @@ class Replanner:
 
     def _round_lanes(self, pending: _Pending, direct: GlobalPlan, crossed: int) -> None:
         """Ask, as ``pending`` asked, for a route with its lanes' bands as blockers too."""
-        lanes = lane_points(pending.lanes, self.costmap.grid.resolution)
+        resolution, beyond = self.costmap.grid.resolution, self.params.lane_margin
+        lanes = lane_points(pending.lanes, resolution, beyond)
         blockers = np.vstack((pending.blockers, lanes))
         costmap = costmap_with(self.costmap, blockers, pending.start)
-        stamp = self._last_replan
+        stamp = self.last_lane_replan
         self.request(stamp, costmap, pending.start, blockers, abandon=pending.abandon)
         assert self._pending is not None
         self._pending = dataclasses.replace(
-            self._pending, direct=(direct, pending.costmap, crossed)
+            self._pending, direct=(direct, pending.costmap, crossed), round_only=pending.round_only
         )
 
     def _cheaper(
