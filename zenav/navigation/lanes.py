@@ -95,11 +95,12 @@ def lanes_crossed(path: FloatArray, lanes: Iterable[Lane], clearance: float) -> 
     there than along it.
     A route that runs along a lane (a walker pacing a corridor, met head-on) does not cross it:
     going round it would only squeeze past beside it."""
-    if len(path) == 0:
+    paced = [lane for lane in lanes if lane.paced]
+    if len(path) == 0 or not paced:
         return 0
     points = _resampled(path, CROSS_STEP)
     count = 0
-    for lane in (lane for lane in lanes if lane.paced):
+    for lane in paced:
         a, b = np.asarray(lane.start), np.asarray(lane.end)
         length = float(np.hypot(*(b - a)))
         u = (b - a) / length if length > 0.0 else np.array([1.0, 0.0])

@@ -123,7 +123,7 @@ class Navigator:
         self._motion = TrackMotion(self.params, resolution, self._memory.seen_through)
         self._frame = ScanFrame.empty()
         self._moving: tuple[TrackedObstacle, ...] = ()
-        self._lanes: tuple[Lane, ...] = ()
+        self._lanes: tuple[Lane, ...] | None = ()  # None: not yet found for this frame
         self._ladder = EscapeLadder(self.params, self.costmap, self.collision_radius)
         recovery = self.params.recovery
         self._recovery = None if recovery is None else Recovery(recovery, self.collision_radius)
@@ -243,9 +243,7 @@ class Navigator:
         self._frame = frame
         self._motion.record_scan(frame)
         self._moving = self._motion.moving(frame)
-        turn = self.params.lane_turn
-        walked = (walked_lane(o, self._motion.trail(o.track_id), turn) for o in self._moving)
-        self._lanes = tuple(lane for lane in walked if lane is not None)
+        self._lanes = None
         standing = frame.off_tracks({o.track_id for o in self._moving})
         motion = self._motion
         self._memory.update(frame.stamp, motion.latest, standing, motion.trails(self._moving))
@@ -358,7 +356,17 @@ class Navigator:
         if p.lane_cost is None or stamp - replanner.last_lane_replan < p.lane_replan_s:
             return False
         radius = self.costmap.params.robot_radius
-        return lanes_crossed(self._route.remaining, self._lanes, radius) > 0
+        return lanes_crossed(self._route.remaining, self.lanes, radius) > 0
+
+    @property
+    def lanes(self) -> tuple[Lane, ...]:
+        """The stretches the moving tracks of the latest frame have walked (found when first
+        needed: a replan, or a route to check against them)."""
+        if self._lanes is None:
+            turn = self.params.lane_turn
+            walked = (walked_lane(o, self._motion.trail(o.track_id), turn) for o in self._moving)
+            self._lanes = tuple(lane for lane in walked if lane is not None)
+        return self._lanes
 
     def _replan(
         self,
@@ -373,7 +381,7 @@ class Navigator:
         whatever it is, when the current one is to be ``abandon``-ed; with ``round_only``, only
         a route round the lanes); what came of it at once, or ``REPLAN_PENDING`` until the
         planner answers."""
-        lanes = self._lanes
+        lanes = self.lanes
         replanner = self._replanner
         replanner.replan(
             stamp, position, blockers, abandon=abandon, lanes=lanes, round_only=round_only
