@@ -41,6 +41,7 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 
 import numpy as np
+import numpy.typing as npt
 
 from bench.buildings import (
     BUILDINGS,
@@ -54,6 +55,7 @@ from bench.buildings import (
 from zenav.choices import PlannerName
 from zenav.grid import OCCUPIED, OccupancyGrid
 from zenav.local.types import Twist2D
+from zenav.navigation.lanes import Lane
 from zenav.navigation.params import NavigatorParams
 from zenav.navigation.replanner import InProcessPlanner, Replanner, plan_route
 from zenav.navigation.route import RouteFollower
@@ -98,12 +100,14 @@ class StepResult:
 @dataclass
 class ReplanResult:
     """One replan round a box on a building case's route (CPU ms), as the navigator makes it and
-    by inflating the whole map with the box anew."""
+    by inflating the whole map with the box anew, and one with a lane across the route there
+    (the route that crosses it, then the one round it)."""
 
     case: str
     cells: int
     replan_ms: float
     anew_ms: float
+    lane_ms: float
 
     @property
     def ratio(self) -> float:
@@ -187,13 +191,15 @@ def bench_replan(case: Building, data: Path, repeats: int) -> ReplanResult:
     params = NavigatorParams()
     route = RouteFollower(plan, costmap, params, radius)
     here = (float(plan.path[0, 0]), float(plan.path[0, 1]))
-    box = plan.path[len(plan.path) // 3] + BOX
+    third = len(plan.path) // 3
+    box = plan.path[third] + BOX
+    lane = lane_across(plan.path, third + 1)
 
     planner = InProcessPlanner()  # set up at its first query (warm-up), as at a run's first plan
 
-    def replan() -> None:
+    def replan(lanes: tuple[Lane, ...] = ()) -> None:
         replanner = Replanner(planner, costmap, case.goal, params, 0.0)
-        replanner.replan(0.0, here, box, abandon=False)
+        replanner.replan(0.0, here, box, abandon=False, lanes=lanes)
         replanner.collect(here, route)
 
     def anew() -> None:
@@ -204,15 +210,27 @@ def bench_replan(case: Building, data: Path, repeats: int) -> ReplanResult:
         anew_map = route_costmap(updated, radius, padding)
         plan_route(anew_map, here, case.goal, GlobalPlannerParams(), params.start_search)
 
-    times: dict[str, list[float]] = {"replan": [], "anew": []}
-    for k in range(repeats + 1):  # the first pair warms up
-        for name, work in (("replan", replan), ("anew", anew))[:: 1 if k % 2 else -1]:
+    works = (("replan", replan), ("anew", anew), ("lane", lambda: replan((lane,))))
+    times: dict[str, list[float]] = {name: [] for name, _ in works}
+    for k in range(repeats + 1):  # the first round warms up
+        for name, work in works[:: 1 if k % 2 else -1]:
             t0 = time.thread_time()
             work()
             if k:
                 times[name].append(1e3 * (time.thread_time() - t0))
     medians = {name: statistics.median(values) for name, values in times.items()}
-    return ReplanResult(case.name, grid.data.size, medians["replan"], medians["anew"])
+    return ReplanResult(
+        case.name, grid.data.size, medians["replan"], medians["anew"], medians["lane"]
+    )
+
+
+def lane_across(path: npt.NDArray[np.float64], index: int) -> Lane:
+    """A 2 m lane of a 0.3 m walker across ``path`` at its vertex ``index``."""
+    a, b = path[index - 1], path[min(index + 1, len(path) - 1)]
+    u = (b - a) / max(float(np.hypot(*(b - a))), 1e-9)
+    normal = np.array([-u[1], u[0]])
+    start, end = path[index] - normal, path[index] + normal
+    return Lane((float(start[0]), float(start[1])), (float(end[0]), float(end[1])), 0.3)
 
 
 def timed_run(scenario: Scenario) -> tuple[float, int]:
@@ -277,13 +295,16 @@ def print_tables(
     print(markdown_table(step_columns, step_rows, "lrrrrrrr"))
     if replans:
         print(f"\n### Replanning round a box on the route (medians of {repeats})\n")
-        replan_columns = ("case", "map cells", "replan / CPU ms", "inflated anew / CPU ms", "ratio")
+        replan_columns = (
+            "case", "map cells", "replan / CPU ms", "inflated anew / CPU ms", "ratio",
+            "round a lane / CPU ms",
+        )  # fmt: skip
         replan_rows = [
             (r.case, f"{r.cells / 1e6:.2f} M", f"{r.replan_ms:.2f}", f"{r.anew_ms:.2f}",
-             f"{r.ratio:.2f}")
+             f"{r.ratio:.2f}", f"{r.lane_ms:.2f}")
             for r in replans
         ]  # fmt: skip
-        print(markdown_table(replan_columns, replan_rows, "lrrrr"))
+        print(markdown_table(replan_columns, replan_rows, "lrrrrr"))
     if not walls:
         return
     print(f"\n### {SIM_SECONDS:g} s simulated at 20 Hz (medians of {repeats} runs)\n")
