@@ -53,6 +53,7 @@ from zenav.local.types import (
     Twist2D,
 )
 from zenav.navigation.escape import EscapeLadder, Rung
+from zenav.navigation.lanes import Lane, lanes_crossed, walked_lane
 from zenav.navigation.obstacle_memory import ObstacleMemory
 from zenav.navigation.outcome import Event, Outcome
 from zenav.navigation.params import NavigatorParams
@@ -122,6 +123,7 @@ class Navigator:
         self._motion = TrackMotion(self.params, resolution, self._memory.seen_through)
         self._frame = ScanFrame.empty()
         self._moving: tuple[TrackedObstacle, ...] = ()
+        self._lanes: tuple[Lane, ...] | None = ()  # None: not yet found for this frame
         self._ladder = EscapeLadder(self.params, self.costmap, self.collision_radius)
         recovery = self.params.recovery
         self._recovery = None if recovery is None else Recovery(recovery, self.collision_radius)
@@ -241,6 +243,7 @@ class Navigator:
         self._frame = frame
         self._motion.record_scan(frame)
         self._moving = self._motion.moving(frame)
+        self._lanes = None
         standing = frame.off_tracks({o.track_id for o in self._moving})
         motion = self._motion
         self._memory.update(frame.stamp, motion.latest, standing, motion.trails(self._moving))
@@ -337,17 +340,52 @@ class Navigator:
         route = self._route
         events += route.follow(stamp, position, blockers, self._queue.current)
         lost = Event.SUBGOAL_HIDDEN in events
-        if self._replanner.due(stamp, route.blocked or lost):
-            events.append(self._replan(stamp, position, blockers, abandon=lost))
+        needed = route.blocked or lost
+        crossing = not needed and self._crosses_lanes(stamp)
+        if self._replanner.due(stamp, needed or crossing):
+            events.append(
+                self._replan(stamp, position, blockers, abandon=lost, round_only=crossing)
+            )
         return events
 
+    def _crosses_lanes(self, stamp: float) -> bool:
+        """Whether the rest of the route crosses a lane and has not been replanned round the
+        lanes for ``lane_replan_s``."""
+        assert self._route is not None
+        p, replanner = self.params, self._replanner
+        if p.lane_cost is None or stamp - replanner.last_lane_replan < p.lane_replan_s:
+            return False
+        radius = self.costmap.params.robot_radius
+        return lanes_crossed(self._route.remaining, self.lanes, radius) > 0
+
+    @property
+    def lanes(self) -> tuple[Lane, ...]:
+        """The stretches the moving tracks of the latest frame have walked (found when first
+        needed: a replan, or a route to check against them)."""
+        if self._lanes is None:
+            turn = self.params.lane_turn
+            walked = (walked_lane(o, self._motion.trail(o.track_id), turn) for o in self._moving)
+            self._lanes = tuple(lane for lane in walked if lane is not None)
+        return self._lanes
+
     def _replan(
-        self, stamp: float, position: Point, blockers: FloatArray, *, abandon: bool
+        self,
+        stamp: float,
+        position: Point,
+        blockers: FloatArray,
+        *,
+        abandon: bool,
+        round_only: bool = False,
     ) -> Event:
         """Ask for a route round ``blockers``, to replace the current one if it is better (or
-        whatever it is, when the current one is to be ``abandon``-ed); what came of it at once,
-        or ``REPLAN_PENDING`` until the planner answers."""
-        self._replanner.replan(stamp, position, blockers, abandon=abandon)
+        whatever it is, when the current one is to be ``abandon``-ed; with ``round_only``, only
+        a route round the lanes); what came of it at once, or ``REPLAN_PENDING`` until the
+        planner answers."""
+        lanes = self.lanes
+        replanner = self._replanner
+        replanner.replan(
+            stamp, position, blockers, abandon=abandon, lanes=lanes, round_only=round_only
+        )
         came = self._collect(stamp, position)
         return Event.REPLAN_PENDING if came is None else came
 
