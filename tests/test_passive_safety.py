@@ -349,6 +349,44 @@ def test_a_paused_walker_that_walks_on_at_once(restart: float, angle: float) -> 
     assert moving_gap > 0.0
 
 
+TURN = 2.0
+"""The lateral acceleration (m/s^2) the turning walkers below keep to, and the guard allows."""
+
+
+@pytest.mark.parametrize("bend", [-1.0, 1.0])
+@pytest.mark.parametrize("starts", [(2.5, -1.2, 90.0), (3.0, 1.2, -90.0), (4.0, 0.3, 180.0)])
+def test_a_walker_turning_toward_the_robot_outside_its_straight_prediction(
+    bend: float, starts: tuple[float, float, float]
+) -> None:
+    # A walker at 0.9 m/s on a circle of lateral acceleration TURN (either way), seen every
+    # period with its true velocity: each prediction is a straight line that its walk leaves
+    # at once. The guard's turn margin (``turn_accel``) covers it, and the robot, asking for
+    # full speed ahead throughout, never meets it moving.
+    limits = LIMITS._replace(turn_accel=TURN)
+    x0, y0, heading = starts[0], starts[1], math.radians(starts[2])
+    speed, radius = 0.9, 0.25
+    rate = bend * TURN / speed  # its heading's turn rate (rad/s)
+
+    def walker(t: float) -> tuple[float, float, float, float, float]:
+        h = heading + rate * t
+        x = x0 + speed / rate * (math.sin(h) - math.sin(heading))
+        y = y0 - speed / rate * (math.cos(h) - math.cos(heading))
+        return x, y, speed * math.cos(h), speed * math.sin(h), radius
+
+    state = RobotState(Pose2D(0.0, 0.0, 0.0), Twist2D(0.0, 0.0))
+    for k in range(round(6.0 / PERIOD)):
+        t = k * PERIOD
+        command = limit_command(full_ahead(state.twist), state.twist, ROBOT, PERIOD)
+        sent = guarded(command, state.twist, state.pose, discs(walker(t)), limits=limits)
+        for j in range(SAMPLES + 1):
+            dt = PERIOD * j / SAMPLES
+            p = integrate_unicycle(state.pose, sent, dt)
+            wx, wy, _, _, _ = walker(t + dt)
+            if sent.v != 0.0:
+                assert math.hypot(wx - p.x, wy - p.y) - ROBOT.radius - radius > 0.0
+        state = step_kinematic(state, sent, ROBOT, PERIOD)
+
+
 def test_at_full_speed_a_walker_appears_ahead() -> None:
     # A walker crossing at 0.7 m/s is first seen at t = 0, `ahead` metres in front of a robot
     # doing full speed. Where braking at once keeps out of its predicted disc, the guard keeps

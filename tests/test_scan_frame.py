@@ -96,6 +96,7 @@ def test_beams_are_ordered_by_bearing_as_the_default_sort_orders_them(
     dx, dy = ends[:, 0] - beams.origin[0], ends[:, 1] - beams.origin[1]
     bearings = np.arctan2(dy, dx)
     order = np.argsort(bearings)
-    bearing, ranges = beams._sorted
+    bearing, ranges, source = beams.by_bearing
     np.testing.assert_array_equal(bearing, bearings[order])
     np.testing.assert_array_equal(ranges, np.hypot(dx, dy)[order])
+    np.testing.assert_array_equal(bearing, bearings[source])

@@ -51,6 +51,7 @@ import numpy.typing as npt
 from zenav.costmap import Costmap
 from zenav.local import fields
 from zenav.local.apf_params import ApfParams
+from zenav.local.blind_corners import BlindCorners
 from zenav.local.clusters import cluster_representatives
 from zenav.local.drive import Drive, steering_direction
 from zenav.local.evasion import EvasionCheck
@@ -283,11 +284,19 @@ class PotentialFieldPlanner:
             restart=prm.drive.guard_restart,
             period=prm.drive.control_period,
             rest_horizon=prm.drive.guard_rest_horizon,
+            turn_accel=prm.drive.guard_turn_accel,
         ).settings()
         self._evasion = EvasionCheck(
             prm.evasion, robot, prm.drive.reverse_speed, obstacles.safety_margin, self._guard
         )
         self._give_way = GiveWay(prm.give_way, self._evasion.limits, self._guard)
+        drive = prm.drive
+        self._blind_corners = None
+        if costmap is not None and drive.guard_occlusion_speed > 0.0:
+            self._blind_corners = BlindCorners(
+                drive.guard_occlusion_speed, drive.guard_occlusion_radius, costmap, robot,
+                drive.control_period,
+            )  # fmt: skip
 
     def reset(self) -> None:
         """A new run: align with the field before driving, forget giving way (the per-scan cache
@@ -378,10 +387,24 @@ class PotentialFieldPlanner:
     def guard(self, command: Twist2D, scene: Scene, obs: Observation) -> Twist2D:
         """``command`` held to the collision guard (:mod:`zenav.local.guard`) against the
         scene's points and its tracked obstacles as predicted from the scan's stamp, then
-        clamped to the limits."""
+        clamped to the limits. On a costmap the walkers its shadows may hide count too
+        (:mod:`zenav.local.blind_corners`), down to ``guard_occlusion_creep``: no slower, or a
+        robot beside a blind corner would never see round it."""
         pose = (obs.pose.x, obs.pose.y, obs.pose.yaw)
         age = max(obs.stamp - obs.scan.stamp, 0.0)
-        guarded = guard(command, obs.twist, scene.points, scene.predicted, pose, self._guard, age)
+        tracked, limits = scene.predicted, self._guard
+        guarded = guard(command, obs.twist, scene.points, tracked, pose, limits, age)
+        corners = self._blind_corners
+        if corners is not None and guarded.v != 0.0:
+            unseen = corners.with_phantoms(tracked, obs.scan, obs.pose)
+            slowed = guard(guarded, obs.twist, scene.points, unseen, pose, limits, age)
+            creep = min(abs(guarded.v), self.params.drive.guard_occlusion_creep)
+            if abs(slowed.v) < creep:
+                slowed = self._drive.limit(
+                    math.copysign(creep, guarded.v), guarded.omega, obs.twist
+                )
+                slowed = guard(slowed, obs.twist, scene.points, tracked, pose, limits, age)
+            guarded = slowed
         return self._drive.limit(guarded.v, guarded.omega, obs.twist)
 
     def evade(self, command: Twist2D, scene: Scene, obs: Observation) -> Twist2D:

@@ -106,6 +106,19 @@ class DriveParams:
     - ``guard_rest_horizon``: ...unless a track keeping its velocity would run into the robot
       at rest within this long (s; 0: never): then the robot may step out of its way under the
       constant-velocity prediction alone, rather than stand and be hit.
+    - ``guard_turn_accel``: and a walking track's place may lie off its line by up to this
+      lateral acceleration (m/s^2; 0: not at all): ``a tau^2 / 2`` at ``tau`` s of prediction,
+      at most twice its walk (a walker turning toward the robot, outside a constant-velocity
+      prediction). Off by default: at 1 m/s^2 the committed set's dynamic runs fall from 97 to
+      90 reached (docs/local-planner.md, blind corners).
+    - ``guard_occlusion_speed``: and while it moves, off a walker of ``guard_occlusion_radius``
+      that may stand unseen in each scan shadow of the static map and walk straight at it at
+      this speed (m/s; 0: none; :mod:`zenav.local.blind_corners`), so that it slows where it
+      passes a blind corner; 1.0 covers the families' fastest walkers. Off by default: it
+      costs the committed set a standing and a dynamic run (the same page).
+    - ``guard_occlusion_radius``: that walker's radius (m), the smallest person.
+    - ``guard_occlusion_creep``: but never slower than this for them (m/s): a robot that stops
+      within about a period, so that it comes round a corner it could not see round at rest.
     """
 
     goal_tolerance: float = 0.1
@@ -121,6 +134,10 @@ class DriveParams:
     guard_velocity_sigmas: float = 0.0
     guard_restart: float = 1.0
     guard_rest_horizon: float = 2.0
+    guard_turn_accel: float = 0.0
+    guard_occlusion_speed: float = 0.0
+    guard_occlusion_radius: float = 0.2
+    guard_occlusion_creep: float = 0.1
 
     def __post_init__(self) -> None:
         require_positive(
@@ -136,7 +153,11 @@ class DriveParams:
             "guard_velocity_sigmas",
             "guard_restart",
             "guard_rest_horizon",
+            "guard_turn_accel",
+            "guard_occlusion_speed",
+            "guard_occlusion_creep",
         )
+        require_positive(self, "guard_occlusion_radius")
 
 
 @dataclass(frozen=True)

@@ -27,7 +27,7 @@ EVASION_RATES = (-1.0, -0.5, 0.0, 0.5, 1.0)
 """The fan's yaw rates, as shares of ``max_yaw_rate``."""
 EVASION_STEP = 0.1
 """The prediction's time step (s)."""
-NO_GUARD: GuardSettings = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+NO_GUARD: GuardSettings = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
 """Guard settings (a zero period) of a prediction that does not ask where the collision guard
 would brake."""
 GUARD_EVERY = 0.3

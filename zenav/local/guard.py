@@ -9,8 +9,9 @@ tight arc), keeps
   already closer than ``margin`` may slide along or back away, never come nearer;
 - out of every tracked obstacle's predicted disc *while it moves*: at each instant t the robot's
   place against the obstacle's constant-velocity place at t, its radius grown by
-  ``track_margin + (margin_growth + velocity_std) tau``, ``tau`` the time since the scan it was
-  seen in (:func:`~zenav.local.sweep.moving_shortfall`). Once the robot stands still nothing is
+  ``track_margin + (margin_growth + velocity_std) tau`` and by how far it may turn off its line
+  in that time, ``tau`` the time since the scan it was seen in
+  (:func:`~zenav.local.sweep.moving_shortfall`). Once the robot stands still nothing is
   asked: an obstacle that runs into a robot at rest has made the contact (Fraichard's passive
   safety; an inevitable collision state is one from which every motion meets an obstacle).
 
@@ -61,7 +62,9 @@ TrackedDiscs = tuple[FloatArray, FloatArray, FloatArray, FloatArray, FloatArray]
 """Tracked obstacles as the guard predicts them: centres (k, 2), velocities (k, 2), radii (k,),
 velocity standard deviations (k,) and paces (k, 2), as seen at one scan."""
 
-GuardSettings = tuple[float, float, float, float, float, float, float, float, float, float, float]
+GuardSettings = tuple[
+    float, float, float, float, float, float, float, float, float, float, float, float
+]
 """:class:`GuardLimits` as the kernels take them (:meth:`GuardLimits.settings`)."""
 
 PASS = 1e-9
@@ -82,6 +85,8 @@ class GuardLimits(NamedTuple):
     - ``rest_horizon``: ...unless a track keeping its velocity would run into the robot at rest
       within this long (s; 0: never): then the restart spread is dropped, so that the robot may
       step out of its way rather than wait to be hit (:func:`run_into_at_rest`).
+    - ``turn_accel``: ...and by how far a walking track may turn off its line in that time, at
+      up to this lateral acceleration (m/s^2; ``turn_accel tau^2 / 2``, at most twice its walk).
     """
 
     robot: RobotLimits
@@ -92,6 +97,7 @@ class GuardLimits(NamedTuple):
     restart: float
     period: float
     rest_horizon: float = 0.0
+    turn_accel: float = 0.0
 
     def settings(self) -> GuardSettings:
         """The limits as the kernel takes them, a plain tuple (numba types a named tuple anew on
@@ -100,7 +106,7 @@ class GuardLimits(NamedTuple):
         return (
             robot.radius, robot.max_accel, robot.max_yaw_accel, robot.max_yaw_rate, self.margin,
             self.track_margin, self.margin_growth, self.velocity_sigmas, self.restart,
-            self.rest_horizon, self.period,
+            self.rest_horizon, self.turn_accel, self.period,
         )  # fmt: skip
 
 
@@ -157,9 +163,11 @@ def guard_brakes(
     discs seen ``age`` seconds ago (their part of the rule alone, sampled once a period: a
     little stricter than the guard): a planner predicting its own motion asks this of the
     states on its way."""
-    radius, accel, yaw_accel, _, _, track_margin, growth, sigmas, restart, _, period = settings
+    radius, accel, yaw_accel, _, _, track_margin, growth, sigmas, restart, _, turn, period = (
+        settings
+    )
     decel = braking_decel(twist[0], twist[1], accel, yaw_accel)
-    margin = (track_margin, growth, sigmas, restart)
+    margin = (track_margin, growth, sigmas, restart, turn)
     shortfall = moving_shortfall(pose, twist, decel, period, radius, tracked, age, margin, period)
     return shortfall > PASS
 
@@ -177,7 +185,7 @@ def run_into_at_rest(
     ``rest_horizon`` seconds (the discs seen ``age`` seconds ago). Waiting there is then no
     safety at all, and the guard drops the restart spread: an obstacle that may walk on at its
     pace is no reason to stand in the way of one that is walking at the robot."""
-    radius, accel, yaw_accel, _, _, track_margin, _, _, _, horizon, _ = settings
+    radius, accel, yaw_accel, _, _, track_margin, _, _, _, horizon, _, _ = settings
     centres, velocities, radii, _, _ = tracked
     if horizon <= 0.0 or centres.shape[0] == 0:
         return False
@@ -218,16 +226,17 @@ def _shortfall(
     settings: GuardSettings,
 ) -> float:
     """:func:`shortfall` in the kernel (``settings``: :meth:`GuardLimits.settings`)."""
-    radius, accel, yaw_accel, _, margin, track_margin, growth, sigmas, restart, _, period = settings
+    radius, accel, yaw_accel, _, margin, track_margin, growth, sigmas, restart, _, turn, period = (
+        settings
+    )
     if command[0] == 0.0:
         return -np.inf
     decel = braking_decel(command[0], command[1], accel, yaw_accel)
     travel = braking_travel(command[0], period, decel)
     sizes = np.zeros(points.shape[0])
     now, smallest = sweep_gap(points, sizes, pose, command, travel, radius, margin)
-    moving = moving_shortfall(
-        pose, command, decel, period, radius, tracked, age, (track_margin, growth, sigmas, restart)
-    )
+    spread = (track_margin, growth, sigmas, restart, turn)
+    moving = moving_shortfall(pose, command, decel, period, radius, tracked, age, spread)
     return max(min(margin, now) - smallest, moving)
 
 
@@ -245,15 +254,11 @@ def _guarded(
     if _shortfall(command, points, tracked, pose, age, settings) <= PASS:
         return command
     if settings[8] > 0.0 and run_into_at_rest(pose, twist, tracked, age, settings):
-        radius, accel, yaw_accel, top, margin, track_margin, growth, sigmas, _, rest, period = (
-            settings
-        )
-        settings = (
-            radius, accel, yaw_accel, top, margin, track_margin, growth, sigmas, 0.0, rest, period
-        )  # fmt: skip
+        r, accel, yaw_accel, top, margin, gap, growth, sigmas, _, rest, turn, period = settings
+        settings = (r, accel, yaw_accel, top, margin, gap, growth, sigmas, 0.0, rest, turn, period)
         if _shortfall(command, points, tracked, pose, age, settings) <= PASS:
             return command
-    _, accel, yaw_accel, top, _, _, _, _, _, _, period = settings
+    _, accel, yaw_accel, top, _, _, _, _, _, _, _, period = settings
     v, w = command
     brake = max(abs(twist[0]) - accel * period, 0.0) * (1.0 if v > 0.0 else -1.0)
     if abs(brake) > abs(v):

@@ -252,6 +252,13 @@ REST_SPEED = 1e-9
 
 
 @numba.njit(cache=True)
+def _turned(turn: float, speed: float, tau: float) -> float:
+    """How far off its straight line a walker at ``speed`` may be ``tau`` seconds on, turning
+    with up to ``turn`` of lateral acceleration: ``turn tau^2 / 2``, at most twice its walk."""
+    return min(0.5 * turn * tau * tau, 2.0 * speed * tau)
+
+
+@numba.njit(cache=True)
 def moving_shortfall(
     pose: tuple[float, float, float],
     command: tuple[float, float],
@@ -260,7 +267,7 @@ def moving_shortfall(
     radius: float,
     tracked: tuple[FloatArray, FloatArray, FloatArray, FloatArray, FloatArray],
     age: float,
-    margin: tuple[float, float, float, float],
+    margin: tuple[float, float, float, float, float],
     sweep_time: float = SWEEP_TIME,
 ) -> float:
     """How far the robot disc of ``radius``, holding ``command = (v, omega)`` for ``period`` and
@@ -270,9 +277,11 @@ def moving_shortfall(
 
     Space-time, not swept regions: at each instant t, the robot's place on its arc against
     each disc's constant-velocity place at t, ``age + t`` seconds after it was seen, grown by
-    ``margin = (gap, growth, sigmas, restart)``: ``gap + spread (age + t)``, the disc's spread
-    ``growth + sigmas velocity_std + restart max(|pace| - |velocity|, 0)`` (m/s): a track slower
-    now than its pace (paused, or turning back) may resume it, any way.
+    ``margin = (gap, growth, sigmas, restart, turn)``: ``gap + spread tau + min(turn tau^2 / 2,
+    2 |velocity| tau)`` at ``tau = age + t``, the disc's spread ``growth + sigmas velocity_std +
+    restart max(|pace| - |velocity|, 0)`` (m/s): a track slower now than its pace (paused, or
+    turning back) may resume it, any way; and a walking one may turn off its line with up to
+    ``turn`` (m/s^2) of lateral acceleration, never farther than it walks.
     From the instant it stands still, nothing is required. Sampled every ``sweep_time`` or
     less, a whole number of samples per period (so a command's samples are its braking
     continuation's too), each held to the margin of the next instant plus half of what robot and
@@ -288,7 +297,7 @@ def moving_shortfall(
     curvature = command[1] / speed
     n = max(1, math.ceil(period / sweep_time - 1e-9))
     step = period / n
-    gap, growth, sigmas, restart = margin
+    gap, growth, sigmas, restart, turn = margin
     spread = np.empty(centres.shape[0])
     for i in range(centres.shape[0]):
         slowed = math.hypot(paces[i, 0], paces[i, 1]) - math.hypot(
@@ -302,6 +311,7 @@ def moving_shortfall(
     for i in range(centres.shape[0]):
         fast = math.hypot(velocities[i, 0], velocities[i, 1])
         farthest = gap + spread[i] * (age + duration) + (speed + fast) * step
+        farthest += _turned(turn, fast, age + duration)
         now = math.hypot(centres[i, 0] - pose[0], centres[i, 1] - pose[1]) - radius - radii[i]
         if now - reach - fast * (age + duration) <= farthest:
             near[m] = i
@@ -320,8 +330,9 @@ def moving_shortfall(
                 tau = age + t
                 ux, uy = velocities[i, 0], velocities[i, 1]
                 ox, oy = centres[i, 0] + ux * tau, centres[i, 1] + uy * tau
-                closing = 0.5 * (speed + math.hypot(ux, uy)) * step
-                need = gap + spread[i] * (tau + step) + closing
+                fast = math.hypot(ux, uy)
+                closing = 0.5 * (speed + fast) * step
+                need = gap + spread[i] * (tau + step) + _turned(turn, fast, tau + step) + closing
                 worst = max(worst, need - (math.hypot(qx - ox, qy - oy) - radius - radii[i]))
         if samples == 1:
             return worst

@@ -159,6 +159,14 @@ class ScanFrame:
         """Every beam, those that met nothing included: the space this scan saw free."""
         return Beams(self.origin, self.points, self.clear) if len(self.clear) else self.returns
 
+    @cached_property
+    def occluders(self) -> BoolArray:
+        """By the bearing order of :attr:`beams`, which beams ended on a return the static map
+        explains: a wall's end, a doorway's side, a shelf, round which a walker may come
+        (:mod:`zenav.perception.occlusion`)."""
+        solid = np.concatenate((self.mapped, np.zeros(len(self.clear), dtype=np.bool_)))
+        return _read_only(solid[self.beams.by_bearing[2]])
+
     def with_tracks(
         self, tracks: Sequence[TrackedObstacle], margin: float = FrameParams.track_margin
     ) -> ScanFrame:
@@ -219,8 +227,9 @@ class Beams:
         self.clear = _NO_POINTS if clear is None else clear
 
     @cached_property
-    def _sorted(self) -> tuple[FloatArray, FloatArray]:
-        """Bearings (rad, ascending) and ranges (m) of every beam.
+    def by_bearing(self) -> tuple[FloatArray, FloatArray, IntArray]:
+        """Bearings (rad, ascending) and ranges (m) of every beam, and where each comes from:
+        its index in the returns followed by the clear beams.
 
         A scan's returns and its clear beams each come in beam order, a few sorted runs that a
         stable sort merges in linear time; without equal bearings any sort orders them alike,
@@ -234,7 +243,7 @@ class Beams:
         if np.any(ordered[1:] == ordered[:-1]):
             order = np.argsort(bearings)
             ordered = bearings[order]
-        return ordered, np.hypot(dx, dy)[order]
+        return ordered, np.hypot(dx, dy)[order], order
 
     def seen_through(
         self, points: FloatArray, bearing_tolerance: float, margin: float, lateral: float = math.inf
@@ -242,7 +251,7 @@ class Beams:
         """Which ``points`` a beam ends beyond, on the same bearing (within
         ``bearing_tolerance``, and passing within ``lateral`` of the point) and more than
         ``margin`` farther: the beam passed through them, so they were free when it was cast."""
-        (ox, oy), (bearings, ranges) = self.origin, self._sorted
+        (ox, oy), (bearings, ranges, _) = self.origin, self.by_bearing
         xy = np.ascontiguousarray(points, dtype=np.float64)
         return _seen_through(bearings, ranges, ox, oy, xy, bearing_tolerance, margin, lateral)
 
