@@ -423,6 +423,52 @@ def test_a_group_walking_at_the_robot_stays_tracked() -> None:
     assert all(len(tracks) == 0 for tracks in whole.tracks[near])
 
 
+def two_touching_discs() -> tuple[FloatArray, FloatArray, FloatArray]:
+    """The scan points of two discs 0.15 m apart, side by side 3 m ahead of the sensor at the
+    origin (one cluster by single linkage), their centres and radii."""
+    th = np.linspace(-np.pi, np.pi, BEAMS, endpoint=False)
+    dirs = np.column_stack((np.cos(th), np.sin(th)))
+    centres, radii = np.array([[3.0, -0.34], [3.0, 0.34]]), np.array([0.25, 0.28])
+    hits = [ray_circle(np.zeros(2), dirs, c, r) for c, r in zip(centres, radii, strict=True)]
+    ranges = np.min(hits, axis=0)
+    seen = np.isfinite(ranges)
+    return dirs[seen] * ranges[seen, None], centres, radii
+
+
+def test_a_cluster_two_tracks_share_is_cut_between_them() -> None:
+    """Two touching discs are one cluster; with their tracks' predicted circles (a little off),
+    each gets its own circle. Two tracks of one disc (their circles overlapping) do not cut it."""
+    points, centres, radii = two_touching_discs()
+    assert len(cluster_points(points, (0.0, 0.0), ClusterParams())) == 1
+    predicted = (centres + np.array([[0.08, 0.05], [-0.06, -0.04]]), radii)
+    clusters = cluster_points(points, (0.0, 0.0), ClusterParams(), predicted)
+    assert len(clusters) == 2
+    assert np.all(np.hypot(*(clusters.centres - centres).T) < 0.05)
+    assert np.all(np.abs(clusters.radii - radii) < 0.05)
+    one = points[points[:, 1] > 0.0]
+    twice = (np.array([[3.0, 0.30], [3.0, 0.38]]), np.array([0.28, 0.28]))
+    assert len(cluster_points(one, (0.0, 0.0), ClusterParams(), twice)) == 1
+
+
+@pytest.mark.parametrize("apart", [0.65, 0.7, 0.75])
+def test_walkers_passing_within_the_link_distance_keep_their_velocities(apart: float) -> None:
+    """Two walkers pass each other head-on, their lines ``apart`` (surfaces 0.12-0.22 m apart
+    as they pass, within the link distance), seen end-on so that neither hides the other. Cut
+    between their tracks, the shared cluster leaves both tracks their velocities and ids; left
+    whole (``split_shared`` off), its one circle drags a track's velocity far off."""
+    movers = (
+        Mover(0.25, linear((12.5, 12.0), (17.5, 12.0), 0.6)),
+        Mover(0.28, linear((17.5, 12.0 + apart), (12.5, 12.0 + apart), 0.6)),
+    )
+    end_on = Pose2D(10.0, 12.4, 0.0)
+    settled = slice(round(1.0 / DT), None)
+    cut = run(movers, lambda t: end_on, duration=8.0)
+    assert np.nanmax(cut.vel_err[settled]) < 0.15
+    assert {track.id for tracks in cut.tracks[settled] for track in tracks} == {0, 1}
+    whole = run(movers, lambda t: end_on, 8.0, params=TrackerParams(split_shared=False))
+    assert np.nanmax(whole.vel_err[settled]) > 0.5
+
+
 @pytest.mark.parametrize("map_match", [0.0, 0.05, 0.1, 0.2])
 def test_the_map_explains_the_cells_within_its_tolerance(map_match: float) -> None:
     rng = np.random.default_rng(7)

@@ -5,9 +5,10 @@ robot must estimate from successive scans. This module is the per-scan half: it 
 points that the static map does not explain (a frame's unmapped returns,
 :mod:`zenav.perception.scan_frame`), groups them by Euclidean single linkage
 and fits each group a circle as seen from the sensor (centre, radius); a cluster too wide for
-one obstacle but small enough to be a group of them is cut into one circle per member. The tracker
-(:mod:`zenav.perception.tracking`) associates those circles over time. The per-point loops are
-small numba kernels: a 720-beam scan costs tens of microseconds.
+one obstacle but small enough to be a group of them is cut into one circle per member, and one
+that two tracked obstacles share is cut between them (:mod:`zenav.perception.cluster_cuts`).
+The tracker (:mod:`zenav.perception.tracking`) associates those circles over time. The
+per-point loops are small numba kernels: a 720-beam scan costs tens of microseconds.
 """
 
 from __future__ import annotations
@@ -21,6 +22,7 @@ import numpy.typing as npt
 
 from zenav.geometry import wrap_angle
 from zenav.params import require_non_negative, require_positive
+from zenav.perception.cluster_cuts import split_claimed, split_groups
 
 FloatArray = npt.NDArray[np.float64]
 IntArray = npt.NDArray[np.int64]
@@ -28,6 +30,8 @@ ClusterSettings = tuple[float, int, float, float, float]
 """:class:`ClusterParams` as the kernels take them: squared link distance, min points, max
 radius, group extent, piece length."""
 
+_NO_CENTRES = np.empty((0, 2))
+_NO_RADII = np.empty(0)
 MAX_HALF_ANGLE = float(np.deg2rad(80.0))
 """Cap on a cluster's angular half-width: beyond it the sensor is (nearly) inside the circle."""
 
@@ -311,96 +315,23 @@ def _least_squares_circles(
 
 
 @numba.njit(cache=True)
-def _split_groups(
-    points: FloatArray,
-    labels: IntArray,
-    radii: FloatArray,
-    max_radius: float,
-    group_extent: float,
-    piece_length: float,
-) -> tuple[IntArray, bool]:
-    """Labels with each group (see :class:`ClusterParams`) cut into equal pieces along its
-    outline (:func:`_outline`), renumbered by first point; and whether any cluster was cut."""
-    k = radii.size
-    lo, hi = np.full((k, 2), np.inf), np.full((k, 2), -np.inf)
-    for i in range(labels.size):
-        for c in range(2):
-            lo[labels[i], c] = min(lo[labels[i], c], points[i, c])
-            hi[labels[i], c] = max(hi[labels[i], c], points[i, c])
-    group = np.zeros(k, dtype=np.bool_)
-    for c in range(k):
-        span = math.hypot(hi[c, 0] - lo[c, 0], hi[c, 1] - lo[c, 1])
-        group[c] = radii[c] > max_radius and span <= group_extent
-    if not group.any():
-        return labels, False
-    along = np.zeros(labels.size)  # path length along each group's outline
-    total = np.zeros(k)
-    by_cluster = np.argsort(labels, kind="mergesort")  # beam order within each cluster
-    begin = 0
-    while begin < labels.size:
-        c, end = labels[by_cluster[begin]], begin
-        while end < labels.size and labels[by_cluster[end]] == c:
-            end += 1
-        if group[c]:
-            _outline(points, by_cluster[begin:end], along, total, c)
-        begin = end
-    first = np.zeros(k, dtype=np.int64)  # a group's pieces are numbered from k up
-    pieces = np.ones(k, dtype=np.int64)
-    fresh = k
-    for c in range(k):
-        if group[c]:
-            first[c], pieces[c] = fresh, max(math.ceil(total[c] / piece_length), 1)
-            fresh += pieces[c]
-    raw = labels.copy()
-    for i in range(labels.size):
-        c = labels[i]
-        if group[c]:
-            raw[i] = first[c] + min(int(along[i] / total[c] * pieces[c]), pieces[c] - 1)
-    order = np.full(fresh, -1, dtype=np.int64)
-    out = np.empty(labels.size, dtype=np.int64)
-    count = 0
-    for i in range(labels.size):
-        if order[raw[i]] < 0:
-            order[raw[i]] = count
-            count += 1
-        out[i] = order[raw[i]]
-    return out, True
-
-
-@numba.njit(cache=True)
-def _outline(
-    points: FloatArray, members: IntArray, along: FloatArray, total: FloatArray, c: int
-) -> None:
-    """In place: each of cluster ``c``'s ``members`` (point indices in beam order) gets its path
-    length along the outline, and ``total[c]`` the whole length. The outline starts after the
-    widest step between beam-order neighbours, wrapping round: its two ends, or the scan's seam
-    when the cluster straddles it (beam 0 follows the last beam)."""
-    m = members.size
-    widest, cut = -1.0, 0
-    for a in range(m):
-        i, j = members[a], members[(a + 1) % m]
-        step = math.hypot(points[j, 0] - points[i, 0], points[j, 1] - points[i, 1])
-        if step > widest:
-            widest, cut = step, a
-    length = 0.0
-    prev = members[(cut + 1) % m]
-    for a in range(m):
-        i = members[(cut + 1 + a) % m]
-        length += math.hypot(points[i, 0] - points[prev, 0], points[i, 1] - points[prev, 1])
-        along[i], prev = length, i
-    total[c] = length
-
-
-@numba.njit(cache=True)
 def _clusters(
-    points: FloatArray, sx: float, sy: float, settings: ClusterSettings
+    points: FloatArray,
+    sx: float,
+    sy: float,
+    settings: ClusterSettings,
+    track_centres: FloatArray,
+    track_radii: FloatArray,
 ) -> tuple[FloatArray, FloatArray, FloatArray, IntArray, IntArray]:
-    """Link, fit, cut groups and filter in one kernel: the kept clusters' arrays and each point's
-    label."""
+    """Link, cut clusters the tracks share, fit, cut groups and filter in one kernel: the kept
+    clusters' arrays and each point's label."""
     link2, min_points, max_radius, group_extent, piece_length = settings
     labels = _link_labels(points, link2)
+    linked = labels.max() + 1 if labels.size else 0
+    reach = math.sqrt(link2)
+    labels, _ = split_claimed(points, labels, linked, track_centres, track_radii, reach, min_points)
     counts, centroids, centres, radii = _fit_circles(points, labels, sx, sy)
-    labels, cut = _split_groups(points, labels, radii, max_radius, group_extent, piece_length)
+    labels, cut = split_groups(points, labels, radii, max_radius, group_extent, piece_length)
     if cut:
         counts, centroids, centres, radii = _fit_circles(points, labels, sx, sy)
     new_index = np.full(counts.size, -1, dtype=np.int64)
@@ -416,8 +347,15 @@ def _clusters(
 
 
 def cluster_points(
-    points: npt.ArrayLike, sensor: tuple[float, float], params: ClusterParams
+    points: npt.ArrayLike,
+    sensor: tuple[float, float],
+    params: ClusterParams,
+    tracks: tuple[FloatArray, FloatArray] | None = None,
 ) -> ScanClusters:
-    """Cluster map-frame scan points ``(n, 2)`` (beam order is fastest) seen from ``sensor``."""
+    """Cluster map-frame scan points ``(n, 2)`` (beam order is fastest) seen from ``sensor``;
+    ``tracks``, the tracked obstacles' predicted centres (m, 2) and radii (m,) at the scan, cut
+    the clusters they share (:func:`~zenav.perception.cluster_cuts.split_claimed`)."""
     xy = np.ascontiguousarray(points, dtype=np.float64).reshape(-1, 2)
-    return ScanClusters(*_clusters(xy, float(sensor[0]), float(sensor[1]), params.settings))
+    centres, radii = (_NO_CENTRES, _NO_RADII) if tracks is None else tracks
+    sx, sy = float(sensor[0]), float(sensor[1])
+    return ScanClusters(*_clusters(xy, sx, sy, params.settings, centres, radii))

@@ -10,9 +10,10 @@ acceleration). A track is reported once it has ``confirm_hits`` hits and deleted
 fixed-capacity arrays that one compiled kernel updates per scan (predict, gate, correct, prune,
 spawn; the solver, when needed, runs halfway), so a scan costs little beyond its clustering.
 
-Known limits: two obstacles closer than the link distance form one cluster (one track is fed,
-the other coasts) unless together they are too wide for one (a group, cut into pieces by the
-clustering); after a long gap between scans, tracks may fail the gate and be re-born.
+Two obstacles closer than the link distance form one cluster; when both are tracked, it is cut
+between their predicted circles (``split_shared``), and when together they are too wide for one,
+into pieces (a group). Known limits: two that meet before either is tracked stay one track
+until they part; after a long gap between scans, tracks may fail the gate and be re-born.
 """
 
 from __future__ import annotations
@@ -65,6 +66,7 @@ class TrackerParams:
     | confirm_hits | 3 | hits after which a track is confirmed (reported) |
     | max_misses | 5 | consecutive misses after which a confirmed track is deleted |
     | radius_smoothing | 0.3 | weight of a new radius measurement in the running radius |
+    | split_shared | True | cut a cluster two confirmed tracks share between them |
 
     A tentative (unconfirmed) track is deleted at its first miss. A confirmed track that misses
     keeps coasting on its prediction and is still reported until it is deleted.
@@ -78,6 +80,7 @@ class TrackerParams:
     confirm_hits: int = 3
     max_misses: int = 5
     radius_smoothing: float = 0.3
+    split_shared: bool = True
 
     def __post_init__(self) -> None:
         require_positive(
@@ -227,11 +230,11 @@ class ObstacleTracker:
         if not math.isfinite(stamp) or (self._stamp is not None and not stamp > self._stamp):
             raise StampError(f"scan stamp {stamp} does not follow the previous one {self._stamp}")
         p = self.params
-        clusters = cluster_points(frame.unmapped, frame.origin, p.clustering)
-        self.last_clusters = clusters
         t = self._table
-        t.reserve(t.count + len(clusters))
         dt = 0.0 if self._stamp is None else stamp - self._stamp
+        clusters = cluster_points(frame.unmapped, frame.origin, p.clustering, self._predicted(dt))
+        self.last_clusters = clusters
+        t.reserve(t.count + len(clusters))
         centres, radii = clusters.centres, clusters.radii
         update = (
             p.measurement_std**2, p.initial_velocity_std**2, p.radius_smoothing, p.confirm_hits,
@@ -248,6 +251,16 @@ class ObstacleTracker:
                 arrays, t.count, self._next_id, matches, centres, radii, update
             )
         self._stamp, t.count, self._next_id = stamp, count, next_id
+
+    def _predicted(self, dt: float) -> tuple[FloatArray, FloatArray] | None:
+        """The confirmed tracks' centres predicted ``dt`` on and their radii, for the clustering
+        to cut the clusters they share (None with ``split_shared`` off)."""
+        if not self.params.split_shared:
+            return None
+        t = self._table
+        confirmed = t.confirmed[: t.count]
+        state = t.x[: t.count][confirmed]
+        return state[:, :2] + dt * state[:, 2:], t.radius[: t.count][confirmed]
 
 
 def velocity_std(P: FloatArray) -> float:
