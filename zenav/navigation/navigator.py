@@ -3,8 +3,8 @@
 Per control cycle the navigator decides, from the observation alone (time from stamps only):
 
 1. the outcome: ``COLLISION`` (``collision_points`` scan returns inside the footprint, or the
-   centre in an occupied cell), ``REACHED`` (within ``goal_tolerance`` of the *final* goal, and
-   only then);
+   centre in an occupied cell: :mod:`~zenav.navigation.footprint`), ``REACHED`` (within
+   ``goal_tolerance`` of the *final* goal, and only then);
 2. what the scan shows: its points that the static map does not explain are blockers; the tracked
    obstacles that move (:mod:`~zenav.navigation.track_motion`) go to the local planner, the
    blockers on them pass, and the rest stand, remembered while out of view
@@ -39,7 +39,6 @@ from collections import Counter
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
-import numba
 import numpy as np
 import numpy.typing as npt
 
@@ -53,6 +52,7 @@ from zenav.local.types import (
     Twist2D,
 )
 from zenav.navigation.escape import EscapeLadder, Rung
+from zenav.navigation.footprint import FootprintContact
 from zenav.navigation.lanes import Lane, lanes_crossed, walked_lane
 from zenav.navigation.obstacle_memory import ObstacleMemory
 from zenav.navigation.outcome import Event, Outcome
@@ -104,6 +104,8 @@ class Navigator:
         self.route_planner = route_planner if route_planner is not None else InProcessPlanner()
         radius = self.params.collision_radius
         self.collision_radius = costmap.params.robot_radius if radius is None else radius
+        points = self.params.collision_points
+        self._contact = FootprintContact(costmap, self.collision_radius, points)
         self._reset_run(0.0, (0.0, 0.0))
         self._started = False
 
@@ -259,7 +261,7 @@ class Navigator:
         position = (pose.x, pose.y)
         frame, moving = self._frame, self._moving
         points, blockers = frame.points, frame.unmapped
-        if self._collided(position, points):
+        if self._contact.touches(position, points):
             return self._finish(Outcome.COLLISION, [Event.COLLISION])
         if math.dist(position, self.goal) <= self.params.goal_tolerance:
             return self._finish(Outcome.REACHED, [Event.REACHED])
@@ -303,19 +305,6 @@ class Navigator:
     def _finish(self, outcome: Outcome, events: list[Event]) -> NavigatorStep:
         self._end(outcome)
         return NavigatorStep(STOP, outcome, tuple(events), self.subgoal)
-
-    def _collided(self, position: Point, points: FloatArray) -> bool:
-        """``collision_points`` scan returns inside the footprint, or the centre in an occupied
-        cell or off the map. One stray return (range noise) is no contact, as in Nav2's
-        collision monitor (``min_points``)."""
-        grid = self.costmap.grid
-        return bool(
-            _collision(
-                grid.data, (grid.origin[0], grid.origin[1], grid.resolution),
-                self.costmap.params.lethal_threshold, points, position[0], position[1],
-                self.collision_radius, self.params.collision_points,
-            )
-        )  # fmt: skip
 
     def _local_goal(self) -> tuple[Point, bool, FloatArray | None]:
         """The local planner's target, whether it is the final goal, and the route up to it: the
@@ -486,27 +475,3 @@ class Navigator:
             self._replanner.abandon_current()
             return [Event.ESCALATE_REPLAN, Event.REPLAN_PENDING]
         return [Event.ESCALATE_REPLAN, self._replan(stamp, position, blockers, abandon=True)]
-
-
-@numba.njit(cache=True)
-def _collision(
-    data: npt.NDArray[np.int8],
-    origin: tuple[float, float, float],
-    lethal: int,
-    points: FloatArray,
-    x: float,
-    y: float,
-    radius: float,
-    min_points: int,
-) -> bool:
-    """Whether ``(x, y)`` lies off the grid ``data`` (``origin = (x0, y0, resolution)``) or in a
-    cell at or above ``lethal``, or at least ``min_points`` points lie within ``radius`` of it."""
-    x0, y0, res = origin
-    row, col = math.floor((y - y0) / res), math.floor((x - x0) / res)
-    if not (0 <= row < data.shape[0] and 0 <= col < data.shape[1]) or data[row, col] >= lethal:
-        return True
-    count = 0
-    for i in range(points.shape[0]):
-        if (points[i, 0] - x) ** 2 + (points[i, 1] - y) ** 2 < radius * radius:
-            count += 1
-    return count >= min_points
