@@ -323,6 +323,23 @@ def test_regenerating_reproduces_the_committed_files(tmp_path: Path) -> None:
         assert path.read_bytes() == committed.read_bytes(), path.name
 
 
+def test_a_set_written_elsewhere_keeps_its_maps_beside_it(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """``--out`` without ``--maps-out`` draws the rooms into ``OUT/maps``, never over the
+    committed ``maps/generated`` of the folder it is run from; the scenarios name them there."""
+    monkeypatch.chdir(tmp_path)
+    out = tmp_path / "fresh"
+    args = ["generate", "--count", "4", "--seed", "8", "--out", str(out)]
+    result = CliRunner().invoke(app, [*args, "--office-map", str(REPO / "maps" / "office.yaml")])
+    assert result.exit_code == 0, result.output
+    assert not (tmp_path / "maps").exists()
+    drawn = sorted(p.name for p in (out / "maps").glob("room_*.yaml"))
+    assert drawn
+    rooms = [p for p in sorted(out.glob("gen*.yaml")) if "room" in p.name]
+    assert rooms and all(yaml.safe_load(p.read_text())["map"].startswith("maps/") for p in rooms)
+
+
 # --- generator ---------------------------------------------------------------------------------
 
 

@@ -102,7 +102,10 @@ def generate(
     ] = None,
     maps_out: Annotated[
         Path | None,
-        typer.Option(help="folder for the drawn maps [default: maps/generated or FAMILY]"),
+        typer.Option(
+            help="folder for the drawn maps [default: OUT/maps with --out, else maps/generated"
+            " or FAMILY]"
+        ),
     ] = None,
     office_map: Annotated[Path, typer.Option(help="the office map (generated set)")] = OFFICE,
 ) -> None:
@@ -112,8 +115,9 @@ def generate(
     from zenav.sim.generate import GenerationError, generate_scenarios
 
     folder = "generated" if family is None else str(family)
+    if maps_out is None:  # a set written elsewhere keeps its maps beside it, not over the repo's
+        maps_out = Path("maps") / folder if out is None else out / "maps"
     out = out or Path("scenarios") / folder
-    maps_out = maps_out or Path("maps") / folder
     try:
         if family is None:
             items = generate_scenarios(seed, count or 200, open_map(office_map))
