@@ -41,6 +41,9 @@ from zenav.tables import markdown_table
 WAREHOUSE = Path("maps") / "nav2" / "warehouse.yaml"
 WAIT_S = 300.0
 """The bound on every wait (an answer, the landmarks), on a loaded machine."""
+ASK_AGAIN_S = 0.02
+"""The pause before a plan the service could not make yet (no map, setting it up) is asked
+again: short against the landmarks' seconds, long enough not to load the service meanwhile."""
 
 
 @dataclass
@@ -71,7 +74,8 @@ def _requests(data: Path, count: int) -> tuple[bytes, list[PlanRequest]]:
 
 
 def _ask(net: LocalNetwork, request: PlanRequest) -> PlanResult:
-    """The service's answer to ``request``, asked again while it has no map."""
+    """The service's answer to ``request``, asked again while it has no map or is still
+    setting it up (a lockstep planner waits for its landmarks)."""
     deadline = time.monotonic() + WAIT_S
     while time.monotonic() < deadline:
         for reply in net.session.get(net.keys.plan, payload=encode(request), timeout=WAIT_S):
@@ -79,9 +83,10 @@ def _ask(net: LocalNetwork, request: PlanRequest) -> PlanResult:
                 result = decode(reply.ok.payload.to_bytes(), PlanResult)
                 if result.status is PlanStatus.OK:
                     return result
-                if result.status is not PlanStatus.NO_MAP:
+                if result.status not in (PlanStatus.NO_MAP, PlanStatus.PREPARING):
                     raise RuntimeError(f"plan {request.request_id}: {result.message}")
         net.check()
+        time.sleep(ASK_AGAIN_S)
     raise RuntimeError(f"plan {request.request_id}: no answer within {WAIT_S:g} s")
 
 
