@@ -5,17 +5,21 @@ The logs are third-party data (``$ZENAV_DATA/logs``, CC-BY 3.0; see its SOURCES.
 
 from __future__ import annotations
 
+import gzip
 import json
 import math
 from pathlib import Path
 
 import numpy as np
+import pytest
 from helpers.zenoh_net import REPO, run_zenav
 
+from zenav.local.types import Pose2D
 from zenav.messages import TrackedObstacles, decode
-from zenav.replay.carmen import MAX_RANGE_M, read_carmen
+from zenav.replay.carmen import MAX_RANGE_M, is_carmen, read_carmen
 from zenav.replay.compare import first_divergence, outputs
 from zenav.replay.info import recording_info
+from zenav.replay.robot_side import ReplayError
 from zenav.shipped import data_folder
 
 LOGS = data_folder() / "logs"
@@ -71,3 +75,60 @@ def test_a_real_log_replays_through_the_pipeline_the_same_twice(tmp_path: Path) 
     }
     print(f"aces, 100-130 s: {len(tracks)} tracks followed")  # reported in docs/replay.md
     assert tracks
+
+
+def _compose(pose: tuple[float, float, float], mount: tuple[float, float, float]) -> list[float]:
+    x, y, yaw = pose
+    mx, my, myaw = mount
+    c, s = math.cos(yaw), math.sin(yaw)
+    return [x + c * mx - s * my, y + s * mx + c * my, yaw + myaw]
+
+
+def test_a_robotlaser_line_lands_its_beams_where_its_laser_pose_says(tmp_path: Path) -> None:
+    robot, mount = (2.0, 1.0, 0.5), (0.3, -0.1, 0.4)
+    laser = _compose(robot, mount)
+    ranges = [1.0, 2.0, 50.0, 1.5, -1.0]  # 50: beyond its 30 m maximum; -1: a bad reading
+    poses = " ".join(f"{v:.9f}" for v in [*laser, *robot])
+    path = tmp_path / "run.log.gz"  # not named .clf: known by its first line
+    with gzip.open(path, "wt") as stream:
+        stream.write(
+            f"ODOM {robot[0]} {robot[1]} {robot[2]} 0 0 0 1.0 host 1.0\n"
+            f"ROBOTLASER1 0 -1.0 2.0 0.5 30.0 0.01 0 5 {' '.join(map(str, ranges))} 2 10 20 "
+            f"{poses} 0.1 0 0.5 0.3 0 1.05 host 1.05\n"
+            f"FLASER 4 1 2 3 4 {' '.join(['0'] * 6)} 1.05 host 1.05\n"  # the same laser again
+        )
+    log = read_carmen(path)
+    assert (log.laser, len(log.scans), log.skipped) == ("ROBOTLASER1", 1, 1)
+    scan = log.scans[0].to_scan()
+    assert scan.mount == pytest.approx(mount) and scan.range_max == 30.0
+    got = scan.points(Pose2D(*robot))
+    angles = laser[2] - 1.0 + 0.5 * np.array([0, 1, 3])
+    want = np.column_stack([laser[0] + np.array([1.0, 2.0, 1.5]) * np.cos(angles),
+                            laser[1] + np.array([1.0, 2.0, 1.5]) * np.sin(angles)])  # fmt: skip
+    np.testing.assert_allclose(got, want, atol=1e-6)
+    info = run_zenav("info", str(path), "--json")
+    assert info.returncode == 0, info.stderr
+    assert {c["topic"] for c in json.loads(info.stdout)["channels"]} == {"ROBOTLASER1", "ODOM"}
+
+
+def test_a_rawlaser_line_is_the_front_laser_when_nothing_else_is(tmp_path: Path) -> None:
+    path = tmp_path / "raw.clf"
+    path.write_text(
+        "PARAM robot_frontlaser_offset 0.2 host 0\nODOM 0 0 0 0 0 0 1.0 host 1.0\n"
+        "RAWLASER1 0 -2.0 4.0 1.0 8.0 0.01 0 5 1 1 9 1 1 0 1.05 host 1.05\n"
+    )
+    log = read_carmen(path)
+    scan = log.scans[0].to_scan()
+    assert log.laser == "RAWLASER1" and scan.mount == (0.2, 0.0, 0.0)
+    assert (scan.angle_min, scan.angle_increment) == (-2.0, 1.0)
+    assert np.isinf(scan.ranges[2])  # at or beyond its 8 m maximum: no return
+
+
+def test_a_file_that_names_no_carmen_message_is_no_log(tmp_path: Path) -> None:
+    path = tmp_path / "notes.log"
+    path.write_text("# a comment\nstarted the robot at 10:02\n")
+    assert not is_carmen(path) and not is_carmen(REPO / "tests" / "golden" / "pacer.mcap")
+    odometry_only = tmp_path / "odometry.clf"
+    odometry_only.write_text("ODOM 0 0 0 0 0 0 1.0 host 1.0\n")
+    with pytest.raises(ReplayError, match=r"no laser \(ROBOTLASER1, FLASER, RAWLASER1\) lines"):
+        read_carmen(odometry_only)

@@ -314,8 +314,8 @@ def _robot_side(path: Path, robot: str, remap: list[str]) -> Recorded:
 
     if is_carmen(path):
         if remap:
-            raise ReplayError(f"remap: {path} is a CARMEN log: its FLASER and ODOM play as they "
-                              "are; leave --remap out")  # fmt: skip
+            raise ReplayError(f"remap: {path} is a CARMEN log: its laser and ODOM lines play as "
+                              "they are; leave --remap out")  # fmt: skip
         return carmen_robot_side(path, robot)
     with path.open("rb") as stream:
         profile = make_reader(stream).get_header().profile
@@ -349,11 +349,13 @@ import_app = typer.Typer(help="Convert other logs into zenav recordings.", no_ar
 
 @import_app.command("carmen")
 def import_carmen(
-    log: Annotated[Path, typer.Argument(metavar="LOG", help="a CARMEN log (.clf, .clf.bz2)")],
+    log: Annotated[
+        Path, typer.Argument(metavar="LOG", help="a CARMEN log: .clf or .log, or .bz2, .gz of one")
+    ],
     output: Annotated[Path, typer.Argument(metavar="OUT.mcap", help="the recording to write")],
     robot: Annotated[str, typer.Option(help="robot namespace")] = "robot",
 ) -> None:
-    """Write a CARMEN log's FLASER scans and ODOM odometry as a zenav recording."""
+    """Write a CARMEN log's laser scans and ODOM odometry as a zenav recording."""
     from zenav.replay.carmen import carmen_robot_side
     from zenav.replay.recording import RecordingWriter
     from zenav.replay.robot_side import ReplayError

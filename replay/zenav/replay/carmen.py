@@ -1,23 +1,39 @@
-"""CARMEN logs (``.clf``, optionally ``.bz2``) as a replay's robot side: the classic 2D datasets.
+"""CARMEN logs (``.clf`` or ``.log``, optionally ``.bz2`` or ``.gz``) as a replay's robot side: the
+classic 2D datasets.
 
-One message per line, fields separated by spaces, ``#`` lines comments. zenav reads two:
+One message per line, fields separated by spaces, ``#`` lines comments. zenav reads
 
 - ``ODOM x y theta tv rv accel ipc_timestamp ipc_hostname logger_timestamp``: the odometry;
-- ``FLASER n r_1 ... r_n x y theta odom_x odom_y odom_theta ipc_timestamp ...``: a front laser
-  of ``n`` beams over 180 degrees, the first at -90 degrees (the robot's right);
+- the front laser, from the first of these kinds the log holds (a log may write one laser as
+  several; only one plays):
 
-and ``PARAM robot_frontlaser_offset`` (the laser's distance ahead of the robot's centre).
-Times are the ``ipc_timestamp`` (s), as integer nanoseconds. Ranges of ``MAX_RANGE_M`` or more
-are "nothing seen", as the logs' users treat them (the Sick's out-of-range readings). Lines of
-other messages, and broken lines, are counted and skipped, never fatal.
+  - ``ROBOTLASER1 type start_angle fov resolution max_range accuracy remission_mode n r_1 ... r_n
+    m e_1 ... e_m laser_x laser_y laser_theta robot_x robot_y robot_theta tv rv forward_safety
+    side_safety turn_axis ipc_timestamp ...`` (CARMEN 0.7): its beams as it states them, mounted
+    where its laser pose lies from its robot pose;
+  - ``FLASER n r_1 ... r_n x y theta odom_x odom_y odom_theta ipc_timestamp ...``: ``n`` beams
+    over 180 degrees, the first at -90 degrees (the robot's right);
+  - ``RAWLASER1 type start_angle fov resolution max_range accuracy remission_mode n r_1 ... r_n
+    m e_1 ... e_m ipc_timestamp ...``: beams as stated, no pose;
+
+  the last two mounted ``PARAM robot_frontlaser_offset`` ahead of the robot's centre.
+
+Times are the ``ipc_timestamp`` (s), as integer nanoseconds. A reading at or beyond the laser's
+maximum range (a FLASER's: ``MAX_RANGE_M``, the Sick's out-of-range readings) is "nothing seen",
+as the logs' users treat them. Lines of other messages, and broken lines, are counted and
+skipped, never fatal. A file is taken for a CARMEN log by its name, or by a first line that
+names a CARMEN message (:func:`is_carmen`).
 """
 
 from __future__ import annotations
 
 import bz2
+import gzip
+import itertools
 import math
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TextIO, cast
 
 import numpy as np
 
@@ -26,24 +42,55 @@ from zenav.messages.keys import RobotKeys
 from zenav.replay.robot_side import PoseSample, Recorded, ReplayError, robot_instants
 
 MAX_RANGE_M = 40.0
-"""Readings at or beyond this are "no return"."""
+"""A FLASER reading at or beyond this is "no return"."""
 FIELD_OF_VIEW = math.pi
 """A FLASER line's beams span 180 degrees."""
+LASERS = ("ROBOTLASER1", "FLASER", "RAWLASER1")
+"""The front laser's line kinds, the first a log holds played."""
+MESSAGES = frozenset(
+    (
+        *LASERS,
+        "ODOM",
+        "PARAM",
+        "RLASER",
+        "ROBOTLASER2",
+        "RAWLASER2",
+        "TRUEPOS",
+        "SYNC",
+        "NMEAGGA",
+        "NMEARMC",
+        "GPSNMEA",
+        "SONAR",
+        "BUMPER",
+        "SCANMARK",
+    )
+)
+"""Line kinds that mark a file as a CARMEN log (:func:`is_carmen`)."""
+NAMES = (".clf", ".clf.bz2", ".clf.gz")
+MCAP_MAGIC = b"\x89MCAP"
+SNIFFED_LINES = 50
+"""How many lines :func:`is_carmen` reads of a file not named as a log."""
 
 
 @dataclass
 class CarmenLog:
-    """What a log held: its scans and odometry (wire scans, pose samples), lines skipped."""
+    """What a log held: its scans and odometry (wire scans, pose samples), the laser line kind
+    played and the lines skipped."""
 
     scans: list[LaserScan]
     poses: list[PoseSample]
+    laser: str
     skipped: int
 
 
+def _open(path: Path) -> TextIO:
+    opener = {".bz2": bz2.open, ".gz": gzip.open}.get(path.suffix, open)
+    return cast(TextIO, opener(path, "rt", encoding="ascii", errors="replace"))
+
+
 def _lines(path: Path) -> list[str]:
-    opener = bz2.open if path.suffix == ".bz2" else open
     try:
-        with opener(path, "rt", encoding="ascii", errors="replace") as stream:
+        with _open(path) as stream:
             return list(stream)
     except (OSError, EOFError) as error:
         raise ReplayError(f"{path}: cannot read it as a CARMEN log ({error})") from None
@@ -54,49 +101,71 @@ def _ns(seconds: str) -> int:
 
 
 def read_carmen(path: Path) -> CarmenLog:
-    """The FLASER scans and ODOM samples of the log at ``path``."""
-    scans: list[LaserScan] = []
+    """The front laser's scans and the ODOM samples of the log at ``path``."""
+    lasers: dict[str, list[LaserScan]] = {kind: [] for kind in LASERS}
     poses: list[PoseSample] = []
     offset, skipped = 0.0, 0
     for line in _lines(path):
         fields = line.split()
         if not fields or fields[0].startswith("#"):
             continue
+        kind = fields[0]
         try:
-            if fields[0] == "PARAM" and fields[1] == "robot_frontlaser_offset":
+            if kind == "PARAM" and fields[1] == "robot_frontlaser_offset":
                 offset = float(fields[2])
-            elif fields[0] == "ODOM":
+            elif kind == "ODOM":
                 x, y, theta, tv, rv = (float(v) for v in fields[1:6])
                 poses.append(PoseSample(_ns(fields[7]), x, y, theta, tv, rv))
-            elif fields[0] == "FLASER":
-                scans.append(_flaser(fields, offset))
+            elif kind in lasers:
+                lasers[kind].append(_laser(kind, fields, offset))
             else:
                 skipped += 1
         except (ValueError, IndexError):
             skipped += 1
-    if not scans or not poses:
-        raise ReplayError(f"{path}: no FLASER and ODOM lines; is it a CARMEN log?")
-    return CarmenLog(scans, poses, skipped)
+    laser = next((kind for kind in LASERS if lasers[kind]), None)
+    if laser is None or not poses:
+        missing = " and ".join(
+            what for what, none in ((f"laser ({', '.join(LASERS)})", laser is None),
+                                    ("ODOM", not poses)) if none
+        )  # fmt: skip
+        raise ReplayError(f"{path}: no {missing} lines; is it a CARMEN log?")
+    skipped += sum(len(lasers[kind]) for kind in LASERS if kind != laser)
+    return CarmenLog(lasers[laser], poses, laser, skipped)
 
 
-def _flaser(fields: list[str], offset: float) -> LaserScan:
-    n = int(fields[1])
-    ranges = np.array([float(v) for v in fields[2 : 2 + n]], dtype="<f4")
+def _laser(kind: str, fields: list[str], offset: float) -> LaserScan:
+    """A laser line's scan (see the module docstring); ValueError or IndexError if broken."""
+    if kind == "FLASER":
+        n, first = int(fields[1]), 2
+        increment = FIELD_OF_VIEW / (n if n % 2 == 0 else n - 1)  # 180 beams: 1 degree apart
+        start, max_range, mount = -math.pi / 2, MAX_RANGE_M, Pose2D(offset, 0.0, 0.0)
+        stamp = fields[first + n + 6]
+    else:
+        start, _, increment, max_range = (float(v) for v in fields[2:6])
+        n, first = int(fields[8]), 9
+        tail = first + n + 1 + int(fields[first + n])  # past the remissions
+        mount, stamp = Pose2D(offset, 0.0, 0.0), fields[tail]
+        if kind == "ROBOTLASER1":
+            lx, ly, lth, rx, ry, rth = (float(v) for v in fields[tail : tail + 6])
+            c, s = math.cos(rth), math.sin(rth)
+            yaw = math.remainder(lth - rth, math.tau)
+            mount = Pose2D(c * (lx - rx) + s * (ly - ry), c * (ly - ry) - s * (lx - rx), yaw)
+            stamp = fields[tail + 11]
+    ranges = np.array([float(v) for v in fields[first : first + n]], dtype="<f4")
     if ranges.size != n or n < 2:
-        raise ValueError("a FLASER line with fewer readings than it says")
-    ranges[ranges >= MAX_RANGE_M] = np.inf
+        raise ValueError(f"a {kind} line with fewer readings than it says")
+    max_range = max_range if max_range > 0.0 else MAX_RANGE_M
+    ranges[ranges >= max_range] = np.inf
     ranges[ranges < 0.0] = np.nan
-    stamp = _ns(fields[2 + n + 6])
-    increment = FIELD_OF_VIEW / (n if n % 2 == 0 else n - 1)  # 180 beams: 1 degree apart
     return LaserScan(
-        header=Header(stamp=stamp, frame_id="frontlaser"),
-        angle_min=-math.pi / 2,
-        angle_max=-math.pi / 2 + increment * (n - 1),
+        header=Header(stamp=_ns(stamp), frame_id="frontlaser"),
+        angle_min=start,
+        angle_max=start + increment * (n - 1),
         angle_increment=increment,
         range_min=0.0,
-        range_max=MAX_RANGE_M,
+        range_max=max_range,
         ranges=ranges.tobytes(),
-        mount=Pose2D(offset, 0.0, 0.0),
+        mount=mount,
     )
 
 
@@ -107,5 +176,19 @@ def carmen_robot_side(path: Path, robot: str = "robot") -> Recorded:
 
 
 def is_carmen(path: Path) -> bool:
-    """Whether ``path`` is named as a CARMEN log (``.clf`` or ``.clf.bz2``)."""
-    return path.name.endswith((".clf", ".clf.bz2"))
+    """Whether ``path`` is a CARMEN log: named as one (``.clf``, optionally ``.bz2`` or
+    ``.gz``), or, not an MCAP file, its first line that is no comment names a CARMEN message."""
+    if path.name.endswith(NAMES):
+        return True
+    try:
+        with path.open("rb") as raw:
+            if raw.read(len(MCAP_MAGIC)) == MCAP_MAGIC:
+                return False
+        with _open(path) as stream:
+            for line in itertools.islice(stream, SNIFFED_LINES):
+                fields = line.split()
+                if fields and not fields[0].startswith("#"):
+                    return fields[0] in MESSAGES
+    except (OSError, EOFError, UnicodeError, ValueError):
+        return False
+    return False

@@ -176,7 +176,7 @@ def _decodable(schema: Schema | None, channel: Channel) -> bool:
 
 
 def carmen_info(path: Path) -> RecordingInfo:
-    """A CARMEN log's FLASER and ODOM lines as two channels (the lines skipped as a problem)."""
+    """A CARMEN log's laser and ODOM lines as two channels (the lines skipped as a problem)."""
     from zenav.replay.carmen import read_carmen
     from zenav.replay.robot_side import ReplayError
 
@@ -184,7 +184,7 @@ def carmen_info(path: Path) -> RecordingInfo:
         log = read_carmen(path)
     except ReplayError as error:
         raise RecordingError(str(error)) from None
-    scans = ChannelInfo("FLASER", "carmen/FLASER", "text")
+    scans = ChannelInfo(log.laser, f"carmen/{log.laser}", "text")
     for scan in log.scans:
         scans.add_stamped(scan.header.stamp, scan.ranges)
     odometry = ChannelInfo("ODOM", "carmen/ODOM", "text")
@@ -198,9 +198,11 @@ def carmen_info(path: Path) -> RecordingInfo:
 
 def recording_info(path: str | Path) -> RecordingInfo:
     """Read ``path`` through (see the module docstring); :class:`RecordingError` if it is not
-    MCAP (or a CARMEN log, by its name)."""
+    MCAP (or a CARMEN log: :func:`~zenav.replay.carmen.is_carmen`)."""
     source = Path(path)
-    if source.name.endswith((".clf", ".clf.bz2")):
+    from zenav.replay.carmen import is_carmen
+
+    if is_carmen(source):
         return carmen_info(source)
     try:
         stream = source.open("rb")
