@@ -10,8 +10,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from helpers.ros2_bags import Ros2Bag
+from helpers.ros2_bags import Ros2Bag, as_rosbag2
 from helpers.zenoh_net import REPO, run_zenav
+from rosbags.rosbag2 import StoragePlugin
 
 from zenav.local.types import Pose2D
 from zenav.messages import Clock, LaserScan, Odometry, decode
@@ -78,6 +79,32 @@ def test_a_bags_scans_land_where_the_geometry_says(tmp_path: Path) -> None:
         np.testing.assert_allclose(points[:, 0], WALL_X, atol=1e-4)  # float32 ranges
         checked += 1
     assert checked == 30
+
+
+@pytest.mark.parametrize("storage", [StoragePlugin.SQLITE3, StoragePlugin.MCAP])
+def test_a_rosbag2_folder_plays_as_its_mcap_bag(tmp_path: Path, storage: StoragePlugin) -> None:
+    bag, folder = tmp_path / "drive.mcap", tmp_path / "drive"
+    drive_away_bag(bag)
+    as_rosbag2(bag, folder, storage)
+    assert read_ros2_bag(folder).instants == read_ros2_bag(bag).instants
+    if storage is StoragePlugin.SQLITE3:  # Humble's default: a lone .db3 file reads too
+        (db3,) = folder.glob("*.db3")
+        assert read_ros2_bag(db3).instants == read_ros2_bag(bag).instants
+    info = run_zenav("info", str(folder), "--json")
+    assert info.returncode == 0, info.stderr
+    channels = {c["topic"]: c for c in json.loads(info.stdout)["channels"]}
+    assert {t: (c["type"], c["count"], c["decodable"]) for t, c in channels.items()} == {
+        "/odom": ("nav_msgs/msg/Odometry", 60, True),
+        "/scan": ("sensor_msgs/msg/LaserScan", 30, True),
+        "/tf_static": ("tf2_msgs/msg/TFMessage", 2, True),
+    }
+
+
+def test_a_folder_that_is_no_bag_gets_a_clear_error(tmp_path: Path) -> None:
+    for command in (["info", str(tmp_path)], ["replay", str(tmp_path), "--goal", "1", "1"]):
+        done = run_zenav(*command)
+        assert done.returncode != 0 and "Traceback" not in done.stderr
+        assert f"{tmp_path}: not a rosbag2 bag that zenav can read" in done.stderr
 
 
 def test_a_bag_without_odometry_or_the_lasers_transform_is_refused(tmp_path: Path) -> None:

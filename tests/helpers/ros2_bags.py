@@ -1,4 +1,5 @@
-"""ROS 2 bags for the tests, written with mcap-ros2-support: LaserScan, Odometry and tf.
+"""ROS 2 bags for the tests, written with mcap-ros2-support: LaserScan, Odometry and tf (and
+rewritten as rosbag2 folders with rosbags).
 
 The message definitions are ROS 2's own (sensor_msgs, nav_msgs, tf2_msgs, geometry_msgs' Twist
 and what they use), in the concatenated form rosbag2 stores them in; the tests' ROS 2 robot
@@ -10,8 +11,14 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
+from mcap.reader import make_reader
 from mcap_ros2.writer import Writer
+from rosbags.rosbag2 import StoragePlugin
+from rosbags.rosbag2 import Writer as Rosbag2Writer
+
+from zenav.services.ros2_types import TYPESTORE
 
 SEP = "\n" + "=" * 80 + "\n"
 TIME = "MSG: builtin_interfaces/Time\nint32 sec\nuint32 nanosec"
@@ -118,3 +125,17 @@ class Ros2Bag:
     def close(self) -> None:
         self.writer.finish()
         self._file.close()
+
+
+def as_rosbag2(bag: Path, folder: Path, storage: StoragePlugin = StoragePlugin.SQLITE3) -> None:
+    """The MCAP bag at ``bag`` written again as the rosbag2 folder ``folder`` in ``storage``
+    (as ``ros2 bag record`` leaves one), message for message, the CDR bytes unchanged."""
+    with bag.open("rb") as stream, Rosbag2Writer(folder, version=8, storage_plugin=storage) as out:
+        connections: dict[str, Any] = {}
+        for schema, channel, message in make_reader(stream).iter_messages(log_time_order=True):
+            if channel.topic not in connections:
+                assert schema is not None
+                connections[channel.topic] = out.add_connection(
+                    channel.topic, schema.name, typestore=TYPESTORE
+                )
+            out.write(connections[channel.topic], message.log_time, message.data)

@@ -23,6 +23,7 @@ if TYPE_CHECKING:
 
 GOAL_TOLERANCE_M = 0.25
 """A --goal's tolerance without a scenario (a scenario's default too)."""
+SOURCE_HELP = "a zenav recording, a ROS 2 bag (MCAP, or a rosbag2 folder) or a CARMEN log"
 
 
 def record(
@@ -115,9 +116,7 @@ def view(
 
 
 def info(
-    path: Annotated[
-        Path, typer.Argument(metavar="FILE", help="a zenav recording, ROS 2 bag or CARMEN log")
-    ],
+    path: Annotated[Path, typer.Argument(metavar="FILE", help=SOURCE_HELP)],
     as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
 ) -> None:
     """List a recording's channels (topic, type, encoding, count, rate) and its problems."""
@@ -141,9 +140,7 @@ def info(
 
 
 def replay(
-    path: Annotated[
-        Path, typer.Argument(metavar="FILE", help="a zenav recording, ROS 2 bag or CARMEN log")
-    ],
+    path: Annotated[Path, typer.Argument(metavar="FILE", help=SOURCE_HELP)],
     scenario: Annotated[
         Path | None,
         typer.Option(help="run with this scenario's robot and planner parameters"),
@@ -305,8 +302,8 @@ def _between(instants: list[Instant], start: float, end: float | None) -> list[I
 
 
 def _robot_side(path: Path, robot: str, remap: list[str]) -> Recorded:
-    """The robot side of a CARMEN log (by its name), a ROS 2 bag (by its MCAP profile) or a zenav
-    recording, with the ``FROM:TO`` remaps (none for a CARMEN log: it has one laser)."""
+    """The robot side of a CARMEN log, a ROS 2 bag (a rosbag2 folder, or by its MCAP profile) or
+    a zenav recording, with the ``FROM:TO`` remaps (none for a CARMEN log: it has one laser)."""
     from mcap.reader import make_reader
 
     from zenav.replay.carmen import carmen_robot_side, is_carmen
@@ -317,13 +314,14 @@ def _robot_side(path: Path, robot: str, remap: list[str]) -> Recorded:
             raise ReplayError(f"remap: {path} is a CARMEN log: its laser and ODOM lines play as "
                               "they are; leave --remap out")  # fmt: skip
         return carmen_robot_side(path, robot)
-    with path.open("rb") as stream:
-        profile = make_reader(stream).get_header().profile
-    if profile == "ros2":
-        from zenav.replay.ros2 import PLAYED, read_ros2_bag
+    from zenav.replay.ros2 import PLAYED, read_ros2_bag
+    from zenav.replay.rosbag2 import is_rosbag2
 
-        return read_ros2_bag(path, robot, parse_remaps(remap, list(PLAYED)))
-    return read_recording(path, robot, parse_remaps(remap, ROBOT_SIDE))
+    if not is_rosbag2(path):
+        with path.open("rb") as stream:
+            if make_reader(stream).get_header().profile != "ros2":
+                return read_recording(path, robot, parse_remaps(remap, ROBOT_SIDE))
+    return read_ros2_bag(path, robot, parse_remaps(remap, list(PLAYED)))
 
 
 def _check_config(path: Path) -> None:

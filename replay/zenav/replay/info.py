@@ -1,9 +1,10 @@
 """What a recording holds: its channels, counts, rates and duration, and what is wrong with it.
 
 :func:`recording_info` reads any MCAP file: a zenav recording (:mod:`zenav.replay.recording`) or
-a ROS 2 bag. It streams the file record by record, so a file cut short (a recorder killed with
-SIGKILL, a copy interrupted) is read up to its last complete chunk and the rest is reported as a
-problem, not an error. It reports, per channel, stamps that go backwards, repeated messages
+a ROS 2 bag; a rosbag2 folder (:mod:`zenav.replay.rosbag2`) and a CARMEN log too. It streams an
+MCAP file record by record, so a file cut short (a recorder killed with SIGKILL, a copy
+interrupted) is read up to its last complete chunk and the rest is reported as a problem, not an
+error. It reports, per channel, stamps that go backwards, repeated messages
 (same publish time and bytes) and gaps longer than a sensor's timeout, and channels zenav cannot
 decode. A file that is not MCAP at all raises :class:`RecordingError`.
 """
@@ -50,6 +51,8 @@ class ChannelInfo:
     first_s: float | None = None
     last_s: float | None = None
     decodable: bool = True
+    gap_s: float | None = None
+    """A gap longer than this (s) is reported; None: by the topic's name (:data:`GAP_S`)."""
     backwards: int = 0
     duplicates: int = 0
     gaps: list[tuple[float, float]] = field(default_factory=list)
@@ -76,7 +79,7 @@ class ChannelInfo:
                 self.backwards += 1
             elif stamp == self._last_stamp and data == self._last_data:
                 self.duplicates += 1
-            limit = _gap_limit(self.topic)
+            limit = self.gap_s if self.gap_s is not None else _gap_limit(self.topic)
             if limit is not None and (stamp - self._last_stamp) / 1e9 > limit:
                 self.gaps.append((self._last_stamp / 1e9, seconds))
         self.first_s = seconds if self.first_s is None else min(self.first_s, seconds)
@@ -163,7 +166,7 @@ class RecordingInfo:
 
 def _gap_limit(topic: str) -> float | None:
     name = topic.rstrip("/").rsplit("/", 1)[-1].lower()
-    return GAP_S.get({"flaser": "scan"}.get(name, name))
+    return GAP_S.get(name)
 
 
 def _decodable(schema: Schema | None, channel: Channel) -> bool:
@@ -184,10 +187,10 @@ def carmen_info(path: Path) -> RecordingInfo:
         log = read_carmen(path)
     except ReplayError as error:
         raise RecordingError(str(error)) from None
-    scans = ChannelInfo(log.laser, f"carmen/{log.laser}", "text")
+    scans = ChannelInfo(log.laser, f"carmen/{log.laser}", "text", gap_s=GAP_S["scan"])
     for scan in log.scans:
         scans.add_stamped(scan.header.stamp, scan.ranges)
-    odometry = ChannelInfo("ODOM", "carmen/ODOM", "text")
+    odometry = ChannelInfo("ODOM", "carmen/ODOM", "text", gap_s=GAP_S["odom"])
     for pose in log.poses:
         odometry.add_stamped(pose.stamp, repr((pose.x, pose.y, pose.yaw)).encode())
     info = RecordingInfo(str(path), "carmen", [scans, odometry])
@@ -196,14 +199,35 @@ def carmen_info(path: Path) -> RecordingInfo:
     return info
 
 
+def rosbag2_info(path: Path) -> RecordingInfo:
+    """A rosbag2 folder's (or lone ``.db3`` file's) connections as channels, by log time."""
+    from zenav.replay.robot_side import ReplayError
+    from zenav.replay.rosbag2 import rosbag2_channels
+
+    channels = []
+    try:
+        for topic, type_name, encoding, messages in rosbag2_channels(path):
+            decodable = encoding == "cdr" and type_name in ROS2_TYPES
+            channel = ChannelInfo(topic, type_name, encoding, stamped=False, decodable=decodable)
+            for stamp, data in messages:
+                channel.add_stamped(stamp, data)
+            channels.append(channel)
+    except ReplayError as error:
+        raise RecordingError(str(error)) from None
+    return RecordingInfo(str(path), "ros2", channels)
+
+
 def recording_info(path: str | Path) -> RecordingInfo:
     """Read ``path`` through (see the module docstring); :class:`RecordingError` if it is not
-    MCAP (or a CARMEN log: :func:`~zenav.replay.carmen.is_carmen`)."""
+    MCAP (nor a rosbag2 folder, nor a CARMEN log: :func:`~zenav.replay.carmen.is_carmen`)."""
     source = Path(path)
     from zenav.replay.carmen import is_carmen
+    from zenav.replay.rosbag2 import is_rosbag2
 
     if is_carmen(source):
         return carmen_info(source)
+    if is_rosbag2(source):
+        return rosbag2_info(source)
     try:
         stream = source.open("rb")
     except OSError as error:

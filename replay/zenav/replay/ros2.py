@@ -1,4 +1,5 @@
-"""ROS 2 bags as a replay's robot side: LaserScan, Odometry and tf, decoded by mcap-ros2-support.
+"""ROS 2 bags as a replay's robot side: LaserScan, Odometry and tf, decoded by mcap-ros2-support
+from a bare MCAP file, or by rosbags from a rosbag2 folder (:mod:`zenav.replay.rosbag2`).
 
 The robot's pose comes from the bag's ``nav_msgs/msg/Odometry`` or, without one, from ``/tf``'s
 ``odom -> base_link``; it is taken as the map frame's (a replay has no localisation). The scan's
@@ -13,8 +14,9 @@ remap naming the one to play (``{"/front/scan": "scan"}``).
 
 from __future__ import annotations
 
+import functools
 import math
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping
 from pathlib import Path
 from typing import Any
 
@@ -33,6 +35,7 @@ from zenav.messages.ros2 import (
     wire_scan,
 )
 from zenav.replay.robot_side import PoseSample, Recorded, ReplayError, robot_instants
+from zenav.replay.rosbag2 import is_rosbag2, rosbag2_messages
 
 SCAN, ODOM, TF = "sensor_msgs/msg/LaserScan", "nav_msgs/msg/Odometry", "tf2_msgs/msg/TFMessage"
 BASE_FRAMES = ("base_link", "base_footprint")
@@ -50,22 +53,17 @@ def read_ros2_bag(
     odometry: list[Any] = []
     moving: list[tuple[int, Transform2D]] = []
     static: dict[str, Transform2D] = {}
-    with path.open("rb") as stream:
-        reader = make_reader(stream, decoder_factories=[DecoderFactory()])
-        for schema, channel, _, decoded in reader.iter_decoded_messages(
-            topics=_topics(path, remaps or {}), log_time_order=True
-        ):
-            name = schema.name if schema is not None else ""
-            if name == SCAN:
-                scans.append(decoded)
-            elif name == ODOM:
-                odometry.append(decoded)
-            elif name == TF:
-                for t in decoded.transforms:
-                    if channel.topic.endswith("tf_static"):
-                        static[frame(t.child_frame_id)] = transform_of(t)
-                    else:
-                        moving.append((stamp_ns(t.header.stamp), transform_of(t)))
+    for name, topic, decoded in _decoded(path, remaps or {}):
+        if name == SCAN:
+            scans.append(decoded)
+        elif name == ODOM:
+            odometry.append(decoded)
+        elif name == TF:
+            for t in decoded.transforms:
+                if topic.endswith("tf_static"):
+                    static[frame(t.child_frame_id)] = transform_of(t)
+                else:
+                    moving.append((stamp_ns(t.header.stamp), transform_of(t)))
     if not scans:
         raise ReplayError(f"{path}: no {SCAN} in the bag; nothing to replay")
     poses = _poses(odometry, moving)
@@ -81,15 +79,33 @@ def read_ros2_bag(
     return Recorded(robot, None, [], robot_instants(RobotKeys(robot), wire, poses))
 
 
-def _topics(path: Path, remaps: Mapping[str, str]) -> list[str]:
-    """The bag's channels zenav decodes (others are never handed to the CDR decoder): tf, and
-    the one scan and odometry topic, the remapped one where several are."""
+def _decoded(path: Path, remaps: Mapping[str, str]) -> Iterator[tuple[str, str, Any]]:
+    """``(type name, topic, message)`` of the bag's played topics in log-time order: a bare MCAP
+    file through mcap-ros2-support, a rosbag2 folder or ``.db3`` file through rosbags."""
+    choose = functools.partial(_topics, remaps=remaps)
+    if is_rosbag2(path):
+        for name, topic, _, message in rosbag2_messages(path, choose):
+            yield name, topic, message
+        return
     with path.open("rb") as stream:
-        summary = make_reader(stream).get_summary()
-    if summary is None:
-        raise ReplayError(f"{path}: the bag has no summary (cut short?); check it with zenav info")
-    names = {sid: schema.name for sid, schema in summary.schemas.items()}
-    typed = {c.topic: names.get(c.schema_id) for c in summary.channels.values()}
+        reader = make_reader(stream, decoder_factories=[DecoderFactory()])
+        summary = reader.get_summary()
+        if summary is None:
+            raise ReplayError(f"{path}: the bag has no summary (cut short?); check it with "
+                              "zenav info")  # fmt: skip
+        names = {sid: schema.name for sid, schema in summary.schemas.items()}
+        typed = {c.topic: names.get(c.schema_id) for c in summary.channels.values()}
+        topics = choose(path, typed)
+        for schema, channel, _, decoded in reader.iter_decoded_messages(
+            topics=topics, log_time_order=True
+        ):
+            yield (schema.name if schema is not None else ""), channel.topic, decoded
+
+
+def _topics(path: Path, typed: Mapping[str, str | None], remaps: Mapping[str, str]) -> list[str]:
+    """The bag's topics (``typed``: topic -> type name) zenav decodes (others are never handed
+    to the CDR decoder): tf, and the one scan and odometry topic, the remapped one where several
+    are."""
     chosen = [topic for topic, name in typed.items() if name == TF]
     for played, type_name in PLAYED.items():
         named = [topic for topic, target in remaps.items() if target == played]

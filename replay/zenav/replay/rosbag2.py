@@ -1,0 +1,77 @@
+"""rosbag2 bags as ``ros2 bag record`` leaves them: a folder (``metadata.yaml`` and its files,
+split or whole) or a lone ``.db3`` file, in sqlite3 or MCAP storage, read through rosbags.
+
+ROS 2 Humble records sqlite3 by default, and a folder is what a user hands over, so zenav reads
+both as it reads a bare MCAP bag (:mod:`zenav.replay.ros2`): the same types chosen by the same
+remaps, decoded by rosbags' typestore (sqlite3 bags of Humble carry no message definitions; the
+types zenav plays are the same in every distribution since).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterator, Mapping
+from pathlib import Path
+from typing import Any
+
+from rosbags.interfaces import ConnectionExtRosbag2
+from rosbags.rosbag2 import Reader, ReaderError
+
+from zenav.messages import MessageError
+from zenav.replay.robot_side import ReplayError
+from zenav.services.ros2_types import decode
+
+ChooseTopics = Callable[[Path, Mapping[str, str | None]], list[str]]
+"""Which of a bag's topics (topic -> type name) to decode."""
+
+
+def is_rosbag2(path: Path) -> bool:
+    """Whether ``path`` is a rosbag2 folder or a lone sqlite3 bag (a bare ``.mcap`` file is read
+    by mcap-ros2-support instead)."""
+    return path.is_dir() or path.suffix == ".db3"
+
+
+def _open(path: Path) -> Reader:
+    try:
+        reader = Reader(path)
+        reader.open()
+    except (ReaderError, OSError, ValueError, KeyError) as error:
+        why = f"{path}: not a rosbag2 bag that zenav can read ({error})"
+        raise ReplayError(f"{why}; give the folder ros2 bag record wrote") from None
+    return reader
+
+
+def rosbag2_messages(path: Path, choose: ChooseTopics) -> Iterator[tuple[str, str, int, Any]]:
+    """``(type name, topic, log time ns, message)`` of the topics ``choose`` picks, in log-time
+    order across the bag's files."""
+    reader = _open(path)
+    try:
+        typed = {c.topic: c.msgtype for c in reader.connections}
+        chosen = set(choose(path, typed))
+        connections = [c for c in reader.connections if c.topic in chosen]
+        for connection, log_time, data in reader.messages(connections=connections):
+            try:
+                message = decode(bytes(data), connection.msgtype)
+            except MessageError as error:
+                raise ReplayError(f"{path}: {connection.topic} at log time {log_time / 1e9:.3f} "
+                                  f"s: {error.reason}") from None  # fmt: skip
+            yield connection.msgtype, connection.topic, log_time, message
+    except ReaderError as error:
+        raise ReplayError(f"{path}: cannot read it through ({error})") from None
+    finally:
+        reader.close()
+
+
+def rosbag2_channels(path: Path) -> Iterator[tuple[str, str, str, Iterator[tuple[int, bytes]]]]:
+    """Each connection of the bag as ``(topic, type, serialization format, its messages as
+    (log time ns, bytes))``, for ``zenav info``."""
+    reader = _open(path)
+    try:
+        for connection in sorted(reader.connections, key=lambda c: c.topic):
+            messages = ((t, bytes(d)) for _, t, d in reader.messages(connections=[connection]))
+            ext = connection.ext
+            encoding = ext.serialization_format if isinstance(ext, ConnectionExtRosbag2) else ""
+            yield connection.topic, connection.msgtype, encoding, messages
+    except ReaderError as error:
+        raise ReplayError(f"{path}: cannot read it through ({error})") from None
+    finally:
+        reader.close()
