@@ -28,11 +28,15 @@ MOUNT = (0.2, 0.1, math.pi)
 SCENARIO = REPO / "tests" / "fixtures" / "pacer_round_a_wall_end.yaml"  # the robot's parameters
 
 
-def drive_away_bag(path: Path) -> None:
+def drive_away_bag(path: Path, *, refused: bool = False) -> None:
     """3 s of a robot driving along +x at 0.5 m/s from the origin, odometry at 20 Hz, a scan
-    every other odometry, of the wall at x = -3 behind it."""
+    every other odometry, of the wall at x = -3 behind it; ``refused``: and an odometry sample
+    and a scan that zenav's types refuse (a driver's uninitialised first ones)."""
     bag = Ros2Bag(path)
     t0 = 1_700_000_000 * 1_000_000_000
+    if refused:
+        bag.odometry(t0 - 2, math.nan, 0.0, 0.0, 0.0, 0.0)
+        bag.scan(t0 - 1, "/laser", math.nan, 0.1, [1.0, 1.0])
     bag.static_tf(t0, "base_link", "base_scan_mount", 0.2, 0.0, 0.0)
     bag.static_tf(t0, "/base_scan_mount", "laser", 0.0, 0.1, math.pi)  # chained, slashed
     angle_min, increment, beams = -math.pi, 2 * math.pi / 360, 360
@@ -105,6 +109,18 @@ def test_a_folder_that_is_no_bag_gets_a_clear_error(tmp_path: Path) -> None:
         done = run_zenav(*command)
         assert done.returncode != 0 and "Traceback" not in done.stderr
         assert f"{tmp_path}: not a rosbag2 bag that zenav can read" in done.stderr
+
+
+def test_messages_zenav_refuses_are_left_out_and_the_rest_plays(tmp_path: Path) -> None:
+    good, bad = tmp_path / "good.mcap", tmp_path / "bad.mcap"
+    drive_away_bag(good)
+    drive_away_bag(bad, refused=True)
+    recorded = read_ros2_bag(bad)
+    assert recorded.instants == read_ros2_bag(good).instants
+    assert recorded.problems == [
+        "nav_msgs/msg/Odometry: 1 of 61 messages left out (x must be finite, got nan)",
+        "sensor_msgs/msg/LaserScan: 1 of 31 messages left out (angle_min must be finite, got nan)",
+    ]
 
 
 def test_a_bag_without_odometry_or_the_lasers_transform_is_refused(tmp_path: Path) -> None:

@@ -220,6 +220,8 @@ def replay(
         fail(str(error))
     except READ_ERRORS as error:
         fail(f"{path}: not a readable recording ({error}); check it with zenav info")
+    for problem in recorded.problems:
+        typer.echo(f"zenav replay: warning: {problem}", err=True)
     recorded.instants = _between(recorded.instants, start, end)
     if not recorded.instants:
         fail(f"start: nothing recorded between {start:g} s and {end} s; widen --start/--end")

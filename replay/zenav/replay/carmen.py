@@ -82,6 +82,15 @@ class CarmenLog:
     laser: str
     skipped: int
 
+    @property
+    def problems(self) -> list[str]:
+        """What of the log does not play."""
+        return (
+            [f"{self.skipped} lines of other messages or broken ones skipped"]
+            if self.skipped
+            else []
+        )
+
 
 def _open(path: Path) -> TextIO:
     opener = {".bz2": bz2.open, ".gz": gzip.open}.get(path.suffix, open)
@@ -172,7 +181,8 @@ def _laser(kind: str, fields: list[str], offset: float) -> LaserScan:
 def carmen_robot_side(path: Path, robot: str = "robot") -> Recorded:
     """The log at ``path`` as a replay's instants (no map, no goal)."""
     log = read_carmen(path)
-    return Recorded(robot, None, [], robot_instants(RobotKeys(robot), log.scans, log.poses))
+    instants = robot_instants(RobotKeys(robot), log.scans, log.poses)
+    return Recorded(robot, None, [], instants, log.problems)
 
 
 def is_carmen(path: Path) -> bool:

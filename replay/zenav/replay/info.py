@@ -194,8 +194,7 @@ def carmen_info(path: Path) -> RecordingInfo:
     for pose in log.poses:
         odometry.add_stamped(pose.stamp, repr((pose.x, pose.y, pose.yaw)).encode())
     info = RecordingInfo(str(path), "carmen", [scans, odometry])
-    if log.skipped:
-        info.notes.append(f"{log.skipped} lines of other messages or broken ones skipped")
+    info.notes += log.problems
     return info
 
 

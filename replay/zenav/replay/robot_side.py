@@ -61,6 +61,8 @@ class Recorded:
     map: bytes | None
     goals: list[bytes]
     instants: list[Instant]
+    problems: list[str] = field(default_factory=list)
+    """What of the source does not play, and why (messages zenav's types refuse, lines skipped)."""
 
 
 MAP_MARGIN_M = 10.0

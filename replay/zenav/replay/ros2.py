@@ -16,13 +16,14 @@ from __future__ import annotations
 
 import functools
 import math
-from collections.abc import Iterator, Mapping
+from collections.abc import Callable, Iterator, Mapping
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 from mcap.reader import make_reader
 from mcap_ros2.decoder import DecoderFactory
 
+from zenav.messages import Odometry
 from zenav.messages.keys import RobotKeys
 from zenav.messages.ros2 import (
     FrameError,
@@ -42,6 +43,7 @@ BASE_FRAMES = ("base_link", "base_footprint")
 """The robot frames a bag's odometry and tf may use, in order of preference."""
 PLAYED = {"scan": SCAN, "odom": ODOM}
 """What a remap may name, and the type its topic must have."""
+T = TypeVar("T")
 
 
 def read_ros2_bag(
@@ -53,6 +55,8 @@ def read_ros2_bag(
     odometry: list[Any] = []
     moving: list[tuple[int, Transform2D]] = []
     static: dict[str, Transform2D] = {}
+    problems: list[str] = []
+    refused_tf = 0
     for name, topic, decoded in _decoded(path, remaps or {}):
         if name == SCAN:
             scans.append(decoded)
@@ -60,23 +64,49 @@ def read_ros2_bag(
             odometry.append(decoded)
         elif name == TF:
             for t in decoded.transforms:
-                if topic.endswith("tf_static"):
-                    static[frame(t.child_frame_id)] = transform_of(t)
+                step = transform_of(t)
+                if not all(map(math.isfinite, (step.x, step.y, step.yaw))):
+                    refused_tf += 1
+                elif topic.endswith("tf_static"):
+                    static[step.child] = step
                 else:
-                    moving.append((stamp_ns(t.header.stamp), transform_of(t)))
+                    moving.append((stamp_ns(t.header.stamp), step))
+    if refused_tf:
+        problems.append(f"{TF}: {refused_tf} transforms not finite, left out")
     if not scans:
         raise ReplayError(f"{path}: no {SCAN} in the bag; nothing to replay")
-    poses = _poses(odometry, moving)
+    poses = _poses(_converted(wire_odometry, odometry, ODOM, problems), moving)
     if not poses:
-        raise ReplayError(f"{path}: no {ODOM}, nor odom -> base_link on /tf; nothing to replay")
+        raise ReplayError(f"{path}: no {ODOM} zenav takes, nor odom -> base_link on /tf; "
+                          "nothing to replay")  # fmt: skip
     base = poses[0].base
     try:
         mount = {laser: mount_of(static, base, laser)
                  for laser in {frame(s.header.frame_id) for s in scans}}  # fmt: skip
     except FrameError as error:
         raise ReplayError(f"{error}; record it with the bag") from None
-    wire = [wire_scan(scan, mount[frame(scan.header.frame_id)]) for scan in scans]
-    return Recorded(robot, None, [], robot_instants(RobotKeys(robot), wire, poses))
+    wire = _converted(
+        lambda scan: wire_scan(scan, mount[frame(scan.header.frame_id)]), scans, SCAN, problems
+    )
+    instants = robot_instants(RobotKeys(robot), wire, poses)
+    return Recorded(robot, None, [], instants, problems)
+
+
+def _converted(
+    convert: Callable[[Any], T], messages: list[Any], type_name: str, problems: list[str]
+) -> list[T]:
+    """Each of ``messages`` as zenav's wire message; one that its types refuse (a pose not
+    finite, a scan's ``range_max`` under its ``range_min``...) is left out and counted in
+    ``problems``, with the first one's reason, so that the rest of the bag still plays."""
+    kept, refused, reason = [], 0, ""
+    for message in messages:
+        try:
+            kept.append(convert(message))
+        except ValueError as error:
+            refused, reason = refused + 1, reason or str(error)
+    if refused:
+        problems.append(f"{type_name}: {refused} of {len(messages)} messages left out ({reason})")
+    return kept
 
 
 def _decoded(path: Path, remaps: Mapping[str, str]) -> Iterator[tuple[str, str, Any]]:
@@ -123,13 +153,12 @@ def _topics(path: Path, typed: Mapping[str, str | None], remaps: Mapping[str, st
     return chosen
 
 
-def _poses(odometry: list[Any], moving: list[tuple[int, Transform2D]]) -> list[PoseSample]:
+def _poses(odometry: list[Odometry], moving: list[tuple[int, Transform2D]]) -> list[PoseSample]:
     """The robot's poses in stamp order, from Odometry, or else from /tf's odom -> base."""
     if odometry:
-        wire = [wire_odometry(o, BASE_FRAMES[0]) for o in odometry]
         return sorted(
             (PoseSample(o.header.stamp, o.pose.x, o.pose.y, o.pose.yaw, o.twist.v, o.twist.omega,
-                        o.child_frame_id) for o in wire),
+                        o.child_frame_id) for o in odometry),
             key=lambda p: p.stamp,
         )  # fmt: skip
     for base in BASE_FRAMES:
