@@ -28,17 +28,18 @@ MOUNT = (0.2, 0.1, math.pi)
 SCENARIO = REPO / "tests" / "fixtures" / "pacer_round_a_wall_end.yaml"  # the robot's parameters
 
 
-def drive_away_bag(path: Path, *, refused: bool = False) -> None:
+def drive_away_bag(path: Path, *, refused: bool = False, mount_topic: str = "/tf_static") -> None:
     """3 s of a robot driving along +x at 0.5 m/s from the origin, odometry at 20 Hz, a scan
     every other odometry, of the wall at x = -3 behind it; ``refused``: and an odometry sample
-    and a scan that zenav's types refuse (a driver's uninitialised first ones)."""
+    and a scan that zenav's types refuse (a driver's uninitialised first ones); the laser's
+    mount on ``mount_topic``."""
     bag = Ros2Bag(path)
     t0 = 1_700_000_000 * 1_000_000_000
     if refused:
         bag.odometry(t0 - 2, math.nan, 0.0, 0.0, 0.0, 0.0)
         bag.scan(t0 - 1, "/laser", math.nan, 0.1, [1.0, 1.0])
-    bag.static_tf(t0, "base_link", "base_scan_mount", 0.2, 0.0, 0.0)
-    bag.static_tf(t0, "/base_scan_mount", "laser", 0.0, 0.1, math.pi)  # chained, slashed
+    bag.static_tf(t0, "base_link", "base_scan_mount", 0.2, 0.0, 0.0, topic=mount_topic)
+    bag.static_tf(t0, "/base_scan_mount", "laser", 0.0, 0.1, math.pi, topic=mount_topic)
     angle_min, increment, beams = -math.pi, 2 * math.pi / 360, 360
     for k in range(60):
         ns = t0 + k * 50_000_000
@@ -121,6 +122,16 @@ def test_messages_zenav_refuses_are_left_out_and_the_rest_plays(tmp_path: Path) 
         "nav_msgs/msg/Odometry: 1 of 61 messages left out (x must be finite, got nan)",
         "sensor_msgs/msg/LaserScan: 1 of 31 messages left out (angle_min must be finite, got nan)",
     ]
+
+
+def test_a_mount_published_on_tf_instead_is_taken_as_fixed(tmp_path: Path) -> None:
+    on_static, on_tf = tmp_path / "static.mcap", tmp_path / "tf.mcap"
+    drive_away_bag(on_static)
+    drive_away_bag(on_tf, mount_topic="/tf")
+    recorded = read_ros2_bag(on_tf)
+    assert recorded.instants == read_ros2_bag(on_static).instants
+    assert recorded.problems == ["tf2_msgs/msg/TFMessage: no base_link -> laser on /tf_static; "
+                                 "its first transform on /tf is taken as fixed"]  # fmt: skip
 
 
 def test_a_bag_without_odometry_or_the_lasers_transform_is_refused(tmp_path: Path) -> None:

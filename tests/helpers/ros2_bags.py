@@ -79,13 +79,17 @@ class Ros2Bag:
         self.odom_schema = self.writer.register_msgdef("nav_msgs/msg/Odometry", ODOMETRY)
         self.tf_schema = self.writer.register_msgdef("tf2_msgs/msg/TFMessage", TF_MESSAGE)
 
-    def static_tf(self, ns: int, parent: str, child: str, x: float, y: float, yaw: float) -> None:
+    def static_tf(
+        self, ns: int, parent: str, child: str, x: float, y: float, yaw: float, *,
+        topic: str = "/tf_static",
+    ) -> None:  # fmt: skip
+        """A transform on ``/tf_static`` (or on ``topic``, as some robots publish theirs)."""
         transform = {
             "header": {"stamp": stamp(ns), "frame_id": parent},
             "child_frame_id": child,
             "transform": {"translation": {"x": x, "y": y, "z": 0.1}, "rotation": quaternion(yaw)},
         }
-        self.writer.write_message("/tf_static", self.tf_schema, {"transforms": [transform]}, ns, ns)
+        self.writer.write_message(topic, self.tf_schema, {"transforms": [transform]}, ns, ns)
 
     def odometry(self, ns: int, x: float, y: float, yaw: float, v: float, omega: float) -> None:
         message = {

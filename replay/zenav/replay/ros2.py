@@ -80,16 +80,38 @@ def read_ros2_bag(
         raise ReplayError(f"{path}: no {ODOM} zenav takes, nor odom -> base_link on /tf; "
                           "nothing to replay")  # fmt: skip
     base = poses[0].base
-    try:
-        mount = {laser: mount_of(static, base, laser)
-                 for laser in {frame(s.header.frame_id) for s in scans}}  # fmt: skip
-    except FrameError as error:
-        raise ReplayError(f"{error}; record it with the bag") from None
+    lasers = {frame(s.header.frame_id) for s in scans}
+    mount = {laser: _mount(static, moving, base, laser, problems) for laser in sorted(lasers)}
     wire = _converted(
         lambda scan: wire_scan(scan, mount[frame(scan.header.frame_id)]), scans, SCAN, problems
     )
     instants = robot_instants(RobotKeys(robot), wire, poses)
     return Recorded(robot, None, [], instants, problems)
+
+
+def _mount(
+    static: dict[str, Transform2D],
+    moving: list[tuple[int, Transform2D]],
+    base: str,
+    laser: str,
+    problems: list[str],
+) -> Transform2D:
+    """The laser's pose in the base frame, from ``/tf_static``; a bag whose static transforms
+    were published on ``/tf`` instead (or missed by a late recorder, but repeated there) takes
+    each link's first ``/tf`` transform as fixed, with a problem saying so."""
+    try:
+        return mount_of(static, base, laser)
+    except FrameError as error:
+        first: dict[str, Transform2D] = {}
+        for _, step in moving:
+            first.setdefault(step.child, step)
+        try:
+            mount = mount_of(first | static, base, laser)
+        except FrameError:
+            raise ReplayError(f"{error}; record it with the bag") from None
+        problems.append(f"{TF}: no {base} -> {laser} on /tf_static; its first transform on /tf "
+                        "is taken as fixed")  # fmt: skip
+        return mount
 
 
 def _converted(
