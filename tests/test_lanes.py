@@ -13,7 +13,7 @@ from zenav.costmap import Costmap, InflationParams, inflate
 from zenav.grid import OCCUPIED, OccupancyGrid
 from zenav.local.types import TrackedObstacle
 from zenav.navigation import InProcessPlanner, NavigatorParams
-from zenav.navigation.lanes import Lane, lane_points, lanes_crossed, walked_lane
+from zenav.navigation.lanes import CROSS_STEP, Lane, lane_points, lanes_crossed, walked_lane
 from zenav.navigation.outcome import Event
 from zenav.navigation.replanner import Replanner
 from zenav.navigation.route import RouteFollower
@@ -151,3 +151,32 @@ def test_a_route_round_a_lane_keeps_off_a_stretch_another_walker_walked() -> Non
     event, path = replan_across(room(), lane_cost=100.0, lanes=(LANE, walked))
     assert event is Event.REPLAN_REJECTED
     assert lanes_crossed(path, [LANE], clearance=0.22) == 1
+
+
+def _crossed_by_sampling(path: np.ndarray, lanes: list[Lane], clearance: float) -> int:
+    """lanes_crossed's rule on the whole route sampled CROSS_STEP apart, in plain numpy."""
+    step = np.diff(path, axis=0)
+    counts = np.maximum(1, np.ceil(np.hypot(*step.T) / CROSS_STEP)).astype(int)
+    points = [path[:1]] + [p + np.arange(1, n + 1)[:, None] / n * s
+                           for p, s, n in zip(path[:-1], step, counts, strict=True)]  # fmt: skip
+    samples = np.vstack(points)
+    count = 0
+    for lane in (lane for lane in lanes if lane.paced):
+        a, b = np.asarray(lane.start), np.asarray(lane.end)
+        length = float(np.hypot(*(b - a)))
+        u = (b - a) / length if length > 0.0 else np.array([1.0, 0.0])
+        along, across = (samples - a) @ u, (samples - a) @ np.array([-u[1], u[0]])
+        inside = np.hypot(along - np.clip(along, 0.0, length), across) < lane.radius + clearance
+        count += bool(inside.any()) and np.ptp(along[inside]) <= np.ptp(across[inside])
+    return count
+
+
+def test_the_crossing_check_agrees_with_sampling_the_whole_route() -> None:
+    rng = np.random.default_rng(7)
+    for _ in range(2000):
+        scale = rng.choice([0.1, 2.0, 20.0])  # short wiggles to long corridors
+        path = np.cumsum(rng.normal(0.0, scale, (int(rng.integers(1, 12)), 2)), axis=0)
+        lanes = [Lane(tuple(rng.uniform(-5, 5, 2)), tuple(rng.uniform(-5, 5, 2)),
+                      float(rng.uniform(0.1, 0.4)), bool(rng.random() < 0.8))
+                 for _ in range(int(rng.integers(1, 4)))]  # fmt: skip
+        assert lanes_crossed(path, lanes, 0.22) == _crossed_by_sampling(path, lanes, 0.22)

@@ -17,6 +17,7 @@ import math
 from collections.abc import Iterable, Sequence
 from typing import NamedTuple
 
+import numba
 import numpy as np
 import numpy.typing as npt
 
@@ -90,32 +91,57 @@ def lane_points(lanes: Iterable[Lane], spacing: float, beyond: float = 0.0) -> F
 
 
 def lanes_crossed(path: FloatArray, lanes: Iterable[Lane], clearance: float) -> int:
-    """How many of the paced ``lanes`` the polyline ``path`` crosses: it comes nearer than
-    ``clearance`` (the robot's radius) to the walker's band, and goes farther across the lane
-    there than along it.
+    """How many of the paced ``lanes`` the polyline ``path`` crosses: sampled ``CROSS_STEP``
+    apart, it comes nearer than ``clearance`` (the robot's radius) to the walker's band, and
+    goes farther across the lane there than along it.
     A route that runs along a lane (a walker pacing a corridor, met head-on) does not cross it:
     going round it would only squeeze past beside it."""
     paced = [lane for lane in lanes if lane.paced]
     if len(path) == 0 or not paced:
         return 0
-    points = _resampled(path, CROSS_STEP)
+    ends = np.array([(*lane.start, *lane.end) for lane in paced], dtype=np.float64)
+    radii = np.array([lane.radius for lane in paced], dtype=np.float64)
+    return int(_lanes_crossed(np.ascontiguousarray(path, dtype=np.float64), ends, radii,
+                              clearance, CROSS_STEP))  # fmt: skip
+
+
+@numba.njit(cache=True)
+def _lanes_crossed(
+    path: FloatArray, ends: FloatArray, radii: FloatArray, clearance: float, spacing: float
+) -> int:
+    """The kernel of :func:`lanes_crossed`: lane ``k`` from ``ends[k, :2]`` to ``ends[k, 2:]``.
+    Each segment is sampled at its end and at most ``spacing`` apart before it (the path's first
+    vertex once), and skipped where its box keeps off the lane's grown box."""
     count = 0
-    for lane in paced:
-        a, b = np.asarray(lane.start), np.asarray(lane.end)
-        length = float(np.hypot(*(b - a)))
-        u = (b - a) / length if length > 0.0 else np.array([1.0, 0.0])
-        along, across = (points - a) @ u, (points - a) @ np.array([-u[1], u[0]])
-        gap = np.hypot(along - np.clip(along, 0.0, length), across)
-        inside = gap < lane.radius + clearance
-        count += bool(inside.any()) and np.ptp(along[inside]) <= np.ptp(across[inside])
+    for k in range(ends.shape[0]):
+        ax, ay, bx, by = ends[k, 0], ends[k, 1], ends[k, 2], ends[k, 3]
+        length = math.hypot(bx - ax, by - ay)
+        ux, uy = ((bx - ax) / length, (by - ay) / length) if length > 0.0 else (1.0, 0.0)
+        reach = radii[k] + clearance
+        low_x, high_x = min(ax, bx) - reach, max(ax, bx) + reach
+        low_y, high_y = min(ay, by) - reach, max(ay, by) + reach
+        inside = False
+        along_min, along_max = math.inf, -math.inf
+        across_min, across_max = math.inf, -math.inf
+        for i in range(-1, path.shape[0] - 1):
+            if i < 0:  # the first vertex
+                px, py, sx, sy, samples = path[0, 0], path[0, 1], 0.0, 0.0, 1
+            else:
+                px, py = path[i, 0], path[i, 1]
+                sx, sy = path[i + 1, 0] - px, path[i + 1, 1] - py
+                if (min(px, px + sx) > high_x or max(px, px + sx) < low_x
+                        or min(py, py + sy) > high_y or max(py, py + sy) < low_y):  # fmt: skip
+                    continue
+                samples = max(1, math.ceil(math.hypot(sx, sy) / spacing))
+            for j in range(1, samples + 1):
+                t = j / samples if i >= 0 else 0.0
+                dx, dy = px + t * sx - ax, py + t * sy - ay
+                along, across = dx * ux + dy * uy, dx * -uy + dy * ux
+                gap = math.hypot(along - min(max(along, 0.0), length), across)
+                if gap < reach:
+                    inside = True
+                    along_min, along_max = min(along_min, along), max(along_max, along)
+                    across_min, across_max = min(across_min, across), max(across_max, across)
+        if inside and along_max - along_min <= across_max - across_min:
+            count += 1
     return count
-
-
-def _resampled(path: FloatArray, spacing: float) -> FloatArray:
-    """``path``'s vertices and points at most ``spacing`` apart between them."""
-    step = np.diff(path, axis=0)
-    counts = np.maximum(1, np.ceil(np.hypot(step[:, 0], step[:, 1]) / spacing)).astype(np.int64)
-    segment = np.repeat(np.arange(len(step)), counts)
-    first = np.repeat(np.cumsum(counts) - counts, counts)
-    t = (np.arange(int(counts.sum())) - first + 1) / counts[segment]
-    return np.vstack((path[:1], path[segment] + t[:, None] * step[segment]))

@@ -21,6 +21,9 @@ import os
 import time
 from pathlib import Path
 
+import numpy as np
+
+from zenav.navigation.lanes import Lane, lanes_crossed
 from zenav.planning.grid_planner import load_kernels
 from zenav.shipped import scenarios_folder
 from zenav.sim.runner import RunSettings, run
@@ -30,6 +33,7 @@ WARM_UP_SCENARIO = Path("generated") / "gen003_room_00_dynamic.yaml"
 """A small room with a person walking in view: planning, lidar, tracking and the APF all run."""
 WARM_UP_S = 3.0
 """Simulated seconds of it."""
+PACED_LANE = Lane((0.5, -1.0), (0.5, 1.0), 0.2)
 PACKAGE = Path(__file__).resolve().parents[1]
 """zenav's core package folder: the kernels' sources, and numba's cache beside them."""
 STAMP = "zenav-kernels.sha256"
@@ -38,7 +42,9 @@ STAMP = "zenav-kernels.sha256"
 
 def warm_up() -> float:
     """Make every planning kernel ready (:func:`load_kernels`: the planner service's too), then
-    run the hybrid on the warm-up scenario for ``WARM_UP_S``; the wall seconds it took.
+    run the hybrid on the warm-up scenario for ``WARM_UP_S`` and check a route against a paced
+    lane (which the run meets only once a walker has turned back twice); the wall seconds it
+    took.
 
     What that leaves (numba's dispatchers, LLVM's modules, every import: some 130 000 objects)
     lives as long as the process, so it is frozen out of the garbage collector
@@ -48,6 +54,7 @@ def warm_up() -> float:
     load_kernels()
     scenario = load_scenario(scenarios_folder() / WARM_UP_SCENARIO)
     run(dataclasses.replace(scenario, timeout=WARM_UP_S), RunSettings(record_trajectory=False))
+    lanes_crossed(np.array([[0.0, 0.0], [1.0, 0.0]]), [PACED_LANE], 0.2)  # a walker's second turn
     gc.freeze()
     return time.perf_counter() - tick
 
