@@ -105,11 +105,37 @@ def test_a_rosbag2_folder_plays_as_its_mcap_bag(tmp_path: Path, storage: Storage
     }
 
 
+def test_a_bag_folder_a_recorder_left_without_its_metadata_reads_its_one_file(
+    tmp_path: Path,
+) -> None:
+    bag, sqlite, mcap = tmp_path / "drive.mcap", tmp_path / "sqlite", tmp_path / "mcap"
+    drive_away_bag(bag)
+    as_rosbag2(bag, sqlite)
+    (sqlite / "metadata.yaml").unlink()  # ros2 bag record writes it last
+    mcap.mkdir()
+    (mcap / "mcap_0.mcap").write_bytes(bag.read_bytes())
+    for folder in (sqlite, mcap):
+        recorded = read_ros2_bag(folder)
+        assert recorded.instants == read_ros2_bag(bag).instants
+        (played,) = (p.name for p in folder.iterdir())
+        assert recorded.problems == [f"{folder}: no metadata.yaml (a recorder stopped hard?); "
+                                     f"read {played}"]  # fmt: skip
+
+
 def test_a_folder_that_is_no_bag_gets_a_clear_error(tmp_path: Path) -> None:
+    (tmp_path / "a_0.db3").write_bytes(b"")
+    (tmp_path / "a_1.db3").write_bytes(b"")
     for command in (["info", str(tmp_path)], ["replay", str(tmp_path), "--goal", "1", "1"]):
         done = run_zenav(*command)
         assert done.returncode != 0 and "Traceback" not in done.stderr
-        assert f"{tmp_path}: not a rosbag2 bag that zenav can read" in done.stderr
+        assert (
+            f"{tmp_path}: not a rosbag2 bag that zenav can read (no metadata.yaml; a_0.db3, "
+            "a_1.db3); give one file, or rebuild it with ros2 bag reindex"
+        ) in done.stderr
+    (tmp_path / "metadata.yaml").write_text("not: a bag's\n")
+    done = run_zenav("info", str(tmp_path))
+    assert done.returncode != 0 and "Traceback" not in done.stderr
+    assert f"{tmp_path}: not a rosbag2 bag that zenav can read (" in done.stderr
 
 
 def test_messages_zenav_refuses_are_left_out_and_the_rest_plays(tmp_path: Path) -> None:

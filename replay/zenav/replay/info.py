@@ -221,10 +221,19 @@ def recording_info(path: str | Path) -> RecordingInfo:
     MCAP (nor a rosbag2 folder, nor a CARMEN log: :func:`~zenav.replay.carmen.is_carmen`)."""
     source = Path(path)
     from zenav.replay.carmen import is_carmen
-    from zenav.replay.rosbag2 import is_rosbag2
+    from zenav.replay.robot_side import ReplayError
+    from zenav.replay.rosbag2 import bag_file, is_rosbag2
 
     if is_carmen(source):
         return carmen_info(source)
+    try:
+        source, missing = bag_file(source)
+    except ReplayError as error:
+        raise RecordingError(str(error)) from None
+    if missing:
+        info = recording_info(source)
+        info.notes.append(missing)
+        return info
     if is_rosbag2(source):
         return rosbag2_info(source)
     try:

@@ -36,7 +36,7 @@ from zenav.messages.ros2 import (
     wire_scan,
 )
 from zenav.replay.robot_side import PoseSample, Recorded, ReplayError, robot_instants
-from zenav.replay.rosbag2 import is_rosbag2, rosbag2_messages
+from zenav.replay.rosbag2 import bag_file, is_rosbag2, rosbag2_messages
 
 SCAN, ODOM, TF = "sensor_msgs/msg/LaserScan", "nav_msgs/msg/Odometry", "tf2_msgs/msg/TFMessage"
 BASE_FRAMES = ("base_link", "base_footprint")
@@ -57,6 +57,9 @@ def read_ros2_bag(
     static: dict[str, Transform2D] = {}
     problems: list[str] = []
     refused_tf = 0
+    path, missing = bag_file(path)
+    if missing:
+        problems.append(missing)
     for name, topic, decoded in _decoded(path, remaps or {}):
         if name == SCAN:
             scans.append(decoded)

@@ -30,6 +30,20 @@ def is_rosbag2(path: Path) -> bool:
     return path.is_dir() or path.suffix == ".db3"
 
 
+def bag_file(path: Path) -> tuple[Path, str | None]:
+    """What to read of ``path``: itself, or the one storage file of a bag folder without its
+    ``metadata.yaml`` (``ros2 bag record`` writes it last, so a recorder stopped hard leaves
+    none), with a problem saying so; :class:`ReplayError` for such a folder of several files."""
+    if not path.is_dir() or (path / "metadata.yaml").exists():
+        return path, None
+    files = sorted(p for p in path.iterdir() if p.suffix in (".db3", ".mcap"))
+    if len(files) != 1:
+        found = ", ".join(p.name for p in files) or "no .db3 or .mcap file"
+        why = f"{path}: not a rosbag2 bag that zenav can read (no metadata.yaml; {found})"
+        raise ReplayError(f"{why}; give one file, or rebuild it with ros2 bag reindex")
+    return files[0], f"{path}: no metadata.yaml (a recorder stopped hard?); read {files[0].name}"
+
+
 def _open(path: Path) -> Reader:
     try:
         reader = Reader(path)
