@@ -219,11 +219,11 @@ def rosbag2_info(path: Path) -> RecordingInfo:
 def recording_info(path: str | Path) -> RecordingInfo:
     """Read ``path`` through (see the module docstring); :class:`RecordingError` if it is not
     MCAP (nor a rosbag2 folder, nor a CARMEN log: :func:`~zenav.replay.carmen.is_carmen`)."""
-    source = Path(path)
     from zenav.replay.carmen import is_carmen
     from zenav.replay.robot_side import ReplayError
     from zenav.replay.rosbag2 import bag_file, is_rosbag2
 
+    source = Path(path)
     if is_carmen(source):
         return carmen_info(source)
     try:

@@ -3,13 +3,15 @@ from a bare MCAP file, or by rosbags from a rosbag2 folder (:mod:`zenav.replay.r
 
 The robot's pose comes from the bag's ``nav_msgs/msg/Odometry`` or, without one, from ``/tf``'s
 ``odom -> base_link``; it is taken as the map frame's (a replay has no localisation). The scan's
-mount is the static ``base_link -> laser`` transform, chained through ``/tf_static``. Frame names
+mount is the static ``base_link -> laser`` transform, chained through ``/tf_static`` (or, for a
+bag without it, each link's first ``/tf`` transform, taken as fixed). Frame names
 are compared without a leading slash, and ranges go through unchanged (``inf`` and ``nan`` are
 "no return" for zenav as for ROS). Every odometry sample becomes an instant, as the lockstep sim
 bridge publishes one: the clock (naming the newest scan at or before it), a ground truth (its
 pose, no contact), the scan if a new one came, and the odometry, each as zenav's wire message.
-Messages of other types are not decoded. A bag with several scan or odometry topics needs a
-remap naming the one to play (``{"/front/scan": "scan"}``).
+Messages of other types are not decoded; one that zenav's wire types refuse is left out and
+named in the recording's problems. A bag with several scan or odometry topics needs a remap
+naming the one to play (``{"/front/scan": "scan"}``).
 """
 
 from __future__ import annotations
