@@ -144,16 +144,16 @@ def read_carmen(path: Path) -> CarmenLog:
 
 def _laser(kind: str, fields: list[str], offset: float) -> LaserScan:
     """A laser line's scan (see the module docstring); ValueError or IndexError if broken."""
+    mount = Pose2D(offset, 0.0, 0.0)
     if kind == "FLASER":
         n, first = int(fields[1]), 2
         increment = FIELD_OF_VIEW / (n if n % 2 == 0 else n - 1)  # 180 beams: 1 degree apart
-        start, max_range, mount = -math.pi / 2, MAX_RANGE_M, Pose2D(offset, 0.0, 0.0)
-        stamp = fields[first + n + 6]
+        start, max_range, stamp = -math.pi / 2, MAX_RANGE_M, fields[first + n + 6]
     else:
         start, _, increment, max_range = (float(v) for v in fields[2:6])
         n, first = int(fields[8]), 9
         tail = first + n + 1 + int(fields[first + n])  # past the remissions
-        mount, stamp = Pose2D(offset, 0.0, 0.0), fields[tail]
+        stamp = fields[tail]
         if kind == "ROBOTLASER1":
             lx, ly, lth, rx, ry, rth = (float(v) for v in fields[tail : tail + 6])
             c, s = math.cos(rth), math.sin(rth)
