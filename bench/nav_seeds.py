@@ -22,16 +22,15 @@ import tempfile
 from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 
-import yaml
-
 from zenav.choices import PlannerName, ScenarioFamily, ScenarioKind
 from zenav.cli.common import progress_bar
-from zenav.cli.scenarios import INDEX, load_buildings, write_set
+from zenav.cli.scenarios import load_buildings, write_set
 from zenav.experiments.navbench import BatchRow, run_batch
 from zenav.mapio import load_map
 from zenav.navigation.outcome import Outcome
 from zenav.sim.families import COMMITTED_COUNT, generate_family
 from zenav.sim.generate import generate_scenarios
+from zenav.sim.scenario_sets import INDEX, indexed
 from zenav.tables import markdown_table
 
 REPO = Path(__file__).resolve().parents[1]
@@ -87,15 +86,9 @@ def _failure(row: BatchRow) -> str:
     return label if contact is None else f"{label} ({contact})"
 
 
-def scenario_files(folder: Path) -> list[Path]:
-    """The scenarios a set's index lists, in its order."""
-    entries = yaml.safe_load((folder / INDEX).read_text("utf-8"))["scenarios"]
-    return [folder / entry["file"] for entry in entries]
-
-
 def run_set(name: str, folder: Path, planners: list[PlannerName], jobs: int) -> list[SetResult]:
     """Every planner on every scenario of ``folder``: one result per planner."""
-    paths = scenario_files(folder)
+    paths = indexed(folder / INDEX)
     with progress_bar(name, len(paths) * len(planners)) as advance:
         rows = run_batch(paths, planners, jobs=jobs, progress=advance)
     return [

@@ -194,9 +194,12 @@ def test_bench_nav_json_carries_the_ground_truth_and_the_oracle(tmp_path: Path) 
     }  # fmt: skip
     path = tmp_path / "crossing.yaml"
     path.write_text(yaml.safe_dump(scenario), encoding="utf-8")
+    index = tmp_path / "index.yaml"
+    index.write_text(yaml.safe_dump({"scenarios": [{"file": "crossing.yaml"}]}), encoding="utf-8")
     zenav = str(Path(sys.executable).parent / "zenav")
+    given = [str(tmp_path), str(path), str(index)]  # the set's folder, file and index: one run
     done = subprocess.run(
-        [zenav, "bench", "nav", str(path), "--jobs", "1", "--json"],
+        [zenav, "bench", "nav", *given, "--jobs", "1", "--json"],
         capture_output=True, text=True, timeout=300,
     )  # fmt: skip
     assert done.returncode == 0, done.stderr

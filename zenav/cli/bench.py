@@ -70,7 +70,12 @@ def movingai(
 
 @app.command()
 def nav(
-    scenarios: Annotated[list[Path], typer.Argument(metavar="SCENARIO...", help="YAML files")],
+    scenarios: Annotated[
+        list[Path],
+        typer.Argument(
+            metavar="SCENARIO...", help="scenario YAML files, or a set's folder or index.yaml"
+        ),
+    ],
     planner: Annotated[
         list[PlannerName] | None, typer.Option(help="planner to run (repeat for several)")
     ] = None,
@@ -98,12 +103,11 @@ def nav(
     from zenav.experiments.oracle_bench import against_oracle, render_oracle, run_oracles
     from zenav.mapio import MapError
     from zenav.sim.scenario import ScenarioError, load_scenario
+    from zenav.sim.scenario_sets import scenario_files
 
-    for path in scenarios:
-        if not path.is_file():
-            fail(f"{path}: file: not found; give existing scenario YAML files")
     planners = planner or [PlannerName.HYBRID]
     try:
+        scenarios = scenario_files(scenarios)
         moving = [p for p in scenarios if load_scenario(p).kind is ScenarioKind.DYNAMIC]
         asked = moving if oracle else []
         total = len(scenarios) * len(planners) + len(asked)

@@ -14,7 +14,6 @@ if TYPE_CHECKING:
     from zenav.grid import OccupancyGrid
     from zenav.sim.generate import GeneratedScenario
 
-INDEX = "index.yaml"
 OFFICE = maps_folder() / "office.yaml"
 """The shipped office map, wherever zenav is installed."""
 
@@ -44,6 +43,7 @@ def write_set(
     """Write the maps the set draws (rooms, corridors), scenario YAMLs and the index; return the
     written files. A scenario names its map relative to itself, or as ``map_ref`` has it."""
     from zenav.mapio import save_map
+    from zenav.sim.scenario_sets import INDEX
 
     out.mkdir(parents=True, exist_ok=True)
     written: list[Path] = []
@@ -139,5 +139,5 @@ def generate(
     typer.echo(
         f"{len(items)} {folder} scenarios ({kinds}) on {drawn} drawn maps"
         f"{''.join(f' and {name}' for name in named)}: "
-        f"{len(written)} files, {size_kb:.0f} KB, index {out / INDEX}"
+        f"{len(written)} files, {size_kb:.0f} KB, index {written[-1]}"
     )
