@@ -54,7 +54,7 @@ DEMO = [
 TEST = [
     ["ruff", "check", "."],
     ["mypy"],
-    ["pytest", "-q"],
+    ["pytest", "-q", "-n", "auto", "--dist", "loadfile"],
 ]
 FAMILY_PLANNERS = ["--planner", "hybrid", "--planner", "astar-dwa", "--planner", "apf"]
 BENCH = [
