@@ -34,10 +34,13 @@ def test_bench_latency_reports_the_round_trip_the_step_and_the_baseline() -> Non
 
 
 def test_bench_replay_answers_every_instant_of_its_recording_and_reports_the_baseline() -> None:
-    done = run_zenav("bench", "replay", "--minutes", "0.2", "--json", timeout_s=300.0)
+    args = ("bench", "replay", "--minutes", "0.2", "--repeats", "2", "--json")
+    done = run_zenav(*args, timeout_s=300.0)
     assert done.returncode == 0, done.stdout + done.stderr
     report = json.loads(done.stdout)
     assert report["instants"] == report["answered"] == 600  # 12 s of 50 Hz odometry
+    assert report["repeats"] == len(report["speedups"]) == 2
+    assert min(report["speedups"]) <= report["speedup"] <= max(report["speedups"])
     assert report["scans"] == 120  # at 10 Hz
     assert report["recorded_s"] == 11.98
     assert report["speedup"] > 0.0 and report["in_process_speedup"] > 0.0

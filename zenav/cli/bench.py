@@ -167,17 +167,22 @@ def latency(
 @app.command()
 def replay(
     minutes: Annotated[float, typer.Option(min=0.1, help="length of the recording")] = 10.0,
+    repeats: Annotated[
+        int, typer.Option(min=1, help="replays (each with its baseline); medians reported")
+    ] = 3,
     as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
 ) -> None:
     """Lockstep replay of a long recording (50 Hz odometry, 10 Hz scans) through global-planner
-    and local-apf processes: recorded seconds per wall second, against in-process."""
+    and local-apf processes: recorded seconds per wall second, against in-process (medians of
+    ``--repeats`` runs: the machine's speed moves minute to minute)."""
     from zenav.replay.robot_side import ReplayError
     from zenav.replay.throughput import as_builtins, measure, render
     from zenav.services.local_net import NetworkError
 
     try:
-        with progress_bar("replaying", round(minutes * 3000), disable=as_json) as tick:
-            report = measure(minutes, lambda done, total: tick(done))
+        total = round(minutes * 3000) * repeats
+        with progress_bar("replaying", total, disable=as_json) as tick:
+            report = measure(minutes, lambda done, total: tick(done), repeats)
     except (NetworkError, ReplayError) as error:
         fail(f"services: {str(error).splitlines()[0]}")
     typer.echo(json.dumps(as_builtins(report)) if as_json else render(report))

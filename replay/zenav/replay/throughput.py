@@ -140,15 +140,18 @@ def in_process_seconds(recorded: Recorded, instants: list[Instant], scenario: Sc
 
 @dataclass(frozen=True)
 class ReplayBench:
-    """What ``zenav bench replay`` measured (times in s, per instant in ms)."""
+    """What ``zenav bench replay`` measured (times in s, per instant in ms): the medians of
+    ``repeats`` replays and as many baselines, run in turn, and each replay's speedup."""
 
     minutes: float
+    repeats: int
     instants: int
     scans: int
     answered: int
     recorded_s: float
     wall_s: float
     speedup: float
+    speedups: list[float]
     in_process_s: float
     in_process_speedup: float
     ratio: float
@@ -158,9 +161,11 @@ class ReplayBench:
     load_1min: float
 
 
-def measure(minutes: float, progress: Callable[[int, int], None]) -> ReplayBench:
-    """Make the corridor recording, replay it in lockstep through the services, and run the
-    in-process baseline on it."""
+def measure(minutes: float, progress: Callable[[int, int], None], repeats: int = 3) -> ReplayBench:
+    """Make the corridor recording; ``repeats`` times, replay it in lockstep through the
+    services and run the in-process baseline on it (in turn, so that both see the machine's
+    same minutes); the medians."""
+    walls, in_process, answered = [], [], set()
     with tempfile.TemporaryDirectory() as scratch:
         folder = Path(scratch)
         path = corridor_scenario(folder, minutes)
@@ -168,27 +173,33 @@ def measure(minutes: float, progress: Callable[[int, int], None]) -> ReplayBench
         config.write_text(f"local_apf: {{control_period_s: {CONTROL_PERIOD_S}}}\n")
         scenario = load_scenario(path)
         recorded = corridor_recording(scenario, minutes)
-        run = replay_through_services(recorded, folder / "answers.mcap", progress,
-                                      scenario=path, config=config)  # fmt: skip
         keys = RobotKeys(recorded.robot)
         lockstep = lockstep_instants(keys, recorded.instants)
-        in_process_s = in_process_seconds(recorded, lockstep, scenario)
+        for _ in range(repeats):
+            run = replay_through_services(recorded, folder / "answers.mcap", progress,
+                                          scenario=path, config=config)  # fmt: skip
+            walls.append(run.wall_s)
+            answered.add(run.answered)
+            in_process.append(in_process_seconds(recorded, lockstep, scenario))
     count = len(recorded.instants)
     decode_ms = 1e3 * decode_seconds(lockstep) / count
+    wall_s, in_process_s = float(np.median(walls)), float(np.median(in_process))
     return ReplayBench(
         minutes=minutes,
+        repeats=repeats,
         instants=count,
         scans=sum(keys.scan in dict(i.messages) for i in recorded.instants),
-        answered=run.answered,
+        answered=min(answered),
         recorded_s=run.recorded_s,
-        wall_s=run.wall_s,
-        speedup=run.speedup or 0.0,
+        wall_s=wall_s,
+        speedup=run.recorded_s / wall_s,
+        speedups=[run.recorded_s / wall for wall in walls],
         in_process_s=in_process_s,
         in_process_speedup=run.recorded_s / in_process_s,
-        ratio=run.wall_s / in_process_s,
+        ratio=wall_s / in_process_s,
         decode_ms=decode_ms,
         step_ms=1e3 * in_process_s / count - decode_ms,
-        services_ms=1e3 * (run.wall_s - in_process_s) / count,
+        services_ms=1e3 * (wall_s - in_process_s) / count,
         load_1min=os.getloadavg()[0],
     )
 
@@ -199,12 +210,13 @@ def render(r: ReplayBench) -> str:
     return "\n".join([
         f"Lockstep replay of a {r.minutes:g}-minute recording ({r.instants} instants: 50 Hz "
         f"odometry, {r.scans} scans at 10 Hz; control at {1 / CONTROL_PERIOD_S:g} Hz) through "
-        f"global-planner and local-apf processes; {r.answered} instants answered, load average "
-        f"{r.load_1min:.1f}",
+        f"global-planner and local-apf processes; {r.answered} instants answered; medians of "
+        f"{r.repeats} replays, each followed by the baseline; load average {r.load_1min:.1f}",
         "",
         "| | wall / s | recorded s per wall s |",
         "|---|---:|---:|",
-        f"| services, lockstep | {r.wall_s:.2f} | {r.speedup:.1f} |",
+        f"| services, lockstep | {r.wall_s:.2f} | {r.speedup:.1f} "
+        f"({', '.join(f'{x:.1f}' for x in r.speedups)}) |",
         f"| in-process LocalStack, same instants | {r.in_process_s:.2f} "
         f"| {r.in_process_speedup:.1f} |",
         f"| services / in-process | {r.ratio:.2f} | |",
@@ -215,7 +227,8 @@ def render(r: ReplayBench) -> str:
         f"| control step (in-process less decode: perception, cycles) | {r.step_ms:.3f} |",
         f"| the services' own (transport, thread hops, waiting) | {r.services_ms:.3f} |",
         "",
-        f"Floor {FLOOR_SPEEDUP:g}x real time: {met} ({r.speedup:.1f}x); aim {AIM_SPEEDUP:g}x.",
+        f"Floor {FLOOR_SPEEDUP:g}x real time: {met} ({r.speedup:.1f}x, the median); aim "
+        f"{AIM_SPEEDUP:g}x.",
     ])  # fmt: skip
 
 
