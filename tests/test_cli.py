@@ -108,8 +108,28 @@ def test_plan_no_path_exits_3(tmp_path: Path) -> None:
     # Cells are (row, col) = (y, x): the wall column 2 separates x 0 from x 4.
     assert (done.returncode, done.stderr) == (
         3,
-        f"zenav: {walled}: no path from (1, 0) to (1, 4)\n",
+        f"zenav: {walled}: --goal: no path from (0, 1) to (4, 1), cells (1, 0) to (1, 4) (row, "
+        "column); pick a goal the start connects to, or lower --robot-radius\n",
     )
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["--start", "nan", "1", "--goal", "30", "25"], "--start: (nan, 1) is not a point"),
+        (["--start", "2", "2", "--goal", "1e309", "1"], "--goal: (inf, 1) is not a point"),
+        (
+            ["--start", "2", "2", "--goal", "30", "25", "--plot", "plan.txt"],
+            "--plot: plan.txt: not an image name matplotlib writes; end it in .png",
+        ),
+    ],
+)
+def test_plan_refuses_a_point_that_is_none_and_a_plot_it_cannot_write(
+    args: list[str], message: str
+) -> None:
+    done = zenav("plan", str(OFFICE), *args)
+    assert done.returncode == 2 and done.stderr.startswith(f"zenav: {message}"), done.stderr
+    assert "Traceback" not in done.stderr
 
 
 @pytest.mark.parametrize(
@@ -205,6 +225,21 @@ def test_sim_bad_scenario_names_file_and_field(tmp_path: Path) -> None:
     assert "Traceback" not in done.stderr
 
 
+def test_a_goal_the_start_cannot_reach_is_no_path_with_its_reason(tmp_path: Path) -> None:
+    # The office's corner outside its walls is free but walled off from the start.
+    scenario = tmp_path / "walled_off.yaml"
+    scenario.write_text(f"map: {OFFICE}\nstart: [3.0, 1.2]\ngoal: [-0.45, -0.45]\n")
+    done = zenav("sim", str(scenario))
+    assert done.returncode == 1 and "Traceback" not in done.stderr, done.stderr
+    assert done.stdout.startswith("no_path: 0.00 s")
+    assert "no control cycle; no_valid_path" in done.stdout
+    assert json.loads(zenav("sim", str(scenario), "--json").stdout)["reason"].startswith(
+        "no_valid_path: no path from"
+    )
+    table = zenav("bench", "nav", str(scenario), "--no-oracle", "--jobs", "1")
+    assert table.returncode == 0 and "| hybrid | all | 1 | 0.0 % |" in table.stdout, table.stderr
+
+
 def test_bench_nav_reports_a_bad_map_from_its_worker_processes(tmp_path: Path) -> None:
     # The map's error is raised in a worker process and must reach the command whole.
     (tmp_path / "broken.pgm").write_bytes(b"P5\n")
@@ -239,3 +274,13 @@ def test_help_loads_no_numerical_module(args: list[str]) -> None:
     assert done.returncode == 0, done.stderr
     assert "Usage: zenav" in done.stdout
     assert done.stdout.strip().endswith("[]"), done.stdout[-300:]
+
+
+def test_scenarios_generate_refuses_a_file_for_its_folder(tmp_path: Path) -> None:
+    taken = tmp_path / "afile"
+    taken.write_text("")
+    done = zenav("scenarios", "generate", "--count", "2", "--out", str(taken))
+    assert (done.returncode, done.stderr) == (
+        2,
+        f"zenav: --out: {taken}: a file, not a folder; give a folder for the set\n",
+    )

@@ -49,3 +49,20 @@ def test_the_cli_reports_a_bad_config_in_one_line(tmp_path: Path) -> None:
     assert done.returncode == 2
     assert done.stderr.strip().count("\n") == 0 and str(path) in done.stderr
     assert "Traceback" not in done.stderr + done.stdout
+
+
+@pytest.mark.parametrize(
+    ("args", "kind"),
+    [
+        (["status", "--connect", "garbage"], "connect"),
+        (["goal", "1", "2", "--connect", "garbage"], "connect"),
+        (["up", "--listen", "garbage"], "listen"),
+    ],
+)
+def test_an_endpoint_zenoh_cannot_parse_is_one_line_naming_it(args: list[str], kind: str) -> None:
+    done = run_zenav(*args)
+    assert done.returncode == 2, done.stdout + done.stderr
+    assert done.stderr == (
+        f"zenav: {kind} endpoint garbage: not <protocol>/<address>; write one such as "
+        "tcp/127.0.0.1:7447\n"
+    )

@@ -22,6 +22,27 @@ def fail(message: str, code: int = EXIT_BAD_INPUT) -> NoReturn:
     raise typer.Exit(code)
 
 
+def check_point(option: str, point: tuple[float, ...]) -> None:
+    """Fail with one line unless every coordinate of ``point`` (given as ``option``) is finite."""
+    import math
+
+    if not all(math.isfinite(value) for value in point):
+        shown = ", ".join(f"{value:g}" for value in point)
+        fail(f"{option}: ({shown}) is not a point; give finite numbers (m)")
+
+
+def check_plot(option: str, path: Path | None) -> None:
+    """Fail with one line before any work when ``path``'s suffix names no image format that
+    matplotlib writes (the plot would fail only at the end of the run)."""
+    if path is None:
+        return
+    from matplotlib.figure import Figure
+
+    formats = Figure().canvas.get_supported_filetypes()
+    if path.suffix.lower().lstrip(".") not in formats:
+        fail(f"{option}: {path}: not an image name matplotlib writes; end it in .png, .svg or .pdf")
+
+
 def open_map(path: Path) -> OccupancyGrid:
     """Load a map_server YAML or Moving AI ``.map``, turning a bad file into one line and exit 2."""
     from zenav.mapio import MapError, load_map

@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING, Annotated
 import numpy as np
 import typer
 
-from zenav.cli.common import fail
+from zenav.cli.common import check_plot, fail
 from zenav.cli.goals import GoalExit, finish_goal, follow_goal, goal_summary
 from zenav.cli.services import RecordOption, recorded_to_end, recording
 from zenav.shipped import scenarios_folder
@@ -51,6 +51,7 @@ def demo(
     from zenav.services.local_net import NetworkError, local_network
     from zenav.sim.scenario import load_scenario
 
+    check_plot("--plot", plot)
     scenario_path = scenarios_folder() / DEMO_SCENARIO
     scenario = load_scenario(scenario_path)
     names = [service.value for service in PROFILES[Profile.ALL]]

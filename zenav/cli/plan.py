@@ -7,7 +7,14 @@ from typing import Annotated
 import typer
 
 from zenav.choices import Heuristic
-from zenav.cli.common import EXIT_NO_PATH, fail, open_map, say_if_compiled
+from zenav.cli.common import (
+    EXIT_NO_PATH,
+    check_plot,
+    check_point,
+    fail,
+    open_map,
+    say_if_compiled,
+)
 
 BAD_REQUEST = {  # keyed by zenav.planning.astar.PlanStatus values
     "start_outside_map": (
@@ -72,6 +79,9 @@ def plan(
     from zenav.costmap import InflationParams, inflate
     from zenav.planning.global_planner import GlobalPlannerParams, plan_path
 
+    check_point("--start", start)
+    check_point("--goal", goal)
+    check_plot("--plot", plot)
     grid = open_map(map_path)
     # Moving AI maps are benchmarks for a point agent: no footprint unless one is asked for.
     point_agent = map_path.suffix == ".map"
@@ -123,8 +133,14 @@ def plan(
         )
     if not result.ok:
         request = BAD_REQUEST.get(result.status)
-        if request is None:
-            fail(f"{map_path}: {result.grid_plan.message}", EXIT_NO_PATH)
+        if request is None:  # no_valid_path: the goal lies in another free region
+            cells = result.grid_plan
+            fail(
+                f"{map_path}: --goal: no path from ({start[0]:g}, {start[1]:g}) to ({goal[0]:g}, "
+                f"{goal[1]:g}), cells {cells.start} to {cells.goal} (row, column); pick a goal "
+                "the start connects to, or lower --robot-radius",
+                EXIT_NO_PATH,
+            )
         option, problem, fix = request
         x, y = start if option == "--start" else goal
         xmin, xmax, ymin, ymax = grid.extent

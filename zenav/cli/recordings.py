@@ -360,6 +360,8 @@ def import_carmen(
     from zenav.replay.recording import RecordingWriter
     from zenav.replay.robot_side import ReplayError
 
+    if output.exists() and output.resolve() == log.resolve():
+        fail(f"{output}: OUT.mcap: it is the log itself; name a new file for the recording")
     try:
         recorded = carmen_robot_side(log, robot)
     except ReplayError as error:

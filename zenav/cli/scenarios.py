@@ -118,6 +118,9 @@ def generate(
     if maps_out is None:  # a set written elsewhere keeps its maps beside it, not over the repo's
         maps_out = Path("maps") / folder if out is None else out / "maps"
     out = out or Path("scenarios") / folder
+    for option, path in (("--out", out), ("--maps-out", maps_out)):
+        if path.exists() and not path.is_dir():
+            fail(f"{option}: {path}: a file, not a folder; give a folder for the set")
     try:
         if family is None:
             items = generate_scenarios(seed, count or 200, open_map(office_map))

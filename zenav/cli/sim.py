@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING, Annotated
 import typer
 
 from zenav.choices import PlannerName, SimMode
-from zenav.cli.common import fail
+from zenav.cli.common import check_plot, fail
 
 if TYPE_CHECKING:
     from zenav.sim.scenario import Scenario
@@ -23,7 +23,7 @@ def sim(
     mode: Annotated[
         SimMode | None, typer.Option(help="kinematic robot or the paper's fixed-step point robot")
     ] = None,
-    seed: Annotated[int | None, typer.Option(help="override the scenario's seed")] = None,
+    seed: Annotated[int | None, typer.Option(min=0, help="override the scenario's seed")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
     plot: Annotated[Path | None, typer.Option(help="write a PNG plot here")] = None,
     record: Annotated[
@@ -40,6 +40,7 @@ def sim(
     from zenav.sim.runner import RunSettings, run
     from zenav.sim.scenario import ScenarioError, load_scenario
 
+    check_plot("--plot", plot)
     if record is not None and (planner is not PlannerName.HYBRID or seed is not None or mode):
         fail("record: the services run the scenario as it is with the hybrid; drop --planner, "
              "--seed and --mode, or --record")  # fmt: skip
@@ -58,14 +59,16 @@ def sim(
     if as_json:
         typer.echo(json.dumps(summary))
     else:
-        gap = summary["min_obstacle_clearance_m"]
+        gap, step = summary["min_obstacle_clearance_m"], summary["control_step_ms_p50"]
         typer.echo(
             f"{summary['outcome']}: {summary['time_s']:.2f} s, {summary['path_length_m']:.2f} m, "
             f"{summary['cycles']} cycles, min clearance {summary['min_clearance_m']:.3f} m "
             f"(to obstacles {'none' if gap is None else f'{gap:.3f} m'}), "
             f"{summary['collisions']} collisions ({summary['collision_moving']} with an obstacle "
             f"while moving, {summary['collision_at_rest']} at rest), {summary['replans']} "
-            f"replans, control step p50 {summary['control_step_ms_p50']:.3f} ms"
+            f"replans, "
+            + ("no control cycle" if step is None else f"control step p50 {step:.3f} ms")
+            + (f"; {result.reason}" if result.reason else "")
         )
     if result.outcome is not Outcome.REACHED:
         raise typer.Exit(EXIT_NOT_REACHED)

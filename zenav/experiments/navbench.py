@@ -148,7 +148,9 @@ def tabulate(rows: Sequence[BatchRow]) -> list[dict[str, Any]]:
                 "time_s_median": median([s["time_s"] for s in reached]),
                 "path_length_m_median": median([s["path_length_m"] for s in reached]),
                 "min_clearance_m_median": median([m.summary["min_clearance_m"] for m in members]),
-                "control_step_ms_p50": median([m.summary["control_step_ms_p50"] for m in members]),
+                "control_step_ms_p50": median(
+                    [p for m in members if (p := m.summary["control_step_ms_p50"]) is not None]
+                ),  # a run that found no path ran no cycle
                 **{
                     f"{key}_rate": sum(m.summary[key] > 0 for m in members) / n
                     for key in ("collision_moving", "collision_at_rest")

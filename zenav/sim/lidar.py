@@ -26,6 +26,11 @@ CLEARANCE_CAP = 255
 """Largest stored free-space clearance (cells)."""
 
 
+MAX_BEAMS = 16384
+"""The most beams a simulated scan takes: four times a 0.1-degree 2D lidar's (a scenario
+asking for more is a slip, and would raycast for hours)."""
+
+
 @dataclass(frozen=True)
 class LidarParams:
     """Beam layout, range limits (m), range noise std (m) and scan rate (Hz) of a 2D lidar.
@@ -42,7 +47,7 @@ class LidarParams:
     rate_hz: float = 10.0
 
     def __post_init__(self) -> None:
-        check_param(self.beams >= 1, "beams", "must be >= 1", self.beams)
+        check_param(1 <= self.beams <= MAX_BEAMS, "beams", f"must be 1 to {MAX_BEAMS}", self.beams)
         check_param(
             0.0 < self.fov <= 2.0 * math.pi + FULL_CIRCLE_TOL,
             "fov",

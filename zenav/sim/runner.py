@@ -134,6 +134,7 @@ class RunResult:
     min_obstacle_clearance_m: float | None = None  # true gap to obstacle discs (None: none met)
     collision_moving: int = 0  # contact onsets with obstacle discs while the robot moved
     collision_at_rest: int = 0  # ... while it was at rest: an obstacle ran into it
+    reason: str = ""  # why no route could be followed (a no_path run; "" otherwise)
 
     def summary(self, *, trajectory: bool = True) -> dict[str, Any]:
         """A JSON-ready summary; ``trajectory`` rows are ``[t, x, y, yaw]``."""
@@ -160,6 +161,7 @@ class RunResult:
             "escalations": self.escalations,
             "velocity_error_median": self.velocity_error_median,
             "route_length_m": self.route_length_m if math.isfinite(self.route_length_m) else None,
+            "reason": self.reason,
         }
         if trajectory:
             out["trajectory"] = self.trajectory.tolist()
@@ -442,6 +444,7 @@ def run(scenario: Scenario, settings: RunSettings | None = None) -> RunResult:
         min_obstacle_clearance_m=world.min_obstacle_clearance,
         collision_moving=sum(not c.at_rest for c in obstacle_contacts),
         collision_at_rest=sum(c.at_rest for c in obstacle_contacts),
+        reason=navigator.reason if outcome is Outcome.NO_PATH else "",
     )
 
 

@@ -34,6 +34,9 @@ from zenav.sim.robot import SIMULATED_ROBOT, OdometryParams
 from zenav.sim.world import World, disc_hits_cells
 
 FIX_VALUE = "fix the value"
+MIN_DT, MAX_DT = 0.001, 1.0
+"""The simulation step's bounds (s): finer would take hours to run, coarser skips a lidar's
+sweep and a controller's cycle."""
 
 
 class ScenarioError(ValueError):
@@ -47,6 +50,14 @@ class ScenarioError(ValueError):
     def __reduce__(self) -> tuple[type[ScenarioError], tuple[str, str, str, str]]:
         """Pickled by its parts, so it crosses from a worker process intact."""
         return type(self), (self.source, self.field, self.problem, self.fix)
+
+
+def _float_text(text: str) -> bool:
+    """Whether ``text`` reads as a finite float (an exponent YAML 1.1 left as a string)."""
+    try:
+        return math.isfinite(float(text))
+    except ValueError:
+        return False
 
 
 @dataclass(frozen=True, eq=False)
@@ -164,6 +175,13 @@ class _Reader:
 
     def number(self, value: object, key: str) -> float | int:
         if not is_finite_number(value):
+            if isinstance(value, str) and _float_text(value):  # YAML 1.1 reads 1e12 as text
+                mantissa, _, exponent = value.lower().partition("e")
+                point = f"{mantissa}.0e{exponent}" if exponent and "." not in mantissa else value
+                raise self.error(
+                    key, f"{value!r} is text, not a number",
+                    f"write {point}: YAML reads an exponent without a point as text",
+                )  # fmt: skip
             raise self.error(key, f"must be a finite number, got {brief(value)}")
         return value
 
@@ -177,6 +195,12 @@ class _Reader:
         number = self.number(value, key)
         if number <= 0:
             raise self.error(key, f"must be > 0, got {brief(value)}")
+        return number
+
+    def within(self, value: object, key: str, low: float, high: float) -> float | int:
+        number = self.number(value, key)
+        if not low <= number <= high:
+            raise self.error(key, f"must be {low:g} to {high:g}, got {brief(value)}")
         return number
 
     def point(self, value: object, key: str, sizes: tuple[int, ...] = (2,)) -> tuple[float, ...]:
@@ -298,7 +322,7 @@ def parse_scenario(data: object, source: str | Path, base_dir: str | Path) -> Sc
         obstacles=tuple(r.obstacle(o, f"obstacles[{i}]") for i, o in enumerate(raw_obstacles)),
         timeout=r.positive(doc.get("timeout", 120.0), "timeout"),
         seed=seed,
-        dt=r.positive(doc.get("dt", 0.05), "dt"),
+        dt=r.within(doc.get("dt", 0.05), "dt", MIN_DT, MAX_DT),
         mode=SimMode(mode),
         step=r.positive(doc.get("step", 0.1), "step"),
         odometry=r.params(OdometryParams, doc.get("odometry") or {}, "odometry"),

@@ -146,7 +146,14 @@ def zenoh_config(
             "dictionary_file": settings.credentials if mode is Mode.ROUTER else None,
         }
     for key, value in values.items():
-        config.insert_json5(key, json.dumps(value))
+        try:
+            config.insert_json5(key, json.dumps(value))
+        except zenoh.ZError:  # only an endpoint (--connect, --listen, the environment) can fail
+            given = ", ".join(map(str, value)) if isinstance(value, list) else str(value)
+            raise TransportConfigError(
+                f"{key.split('/')[0]} endpoint {given}: not <protocol>/<address>; write one "
+                "such as tcp/127.0.0.1:7447"
+            ) from None
     return config
 
 
