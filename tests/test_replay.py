@@ -106,3 +106,18 @@ def test_a_recording_without_robot_side_or_map_gets_one_line(tmp_path: Path) -> 
     not_mcap.write_text("hello\n")
     done = run_zenav("replay", str(not_mcap), "--scenario", str(SCENARIO))
     assert done.returncode == 2 and done.stderr.count("\n") == 1
+
+
+def test_a_recording_cut_short_replays_up_to_its_cut_with_a_warning(tmp_path: Path) -> None:
+    # A copy cut mid-record (not at a chunk's end): what came before the cut still replays.
+    whole = MISSION.read_bytes()
+    cut = tmp_path / "cut.mcap"
+    cut.write_bytes(whole[: len(whole) // 2])
+    done = run_zenav("replay", str(cut), "--scenario", str(SCENARIO), "--json")
+    assert done.returncode == 0, done.stderr
+    assert "zenav replay: warning: truncated: read " in done.stderr
+    assert "its last instant is left out" in done.stderr
+    result = json.loads(done.stdout)
+    assert 0 < result["answered"] <= result["instants"]
+    _, full = replay()
+    assert result["instants"] < full["instants"]

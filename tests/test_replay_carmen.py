@@ -50,9 +50,32 @@ def test_broken_and_unknown_lines_are_skipped(tmp_path: Path) -> None:
         "FLASER 4 1 2\nTRUEPOS 0 0 0 0 0 0 1.0 nohost 0\nODOM x y\n"
     )
     log = read_carmen(path)
-    assert (len(log.scans), len(log.poses), log.skipped) == (1, 2, 3)
+    assert (len(log.scans), len(log.poses), log.skipped) == (1, 2, 1)
     assert log.scans[0].mount is not None and log.scans[0].mount.x == 0.25
-    assert "3 lines of other messages or broken ones skipped" in recording_info(path).problems()
+    assert recording_info(path).problems()[-3:] == [
+        "1 FLASER lines broken, the first at line 6: fewer fields than its kind has",
+        "1 ODOM lines broken, the first at line 8: could not convert string to float: 'x'",
+        "1 lines of other messages skipped",
+    ]
+
+
+def test_a_log_whose_laser_lines_are_all_broken_says_which_and_why(tmp_path: Path) -> None:
+    # Every FLASER line says 180 readings and holds 170: none can be read, and the error says so.
+    readings = " ".join(["1.0"] * 170)
+    path = tmp_path / "short.clf"
+    path.write_text(
+        "ODOM 0 0 0 0 0 0 1.0 host 1.0\n"
+        + "".join(f"FLASER 180 {readings} 0 0 0 0 0 0 {t} host {t}\n" for t in (1.1, 1.2))
+    )
+    with pytest.raises(ReplayError) as raised:
+        read_carmen(path)
+    assert str(raised.value) == (
+        f"{path}: no readable laser (ROBOTLASER1, FLASER, RAWLASER1) lines (2 FLASER lines "
+        "broken, the first at line 2: fewer fields than its kind has); is it a CARMEN log?"
+    )
+    done = run_zenav("import", "carmen", str(path), str(path))  # the log is never overwritten
+    assert done.returncode == 2 and "it is the log itself" in done.stderr
+    assert path.read_text().startswith("ODOM")
 
 
 def test_a_real_log_replays_through_the_pipeline_the_same_twice(tmp_path: Path) -> None:
@@ -130,5 +153,5 @@ def test_a_file_that_names_no_carmen_message_is_no_log(tmp_path: Path) -> None:
     assert not is_carmen(path) and not is_carmen(REPO / "tests" / "golden" / "pacer.mcap")
     odometry_only = tmp_path / "odometry.clf"
     odometry_only.write_text("ODOM 0 0 0 0 0 0 1.0 host 1.0\n")
-    with pytest.raises(ReplayError, match=r"no laser \(ROBOTLASER1, FLASER, RAWLASER1\) lines"):
+    with pytest.raises(ReplayError, match=r"no readable laser \(ROBOTLASER1, FLASER, RAWLASER1\)"):
         read_carmen(odometry_only)

@@ -31,7 +31,7 @@ import bz2
 import gzip
 import itertools
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TextIO, cast
 
@@ -81,15 +81,27 @@ class CarmenLog:
     poses: list[PoseSample]
     laser: str
     skipped: int
+    """Lines of other messages (and of the lasers not played)."""
+    broken: dict[str, Broken] = field(default_factory=dict)
+    """The lines of a kind zenav reads that it could not, by kind."""
 
     @property
     def problems(self) -> list[str]:
         """What of the log does not play."""
-        return (
-            [f"{self.skipped} lines of other messages or broken ones skipped"]
-            if self.skipped
-            else []
-        )
+        other = [f"{self.skipped} lines of other messages skipped"] if self.skipped else []
+        return [*(b.problem(kind) for kind, b in self.broken.items()), *other]
+
+
+@dataclass
+class Broken:
+    """How many lines of one kind could not be read, and the first of them (its number, why)."""
+
+    count: int
+    line: int
+    reason: str
+
+    def problem(self, kind: str) -> str:
+        return f"{self.count} {kind} lines broken, the first at line {self.line}: {self.reason}"
 
 
 def _open(path: Path) -> TextIO:
@@ -113,8 +125,9 @@ def read_carmen(path: Path) -> CarmenLog:
     """The front laser's scans and the ODOM samples of the log at ``path``."""
     lasers: dict[str, list[LaserScan]] = {kind: [] for kind in LASERS}
     poses: list[PoseSample] = []
+    broken: dict[str, Broken] = {}
     offset, skipped = 0.0, 0
-    for line in _lines(path):
+    for number, line in enumerate(_lines(path), 1):
         fields = line.split()
         if not fields or fields[0].startswith("#"):
             continue
@@ -129,17 +142,21 @@ def read_carmen(path: Path) -> CarmenLog:
                 lasers[kind].append(_laser(kind, fields, offset))
             else:
                 skipped += 1
-        except (ValueError, IndexError):
-            skipped += 1
+        except (ValueError, IndexError) as error:
+            reason = "fewer fields than its kind has" if isinstance(error, IndexError) else error
+            seen = broken.setdefault(kind, Broken(0, number, str(reason)))
+            seen.count += 1
     laser = next((kind for kind in LASERS if lasers[kind]), None)
     if laser is None or not poses:
-        missing = " and ".join(
-            what for what, none in ((f"laser ({', '.join(LASERS)})", laser is None),
-                                    ("ODOM", not poses)) if none
-        )  # fmt: skip
-        raise ReplayError(f"{path}: no {missing} lines; is it a CARMEN log?")
+        missing = [what for what, none in ((f"laser ({', '.join(LASERS)})", laser is None),
+                                           ("ODOM", not poses)) if none]  # fmt: skip
+        unread = [b.problem(kind) for kind, b in broken.items() if kind in (*LASERS, "ODOM")]
+        why = f" ({'; '.join(unread)})" if unread else ""
+        raise ReplayError(
+            f"{path}: no readable {' and '.join(missing)} lines{why}; is it a CARMEN log?"
+        )
     skipped += sum(len(lasers[kind]) for kind in LASERS if kind != laser)
-    return CarmenLog(lasers[laser], poses, laser, skipped)
+    return CarmenLog(lasers[laser], poses, laser, skipped, broken)
 
 
 def _laser(kind: str, fields: list[str], offset: float) -> LaserScan:

@@ -14,7 +14,7 @@ from __future__ import annotations
 import struct
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import IO, Any
 
 from mcap.exceptions import McapError
 from mcap.records import Channel, Header, Message, Schema
@@ -244,36 +244,45 @@ def recording_info(path: str | Path) -> RecordingInfo:
         ) from None
     schemas: dict[int, Schema] = {}
     channels: dict[int, ChannelInfo] = {}
-    profile, truncated = "", None
     with stream:
-        records = StreamReader(stream, validate_crcs=True).records
-        try:
-            first = next(records)
-        except (*READ_ERRORS, StopIteration) as error:
-            raise RecordingError(
-                f"{source}: not an MCAP file ({error or 'empty'}); "
-                "give a zenav recording or a ROS 2 bag"
-            ) from None
-        if not isinstance(first, Header):
-            raise RecordingError(f"{source}: not an MCAP file (no header record); "
-                                 "give a zenav recording or a ROS 2 bag")  # fmt: skip
-        profile = first.profile
-        try:
-            for record in records:
-                if isinstance(record, Schema):
-                    schemas[record.id] = record
-                elif isinstance(record, Channel) and record.id not in channels:
-                    schema = schemas.get(record.schema_id)
-                    channels[record.id] = ChannelInfo(
-                        record.topic,
-                        schema.name if schema is not None else "",
-                        record.message_encoding,
-                        stamped=profile == PROFILE,
-                        decodable=_decodable(schema, record),
-                    )
-                elif isinstance(record, Message) and record.channel_id in channels:
-                    channels[record.channel_id].add(record)
-        except READ_ERRORS as error:
-            truncated = str(error) or type(error).__name__
+        header, records, truncated = readable_records(source, stream)
+    for record in records:
+        if isinstance(record, Schema):
+            schemas[record.id] = record
+        elif isinstance(record, Channel) and record.id not in channels:
+            schema = schemas.get(record.schema_id)
+            channels[record.id] = ChannelInfo(
+                record.topic,
+                schema.name if schema is not None else "",
+                record.message_encoding,
+                stamped=header.profile == PROFILE,
+                decodable=_decodable(schema, record),
+            )
+        elif isinstance(record, Message) and record.channel_id in channels:
+            channels[record.channel_id].add(record)
     topics = sorted(channels.values(), key=lambda c: c.topic)
-    return RecordingInfo(str(source), profile, topics, truncated)
+    return RecordingInfo(str(source), header.profile, topics, truncated)
+
+
+def readable_records(source: Path, stream: IO[bytes]) -> tuple[Header, list[Any], str | None]:
+    """An MCAP stream's header and its records in file order, up to the first it cannot read,
+    and why reading stopped there (None: at the end): a recorder killed mid-chunk, or a copy cut
+    short, still gives what came before. :class:`RecordingError` if it is no MCAP file."""
+    records = StreamReader(stream, validate_crcs=True).records
+    try:
+        first = next(records)
+    except (*READ_ERRORS, StopIteration) as error:
+        raise RecordingError(
+            f"{source}: not an MCAP file ({str(error) or 'it ends before its first record'}); "
+            "give a zenav recording or a ROS 2 bag"
+        ) from None
+    if not isinstance(first, Header):
+        raise RecordingError(f"{source}: not an MCAP file (no header record); "
+                             "give a zenav recording or a ROS 2 bag")  # fmt: skip
+    read: list[Any] = []
+    try:
+        for record in records:
+            read.append(record)
+    except READ_ERRORS as error:
+        return first, read, str(error) or type(error).__name__
+    return first, read, None

@@ -32,7 +32,7 @@ from pathlib import Path
 
 import zenoh
 
-from zenav.messages import CmdVel, NavigationStatus, decode
+from zenav.messages import CmdVel, NavigationStatus, NavState, decode
 from zenav.messages.keys import RobotKeys
 from zenav.replay.recorder import KeyListener, stamp_of
 from zenav.replay.recording import RecordingWriter
@@ -44,6 +44,9 @@ OUTPUTS = ("cmd_vel", "route", "status", "obstacles")
 """What the pipeline answers with."""
 ANSWER_TIMEOUT_S = 10.0
 """Wall time an instant may take to be answered before the replay gives up."""
+PLAN_TIMEOUT_S = 120.0
+"""...and while local-apf says its goal is planning: in lockstep the first plan on a building's
+map waits for the planner's landmarks, 12 s on a whole CARMEN log's map under load."""
 SETTLE_S = 0.2
 """The answers are written once none has come for this long (wall time) after the barrier."""
 WINDOW = 32
@@ -113,6 +116,7 @@ class Player:
         )  # fmt: skip
         self.answered = 0
         self.ended: int | None = None  # the stamp of the goal's end
+        self._planning = False  # whether the goal's latest status says planning
         self._lock = threading.Condition()
         self._commands: set[int] = set()
         self._declared: list[object] = []
@@ -134,8 +138,9 @@ class Player:
                 self._lock.notify_all()
         elif key == self.keys.status:
             status = decode(data, NavigationStatus)
-            if status.state.terminal:
-                with self._lock:
+            with self._lock:
+                self._planning = status.state is NavState.PLANNING
+                if status.state.terminal:
                     self.ended = status.header.stamp if self.ended is None else self.ended
                     self._lock.notify_all()
 
@@ -203,14 +208,19 @@ class Player:
 
     def _answer(self, stamp: int) -> bool:
         """Wait for local-apf's answer to ``stamp``: True for a command, False at the goal's end."""
+        started = time.monotonic()
         with self._lock:
-            answered = self._lock.wait_for(
+            while not self._lock.wait_for(
                 lambda: stamp in self._commands or (self.ended is not None and self.ended <= stamp),
                 ANSWER_TIMEOUT_S,
-            )
-            if not answered:
-                raise ReplayError(f"local-apf did not answer the instant at {stamp / 1e9:.3f} s "
-                                  f"within {ANSWER_TIMEOUT_S:g} s")  # fmt: skip
+            ):
+                if not self._planning or time.monotonic() - started >= PLAN_TIMEOUT_S:
+                    waited = PLAN_TIMEOUT_S if self._planning else ANSWER_TIMEOUT_S
+                    raise ReplayError(
+                        f"local-apf did not answer the instant at {stamp / 1e9:.3f} s within "
+                        f"{waited:g} s{' (planning)' if self._planning else ''}; replay less of "
+                        "the file (--start, --end) or on a smaller map (--map)"
+                    )
             return stamp in self._commands
 
     def _barrier(self) -> None:

@@ -17,7 +17,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from mcap.reader import make_reader
+from mcap.records import Channel, Message
 
 from zenav.local.types import Pose2D
 from zenav.messages import (
@@ -36,6 +36,7 @@ from zenav.messages import (
 from zenav.messages import Pose2D as WirePose
 from zenav.messages.keys import RobotKeys
 from zenav.perception.scan_map import scan_map
+from zenav.replay.info import readable_records
 
 ROBOT_SIDE = ("clock", "truth", "scan", "odom")
 """What the robot publishes at each instant, in the order the lockstep bridge does."""
@@ -111,15 +112,20 @@ def read_recording(
     seen: set[tuple[str, int]] = set()
     recorded_map, goals = None, []
     with path.open("rb") as stream:
-        for _, channel, message in make_reader(stream).iter_messages(log_time_order=True):
-            if channel.topic == keys.map:
-                recorded_map = recorded_map or message.data
-            elif channel.topic == keys.goal:
-                goals.append(message.data)
-            elif channel.topic in wanted and (channel.topic, message.publish_time) not in seen:
-                seen.add((channel.topic, message.publish_time))
-                instant = instants.setdefault(message.publish_time, Instant(message.publish_time))
-                instant.messages.append((f"{keys.prefix}/{wanted[channel.topic]}", message.data))
+        _, records, truncated = readable_records(path, stream)
+    topics = {r.id: r.topic for r in records if isinstance(r, Channel)}
+    messages = [r for r in records if isinstance(r, Message) and r.channel_id in topics]
+    messages.sort(key=lambda message: message.log_time)  # stable: file order within a stamp
+    for message in messages:
+        topic = topics[message.channel_id]
+        if topic == keys.map:
+            recorded_map = recorded_map or message.data
+        elif topic == keys.goal:
+            goals.append(message.data)
+        elif topic in wanted and (topic, message.publish_time) not in seen:
+            seen.add((topic, message.publish_time))
+            instant = instants.setdefault(message.publish_time, Instant(message.publish_time))
+            instant.messages.append((f"{keys.prefix}/{wanted[topic]}", message.data))
     order = {f"{keys.prefix}/{name}": k for k, name in enumerate(ROBOT_SIDE)}
     for instant in instants.values():
         instant.messages.sort(key=lambda item: order[item[0]])
@@ -127,7 +133,13 @@ def read_recording(
         raise ReplayError(
             f"{path}: no robot-side messages of robot {robot!r} ({', '.join(ROBOT_SIDE)})"
         )
-    return Recorded(robot, recorded_map, goals, [instants[t] for t in sorted(instants)])
+    played = [instants[t] for t in sorted(instants)]
+    problems = []
+    if truncated is not None:  # the cut may have split the last instant: lockstep would wait
+        played = played[:-1] or played
+        problems.append(f"truncated: read {len(messages)} messages, up to the last complete "
+                        f"record ({truncated}); its last instant is left out")  # fmt: skip
+    return Recorded(robot, recorded_map, goals, played, problems)
 
 
 def lockstep_instants(keys: RobotKeys, instants: Sequence[Instant]) -> list[Instant]:
