@@ -14,7 +14,7 @@ from helpers.zenoh_net import run_zenav
 FIELDS = (
     "p50_ms", "p99_ms", "step_p50_ms", "step_p99_ms", "transport_p50_ms", "transport_share",
     "inprocess_p50_ms", "inprocess_p99_ms", "paced_p50_ms", "paced_p99_ms", "ratio_p50",
-    "ratio_p99", "step_ratio_paced", "frames", "answered",
+    "ratio_p99", "step_ratio_paced", "frames", "answered", "probe_us", "probe_paced_us",
 )  # fmt: skip
 
 
@@ -31,6 +31,7 @@ def test_bench_latency_reports_the_round_trip_the_step_and_the_baseline() -> Non
     assert 0.0 < report["paced_p50_ms"] <= report["paced_p99_ms"]
     assert 0.0 <= report["transport_share"] <= 1.0
     assert report["ratio_p50"] > 0.0
+    assert report["probe_us"] > 0.0 and report["probe_paced_us"] > 0.0
 
 
 def test_bench_replay_answers_every_instant_of_its_recording_and_reports_the_baseline() -> None:

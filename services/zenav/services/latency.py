@@ -25,12 +25,15 @@ through an in-process
 times its step), with routes planned in-process, twice: back to back, as ``zenav sim`` runs, and
 paced at ``rate`` (sleeping out each period, as the service waits for its next frame). A step
 that follows a sleep finds the processor's caches cold, so the paced baseline is the one the
-service's step compares with.
+service's step compares with. Last, :func:`host_probe` times a fixed numpy workload back to back
+and paced the same way: the machine's own penalty on code run after an idle period, which on a
+shared virtual machine dwarfs zenav's.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import math
 import os
 import queue
 import time
@@ -119,12 +122,35 @@ class LatencyReport:
     load_1min: float = 0.0
     """The machine's 1-minute load average as the services started (the times are only as
     steady as the machine was)."""
+    probe_us: float = 0.0
+    """The host probe (:func:`host_probe`): a fixed small workload back to back, median (us)..."""
+    probe_paced_us: float = 0.0
+    """...and at the start of each period, as the service's step runs."""
     motion: str = "closed loop: the simulated robot follows the cmd_vel it gets"
 
 
 def percentile(values: list[float], q: float) -> float:
     """The ``q``-th percentile of ``values`` (0 when empty)."""
     return float(np.percentile(values, q)) if values else 0.0
+
+
+def host_probe(period_s: float, runs: int = 100) -> tuple[float, float]:
+    """Medians (us) of one fixed workload, a 720-beam scan's worth of numpy (sin, cos, a sum),
+    run back to back and after sleeping out ``period_s``: how much slower the machine runs code
+    whose caches have gone cold since its last run, zenav's or any."""
+    angles = np.linspace(-math.pi, math.pi, 720)
+
+    def once() -> float:
+        tick = time.perf_counter()
+        float((np.cos(angles) + np.sin(angles)).sum())
+        return 1e6 * (time.perf_counter() - tick)
+
+    warm = [once() for _ in range(runs)]
+    paced = []
+    for _ in range(runs):
+        time.sleep(period_s)
+        paced.append(once())
+    return percentile(warm, 50), percentile(paced, 50)
 
 
 def bench_scenario(path: Path, beams: int, rate_hz: float) -> Scenario:
@@ -323,6 +349,7 @@ def measure(
     late = sum(1 for f in measured if f.odom.header.stamp not in robot.received)
     local = in_process_steps(scenario, robot)
     paced = in_process_steps(scenario, robot, paced=True)
+    probe, probe_paced = host_probe(scenario.dt)
     p50, p99 = percentile(latencies, 50), percentile(latencies, 99)
     local50, local99 = percentile(local, 50), percentile(local, 99)
     paced50 = percentile(paced, 50)
@@ -353,6 +380,8 @@ def measure(
         step_window=min(step.received, TIMINGS),
         step_measured_only=len(measured) >= TIMINGS,
         load_1min=load,
+        probe_us=probe,
+        probe_paced_us=probe_paced,
     )
 
 
@@ -377,6 +406,10 @@ def render(report: LatencyReport) -> str:
         f"| {r.paced_p99_ms:.3f} |",
         f"| services end to end / in-process | {r.ratio_p50:.2f} | {r.ratio_p99:.2f} |",
         "",
+        f"The host: a fixed 720-beam numpy workload takes {r.probe_us:.1f} us back to back and "
+        f"{r.probe_paced_us:.1f} us after a {1e3 / r.rate_hz:g} ms sleep "
+        f"({r.probe_paced_us / r.probe_us if r.probe_us > 0.0 else 0.0:.1f}x), the slowdown every "
+        "paced step meets here. "
         f"The service's step / the paced in-process step (medians): {r.step_ratio_paced:.2f}. "
         f"Transport share of the median: {100.0 * r.transport_share:.0f} %. "
         f"Target p99 <= {TARGET_P99_MS:g} ms end to end: "
