@@ -284,3 +284,17 @@ def test_scenarios_generate_refuses_a_file_for_its_folder(tmp_path: Path) -> Non
         2,
         f"zenav: --out: {taken}: a file, not a folder; give a folder for the set\n",
     )
+
+
+def test_a_map_origin_yaw_is_ignored_with_a_warning(tmp_path: Path) -> None:
+    # Nav2's map_server and costmaps ignore the yaw too; zenav says so instead of keeping quiet.
+    (tmp_path / "office.pgm").write_bytes((REPO / "maps" / "office.pgm").read_bytes())
+    text = (REPO / "maps" / "office.yaml").read_text()
+    (tmp_path / "office.yaml").write_text(text.replace("[-0.5, -0.5, 0.0]", "[-0.5, -0.5, 0.5]"))
+    done = zenav(
+        "plan", str(tmp_path / "office.yaml"), "--start", "3", "1.2", "--goal", "38.5", "28.5"
+    )
+    assert done.returncode == 0 and done.stdout.startswith("ok: length 55.636 m")
+    assert "origin: its yaw 0.5 is ignored, as Nav2's map_server and costmaps ignore it" in (
+        done.stderr
+    )

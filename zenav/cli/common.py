@@ -48,9 +48,16 @@ def open_map(path: Path) -> OccupancyGrid:
     from zenav.mapio import MapError, load_map
 
     try:
-        return load_map(path)
+        grid = load_map(path)
     except MapError as error:
         fail(str(error))
+    if grid.origin[2] != 0.0:
+        typer.echo(
+            f"zenav: warning: {path}: origin: its yaw {grid.origin[2]:g} is ignored, as Nav2's "
+            "map_server and costmaps ignore it: the map is read unrotated",
+            err=True,
+        )
+    return grid
 
 
 def say_if_compiled() -> None:
