@@ -28,13 +28,18 @@ MOUNT = (0.2, 0.1, math.pi)
 SCENARIO = REPO / "tests" / "fixtures" / "pacer_round_a_wall_end.yaml"  # the robot's parameters
 
 
-def drive_away_bag(path: Path, *, refused: bool = False, mount_topic: str = "/tf_static") -> None:
+def drive_away_bag(
+    path: Path,
+    *,
+    refused: bool = False,
+    mount_topic: str = "/tf_static",
+    t0: int = 1_700_000_000 * 1_000_000_000,
+) -> None:
     """3 s of a robot driving along +x at 0.5 m/s from the origin, odometry at 20 Hz, a scan
-    every other odometry, of the wall at x = -3 behind it; ``refused``: and an odometry sample
-    and a scan that zenav's types refuse (a driver's uninitialised first ones); the laser's
-    mount on ``mount_topic``."""
+    every other odometry, of the wall at x = -3 behind it, from stamp ``t0`` (ns); ``refused``:
+    and an odometry sample and a scan that zenav's types refuse (a driver's uninitialised first
+    ones); the laser's mount on ``mount_topic``."""
     bag = Ros2Bag(path)
-    t0 = 1_700_000_000 * 1_000_000_000
     if refused:
         bag.odometry(t0 - 2, math.nan, 0.0, 0.0, 0.0, 0.0)
         bag.scan(t0 - 1, "/laser", math.nan, 0.1, [1.0, 1.0])
@@ -182,3 +187,18 @@ def test_a_bag_replays_through_the_pipeline_the_same_twice(tmp_path: Path) -> No
         assert result["answered"] >= 1 and result["messages"]["zenav/robot/cmd_vel"] >= 1
         answers.append(outputs(out))
     assert first_divergence(answers[0], answers[1]) is None
+
+
+@pytest.mark.parametrize("t0", [1_700_000_003_767_123_457, 1_700_000_003_817_123_457])
+def test_a_goal_the_bag_reaches_ends_the_replay_at_its_epoch_stamp(tmp_path: Path, t0: int) -> None:
+    # A bag's stamps are nanoseconds since 1970, which float seconds do not carry exactly (these
+    # come back 1 ns early or 127 ns late, instant by instant): the goal's end must still be
+    # matched to its instant, not waited for until a timeout. The two starts, 50 ms apart, put
+    # each kind of instant at the end.
+    bag = tmp_path / "drive.mcap"
+    drive_away_bag(bag, t0=t0)  # a driver's clock, not a round second
+    done = run_zenav("replay", str(bag), "--scenario", str(SCENARIO), "--goal", "1.2", "0",
+                     "--json")  # fmt: skip
+    assert done.returncode == 0, done.stdout + done.stderr
+    result = json.loads(done.stdout)
+    assert 1 <= result["answered"] < result["instants"] == 60  # it ended before the bag did

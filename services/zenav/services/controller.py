@@ -115,7 +115,7 @@ class _Mission:
     """One goal being driven to."""
 
     goal: Goal
-    start_stamp: float
+    start_ns: int
     start_collisions: int
     rate: ControlRate
     state: NavState = NavState.PLANNING
@@ -222,8 +222,7 @@ class Controller:
         if mission is None or mission.state.terminal:
             return
         if truth.collisions > mission.start_collisions:
-            stamp = to_seconds(truth.header.stamp)
-            self._end(stamp, NavOutcome.COLLISION, "the robot touched an obstacle")
+            self._end(truth.header.stamp, NavOutcome.COLLISION, "the robot touched an obstacle")
 
     def _on_scan(self, scan: LaserScan) -> None:
         self._seen_wall["scan"] = time.monotonic()
@@ -238,7 +237,7 @@ class Controller:
         if mission is not None and not mission.state.terminal and stamp == mission.last_cycle:
             if self.stack is not None and mission.state is NavState.PLANNING:
                 self.stack.navigator.poll(to_seconds(stamp))  # the clock holds: has it come?
-                self._progress(to_seconds(stamp))
+                self._progress(stamp)
             self._command(stamp, mission.last_command)  # asked again: the same answer
             return
         if not self._odom.add(odom):
@@ -300,13 +299,13 @@ class Controller:
         self._waiting = None
         goal = mission.goal
         odom = self._current
-        start = to_seconds(odom.header.stamp)
+        start = odom.header.stamp
         rate = ControlRate(self.period_ns)
         self.mission = _Mission(
             goal, start, self._collisions, rate, pose=(odom.pose.x, odom.pose.y)
         )
-        pose = pose_of(odom)
-        outcome = self.stack.start(start, pose, (goal.pose.x, goal.pose.y), goal.tolerance)
+        pose, at = pose_of(odom), to_seconds(start)
+        outcome = self.stack.start(at, pose, (goal.pose.x, goal.pose.y), goal.tolerance)
         self.node.log.info("goal", goal_id=goal.goal_id, x=goal.pose.x, y=goal.pose.y)
         if outcome is not None:
             self._end(start, NavOutcome(outcome.value), self.stack.navigator.reason)
@@ -359,7 +358,7 @@ class Controller:
         mission.last_cycle = stamp_ns
         if mission.stale:
             mission.last_command = STOP
-            self._progress(stamp)
+            self._progress(stamp_ns)
             self._command(stamp_ns, STOP)
             return
         navigator = stack.navigator
@@ -367,7 +366,7 @@ class Controller:
         outcome = decision.outcome or navigator.check_timeout(stamp, self.goal_timeout_s)
         if outcome is not None:
             reason = navigator.reason if outcome is Outcome.NO_PATH else outcome.value
-            self._end(stamp, NavOutcome(outcome.value), reason)
+            self._end(stamp_ns, NavOutcome(outcome.value), reason)
             mission.last_command = STOP
             if not self._lockstep:  # in lockstep the simulator holds: no step follows the end
                 self._command(stamp_ns, STOP)
@@ -375,16 +374,16 @@ class Controller:
         command = decision.command.cmd_vel
         mission.last_command = Twist(command.v, command.omega)
         self._command(stamp_ns, mission.last_command)  # first: the robot waits for nothing else
-        self._progress(stamp)
+        self._progress(stamp_ns)
 
     def _command(self, stamp_ns: int, twist: Twist) -> None:
         self._cmd.put(CmdVel(header=Header(stamp=stamp_ns, frame_id="base_link"), twist=twist))
 
     # ----------------------------------------------------------------- status
 
-    def _progress(self, stamp: float) -> None:
+    def _progress(self, stamp_ns: int) -> None:
         """Publish the goal's status if it changed, or every ``STATUS_PERIOD_S``; the route
-        if a new one was adopted."""
+        if a new one was adopted (stamped ``stamp_ns``, the instant's own)."""
         mission, stack = self.mission, self.stack
         assert mission is not None and stack is not None
         navigator = stack.navigator
@@ -395,7 +394,7 @@ class Controller:
             self._routes.put(
                 Route.from_plan(
                     plan,
-                    header=Header(stamp=round(stamp * 1e9), frame_id="map"),
+                    header=Header(stamp=stamp_ns, frame_id="map"),
                     goal_id=mission.goal.goal_id,
                     route_id=mission.route_id,
                     map_id=self.map_id,
@@ -403,31 +402,33 @@ class Controller:
             )
         changed = state is not mission.state
         mission.state = state
-        if changed or stamp - mission.last_status >= STATUS_PERIOD_S:
-            self._publish_status(stamp, None, mission.stale)
+        if changed or to_seconds(stamp_ns) - mission.last_status >= STATUS_PERIOD_S:
+            self._publish_status(stamp_ns, None, mission.stale)
 
-    def _end(self, stamp: float, outcome: NavOutcome, message: str) -> None:
+    def _end(self, stamp_ns: int, outcome: NavOutcome, message: str) -> None:
         mission = self.mission
         assert mission is not None
         mission.state = outcome.state
-        self._publish_status(stamp, outcome, message)
+        self._publish_status(stamp_ns, outcome, message)
         self.node.log.info("goal_ended", goal_id=mission.goal.goal_id, outcome=outcome.value,
                            message=message)  # fmt: skip
 
-    def _publish_status(self, stamp: float, outcome: NavOutcome | None, message: str) -> None:
-        mission, stack = self.mission, self.stack
+    def _publish_status(self, stamp_ns: int, outcome: NavOutcome | None, message: str) -> None:
+        """The goal's status at ``stamp_ns``: stamped with it exactly (a bag's epoch stamps do
+        not round-trip through float seconds, and a replay matches the goal's end by it)."""
+        mission, stack, stamp = self.mission, self.stack, to_seconds(stamp_ns)
         assert mission is not None
         remaining = None
         if stack is not None and self._current is not None:
             remaining = stack.navigator.remaining_m(pose_of(self._current))
         replans = stack.navigator.replans if stack is not None else 0
         self.status = NavigationStatus(
-            header=Header(stamp=round(stamp * 1e9), frame_id="map"),
+            header=Header(stamp=stamp_ns, frame_id="map"),
             goal_id=mission.goal.goal_id,
             state=mission.state,
             outcome=outcome,
             distance_remaining_m=remaining,
-            time_s=max(stamp - mission.start_stamp, 0.0),
+            time_s=max(stamp - to_seconds(mission.start_ns), 0.0),
             path_length_m=mission.path_length_m,
             replans=replans,
             route_id=max(mission.route_id, 0),
@@ -438,12 +439,12 @@ class Controller:
 
     # ----------------------------------------------------------------- time and staleness
 
-    def _now(self) -> float:
-        """The present (s): in lockstep the newest instant answered; live the simulation clock,
+    def _now(self) -> int:
+        """The present (ns): in lockstep the newest instant answered; live the simulation clock,
         else the newest odometry."""
         if self._clock is not None and not self._lockstep:
-            return to_seconds(self._clock)
-        return to_seconds(self._current.header.stamp) if self._current is not None else 0.0
+            return self._clock
+        return self._current.header.stamp if self._current is not None else 0
 
     def _check_stale(self) -> None:
         """Zero and ``sensor_timeout`` while the scan or the odometry is too old; back to the
