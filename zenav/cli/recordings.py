@@ -7,7 +7,6 @@ only when they run.
 from __future__ import annotations
 
 import json
-import signal
 import threading
 import time
 from pathlib import Path
@@ -49,6 +48,7 @@ def record(
     from zenav.cli.session import client_settings, connected_to, opened
     from zenav.replay.recorder import Recorder
     from zenav.replay.recording import RecordingWriter
+    from zenav.services.signals import stop_on_signals
 
     if seconds is not None and not seconds > 0.0:
         fail(f"seconds: must be > 0, got {seconds}; fix the value")
@@ -57,8 +57,7 @@ def record(
     except OSError as error:
         fail(f"{output}: file: cannot write it ({error.strerror}); fix the path")
     stop = threading.Event()
-    for signum in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(signum, lambda *_: stop.set())
+    stop_on_signals(stop.set)
     settings = client_settings(connect, zenoh_config, credentials)
     session = opened(settings, 1)
     recorder = Recorder(session, writer, robot, keys)
@@ -94,10 +93,10 @@ def view(
     """Serve the robot's keys live as Foxglove views (map, scan, tf, trail, route, obstacles)."""
     from zenav.cli.session import client_settings, connected_to, opened
     from zenav.replay.live_view import LiveView
+    from zenav.services.signals import stop_on_signals
 
     stop = threading.Event()
-    for signum in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(signum, lambda *_: stop.set())
+    stop_on_signals(stop.set)
     settings = client_settings(connect, zenoh_config, credentials)
     session = opened(settings, 1)
     try:

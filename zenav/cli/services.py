@@ -293,9 +293,9 @@ def router(
     credentials: CredentialsOption = None,
 ) -> None:
     """Run a Zenoh router (for a robot and a laptop on one network) until Ctrl-C."""
-    import signal
     import threading
 
+    from zenav.services.signals import stop_on_signals
     from zenav.services.transport import Mode, ZenohSettings, resolve
 
     settings = ZenohSettings(
@@ -307,8 +307,7 @@ def router(
     )
     checked(settings, "router")
     stop = threading.Event()
-    for signum in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(signum, lambda *_: stop.set())
+    stop_on_signals(stop.set)
     session = opened(settings, EXIT_BAD_INPUT, "router")
     endpoints = ", ".join(resolve(settings).listen or [])  # the file's, where it names them
     typer.echo(f"zenav router: listening at {endpoints}")

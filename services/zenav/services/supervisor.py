@@ -11,7 +11,6 @@ outright leaves no service behind: each one stops when it sees its supervisor go
 from __future__ import annotations
 
 import os
-import signal
 import subprocess
 import sys
 import threading
@@ -19,6 +18,8 @@ import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import IO
+
+from zenav.services.signals import stop_on_signals
 
 SUPERVISOR_ENV = "ZENAV_SUPERVISOR_PID"
 """Set for each service to its supervisor's pid: a service whose supervisor is gone (killed
@@ -71,8 +72,7 @@ class Supervisor:
         """Start every service and supervise them until SIGINT/SIGTERM, :meth:`stop` or
         ``until()``; then stop them all. 0 on a clean stop."""
         if threading.current_thread() is threading.main_thread():
-            for signum in (signal.SIGINT, signal.SIGTERM):
-                signal.signal(signum, lambda *_: self.stop())
+            stop_on_signals(self.stop)
         try:
             for child in self._children:
                 self._start(child)
