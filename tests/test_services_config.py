@@ -66,3 +66,24 @@ def test_an_endpoint_zenoh_cannot_parse_is_one_line_naming_it(args: list[str], k
         f"zenav: {kind} endpoint garbage: not <protocol>/<address>; write one such as "
         "tcp/127.0.0.1:7447\n"
     )
+
+
+@pytest.mark.parametrize(
+    ("text", "service", "message"),
+    [
+        ("robot_nme: robot\n", "map", "document: object contains unknown field `robot_nme`"),
+        ("map: {file: nosuch.yaml}\n", "map", "nosuch.yaml: file: not found"),
+        ("robot: {radius: -1}\n", "local-apf", "RobotLimits.radius must be >= 0, got -1.0"),
+    ],
+    ids=["top-level typo", "missing map", "negative radius"],
+)
+def test_a_bad_config_stops_zenav_run_with_one_line(
+    tmp_path: Path, text: str, service: str, message: str
+) -> None:
+    path = tmp_path / "bad.yaml"
+    path.write_text(text)
+    done = run_zenav("run", service, "--config", str(path))
+    assert done.returncode == 2, done.stdout + done.stderr
+    assert "Traceback" not in done.stdout + done.stderr
+    last = done.stderr.splitlines()[-1]  # after the service's structured log lines, if any
+    assert last.startswith("zenav: ") and message in last

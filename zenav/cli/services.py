@@ -95,6 +95,8 @@ def run(
     fleet: Annotated[bool, typer.Option(help="map, global-planner: serve every robot")] = False,
 ) -> None:
     """Run one service in this process until Ctrl-C or SIGTERM."""
+    from zenav.mapio import MapError
+    from zenav.params import ParamError
     from zenav.services.config import ConfigError
     from zenav.services.launch import Service, run_service
     from zenav.services.transport import SessionError, TransportConfigError
@@ -120,8 +122,10 @@ def run(
     )
     try:
         code = run_service(chosen, config)
-    except (ConfigError, ScenarioError, TransportConfigError) as error:
+    except (ConfigError, ScenarioError, TransportConfigError, MapError) as error:
         fail(str(error))
+    except ParamError as error:  # a value of the config's robot or planner sections
+        fail(f"{config_path or 'config'}: {error}; fix the value")
     except SessionError as error:  # a client whose router is not up yet: zenav up restarts it
         fail(str(error), 1)
     raise typer.Exit(code)

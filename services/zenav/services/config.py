@@ -218,7 +218,7 @@ def load_config(path: str | Path | None) -> ServicesConfig:
 
 def _field(message: str) -> str:
     """msgspec's ``"Expected ..., got ... - at `$.a.b`"`` as ``"a.b: expected ..."``."""
-    problem, _, where = message.rpartition(" - at `$.")
-    if not where:
-        return f"document: {message}"
-    return f"{where.rstrip('`')}: {problem[0].lower()}{problem[1:]}"
+    problem, at, where = message.rpartition(" - at `$.")
+    if not at:  # the document's own keys: msgspec names no path
+        problem, where = message, "document"
+    return f"{where.rstrip('`')}: {problem[:1].lower()}{problem[1:]}"
