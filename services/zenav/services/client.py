@@ -52,6 +52,9 @@ class Progress:
 
     status: NavigationStatus | None = None
     truth_m: float | None = None
+    truth_origin_m: float = 0.0
+    """The ground truth's distance when this goal's follower first heard it (it counts from
+    the simulator's start, over every goal)."""
     odom_m: float = 0.0
     truth_stamp: int = -1
     truth_trail: list[XY] = field(default_factory=list)
@@ -62,7 +65,8 @@ class Progress:
 
     @property
     def path_length_m(self) -> float:
-        return self.truth_m if self.truth_m is not None else self.odom_m
+        """The distance driven for this goal."""
+        return self.truth_m - self.truth_origin_m if self.truth_m is not None else self.odom_m
 
     @property
     def trail(self) -> list[XY]:
@@ -238,6 +242,8 @@ class Client:
             if key == self.keys.truth:
                 truth = decode(payload, GroundTruth)
                 if truth.header.stamp > progress.truth_stamp:
+                    if progress.truth_m is None:
+                        progress.truth_origin_m = truth.distance_m
                     progress.truth_m, progress.truth_stamp = truth.distance_m, truth.header.stamp
                     progress.truth_trail.append((truth.pose.x, truth.pose.y))
             elif key == self.keys.route:
