@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import socket
 from pathlib import Path
 
 import pytest
@@ -87,3 +88,16 @@ def test_a_bad_config_stops_zenav_run_with_one_line(
     assert "Traceback" not in done.stdout + done.stderr
     last = done.stderr.splitlines()[-1]  # after the service's structured log lines, if any
     assert last.startswith("zenav: ") and message in last
+
+
+def test_an_endpoint_already_listened_on_says_so_and_how_to_pick_another() -> None:
+    with socket.socket() as taken:
+        taken.bind(("127.0.0.1", 0))
+        taken.listen()
+        endpoint = f"tcp/127.0.0.1:{taken.getsockname()[1]}"
+        done = run_zenav("router", "--listen", endpoint)
+    assert done.returncode == 2, done.stdout + done.stderr
+    assert done.stderr.splitlines()[-1] == (
+        f"zenav: {endpoint}: cannot listen there as 'router': the address is in use (another "
+        "zenav up or router?); stop that one, or pick another endpoint with --listen"
+    )

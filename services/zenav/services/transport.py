@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import socket
 from enum import StrEnum
 from pathlib import Path
@@ -226,8 +227,15 @@ def open_session(
     try:
         return zenoh.open(config)
     except zenoh.ZError as error:
-        where = ", ".join(resolve(settings, environment=environment).connect or [])
-        reason = str(error).split("  at ")[0]  # Zenoh's source location is no help here
+        resolved = resolve(settings, environment=environment)
+        reason = " ".join(re.split(r"\s+at /", str(error))[0].split())  # no Rust source paths
+        if "Address already in use" in reason:
+            where = ", ".join(resolved.listen or [])
+            raise SessionError(
+                f"{where}: cannot listen there as {identity!r}: the address is in use (another "
+                "zenav up or router?); stop that one, or pick another endpoint with --listen"
+            ) from None
+        where = ", ".join(resolved.connect or resolved.listen or [])
         raise SessionError(
             f"{where}: cannot open a Zenoh session as {identity!r} ({reason}); check that the "
             "router is up, and the certificate and credentials it expects"
