@@ -35,11 +35,6 @@ def indexed(index: Path) -> list[Path]:
     return [index.parent / entry["file"] for entry in entries]
 
 
-def is_index(path: Path) -> bool:
-    """Whether ``path`` names a set's index rather than a scenario."""
-    return path.name == INDEX
-
-
 def scenario_files(paths: list[Path]) -> list[Path]:
     """The scenarios ``paths`` name, each once, in the order given: a scenario file as it is, a
     set's index or folder as the scenarios its index lists (a folder without an index: its YAML
@@ -54,7 +49,7 @@ def scenario_files(paths: list[Path]) -> list[Path]:
                     str(path), "folder", "holds no scenario YAML", "give a scenario set's folder"
                 )
         elif path.is_file():
-            found = indexed(path) if is_index(path) else [path]
+            found = indexed(path) if path.name == INDEX else [path]
         else:
             raise ScenarioError(
                 str(path), "file", "not found", "give scenario YAML files or a set's folder"
