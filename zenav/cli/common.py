@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
@@ -24,8 +25,6 @@ def fail(message: str, code: int = EXIT_BAD_INPUT) -> NoReturn:
 
 def check_point(option: str, point: tuple[float, ...]) -> None:
     """Fail with one line unless every coordinate of ``point`` (given as ``option``) is finite."""
-    import math
-
     if not all(math.isfinite(value) for value in point):
         shown = ", ".join(f"{value:g}" for value in point)
         fail(f"{option}: ({shown}) is not a point; give finite numbers (m)")

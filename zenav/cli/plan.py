@@ -134,11 +134,11 @@ def plan(
     if not result.ok:
         request = BAD_REQUEST.get(result.status)
         if request is None:  # no_valid_path: the goal lies in another free region
-            cells = result.grid_plan
+            grid_plan = result.grid_plan
             fail(
                 f"{map_path}: --goal: no path from ({start[0]:g}, {start[1]:g}) to ({goal[0]:g}, "
-                f"{goal[1]:g}), cells {cells.start} to {cells.goal} (row, column); pick a goal "
-                "the start connects to, or lower --robot-radius",
+                f"{goal[1]:g}), cells {grid_plan.start} to {grid_plan.goal} (row, column); pick a "
+                "goal the start connects to, or lower --robot-radius",
                 EXIT_NO_PATH,
             )
         option, problem, fix = request

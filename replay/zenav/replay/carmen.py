@@ -143,8 +143,9 @@ def read_carmen(path: Path) -> CarmenLog:
             else:
                 skipped += 1
         except (ValueError, IndexError) as error:
-            reason = "fewer fields than its kind has" if isinstance(error, IndexError) else error
-            seen = broken.setdefault(kind, Broken(0, number, str(reason)))
+            short = isinstance(error, IndexError)
+            reason = "fewer fields than its kind has" if short else str(error)
+            seen = broken.setdefault(kind, Broken(0, number, reason))
             seen.count += 1
     laser = next((kind for kind in LASERS if lasers[kind]), None)
     if laser is None or not poses:
