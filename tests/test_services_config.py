@@ -75,8 +75,18 @@ def test_an_endpoint_zenoh_cannot_parse_is_one_line_naming_it(args: list[str], k
         ("robot_nme: robot\n", "map", "document: object contains unknown field `robot_nme`"),
         ("map: {file: nosuch.yaml}\n", "map", "nosuch.yaml: file: not found"),
         ("robot: {radius: -1}\n", "local-apf", "RobotLimits.radius must be >= 0, got -1.0"),
+        (
+            "local_apf: {planner: {k_atr: 1}}\n",
+            "local-apf",
+            "bad.yaml: local_apf.planner.k_atr: not a parameter of any local planner; use one of",
+        ),
+        (
+            "local_apf: {planner: {guard_margin: -1}}\n",
+            "map",
+            "bad.yaml: local_apf.planner.guard_margin: must be >= 0, got -1; fix the value",
+        ),
     ],
-    ids=["top-level typo", "missing map", "negative radius"],
+    ids=["top-level typo", "missing map", "negative radius", "planner typo", "planner value"],
 )
 def test_a_bad_config_stops_zenav_run_with_one_line(
     tmp_path: Path, text: str, service: str, message: str
@@ -88,6 +98,27 @@ def test_a_bad_config_stops_zenav_run_with_one_line(
     assert "Traceback" not in done.stdout + done.stderr
     last = done.stderr.splitlines()[-1]  # after the service's structured log lines, if any
     assert last.startswith("zenav: ") and message in last
+
+
+@pytest.mark.parametrize("where", ["config", "scenario"])
+def test_zenav_up_checks_the_local_planner_keys_before_it_starts_a_service(
+    tmp_path: Path, where: str
+) -> None:
+    scenario = tmp_path / "scenario.yaml"
+    text = (REPO / "scenarios" / "demo" / "office_doorway.yaml").read_text()
+    map_file = REPO / "maps" / "office.yaml"
+    lines = [f"map: {map_file}" if line.startswith("map:") else line for line in text.splitlines()]
+    config = tmp_path / "bad.yaml"
+    config.write_text("local_apf: {planner: {k_atr: 1}}\n" if where == "config" else "")
+    if where == "scenario":
+        lines += ["planner:", "  k_atr: 1"]
+    scenario.write_text("\n".join(lines) + "\n")
+    done = run_zenav("up", "--scenario", str(scenario), "--config", str(config))
+    assert done.returncode == 2, done.stdout + done.stderr
+    named = config if where == "config" else scenario
+    field = "local_apf.planner" if where == "config" else "planner"
+    assert done.stderr.startswith(f"zenav: {named}: {field}.k_atr: not a parameter")
+    assert "started" not in done.stdout
 
 
 def test_an_endpoint_already_listened_on_says_so_and_how_to_pick_another() -> None:

@@ -32,6 +32,7 @@ if TYPE_CHECKING:
     from zenav.services.launch import Profile
     from zenav.services.supervisor import Supervisor
     from zenav.services.transport import Session
+    from zenav.sim.scenario import Scenario
 
 ConfigOption = Annotated[
     Path | None, typer.Option("--config", help="services config YAML (sections per service)")
@@ -68,13 +69,34 @@ def services_config(path: Path | None, **overrides: object) -> ServicesConfig:
         overrides["backend"] = Backend(str(backend))
     try:
         config = with_overrides(load_config(path), **overrides)
-        if config.scenario:
-            load_scenario(config.scenario)  # a bad scenario is a one-line error, here
+        # a bad scenario or local planner section is a one-line error here, not a failing
+        # handler in local-apf once the map arrives
+        scenario = load_scenario(config.scenario) if config.scenario else None
+        check_local_planner(config, path, scenario)
     except (ConfigError, ScenarioError) as error:
         fail(str(error))
     except ValueError as error:
         fail(f"{path or 'config'}: {error}; fix the value")
     return config
+
+
+def check_local_planner(
+    config: ServicesConfig, path: Path | None, scenario: Scenario | None
+) -> None:
+    """Raise :class:`~zenav.sim.scenario.ScenarioError` naming the file and the key if the
+    config's ``local_apf.planner`` section, or the ``scenario``'s ``planner:`` mapping, would
+    not build the hybrid's local planner (``scenario`` None: the config's robot)."""
+    import dataclasses
+
+    from zenav.choices import PlannerName
+    from zenav.services.controller import robot_scenario
+    from zenav.sim.runner import local_params, route_setup
+
+    base = scenario or robot_scenario(config)
+    named = dataclasses.replace(base, source=path or Path("config"))
+    local_params(PlannerName.HYBRID, named, config.local_apf.planner, field="local_apf.planner")
+    if scenario is not None:
+        local_params(PlannerName.HYBRID, scenario, route_setup(scenario).local)
 
 
 def run(

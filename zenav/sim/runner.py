@@ -187,7 +187,28 @@ def local_planner(
     costmap: Costmap,
     mode: SimMode = SimMode.KINEMATIC,
 ) -> LocalPlanner:
-    """The local planner for ``name``, with the scenario's robot and its overrides.
+    """The local planner for ``name``, with the scenario's robot and its overrides
+    (:func:`local_params`)."""
+    params = local_params(name, scenario, overrides, mode)
+    if isinstance(params, DwbParams):
+        return DwbPlanner(params)
+    if isinstance(params, DwaParams):
+        return DwaPlanner(params)
+    terms, model = APF_PLANNERS[name]
+    on_map = costmap if model is ObstacleModel.MAP_AWARE else None
+    return PotentialFieldPlanner(terms, params, model, on_map)
+
+
+def local_params(
+    name: PlannerName,
+    scenario: Scenario,
+    overrides: dict[str, Any],
+    mode: SimMode = SimMode.KINEMATIC,
+    field: str = "planner",
+) -> ApfParams | DwaParams | DwbParams:
+    """The parameters of the local planner for ``name``: the scenario's robot, its control
+    period, and ``overrides``, which ``field`` of ``scenario.source`` holds (a config file's
+    ``local_apf.planner`` is checked up front this way).
 
     Overrides may name parameters of any local planner (a scenario serves them all); those of
     the other planner family are ignored, names of no planner are rejected, and so are the
@@ -201,14 +222,14 @@ def local_planner(
     misplaced = sorted(set(overrides) & ROBOT_KEYS)
     if misplaced:
         raise ScenarioError(
-            source, f"planner.{misplaced[0]}", "a limit of the robot", f"set robot.{misplaced[0]}"
+            source, f"{field}.{misplaced[0]}", "a limit of the robot", f"set robot.{misplaced[0]}"
         )
     known = planner_keys(ApfParams) | planner_keys(DwaParams) | planner_keys(DwbParams)
     unknown = set(overrides) - known
     if unknown:
         raise ScenarioError(
             source,
-            f"planner.{sorted(unknown)[0]}",
+            f"{field}.{sorted(unknown)[0]}",
             "not a parameter of any local planner",
             f"use one of {sorted(known | GLOBAL_KEYS)}",
         )
@@ -220,18 +241,11 @@ def local_planner(
         params_cls, period = DwaParams, {"dt": scenario.dt}
     own = {key: value for key, value in overrides.items() if key in planner_keys(params_cls)}
     try:
-        params = replace_fields(params_cls(robot=robot), **{**period, **own})
+        return replace_fields(params_cls(robot=robot), **{**period, **own})
     except ParamError as error:
-        raise ScenarioError(source, f"planner.{error.field}", error.problem) from None
+        raise ScenarioError(source, f"{field}.{error.field}", error.problem) from None
     except (TypeError, ValueError) as error:
-        raise ScenarioError(source, "planner", str(error)) from None
-    if isinstance(params, DwbParams):
-        return DwbPlanner(params)
-    if isinstance(params, DwaParams):
-        return DwaPlanner(params)
-    terms, model = APF_PLANNERS[name]
-    on_map = costmap if model is ObstacleModel.MAP_AWARE else None
-    return PotentialFieldPlanner(terms, params, model, on_map)
+        raise ScenarioError(source, field, str(error)) from None
 
 
 def _global_number(
