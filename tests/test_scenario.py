@@ -246,3 +246,38 @@ def test_world_rejects_bad_start_and_goal(
     with pytest.raises(ScenarioError) as err:
         sc.world(office())
     assert err.value.field == field and words in str(err.value)
+
+
+@pytest.mark.parametrize(
+    ("obstacle", "rejected"),
+    [
+        ({"radius": 0.3, "speed": 0.5, "waypoints": [[2.4, 3.0], [6, 3]]}, True),
+        ({"radius": 0.3, "speed": 0.5, "waypoints": [[2.6, 3.0], [6, 3]]}, False),  # 0.08 m off
+        (
+            {
+                "radius": 0.3,
+                "speed": 0.5,
+                "waypoints": [[2.4, 3.0], [6, 3]],
+                "start_time": 2.0,
+                "appear": True,
+            },
+            False,  # not there yet at time 0
+        ),
+    ],
+    ids=["overlapping", "beside", "appearing later"],
+)
+def test_world_rejects_an_obstacle_on_the_start(
+    tree: Path, obstacle: dict[str, object], rejected: bool
+) -> None:
+    sc = load_scenario(write(tree, edited(obstacles=[obstacle])))
+    if not rejected:
+        sc.world(office())
+        return
+    with pytest.raises(ScenarioError) as err:
+        sc.world(office())
+    assert err.value.field == "obstacles[0]"
+    assert (
+        "at time 0 its disc (radius 0.3 m) at (2.4, 3) overlaps the robot at the start by 0.12 m"
+        in (err.value.problem)
+    )
+    assert "appear: true" in err.value.fix

@@ -8,8 +8,10 @@ third-party map in :func:`zenav.shipped.data_folder`), ``start`` ([x, y] or [x, 
 (each ``radius`` and ``waypoints``, with ``speed``, ``motion``, ``start_time``, ``appear`` and
 ``pause`` as in :class:`MovingObstacle`), ``timeout`` 120 s, ``seed`` 0, ``dt`` 0.05 s, ``mode``
 kinematic | geometric, ``step`` 0.1 m, ``planner`` {} (kept raw), ``family`` (the scenario family
-that generated it: ``crossing``, ``forest``...; none by default).
-Every error is a :class:`ScenarioError` naming the file, the field and the fix.
+that generated it: ``crossing``, ``forest``...; none by default). The robot at the start may
+overlap neither an occupied cell nor an obstacle present at time 0 (checked with the map, by
+:meth:`Scenario.world`). Every error is a :class:`ScenarioError` naming the file, the field
+and the fix.
 """
 
 from __future__ import annotations
@@ -99,11 +101,12 @@ class Scenario:
     def world(self, grid: OccupancyGrid | None = None) -> World:
         """A fresh :class:`World` at the start pose (``grid`` defaults to :meth:`load_map`).
 
-        Raises :class:`ScenarioError` when the start or goal is outside the map or the robot
-        disc at the start overlaps an occupied cell.
+        Raises :class:`ScenarioError` when the start or goal is outside the map, or the robot
+        disc at the start overlaps an occupied cell or an obstacle present at time 0.
         """
         grid = self.load_map() if grid is None else grid
         self._check_on_map(grid)
+        self._check_start_clear()
         return World(
             grid,
             self.robot,
@@ -130,6 +133,23 @@ class Scenario:
                 f"{self.start.y:g}) overlaps an occupied cell of {self.map_path.name}",
                 "move the start into free space",
             )
+
+    def _check_start_clear(self) -> None:
+        """A run whose robot starts inside an obstacle ends in a contact it had no part in."""
+        x, y, r = self.start.x, self.start.y, self.robot.radius
+        for i, obstacle in enumerate(self.obstacles):
+            if not obstacle.present(0.0):
+                continue
+            (ox, oy), _ = obstacle.state(0.0)
+            gap = math.hypot(ox - x, oy - y) - r - obstacle.radius
+            if gap < 0.0:
+                raise ScenarioError(
+                    str(self.source),
+                    f"obstacles[{i}]",
+                    f"at time 0 its disc (radius {obstacle.radius:g} m) at ({ox:g}, {oy:g}) "
+                    f"overlaps the robot at the start by {-gap:.3g} m",
+                    "move its waypoints off the start, or give it a start_time with appear: true",
+                )
 
 
 TOP_KEYS = (
