@@ -30,7 +30,7 @@ import numpy.typing as npt
 
 from zenav.choices import Heuristic as Heuristic
 from zenav.costmap import INSCRIBED, LETHAL, MAX_NON_OBSTACLE, NO_INFORMATION, Costmap
-from zenav.grid import Cell
+from zenav.grid import Cell, OccupancyGrid
 from zenav.planning.landmarks import Landmarks, goal_steps, landmark_bound
 from zenav.planning.open_list import (
     CLOSED,
@@ -265,21 +265,22 @@ def check_arguments(
 def check_endpoints(
     costmap: Costmap, start: Cell, goal: Cell, goal_tolerance: float | None
 ) -> tuple[PlanStatus | None, Cell, str]:
-    """(failure status or None, the goal to plan to, message) for a request."""
+    """(failure status or None, the goal to plan to, message) for a request; the message names
+    each cell by its place on the map (:func:`place`)."""
     grid = costmap.grid
     if not grid.contains(start):
-        return PlanStatus.START_OUTSIDE_MAP, goal, f"start {start} is outside the map"
+        return PlanStatus.START_OUTSIDE_MAP, goal, f"start {place(grid, start)} is outside the map"
     if not grid.contains(goal):
-        return PlanStatus.GOAL_OUTSIDE_MAP, goal, f"goal {goal} is outside the map"
+        return PlanStatus.GOAL_OUTSIDE_MAP, goal, f"goal {place(grid, goal)} is outside the map"
     if costmap.cost[start] >= INSCRIBED:
         return (
             PlanStatus.START_OCCUPIED,
             goal,
-            f"start {start} is {_blocked_reason(costmap.cost[start])}",
+            f"start {place(grid, start)} is {_blocked_reason(costmap.cost[start])}",
         )
     if costmap.cost[goal] < INSCRIBED:
         return None, goal, ""
-    blocked = f"goal {goal} is {_blocked_reason(costmap.cost[goal])}"
+    blocked = f"goal {place(grid, goal)} is {_blocked_reason(costmap.cost[goal])}"
     if goal_tolerance is None:
         return PlanStatus.GOAL_OCCUPIED, goal, blocked
     nearest = nearest_traversable(costmap, goal, goal_tolerance)
@@ -293,5 +294,12 @@ def check_endpoints(
     return (
         None,
         nearest,
-        f"{blocked}; using nearest traversable cell {nearest} ({shift:.3f} m away)",
+        f"{blocked}; using the nearest traversable cell, {place(grid, nearest)} ({shift:.3f} m "
+        "away)",
     )
+
+
+def place(grid: OccupancyGrid, cell: Cell) -> str:
+    """``cell`` as a user reads it: its centre in map-frame metres, then its (row, col)."""
+    x, y = grid.cell_to_world(cell)
+    return f"({x:.2f}, {y:.2f}) m (cell {cell})"

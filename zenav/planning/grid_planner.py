@@ -32,6 +32,7 @@ from zenav.planning.astar import (
     check_endpoints,
     padded_cost,
     path_cost,
+    place,
 )
 from zenav.planning.jps import (
     MAX_SIDE,
@@ -289,7 +290,8 @@ class GridPlanner:
         times = {"setup_ms": (t2 - t1) * 1e3, "search_ms": (t3 - t2) * 1e3}
         if not found:
             message = f"{message}; " if message else ""
-            message += f"no path from {start} to {goal}"
+            grid = costmap.grid
+            message += f"no path from {place(grid, start)} to {place(grid, goal)}"
             return _failure(
                 PlanStatus.NO_VALID_PATH, start, goal, t0, message, adjusted, expansions, **times
             )
