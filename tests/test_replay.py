@@ -17,6 +17,7 @@ from mcap.reader import make_reader
 from zenav.messages import CmdVel, Route, Twist, decode, encode, pack_points
 from zenav.replay.compare import first_divergence, outputs
 from zenav.replay.recording import RecordingWriter
+from zenav.replay.robot_side import read_recording
 
 GOLDEN = REPO / "tests" / "golden"
 MISSION, ANSWERS = GOLDEN / "pacer.mcap", GOLDEN / "pacer_answers.mcap"
@@ -121,3 +122,30 @@ def test_a_recording_cut_short_replays_up_to_its_cut_with_a_warning(tmp_path: Pa
     assert 0 < result["answered"] <= result["instants"]
     _, full = replay()
     assert result["instants"] < full["instants"]
+
+
+def test_messages_of_one_topic_and_stamp_are_told_apart_from_exact_copies(tmp_path: Path) -> None:
+    copied, restamped = tmp_path / "copied.mcap", tmp_path / "restamped.mcap"
+    odometry: set[bytes] = set()  # distinct: an exact copy is no message lost
+    with (
+        RecordingWriter(copied) as copies,
+        RecordingWriter(restamped) as zeroed,
+        MISSION.open("rb") as stream,
+    ):
+        for _, channel, message in make_reader(stream).iter_messages():
+            topic, data, at = channel.topic, message.data, message.log_time
+            if topic.startswith("/"):  # the Foxglove views, which the replay does not read
+                continue
+            is_odometry = topic == "zenav/robot/odom"
+            if is_odometry:
+                odometry.add(data)
+            copies.write(topic, data, at, message.publish_time)
+            if is_odometry:  # the same message twice, as two recorders of one session keep it
+                copies.write(topic, data, at, message.publish_time)
+            zeroed.write(topic, data, at, 0 if is_odometry else message.publish_time)
+    twice = read_recording(copied)
+    assert twice.problems == [] and twice.instants == read_recording(MISSION).instants
+    assert read_recording(restamped).problems == [
+        f"zenav/robot/odom: {len(odometry) - 1} messages share their stamp with another of the "
+        "topic and are left out (a replay runs on the stamps; check them)"
+    ]

@@ -202,3 +202,21 @@ def test_a_goal_the_bag_reaches_ends_the_replay_at_its_epoch_stamp(tmp_path: Pat
     assert done.returncode == 0, done.stdout + done.stderr
     result = json.loads(done.stdout)
     assert 1 <= result["answered"] < result["instants"] == 60  # it ended before the bag did
+
+
+def test_a_bag_whose_stamps_are_all_zero_warns_that_it_plays_as_one_instant(
+    tmp_path: Path,
+) -> None:
+    path = tmp_path / "unstamped.mcap"
+    bag = Ros2Bag(path)  # a driver that never set its header stamps
+    bag.static_tf(0, "base_link", "laser", 0.0, 0.0, 0.0)
+    for k in range(10):
+        bag.odometry(0, 0.05 * k, 0.0, 0.0, 0.5, 0.0)
+        bag.scan(0, "laser", -math.pi / 2, math.pi / 2, [2.0, 2.0, 2.0])
+    bag.close()
+    recorded = read_ros2_bag(path)
+    assert len(recorded.instants) == 1
+    assert recorded.problems == [
+        "odometry: 9 of 10 samples repeat an earlier one's stamp and are left out, leaving 1 "
+        "(every one is stamped 0: a replay runs on the header stamps)"
+    ]

@@ -199,8 +199,9 @@ def _laser(kind: str, fields: list[str], offset: float) -> LaserScan:
 def carmen_robot_side(path: Path, robot: str = "robot") -> Recorded:
     """The log at ``path`` as a replay's instants (no map, no goal)."""
     log = read_carmen(path)
-    instants = robot_instants(RobotKeys(robot), log.scans, log.poses)
-    return Recorded(robot, None, [], instants, log.problems)
+    problems = list(log.problems)
+    instants = robot_instants(RobotKeys(robot), log.scans, log.poses, problems)
+    return Recorded(robot, None, [], instants, problems)
 
 
 def is_carmen(path: Path) -> bool:

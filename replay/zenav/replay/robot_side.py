@@ -109,7 +109,8 @@ def read_recording(
     wanted = {f"{keys.prefix}/{name}": name for name in ROBOT_SIDE if name not in remaps.values()}
     wanted.update(remaps)
     instants: dict[int, Instant] = {}
-    seen: set[tuple[str, int]] = set()
+    seen: dict[tuple[str, int], set[bytes]] = {}  # every distinct message of a topic and stamp
+    lost: dict[str, int] = {}  # the distinct ones left out, for the first one taken
     recorded_map, goals = None, []
     with path.open("rb") as stream:
         _, records, truncated = readable_records(path, stream)
@@ -122,8 +123,13 @@ def read_recording(
             recorded_map = recorded_map or message.data
         elif topic == keys.goal:
             goals.append(message.data)
-        elif topic in wanted and (topic, message.publish_time) not in seen:
-            seen.add((topic, message.publish_time))
+        elif topic in wanted and (topic, message.publish_time) in seen:
+            taken = seen[topic, message.publish_time]
+            if message.data not in taken:
+                taken.add(message.data)
+                lost[topic] = lost.get(topic, 0) + 1
+        elif topic in wanted:
+            seen[topic, message.publish_time] = {message.data}
             instant = instants.setdefault(message.publish_time, Instant(message.publish_time))
             instant.messages.append((f"{keys.prefix}/{wanted[topic]}", message.data))
     order = {f"{keys.prefix}/{name}": k for k, name in enumerate(ROBOT_SIDE)}
@@ -134,7 +140,11 @@ def read_recording(
             f"{path}: no robot-side messages of robot {robot!r} ({', '.join(ROBOT_SIDE)})"
         )
     played = [instants[t] for t in sorted(instants)]
-    problems = []
+    problems = [
+        f"{topic}: {count} messages share their stamp with another of the topic and are left "
+        "out (a replay runs on the stamps; check them)"
+        for topic, count in sorted(lost.items())
+    ]
     if truncated is not None:  # the cut may have split the last instant: lockstep would wait
         played = played[:-1] or played
         problems.append(f"truncated: read {len(messages)} messages, up to the last complete "
@@ -186,11 +196,22 @@ class PoseSample:
 
 
 def robot_instants(
-    keys: RobotKeys, scans: list[LaserScan], poses: list[PoseSample]
+    keys: RobotKeys,
+    scans: list[LaserScan],
+    poses: list[PoseSample],
+    problems: list[str] | None = None,
 ) -> list[Instant]:
     """One instant per odometry sample (a repeated stamp once), in stamp order: the clock, a
     ground truth of the odometry pose (no contact), the newest scan that came since the last
-    instant, and the odometry."""
+    instant, and the odometry. Samples left out for a repeated stamp are told in ``problems``."""
+    stamps = {p.stamp for p in poses}
+    if problems is not None and len(stamps) < len(poses):
+        hint = f"every one is stamped {min(stamps)}" if len(stamps) == 1 else "check the stamps"
+        problems.append(
+            f"odometry: {len(poses) - len(stamps)} of {len(poses)} samples repeat an earlier "
+            f"one's stamp and are left out, leaving {len(stamps)} ({hint}: a replay runs on the "
+            "header stamps)"
+        )
     ordered = sorted(scans, key=lambda scan: scan.header.stamp)
     instants: list[Instant] = []
     next_scan, newest, distance = 0, None, 0.0

@@ -90,7 +90,7 @@ def read_ros2_bag(
     wire = _converted(
         lambda scan: wire_scan(scan, mount[frame(scan.header.frame_id)]), scans, SCAN, problems
     )
-    instants = robot_instants(RobotKeys(robot), wire, poses)
+    instants = robot_instants(RobotKeys(robot), wire, poses, problems)
     return Recorded(robot, None, [], instants, problems)
 
 
