@@ -229,9 +229,10 @@ def test_bad_requests_come_back_typed(
     plan = plan_cells(small_map(), start, goal)
     assert plan.status is status and not plan.ok
     assert words in plan.message
-    cell = start if status.name.startswith("START") else goal
-    x, y = 0.1 * cell[1] + 0.05, 0.1 * cell[0] + 0.05  # named in map metres, then as a cell
-    assert f"({x:.2f}, {y:.2f}) m (cell {cell})" in plan.message
+    if not status.name.endswith("OUTSIDE_MAP"):  # a cell on the map is named, with its place
+        cell = start if status.name.startswith("START") else goal
+        x, y = 0.1 * cell[1] + 0.05, 0.1 * cell[0] + 0.05
+        assert f"cell {cell} at ({x:.2f}, {y:.2f}) m is" in plan.message
     assert plan.cells.shape == (0, 2) and math.isinf(plan.cost) and plan.expansions == 0
 
 
@@ -241,8 +242,8 @@ def test_unreachable_goal_is_no_valid_path() -> None:
     costmap = inflate(OccupancyGrid(data, 1.0), BINARY)
     plan = plan_cells(costmap, (0, 0), (5, 5))
     assert plan.status is PlanStatus.NO_VALID_PATH
-    assert (
-        plan.message == "no path from (0.50, 0.50) m (cell (0, 0)) to (5.50, 5.50) m (cell (5, 5))"
+    assert plan.message == (
+        "no path from cell (0, 0) at (0.50, 0.50) m to cell (5, 5) at (5.50, 5.50) m"
     )
     assert plan.expansions == 18  # the whole reachable side was searched
     jps = plan_cells(costmap, (0, 0), (5, 5), algorithm="jps")

@@ -16,6 +16,8 @@ import numpy.typing as npt
 FREE = 0
 OCCUPIED = 100
 UNKNOWN = -1
+FAR_CELL = 2**62
+"""A cell index this far stands for any beyond it (a point at 1e308 m has no integer cell)."""
 
 Cell = tuple[int, int]
 """A grid index ``(row, col)``; row grows with +y, col with +x."""
@@ -62,10 +64,11 @@ class OccupancyGrid:
         return 0 <= row < self.height and 0 <= col < self.width
 
     def world_to_cell(self, x: float, y: float) -> Cell:
-        """The cell that contains map-frame point ``(x, y)`` (it may lie outside the grid)."""
-        col = int(np.floor((x - self.origin[0]) / self.resolution))
-        row = int(np.floor((y - self.origin[1]) / self.resolution))
-        return row, col
+        """The cell that contains map-frame point ``(x, y)`` (it may lie outside the grid; a
+        point beyond ``2**62`` cells is taken there, still outside)."""
+        col = np.floor((x - self.origin[0]) / self.resolution)
+        row = np.floor((y - self.origin[1]) / self.resolution)
+        return int(np.clip(row, -FAR_CELL, FAR_CELL)), int(np.clip(col, -FAR_CELL, FAR_CELL))
 
     def cell_to_world(self, cell: Cell) -> tuple[float, float]:
         """The map-frame centre of ``cell``."""

@@ -49,6 +49,19 @@ def _require(
             raise ParamError(type(params).__name__, name, f"must be {bound}, got {value}")
 
 
+def _require_kind(params: object, name: str, value: Any) -> None:
+    """Raise :class:`ParamError` unless ``value`` is of the kind of the field's current value: a
+    number for a number (never a bool, which Python counts as one), a bool for a bool."""
+    current = getattr(params, name)
+    if isinstance(current, bool):
+        if not isinstance(value, bool):
+            raise ParamError(type(params).__name__, name, f"must be true or false, got {value!r}")
+    elif isinstance(current, int | float) and (
+        isinstance(value, bool) or not isinstance(value, int | float)
+    ):
+        raise ParamError(type(params).__name__, name, f"must be a number, got {value!r}")
+
+
 def _nested(params: DataclassInstance) -> dict[str, DataclassInstance]:
     """The fields of ``params`` that are parameter dataclasses themselves, by name."""
     nested: dict[str, DataclassInstance] = {}
@@ -78,6 +91,8 @@ def replace_fields(params: P, **values: Any) -> P:
     nested = _nested(params)
     own = {f.name for f in dataclasses.fields(params)} - set(nested)
     changes = {name: value for name, value in values.items() if name in own}
+    for name, value in changes.items():
+        _require_kind(params, name, value)
     rest = {name: value for name, value in values.items() if name not in own}
     for name, inner in nested.items():
         mine = {key: rest.pop(key) for key in field_names(inner) & set(rest)}

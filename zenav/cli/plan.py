@@ -144,5 +144,5 @@ def plan(
         option, problem, fix = request
         x, y = start if option == "--start" else goal
         xmin, xmax, ymin, ymax = grid.extent
-        extent = f"(x in [{xmin:g}, {xmax:g}], y in [{ymin:g}, {ymax:g}])"
+        extent = f"(x in [{xmin:g}, {xmax:g}), y in [{ymin:g}, {ymax:g}))"
         fail(f"{map_path}: {option}: ({x:g}, {y:g}) {problem.format(extent=extent)}; {fix}")

@@ -8,7 +8,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from zenav.params import require_non_negative, require_positive
+from zenav.params import ParamError, require_non_negative, require_positive
+
+MAX_SPEED = 10.0
+"""The fastest ``max_speed`` taken (m/s), well above any indoor robot's: DWA's trajectory
+samples grow with it, and at 1000 m/s they would take hundreds of GiB."""
 
 
 @dataclass(frozen=True)
@@ -34,6 +38,9 @@ class RobotLimits:
     def __post_init__(self) -> None:
         require_non_negative(self, "radius")
         require_positive(self, "max_speed", "max_yaw_rate", "max_accel", "max_yaw_accel")
+        if self.max_speed > MAX_SPEED:
+            problem = f"must be at most {MAX_SPEED:g} m/s, got {self.max_speed}"
+            raise ParamError(type(self).__name__, "max_speed", problem)
 
 
 def velocity_window(

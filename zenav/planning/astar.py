@@ -266,12 +266,12 @@ def check_endpoints(
     costmap: Costmap, start: Cell, goal: Cell, goal_tolerance: float | None
 ) -> tuple[PlanStatus | None, Cell, str]:
     """(failure status or None, the goal to plan to, message) for a request; the message names
-    each cell by its place on the map (:func:`place`)."""
+    each cell on the map by its place (:func:`place`)."""
     grid = costmap.grid
     if not grid.contains(start):
-        return PlanStatus.START_OUTSIDE_MAP, goal, f"start {place(grid, start)} is outside the map"
+        return PlanStatus.START_OUTSIDE_MAP, goal, "start is outside the map"
     if not grid.contains(goal):
-        return PlanStatus.GOAL_OUTSIDE_MAP, goal, f"goal {place(grid, goal)} is outside the map"
+        return PlanStatus.GOAL_OUTSIDE_MAP, goal, "goal is outside the map"
     if costmap.cost[start] >= INSCRIBED:
         return (
             PlanStatus.START_OCCUPIED,
@@ -300,6 +300,6 @@ def check_endpoints(
 
 
 def place(grid: OccupancyGrid, cell: Cell) -> str:
-    """``cell`` as a user reads it: its centre in map-frame metres, then its (row, col)."""
+    """``cell`` as a user reads it: its (row, col), then its centre in map-frame metres."""
     x, y = grid.cell_to_world(cell)
-    return f"({x:.2f}, {y:.2f}) m (cell {cell})"
+    return f"cell {cell} at ({x:.2f}, {y:.2f}) m"

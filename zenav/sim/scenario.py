@@ -39,6 +39,9 @@ FIX_VALUE = "fix the value"
 MIN_DT, MAX_DT = 0.001, 1.0
 """The simulation step's bounds (s): finer would take hours to run, coarser skips a lidar's
 sweep and a controller's cycle."""
+MAX_STEP = 1.0
+"""The geometric point robot's largest step per cycle (m): the paper's is 0.1; one much larger
+jumps walls, and DWA's samples of the speed it implies outgrow memory."""
 
 
 class ScenarioError(ValueError):
@@ -344,7 +347,7 @@ def parse_scenario(data: object, source: str | Path, base_dir: str | Path) -> Sc
         seed=seed,
         dt=r.within(doc.get("dt", 0.05), "dt", MIN_DT, MAX_DT),
         mode=SimMode(mode),
-        step=r.positive(doc.get("step", 0.1), "step"),
+        step=r.within(doc.get("step", 0.1), "step", 1e-3, MAX_STEP),
         odometry=r.params(OdometryParams, doc.get("odometry") or {}, "odometry"),
         planner=dict(r.mapping(doc.get("planner") or {}, "planner")),
         family=family,
