@@ -247,6 +247,16 @@ def test_a_killed_service_is_started_again(static_up: tuple[str, Running]) -> No
     assert "map: exited with code -9; restarting" in up.output()
 
 
+def test_up_stops_every_service_and_exits_2_when_one_exits_on_bad_input(tmp_path: Path) -> None:
+    config = tmp_path / "nomap.yaml"
+    config.write_text("robot_bridge: {backend: sim}\n")  # no scenario and no map: bad input
+    done = run_zenav("up", "--config", str(config), "--listen", free_loopback_endpoint())
+    assert done.returncode == 2, done.stdout + done.stderr
+    assert "exited on bad input (its error is above); stopping" in done.stdout
+    assert "restarting" not in done.stdout
+    assert "zenav: " in done.stderr and "map.file: no map" in done.stderr
+
+
 def test_up_stops_every_service_on_sigint() -> None:
     endpoint = free_loopback_endpoint()
     with (

@@ -74,7 +74,18 @@ def test_an_endpoint_zenoh_cannot_parse_is_one_line_naming_it(args: list[str], k
     [
         ("robot_nme: robot\n", "map", "document: object contains unknown field `robot_nme`"),
         ("map: {file: nosuch.yaml}\n", "map", "nosuch.yaml: file: not found"),
-        ("robot: {radius: -1}\n", "local-apf", "RobotLimits.radius must be >= 0, got -1.0"),
+        ("robot: {radius: -1}\n", "local-apf", "bad.yaml: robot.radius: expected `float` >= 0.0"),
+        (
+            "robot_bridge: {speed: .nan}\n",
+            "robot-bridge",
+            "bad.yaml: robot_bridge.speed: expected `float` > 0.0",
+        ),
+        (
+            "local_apf: {scan_timeout_s: -1}\n",
+            "local-apf",
+            "bad.yaml: local_apf.scan_timeout_s: expected `float` > 0.0",
+        ),
+        ('robot_name: "a/b"\n', "map", "bad.yaml: robot_name: expected `str` matching regex"),
         (
             "local_apf: {planner: {k_atr: 1}}\n",
             "local-apf",
@@ -86,7 +97,16 @@ def test_an_endpoint_zenoh_cannot_parse_is_one_line_naming_it(args: list[str], k
             "bad.yaml: local_apf.planner.guard_margin: must be >= 0, got -1; fix the value",
         ),
     ],
-    ids=["top-level typo", "missing map", "negative radius", "planner typo", "planner value"],
+    ids=[
+        "top-level typo",
+        "missing map",
+        "negative radius",
+        "nan speed",
+        "negative timeout",
+        "robot name",
+        "planner typo",
+        "planner value",
+    ],
 )
 def test_a_bad_config_stops_zenav_run_with_one_line(
     tmp_path: Path, text: str, service: str, message: str
@@ -132,3 +152,24 @@ def test_an_endpoint_already_listened_on_says_so_and_how_to_pick_another() -> No
         f"zenav: {endpoint}: cannot listen there as 'router': the address is in use (another "
         "zenav up or router?); stop that one, or pick another endpoint with --listen"
     )
+
+
+@pytest.mark.parametrize(
+    ("args", "line"),
+    [
+        (["goal", "--robot", "a/b", "1", "1"], "robot: robot name 'a/b' must not contain /"),
+        (["status", "--robot", "*"], "robot: robot name '*' must not contain *"),
+        (["record", "x.mcap", "--robot", ""], "robot: robot name must not be empty"),
+        (["goal", "--timeout", "nan", "1", "1"], "timeout: must be > 0 s, got nan"),
+        (["run", "robot-bridge", "--speed", "-3"], "speed: must be > 0, got -3.0"),
+        (
+            ["replay", str(REPO / "tests" / "golden" / "pacer.mcap"), "--goal", "nan", "0"],
+            "goal: (nan, 0) is not a point",
+        ),
+    ],
+    ids=["goal robot", "status robot", "record robot", "goal timeout", "run speed", "replay goal"],
+)
+def test_a_bad_option_is_one_line_before_any_work(args: list[str], line: str) -> None:
+    done = run_zenav(*args)
+    assert done.returncode == 2, done.stdout + done.stderr
+    assert done.stderr.startswith(f"zenav: {line}") and done.stderr.count("\n") == 1

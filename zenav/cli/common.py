@@ -23,6 +23,18 @@ def fail(message: str, code: int = EXIT_BAD_INPUT) -> NoReturn:
     raise typer.Exit(code)
 
 
+def robot_name(value: str | None) -> str | None:
+    """A ``--robot`` value, checked as one key chunk before any work (a typer callback)."""
+    if value is not None:
+        from zenav.messages.keys import check_name
+
+        try:
+            check_name(value)
+        except ValueError as error:
+            fail(f"robot: {error}; give a name such as robot or r2")
+    return value
+
+
 def check_point(option: str, point: tuple[float, ...]) -> None:
     """Fail with one line unless every coordinate of ``point`` (given as ``option``) is finite."""
     if not all(math.isfinite(value) for value in point):

@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING, Annotated
 
 import typer
 
-from zenav.cli.common import EXIT_BAD_INPUT, EXIT_NO_PATH, fail
+from zenav.cli.common import EXIT_BAD_INPUT, EXIT_NO_PATH, fail, robot_name
 from zenav.cli.session import (
     ConnectOption,
     CredentialsOption,
@@ -49,7 +49,7 @@ def goal(
     x: Annotated[float, typer.Argument(help="goal x (m, map frame)")],
     y: Annotated[float, typer.Argument(help="goal y (m, map frame)")],
     yaw: Annotated[float, typer.Option(help="goal heading (rad)")] = 0.0,
-    robot: Annotated[str, typer.Option(help="robot namespace")] = "robot",
+    robot: Annotated[str, typer.Option(help="robot namespace", callback=robot_name)] = "robot",
     tolerance: Annotated[float, typer.Option(help="reached within this distance (m)")] = 0.25,
     wait: Annotated[bool, typer.Option(help="follow the goal to its end")] = False,
     timeout: Annotated[float, typer.Option(help="give up waiting after this long (s)")] = 300.0,
@@ -66,6 +66,8 @@ def goal(
             fail(f"{name}: must be a finite number, got {value}; fix the value")
     if not tolerance > 0.0:
         fail(f"tolerance: must be > 0, got {tolerance}; fix the value")
+    if not timeout > 0.0:
+        fail(f"timeout: must be > 0 s, got {timeout}; fix the value")
     with robot_client(robot, min(timeout, 10.0), connect, zenoh_config, credentials) as client:
         target = Pose2D(x, y, yaw)
         if not wait:
@@ -165,7 +167,7 @@ def robot_client(
 
 
 def cancel(
-    robot: Annotated[str, typer.Option(help="robot namespace")] = "robot",
+    robot: Annotated[str, typer.Option(help="robot namespace", callback=robot_name)] = "robot",
     connect: ConnectOption = None,
     zenoh_config: ZenohConfigOption = None,
     credentials: CredentialsOption = None,
@@ -177,7 +179,7 @@ def cancel(
 
 
 def status(
-    robot: Annotated[str | None, typer.Option(help="only this robot")] = None,
+    robot: Annotated[str | None, typer.Option(help="only this robot", callback=robot_name)] = None,
     as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
     connect: ConnectOption = None,
     zenoh_config: ZenohConfigOption = None,

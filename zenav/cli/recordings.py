@@ -7,6 +7,7 @@ only when they run.
 from __future__ import annotations
 
 import json
+import math
 import threading
 import time
 from pathlib import Path
@@ -14,7 +15,7 @@ from typing import TYPE_CHECKING, Annotated
 
 import typer
 
-from zenav.cli.common import fail
+from zenav.cli.common import check_point, fail, robot_name
 from zenav.cli.session import ConnectOption, CredentialsOption, ZenohConfigOption
 
 if TYPE_CHECKING:
@@ -27,7 +28,7 @@ SOURCE_HELP = "a zenav recording, a ROS 2 bag (MCAP, or a rosbag2 folder) or a C
 
 def record(
     output: Annotated[Path, typer.Argument(metavar="OUT.mcap", help="the recording to write")],
-    robot: Annotated[str, typer.Option(help="robot namespace")] = "robot",
+    robot: Annotated[str, typer.Option(help="robot namespace", callback=robot_name)] = "robot",
     keys: Annotated[
         list[str] | None, typer.Option("--keys", help="key expressions [default: all topics]")
     ] = None,
@@ -83,7 +84,7 @@ def record(
 
 
 def view(
-    robot: Annotated[str, typer.Option(help="robot namespace")] = "robot",
+    robot: Annotated[str, typer.Option(help="robot namespace", callback=robot_name)] = "robot",
     host: Annotated[str, typer.Option(help="where the WebSocket server listens")] = "127.0.0.1",
     port: Annotated[int, typer.Option(min=0, max=65535, help="its port (0: any free one)")] = 8765,
     connect: ConnectOption = None,
@@ -148,7 +149,9 @@ def replay(
         Path | None,
         typer.Option(help="a services config (robot:, local_apf:, global_planner:)"),
     ] = None,
-    robot: Annotated[str, typer.Option(help="the recorded robot's namespace")] = "robot",
+    robot: Annotated[
+        str, typer.Option(help="the recorded robot's namespace", callback=robot_name)
+    ] = "robot",
     rate: Annotated[
         float | None,
         typer.Option(help="send at R times the recorded pace, the services live"),
@@ -198,6 +201,10 @@ def replay(
     from zenav.services.local_net import NetworkError
     from zenav.sim.scenario import ScenarioError, load_scenario
 
+    if goal is not None:
+        check_point("goal", goal)
+    if math.isnan(start) or (end is not None and math.isnan(end)):
+        fail("start: --start and --end must be numbers of seconds; fix the value")
     if update_golden and expect is None:
         fail("update-golden: name the golden file with --expect FILE")
     if rate is not None and not rate > 0.0:
@@ -223,7 +230,8 @@ def replay(
         typer.echo(f"zenav replay: warning: {problem}", err=True)
     recorded.instants = _between(recorded.instants, start, end)
     if not recorded.instants:
-        fail(f"start: nothing recorded between {start:g} s and {end} s; widen --start/--end")
+        until = "the end" if end is None else f"{end:g} s"
+        fail(f"start: nothing recorded between {start:g} s and {until}; widen --start/--end")
     if goal is not None:
         recorded.goals = [_goal_bytes(goal, tolerance)]
     if not recorded.goals:
@@ -298,8 +306,9 @@ def _between(instants: list[Instant], start: float, end: float | None) -> list[I
     if not instants:
         return instants
     first = instants[0].stamp
-    low, high = first + round(start * 1e9), first + round(end * 1e9) if end is not None else None
-    return [i for i in instants if i.stamp >= low and (high is None or i.stamp <= high)]
+    low = first + start * 1e9
+    high = first + end * 1e9 if end is not None else math.inf  # floats: --end inf keeps all
+    return [i for i in instants if low <= i.stamp <= high]
 
 
 def _robot_side(path: Path, robot: str, remap: list[str]) -> Recorded:
@@ -352,7 +361,7 @@ def import_carmen(
         Path, typer.Argument(metavar="LOG", help="a CARMEN log: .clf or .log, or .bz2, .gz of one")
     ],
     output: Annotated[Path, typer.Argument(metavar="OUT.mcap", help="the recording to write")],
-    robot: Annotated[str, typer.Option(help="robot namespace")] = "robot",
+    robot: Annotated[str, typer.Option(help="robot namespace", callback=robot_name)] = "robot",
 ) -> None:
     """Write a CARMEN log's laser scans and ODOM odometry as a zenav recording."""
     from zenav.replay.carmen import carmen_robot_side

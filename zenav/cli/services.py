@@ -13,7 +13,7 @@ from typing import IO, TYPE_CHECKING, Annotated
 
 import typer
 
-from zenav.cli.common import EXIT_BAD_INPUT, fail
+from zenav.cli.common import EXIT_BAD_INPUT, fail, robot_name
 from zenav.cli.goals import GoalExit
 from zenav.cli.session import (
     DEFAULT_ENDPOINT,
@@ -41,7 +41,8 @@ ScenarioOption = Annotated[
     Path | None, typer.Option("--scenario", help="a scenario: the simulated world, map and robot")
 ]
 RobotOption = Annotated[
-    str | None, typer.Option("--robot", help="robot namespace [default: robot]")
+    str | None,
+    typer.Option("--robot", help="robot namespace [default: robot]", callback=robot_name),
 ]
 RecordOption = Annotated[
     Path | None, typer.Option("--record", help="record the robot's keys to this MCAP file")
@@ -78,6 +79,14 @@ def services_config(path: Path | None, **overrides: object) -> ServicesConfig:
     except ValueError as error:
         fail(f"{path or 'config'}: {error}; fix the value")
     return config
+
+
+def check_speed(speed: float | None, lockstep: bool) -> None:
+    """Fail with one line unless ``--speed`` is > 0 and not given with ``--lockstep``."""
+    if speed is not None and lockstep:
+        fail("speed: --speed and --lockstep exclude each other; pick one")
+    if speed is not None and not speed > 0.0:
+        fail(f"speed: must be > 0, got {speed}; fix the value")
 
 
 def check_local_planner(
@@ -128,6 +137,7 @@ def run(
         chosen = Service(service)
     except ValueError:
         fail(f"service: unknown service {service!r}; use one of {', '.join(Service)}")
+    check_speed(speed, lockstep)
     config = services_config(
         config_path,
         scenario=scenario,
@@ -199,7 +209,9 @@ def up(
                       robot_side=robot_side)  # fmt: skip
     with launch as (supervisor, session, where), recording(session, record, config.robot_name):
         typer.echo(f"zenav up: {chosen.value} profile, robot {config.robot_name!r}, {where}")
-        supervisor.run()
+        code = supervisor.run()
+    if code:
+        raise typer.Exit(code)
 
 
 @contextmanager
@@ -231,10 +243,7 @@ def launched(
     from zenav.services.supervisor import Supervisor
     from zenav.services.transport import Mode, resolve
 
-    if speed is not None and lockstep:
-        fail("speed: --speed and --lockstep exclude each other; pick one")
-    if speed is not None and not speed > 0.0:
-        fail(f"speed: must be > 0, got {speed}; fix the value")
+    check_speed(speed, lockstep)
     flags = ["--robot", config.robot_name]
     zenoh = config.zenoh
     for flag, value in (

@@ -30,6 +30,11 @@ class MapSection(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
     file: str | None = None
 
 
+Positive = Annotated[float, msgspec.Meta(gt=0.0)]
+"""A length, time, speed or rate that must be > 0 (NaN is refused too)."""
+NonNegative = Annotated[float, msgspec.Meta(ge=0.0)]
+
+
 class RobotSection(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
     """``robot:`` — the robot's footprint and limits; default: the scenario's robot, or these.
 
@@ -37,11 +42,11 @@ class RobotSection(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
       ``max_accel`` (m/s^2) 1.0, ``max_yaw_accel`` (rad/s^2) 3.0.
     """
 
-    radius: float = 0.22
-    max_speed: float = 0.8
-    max_yaw_rate: float = 2.0
-    max_accel: float = 1.0
-    max_yaw_accel: float = 3.0
+    radius: NonNegative = 0.22
+    max_speed: Positive = 0.8
+    max_yaw_rate: Positive = 2.0
+    max_accel: Positive = 1.0
+    max_yaw_accel: Positive = 3.0
 
 
 class PlannerSection(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
@@ -55,9 +60,9 @@ class PlannerSection(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
     A scenario's ``planner:`` keys of the same names take precedence, as in ``zenav sim``.
     """
 
-    footprint_padding: float | None = None
+    footprint_padding: NonNegative | None = None
     heuristic: Heuristic | None = None
-    cost_weight: float | None = None
+    cost_weight: NonNegative | None = None
     landmarks: Annotated[int, msgspec.Meta(ge=0)] | Literal["auto"] | None = None
 
 
@@ -76,11 +81,11 @@ class LocalSection(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
       keys of the same names take precedence, as in ``global_planner``.
     """
 
-    scan_timeout_s: float = 0.5
-    odom_timeout_s: float = 0.25
-    plan_timeout_s: float = 5.0
-    goal_timeout_s: float | None = None
-    control_period_s: Annotated[float, msgspec.Meta(gt=0.0)] | None = None
+    scan_timeout_s: Positive = 0.5
+    odom_timeout_s: Positive = 0.25
+    plan_timeout_s: Positive = 5.0
+    goal_timeout_s: Positive | None = None
+    control_period_s: Positive | None = None
     planner: dict[str, object] = msgspec.field(default_factory=dict)
 
 
@@ -150,8 +155,8 @@ class BridgeSection(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
     """
 
     backend: Backend = Backend.SIM
-    deadman_s: float = 0.25
-    speed: float = 1.0
+    deadman_s: Positive = 0.25
+    speed: Positive = 1.0
     lockstep: bool = False
     ros2: Ros2Section = msgspec.field(default_factory=Ros2Section)
 
@@ -166,7 +171,7 @@ class ServicesConfig(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
       ``robot_name``; the robots' own services ignore it.
     """
 
-    robot_name: str = "robot"
+    robot_name: Annotated[str, msgspec.Meta(pattern=r"^[^/*$?#]+$")] = "robot"
     fleet: bool = False
     scenario: str | None = None
     zenoh: ZenohSettings = msgspec.field(default_factory=ZenohSettings)

@@ -1,11 +1,14 @@
 """``zenav up``: a profile's services as supervised processes, restarted with backoff.
 
-Each service runs as ``python -m zenav.cli run <service> ...`` in its own process. A service that
-exits while the supervisor is running (a crash, a kill) is started again after a backoff that
-doubles from ``BACKOFF_S`` up to ``BACKOFF_MAX_S`` and resets once the service has stayed up for
-``STABLE_S``. The supervisor prints one line per service event, and on SIGINT or SIGTERM stops
-every service (SIGTERM, then SIGKILL after ``STOP_TIMEOUT_S``) and returns. A supervisor killed
-outright leaves no service behind: each one stops when it sees its supervisor gone.
+Each service runs as ``python -P -m zenav.cli run <service> ...`` in its own process (``-P``: the
+installed zenav, never a ``zenav/`` folder in the working directory). A service that exits while
+the supervisor is running (a crash, a kill) is started again after a backoff that doubles from
+``BACKOFF_S`` up to ``BACKOFF_MAX_S`` and resets once the service has stayed up for ``STABLE_S``;
+one that exits ``BAD_INPUT`` (its config, scenario or map is wrong, and would be again) is not:
+the supervisor stops them all and returns that code. The supervisor prints one line per service
+event, and on SIGINT or SIGTERM stops every service (SIGTERM, then SIGKILL after
+``STOP_TIMEOUT_S``) and returns. A supervisor killed outright leaves no service behind: each one
+stops when it sees its supervisor gone.
 """
 
 from __future__ import annotations
@@ -29,6 +32,8 @@ BACKOFF_MAX_S = 10.0
 STABLE_S = 10.0
 STOP_TIMEOUT_S = 5.0
 POLL_S = 0.1
+BAD_INPUT = 2
+"""A service's exit code for input it cannot run on (zenav's exit code for bad input)."""
 
 
 @dataclass
@@ -69,20 +74,22 @@ class Supervisor:
         return None
 
     def run(self, until: Callable[[], bool] | None = None) -> int:
-        """Start every service and supervise them until SIGINT/SIGTERM, :meth:`stop` or
-        ``until()``; then stop them all. 0 on a clean stop."""
+        """Start every service and supervise them until SIGINT/SIGTERM, :meth:`stop`,
+        ``until()`` or a service's exit on bad input; then stop them all. 0 on a clean stop,
+        ``BAD_INPUT`` after such an exit."""
         if threading.current_thread() is threading.main_thread():
             stop_on_signals(self.stop)
+        code = 0
         try:
             for child in self._children:
                 self._start(child)
             while not self._stop.wait(POLL_S):
-                self._watch()
-                if until is not None and until():
+                code = self._watch()
+                if code or (until is not None and until()):
                     break
         finally:
             self._stop_all()
-        return 0
+        return code
 
     def stop(self) -> None:
         self._stop.set()
@@ -90,7 +97,7 @@ class Supervisor:
     def _start(self, child: _Child) -> None:
         # Their own process group: a terminal's Ctrl-C reaches the supervisor, which stops them.
         child.process = subprocess.Popen(
-            [sys.executable, "-m", "zenav.cli", *child.argv],
+            [sys.executable, "-P", "-m", "zenav.cli", *child.argv],
             stdout=self._output,
             stderr=subprocess.STDOUT if self._output is not None else None,
             start_new_session=True,
@@ -100,7 +107,8 @@ class Supervisor:
         child.restart_at = None
         self._say(f"{child.name}: started (pid {child.process.pid})")
 
-    def _watch(self) -> None:
+    def _watch(self) -> int:
+        """Restart the services that exited; ``BAD_INPUT`` if one exited so (0: none did)."""
         now = time.monotonic()
         for child in self._children:
             if child.restart_at is not None:
@@ -114,9 +122,13 @@ class Supervisor:
                 if now - child.started >= STABLE_S:
                     child.backoff = BACKOFF_S
                 continue
+            if code == BAD_INPUT:
+                self._say(f"{child.name}: exited on bad input (its error is above); stopping")
+                return BAD_INPUT
             child.restart_at = now + child.backoff
             self._say(f"{child.name}: exited with code {code}; restarting in {child.backoff:g} s")
             child.backoff = min(2.0 * child.backoff, BACKOFF_MAX_S)
+        return 0
 
     def _stop_all(self) -> None:
         running = [c for c in self._children if c.process is not None and c.process.poll() is None]
