@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 import subprocess
 import sys
 from pathlib import Path
@@ -81,6 +82,14 @@ def test_rates_and_medians_per_planner_and_set() -> None:
     assert table[("hybrid", "dynamic")]["collision_rate"] == 1.0
     assert table[("dwa", "all")]["timeout_rate"] == pytest.approx(1 / 3)
     assert table[("dwa", "all")]["path_length_m_median"] == 10.0  # over its reached runs
+
+
+def test_a_run_that_never_moved_leaves_the_clearance_median_alone() -> None:
+    moved = row("static_a", "hybrid", "reached", 10.0, 20.0)
+    unplanned = row("static_b", "hybrid", "no_path", 0.0, 0.0)
+    unplanned.summary.update(min_clearance_m=math.inf, control_step_ms_p50=None)
+    (everything, _) = tabulate([moved, unplanned])
+    assert everything["min_clearance_m_median"] == 0.1 and everything["no_path_rate"] == 0.5
 
 
 def test_paired_compares_only_scenarios_both_reached() -> None:

@@ -134,7 +134,9 @@ def test_error_names_file_field_and_fix(tree: Path) -> None:
         ({"goal": ["a", 2]}, "goal[0]", "finite number"),
         ({"goal_tolerance": 0}, "goal_tolerance", "> 0"),
         ({"timeout": True}, "timeout", "finite number"),
-        ({"timeout": "1e12"}, "timeout", "write 1.0e12: YAML reads an exponent"),
+        ({"timeout": "1e12"}, "timeout", "write 1.0e+12: YAML reads an exponent"),
+        ({"timeout": "1.0e10"}, "timeout", "write 1.0e+10: YAML reads an exponent"),
+        ({"timeout": "2.5e-3"}, "timeout", "write 2.5e-3 without quotes"),
         ({"dt": 0.000001}, "dt", "must be 0.001 to 1"),
         ({"lidar": {"beams": 100000000}}, "lidar.beams", "must be 1 to 16384"),
         ({"seed": 1.5}, "seed", "integer"),
@@ -281,3 +283,13 @@ def test_world_rejects_an_obstacle_on_the_start(
         in (err.value.problem)
     )
     assert "appear: true" in err.value.fix
+
+
+def test_world_rejects_a_still_obstacle_on_the_goal(tree: Path) -> None:
+    still = {"radius": 0.5, "waypoints": [[35.0, 22.2]]}
+    sc = load_scenario(write(tree, edited(obstacles=[still])))
+    with pytest.raises(ScenarioError) as err:
+        sc.world(office())
+    assert err.value.field == "obstacles[0]" and "stands still on the goal" in err.value.problem
+    passing = {"radius": 0.5, "speed": 0.5, "waypoints": [[35.0, 22.2], [30.0, 22.2]]}
+    load_scenario(write(tree, edited(obstacles=[passing]))).world(office())  # it moves off

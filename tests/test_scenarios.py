@@ -18,7 +18,7 @@ from typer.testing import CliRunner
 from zenav.choices import ScenarioKind
 from zenav.cli.scenarios import app
 from zenav.costmap import InflationParams, inflate
-from zenav.grid import FREE, OCCUPIED, OccupancyGrid
+from zenav.grid import FREE, OCCUPIED, UNKNOWN, OccupancyGrid
 from zenav.mapio import load_map
 from zenav.planning.geometry import segment_free
 from zenav.planning.global_planner import plan_path
@@ -377,5 +377,11 @@ def test_generator_matches_the_committed_prefix_and_mixes_kinds() -> None:
 
 def test_generator_fails_typed_on_a_map_too_small() -> None:
     data = np.full((60, 60), FREE, dtype=np.int8)  # 3 x 3 m: no start/goal pair 5 m apart
-    with pytest.raises(GenerationError, match="no valid start/goal"):
+    with pytest.raises(GenerationError, match="no start and goal 5 m or more apart"):
+        generate_scenarios(0, 1, OccupancyGrid(data, 0.05, (0.0, 0.0, 0.0)))
+
+
+def test_generator_fails_typed_on_a_map_without_free_space() -> None:
+    data = np.full((200, 200), UNKNOWN, dtype=np.int8)  # 10 x 10 m, all unknown
+    with pytest.raises(GenerationError, match="give a map with more free space"):
         generate_scenarios(0, 1, OccupancyGrid(data, 0.05, (0.0, 0.0, 0.0)))

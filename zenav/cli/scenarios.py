@@ -121,6 +121,8 @@ def generate(
     for option, path in (("--out", out), ("--maps-out", maps_out)):
         if path.exists() and not path.is_dir():
             fail(f"{option}: {path}: a file, not a folder; give a folder for the set")
+    if family is not None and office_map != OFFICE:
+        fail(f"office-map: {office_map}: only the generated set (no --family) uses it; drop it")
     try:
         if family is None:
             items = generate_scenarios(seed, count or 200, open_map(office_map))
@@ -130,7 +132,8 @@ def generate(
             buildings = load_buildings(family)
             items = generate_family(family, seed, count or COMMITTED_COUNT[family], buildings)
     except GenerationError as error:
-        fail(str(error))
+        where = f"{office_map}: " if family is None else ""
+        fail(f"{where}{error}")
     written = write_set(items, seed, out, maps_out, office_map)
     kinds = ", ".join(
         f"{sum(item.kind == kind for item in items)} {kind}"

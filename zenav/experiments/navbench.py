@@ -7,6 +7,7 @@ simulator's ground truth (:class:`zenav.sim.runner.RunResult`).
 
 from __future__ import annotations
 
+import math
 import statistics
 from collections.abc import Callable, Iterable, Sequence
 from concurrent.futures import ProcessPoolExecutor
@@ -117,7 +118,8 @@ def spl(summary: dict[str, Any]) -> float:
 
 def tabulate(rows: Sequence[BatchRow]) -> list[dict[str, Any]]:
     """Per planner (all runs, then by family or :class:`ScenarioKind`): outcome rates, SPL (the
-    mean of :func:`spl`), medians over reached runs, and the contacts with obstacles (rates of
+    mean of :func:`spl`), medians over reached runs (the clearance's over the runs that moved),
+    and the contacts with obstacles (rates of
     runs with one while moving, at rest) and clearance to them over the runs that met any: the
     least, and the share that came within :data:`CLOSE_PASS_M` (None without such runs)."""
     table = []
@@ -147,7 +149,9 @@ def tabulate(rows: Sequence[BatchRow]) -> list[dict[str, Any]]:
                 "spl": statistics.fmean(spl(m.summary) for m in members),
                 "time_s_median": median([s["time_s"] for s in reached]),
                 "path_length_m_median": median([s["path_length_m"] for s in reached]),
-                "min_clearance_m_median": median([m.summary["min_clearance_m"] for m in members]),
+                "min_clearance_m_median": median(
+                    [c for m in members if (c := m.summary["min_clearance_m"]) < math.inf]
+                ),  # a run that found no path never moved: its clearance is inf
                 "control_step_ms_p50": median(
                     [p for m in members if (p := m.summary["control_step_ms_p50"]) is not None]
                 ),  # a run that found no path ran no cycle

@@ -407,7 +407,10 @@ def _draw(
         if kind is not ScenarioKind.STATIC and not obstacles:
             continue
         return scenario_mapping(name, map_name, ends, obstacles, seed)
-    raise GenerationError(f"{name}: no valid start/goal on {map_name} in {p.attempts} attempts")
+    raise GenerationError(
+        f"{name}: no start and goal {p.min_distance:g} m or more apart, free for the robot and "
+        f"joined by a path, on {map_name} in {p.attempts} attempts; give a map with more free space"
+    )
 
 
 def generate_scenarios(

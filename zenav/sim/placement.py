@@ -255,6 +255,8 @@ def draw_endpoints(
     robot_radius = float(robot_radii[int(rng.integers(len(robot_radii)))])
     planning_radius = robot_radius + planning_margin
     cells = ctx.free_cells(planning_radius)
+    if not len(cells):  # no free space for this radius at all
+        return None
     picks = cells[rng.integers(len(cells), size=2)]
     start, goal = (round_point(grid.cell_to_world(divmod(int(c), grid.width))) for c in picks)
     yaw = round(uniform(rng, (-math.pi, math.pi)), 4)

@@ -9,9 +9,9 @@ third-party map in :func:`zenav.shipped.data_folder`), ``start`` ([x, y] or [x, 
 ``pause`` as in :class:`MovingObstacle`), ``timeout`` 120 s, ``seed`` 0, ``dt`` 0.05 s, ``mode``
 kinematic | geometric, ``step`` 0.1 m, ``planner`` {} (kept raw), ``family`` (the scenario family
 that generated it: ``crossing``, ``forest``...; none by default). The robot at the start may
-overlap neither an occupied cell nor an obstacle present at time 0 (checked with the map, by
-:meth:`Scenario.world`). Every error is a :class:`ScenarioError` naming the file, the field
-and the fix.
+overlap neither an occupied cell nor an obstacle present at time 0, and no still obstacle may
+cover the goal (checked with the map, by :meth:`Scenario.world`). Every error is a
+:class:`ScenarioError` naming the file, the field and the fix.
 """
 
 from __future__ import annotations
@@ -55,6 +55,17 @@ class ScenarioError(ValueError):
     def __reduce__(self) -> tuple[type[ScenarioError], tuple[str, str, str, str]]:
         """Pickled by its parts, so it crosses from a worker process intact."""
         return type(self), (self.source, self.field, self.problem, self.fix)
+
+
+def _as_number(text: str) -> str:
+    """How to write ``text``, a number YAML 1.1 read as text, so that it reads as a number."""
+    mantissa, _, exponent = text.lower().partition("e")
+    if exponent:
+        mantissa = mantissa if "." in mantissa else f"{mantissa}.0"
+        fixed = f"{mantissa}e{'' if exponent[:1] in '+-' else '+'}{exponent}"
+        if fixed != text.lower():
+            return f"write {fixed}: YAML reads an exponent only after a point and with a sign"
+    return f"write {text} without quotes"
 
 
 def _float_text(text: str) -> bool:
@@ -138,20 +149,29 @@ class Scenario:
             )
 
     def _check_start_clear(self) -> None:
-        """A run whose robot starts inside an obstacle ends in a contact it had no part in."""
+        """A run whose robot starts inside an obstacle ends in a contact it had no part in, and
+        one whose goal a still obstacle covers (one waypoint, or no speed) cannot end at all."""
         x, y, r = self.start.x, self.start.y, self.robot.radius
         for i, obstacle in enumerate(self.obstacles):
-            if not obstacle.present(0.0):
-                continue
             (ox, oy), _ = obstacle.state(0.0)
             gap = math.hypot(ox - x, oy - y) - r - obstacle.radius
-            if gap < 0.0:
+            if obstacle.present(0.0) and gap < 0.0:
                 raise ScenarioError(
                     str(self.source),
                     f"obstacles[{i}]",
                     f"at time 0 its disc (radius {obstacle.radius:g} m) at ({ox:g}, {oy:g}) "
                     f"overlaps the robot at the start by {-gap:.3g} m",
                     "move its waypoints off the start, or give it a start_time with appear: true",
+                )
+            still = len(obstacle.waypoints) == 1 or obstacle.speed == 0.0
+            on_goal = math.hypot(ox - self.goal[0], oy - self.goal[1]) < obstacle.radius
+            if still and on_goal:
+                raise ScenarioError(
+                    str(self.source),
+                    f"obstacles[{i}]",
+                    f"it stands still on the goal ({self.goal[0]:g}, {self.goal[1]:g}): no run "
+                    "can reach it",
+                    "move the goal or the obstacle",
                 )
 
 
@@ -199,12 +219,7 @@ class _Reader:
     def number(self, value: object, key: str) -> float | int:
         if not is_finite_number(value):
             if isinstance(value, str) and _float_text(value):  # YAML 1.1 reads 1e12 as text
-                mantissa, _, exponent = value.lower().partition("e")
-                point = f"{mantissa}.0e{exponent}" if exponent and "." not in mantissa else value
-                raise self.error(
-                    key, f"{value!r} is text, not a number",
-                    f"write {point}: YAML reads an exponent without a point as text",
-                )  # fmt: skip
+                raise self.error(key, f"{value!r} is text, not a number", _as_number(value))
             raise self.error(key, f"must be a finite number, got {brief(value)}")
         return value
 
