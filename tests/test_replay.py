@@ -32,8 +32,17 @@ def replay(*args: str) -> tuple[int, dict[str, Any]]:
 
 def test_the_committed_golden_replays_identically() -> None:
     code, result = replay("--expect", str(ANSWERS))
-    assert (code, result["golden"]) == (0, "identical")
+    assert (code, result["golden"], result["outcome"]) == (0, "identical", "reached")
     assert result["answered"] == result["instants"] - 1  # the last instant ends the goal
+
+
+def test_a_goal_that_cannot_be_planned_ends_the_replay_with_its_typed_reason() -> None:
+    code, result = replay("--goal", "1000", "1000")
+    assert code == 3  # zenav goal's no_path exit
+    assert (result["outcome"], result["message"]) == (
+        "no_path",
+        "goal_outside_map: goal is outside the map",
+    )
 
 
 def test_a_replay_answers_exactly_as_the_live_mission_it_was_recorded_from() -> None:

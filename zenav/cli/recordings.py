@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING, Annotated
 
 import typer
 
-from zenav.cli.common import check_point, fail, robot_name
+from zenav.cli.common import EXIT_NO_PATH, check_point, fail, robot_name
 from zenav.cli.session import ConnectOption, CredentialsOption, ZenohConfigOption
 
 if TYPE_CHECKING:
@@ -187,7 +187,8 @@ def replay(
 ) -> None:
     """Replay a recording through global-planner and local-apf, in lockstep or at a --rate.
 
-    Exits 1 when the answers differ from --expect's golden, 2 on bad input.
+    Exits 1 when the answers differ from --expect's golden, 2 on bad input, 3 when the goal
+    could not be planned (no_path; without --expect).
     """
     import tempfile
 
@@ -266,7 +267,10 @@ def replay(
         }
         got = outputs(answers, answer_keys)
         result["messages"] = {key: len(items) for key, items in sorted(got.items())}
-        exit_code = 0
+        ended = _goal_end(got.get(f"{RobotKeys(robot).prefix}/status", []))
+        result["outcome"], result["message"] = ended
+        # a goal that could not be planned is the run's answer, unless a golden judges it
+        exit_code = EXIT_NO_PATH if ended[0] == "no_path" and expect is None else 0
         if expect is not None and update_golden:
             expect.write_bytes(answers.read_bytes())
             result["golden"] = f"updated {expect}"
@@ -284,9 +288,23 @@ def replay(
             f"zenav replay: {path}: {run.answered} of {run.instants} instants answered, "
             f"{run.recorded_s:.2f} s recorded in {run.wall_s:.2f} s"
         )
+        if ended[0] is not None:
+            typer.echo(f"zenav replay: the goal ended {ended[0]}: {ended[1]}")
         if "golden" in result:
             typer.echo(f"zenav replay: golden: {result['golden']}")
     raise typer.Exit(exit_code)
+
+
+def _goal_end(statuses: list[bytes]) -> tuple[str | None, str]:
+    """The outcome and message of the newest status that ended the goal (None: it went on to
+    the recording's end)."""
+    from zenav.messages import NavigationStatus, decode
+
+    for data in reversed(statuses):
+        status = decode(data, NavigationStatus)
+        if status.outcome is not None:
+            return status.outcome.value, status.message
+    return None, ""
 
 
 def _map_bytes(path: Path) -> bytes:
