@@ -226,7 +226,8 @@ def replay(
     except ReplayError as error:
         fail(str(error))
     except READ_ERRORS as error:
-        fail(f"{path}: not a readable recording ({error}); check it with zenav info")
+        reason = str(error) or f"{type(error).__name__}: nothing readable"  # an empty file says ""
+        fail(f"{path}: not a readable recording ({reason}); check it with zenav info")
     for problem in recorded.problems:
         typer.echo(f"zenav replay: warning: {problem}", err=True)
     recorded.instants = _between(recorded.instants, start, end)

@@ -62,12 +62,16 @@ class Row:
 def measure(
     costmap: Costmap, start: tuple[float, float], goal: tuple[float, float], repeats: int = 25
 ) -> list[Row]:
-    """Plan with every variant; times are medians over ``repeats`` runs, the variants interleaved.
+    """Plan with every variant; times are medians over ``repeats`` runs, the variants interleaved,
+    after one untimed run of each (the first plans load the kernels and build what later plans
+    reuse, which would otherwise be counted against whichever variant runs first).
 
     ``search_ms`` is the A* search alone; ``total_ms`` adds key-node pruning and smoothing.
     """
     plans: dict[str, list[GlobalPlan]] = {name: [] for name in VARIANTS}
     totals: dict[str, list[float]] = {name: [] for name in VARIANTS}
+    for params in VARIANTS.values():
+        plan_path(costmap, start, goal, params)
     for _ in range(repeats):
         for name, params in VARIANTS.items():
             tick = time.perf_counter()
