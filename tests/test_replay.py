@@ -158,3 +158,14 @@ def test_messages_of_one_topic_and_stamp_are_told_apart_from_exact_copies(tmp_pa
         f"zenav/robot/odom: {len(odometry) - 1} messages share their stamp with another of the "
         "topic and are left out (a replay runs on the stamps; check them)"
     ]
+
+
+def test_start_and_end_keep_epoch_stamps_exact() -> None:
+    from zenav.cli.recordings import _between
+    from zenav.replay.robot_side import Instant
+
+    first = 2**60 + 129  # about 36.5 years in ns; as a float, 2**60 + 256: past the first instant
+    instants = [Instant(first + k * 50_000_000, []) for k in range(5)]
+    assert _between(instants, 0.0, None) == instants
+    assert _between(instants, 0.05, 0.1) == instants[1:3]
+    assert _between(instants, 0.0, float("inf")) == instants

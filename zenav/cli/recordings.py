@@ -325,9 +325,15 @@ def _between(instants: list[Instant], start: float, end: float | None) -> list[I
     if not instants:
         return instants
     first = instants[0].stamp
-    low = first + start * 1e9
-    high = first + end * 1e9 if end is not None else math.inf  # floats: --end inf keeps all
+    low, high = _after(first, start), _after(first, end) if end is not None else math.inf
     return [i for i in instants if low <= i.stamp <= high]
+
+
+def _after(stamp: int, seconds: float) -> int | float:
+    """The stamp (ns) ``seconds`` after ``stamp``: an exact integer (an epoch stamp as a float
+    is off by up to 128 ns), or inf beyond any."""
+    ns = seconds * 1e9
+    return stamp + round(ns) if math.isfinite(ns) else math.inf
 
 
 def _robot_side(path: Path, robot: str, remap: list[str]) -> Recorded:
