@@ -181,8 +181,10 @@ def test_cancel_stops_the_robot_and_the_goal_says_canceled() -> None:
     assert commands[-1].twist.v == 0.0 and commands[-1].twist.omega == 0.0
     first, back = json.loads(out), json.loads(second.stdout)
     assert first["path_length_m"] > 0.05  # it drove before the cancel
-    # Back to the start: about as far as it had come, not that and the way out again.
-    assert back["path_length_m"] <= first["path_length_m"] + 0.05, (first, back)
+    # Back to the start: as far as it had come and braked after the cancel (at most from its
+    # fastest command), not that and the way out again.
+    braking = max(c.twist.v for c in commands) ** 2 / (2.0 * spec.robot.max_accel)
+    assert back["path_length_m"] <= first["path_length_m"] + braking + 0.05, (first, back)
 
 
 def test_status_lists_every_live_service_and_the_goal(static_up: tuple[str, Running]) -> None:
