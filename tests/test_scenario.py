@@ -204,6 +204,11 @@ def test_unreadable_and_malformed_files(tree: Path) -> None:
         load_scenario(write(tree, "start: [1, 2\n"))
     with pytest.raises(ScenarioError, match="document: must be a mapping"):
         load_scenario(write(tree, "- 1\n- 2\n"))
+    twice = "map: ../maps/office.yaml\nstart: [2, 3]\ngoal: [5, 5]\ngoal: [6, 6]\n"
+    with pytest.raises(
+        ScenarioError, match=r": yaml: error at line 4, column 1: the key 'goal' is "
+    ):
+        load_scenario(write(tree, twice))  # PyYAML alone would take the second goal silently
     latin1 = write(tree, "name: caf\xe9\n")
     latin1.write_bytes("name: café\n".encode("latin-1"))
     with pytest.raises(ScenarioError, match=r": file: is not UTF-8 text \(byte 0xe9 at offset 9\)"):

@@ -27,7 +27,30 @@ def _syntax_problem(exc: yaml.YAMLError) -> str:
     mark = getattr(exc, "problem_mark", None)
     where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
     problem = getattr(exc, "problem", None) or "invalid YAML"
-    return " ".join(f"syntax error{where}: {problem}".split())
+    kind = "error" if isinstance(exc, yaml.constructor.ConstructorError) else "syntax error"
+    return " ".join(f"{kind}{where}: {problem}".split())
+
+
+class _UniqueKeys(yaml.SafeLoader):
+    """PyYAML's safe loader, refusing a mapping that gives a key twice (it keeps the last one
+    silently: a second ``goal:`` would replace the first without a word)."""
+
+
+def _unique_mapping(loader: yaml.SafeLoader, node: yaml.MappingNode) -> dict[object, object]:
+    seen: set[object] = set()
+    for key_node, _ in node.value:
+        key = loader.construct_object(key_node, deep=True)
+        if not isinstance(key, str | int | float | bool):
+            continue  # a list or a mapping as a key: PyYAML's own error follows
+        if key in seen:
+            raise yaml.constructor.ConstructorError(
+                None, None, f"the key {key!r} is given twice", key_node.start_mark
+            )
+        seen.add(key)
+    return loader.construct_mapping(node, deep=True)
+
+
+_UniqueKeys.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _unique_mapping)
 
 
 def load_yaml_file(path: Path) -> object:
@@ -49,7 +72,7 @@ def load_yaml_file(path: Path) -> object:
             "save it as UTF-8 YAML",
         ) from None
     try:
-        return yaml.safe_load(text)
+        return yaml.load(text, Loader=_UniqueKeys)
     except yaml.YAMLError as exc:
         raise YamlFileError("yaml", _syntax_problem(exc), "fix the YAML") from None
     except RecursionError:
