@@ -240,6 +240,7 @@ def test_upstream_missing_images(shared_data: Path, name: str) -> None:
         ("image: map.pgm", "image: [", "yaml", "syntax error at line"),
         (GOOD_YAML, "- just\n- a list\n", "yaml", "list"),
         ("image: map.pgm", "image: " + "x" * 300, "image", "not found"),
+        ("image: map.pgm", "image: ..", "image", "is a folder, not an image file"),
         (GOOD_YAML, "a: " + "[" * 5000 + "]" * 5000, "yaml", "nested too deeply"),
         (GOOD_YAML, "a: " + "9" * 5000, "yaml", "too many digits"),
         (GOOD_YAML, "a: b\n\x00", "yaml", "character #x0000 at offset 5 is not allowed"),

@@ -194,14 +194,15 @@ def _image_channels(image: Image.Image) -> tuple[FloatArray, FloatArray | None]:
 
 def _read_image(yaml_path: Path, image_path: Path) -> tuple[FloatArray, FloatArray | None]:
     try:
-        found = image_path.is_file()
+        found, folder = image_path.is_file(), image_path.is_dir()
     except OSError:  # a name too long for the file system, say
-        found = False
+        found = folder = False
     if not found:
+        what = "is a folder, not an image file" if folder else "not found"
         raise MapError(
             yaml_path,
             "image",
-            f"file '{image_path.name}' not found (looked in {image_path.parent.absolute()})",
+            f"file '{image_path.name}' {what} (looked in {image_path.parent.absolute()})",
             "fix the path, relative to the YAML file",
         )
     try:
