@@ -197,6 +197,9 @@ def test_status_lists_every_live_service_and_the_goal(static_up: tuple[str, Runn
     report = json.loads(shown.stdout)
     assert sorted(s["service"] for s in report["services"]) == list(SERVICES)
     assert not report["versions_differ"]
+    nobody = run_zenav("status", "--robot", "nobody", "--connect", endpoint)
+    assert nobody.returncode == 1
+    assert nobody.stdout == f"zenav status: no robot 'nobody' at {endpoint}; live: robot\n"
 
 
 def test_malformed_payloads_are_dropped_counted_and_the_mission_still_arrives(

@@ -196,6 +196,10 @@ def status(
         key = RobotKeys(robot).any_health if robot else ANY_HEALTH
         client.discover(key)
         healths = client.health(key)
+        others: list[str] = []  # the robots that are live when the one asked for is not
+        if robot and not healths:
+            client.discover(ANY_HEALTH)
+            others = sorted({h.robot for h in client.health(ANY_HEALTH)})
         robots = sorted({h.robot for h in healths})
         goals = {}
         for name in robots:
@@ -211,7 +215,11 @@ def status(
         }))  # fmt: skip
         return
     if not healths:
-        typer.echo(f"zenav status: no services at {connected_to(settings)}")
+        where = connected_to(settings)
+        if others:
+            typer.echo(f"zenav status: no robot {robot!r} at {where}; live: {', '.join(others)}")
+        else:
+            typer.echo(f"zenav status: no services at {where}")
         raise typer.Exit(1)
     for h in healths:
         rejected = sum(k.rejected for k in h.keys.values())
