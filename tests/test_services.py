@@ -200,6 +200,9 @@ def test_status_lists_every_live_service_and_the_goal(static_up: tuple[str, Runn
     nobody = run_zenav("status", "--robot", "nobody", "--connect", endpoint)
     assert nobody.returncode == 1
     assert nobody.stdout == f"zenav status: no robot 'nobody' at {endpoint}; live: robot\n"
+    sent = run_zenav("goal", "1", "1", "--robot", "nobody", "--timeout", "1", "--connect", endpoint)
+    assert sent.returncode == 9  # unavailable
+    assert sent.stderr.endswith("; live: robot; pick one with --robot\n"), sent.stderr
 
 
 def test_malformed_payloads_are_dropped_counted_and_the_mission_still_arrives(

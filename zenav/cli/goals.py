@@ -161,9 +161,23 @@ def robot_client(
     settings = client_settings(connect, zenoh_config, credentials)
     with Client(opened(settings, GoalExit.UNAVAILABLE), robot, owned=True) as client:
         if not client.wait_for(LOCAL, wait_s):
-            fail(f"no {LOCAL} service for robot {robot!r} at {connected_to(settings)}; start one "
-                 "with zenav up", GoalExit.UNAVAILABLE)  # fmt: skip
+            others = live_robots(client)
+            fix = (
+                f"live: {', '.join(others)}; pick one with --robot"
+                if others
+                else ("start one with zenav up")
+            )
+            where = connected_to(settings)
+            fail(f"no {LOCAL} service for robot {robot!r} at {where}; {fix}", GoalExit.UNAVAILABLE)
         yield client
+
+
+def live_robots(client: Client) -> list[str]:
+    """The robots with a service live on ``client``'s network, by name."""
+    from zenav.messages.keys import ANY_HEALTH
+
+    client.discover(ANY_HEALTH)
+    return sorted({h.robot for h in client.health(ANY_HEALTH)})
 
 
 def cancel(
@@ -196,10 +210,7 @@ def status(
         key = RobotKeys(robot).any_health if robot else ANY_HEALTH
         client.discover(key)
         healths = client.health(key)
-        others: list[str] = []  # the robots that are live when the one asked for is not
-        if robot and not healths:
-            client.discover(ANY_HEALTH)
-            others = sorted({h.robot for h in client.health(ANY_HEALTH)})
+        others = live_robots(client) if robot and not healths else []
         robots = sorted({h.robot for h in healths})
         goals = {}
         for name in robots:
