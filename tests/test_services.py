@@ -139,13 +139,19 @@ def test_a_plan_request_outside_the_map_gets_goal_outside_map(
     static_up: tuple[str, Running],
 ) -> None:
     endpoint, _ = static_up
+    request = PlanRequest(
+        header=Header(stamp=0), request_id=7, start=Pose2D(1.0, 1.0), goal=(500.0, 3.0)
+    )
+    results: list[PlanResult] = []
+
+    def answered_on_the_map() -> bool:  # a planner just up may not have the map yet: no_map
+        replies = list(c.session.get(KEYS.plan, payload=encode(request), timeout=10.0))
+        results[:] = [decode(r.ok.payload.to_bytes(), PlanResult) for r in replies if r.ok]
+        return bool(results) and results[0].status is not PlanStatus.NO_MAP
+
     with Client.connect(ZenohSettings(connect=[endpoint]), "robot") as c:
         assert c.wait_for("global-planner", 10.0)  # this new session has its route to it
-        request = PlanRequest(
-            header=Header(stamp=0), request_id=7, start=Pose2D(1.0, 1.0), goal=(500.0, 3.0)
-        )
-        replies = list(c.session.get(KEYS.plan, payload=encode(request), timeout=10.0))
-    results = [decode(r.ok.payload.to_bytes(), PlanResult) for r in replies if r.ok]
+        assert eventually(answered_on_the_map, 30.0, poll_s=0.2), results
     assert [(r.request_id, r.status) for r in results] == [(7, PlanStatus.GOAL_OUTSIDE_MAP)]
     assert results[0].route is None and results[0].message
 
