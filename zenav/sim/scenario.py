@@ -115,12 +115,13 @@ class Scenario:
     def world(self, grid: OccupancyGrid | None = None) -> World:
         """A fresh :class:`World` at the start pose (``grid`` defaults to :meth:`load_map`).
 
-        Raises :class:`ScenarioError` when the start or goal is outside the map, or the robot
-        disc at the start overlaps an occupied cell or an obstacle present at time 0.
+        Raises :class:`ScenarioError` when the start or goal is outside the map, the robot
+        disc at the start overlaps an occupied cell or an obstacle present at time 0, or a still
+        obstacle covers the goal.
         """
         grid = self.load_map() if grid is None else grid
         self._check_on_map(grid)
-        self._check_start_clear()
+        self._check_obstacles()
         return World(
             grid,
             self.robot,
@@ -148,7 +149,7 @@ class Scenario:
                 "move the start into free space",
             )
 
-    def _check_start_clear(self) -> None:
+    def _check_obstacles(self) -> None:
         """A run whose robot starts inside an obstacle ends in a contact it had no part in, and
         one whose goal a still obstacle covers (one waypoint, or no speed) cannot end at all."""
         x, y, r = self.start.x, self.start.y, self.robot.radius
