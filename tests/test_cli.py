@@ -233,9 +233,12 @@ def test_a_goal_the_start_cannot_reach_is_no_path_with_its_reason(tmp_path: Path
     assert done.returncode == 1 and "Traceback" not in done.stderr, done.stderr
     assert done.stdout.startswith("no_path: 0.00 s")
     assert "no control cycle; no_valid_path" in done.stdout
-    assert json.loads(zenav("sim", str(scenario), "--json").stdout)["reason"].startswith(
-        "no_valid_path: no path from"
+    # Standard JSON, as jq reads it: the clearance of a run that never moved is null, not inf.
+    result = json.loads(
+        zenav("sim", str(scenario), "--json").stdout, parse_constant=lambda name: name
     )
+    assert result["reason"].startswith("no_valid_path: no path from")
+    assert result["min_clearance_m"] is None
     table = zenav("bench", "nav", str(scenario), "--no-oracle", "--jobs", "1")
     assert table.returncode == 0 and "| hybrid | all | 1 | 0.0 % |" in table.stdout, table.stderr
 

@@ -3,6 +3,7 @@ a recorder killed mid-file, real ROS 2 bags, and files that are not recordings."
 
 from __future__ import annotations
 
+import itertools
 import json
 import signal
 import time
@@ -133,6 +134,17 @@ def test_out_of_order_duplicate_and_late_messages_are_reported(tmp_path: Path) -
     assert "zenav/robot/odom: 1 stamps go backwards" in problems
     assert "zenav/robot/odom: 1 duplicate messages" in problems
     assert "zenav/robot/odom: gap of 0.960 s after t = 0.040 s" in problems
+
+
+def test_transforms_of_frames_on_their_own_clocks_are_not_out_of_order() -> None:
+    """The golden's ``tf`` view puts the laser's mount at each scan's stamp after the pose at
+    the newer odometry's; that is no problem, but odometry going backwards would be."""
+    golden = Path(__file__).parent / "golden" / "pacer.mcap"
+    with golden.open("rb") as stream:
+        stamps = [m.publish_time for _, c, m in make_reader(stream).iter_messages()
+                  if c.topic.endswith("view/tf")]  # fmt: skip
+    assert any(later < earlier for earlier, later in itertools.pairwise(stamps))
+    assert not any("backwards" in problem for problem in recording_info(golden).problems())
 
 
 @pytest.mark.parametrize("content", [b"", b"not an mcap file\n", b"\x89MCAP0\r\n" + b"\x00" * 3])

@@ -183,6 +183,7 @@ def test_error_names_file_field_and_fix(tree: Path) -> None:
         ({"planner": [1, 2]}, "planner", "mapping"),
         ({"family": 3}, "family", "family name"),
         ({"timeout": 10**400}, "timeout", "finite number"),
+        ({"timeout": 0.001}, "timeout", "shorter than one step (dt 0.05 s)"),
         ({"map": "../maps/\x00.yaml"}, "map", "not a usable path"),
         ({"map": "x" * 300}, "map", "not a usable path"),
     ],
@@ -253,6 +254,18 @@ def test_world_rejects_bad_start_and_goal(
     with pytest.raises(ScenarioError) as err:
         sc.world(office())
     assert err.value.field == field and words in str(err.value)
+
+
+def test_world_rejects_a_start_whose_disc_reaches_past_the_map_edge(tree: Path) -> None:
+    """On a map whose edge cells are free, a start 0.05 m from the edge leaves most of a
+    0.22 m robot off the map; one radius in is the nearest it may be."""
+    open_floor = OccupancyGrid(np.zeros((100, 200), dtype=np.int8), 0.05)
+    edge = load_scenario(write(tree, edited(start=[2.0, 0.05, 0.0], goal=[8.0, 2.5])))
+    with pytest.raises(ScenarioError) as err:
+        edge.world(open_floor)
+    assert err.value.field == "start" and "reaches past the map's edge" in str(err.value)
+    assert "at least 0.22 m inside" in str(err.value)
+    load_scenario(write(tree, edited(start=[2.0, 0.22, 0.0], goal=[8.0, 2.5]))).world(open_floor)
 
 
 @pytest.mark.parametrize(

@@ -99,3 +99,8 @@ class OccupancyGrid:
         """``(xmin, xmax, ymin, ymax)`` of the grid in the map frame, for plotting."""
         x0, y0 = self.origin[0], self.origin[1]
         return (x0, x0 + self.width * self.resolution, y0, y0 + self.height * self.resolution)
+
+    def holds_disc(self, x: float, y: float, radius: float) -> bool:
+        """Whether a disc of ``radius`` at ``(x, y)`` lies within the map's edges."""
+        xmin, xmax, ymin, ymax = self.extent
+        return xmin + radius <= x <= xmax - radius and ymin + radius <= y <= ymax - radius

@@ -1,7 +1,6 @@
 """``zenav bench``: planner benchmarks on third-party data, the services' latency, and a fleet."""
 
 import dataclasses
-import json
 import os
 from pathlib import Path
 from typing import Annotated
@@ -9,7 +8,7 @@ from typing import Annotated
 import typer
 
 from zenav.choices import PlannerName
-from zenav.cli.common import EXIT_NO_PATH, fail, progress_bar, say_if_compiled
+from zenav.cli.common import EXIT_NO_PATH, echo_json, fail, progress_bar, say_if_compiled
 
 app = typer.Typer(
     help="Benchmarks on third-party data, and the services' latency and fleet over Zenoh.",
@@ -55,7 +54,7 @@ def movingai(
             "median_ms_by_class": report.median_ms_by_class,
             "expansions_per_s": report.expansions_per_s,
         }
-        typer.echo(json.dumps(summary))
+        echo_json(summary)
     else:
         typer.echo(
             f"{report.map_name} ({report.algorithm}): {report.checked}/{report.total} scenarios, "
@@ -127,7 +126,7 @@ def nav(
             "runs": [r.__dict__ for r in rows],
             "oracle": [a.__dict__ for a in answers],
         }
-        typer.echo(json.dumps(out))
+        echo_json(out)
         return
     typer.echo(render(table))
     if any(r["obstacle_runs"] for r in table):
@@ -161,7 +160,10 @@ def latency(
         report = measure(scenario, beams=beams, rate_hz=rate, seconds=seconds)
     except NetworkError as error:
         fail(f"services: {error}")
-    typer.echo(json.dumps(as_builtins(report)) if as_json else render(report))
+    if as_json:
+        echo_json(as_builtins(report))
+    else:
+        typer.echo(render(report))
 
 
 @app.command()
@@ -185,7 +187,10 @@ def replay(
             report = measure(minutes, lambda done, total: tick(done), repeats)
     except (NetworkError, ReplayError) as error:
         fail(f"services: {str(error).splitlines()[0]}")
-    typer.echo(json.dumps(as_builtins(report)) if as_json else render(report))
+    if as_json:
+        echo_json(as_builtins(report))
+    else:
+        typer.echo(render(report))
 
 
 @app.command()
@@ -214,4 +219,7 @@ def fleet(
         )
     except NetworkError as error:
         fail(f"services: {str(error).splitlines()[0]}")
-    typer.echo(json.dumps(as_builtins(report)) if as_json else render(report))
+    if as_json:
+        echo_json(as_builtins(report))
+    else:
+        typer.echo(render(report))

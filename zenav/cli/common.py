@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import math
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
@@ -21,6 +22,23 @@ def fail(message: str, code: int = EXIT_BAD_INPUT) -> NoReturn:
     """Print ``zenav: message`` on stderr and exit with ``code``."""
     typer.echo(f"zenav: {message}", err=True)
     raise typer.Exit(code)
+
+
+def strict_json(value: object) -> object:
+    """``value`` with every non-finite float as ``None``: ``Infinity`` and ``NaN`` are not JSON,
+    and strict readers (``jq``, ``JSON.parse``) refuse them."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    if isinstance(value, dict):
+        return {key: strict_json(item) for key, item in value.items()}
+    if isinstance(value, list | tuple):
+        return [strict_json(item) for item in value]
+    return value
+
+
+def echo_json(value: object) -> None:
+    """Print ``value`` as one line of standard JSON (non-finite floats as ``null``)."""
+    typer.echo(json.dumps(strict_json(value), allow_nan=False))
 
 
 def robot_name(value: str | None) -> str | None:

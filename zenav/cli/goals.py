@@ -5,7 +5,6 @@ The services code is imported only when a command runs, so ``zenav --help`` stay
 
 from __future__ import annotations
 
-import json
 import math
 from collections.abc import Iterator
 from contextlib import contextmanager
@@ -15,7 +14,7 @@ from typing import TYPE_CHECKING, Annotated
 
 import typer
 
-from zenav.cli.common import EXIT_BAD_INPUT, EXIT_NO_PATH, fail, robot_name
+from zenav.cli.common import EXIT_BAD_INPUT, EXIT_NO_PATH, echo_json, fail, robot_name
 from zenav.cli.session import (
     ConnectOption,
     CredentialsOption,
@@ -137,7 +136,7 @@ def finish_goal(summary: dict[str, object], as_json: bool) -> None:
     """Print the goal's end and exit with its typed reason."""
     outcome, message = str(summary["outcome"]), summary["message"]
     if as_json:
-        typer.echo(json.dumps(summary))
+        echo_json(summary)
     else:
         typer.echo(
             f"{outcome}: {summary['time_s'] or 0.0:.2f} s, {summary['path_length_m']:.2f} m, "
@@ -218,12 +217,12 @@ def status(
             goals[name] = client.status()
     warnings = version_warnings(healths)
     if as_json:
-        typer.echo(json.dumps({
+        echo_json({
             "services": [msgspec.to_builtins(h) for h in healths],
             "goals": {r: msgspec.to_builtins(g) if g else None for r, g in goals.items()},
             "versions_differ": bool(warnings),
             "warnings": warnings,
-        }))  # fmt: skip
+        })  # fmt: skip
         return
     if not healths:
         where = connected_to(settings)

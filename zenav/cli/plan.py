@@ -1,6 +1,5 @@
 """``zenav plan``: one global plan on a map, as text, JSON or a Fig. 3 style plot."""
 
-import json
 from pathlib import Path
 from typing import Annotated
 
@@ -11,6 +10,7 @@ from zenav.cli.common import (
     EXIT_NO_PATH,
     check_plot,
     check_point,
+    echo_json,
     fail,
     open_map,
     say_if_compiled,
@@ -116,7 +116,7 @@ def plan(
         plot_global_plan(costmap, result, plot, title=map_path.name)
     summary = result.summary()
     if as_json:
-        typer.echo(json.dumps(summary))
+        echo_json(summary)
     elif result.ok:
         typer.echo(
             f"{result.status.value}: length {summary['length_m']:.3f} m, "

@@ -6,7 +6,6 @@ only when they run.
 
 from __future__ import annotations
 
-import json
 import math
 import threading
 import time
@@ -15,7 +14,7 @@ from typing import TYPE_CHECKING, Annotated
 
 import typer
 
-from zenav.cli.common import EXIT_NO_PATH, check_point, fail, robot_name
+from zenav.cli.common import EXIT_NO_PATH, check_point, echo_json, fail, robot_name
 from zenav.cli.session import ConnectOption, CredentialsOption, ZenohConfigOption
 
 if TYPE_CHECKING:
@@ -127,7 +126,7 @@ def info(
     except RecordingError as error:
         fail(str(error))
     if as_json:
-        typer.echo(json.dumps(found.summary()))
+        echo_json(found.summary())
     else:
         typer.echo(f"{path}: {found.profile or 'no'} profile, {found.count} messages, "
                    f"{found.duration_s:.3f} s")  # fmt: skip
@@ -283,7 +282,7 @@ def replay(
             result["golden"] = "identical" if divergence is None else str(divergence)
             exit_code = 0 if divergence is None else 1
     if as_json:
-        typer.echo(json.dumps(result))
+        echo_json(result)
     else:
         typer.echo(
             f"zenav replay: {path}: {run.answered} of {run.instants} instants answered, "

@@ -2,14 +2,13 @@
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated
 
 import typer
 
 from zenav.choices import PlannerName, SimMode
-from zenav.cli.common import check_plot, fail
+from zenav.cli.common import check_plot, echo_json, fail
 
 if TYPE_CHECKING:
     from zenav.sim.scenario import Scenario
@@ -57,7 +56,7 @@ def sim(
         plot_run(scenario.load_map(), result, plot)
     summary = result.summary(trajectory=as_json)
     if as_json:
-        typer.echo(json.dumps(summary))
+        echo_json(summary)
     else:
         gap, step = summary["min_obstacle_clearance_m"], summary["control_step_ms_p50"]
         typer.echo(

@@ -262,6 +262,8 @@ def draw_endpoints(
     yaw = round(uniform(rng, (-math.pi, math.pi)), 4)
     if not distance[0] <= math.dist(start, goal) <= distance[1]:
         return None
+    if not grid.holds_disc(*start, robot_radius):  # a free cell at the map's edge
+        return None
     plan = plan_path(ctx.costmap(planning_radius), start, goal, ROUTE_PLANNER)
     if not plan.ok or plan.route is None:
         return None

@@ -116,8 +116,8 @@ class Scenario:
         """A fresh :class:`World` at the start pose (``grid`` defaults to :meth:`load_map`).
 
         Raises :class:`ScenarioError` when the start or goal is outside the map, the robot
-        disc at the start overlaps an occupied cell or an obstacle present at time 0, or a still
-        obstacle covers the goal.
+        disc at the start reaches past the map's edge or overlaps an occupied cell or an obstacle
+        present at time 0, or a still obstacle covers the goal.
         """
         grid = self.load_map() if grid is None else grid
         self._check_on_map(grid)
@@ -147,6 +147,15 @@ class Scenario:
                 f"the robot disc (radius {self.robot.radius:g} m) at ({self.start.x:g}, "
                 f"{self.start.y:g}) overlaps an occupied cell of {self.map_path.name}",
                 "move the start into free space",
+            )
+        r = self.robot.radius
+        if not grid.holds_disc(self.start.x, self.start.y, r):
+            raise ScenarioError(
+                src,
+                "start",
+                f"the robot disc (radius {r:g} m) at ({self.start.x:g}, {self.start.y:g}) "
+                f"reaches past the map's edge: {bounds}",
+                f"move the start at least {r:g} m inside the map",
             )
 
     def _check_obstacles(self) -> None:
@@ -349,6 +358,14 @@ def parse_scenario(data: object, source: str | Path, base_dir: str | Path) -> Sc
     seed = r.integer(doc.get("seed", 0), "seed")
     if seed < 0:
         raise r.error("seed", f"must be >= 0, got {seed}")
+    dt = r.within(doc.get("dt", 0.05), "dt", MIN_DT, MAX_DT)
+    timeout = r.positive(doc.get("timeout", 120.0), "timeout")
+    if timeout < dt:  # the run ends at its first step's time, dt
+        raise r.error(
+            "timeout",
+            f"{timeout:g} s is shorter than one step (dt {dt:g} s)",
+            f"give at least {dt:g}",
+        )
     return Scenario(
         source=Path(src),
         name=name,
@@ -359,9 +376,9 @@ def parse_scenario(data: object, source: str | Path, base_dir: str | Path) -> Sc
         robot=r.params(RobotLimits, doc.get("robot") or {}, "robot", SIMULATED_ROBOT),
         lidar=r.params(LidarParams, doc.get("lidar") or {}, "lidar"),
         obstacles=tuple(r.obstacle(o, f"obstacles[{i}]") for i, o in enumerate(raw_obstacles)),
-        timeout=r.positive(doc.get("timeout", 120.0), "timeout"),
+        timeout=timeout,
         seed=seed,
-        dt=r.within(doc.get("dt", 0.05), "dt", MIN_DT, MAX_DT),
+        dt=dt,
         mode=SimMode(mode),
         step=r.within(doc.get("step", 0.1), "step", 1e-3, MAX_STEP),
         odometry=r.params(OdometryParams, doc.get("odometry") or {}, "odometry"),

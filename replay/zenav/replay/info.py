@@ -4,7 +4,8 @@
 a ROS 2 bag; a rosbag2 folder (:mod:`zenav.replay.rosbag2`) and a CARMEN log too. It streams an
 MCAP file record by record, so a file cut short (a recorder killed with SIGKILL, a copy
 interrupted) is read up to its last complete chunk and the rest is reported as a problem, not an
-error. It reports, per channel, stamps that go backwards, repeated messages
+error. It reports, per channel, stamps that go backwards (transforms left out: each frame has
+its own clock), repeated messages
 (same publish time and bytes) and gaps longer than a sensor's timeout, and channels zenav cannot
 decode. A file that is not MCAP at all raises :class:`RecordingError`.
 """
@@ -27,6 +28,10 @@ ROS2_TYPES = ("sensor_msgs/msg/LaserScan", "nav_msgs/msg/Odometry", "tf2_msgs/ms
 GAP_S = {"scan": 0.5, "odom": 0.25}
 """A channel whose topic ends in one of these is a sensor: a gap longer than this (s, the
 local-apf's default timeouts) is reported, for replay would then stop the robot."""
+TRANSFORM_TYPES = ("tf2_msgs/msg/TFMessage", "foxglove.FrameTransforms")
+"""Types whose messages carry several frames, each on its own clock: a transform stamped before
+the last message's (a laser mount at the scan's stamp after the pose at the odometry's) is not
+out of order, so their stamps' order is not checked."""
 MAX_LISTED = 5
 """Problems of one kind listed per channel (the count says how many there were)."""
 
@@ -47,6 +52,7 @@ class ChannelInfo:
     type: str
     encoding: str
     stamped: bool = True  # publish times are stamps (zenav); else 0 means "use the log time"
+    ordered: bool = True  # one clock: a stamp before the last is a problem
     count: int = 0
     first_s: float | None = None
     last_s: float | None = None
@@ -75,7 +81,7 @@ class ChannelInfo:
         """Count a message of ``stamp`` (ns) holding ``data``."""
         seconds = stamp / 1e9
         if self._last_stamp is not None:
-            if stamp < self._last_stamp:
+            if stamp < self._last_stamp and self.ordered:
                 self.backwards += 1
             elif stamp == self._last_stamp and data == self._last_data:
                 self.duplicates += 1
@@ -256,6 +262,7 @@ def recording_info(path: str | Path) -> RecordingInfo:
                 schema.name if schema is not None else "",
                 record.message_encoding,
                 stamped=header.profile == PROFILE,
+                ordered=schema is None or schema.name not in TRANSFORM_TYPES,
                 decodable=_decodable(schema, record),
             )
         elif isinstance(record, Message) and record.channel_id in channels:
