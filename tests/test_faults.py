@@ -139,3 +139,24 @@ def test_a_frozen_robot_bridge_gives_sensor_timeout_and_the_mission_resumes() ->
         code, summary = ended(waiting)
         assert (code, summary["outcome"]) == (0, "reached"), summary
         assert watch.statuses[-1].state is NavState.SUCCEEDED
+
+
+def test_a_restarted_robot_bridge_ends_the_goal_and_the_next_one_is_reached() -> None:
+    """The supervisor starts a killed robot bridge again, its simulated clock from zero: local-apf
+    ends the goal (``sensor_timeout``, saying the clock went back) instead of waiting for the
+    old clock, and drives the next goal on the new one."""
+    fast = services(DEMO, "--speed", "4")
+    with fast as (endpoint, up), mission(endpoint) as (client, watch, waiting):
+
+        def under_way() -> bool:  # well past the clock's first second
+            return watch.moving() and watch.truths[-1].header.stamp > 5e9
+
+        assert eventually(under_way, 60.0), up.output()
+        os.kill(pid_of(client, "robot-bridge"), signal.SIGKILL)
+        code, summary = ended(waiting)
+        assert (code, summary["outcome"]) == (7, "sensor_timeout"), summary
+        assert "clock went back" in str(summary["message"]), summary
+        again = subprocess.run(zenav(*goal_args(DEMO, endpoint, "--timeout", "90")),
+                               capture_output=True, text=True, timeout=120, cwd=REPO)  # fmt: skip
+        assert again.returncode == 0, again.stdout + again.stderr + up.output()
+    assert "robot-bridge: exited with code -9; restarting" in up.output()

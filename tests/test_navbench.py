@@ -208,7 +208,7 @@ def test_bench_nav_json_carries_the_ground_truth_and_the_oracle(tmp_path: Path) 
     zenav = str(Path(sys.executable).parent / "zenav")
     given = [str(tmp_path), str(path), str(index)]  # the set's folder, file and index: one run
     done = subprocess.run(
-        [zenav, "bench", "nav", *given, "--jobs", "1", "--json"],
+        [zenav, "bench", "nav", *given, "--jobs", "1", "--oracle-gap", "0.05", "--json"],
         capture_output=True, text=True, timeout=300,
     )  # fmt: skip
     assert done.returncode == 0, done.stderr
@@ -218,7 +218,7 @@ def test_bench_nav_json_carries_the_ground_truth_and_the_oracle(tmp_path: Path) 
     assert run["summary"]["collision_moving"] == run["summary"]["collision_at_rest"] == 0
     assert run["summary"]["min_obstacle_clearance_m"] > 0.0
     (oracle,) = out["oracle"]
-    assert oracle["status"] == "solved"
+    assert oracle["status"] == "solved" and oracle["gap_m"] == 0.05
     assert (7.0 - 0.25) / 0.8 <= oracle["arrival_time_s"] <= run["summary"]["time_s"]
     sets = {r["set"]: r for r in out["against_oracle"]}
     assert sets["crossing"]["both_finished"] == 1 and sets["crossing"]["time_ratio_median"] >= 1.0

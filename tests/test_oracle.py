@@ -53,10 +53,13 @@ def solve(
     horizon: float = 30.0,
     start: tuple[float, float] = START,
     goal: tuple[float, float] = GOAL,
+    gap: float = 0.0,
 ) -> OracleResult:
-    result = earliest_arrival(grid, RADIUS, SPEED, start, goal, TOLERANCE, obstacles, horizon)
+    result = earliest_arrival(
+        grid, RADIUS, SPEED, start, goal, TOLERANCE, obstacles, horizon, OracleParams(gap=gap)
+    )
     if result.solved:
-        assert_clear(result, grid, obstacles, start, goal)
+        assert_clear(result, grid, obstacles, start, goal, gap)
     return result
 
 
@@ -66,9 +69,11 @@ def assert_clear(
     obstacles: tuple[MovingObstacle, ...],
     start: tuple[float, float],
     goal: tuple[float, float],
+    gap: float = 0.0,
 ) -> None:
     """Replay the path every millisecond against the true walls and obstacle states: no
-    overlap, never faster than the top speed, from the start at 0 to within the tolerance."""
+    overlap (nor an obstacle nearer than ``gap``), never faster than the top speed, from the
+    start at 0 to within the tolerance."""
     path = result.path
     assert tuple(path[0]) == (0.0, *start)
     assert path[-1, 0] == pytest.approx(result.arrival_time_s)
@@ -85,7 +90,7 @@ def assert_clear(
         for ob in obstacles:
             if ob.present(t):
                 (cx, cy), _ = ob.state(t)
-                assert math.hypot(x - cx, y - cy) >= RADIUS + ob.radius, (t, x, y)
+                assert math.hypot(x - cx, y - cy) >= RADIUS + ob.radius + gap, (t, x, y)
 
 
 def stationary_time(path: npt.NDArray[np.float64]) -> float:
@@ -153,6 +158,9 @@ def test_a_pacer_across_an_open_room_is_threaded_clear_of_it() -> None:
     result = solve(grid, pacers, start=start, goal=goal)
     assert result.status is OracleStatus.SOLVED
     assert result.arrival_time_s >= (7.0 - TOLERANCE) / SPEED
+    kept = solve(grid, pacers, start=start, goal=goal, gap=0.25)  # replayed 0.25 m off them
+    assert kept.status is OracleStatus.SOLVED
+    assert kept.arrival_time_s >= result.arrival_time_s
 
 
 def test_the_oracle_is_never_slower_than_the_hybrid(tmp_path: Path) -> None:
@@ -186,6 +194,8 @@ def test_capsule_hits_is_the_disc_check_swept() -> None:
 def test_the_oracle_rejects_a_bad_discretisation() -> None:
     with pytest.raises(ParamError, match=r"OracleParams\.wait must be > 0"):
         OracleParams(wait=0.0)
+    with pytest.raises(ParamError, match=r"OracleParams\.gap must be >= 0"):
+        OracleParams(gap=-0.1)
 
 
 def test_nothing_that_navigates_imports_the_oracle() -> None:

@@ -84,6 +84,14 @@ def nav(
             help="compare with the space-time oracle on the scenarios with moving obstacles"
         ),
     ] = True,
+    oracle_gap: Annotated[
+        float,
+        typer.Option(
+            min=0.0,
+            max=1.0,
+            help="the gap (m) the oracle keeps to moving obstacles (0: only no contact)",
+        ),
+    ] = 0.0,
     jobs: Annotated[int, typer.Option(min=1, help="worker processes")] = os.cpu_count() or 1,
     as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
 ) -> None:
@@ -112,7 +120,7 @@ def nav(
         total = len(scenarios) * len(planners) + len(asked)
         with progress_bar("simulating", total, disable=as_json) as tick:
             rows = run_batch(scenarios, planners, jobs=jobs, progress=tick)
-            answers = run_oracles(asked, jobs=jobs, progress=tick)
+            answers = run_oracles(asked, jobs=jobs, gap=oracle_gap, progress=tick)
     except (ScenarioError, MapError) as error:  # a scenario file, or the map it names
         fail(str(error))
     table = tabulate(rows)

@@ -61,7 +61,8 @@ def map_jobs(
     progress: Callable[[R], None] | None = None,
 ) -> list[R]:
     """``function`` over ``work`` in order, in ``jobs`` worker processes (``function`` must be a
-    module-level function and the jobs picklable); ``progress`` sees each result as it comes."""
+    module-level function, or a partial of one, and the jobs picklable); ``progress`` sees each
+    result as it comes."""
     out: list[R] = []
     results: Iterable[R]
     if jobs > 1:

@@ -6,7 +6,8 @@ top speed from the first instant (no acceleration, no turning), may wait anywher
 sees the true map (the uninflated occupancy) and every obstacle's exact trajectory
 (:meth:`MovingObstacle.state`, an appearing one absent before it appears). The goal is reachable
 when the disc can come within the goal tolerance before the scenario's timeout without ever
-overlapping a wall square or an obstacle disc.
+overlapping a wall square or an obstacle disc (grown by ``gap``: a path that only avoids contact
+passes walkers by millimetres, nearer than any navigator that keeps a margin would).
 
 A time-expanded A* (:func:`zenav.experiments.spacetime.spacetime_astar`) searches (x, y, t):
 positions on a lattice of ``resolution`` spacing with 16 moves, waits of ``wait`` seconds, the
@@ -46,7 +47,7 @@ from zenav.experiments.spacetime import (
     time_to_goal,
 )
 from zenav.grid import OccupancyGrid
-from zenav.params import require_positive
+from zenav.params import require_non_negative, require_positive
 from zenav.planning.open_list import FOUND, NO_PATH
 from zenav.sim.obstacles import MovingObstacle
 from zenav.sim.scenario import Scenario
@@ -56,15 +57,18 @@ from zenav.sim.scenario import Scenario
 class OracleParams:
     """The oracle's discretisation: ``resolution`` (m) the lattice spacing, ``wait`` (s) the
     wait step and time bucket, ``sample_period`` (s) the obstacles' sampling, ``max_states``
-    the search's budget (past it the answer is undecided)."""
+    the search's budget (past it the answer is undecided); and ``gap`` (m), the least gap it
+    keeps to moving obstacles: 0 asks only for no contact, and its paths then brush walkers."""
 
     resolution: float = 0.05
     wait: float = 0.1
     sample_period: float = 0.01
     max_states: int = 6_000_000
+    gap: float = 0.0
 
     def __post_init__(self) -> None:
         require_positive(self, "resolution", "wait", "sample_period", "max_states")
+        require_non_negative(self, "gap")
 
 
 class OracleStatus(StrEnum):
@@ -134,6 +138,7 @@ def earliest_arrival(
     centres, present, obstacle_speed = samples
     reach = (
         radius
+        + params.gap
         + np.array([o.radius for o in obstacles])
         + obstacle_speed * (params.sample_period / 2.0)
     )

@@ -4,6 +4,7 @@ scenarios both finish, and the scenarios the oracle solves that the planner does
 
 from __future__ import annotations
 
+import functools
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -12,7 +13,7 @@ from typing import Any
 
 from zenav.choices import ScenarioKind
 from zenav.experiments.navbench import BatchRow, map_jobs, median, sets
-from zenav.experiments.oracle import OracleStatus, scenario_oracle
+from zenav.experiments.oracle import OracleParams, OracleStatus, scenario_oracle
 from zenav.navigation.outcome import Outcome
 from zenav.sim.scenario import load_scenario
 from zenav.tables import markdown_table
@@ -20,7 +21,8 @@ from zenav.tables import markdown_table
 
 @dataclass(frozen=True)
 class OracleRow:
-    """The oracle's answer for one scenario; ``solve_ms`` is its wall time, reported only."""
+    """The oracle's answer for one scenario, keeping ``gap_m`` to moving obstacles; ``solve_ms``
+    is its wall time, reported only."""
 
     scenario: str
     kind: ScenarioKind
@@ -30,17 +32,18 @@ class OracleRow:
     expansions: int
     states: int
     solve_ms: float
+    gap_m: float = 0.0
 
 
-def _oracle_one(path: str) -> OracleRow:
+def _oracle_one(path: str, gap: float = 0.0) -> OracleRow:
     scenario = load_scenario(path)
     tick = time.perf_counter()
-    result = scenario_oracle(scenario)
+    result = scenario_oracle(scenario, OracleParams(gap=gap))
     ms = 1e3 * (time.perf_counter() - tick)
     arrival = result.arrival_time_s if result.solved else None
     return OracleRow(
         path, scenario.kind, scenario.family, result.status, arrival, result.expansions,
-        result.states, ms,
+        result.states, ms, gap,
     )  # fmt: skip
 
 
@@ -48,10 +51,13 @@ def run_oracles(
     scenarios: Sequence[Path],
     *,
     jobs: int = 1,
+    gap: float = 0.0,
     progress: Callable[[OracleRow], None] | None = None,
 ) -> list[OracleRow]:
-    """The oracle on every scenario, in ``jobs`` worker processes."""
-    return map_jobs(_oracle_one, [str(p) for p in scenarios], jobs=jobs, progress=progress)
+    """The oracle, keeping ``gap`` (m) to moving obstacles, on every scenario, in ``jobs`` worker
+    processes."""
+    one = functools.partial(_oracle_one, gap=gap)
+    return map_jobs(one, [str(p) for p in scenarios], jobs=jobs, progress=progress)
 
 
 def against_oracle(rows: Sequence[BatchRow], oracle: Sequence[OracleRow]) -> list[dict[str, Any]]:

@@ -21,7 +21,10 @@ loop.
 
 When the scan or the odometry is older than its timeout (at each instant by its stamp in
 lockstep, else by the wall clock), it commands zero and reports ``sensor_timeout`` until they
-come back.
+come back. Odometry stamped more than ``CLOCK_JUMP_S`` before the newest is a robot whose clock
+started again (its simulator or driver restarted, a log played again): the goal ends
+``sensor_timeout`` saying so, and the inputs, the tracks and the navigator start afresh on the
+new clock, ready for the next goal.
 """
 
 from __future__ import annotations
@@ -74,6 +77,8 @@ MAP_RETRY_S = 1.0
 STATUS_PERIOD_S = 0.2
 """A goal's status is published at least this often in stamp time, and at every change."""
 STALE_CHECK_S = 0.05
+CLOCK_JUMP_S = 1.0
+"""Odometry this much older (s) than the newest is a clock started again, not a late message."""
 STOP = Twist(0.0, 0.0)
 ROBOT_CONTROL_PERIOD_S = 0.05
 ROBOT_GOAL_TIMEOUT_S = 300.0
@@ -154,6 +159,7 @@ class Controller:
         )
         self.stack: LocalStack | None = None
         self.map_id = ""
+        self._map: OccupancyGrid | None = None
         self.mission: _Mission | None = None
         self.status = NavigationStatus(header=Header(stamp=0), state=NavState.IDLE)
         self._scans = PendingScans()
@@ -203,7 +209,7 @@ class Controller:
             PlannerName.HYBRID, self.scenario, overrides, costmap, self.planner
         )
         self.stack = LocalStack(navigator, costmap)
-        self.map_id = message.map_id
+        self.map_id, self._map = message.map_id, message
         self._scans.perceived = -1
         self.node.log.info("map", map_id=message.map_id)
         self._begin()
@@ -212,8 +218,31 @@ class Controller:
         self._clock = clock.stamp
 
     def _on_step(self, step: Step) -> None:
+        self._restart_if_jumped(step.stamp)
         self._instants.add(step)
         self._on_odom(step.odometry)
+
+    def _restart_if_jumped(self, stamp: int) -> None:
+        """Start afresh if ``stamp`` is more than ``CLOCK_JUMP_S`` before the newest odometry:
+        the robot's clock started again, and every input kept is of the old one."""
+        samples = self._odom.samples
+        if not samples or stamp >= samples[-1][0] - round(CLOCK_JUMP_S * 1e9):
+            return
+        newest = samples[-1][0]
+        message = (
+            f"the robot's clock went back from {newest / 1e9:.2f} s to {stamp / 1e9:.2f} s (its "
+            "simulator or driver started again); send the goal again"
+        )
+        self.node.log.limited("warning", "clock_jumped_back", reason=message)
+        mission = self.mission
+        if mission is not None and not mission.state.terminal:
+            self._end(stamp, NavOutcome.SENSOR_TIMEOUT, f"sensor_timeout: {message}")
+        self._scans, self._instants, self._odom = PendingScans(), Instants(), OdometryHistory()
+        self._current = self._previous = self._clock = None
+        self._tracked = None
+        if self._map is not None:  # the tracks and the navigator, built again on the same map
+            self.map_id = ""
+            self._on_map(self._map)
 
     def _contact(self, truth: GroundTruth) -> None:
         """A new contact the robot reports ends the goal as a collision."""
@@ -225,16 +254,17 @@ class Controller:
             self._end(truth.header.stamp, NavOutcome.COLLISION, "the robot touched an obstacle")
 
     def _on_scan(self, scan: LaserScan) -> None:
-        self._seen_wall["scan"] = time.monotonic()
-        self._scans.add(scan)
+        if self._scans.add(scan):  # one of an old clock is not fresh
+            self._seen_wall["scan"] = time.monotonic()
         if self._lockstep:
             self._advance()
 
     def _on_odom(self, odom: Odometry) -> None:
-        self._seen_wall["odom"] = time.monotonic()
         stamp = odom.header.stamp
+        self._restart_if_jumped(stamp)
         mission = self.mission
         if mission is not None and not mission.state.terminal and stamp == mission.last_cycle:
+            self._seen_wall["odom"] = time.monotonic()
             if self.stack is not None and mission.state is NavState.PLANNING:
                 self.stack.navigator.poll(to_seconds(stamp))  # the clock holds: has it come?
                 self._progress(stamp)
@@ -242,6 +272,7 @@ class Controller:
             return
         if not self._odom.add(odom):
             return
+        self._seen_wall["odom"] = time.monotonic()
         if self._lockstep:
             self._advance()
         else:

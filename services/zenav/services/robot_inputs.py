@@ -75,10 +75,13 @@ class PendingScans:
         self.scans: dict[int, LaserScan] = {}
         self.perceived = -1
 
-    def add(self, scan: LaserScan) -> None:
-        if scan.header.stamp > self.perceived:
-            self.scans[scan.header.stamp] = scan
-            _newest(self.scans)
+    def add(self, scan: LaserScan) -> bool:
+        """Keep ``scan`` if it is newer than the newest taken; whether it was."""
+        if scan.header.stamp <= self.perceived:
+            return False
+        self.scans[scan.header.stamp] = scan
+        _newest(self.scans)
+        return True
 
     def has(self, stamp: int | None) -> bool:
         """Whether the scan at ``stamp`` has come (taken already, or waiting; None: no scan)."""
