@@ -161,13 +161,24 @@ def test_an_endpoint_already_listened_on_says_so_and_how_to_pick_another() -> No
         (["status", "--robot", "*"], "robot: robot name '*' must not contain *"),
         (["record", "x.mcap", "--robot", ""], "robot: robot name must not be empty"),
         (["goal", "--timeout", "nan", "1", "1"], "timeout: must be > 0 s, got nan"),
-        (["run", "robot-bridge", "--speed", "-3"], "speed: must be > 0, got -3.0"),
+        (["run", "robot-bridge", "--speed", "-3"], "speed: must be > 0 and at most 20, got -3.0"),
+        (["demo", "--speed", "0"], "speed: must be > 0 and at most 20, got 0.0"),
+        (["up", "--speed", "inf"], "speed: must be > 0 and at most 20, got inf"),
         (
             ["replay", str(REPO / "tests" / "golden" / "pacer.mcap"), "--goal", "nan", "0"],
             "goal: (nan, 0) is not a point",
         ),
     ],
-    ids=["goal robot", "status robot", "record robot", "goal timeout", "run speed", "replay goal"],
+    ids=[
+        "goal robot",
+        "status robot",
+        "record robot",
+        "goal timeout",
+        "run speed",
+        "demo speed",
+        "up speed",
+        "replay goal",
+    ],
 )
 def test_a_bad_option_is_one_line_before_any_work(args: list[str], line: str) -> None:
     done = run_zenav(*args)

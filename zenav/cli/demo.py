@@ -16,7 +16,7 @@ import typer
 
 from zenav.cli.common import check_plot, fail
 from zenav.cli.goals import GoalExit, finish_goal, follow_goal, goal_summary
-from zenav.cli.services import RecordOption, recorded_to_end, recording
+from zenav.cli.services import RecordOption, check_speed, recorded_to_end, recording
 from zenav.shipped import scenarios_folder
 
 if TYPE_CHECKING:
@@ -52,6 +52,8 @@ def demo(
     from zenav.sim.scenario import load_scenario
 
     check_plot("--plot", plot)
+    if not lockstep:
+        check_speed(speed, lockstep)
     scenario_path = scenarios_folder() / DEMO_SCENARIO
     scenario = load_scenario(scenario_path)
     names = [service.value for service in PROFILES[Profile.ALL]]

@@ -82,11 +82,17 @@ def services_config(path: Path | None, **overrides: object) -> ServicesConfig:
 
 
 def check_speed(speed: float | None, lockstep: bool) -> None:
-    """Fail with one line unless ``--speed`` is > 0 and not given with ``--lockstep``."""
+    """Fail with one line unless ``--speed`` is > 0 and at most ``MAX_SIM_SPEED``, and not given
+    with ``--lockstep``."""
+    from zenav.services.config import MAX_SIM_SPEED
+
     if speed is not None and lockstep:
         fail("speed: --speed and --lockstep exclude each other; pick one")
-    if speed is not None and not speed > 0.0:
-        fail(f"speed: must be > 0, got {speed}; fix the value")
+    if speed is not None and not 0.0 < speed <= MAX_SIM_SPEED:
+        fail(
+            f"speed: must be > 0 and at most {MAX_SIM_SPEED:g}, got {speed}: faster, the services "
+            "fall behind the simulated clock; use --lockstep to run as fast as they answer"
+        )
 
 
 def check_local_planner(

@@ -33,6 +33,10 @@ class MapSection(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
 Positive = Annotated[float, msgspec.Meta(gt=0.0)]
 """A length, time, speed or rate that must be > 0 (NaN is refused too)."""
 NonNegative = Annotated[float, msgspec.Meta(ge=0.0)]
+MAX_SIM_SPEED = 20.0
+"""The fastest a simulated robot runs live (simulated s per wall s): beyond it the services fall
+behind its clock, their commands come after the deadman, and the robot stands (50x ends stuck
+on a 2-core machine; lockstep runs as fast as they answer)."""
 
 
 class RobotSection(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
@@ -149,14 +153,15 @@ class BridgeSection(msgspec.Struct, frozen=True, forbid_unknown_fields=True):
     - ``backend``: ``sim``, ``ros2-rmw-zenoh`` or ``ros2-zenoh-bridge``.
     - ``deadman_s`` 0.25: the robot stops when the newest cmd_vel is older than this (simulated
       time with ``sim``; wall time on a ROS 2 robot, which is sent a zero twist).
-    - ``speed`` 1.0: simulated seconds per wall second (real time 1); ignored in lockstep.
+    - ``speed`` 1.0: simulated seconds per wall second (real time 1, at most
+      :data:`MAX_SIM_SPEED`); ignored in lockstep.
     - ``lockstep``: step the simulator only once the local planner has answered each step.
     - ``ros2``: the ROS 2 robot, see :class:`Ros2Section`.
     """
 
     backend: Backend = Backend.SIM
     deadman_s: Positive = 0.25
-    speed: Positive = 1.0
+    speed: Annotated[float, msgspec.Meta(gt=0.0, le=MAX_SIM_SPEED)] = 1.0
     lockstep: bool = False
     ros2: Ros2Section = msgspec.field(default_factory=Ros2Section)
 
