@@ -301,3 +301,23 @@ def test_a_map_origin_yaw_is_ignored_with_a_warning(tmp_path: Path) -> None:
     assert "origin: its yaw 0.5 is ignored, as Nav2's map_server and costmaps ignore it" in (
         done.stderr
     )
+
+
+@pytest.mark.parametrize(
+    ("extra", "planner", "words"),
+    [
+        ("planner: {v_samples: 1.5}\n", "dwa", "v_samples: must be a whole number, got 1.5"),
+        ("planner: {k_att: .inf}\n", "hybrid", "planner.k_att: must be a finite number, got inf"),
+        ("planner: {landmarks: 1000000}\n", "hybrid", "landmarks: must be a count from 0 to 64"),
+        ("mode: geometric\nstep: 1.0\n", "hybrid", "step: 1 m a step of dt 0.05 s is 20 m/s"),
+    ],
+    ids=["count", "infinite gain", "landmarks", "geometric speed"],
+)
+def test_a_planner_value_out_of_its_kind_is_one_line(
+    tmp_path: Path, extra: str, planner: str, words: str
+) -> None:
+    scenario = tmp_path / "odd.yaml"
+    scenario.write_text(f"map: {OFFICE}\nstart: [3.0, 1.2]\ngoal: [8.0, 3.0]\n{extra}")
+    done = zenav("sim", str(scenario), "--planner", planner)
+    assert done.returncode == 2 and "Traceback" not in done.stderr, done.stderr
+    assert "odd.yaml" in done.stderr and words in done.stderr, done.stderr

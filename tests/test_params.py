@@ -3,13 +3,14 @@
 from __future__ import annotations
 
 import math
+import pickle
 from collections.abc import Callable
 from dataclasses import dataclass
 
 import pytest
 
 from zenav.costmap import InflationParams
-from zenav.params import require_non_negative, require_positive
+from zenav.params import ParamError, require_non_negative, require_positive
 from zenav.perception.tracking import TrackerParams
 from zenav.planning.global_planner import GlobalPlannerParams
 
@@ -67,3 +68,11 @@ def test_params_classes_use_it(build: Callable[[], object], message: str) -> Non
     with pytest.raises(ValueError) as error:
         build()
     assert str(error.value) == message
+
+
+def test_a_param_error_crosses_a_process_boundary_whole() -> None:
+    """``zenav bench nav`` raises it in a worker: unpickling must not need other arguments."""
+    error = pickle.loads(pickle.dumps(ParamError("DwaParams", "v_samples", "must be > 0, got 0")))
+    parts = (error.params, error.field, error.problem)
+    assert parts == ("DwaParams", "v_samples", "must be > 0, got 0")
+    assert str(error) == "DwaParams.v_samples must be > 0, got 0"

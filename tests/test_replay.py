@@ -169,3 +169,23 @@ def test_start_and_end_keep_epoch_stamps_exact() -> None:
     assert _between(instants, 0.0, None) == instants
     assert _between(instants, 0.05, 0.1) == instants[1:3]
     assert _between(instants, 0.0, float("inf")) == instants
+
+
+def test_no_output_may_overwrite_the_recording_or_its_golden(tmp_path: Path) -> None:
+    """Each is refused before any work, and the files are left as they were."""
+    mission, golden = tmp_path / "mission.mcap", tmp_path / "answers.mcap"
+    mission.write_bytes(MISSION.read_bytes())
+    golden.write_bytes(ANSWERS.read_bytes())
+    cases = [
+        (["--record", str(mission)], "record: ", "is the recording being replayed"),
+        (["--record", str(golden), "--expect", str(golden)], "record: ", "is also --expect's"),
+        (["--expect", str(mission), "--update-golden"], "expect: ", "is the recording being"),
+        (["--record", str(tmp_path / "none" / "a.mcap")], "record: ", "does not exist"),
+        (["--record", str(tmp_path)], "record: ", "is a folder"),
+    ]
+    for args, field, words in cases:
+        done = run_zenav("replay", str(mission), "--scenario", str(SCENARIO), *args)
+        assert done.returncode == 2 and "Traceback" not in done.stderr, done.stderr
+        assert done.stderr.startswith(f"zenav: {field}") and words in done.stderr, done.stderr
+    assert mission.read_bytes() == MISSION.read_bytes()
+    assert golden.read_bytes() == ANSWERS.read_bytes()

@@ -10,6 +10,7 @@ scenario's ``planner:``) names each one: :func:`field_names`, :func:`replace_fie
 from __future__ import annotations
 
 import dataclasses
+import math
 import operator
 from collections.abc import Callable
 from typing import TYPE_CHECKING, Any, TypeVar
@@ -25,9 +26,14 @@ class ParamError(ValueError):
     ``"{params}.{field} {problem}"``)."""
 
     def __init__(self, params: str, field: str, problem: str) -> None:
+        self.params = params
         self.field = field
         self.problem = problem
         super().__init__(f"{params}.{field} {problem}")
+
+    def __reduce__(self) -> tuple[type[ParamError], tuple[str, str, str]]:
+        """Pickled by its parts, so it crosses from a worker process intact."""
+        return type(self), (self.params, self.field, self.problem)
 
 
 def require_positive(params: object, *names: str) -> None:
@@ -51,15 +57,26 @@ def _require(
 
 def _require_kind(params: object, name: str, value: Any) -> None:
     """Raise :class:`ParamError` unless ``value`` is of the kind of the field's current value: a
-    number for a number (never a bool, which Python counts as one), a bool for a bool."""
-    current = getattr(params, name)
+    bool for a bool; a whole number for a count; a finite number (never a bool, which Python
+    counts as one) for a number, unless the current value is itself not finite."""
+    current, owner = getattr(params, name), type(params).__name__
     if isinstance(current, bool):
         if not isinstance(value, bool):
-            raise ParamError(type(params).__name__, name, f"must be true or false, got {value!r}")
+            raise ParamError(owner, name, f"must be true or false, got {value!r}")
     elif isinstance(current, int | float) and (
         isinstance(value, bool) or not isinstance(value, int | float)
     ):
-        raise ParamError(type(params).__name__, name, f"must be a number, got {value!r}")
+        raise ParamError(owner, name, f"must be a number, got {value!r}")
+    elif _annotation(params, name) == "int" and not isinstance(value, int):
+        raise ParamError(owner, name, f"must be a whole number, got {value!r}")
+    elif isinstance(current, float) and math.isfinite(current) and not math.isfinite(value):
+        raise ParamError(owner, name, f"must be a finite number, got {value!r}")
+
+
+def _annotation(params: object, name: str) -> str:
+    """The type the dataclass ``params`` declares field ``name`` of, as written."""
+    declared = {f.name: f.type for f in dataclasses.fields(params)}  # type: ignore[arg-type]
+    return str(declared[name])
 
 
 def _nested(params: DataclassInstance) -> dict[str, DataclassInstance]:

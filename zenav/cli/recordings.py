@@ -138,6 +138,38 @@ def info(
             typer.echo(f"zenav info: warning: {problem}", err=True)
 
 
+def _same_file(a: Path, b: Path) -> bool:
+    return a.resolve() == b.resolve()
+
+
+def _check_writable(option: str, path: Path) -> None:
+    """Fail with one line unless a file can be written at ``path`` (before any replay)."""
+    if path.is_dir():
+        fail(f"{option}: {path} is a folder; name a file in it, e.g. {path / 'answers.mcap'}")
+    if not path.parent.is_dir():
+        fail(f"{option}: {path}: the folder {path.parent} does not exist; create it first")
+
+
+def _check_outputs(
+    recording: Path, record_to: Path | None, expect: Path | None, update_golden: bool
+) -> None:
+    """Fail with one line before any work when an output would overwrite the recording being
+    replayed or the golden it is compared with, or cannot be written."""
+    if record_to is not None:
+        _check_writable("record", record_to)
+        if _same_file(record_to, recording):
+            fail(f"record: {record_to} is the recording being replayed; write the answers "
+                 "to another file")  # fmt: skip
+        if expect is not None and not update_golden and _same_file(record_to, expect):
+            fail(f"record: {record_to} is also --expect's golden: the answers would replace it "
+                 "before the comparison; write them to another file")  # fmt: skip
+    if expect is not None and update_golden:
+        _check_writable("expect", expect)
+        if _same_file(expect, recording):
+            fail(f"expect: {expect} is the recording being replayed; --update-golden would "
+                 "replace it with the answers; name another golden file")  # fmt: skip
+
+
 def replay(
     path: Annotated[Path, typer.Argument(metavar="FILE", help=SOURCE_HELP)],
     scenario: Annotated[
@@ -215,6 +247,7 @@ def replay(
         fail("rate: a paced replay depends on the machine; compare with --expect in lockstep")
     if config is not None:
         _check_config(config)
+    _check_outputs(path, record_to, expect, update_golden)
     try:
         tolerance = load_scenario(scenario).goal_tolerance if scenario else GOAL_TOLERANCE_M
         recorded = _robot_side(path, robot, remap or [])

@@ -56,7 +56,13 @@ class GlobalPlannerParams:
                     "landmarks",
                     f'must be "auto" or a count >= 0, got {self.landmarks!r}',
                 )
-            require_non_negative(self, "landmarks")
+            if not 0 <= self.landmarks <= MAX_LANDMARKS:
+                raise ParamError(
+                    type(self).__name__,
+                    "landmarks",
+                    f"must be 0 to {MAX_LANDMARKS}, got {self.landmarks} (each holds 4 bytes a "
+                    "cell and takes seconds to build on a building's map)",
+                )
         if self.goal_tolerance is not None:
             require_non_negative(self, "goal_tolerance")
         if self.sample_spacing is not None:
@@ -79,6 +85,8 @@ class GlobalPlannerParams:
         return AUTO_LANDMARKS if cells >= AUTO_LANDMARK_CELLS else 0
 
 
+MAX_LANDMARKS = 64
+"""The most landmarks a planner builds: 64 on the 1.7 M-cell Nav2 warehouse hold 0.4 GiB."""
 AUTO_LANDMARKS = 16
 """Landmarks of ``landmarks="auto"`` on a large map. On the 1000 x 1000 random grid (20 %
 blocked) they cut JPS+'s long queries from 74 000 expanded jump points to 24 000 with 8

@@ -42,7 +42,7 @@ from zenav.local.apf import FieldTerms, PotentialFieldPlanner
 from zenav.local.apf_params import ApfParams
 from zenav.local.dwa import DwaParams, DwaPlanner
 from zenav.local.dwb import DwbParams, DwbPlanner
-from zenav.local.limits import RobotLimits
+from zenav.local.limits import MAX_SPEED, RobotLimits
 from zenav.local.obstacle_model import ObstacleModel
 from zenav.local.types import LocalPlanner
 from zenav.mapio.errors import brief
@@ -54,7 +54,13 @@ from zenav.navigation.recovery import RecoveryParams
 from zenav.navigation.replanner import InProcessPlanner, RoutePlanner
 from zenav.params import ParamError, field_names, replace_fields
 from zenav.perception.tracking import truth_errors
-from zenav.planning.global_planner import TRADITIONAL, GlobalPlan, GlobalPlannerParams, plan_path
+from zenav.planning.global_planner import (
+    MAX_LANDMARKS,
+    TRADITIONAL,
+    GlobalPlan,
+    GlobalPlannerParams,
+    plan_path,
+)
 from zenav.sim.scenario import Scenario, ScenarioError, is_finite_number
 from zenav.sim.world import CollisionKind
 
@@ -218,7 +224,16 @@ def local_params(
     source = str(scenario.source)
     robot = scenario.robot
     if mode is SimMode.GEOMETRIC:
-        robot = dataclasses.replace(robot, max_speed=scenario.step / scenario.dt)
+        speed = scenario.step / scenario.dt
+        if speed > MAX_SPEED:
+            raise ScenarioError(
+                source,
+                "step",
+                f"{scenario.step:g} m a step of dt {scenario.dt:g} s is {speed:g} m/s in "
+                f"geometric mode, over {MAX_SPEED:g} m/s",
+                f"give a step of at most {MAX_SPEED * scenario.dt:g} m, or a longer dt",
+            )
+        robot = dataclasses.replace(robot, max_speed=speed)
     misplaced = sorted(set(overrides) & ROBOT_KEYS)
     if misplaced:
         raise ScenarioError(
@@ -295,11 +310,11 @@ def route_setup(scenario: Scenario, settings: RunSettings | None = None) -> Rout
             f"use one of {', '.join(Heuristic)}",
         )
     landmarks = overrides.pop("landmarks", settings.landmarks)
-    if landmarks != "auto" and (type(landmarks) is not int or landmarks < 0):
+    if landmarks != "auto" and (type(landmarks) is not int or not 0 <= landmarks <= MAX_LANDMARKS):
         raise ScenarioError(
             str(scenario.source),
             "planner.landmarks",
-            f"must be a count >= 0 or auto, got {brief(landmarks)}",
+            f"must be a count from 0 to {MAX_LANDMARKS} or auto, got {brief(landmarks)}",
             "use auto (landmarks on maps of at least 1 M cells) or a count such as 16",
         )
     route = GlobalPlannerParams(

@@ -359,6 +359,7 @@ def parse_scenario(data: object, source: str | Path, base_dir: str | Path) -> Sc
     if seed < 0:
         raise r.error("seed", f"must be >= 0, got {seed}")
     dt = r.within(doc.get("dt", 0.05), "dt", MIN_DT, MAX_DT)
+    step = r.within(doc.get("step", 0.1), "step", 1e-3, MAX_STEP)
     timeout = r.positive(doc.get("timeout", 120.0), "timeout")
     if timeout < dt:  # the run ends at its first step's time, dt
         raise r.error(
@@ -380,7 +381,7 @@ def parse_scenario(data: object, source: str | Path, base_dir: str | Path) -> Sc
         seed=seed,
         dt=dt,
         mode=SimMode(mode),
-        step=r.within(doc.get("step", 0.1), "step", 1e-3, MAX_STEP),
+        step=step,
         odometry=r.params(OdometryParams, doc.get("odometry") or {}, "odometry"),
         planner=dict(r.mapping(doc.get("planner") or {}, "planner")),
         family=family,
