@@ -22,6 +22,7 @@ from zenav.replay.robot_side import read_recording
 GOLDEN = REPO / "tests" / "golden"
 MISSION, ANSWERS = GOLDEN / "pacer.mcap", GOLDEN / "pacer_answers.mcap"
 SCENARIO = REPO / "tests" / "fixtures" / "pacer_round_a_wall_end.yaml"
+SCAN = "zenav/robot/scan"
 
 
 def replay(*args: str) -> tuple[int, dict[str, Any]]:
@@ -165,10 +166,22 @@ def test_start_and_end_keep_epoch_stamps_exact() -> None:
     from zenav.replay.robot_side import Instant
 
     first = 2**60 + 129  # about 36.5 years in ns; as a float, 2**60 + 256: past the first instant
-    instants = [Instant(first + k * 50_000_000, []) for k in range(5)]
-    assert _between(instants, 0.0, None) == instants
-    assert _between(instants, 0.05, 0.1) == instants[1:3]
-    assert _between(instants, 0.0, float("inf")) == instants
+    instants = [Instant(first + k * 50_000_000, [(SCAN, b"")]) for k in range(5)]
+    assert _between(instants, 0.0, None, SCAN) == instants
+    assert _between(instants, 0.05, 0.1, SCAN) == instants[1:3]
+    assert _between(instants, 0.0, float("inf"), SCAN) == instants
+
+
+def test_a_window_starts_at_its_first_scan() -> None:
+    """An instant before it names a scan from before the window, which lockstep would wait for:
+    ``--start 1.05`` on a log scanned every 0.1 s answered nothing."""
+    from zenav.cli.recordings import _between
+    from zenav.replay.robot_side import Instant
+
+    instants = [Instant(k * 50_000_000, [(SCAN, b"")] if k % 2 == 0 else []) for k in range(40)]
+    assert _between(instants, 1.05, None, SCAN)[0].stamp == 1_100_000_000
+    assert _between(instants, 1.0, None, SCAN)[0].stamp == 1_000_000_000
+    assert _between(instants, 1.85, 1.87, SCAN) == []  # no scan within: nothing to play
 
 
 def test_no_output_may_overwrite_the_recording_or_its_golden(tmp_path: Path) -> None:

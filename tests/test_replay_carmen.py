@@ -59,6 +59,27 @@ def test_broken_and_unknown_lines_are_skipped(tmp_path: Path) -> None:
     ]
 
 
+def test_lines_no_time_or_pose_can_be_made_of_are_broken_not_fatal(tmp_path: Path) -> None:
+    """Stamps past a float or a clock, poses that are not numbers and scans of under two
+    readings: each line is counted broken and left out, as in ``zenav info``, replay and import."""
+    path = tmp_path / "odd.clf"
+    path.write_text(
+        "ODOM 0 0 0 0 0 0 1.0 nohost 0\nODOM 0.1 0 0 0.1 0 0 1.1 nohost 0.1\n"
+        "FLASER 4 1 2 3 4 0 0 0 0 0 0 1.05 nohost 0.05\n"
+        "ODOM 1 2 3 4 5 6 inf nohost 1\nODOM 1 2 3 4 5 6 1e400 nohost 1\n"
+        "ODOM nan 4.0 0.0 0.4 0.0 0.0 1.2 nohost 0\n"
+        "FLASER 0 2 4 0 2 4 0 1.07 nohost 0.05\nFLASER 1 2.0 2 4 0 2 4 0 1.08 nohost 0.05\n"
+    )
+    log = read_carmen(path)
+    assert (len(log.scans), len(log.poses)) == (1, 2)
+    problems = recording_info(path).problems()
+    odom = "3 ODOM lines broken, the first at line 4: stamp inf is not a time in seconds"
+    laser = "2 FLASER lines broken, the first at line 7: a FLASER line of 0 readings (a scan has 2"
+    assert odom in problems and f"{laser} or more)" in problems
+    done = run_zenav("import", "carmen", str(path), str(tmp_path / "odd.mcap"))
+    assert done.returncode == 0 and "Traceback" not in done.stderr, done.stderr
+
+
 def test_a_log_whose_laser_lines_are_all_broken_says_which_and_why(tmp_path: Path) -> None:
     # Every FLASER line says 180 readings and holds 170: none can be read, and the error says so.
     readings = " ".join(["1.0"] * 170)

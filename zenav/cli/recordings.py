@@ -262,7 +262,7 @@ def replay(
         fail(f"{path}: not a readable recording ({reason}); check it with zenav info")
     for problem in recorded.problems:
         typer.echo(f"zenav replay: warning: {problem}", err=True)
-    recorded.instants = _between(recorded.instants, start, end)
+    recorded.instants = _between(recorded.instants, start, end, RobotKeys(robot).scan)
     if not recorded.instants:
         until = "the end" if end is None else f"{end:g} s"
         fail(f"start: nothing recorded between {start:g} s and {until}; widen --start/--end")
@@ -352,13 +352,22 @@ def _map_bytes(path: Path) -> bytes:
         fail(str(error))
 
 
-def _between(instants: list[Instant], start: float, end: float | None) -> list[Instant]:
-    """The instants from ``start`` to ``end`` seconds after the first."""
+def _between(
+    instants: list[Instant], start: float, end: float | None, scan_key: str
+) -> list[Instant]:
+    """The instants from ``start`` to ``end`` seconds after the first, from the first that holds
+    a scan (on ``scan_key``) on: one before it names a scan the cut left out, which lockstep
+    would wait for."""
     if not instants:
         return instants
     first = instants[0].stamp
     low, high = _after(first, start), _after(first, end) if end is not None else math.inf
-    return [i for i in instants if low <= i.stamp <= high]
+    window = [i for i in instants if low <= i.stamp <= high]
+    if low == first:
+        return window
+    scanned = next((n for n, i in enumerate(window) if any(k == scan_key for k, _ in i.messages)),
+                   len(window))  # fmt: skip
+    return window[scanned:]
 
 
 def _after(stamp: int, seconds: float) -> int | float:

@@ -43,6 +43,8 @@ from zenav.replay.robot_side import PoseSample, Recorded, ReplayError, robot_ins
 
 MAX_RANGE_M = 40.0
 """A FLASER reading at or beyond this is "no return"."""
+MAX_STAMP_S = 1e10
+"""The latest stamp (s) a log line may carry: in the year 2286, past any robot's clock."""
 FIELD_OF_VIEW = math.pi
 """A FLASER line's beams span 180 degrees."""
 LASERS = ("ROBOTLASER1", "FLASER", "RAWLASER1")
@@ -118,7 +120,11 @@ def _lines(path: Path) -> list[str]:
 
 
 def _ns(seconds: str) -> int:
-    return round(float(seconds) * 1e9)
+    """A stamp (ns) from a log's seconds; ValueError unless it is a finite time."""
+    value = float(seconds)
+    if not math.isfinite(value) or abs(value) > MAX_STAMP_S:
+        raise ValueError(f"stamp {seconds} is not a time in seconds")
+    return round(value * 1e9)
 
 
 def read_carmen(path: Path) -> CarmenLog:
@@ -137,6 +143,8 @@ def read_carmen(path: Path) -> CarmenLog:
                 offset = float(fields[2])
             elif kind == "ODOM":
                 x, y, theta, tv, rv = (float(v) for v in fields[1:6])
+                if not all(math.isfinite(v) for v in (x, y, theta, tv, rv)):
+                    raise ValueError("a pose or velocity that is not a finite number")
                 poses.append(PoseSample(_ns(fields[7]), x, y, theta, tv, rv))
             elif kind in lasers:
                 lasers[kind].append(_laser(kind, fields, offset))
@@ -165,6 +173,8 @@ def _laser(kind: str, fields: list[str], offset: float) -> LaserScan:
     mount = Pose2D(offset, 0.0, 0.0)
     if kind == "FLASER":
         n, first = int(fields[1]), 2
+        if n < 2:
+            raise ValueError(f"a FLASER line of {n} readings (a scan has 2 or more)")
         increment = FIELD_OF_VIEW / (n if n % 2 == 0 else n - 1)  # 180 beams: 1 degree apart
         start, max_range, stamp = -math.pi / 2, MAX_RANGE_M, fields[first + n + 6]
     else:
