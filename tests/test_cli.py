@@ -307,7 +307,7 @@ def test_a_map_origin_yaw_is_ignored_with_a_warning(tmp_path: Path) -> None:
     ("extra", "planner", "words"),
     [
         ("planner: {v_samples: 1.5}\n", "dwa", "v_samples: must be a whole number, got 1.5"),
-        ("planner: {k_att: .inf}\n", "hybrid", "planner.k_att: must be a finite number, got inf"),
+        ("planner: {k_att: .inf}\n", "hybrid", "planner.k_att: must be finite, got inf"),
         ("planner: {landmarks: 1000000}\n", "hybrid", "landmarks: must be a count from 0 to 64"),
         ("mode: geometric\nstep: 1.0\n", "hybrid", "step: 1 m a step of dt 0.05 s is 20 m/s"),
     ],

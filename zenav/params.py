@@ -41,6 +41,15 @@ def require_positive(params: object, *names: str) -> None:
     _require(params, names, "> 0", operator.gt)
 
 
+def require_finite(params: object, *names: str) -> None:
+    """Raise :class:`ParamError` unless every field ``names`` of ``params`` is a finite number
+    (a gain: an infinite one makes the field, and the pose it drives, NaN)."""
+    for name in names:
+        value = getattr(params, name)
+        if not math.isfinite(value):
+            raise ParamError(type(params).__name__, name, f"must be finite, got {value}")
+
+
 def require_non_negative(params: object, *names: str) -> None:
     """Raise :class:`ParamError` unless every field ``names`` of ``params`` is >= 0."""
     _require(params, names, ">= 0", operator.ge)
@@ -57,8 +66,8 @@ def _require(
 
 def _require_kind(params: object, name: str, value: Any) -> None:
     """Raise :class:`ParamError` unless ``value`` is of the kind of the field's current value: a
-    bool for a bool; a whole number for a count; a finite number (never a bool, which Python
-    counts as one) for a number, unless the current value is itself not finite."""
+    bool for a bool; a whole number for a count; a number (never a bool, which Python counts as
+    one, nor NaN) for a number."""
     current, owner = getattr(params, name), type(params).__name__
     if isinstance(current, bool):
         if not isinstance(value, bool):
@@ -69,8 +78,8 @@ def _require_kind(params: object, name: str, value: Any) -> None:
         raise ParamError(owner, name, f"must be a number, got {value!r}")
     elif _annotation(params, name) == "int" and not isinstance(value, int):
         raise ParamError(owner, name, f"must be a whole number, got {value!r}")
-    elif isinstance(current, float) and math.isfinite(current) and not math.isfinite(value):
-        raise ParamError(owner, name, f"must be a finite number, got {value!r}")
+    elif isinstance(value, float) and math.isnan(value):
+        raise ParamError(owner, name, f"must be a number, got {value!r}")
 
 
 def _annotation(params: object, name: str) -> str:

@@ -52,6 +52,8 @@ def record(
 
     if seconds is not None and not seconds > 0.0:
         fail(f"seconds: must be > 0, got {seconds}; fix the value")
+    for key in keys or []:
+        _check_key_expression(key)
     try:
         writer = RecordingWriter(output, views=views)
     except OSError as error:
@@ -80,6 +82,22 @@ def record(
     skipped = f", {recorder.skipped} outside the zenav layout skipped" if recorder.skipped else ""
     typer.echo(f"zenav record: {output}: {writer.messages} messages, "
                f"{writer.bytes / 1e6:.2f} MB{skipped}")  # fmt: skip
+    if not writer.messages:
+        typer.echo(f"zenav record: warning: nothing came from {connected_to(settings)}; is "
+                   f"zenav up running there, for robot {robot!r}?", err=True)  # fmt: skip
+
+
+def _check_key_expression(key: str) -> None:
+    """Fail with one line unless ``key`` is a Zenoh key expression."""
+    import zenoh
+
+    from zenav.services.transport import zenoh_reason
+
+    try:
+        zenoh.KeyExpr(key)
+    except zenoh.ZError as error:
+        fail(f"keys: {key!r} is no Zenoh key expression ({zenoh_reason(error)}); "
+             "e.g. zenav/robot/** or zenav/robot/scan")  # fmt: skip
 
 
 def view(

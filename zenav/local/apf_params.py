@@ -14,7 +14,7 @@ import math
 from dataclasses import dataclass
 
 from zenav.local.limits import RobotLimits
-from zenav.params import ParamError, require_non_negative, require_positive
+from zenav.params import ParamError, require_finite, require_non_negative, require_positive
 
 
 @dataclass(frozen=True)
@@ -40,6 +40,7 @@ class FieldParams:
     def __post_init__(self) -> None:
         require_positive(self, "k_att", "k_rep", "r", "d_star")
         require_non_negative(self, "k_v")
+        require_finite(self, "k_att", "k_rep", "k_v")
         if self.p < 1.0:
             raise ParamError(
                 type(self).__name__, "p", f"must be >= 1 (finite forces at the goal), got {self.p}"

@@ -162,7 +162,10 @@ def lockstep_instants(keys: RobotKeys, instants: Sequence[Instant]) -> list[Inst
         messages = dict(instant.messages)
         sent = []
         if keys.scan in messages:
-            newest = decode(messages[keys.scan], LaserScan).header.stamp
+            try:
+                newest = decode(messages[keys.scan], LaserScan).header.stamp
+            except MessageError as error:  # a key of another type remapped onto scan
+                raise ReplayError(f"the instant at {instant.stamp / 1e9:.3f} s: {error}") from None
             sent.append((keys.scan, messages[keys.scan]))
         if keys.odom in messages:
             try:

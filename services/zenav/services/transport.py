@@ -172,6 +172,11 @@ FILE_KEYS = (
 """The keys of a Zenoh config that name files: relative, they resolve against its folder."""
 
 
+def zenoh_reason(error: Exception) -> str:
+    """Zenoh's error text on one line, without the Rust source path it ends with."""
+    return " ".join(re.split(r"\s+at /", str(error))[0].split())
+
+
 def _read_config(path: str) -> zenoh.Config:
     """The Zenoh config file at ``path``, the files it names resolved against its folder (as a
     zenav config's are), so that it works from any working directory."""
@@ -182,7 +187,7 @@ def _read_config(path: str) -> zenoh.Config:
             if isinstance(named, str) and not Path(named).is_absolute():
                 config.insert_json5(key, json.dumps(str(Path(path).parent.resolve() / named)))
     except Exception as error:  # zenoh raises its own ZError for a missing or invalid file
-        reason = " ".join(str(error).split())
+        reason = zenoh_reason(error)
         raise TransportConfigError(
             f"{path}: zenoh config: {reason}; fix the file (keys: Zenoh's DEFAULT_CONFIG.json5)"
         ) from None
@@ -228,7 +233,7 @@ def open_session(
         return zenoh.open(config)
     except zenoh.ZError as error:
         resolved = resolve(settings, environment=environment)
-        reason = " ".join(re.split(r"\s+at /", str(error))[0].split())  # no Rust source paths
+        reason = zenoh_reason(error)
         if "Address already in use" in reason:
             where = ", ".join(resolved.listen or [])
             raise SessionError(
