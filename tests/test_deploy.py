@@ -124,3 +124,19 @@ def test_status_warns_when_one_robots_services_run_different_versions() -> None:
         f"(global-planner); zenav {version('zenav')} zenoh {version('eclipse-zenoh')} (map)"
     ) in shown.stderr
     assert report["versions_differ"] and len(report["warnings"]) == 1
+
+
+def test_status_warns_of_a_service_running_twice_for_one_robot() -> None:
+    """Two local-apf services of one robot both take its goals and command it."""
+    from zenav.cli.goals import duplicate_warnings
+
+    def health(service: str, robot: str, pid: int) -> Health:
+        return Health(header=Header(stamp=0), service=service, robot=robot, pid=pid,
+                      zenav_version="1", zenoh_version="1", uptime_s=1.0)  # fmt: skip
+
+    healths = [health("local-apf", "r1", 7), health("local-apf", "r1", 3),
+               health("local-apf", "r2", 5), health("map", "r1", 4)]  # fmt: skip
+    assert duplicate_warnings(healths) == [
+        "robot 'r1' runs 2 local-apf services (pids 3, 7): each acts on the robot alone; stop "
+        "all but one"
+    ]

@@ -215,12 +215,13 @@ def status(
         for name in robots:
             client.keys = RobotKeys(name)
             goals[name] = client.status()
-    warnings = version_warnings(healths)
+    differ = version_warnings(healths)
+    warnings = differ + duplicate_warnings(healths)
     if as_json:
         echo_json({
             "services": [msgspec.to_builtins(h) for h in healths],
             "goals": {r: msgspec.to_builtins(g) if g else None for r, g in goals.items()},
-            "versions_differ": bool(warnings),
+            "versions_differ": bool(differ),
             "warnings": warnings,
         })  # fmt: skip
         return
@@ -244,6 +245,20 @@ def status(
                        + (f" ({current.outcome.value})" if current.outcome else ""))  # fmt: skip
     for warning in warnings:
         typer.echo(f"zenav status: warning: {warning}", err=True)
+
+
+def duplicate_warnings(healths: list[Health]) -> list[str]:
+    """One line per service that runs more than once for one robot: two local-apf services both
+    take its goals and command it, two bridges both drive it."""
+    pids: dict[tuple[str, str], list[int]] = {}
+    for h in healths:
+        pids.setdefault((h.robot, h.service), []).append(h.pid)
+    return [
+        f"robot {robot!r} runs {len(found)} {service} services (pids "
+        f"{', '.join(map(str, sorted(found)))}): each acts on the robot alone; stop all but one"
+        for (robot, service), found in sorted(pids.items())
+        if len(found) > 1
+    ]
 
 
 def version_warnings(healths: list[Health]) -> list[str]:
