@@ -86,3 +86,16 @@ def test_the_router_restarted_and_the_link_cut_for_5_s_the_goal_is_still_reached
         f"reached in {summary['time_s']:.1f} s; the end came {ended - cut:.1f} s into the "
         f"{CUT_S:g} s cut, `zenav goal --wait` exited {heard - cut:.1f} s after it began"
     )  # docs/deploy.md
+
+
+def test_a_wait_that_ends_with_local_apf_out_of_reach_says_so() -> None:
+    """The robot may still be driving its route alone: the summary says why no end was heard."""
+    from zenav.cli.goals import goal_summary
+    from zenav.services.client import Progress
+
+    summary = goal_summary(Progress(out_of_reach=True))
+    assert summary["outcome"] == "timeout"
+    assert summary["message"] == (
+        "no final status before the wait timed out; local-apf was out of reach at the end "
+        "(stopped, or the link to it cut)"
+    )

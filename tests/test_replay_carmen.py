@@ -80,6 +80,18 @@ def test_lines_no_time_or_pose_can_be_made_of_are_broken_not_fatal(tmp_path: Pat
     assert done.returncode == 0 and "Traceback" not in done.stderr, done.stderr
 
 
+def test_the_laser_with_the_most_lines_plays(tmp_path: Path) -> None:
+    """A stray ROBOTLASER1 line among FLASER ones used to take the laser's place."""
+    path = tmp_path / "stray.clf"
+    lines = ["ODOM 0 0 0 0 0 0 1.0 nohost 0\n", "ODOM 0.1 0 0 0.1 0 0 1.3 nohost 0.1\n"]
+    lines += [f"FLASER 4 1 2 3 4 0 0 0 0 0 0 1.{k} nohost 0.05\n" for k in range(3)]
+    lines += ["ROBOTLASER1 0 -1.57 3.14 0.0174 81.9 0.01 0 3 1 2 3 0 2 4 0 2 4 0 0.3 0.3 0.3 "
+              "1.2 nohost 0\n"]  # fmt: skip
+    path.write_text("".join(lines))
+    log = read_carmen(path)
+    assert (log.laser, len(log.scans), log.skipped) == ("FLASER", 3, 1)
+
+
 def test_a_log_whose_laser_lines_are_all_broken_says_which_and_why(tmp_path: Path) -> None:
     # Every FLASER line says 180 readings and holds 170: none can be read, and the error says so.
     readings = " ".join(["1.0"] * 170)

@@ -72,3 +72,17 @@ def test_a_malformed_recorded_odometry_is_a_replay_error_naming_the_instant() ->
     instants[4] = Instant(instants[4].stamp, broken)
     with pytest.raises(ReplayError, match=r"the instant at 0\.080 s: invalid Odometry"):
         lockstep_instants(KEYS, instants)
+
+
+def test_scans_a_newer_one_passes_before_the_next_odometry_are_told() -> None:
+    """A laser at 40 Hz beside odometry at 10 Hz: each instant takes the newest scan (the three
+    after the last odometry answer no instant)."""
+    poses = [PoseSample(k * 100 * MS, 0.0, 0.0, 0.0) for k in range(4)]
+    problems: list[str] = []
+    instants = robot_instants(KEYS, [scan(t * MS) for t in range(0, 400, 25)], poses, problems)
+    assert len(instants) == 4
+    assert problems == [
+        "scan: 9 of 16 scans are left out, each followed by a newer one before the next "
+        "odometry (the laser is faster than the odometry: local-apf takes the newest scan at "
+        "each instant)"
+    ]

@@ -392,7 +392,12 @@ def test_each_planner_name_builds_the_planner_it_names(office_room: Path) -> Non
     [
         ({"k_rep": 0.0}, r": planner\.k_rep: must be > 0, got 0\.0; fix the value$"),
         ({"max_speed": 0.3}, r": planner\.max_speed: a limit of the robot; set robot\.max_speed$"),
-        ({"step": 0.1}, r": planner\.step: not a parameter of any local planner; use one of"),
+        (
+            {"step": 0.1},
+            r": planner\.step: not a parameter of any local planner; did you mean "
+            r"sim_step\?$",
+        ),
+        ({"qqq": 0.1}, r": planner\.qqq: not a parameter of any local planner; use one of"),
     ],
 )
 def test_planner_errors_name_the_field_and_the_fix(

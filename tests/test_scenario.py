@@ -184,6 +184,7 @@ def test_error_names_file_field_and_fix(tree: Path) -> None:
         ({"family": 3}, "family", "family name"),
         ({"timeout": 10**400}, "timeout", "finite number"),
         ({"timeout": 0.001}, "timeout", "shorter than one step (dt 0.05 s)"),
+        ({"planner": {"k_v": "1e300"}}, "planner.k_v", "write 1.0e+300: YAML reads an exponent"),
         ({"map": "../maps/\x00.yaml"}, "map", "not a usable path"),
         ({"map": "x" * 300}, "map", "not a usable path"),
     ],
@@ -254,6 +255,13 @@ def test_world_rejects_bad_start_and_goal(
     with pytest.raises(ScenarioError) as err:
         sc.world(office())
     assert err.value.field == field and words in str(err.value)
+
+
+def test_a_map_yaml_given_as_a_scenario_says_so(tree: Path) -> None:
+    with pytest.raises(ScenarioError) as err:
+        load_scenario(tree / "maps" / "office.yaml")
+    assert err.value.field == "document" and "a map_server map, not a scenario" in str(err.value)
+    assert "write a scenario that names it (map: office.yaml" in str(err.value)
 
 
 def test_world_rejects_a_start_whose_disc_reaches_past_the_map_edge(tree: Path) -> None:

@@ -72,8 +72,18 @@ def test_an_endpoint_zenoh_cannot_parse_is_one_line_naming_it(args: list[str], k
 @pytest.mark.parametrize(
     ("text", "service", "message"),
     [
-        ("robot_nme: robot\n", "map", "document: object contains unknown field `robot_nme`"),
-        ("map: {file: nosuch.yaml}\n", "map", "nosuch.yaml: file: not found"),
+        (
+            "robot_nme: robot\n",
+            "map",
+            "document: object contains unknown field `robot_nme` (did you mean `robot_name`?)",
+        ),
+        (
+            "local_apf: {zzz: 1}\n",
+            "map",
+            "local_apf: object contains unknown field `zzz` (its keys: scan_timeout_s,",
+        ),
+        ("map: {file: nosuch.yaml}\n", "map", "bad.yaml: map.file: no such file, /"),
+        ("scenario: nosuch.yaml\n", "map", "bad.yaml: scenario: no such file, /"),
         ("robot: {radius: -1}\n", "local-apf", "bad.yaml: robot.radius: expected `float` >= 0.0"),
         (
             "robot_bridge: {speed: .nan}\n",
@@ -89,7 +99,8 @@ def test_an_endpoint_zenoh_cannot_parse_is_one_line_naming_it(args: list[str], k
         (
             "local_apf: {planner: {k_atr: 1}}\n",
             "local-apf",
-            "bad.yaml: local_apf.planner.k_atr: not a parameter of any local planner; use one of",
+            "bad.yaml: local_apf.planner.k_atr: not a parameter of any local planner; did you mean "
+            "k_att?",
         ),
         (
             "local_apf: {planner: {guard_margin: -1}}\n",
@@ -99,7 +110,9 @@ def test_an_endpoint_zenoh_cannot_parse_is_one_line_naming_it(args: list[str], k
     ],
     ids=[
         "top-level typo",
+        "section's key unknown",
         "missing map",
+        "missing scenario",
         "negative radius",
         "nan speed",
         "negative timeout",

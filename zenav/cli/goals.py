@@ -92,6 +92,9 @@ def follow_goal(
 
     def show(progress: Progress) -> None:
         status = progress.status
+        if progress.out_of_reach:
+            bar.update(task, description="local-apf out of reach (the robot drives on alone)")
+            return
         if status is None:
             return
         left = 0.0 if status.state is NavState.SUCCEEDED else status.distance_remaining_m
@@ -122,6 +125,8 @@ def goal_summary(progress: Progress) -> dict[str, object]:
         message = "no final status before the wait timed out" + (
             f" (last: {message})" if message else ""
         )
+        if progress.out_of_reach:
+            message += "; local-apf was out of reach at the end (stopped, or the link to it cut)"
     return {
         "outcome": outcome,
         "time_s": status.time_s if status is not None else None,

@@ -89,14 +89,11 @@ def record(
 
 def _check_key_expression(key: str) -> None:
     """Fail with one line unless ``key`` is a Zenoh key expression."""
-    import zenoh
+    from zenav.services.transport import key_expression_problem
 
-    from zenav.services.transport import zenoh_reason
-
-    try:
-        zenoh.KeyExpr(key)
-    except zenoh.ZError as error:
-        fail(f"keys: {key!r} is no Zenoh key expression ({zenoh_reason(error)}); "
+    problem = key_expression_problem(key)
+    if problem is not None:
+        fail(f"keys: {key!r} is no Zenoh key expression ({problem}); "
              "e.g. zenav/robot/** or zenav/robot/scan")  # fmt: skip
 
 
@@ -458,6 +455,8 @@ def import_carmen(
         recorded = carmen_robot_side(log, robot)
     except ReplayError as error:
         fail(str(error))
+    for problem in recorded.problems:  # what replay would warn of, said where it is written
+        typer.echo(f"zenav import carmen: warning: {problem}", err=True)
     try:
         writer = RecordingWriter(output, views=True)
     except OSError as error:

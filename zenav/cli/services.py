@@ -70,6 +70,12 @@ def services_config(path: Path | None, **overrides: object) -> ServicesConfig:
         overrides["backend"] = Backend(str(backend))
     try:
         config = with_overrides(load_config(path), **overrides)
+        given = {"scenario": "--scenario" if overrides.get("scenario") else f"{path}: scenario",
+                 "map.file": f"{path}: map.file"}  # fmt: skip
+        for key, named in (("scenario", config.scenario), ("map.file", config.map.file)):
+            if named and not Path(named).is_file():
+                fail(f"{given[key]}: no such file, {named}; fix the path (a config's paths are "
+                     "relative to it)")  # fmt: skip
         # a bad scenario or local planner section is a one-line error here, not a failing
         # handler in local-apf once the map arrives
         scenario = load_scenario(config.scenario) if config.scenario else None

@@ -109,12 +109,14 @@ def sets(rows: Sequence[Any]) -> list[str]:
 def spl(summary: dict[str, Any]) -> float:
     """One run's success weighted by path length (Anderson et al. 2018, "On Evaluation of
     Embodied Navigation Agents"): ``l / max(p, l)`` if reached, else 0, ``l`` the planned
-    start-to-goal route's length and ``p`` the driven one. Their mean scores success and
-    length together, over every run: a detour costs a little, a failure all."""
+    start-to-goal route's length and ``p`` the driven one (1 for a goal reached where it
+    starts: no route, no detour). Their mean scores success and length together, over every run:
+    a detour costs a little, a failure all."""
     route = summary["route_length_m"]  # None: no route was planned
-    if summary["outcome"] != Outcome.REACHED or not route:
+    if summary["outcome"] != Outcome.REACHED or route is None:
         return 0.0
-    return float(route / max(summary["path_length_m"], route))
+    driven = summary["path_length_m"]
+    return float(route / max(driven, route)) if max(driven, route) > 0.0 else 1.0
 
 
 def tabulate(rows: Sequence[BatchRow]) -> list[dict[str, Any]]:

@@ -26,6 +26,7 @@ scan check (a near miss) or a contact with a wall (``collision_kind``).
 from __future__ import annotations
 
 import dataclasses
+import difflib
 import math
 import time
 from dataclasses import dataclass
@@ -242,11 +243,13 @@ def local_params(
     known = planner_keys(ApfParams) | planner_keys(DwaParams) | planner_keys(DwbParams)
     unknown = set(overrides) - known
     if unknown:
+        first = sorted(unknown)[0]
+        near = difflib.get_close_matches(first, known | GLOBAL_KEYS, n=1)
         raise ScenarioError(
             source,
-            f"{field}.{sorted(unknown)[0]}",
+            f"{field}.{first}",
             "not a parameter of any local planner",
-            f"use one of {sorted(known | GLOBAL_KEYS)}",
+            f"did you mean {near[0]}?" if near else f"use one of {sorted(known | GLOBAL_KEYS)}",
         )
     params_cls: LocalParams = ApfParams
     period: dict[str, float] = {"control_period": scenario.dt}

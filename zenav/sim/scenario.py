@@ -218,6 +218,15 @@ class _Reader:
             raise self.error(key, f"must be a mapping of names to values, got {brief(value)}")
         return value
 
+    def planner(self, value: object) -> dict[str, Any]:
+        """The ``planner:`` mapping, a number YAML read as text refused with the fix (the
+        planners check the rest)."""
+        mapping = self.mapping(value, "planner")
+        for name, item in mapping.items():
+            if isinstance(item, str) and _float_text(item):
+                self.number(item, f"planner.{name}")
+        return dict(mapping)
+
     def known_keys(self, data: dict[str, Any], key: str, known: tuple[str, ...]) -> None:
         for name in data:
             if name not in known:
@@ -320,6 +329,11 @@ def parse_scenario(data: object, source: str | Path, base_dir: str | Path) -> Sc
     src = str(source)
     r = _Reader(src)
     doc = r.mapping(data, "document")
+    if "image" in doc and "start" not in doc:
+        raise r.error(
+            "document", "a map_server map, not a scenario",
+            f"write a scenario that names it (map: {Path(src).name}, start: [x, y], goal: [x, y])",
+        )  # fmt: skip
     r.known_keys(doc, "", TOP_KEYS)
     for key in ("map", "start", "goal"):
         if key not in doc:
@@ -383,7 +397,7 @@ def parse_scenario(data: object, source: str | Path, base_dir: str | Path) -> Sc
         mode=SimMode(mode),
         step=step,
         odometry=r.params(OdometryParams, doc.get("odometry") or {}, "odometry"),
-        planner=dict(r.mapping(doc.get("planner") or {}, "planner")),
+        planner=r.planner(doc.get("planner") or {}),
         family=family,
     )
 

@@ -4,8 +4,8 @@ classic 2D datasets.
 One message per line, fields separated by spaces, ``#`` lines comments. zenav reads
 
 - ``ODOM x y theta tv rv accel ipc_timestamp ipc_hostname logger_timestamp``: the odometry;
-- the front laser, from the first of these kinds the log holds (a log may write one laser as
-  several; only one plays):
+- the front laser, from the one of these kinds the log holds the most lines of (a log may write
+  one laser as several, or a stray line of another; only one plays):
 
   - ``ROBOTLASER1 type start_angle fov resolution max_range accuracy remission_mode n r_1 ... r_n
     m e_1 ... e_m laser_x laser_y laser_theta robot_x robot_y robot_theta tv rv forward_safety
@@ -48,7 +48,7 @@ MAX_STAMP_S = 1e10
 FIELD_OF_VIEW = math.pi
 """A FLASER line's beams span 180 degrees."""
 LASERS = ("ROBOTLASER1", "FLASER", "RAWLASER1")
-"""The front laser's line kinds, the first a log holds played."""
+"""The front laser's line kinds; of those a log holds as many lines of, the first plays."""
 MESSAGES = frozenset(
     (
         *LASERS,
@@ -155,7 +155,8 @@ def read_carmen(path: Path) -> CarmenLog:
             reason = "fewer fields than its kind has" if short else str(error)
             seen = broken.setdefault(kind, Broken(0, number, reason))
             seen.count += 1
-    laser = next((kind for kind in LASERS if lasers[kind]), None)
+    held = [kind for kind in LASERS if lasers[kind]]  # the most lines; a tie, in LASERS' order
+    laser = max(held, key=lambda kind: len(lasers[kind])) if held else None
     if laser is None or not poses:
         missing = [what for what, none in ((f"laser ({', '.join(LASERS)})", laser is None),
                                            ("ODOM", not poses)) if none]  # fmt: skip

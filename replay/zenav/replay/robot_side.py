@@ -206,7 +206,9 @@ def robot_instants(
 ) -> list[Instant]:
     """One instant per odometry sample (a repeated stamp once), in stamp order: the clock, a
     ground truth of the odometry pose (no contact), the newest scan that came since the last
-    instant, and the odometry. Samples left out for a repeated stamp are told in ``problems``."""
+    instant, and the odometry. Samples left out for a repeated stamp, and scans left out for a
+    newer one before the same instant (a laser faster than the odometry), are told in
+    ``problems``."""
     stamps = {p.stamp for p in poses}
     if problems is not None and len(stamps) < len(poses):
         hint = f"every one is stamped {min(stamps)}" if len(stamps) == 1 else "check the stamps"
@@ -217,7 +219,7 @@ def robot_instants(
         )
     ordered = sorted(scans, key=lambda scan: scan.header.stamp)
     instants: list[Instant] = []
-    next_scan, newest, distance = 0, None, 0.0
+    next_scan, newest, distance, passed = 0, None, 0.0, 0
     last: PoseSample | None = None
     for sample in sorted(poses, key=lambda p: p.stamp):
         if last is not None and sample.stamp == last.stamp:
@@ -229,6 +231,7 @@ def robot_instants(
             next_scan += 1
         if due:
             newest = due[-1].header.stamp
+            passed += len(due) - 1
         if last is not None:
             distance += math.hypot(sample.x - last.x, sample.y - last.y)
         last = sample
@@ -241,4 +244,10 @@ def robot_instants(
         odom = Odometry(header=header, child_frame_id=sample.base, pose=pose, twist=twist)
         messages.append((keys.odom, encode(odom)))
         instants.append(Instant(t, messages))
+    if problems is not None and passed:
+        problems.append(
+            f"scan: {passed} of {len(scans)} scans are left out, each followed by a newer one "
+            "before the next odometry (the laser is faster than the odometry: local-apf takes "
+            "the newest scan at each instant)"
+        )
     return instants

@@ -37,8 +37,8 @@ from zenav.services.transport import ZenohSettings, open_session
 
 LOCAL = "local-apf"
 """The service that takes goals (its navigator owns the mission)."""
-ALIVE = "alive"
-"""The follower's inbox key for local-apf's liveliness token coming back."""
+ALIVE, GONE = "alive", "gone"
+"""The follower's inbox keys for local-apf's liveliness token coming back, and going."""
 
 
 XY = tuple[float, float]
@@ -62,6 +62,7 @@ class Progress:
     routes: list[Route] = field(default_factory=list)
     tracks: dict[int, list[XY]] = field(default_factory=dict)
     lost: bool = False  # local-apf came back without the goal
+    out_of_reach: bool = False  # local-apf's token is gone: stopped, or the link to it cut
 
     @property
     def path_length_m(self) -> float:
@@ -191,8 +192,7 @@ class Client:
             return lambda sample: inbox.put((key, sample.payload.to_bytes()))
 
         def on_token(sample: zenoh.Sample) -> None:
-            if sample.kind == zenoh.SampleKind.PUT:
-                inbox.put((ALIVE, b""))
+            inbox.put((ALIVE if sample.kind == zenoh.SampleKind.PUT else GONE, b""))
 
         keys = self.keys
         subscribers = [
@@ -211,7 +211,12 @@ class Client:
                     key, payload = inbox.get(timeout=0.1)
                 except queue.Empty:
                     continue
+                if key == GONE:  # the robot drives its route alone meanwhile; the wait goes on
+                    progress.out_of_reach = True
+                    on_progress(progress)
+                    continue
                 if key == ALIVE:  # local-apf (re)joined: restarted, or its link came back
+                    progress.out_of_reach = False
                     status = self.status()
                     if status is None:
                         continue

@@ -7,6 +7,8 @@ and bad values are errors naming the file, the field and the fix.
 
 from __future__ import annotations
 
+import difflib
+import re
 from enum import StrEnum
 from pathlib import Path
 from typing import Annotated, Literal
@@ -227,8 +229,29 @@ def load_config(path: str | Path | None) -> ServicesConfig:
 
 
 def _field(message: str) -> str:
-    """msgspec's ``"Expected ..., got ... - at `$.a.b`"`` as ``"a.b: expected ..."``."""
+    """msgspec's ``"Expected ..., got ... - at `$.a.b`"`` as ``"a.b: expected ..."``, and for an
+    unknown key the nearest known one of its section (or the section's keys)."""
     problem, at, where = message.rpartition(" - at `$.")
     if not at:  # the document's own keys: msgspec names no path
         problem, where = message, "document"
-    return f"{where.rstrip('`')}: {problem[:1].lower()}{problem[1:]}"
+    where = where.rstrip("`")
+    found = f"{where}: {problem[:1].lower()}{problem[1:]}"
+    unknown = re.fullmatch(r"Object contains unknown field `(.+)`", problem)
+    section = _section(ServicesConfig, [] if where == "document" else where.split("."))
+    if unknown is None or section is None:
+        return found
+    names = [f.encode_name for f in msgspec.structs.fields(section)]
+    near = difflib.get_close_matches(unknown[1], names, n=1)
+    return found + (f" (did you mean `{near[0]}`?)" if near else f" (its keys: {', '.join(names)})")
+
+
+def _section(struct: type, path: list[str]) -> type | None:
+    """The Struct type at ``path`` (keys) below ``struct``; None where the path leaves Structs."""
+    for key in path:
+        field = next((f for f in msgspec.structs.fields(struct) if f.encode_name == key), None)
+        if field is None or not (
+            isinstance(field.type, type) and issubclass(field.type, msgspec.Struct)
+        ):
+            return None
+        struct = field.type
+    return struct

@@ -459,7 +459,7 @@ class Controller:
             state=mission.state,
             outcome=outcome,
             distance_remaining_m=remaining,
-            time_s=max(stamp - to_seconds(mission.start_ns), 0.0),
+            time_s=max((stamp_ns - mission.start_ns) / 1e9, 0.0),  # of ints: no float noise
             path_length_m=mission.path_length_m,
             replans=replans,
             route_id=max(mission.route_id, 0),

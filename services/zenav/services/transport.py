@@ -172,6 +172,15 @@ FILE_KEYS = (
 """The keys of a Zenoh config that name files: relative, they resolve against its folder."""
 
 
+def key_expression_problem(key: str) -> str | None:
+    """Why ``key`` is no Zenoh key expression (None: it is one)."""
+    try:
+        zenoh.KeyExpr(key)
+    except zenoh.ZError as error:
+        return zenoh_reason(error)
+    return None
+
+
 def zenoh_reason(error: Exception) -> str:
     """Zenoh's error text on one line, without the Rust source path it ends with."""
     return " ".join(re.split(r"\s+at /", str(error))[0].split())
@@ -241,6 +250,11 @@ def open_session(
                 "zenav up or router?); stop that one, or pick another endpoint with --listen"
             ) from None
         where = ", ".join(resolved.connect or resolved.listen or [])
+        if "invalid port" in reason:
+            raise SessionError(
+                f"{where}: not an endpoint Zenoh can open ({reason}); give a port from 1 to "
+                "65535, e.g. tcp/127.0.0.1:7447"
+            ) from None
         raise SessionError(
             f"{where}: cannot open a Zenoh session as {identity!r} ({reason}); check that the "
             "router is up, and the certificate and credentials it expects"
