@@ -202,3 +202,10 @@ def test_no_output_may_overwrite_the_recording_or_its_golden(tmp_path: Path) -> 
         assert done.stderr.startswith(f"zenav: {field}") and words in done.stderr, done.stderr
     assert mission.read_bytes() == MISSION.read_bytes()
     assert golden.read_bytes() == ANSWERS.read_bytes()
+
+
+def test_a_remap_from_a_key_the_recording_lacks_is_one_line() -> None:
+    done = run_zenav("replay", str(MISSION), "--scenario", str(SCENARIO),
+                     "--remap", "zenav/r2/scan:scan")  # fmt: skip
+    assert done.returncode == 2 and "Traceback" not in done.stderr, done.stderr
+    assert done.stderr.startswith(f"zenav: remap: {MISSION} has no channel 'zenav/r2/scan'")

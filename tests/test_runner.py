@@ -6,6 +6,7 @@ Every map is built here and saved with :func:`zenav.mapio.save_map` next to its 
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from pathlib import Path
 from typing import Any
@@ -223,8 +224,12 @@ def test_a_collision_ends_the_run_and_says_what_was_hit(tmp_path: Path) -> None:
     clear = write_scenario(
         tmp_path, "clear", walled(9.0, 3.0), RES, start=[1.0, 1.5, 0.0], goal=[3.0, 1.5]
     )
-    summary = simulate(clear).summary()
+    reached = simulate(clear)
+    summary = reached.summary()
     assert summary["collision_kind"] is None
+    # The navigator's scan check ending a run without a true contact says so.
+    called = dataclasses.replace(reached, outcome=Outcome.COLLISION)
+    assert called.summary()["collision_kind"] == "scan"
     assert summary["min_obstacle_clearance_m"] is None  # no obstacle to measure against
     assert summary["collision_moving"] == summary["collision_at_rest"] == 0
 

@@ -143,6 +143,15 @@ class RunResult:
     collision_at_rest: int = 0  # ... while it was at rest: an obstacle ran into it
     reason: str = ""  # why no route could be followed (a no_path run; "" otherwise)
 
+    @property
+    def collision_kind(self) -> str | None:
+        """What the run's first contact was with (:class:`~zenav.sim.world.CollisionKind`), or
+        ``"scan"`` for a collision the navigator's own scan check called with no true contact
+        (returns inside its footprint as it believed itself placed); None without one."""
+        if self.contact is not None:
+            return self.contact.value
+        return "scan" if self.outcome is Outcome.COLLISION else None
+
     def summary(self, *, trajectory: bool = True) -> dict[str, Any]:
         """A JSON-ready summary; ``trajectory`` rows are ``[t, x, y, yaw]``."""
         steps = self.control_step_ms
@@ -156,7 +165,7 @@ class RunResult:
             "cycles": self.cycles,
             "min_clearance_m": self.min_clearance_m,
             "collisions": self.collisions,
-            "collision_kind": None if self.contact is None else self.contact.value,
+            "collision_kind": self.collision_kind,
             "min_obstacle_clearance_m": self.min_obstacle_clearance_m,
             "collision_moving": self.collision_moving,
             "collision_at_rest": self.collision_at_rest,

@@ -115,6 +115,10 @@ def read_recording(
     with path.open("rb") as stream:
         _, records, truncated = readable_records(path, stream)
     topics = {r.id: r.topic for r in records if isinstance(r, Channel)}
+    missing = sorted(set(remaps) - set(topics.values()))
+    if missing:
+        raise ReplayError(f"remap: {path} has no channel {missing[0]!r}; its channels: "
+                          f"{', '.join(sorted(set(topics.values())))}")  # fmt: skip
     messages = [r for r in records if isinstance(r, Message) and r.channel_id in topics]
     messages.sort(key=lambda message: message.log_time)  # stable: file order within a stamp
     for message in messages:
