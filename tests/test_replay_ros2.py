@@ -34,12 +34,13 @@ def drive_away_bag(
     refused: bool = False,
     mount_topic: str = "/tf_static",
     t0: int = 1_700_000_000 * 1_000_000_000,
+    chunk_size: int = 1 << 20,
 ) -> None:
     """3 s of a robot driving along +x at 0.5 m/s from the origin, odometry at 20 Hz, a scan
     every other odometry, of the wall at x = -3 behind it, from stamp ``t0`` (ns); ``refused``:
     and an odometry sample and a scan that zenav's types refuse (a driver's uninitialised first
-    ones); the laser's mount on ``mount_topic``."""
-    bag = Ros2Bag(path)
+    ones); the laser's mount on ``mount_topic``; written in chunks of ``chunk_size`` bytes."""
+    bag = Ros2Bag(path, chunk_size)
     if refused:
         bag.odometry(t0 - 2, math.nan, 0.0, 0.0, 0.0, 0.0)
         bag.scan(t0 - 1, "/laser", math.nan, 0.1, [1.0, 1.0])
@@ -220,3 +221,15 @@ def test_a_bag_whose_stamps_are_all_zero_warns_that_it_plays_as_one_instant(
         "odometry: 9 of 10 samples repeat an earlier one's stamp and are left out, leaving 1 "
         "(every one is stamped 0: a replay runs on the header stamps)"
     ]
+
+
+def test_a_bag_cut_short_plays_up_to_its_cut(tmp_path: Path) -> None:
+    """Its summary is lost with its end: it is read record by record, as ``zenav info`` reads
+    it, the instants before the cut those of the whole bag."""
+    whole, cut = tmp_path / "whole.mcap", tmp_path / "cut.mcap"
+    drive_away_bag(whole, chunk_size=16_384)  # several chunks: a cut keeps the first ones
+    cut.write_bytes(whole.read_bytes()[: whole.stat().st_size * 2 // 3])
+    full, short = read_ros2_bag(whole), read_ros2_bag(cut)
+    assert 0 < len(short.instants) < len(full.instants)
+    assert short.instants == full.instants[: len(short.instants)]
+    assert any("cut short, read up to its last complete record" in p for p in short.problems)

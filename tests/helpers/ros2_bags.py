@@ -70,11 +70,12 @@ def quaternion(yaw: float) -> dict[str, float]:
 
 
 class Ros2Bag:
-    """A ROS 2 bag being written at ``path``; :meth:`close` when done."""
+    """A ROS 2 bag being written at ``path`` in chunks of ``chunk_size`` bytes (a recorder's
+    default: 1 MiB); :meth:`close` when done."""
 
-    def __init__(self, path: Path) -> None:
+    def __init__(self, path: Path, chunk_size: int = 1 << 20) -> None:
         self._file = path.open("wb")
-        self.writer = Writer(self._file)
+        self.writer = Writer(self._file, chunk_size=chunk_size)
         self.scan_schema = self.writer.register_msgdef("sensor_msgs/msg/LaserScan", LASER_SCAN)
         self.odom_schema = self.writer.register_msgdef("nav_msgs/msg/Odometry", ODOMETRY)
         self.tf_schema = self.writer.register_msgdef("tf2_msgs/msg/TFMessage", TF_MESSAGE)

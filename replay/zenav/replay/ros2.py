@@ -23,6 +23,7 @@ from pathlib import Path
 from typing import Any, TypeVar
 
 from mcap.reader import make_reader
+from mcap.records import Channel, Message, Schema
 from mcap_ros2.decoder import DecoderFactory
 
 from zenav.messages import Odometry
@@ -37,6 +38,7 @@ from zenav.messages.ros2 import (
     wire_odometry,
     wire_scan,
 )
+from zenav.replay.info import READ_ERRORS, readable_records
 from zenav.replay.robot_side import PoseSample, Recorded, ReplayError, robot_instants
 from zenav.replay.rosbag2 import bag_file, is_rosbag2, rosbag2_messages
 
@@ -62,7 +64,7 @@ def read_ros2_bag(
     path, missing = bag_file(path)
     if missing:
         problems.append(missing)
-    for name, topic, decoded in _decoded(path, remaps or {}):
+    for name, topic, decoded in _decoded(path, remaps or {}, problems):
         if name == SCAN:
             scans.append(decoded)
         elif name == ODOM:
@@ -136,9 +138,12 @@ def _converted(
     return kept
 
 
-def _decoded(path: Path, remaps: Mapping[str, str]) -> Iterator[tuple[str, str, Any]]:
+def _decoded(
+    path: Path, remaps: Mapping[str, str], problems: list[str]
+) -> Iterator[tuple[str, str, Any]]:
     """``(type name, topic, message)`` of the bag's played topics in log-time order: a bare MCAP
-    file through mcap-ros2-support, a rosbag2 folder or ``.db3`` file through rosbags."""
+    file through mcap-ros2-support, a rosbag2 folder or ``.db3`` file through rosbags; a bag cut
+    short up to its cut, told in ``problems``."""
     choose = functools.partial(_topics, remaps=remaps)
     if is_rosbag2(path):
         for name, topic, _, message in rosbag2_messages(path, choose):
@@ -146,10 +151,13 @@ def _decoded(path: Path, remaps: Mapping[str, str]) -> Iterator[tuple[str, str, 
         return
     with path.open("rb") as stream:
         reader = make_reader(stream, decoder_factories=[DecoderFactory()])
-        summary = reader.get_summary()
-        if summary is None:
-            raise ReplayError(f"{path}: the bag has no summary (cut short?); check it with "
-                              "zenav info")  # fmt: skip
+        try:
+            summary = reader.get_summary()
+        except READ_ERRORS:  # its end is cut off: the footer is garbage
+            summary = None
+        if summary is None:  # a streamed bag, or one cut short: read it record by record
+            yield from _streamed(path, choose, problems)
+            return
         names = {sid: schema.name for sid, schema in summary.schemas.items()}
         typed = {c.topic: names.get(c.schema_id) for c in summary.channels.values()}
         topics = choose(path, typed)
@@ -157,6 +165,35 @@ def _decoded(path: Path, remaps: Mapping[str, str]) -> Iterator[tuple[str, str, 
             topics=topics, log_time_order=True
         ):
             yield (schema.name if schema is not None else ""), channel.topic, decoded
+
+
+def _streamed(
+    path: Path, choose: Callable[[Path, dict[str, str | None]], list[str]], problems: list[str]
+) -> Iterator[tuple[str, str, Any]]:
+    """:func:`_decoded` for a bag without a summary (written streaming, or cut short): its
+    records in file order up to the last it can read, as ``zenav info`` reads them."""
+    with path.open("rb") as stream:
+        _, records, truncated = readable_records(path, stream)
+    if truncated is not None:
+        problems.append(f"{path}: cut short, read up to its last complete record ({truncated})")
+    schemas = {r.id: r for r in records if isinstance(r, Schema)}
+    channels = {r.id: r for r in records if isinstance(r, Channel)}
+    typed = {
+        c.topic: schemas[c.schema_id].name if c.schema_id in schemas else None
+        for c in channels.values()
+    }
+    topics = set(choose(path, typed))
+    played = [r for r in records if isinstance(r, Message) and r.channel_id in channels
+              and channels[r.channel_id].topic in topics]  # fmt: skip
+    factory, decoders = DecoderFactory(), {}
+    for message in sorted(played, key=lambda m: m.log_time):
+        channel = channels[message.channel_id]
+        schema = schemas.get(channel.schema_id)
+        if channel.id not in decoders:
+            decoders[channel.id] = factory.decoder_for(channel.message_encoding, schema)
+        decode = decoders[channel.id]
+        if schema is not None and decode is not None:
+            yield schema.name, channel.topic, decode(message.data)
 
 
 def _topics(path: Path, typed: Mapping[str, str | None], remaps: Mapping[str, str]) -> list[str]:
