@@ -18,6 +18,7 @@ from zenav.local.types import Pose2D
 from zenav.messages import Clock, LaserScan, Odometry, decode
 from zenav.perception.scan import LaserScan as Scan
 from zenav.replay.compare import first_divergence, outputs
+from zenav.replay.info import recording_info
 from zenav.replay.robot_side import ReplayError
 from zenav.replay.ros2 import read_ros2_bag
 
@@ -209,18 +210,26 @@ def test_a_bag_whose_stamps_are_all_zero_warns_that_it_plays_as_one_instant(
     tmp_path: Path,
 ) -> None:
     path = tmp_path / "unstamped.mcap"
-    bag = Ros2Bag(path)  # a driver that never set its header stamps
+    bag = Ros2Bag(path)  # a driver that never set its header stamps, logged as they came
     bag.static_tf(0, "base_link", "laser", 0.0, 0.0, 0.0)
     for k in range(10):
-        bag.odometry(0, 0.05 * k, 0.0, 0.0, 0.5, 0.0)
+        bag.odometry(0, 0.05 * k, 0.0, 0.0, 0.5, 0.0, logged=k * 50_000_000)
         bag.scan(0, "laser", -math.pi / 2, math.pi / 2, [2.0, 2.0, 2.0])
     bag.close()
     recorded = read_ros2_bag(path)
     assert len(recorded.instants) == 1
     assert recorded.problems == [
         "odometry: 9 of 10 samples repeat an earlier one's stamp and are left out, leaving 1 "
-        "(every one is stamped 0: a replay runs on the header stamps)"
+        "(every one is stamped 0: a replay runs on the header stamps)",
+        "scan: 9 of 10 scans are left out, each followed by a newer one before the next "
+        "odometry (local-apf takes the newest scan at each instant: a laser faster than the "
+        "odometry, or stamps that repeat)",
     ]
+    # zenav info checks the header stamps replay plays by, not the (clean) log times.
+    problems = recording_info(path).problems()
+    assert "/odom: 9 messages repeat the stamp of the one before (replay plays one a stamp)" in (
+        problems
+    )
 
 
 def test_a_bag_cut_short_plays_up_to_its_cut(tmp_path: Path) -> None:

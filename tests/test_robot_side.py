@@ -83,6 +83,6 @@ def test_scans_a_newer_one_passes_before_the_next_odometry_are_told() -> None:
     assert len(instants) == 4
     assert problems == [
         "scan: 9 of 16 scans are left out, each followed by a newer one before the next "
-        "odometry (the laser is faster than the odometry: local-apf takes the newest scan at "
-        "each instant)"
+        "odometry (local-apf takes the newest scan at each instant: a laser faster than the "
+        "odometry, or stamps that repeat)"
     ]

@@ -92,7 +92,11 @@ class Ros2Bag:
         }
         self.writer.write_message(topic, self.tf_schema, {"transforms": [transform]}, ns, ns)
 
-    def odometry(self, ns: int, x: float, y: float, yaw: float, v: float, omega: float) -> None:
+    def odometry(
+        self, ns: int, x: float, y: float, yaw: float, v: float, omega: float,
+        logged: int | None = None,
+    ) -> None:  # fmt: skip
+        """An odometry sample stamped ``ns``, logged at ``logged`` (default: the same)."""
         message = {
             "header": {"stamp": stamp(ns), "frame_id": "odom"},
             "child_frame_id": "base_link",
@@ -102,7 +106,8 @@ class Ros2Bag:
                                 "angular": {"x": 0.0, "y": 0.0, "z": omega}},
                       "covariance": [0.0] * 36},
         }  # fmt: skip
-        self.writer.write_message("/odom", self.odom_schema, message, ns, ns)
+        at = ns if logged is None else logged
+        self.writer.write_message("/odom", self.odom_schema, message, at, at)
 
     def scan(
         self,

@@ -52,6 +52,7 @@ class ChannelInfo:
     type: str
     encoding: str
     stamped: bool = True  # publish times are stamps (zenav); else 0 means "use the log time"
+    header: bool = False  # a ROS 2 scan or odometry: its header stamp, which replay plays by
     ordered: bool = True  # one clock: a stamp before the last is a problem
     count: int = 0
     first_s: float | None = None
@@ -61,6 +62,7 @@ class ChannelInfo:
     """A gap longer than this (s) is reported; None: by the topic's name (:data:`GAP_S`)."""
     backwards: int = 0
     duplicates: int = 0
+    repeats: int = 0  # other messages at the stamp of the one before: replay plays one
     gaps: list[tuple[float, float]] = field(default_factory=list)
     _last_stamp: int | None = field(default=None, repr=False)
     _last_data: bytes | None = field(default=None, repr=False)
@@ -73,8 +75,11 @@ class ChannelInfo:
         return (self.count - 1) / span if span > 0.0 else None
 
     def add(self, message: Message) -> None:
-        """Count an MCAP message (its publish time, or its log time for a bag without one)."""
+        """Count an MCAP message (a ROS 2 sensor's header stamp; else its publish time, or its
+        log time for a bag without one)."""
         stamp = message.publish_time if self.stamped else message.publish_time or message.log_time
+        if self.header:
+            stamp = _cdr_header_stamp(message.data, stamp)
         self.add_stamped(stamp, message.data)
 
     def add_stamped(self, stamp: int, data: bytes) -> None:
@@ -85,6 +90,8 @@ class ChannelInfo:
                 self.backwards += 1
             elif stamp == self._last_stamp and data == self._last_data:
                 self.duplicates += 1
+            elif stamp == self._last_stamp:
+                self.repeats += 1
             limit = self.gap_s if self.gap_s is not None else _gap_limit(self.topic)
             if limit is not None and (stamp - self._last_stamp) / 1e9 > limit:
                 self.gaps.append((self._last_stamp / 1e9, seconds))
@@ -103,6 +110,9 @@ class ChannelInfo:
             found.append(f"{self.topic}: {self.backwards} stamps go backwards")
         if self.duplicates:
             found.append(f"{self.topic}: {self.duplicates} duplicate messages")
+        if self.repeats:
+            found.append(f"{self.topic}: {self.repeats} messages repeat the stamp of the one "
+                         "before (replay plays one a stamp)")  # fmt: skip
         for start, end in self.gaps[:MAX_LISTED]:
             found.append(
                 f"{self.topic}: gap of {end - start:.3f} s after t = {start - origin_s:.3f} s"
@@ -123,6 +133,7 @@ class ChannelInfo:
             "decodable": self.decodable,
             "backwards": self.backwards,
             "duplicates": self.duplicates,
+            "repeats": self.repeats,
             "gaps": len(self.gaps),
         }
 
@@ -168,6 +179,16 @@ class RecordingInfo:
             "channels": [c.summary() for c in self.channels],
             "problems": self.problems(),
         }
+
+
+def _cdr_header_stamp(data: bytes, default: int) -> int:
+    """The header stamp (ns) a CDR message begins with (after its 4-byte encapsulation: the
+    ``builtin_interfaces/Time`` of ``std_msgs/Header``); ``default`` if it is too short."""
+    if len(data) < 12:
+        return default
+    order = "<" if data[1] & 1 else ">"  # CDR_LE is 0x0001
+    seconds, nanoseconds = struct.unpack_from(f"{order}iI", data, 4)
+    return seconds * 1_000_000_000 + nanoseconds
 
 
 def _gap_limit(topic: str) -> float | None:
@@ -262,6 +283,9 @@ def recording_info(path: str | Path) -> RecordingInfo:
                 schema.name if schema is not None else "",
                 record.message_encoding,
                 stamped=header.profile == PROFILE,
+                header=record.message_encoding == "cdr"
+                and schema is not None
+                and schema.name in ROS2_TYPES[:2],
                 ordered=schema is None or schema.name not in TRANSFORM_TYPES,
                 decodable=_decodable(schema, record),
             )

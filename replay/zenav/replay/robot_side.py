@@ -251,7 +251,7 @@ def robot_instants(
     if problems is not None and passed:
         problems.append(
             f"scan: {passed} of {len(scans)} scans are left out, each followed by a newer one "
-            "before the next odometry (the laser is faster than the odometry: local-apf takes "
-            "the newest scan at each instant)"
+            "before the next odometry (local-apf takes the newest scan at each instant: a laser "
+            "faster than the odometry, or stamps that repeat)"
         )
     return instants
