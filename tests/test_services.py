@@ -178,13 +178,15 @@ def test_cancel_stops_the_robot_and_the_goal_says_canceled() -> None:
         assert eventually(lambda: any(c.twist.v > 0.1 for c in commands), 10.0)
         assert run_zenav("cancel", "--connect", endpoint).returncode == 0
         out, _ = waiting.communicate(timeout=30)
+        # The zero command follows the canceled status: the newest command, before another goal.
+        stopped = eventually(lambda: commands[-1].twist.v == commands[-1].twist.omega == 0.0, 10.0)
         # A second goal counts its own distance, not the simulator's since its start.
         second = run_zenav("goal", str(spec.start.x), str(spec.start.y), "--wait", "--json",
                            "--timeout", "4", "--connect", endpoint)  # fmt: skip
         session.close()
     assert waiting.returncode == 8, out
     assert json.loads(out)["outcome"] == "canceled"
-    assert commands[-1].twist.v == 0.0 and commands[-1].twist.omega == 0.0
+    assert stopped, commands[-3:]
     first, back = json.loads(out), json.loads(second.stdout)
     assert first["path_length_m"] > 0.05  # it drove before the cancel
     # Back to the start: as far as it had come and braked after the cancel (at most from its
