@@ -191,5 +191,9 @@ def test_zenav_sim_records_the_run_it_prints(tmp_path: Path) -> None:
     final = max(truths, key=lambda t: t.header.stamp)
     assert final.header.stamp == round(summary["time_s"] * 1e9)
     assert final.distance_m == summary["path_length_m"]
+    # Recorded from before the services start: the first scan's tracks too, which local-apf
+    # publishes once, while the clock holds at zero for the goal.
+    tracked = make_reader(path.open("rb")).iter_messages(topics=["zenav/robot/obstacles"])
+    assert min(message.publish_time for _, _, message in tracked) == 0
     refused = run_zenav("sim", str(STATIC), "--record", str(path), "--planner", "apf")
     assert refused.returncode == 2 and "record:" in refused.stderr

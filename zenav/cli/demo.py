@@ -8,8 +8,9 @@ shows its progress, then prints a summary and plots what the services saw.
 
 from __future__ import annotations
 
+import functools
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated
+from typing import TYPE_CHECKING, Annotated, cast
 
 import numpy as np
 import typer
@@ -21,6 +22,7 @@ from zenav.shipped import scenarios_folder
 
 if TYPE_CHECKING:
     from zenav.grid import OccupancyGrid
+    from zenav.replay.recorder import Recorder
     from zenav.services.client import Progress
 
 DEMO_SCENARIO = Path("demo") / "office_doorway.yaml"
@@ -70,16 +72,16 @@ def demo(
     x, y = scenario.goal
     wall_budget = scenario.timeout / (1.0 if lockstep else speed) + 60.0
     try:
+        record_from = functools.partial(recording, path=record, robot="robot")
         with (
             log.open("w+b") as output,
-            local_network(names, flags, start_timeout_s=START_TIMEOUT_S, output=output, say=say)
-            as net,
-            recording(net.session, record, net.keys.robot) as recorder,
+            local_network(names, flags, start_timeout_s=START_TIMEOUT_S, output=output, say=say,
+                          attach=record_from) as net,  # recording from the start
         ):  # fmt: skip
             say(f"goal ({x:g}, {y:g}) from ({scenario.start.x:g}, {scenario.start.y:g})")
             progress = follow_goal(net.client, Pose2D(x, y), scenario.goal_tolerance,
                                    wall_budget, quiet=as_json)  # fmt: skip
-            recorded_to_end(recorder, progress, net.keys)
+            recorded_to_end(cast("Recorder | None", net.attached), progress, net.keys)
     except NetworkError as error:
         fail(f"{str(error).splitlines()[0]}; see {log}", GoalExit.UNAVAILABLE)
     summary = goal_summary(progress)

@@ -2,8 +2,9 @@
 
 from __future__ import annotations
 
+import functools
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated
+from typing import TYPE_CHECKING, Annotated, cast
 
 import typer
 
@@ -11,6 +12,7 @@ from zenav.choices import PlannerName, SimMode
 from zenav.cli.common import check_plot, echo_json, fail
 
 if TYPE_CHECKING:
+    from zenav.replay.recorder import Recorder
     from zenav.sim.scenario import Scenario
 
 EXIT_NOT_REACHED = 1
@@ -85,15 +87,13 @@ def _record_through_services(path: Path, scenario: Scenario, record: Path) -> No
     names = [service.value for service in PROFILES[Profile.ALL]]
     flags = ["--scenario", str(path.resolve()), "--lockstep"]
     x, y = scenario.goal
+    record_from = functools.partial(recording, path=record, robot="robot")
     try:
-        with (
-            local_network(names, flags) as net,
-            recording(net.session, record, net.keys.robot) as recorder,
-        ):
+        with local_network(names, flags, attach=record_from) as net:  # recording from the start
             budget = scenario.timeout + 60.0
             progress = follow_goal(
                 net.client, Pose2D(x, y), scenario.goal_tolerance, budget, quiet=True
             )
-            recorded_to_end(recorder, progress, net.keys)
+            recorded_to_end(cast("Recorder | None", net.attached), progress, net.keys)
     except NetworkError as error:
         fail(f"record: {str(error).splitlines()[0]}")

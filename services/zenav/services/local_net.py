@@ -19,7 +19,7 @@ import tempfile
 import threading
 import time
 from collections.abc import Callable, Iterator, Sequence
-from contextlib import contextmanager
+from contextlib import AbstractContextManager, contextmanager, nullcontext
 from dataclasses import dataclass, field
 from types import FrameType
 from typing import IO
@@ -52,6 +52,8 @@ class LocalNetwork:
     session: zenoh.Session
     keys: RobotKeys
     _log: IO[bytes]
+    attached: object = None
+    """What ``attach`` gave for the session (see :func:`local_network`), None without one."""
     _events: list[str] = field(default_factory=list)
 
     @property
@@ -116,13 +118,16 @@ def local_network(
     start_timeout_s: float = START_TIMEOUT_S,
     output: IO[bytes] | None = None,
     say: Callable[[str], None] | None = None,
+    attach: Callable[[zenoh.Session], AbstractContextManager[object]] | None = None,
 ) -> Iterator[LocalNetwork]:
     """``services`` (names of ``zenav run``) with ``flags`` (``--scenario F``, ``--config F``,
     ``--lockstep``...) on a private endpoint, alive, for the block; see the module docstring.
     The services' output goes to ``output`` (a readable file; default a temporary one), the
-    supervisor's lines also to ``say``."""
+    supervisor's lines also to ``say``. ``attach`` is entered on the session before the
+    services start, and left after they stop (a recorder: it misses none of their messages);
+    what it gives is the network's ``attached``."""
     units = [(name, robot, name, flags) for name in services]
-    with _network(units, RobotKeys(robot), start_timeout_s, output, say) as net:
+    with _network(units, RobotKeys(robot), start_timeout_s, output, say, attach) as net:
         yield net
 
 
@@ -154,6 +159,7 @@ def _network(
     start_timeout_s: float,
     output: IO[bytes] | None,
     say: Callable[[str], None] | None,
+    attach: Callable[[zenoh.Session], AbstractContextManager[object]] | None = None,
 ) -> Iterator[LocalNetwork]:
     """The (label, robot, service, flags) ``units`` as ``zenav run`` processes under one
     supervisor; the body of :func:`local_network` and :func:`fleet_network`."""
@@ -168,8 +174,11 @@ def _network(
         previous = signal.signal(signal.SIGTERM, _raise_interrupt)  # SIGTERM unwinds as Ctrl-C
     session = open_session(ZenohSettings(connect=[], listen=[endpoint]))
     try:
-        with output or tempfile.TemporaryFile() as log:
-            net = LocalNetwork(endpoint, session, keys, log)
+        with (
+            output or tempfile.TemporaryFile() as log,
+            attach(session) if attach is not None else nullcontext() as attached,
+        ):
+            net = LocalNetwork(endpoint, session, keys, log, attached)
 
             def event(line: str) -> None:
                 net._events.append(line)
