@@ -124,6 +124,18 @@ def test_ros2_bags_list_every_channel_and_skip_the_ones_zenav_does_not_decode() 
     assert any("/topic" in p and "skipped" in p for p in report["problems"])
 
 
+def test_a_rosbag2_folder_in_mcap_storage_reads_as_its_file(tmp_path: Path) -> None:
+    """The talker fixture as ``ros2 bag record`` left it: its folder lists its 20 messages
+    (rosbags' reader yielded none of them)."""
+    folder = tmp_path / "talker"
+    folder.mkdir()
+    (folder / "talker.mcap").write_bytes((FIXTURES / "talker_talker.mcap").read_bytes())
+    (folder / "metadata.yaml").write_bytes((FIXTURES / "talker_metadata.yaml").read_bytes())
+    report = recording_info(folder).summary()
+    assert report["messages"] == 20
+    assert {c["topic"]: c["count"] for c in report["channels"]}["/topic"] == 10
+
+
 def test_out_of_order_duplicate_and_late_messages_are_reported(tmp_path: Path) -> None:
     path = tmp_path / "odd.mcap"
     with RecordingWriter(path) as writer:

@@ -13,6 +13,7 @@ from collections.abc import Callable, Iterator, Mapping
 from pathlib import Path
 from typing import Any
 
+import yaml
 from rosbags.interfaces import ConnectionExtRosbag2
 from rosbags.rosbag2 import Reader, ReaderError
 
@@ -31,17 +32,39 @@ def is_rosbag2(path: Path) -> bool:
 
 
 def bag_file(path: Path) -> tuple[Path, str | None]:
-    """What to read of ``path``: itself, or the one storage file of a bag folder without its
-    ``metadata.yaml`` (``ros2 bag record`` writes it last, so a recorder stopped hard leaves
-    none), with a problem saying so; :class:`ReplayError` for such a folder of several files."""
-    if not path.is_dir() or (path / "metadata.yaml").exists():
+    """What to read of ``path``: itself; the one file of a bag folder in MCAP storage, read as a
+    bare MCAP bag (an MCAP file carries its own index and schemas, and rosbags' reader yields
+    none of the messages of some, such as the talker fixture's); or the one storage file of a
+    bag folder without its ``metadata.yaml`` (``ros2 bag record`` writes it last, so a recorder
+    stopped hard leaves none), with a problem saying so; :class:`ReplayError` for such a folder
+    of several files."""
+    if not path.is_dir():
         return path, None
+    if (path / "metadata.yaml").exists():
+        single = _single_mcap(path)
+        return (single if single is not None else path), None
     files = sorted(p for p in path.iterdir() if p.suffix in (".db3", ".mcap"))
     if len(files) != 1:
         found = ", ".join(p.name for p in files) or "no .db3 or .mcap file"
         why = f"{path}: not a rosbag2 bag that zenav can read (no metadata.yaml; {found})"
         raise ReplayError(f"{why}; give one file, or rebuild it with ros2 bag reindex")
     return files[0], f"{path}: no metadata.yaml (a recorder stopped hard?); read {files[0].name}"
+
+
+def _single_mcap(folder: Path) -> Path | None:
+    """The bag folder's one file, if its ``metadata.yaml`` says MCAP storage and names one that
+    is there; else None (rosbags reads the folder)."""
+    try:
+        meta = yaml.safe_load((folder / "metadata.yaml").read_text(encoding="utf-8"))
+        info = meta["rosbag2_bagfile_information"]
+        files = info["relative_file_paths"]
+        mcap = info["storage_identifier"] == "mcap" and not info.get("compression_mode")
+    except (OSError, UnicodeDecodeError, yaml.YAMLError, KeyError, TypeError):
+        return None
+    if not mcap or not isinstance(files, list) or len(files) != 1:
+        return None
+    single = folder / str(files[0])
+    return single if single.is_file() and single.suffix == ".mcap" else None
 
 
 def _open(path: Path) -> Reader:
