@@ -39,6 +39,8 @@ LOCAL = "local-apf"
 """The service that takes goals (its navigator owns the mission)."""
 ALIVE, GONE = "alive", "gone"
 """The follower's inbox keys for local-apf's liveliness token coming back, and going."""
+ASK_AGAIN_S = 0.5
+"""How soon a follower asks a local-apf that joined and gave no status for it again."""
 
 
 XY = tuple[float, float]
@@ -184,8 +186,9 @@ class Client:
         returns its id), and follow that goal until a terminal status or ``timeout_s``.
 
         When local-apf joins again (restarted, or its link back after a cut), its status is
-        asked for: another goal's means it lost this one; this goal's counts as if published,
-        so an end reached while the link was down still ends the wait."""
+        asked for, every ``ASK_AGAIN_S`` until it answers: another goal's means it lost this
+        one; this goal's counts as if published, so an end reached while the link was down
+        still ends the wait."""
         inbox: queue.SimpleQueue[tuple[str, bytes]] = queue.SimpleQueue()
 
         def queue_on(key: str) -> Callable[[zenoh.Sample], None]:
@@ -206,10 +209,14 @@ class Client:
         try:
             goal_id = start()
             deadline = time.monotonic() + timeout_s
+            again: float | None = None  # when to ask a local-apf that joined for its status again
             while time.monotonic() < deadline:
                 try:
                     key, payload = inbox.get(timeout=0.1)
                 except queue.Empty:
+                    if again is not None and time.monotonic() >= again:
+                        again = None
+                        inbox.put((ALIVE, b""))
                     continue
                 if key == GONE:  # the robot drives its route alone meanwhile; the wait goes on
                     progress.out_of_reach = True
@@ -218,7 +225,8 @@ class Client:
                 if key == ALIVE:  # local-apf (re)joined: restarted, or its link came back
                     progress.out_of_reach = False
                     status = self.status()
-                    if status is None:
+                    if status is None:  # just joined: the answer may find no route back yet
+                        again = time.monotonic() + ASK_AGAIN_S
                         continue
                     if status.goal_id != goal_id:
                         progress.lost = True
