@@ -28,6 +28,9 @@ DEMO = REPO / "scenarios" / "demo" / "office_doorway.yaml"
 KEYS = RobotKeys()
 DEADMAN_S, STEP_S, MAX_ACCEL = 0.25, 0.05, 1.0
 """The robot bridge's deadman, the demo's step (its control period) and its robot's braking."""
+FAST = ("--speed", "4")
+"""The demo at 4x: the deadman and staleness checks run on simulated time, so every fault reads
+the same in simulated seconds as at 1x, in a quarter of the wall time."""
 
 
 class Watch:
@@ -90,7 +93,7 @@ def ended(waiting: subprocess.Popen[str]) -> tuple[int, dict[str, object]]:
 
 
 def test_the_planner_killed_mid_mission_the_robot_keeps_its_route_and_arrives() -> None:
-    with services(DEMO) as (endpoint, up), mission(endpoint) as (client, watch, waiting):
+    with services(DEMO, *FAST) as (endpoint, up), mission(endpoint) as (client, watch, waiting):
         assert eventually(watch.moving, 60.0), up.output()
         os.kill(pid_of(client, "global-planner"), signal.SIGKILL)
         code, summary = ended(waiting)
@@ -99,7 +102,7 @@ def test_the_planner_killed_mid_mission_the_robot_keeps_its_route_and_arrives() 
 
 
 def test_local_apf_killed_the_deadman_stops_the_robot_and_the_goal_ends_lost() -> None:
-    with services(DEMO) as (endpoint, up), mission(endpoint) as (client, watch, waiting):
+    with services(DEMO, *FAST) as (endpoint, up), mission(endpoint) as (client, watch, waiting):
         assert eventually(watch.moving, 60.0), up.output()
         os.kill(pid_of(client, "local-apf"), signal.SIGKILL)
         killed = time.monotonic()
@@ -122,7 +125,7 @@ def test_local_apf_killed_the_deadman_stops_the_robot_and_the_goal_ends_lost() -
 
 
 def test_a_frozen_robot_bridge_gives_sensor_timeout_and_the_mission_resumes() -> None:
-    with services(DEMO) as (endpoint, up), mission(endpoint) as (client, watch, waiting):
+    with services(DEMO, *FAST) as (endpoint, up), mission(endpoint) as (client, watch, waiting):
         assert eventually(watch.moving, 60.0), up.output()
         bridge = pid_of(client, "robot-bridge")
         os.kill(bridge, signal.SIGSTOP)  # its scan and odometry stop coming
@@ -145,8 +148,7 @@ def test_a_restarted_robot_bridge_ends_the_goal_and_the_next_one_is_reached() ->
     """The supervisor starts a killed robot bridge again, its simulated clock from zero: local-apf
     ends the goal (``sensor_timeout``, saying the clock went back) instead of waiting for the
     old clock, and drives the next goal on the new one."""
-    fast = services(DEMO, "--speed", "4")
-    with fast as (endpoint, up), mission(endpoint) as (client, watch, waiting):
+    with services(DEMO, *FAST) as (endpoint, up), mission(endpoint) as (client, watch, waiting):
 
         def under_way() -> bool:  # well past the clock's first second
             return watch.moving() and watch.truths[-1].header.stamp > 5e9
