@@ -14,7 +14,8 @@ at the robot (:func:`total_field`, Eq. 12's total of :mod:`zenav.local.fields`' 
 cmd_vel that follows it (:mod:`zenav.local.drive`; with the dynamic field and no tracked
 obstacle toward :func:`~zenav.local.drive.steering_direction`, which keeps Eq. 17's damping near
 walls). With tracked obstacles near, the command is given way (:mod:`zenav.local.give_way`,
-map-aware model) or passes the evasion check (:mod:`zenav.local.evasion`); last, the collision
+map-aware model), passes beside walkers met head-on (:mod:`zenav.local.pass_beside`, map-aware
+model) or passes the evasion check (:mod:`zenav.local.evasion`); last, the collision
 guard (:mod:`zenav.local.guard`) holds its braking arc off every obstacle. Within
 ``goal_tolerance`` of the goal the command is zero.
 
@@ -33,8 +34,9 @@ paper's gains were tuned on a 30 x 30 grid of 1 m cells and stay the defaults):
   and checks every command against their predicted motion.
 
 The planner is deterministic and keeps no state between cycles but whether the start alignment
-is done, how long giving way holds off, and a cache of what depends on the scan and the tracked
-obstacles alone (callers pass the same objects again until the next scan, as the navigator does).
+is done, how long giving way holds off, the side it passes walkers on, and a cache of what depends
+on the scan and the tracked obstacles alone (callers pass the same objects again until the next
+scan, as the navigator does).
 """
 
 from __future__ import annotations
@@ -59,6 +61,7 @@ from zenav.local.fields import FloatArray
 from zenav.local.give_way import GiveWay
 from zenav.local.guard import GuardLimits, guard
 from zenav.local.obstacle_model import ObstacleModel, Scene, SceneBuilder
+from zenav.local.pass_beside import PassBeside
 from zenav.local.repulsion_sources import LaneModel, StaticModel, lane_sources, static_sources
 from zenav.local.types import LocalCommand, Observation, Twist2D
 
@@ -290,6 +293,9 @@ class PotentialFieldPlanner:
             prm.evasion, robot, prm.drive.reverse_speed, obstacles.safety_margin, self._guard
         )
         self._give_way = GiveWay(prm.give_way, self._evasion.limits, self._guard)
+        self._pass = PassBeside(
+            prm.passing, self._give_way, robot.radius, prm.evasion.evasion_slack
+        )
         drive = prm.drive
         self._blind_corners = None
         if costmap is not None and drive.guard_occlusion_speed > 0.0:
@@ -299,10 +305,11 @@ class PotentialFieldPlanner:
             )  # fmt: skip
 
     def reset(self) -> None:
-        """A new run: align with the field before driving, forget giving way (the per-scan cache
-        is keyed on the scan and the tracks, so it needs no reset)."""
+        """A new run: align with the field before driving, forget giving way and the side passed
+        on (the per-scan cache is keyed on the scan and the tracks, so it needs no reset)."""
         self._drive.reset()
         self._give_way.reset()
+        self._pass.reset()
 
     def scene(self, obs: Observation) -> Scene:
         """The obstacle model of ``obs`` (:mod:`zenav.local.obstacle_model`)."""
@@ -378,6 +385,8 @@ class PotentialFieldPlanner:
             command = self._give_way.command(
                 obs, scene, rho_g, course_field, (bx, by), self._drive, statics
             )
+            if command is None:
+                command = self._pass.command(obs, scene, rho_g, course_field, self._drive, statics)
         if command is None:
             command = self._drive.follow(heading, rho_g, scene, obs, evading)
             if scene.centres.shape[0]:

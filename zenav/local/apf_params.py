@@ -1,6 +1,6 @@
 """The potential-field planner's parameters: the paper's names and dynamic-test defaults (Section
-II: gains 3 and 5, radius 3), with the robot, the obstacle model, the drive, the evasion check and
-giving way each in a class of its own.
+II: gains 3 and 5, radius 3), with the robot, the obstacle model, the drive, the evasion check,
+giving way and passing beside each in a class of its own.
 
 Force units are arbitrary (only directions and ratios matter); lengths in m, times in s, angles
 in rad. Field names are unique across the classes, so a scenario's flat ``planner:`` mapping
@@ -237,6 +237,34 @@ class GiveWayParams:
 
 
 @dataclass(frozen=True)
+class PassParams:
+    """Passing beside walkers met head-on, map-aware model only (:mod:`zenav.local.pass_beside`).
+
+    - ``pass_angle``: walkers pacing within this of the course line, either way, are met head-on
+      or followed; 0: never pass beside.
+    - ``pass_gap``: the gap to their width that the side keeps (surface to surface).
+    - ``pass_reach``: only walkers at most this far ahead along the line count.
+    - ``pass_lookahead``: the side is steered to at least this far ahead.
+    - ``pass_check``: a side has room if the robot keeps off the static map over this far ahead.
+    """
+
+    pass_angle: float = math.radians(35.0)
+    pass_gap: float = 0.15
+    pass_reach: float = 8.0
+    pass_lookahead: float = 0.6
+    pass_check: float = 2.0
+
+    def __post_init__(self) -> None:
+        require_positive(self, "pass_gap", "pass_reach", "pass_lookahead")
+        require_non_negative(self, "pass_check")
+        require_finite(self, "pass_reach", "pass_lookahead", "pass_check")
+        if not 0.0 <= self.pass_angle < math.pi / 2.0:
+            raise ParamError(
+                type(self).__name__, "pass_angle", f"must be in [0, pi/2), got {self.pass_angle}"
+            )
+
+
+@dataclass(frozen=True)
 class ApfParams:
     """Every parameter of :class:`~zenav.local.apf.PotentialFieldPlanner`, by concern.
 
@@ -246,6 +274,7 @@ class ApfParams:
     - ``drive``: the control mode (:class:`DriveParams`).
     - ``evasion``: the evasion check (:class:`EvasionParams`).
     - ``give_way``: giving way (:class:`GiveWayParams`).
+    - ``passing``: passing beside (:class:`PassParams`).
     """
 
     robot: RobotLimits = dataclasses.field(default_factory=RobotLimits)
@@ -254,6 +283,7 @@ class ApfParams:
     drive: DriveParams = dataclasses.field(default_factory=DriveParams)
     evasion: EvasionParams = dataclasses.field(default_factory=EvasionParams)
     give_way: GiveWayParams = dataclasses.field(default_factory=GiveWayParams)
+    passing: PassParams = dataclasses.field(default_factory=PassParams)
 
     @property
     def body_radius(self) -> float:

@@ -113,6 +113,47 @@ class GiveWay:
         self._steer_until = obs.stamp + prm.yield_hold * 2.0 ** min(self._steer_count, 3)
         return None
 
+    def hold(
+        self,
+        obs: Observation,
+        course: Twist2D,
+        scene: Scene,
+        statics: tuple[FloatArray, FloatArray, tuple[float, float, float]],
+    ) -> float:
+        """The share of ``course``'s speed to hold it at: the first of ``yield_shares`` that keeps
+        ``yield_gap`` off the tracked obstacles and that the collision guard never brakes, else 0
+        (stand, turning as ``course`` does) where standing keeps ``wait_gap``; -1 when neither.
+        Predicted as crossing is (:func:`yield_share`)."""
+        pose = (obs.pose.x, obs.pose.y, obs.pose.yaw, obs.twist.v, obs.twist.omega)
+        return hold_share(
+            pose, (course.v, course.omega), self._shares, (self._limits, self._waiting),
+            scene.paced, statics, self._guard,
+        )  # fmt: skip
+
+
+@numba.njit(cache=True)
+def hold_share(
+    pose: tuple[float, float, float, float, float],
+    command: tuple[float, float],
+    shares: FloatArray,
+    evasion_limits: tuple[tuple[float, ...], tuple[float, ...]],
+    tracked: Paced,
+    statics: tuple[FloatArray, FloatArray, tuple[float, float, float]],
+    guard: GuardSettings,
+) -> float:
+    """The kernel of :meth:`GiveWay.hold`; its arguments are :func:`yield_share`'s."""
+    limits, waiting = EvasionLimits(*evasion_limits[0]), EvasionLimits(*evasion_limits[1])
+    points, clearance, grid = statics
+    floor = min(static_gap(pose[0], pose[1], points, clearance, grid, limits.robot_radius), 0.0)
+    share = _crossing(pose, command, shares, limits, tracked, statics, floor, guard)
+    if share >= 0.0:
+        return share
+    target = (0.0, command[1], 0.0)
+    contact, _, _, _ = predict_primitive(
+        pose, target, waiting, tracked, statics, floor, guard=guard, guard_every=GUARD_EVERY
+    )
+    return 0.0 if contact == np.inf else -1.0
+
 
 @numba.njit(cache=True)
 def yield_share(
