@@ -179,6 +179,17 @@ def test_bench_movingai_takes_the_search_to_run(shared_data: Path) -> None:
     assert bad.returncode == 2 and "--algorithm" in bad.stderr and "Traceback" not in bad.stderr
 
 
+def test_bench_movingai_refuses_a_scenario_file_with_no_scenarios(
+    shared_data: Path, tmp_path: Path
+) -> None:
+    empty = tmp_path / "arena.map.scen"
+    empty.write_text("version 1\n")
+    arena = shared_data / "movingai" / "maps" / "arena.map"
+    done = zenav("bench", "movingai", str(arena), str(empty))
+    assert done.returncode == 2 and "Traceback" not in done.stderr, done.stderr
+    assert done.stderr.startswith(f"zenav: {empty}: no scenarios") and "nan" not in done.stdout
+
+
 def test_experiment_table1_prints_the_table_and_verdicts() -> None:
     done = zenav("experiment", "table1", "--repeats", "3")
     assert done.returncode == 0, done.stderr

@@ -15,6 +15,8 @@ from helpers.zenoh_net import eventually, zenav_process
 from test_services import STATIC
 from websockets.typing import Subprotocol
 
+from zenav.services.transport import ZenohSettings, free_loopback_endpoint, open_session
+
 SUBPROTOCOL = "foxglove.sdk.v1"
 MESSAGE_DATA = 0x01
 """The opcode of a binary message holding one logged message."""
@@ -60,3 +62,18 @@ def test_a_foxglove_client_subscribes_and_receives_a_scan() -> None:
     assert schemas["/zenav/robot/view/scan"] == "foxglove.LaserScan"
     assert schemas["/zenav/robot/view/tf"] == "foxglove.FrameTransforms"
     assert subscription == 7 and len(payload) > 360 * 4  # hundreds of ranges, encoded
+
+
+def test_a_view_that_hears_nothing_says_so() -> None:
+    """A network with no robot on it: after 5 s (QUIET_S) ``zenav view`` warns, naming where it
+    listens and the robot, and stops cleanly on Ctrl-C."""
+    endpoint = free_loopback_endpoint()
+    empty = open_session(ZenohSettings(connect=[], listen=[endpoint]))
+    try:
+        argv = ["view", "--port", str(free_port()), "--connect", endpoint, "--robot", "r9"]
+        with zenav_process(argv) as view:
+            assert eventually(lambda: "warning: nothing from" in view.output(), 30.0), view.output()
+        assert "for robot 'r9'" in view.output() and "Traceback" not in view.output()
+        assert view.process.returncode == 0
+    finally:
+        empty.close()

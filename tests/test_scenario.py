@@ -268,12 +268,14 @@ def test_world_rejects_a_start_whose_disc_reaches_past_the_map_edge(tree: Path) 
     """On a map whose edge cells are free, a start 0.05 m from the edge leaves most of a
     0.22 m robot off the map; one radius in is the nearest it may be."""
     open_floor = OccupancyGrid(np.zeros((100, 200), dtype=np.int8), 0.05)
-    edge = load_scenario(write(tree, edited(start=[2.0, 0.05, 0.0], goal=[8.0, 2.5])))
+    alone = {"obstacles": None}  # the example's walker paces beyond this 10 x 5 m floor
+    edge = load_scenario(write(tree, edited(start=[2.0, 0.05, 0.0], goal=[8.0, 2.5], **alone)))
     with pytest.raises(ScenarioError) as err:
         edge.world(open_floor)
     assert err.value.field == "start" and "reaches past the map's edge" in str(err.value)
     assert "at least 0.22 m inside" in str(err.value)
-    load_scenario(write(tree, edited(start=[2.0, 0.22, 0.0], goal=[8.0, 2.5]))).world(open_floor)
+    inside = edited(start=[2.0, 0.22, 0.0], goal=[8.0, 2.5], **alone)
+    load_scenario(write(tree, inside)).world(open_floor)
 
 
 @pytest.mark.parametrize(
@@ -319,3 +321,23 @@ def test_world_rejects_a_still_obstacle_on_the_goal(tree: Path) -> None:
     assert err.value.field == "obstacles[0]" and "stands still on the goal" in err.value.problem
     passing = {"radius": 0.5, "speed": 0.5, "waypoints": [[35.0, 22.2], [30.0, 22.2]]}
     load_scenario(write(tree, edited(obstacles=[passing]))).world(office())  # it moves off
+
+
+@pytest.mark.parametrize(
+    ("waypoints", "motion"),
+    [([[12, 17], [45, 17]], "pingpong"), ([[12, 17], [16, 17], [16, 24.99]], "loop")],
+    ids=["out_of_the_map", "closing_leg_through_the_wall"],
+)
+def test_world_rejects_an_obstacle_that_would_walk_through_walls(
+    tree: Path, waypoints: list[list[float]], motion: str
+) -> None:
+    """The simulator moves obstacles along their legs whatever the map holds: a leg across the
+    outer wall (or a loop's closing one, from the last waypoint back to the first) is refused."""
+    walker = [{"radius": 0.3, "speed": 0.5, "waypoints": waypoints, "motion": motion}]
+    sc = load_scenario(write(tree, edited(obstacles=walker)))
+    with pytest.raises(ScenarioError) as err:
+        sc.world(office())
+    assert err.value.field == "obstacles[0].waypoints" and "would walk through walls" in str(
+        err.value
+    )
+    assert "add waypoints that lead round them" in str(err.value)

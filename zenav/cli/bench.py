@@ -41,6 +41,9 @@ def movingai(
         report = run_movingai(map_path, scen_path, limit=limit, algorithm=search)
     except ValueError as error:  # MapError, or a scenario file for another map
         fail(str(error))
+    if report.total == 0:
+        fail(f"{scen_path}: no scenarios after its 'version 1' line; a .scen file lists one "
+             "a line (bucket, map, size, start, goal, optimal length)")  # fmt: skip
     if as_json:
         summary = {
             "map": report.map_name,

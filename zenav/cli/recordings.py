@@ -22,6 +22,8 @@ if TYPE_CHECKING:
 
 GOAL_TOLERANCE_M = 0.25
 """A --goal's tolerance without a scenario (a scenario's default too)."""
+QUIET_S = 5.0
+"""``zenav view`` warns when nothing has come this long (s) after it starts."""
 SOURCE_HELP = "a zenav recording, a ROS 2 bag (MCAP, or a rosbag2 folder) or a CARMEN log"
 
 
@@ -123,6 +125,10 @@ def view(
                f"ws://{host}:{live.port}: open it in Foxglove (Open connection, Foxglove "
                "WebSocket)")  # fmt: skip
     try:
+        if not stop.wait(QUIET_S) and not live.messages:
+            typer.echo(f"zenav view: warning: nothing from {connected_to(settings)} in "
+                       f"{QUIET_S:g} s; is zenav up running there, for robot {robot!r}?",
+                       err=True)  # fmt: skip
         stop.wait()
     finally:
         live.close()
@@ -154,6 +160,7 @@ def info(
 
 
 def _same_file(a: Path, b: Path) -> bool:
+    """Whether ``a`` and ``b`` name one file (through links and relative paths)."""
     return a.resolve() == b.resolve()
 
 
@@ -449,7 +456,7 @@ def import_carmen(
     from zenav.replay.recording import RecordingWriter
     from zenav.replay.robot_side import ReplayError
 
-    if output.exists() and output.resolve() == log.resolve():
+    if _same_file(output, log):
         fail(f"{output}: OUT.mcap: it is the log itself; name a new file for the recording")
     try:
         recorded = carmen_robot_side(log, robot)

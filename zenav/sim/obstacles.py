@@ -116,6 +116,11 @@ class MovingObstacle:
         return self.speed * (elapsed - k * self.pause), True
 
     @property
+    def legs(self) -> list[tuple[tuple[float, float], tuple[float, float]]]:
+        """The straight legs it walks, waypoint to waypoint (a ``loop``'s closing one too)."""
+        return list(itertools.pairwise(self._path[0]))
+
+    @property
     def length(self) -> float:
         """Length (m) of one pass along the path (the closing leg included for ``loop``)."""
         return self._path[1][-1]

@@ -9,8 +9,9 @@ third-party map in :func:`zenav.shipped.data_folder`), ``start`` ([x, y] or [x, 
 ``pause`` as in :class:`MovingObstacle`), ``timeout`` 120 s, ``seed`` 0, ``dt`` 0.05 s, ``mode``
 kinematic | geometric, ``step`` 0.1 m, ``planner`` {} (kept raw), ``family`` (the scenario family
 that generated it: ``crossing``, ``forest``...; none by default). The robot at the start may
-overlap neither an occupied cell nor an obstacle present at time 0, and no still obstacle may
-cover the goal (checked with the map, by :meth:`Scenario.world`). Every error is a
+overlap neither an occupied cell nor an obstacle present at time 0, no still obstacle may cover
+the goal, and no obstacle's leg may cross an occupied cell or leave the map (the simulator would
+walk it through the wall; checked with the map, by :meth:`Scenario.world`). Every error is a
 :class:`ScenarioError` naming the file, the field and the fix.
 """
 
@@ -29,6 +30,7 @@ from zenav.local.types import Pose2D
 from zenav.mapio.errors import brief
 from zenav.mapio.yamlfile import YamlFileError, load_yaml_file
 from zenav.params import ParamError
+from zenav.planning.geometry import line_of_sight
 from zenav.shipped import DATA_VARIABLE, data_folder_origin, data_path
 from zenav.sim.lidar import LidarParams
 from zenav.sim.obstacles import Motion, MovingObstacle
@@ -157,6 +159,18 @@ class Scenario:
                 f"reaches past the map's edge: {bounds}",
                 f"move the start at least {r:g} m inside the map",
             )
+        free = ~grid.occupied()
+        for i, obstacle in enumerate(self.obstacles):
+            for a, b in obstacle.legs:
+                if not line_of_sight(free, grid.world_to_cell(*a), grid.world_to_cell(*b)):
+                    raise ScenarioError(
+                        src,
+                        f"obstacles[{i}].waypoints",
+                        f"the leg from ({a[0]:g}, {a[1]:g}) to ({b[0]:g}, {b[1]:g}) crosses an "
+                        f"occupied cell of {self.map_path.name} or leaves the map: the obstacle "
+                        "would walk through walls",
+                        "add waypoints that lead round them",
+                    )
 
     def _check_obstacles(self) -> None:
         """A run whose robot starts inside an obstacle ends in a contact it had no part in, and

@@ -23,7 +23,9 @@ from mcap.stream_reader import StreamReader
 
 from zenav.replay.recording import MESSAGE_ENCODING, PROFILE, SCHEMA_PREFIX
 
-ROS2_TYPES = ("sensor_msgs/msg/LaserScan", "nav_msgs/msg/Odometry", "tf2_msgs/msg/TFMessage")
+SENSOR_TYPES = ("sensor_msgs/msg/LaserScan", "nav_msgs/msg/Odometry")
+"""The ROS 2 sensor types zenav replays: played by their header stamps, so checked on them."""
+ROS2_TYPES = (*SENSOR_TYPES, "tf2_msgs/msg/TFMessage")
 """The ROS 2 message types zenav replays."""
 GAP_S = {"scan": 0.5, "odom": 0.25}
 """A channel whose topic ends in one of these is a sensor: a gap longer than this (s, the
@@ -285,7 +287,7 @@ def recording_info(path: str | Path) -> RecordingInfo:
                 stamped=header.profile == PROFILE,
                 header=record.message_encoding == "cdr"
                 and schema is not None
-                and schema.name in ROS2_TYPES[:2],
+                and schema.name in SENSOR_TYPES,
                 ordered=schema is None or schema.name not in TRANSFORM_TYPES,
                 decodable=_decodable(schema, record),
             )

@@ -30,6 +30,8 @@ class LiveView(KeyListener):
         keys: Sequence[str] | None = None,
     ) -> None:
         self.views = Views(robot)
+        self.messages = 0
+        """How many messages have come (each logged as its views)."""
         self.server = foxglove.start_server(name="zenav", host=host, port=port)
         self._channels: dict[str, foxglove.Channel] = {}
         super().__init__(session, robot, keys)
@@ -39,6 +41,7 @@ class LiveView(KeyListener):
         return int(self.server.port)
 
     def take(self, key: str, data: bytes, arrived_ns: int) -> None:
+        self.messages += 1
         for topic, view in self.views.of(key, data):
             channel = self._channels.get(topic)
             if channel is None:
