@@ -154,12 +154,13 @@ def test_zenav_up_checks_the_local_planner_keys_before_it_starts_a_service(
     assert "started" not in done.stdout
 
 
-def test_an_endpoint_already_listened_on_says_so_and_how_to_pick_another() -> None:
+@pytest.mark.parametrize("command", ["router", "up"])
+def test_an_endpoint_already_listened_on_says_so_and_how_to_pick_another(command: str) -> None:
     with socket.socket() as taken:
         taken.bind(("127.0.0.1", 0))
         taken.listen()
         endpoint = f"tcp/127.0.0.1:{taken.getsockname()[1]}"
-        done = run_zenav("router", "--listen", endpoint)
+        done = run_zenav(command, "--listen", endpoint)
     assert done.returncode == 2, done.stdout + done.stderr
     assert done.stderr.splitlines()[-1] == (
         f"zenav: {endpoint}: cannot listen there as 'router': the address is in use (another "
@@ -199,3 +200,12 @@ def test_a_bad_option_is_one_line_before_any_work(args: list[str], line: str) ->
     done = run_zenav(*args)
     assert done.returncode == 2, done.stdout + done.stderr
     assert done.stderr.startswith(f"zenav: {line}") and done.stderr.count("\n") == 1
+
+
+@pytest.mark.parametrize("argv", [["up"], ["run", "robot-bridge"]], ids=["up", "run"])
+def test_robot_connect_without_a_ros2_backend_is_refused(argv: list[str]) -> None:
+    """The simulator has no endpoint: --robot-connect with it would be silently ignored."""
+    done = run_zenav(*argv, "--robot-connect", "tcp/127.0.0.1:7447")
+    assert done.returncode == 2 and "Traceback" not in done.stderr, done.stderr
+    assert done.stderr.startswith("zenav: robot-connect: the simulator (backend sim) has no")
+    assert "--backend ros2-rmw-zenoh" in done.stderr and "started" not in done.stdout

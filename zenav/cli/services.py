@@ -14,7 +14,6 @@ from typing import IO, TYPE_CHECKING, Annotated
 import typer
 
 from zenav.cli.common import EXIT_BAD_INPUT, fail, robot_name
-from zenav.cli.goals import GoalExit
 from zenav.cli.session import (
     DEFAULT_ENDPOINT,
     CredentialsOption,
@@ -70,6 +69,10 @@ def services_config(path: Path | None, **overrides: object) -> ServicesConfig:
         overrides["backend"] = Backend(str(backend))
     try:
         config = with_overrides(load_config(path), **overrides)
+        if overrides.get("robot_connect") and config.robot_bridge.backend is Backend.SIM:
+            fail("robot-connect: the simulator (backend sim) has no endpoint of its own; give "
+                 "--backend ros2-rmw-zenoh or ros2-zenoh-bridge for a ROS 2 robot, or drop "
+                 "--robot-connect")  # fmt: skip
         given = {"scenario": "--scenario" if overrides.get("scenario") else f"{path}: scenario",
                  "map.file": f"{path}: map.file"}  # fmt: skip
         for key, named in (("scenario", config.scenario), ("map.file", config.map.file)):
@@ -285,7 +288,7 @@ def launched(
         where = f"at {listen}" + (f", connected to {uplink}" if uplink else "")
     checked(rendezvous, identity)
     warm_once(names, say)
-    session = opened(rendezvous, GoalExit.UNAVAILABLE, identity)
+    session = opened(rendezvous, EXIT_BAD_INPUT, identity)
     try:
         yield Supervisor(commands, say, output), session, where
     finally:
